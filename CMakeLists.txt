@@ -1,0 +1,23 @@
+cmake_minimum_required(VERSION 3.25)
+project(rookie VERSION 0.1.0 DESCRIPTION "KRK endgame engine and relational reinforcement learner"
+        LANGUAGES CXX)
+
+# Everything is configured per target; see cmake/ for the warning and sanitizer interfaces.
+option(ROOKIE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(ROOKIE_WERROR "Treat warnings as errors" OFF)
+
+include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
+
+find_package(fmt 9 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+add_subdirectory(board)
+add_subdirectory(bench)
+add_subdirectory(app)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(Catch2 2 REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,52 @@
+#include "bench/perft_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "bench/stockfish.hpp"
+#include "board/fen.hpp"
+#include "board/perft.hpp"
+
+namespace rookie {
+
+namespace {
+
+double median(std::vector<double> xs) {
+    std::sort(xs.begin(), xs.end());
+    const std::size_t n = xs.size();
+    return n % 2 ? xs[n / 2] : (xs[n / 2 - 1] + xs[n / 2]) / 2;
+}
+
+}  // namespace
+
+std::vector<PerftBenchRow> run_perft_bench(int depth, int repeat, bool with_stockfish) {
+    std::vector<std::string> fens(PerftBenchPositions.begin(), PerftBenchPositions.end());
+    std::vector<PerftBenchRow> rows;
+    for (const auto& fen : fens) {
+        const Position p = parse_fen_oriented(fen).value().position;
+        PerftBenchRow row{fen, {}, std::nullopt};
+        std::vector<double> times;
+        for (int i = 0; i < repeat; ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            row.rookie.nodes = perft(p, depth);
+            times.push_back(
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+        row.rookie.seconds = median(times);
+        rows.push_back(row);
+    }
+    if (with_stockfish && stockfish_available()) {
+        std::vector<std::vector<double>> times(fens.size());
+        for (int i = 0; i < repeat; ++i) {
+            const auto results = stockfish_perft(fens, depth);
+            for (std::size_t k = 0; k < fens.size(); ++k) {
+                times[k].push_back(results[k].seconds);
+                rows[k].stockfish = PerftTiming{results[k].nodes, 0};
+            }
+        }
+        for (std::size_t k = 0; k < fens.size(); ++k) rows[k].stockfish->seconds = median(times[k]);
+    }
+    return rows;
+}
+
+}  // namespace rookie

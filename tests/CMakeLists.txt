@@ -1,0 +1,21 @@
+include(Catch)
+
+# Shared test helpers: random legal positions, a naive move generator, running the binary.
+add_library(rookie_testing STATIC random_positions.cpp naive_movegen.cpp run_command.cpp)
+target_include_directories(rookie_testing PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rookie_testing PUBLIC rookie::board PRIVATE rookie::warnings)
+target_compile_definitions(rookie_testing PRIVATE ROOKIE_BINARY="$<TARGET_FILE:rookie>")
+
+function(rookie_test name prefix)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rookie_testing rookie::board rookie::bench
+                                        Catch2::Catch2WithMain rookie::warnings)
+  catch_discover_tests(${name} TEST_PREFIX "${prefix}.")
+endfunction()
+
+rookie_test(test_board board
+  test_square.cpp test_attacks.cpp test_movegen.cpp test_fen.cpp test_notation.cpp
+  test_perft.cpp test_index.cpp)
+rookie_test(test_oracles oracle test_stockfish.cpp)
+rookie_test(test_cli cli test_cli.cpp)
+add_dependencies(test_cli rookie)

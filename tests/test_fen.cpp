@@ -1,0 +1,96 @@
+#include <catch2/catch.hpp>
+
+#include "board/fen.hpp"
+
+using namespace rookie;
+
+TEST_CASE("FEN parses pieces, side to move and clocks", "[board][fen]") {
+    const Position p = parse_fen("8/8/8/4k3/8/8/8/R3K3 w - - 12 34").value();
+    REQUIRE(p.white_king == Square::E1);
+    REQUIRE(p.white_rook == Square::A1);
+    REQUIRE(p.black_king == Square::E5);
+    REQUIRE(p.side_to_move == Color::White);
+    REQUIRE(p.halfmove_clock == 12);
+    REQUIRE(p.fullmove_number == 34);
+    REQUIRE(to_fen(p) == "8/8/8/4k3/8/8/8/R3K3 w - - 12 34");
+}
+
+TEST_CASE("four-field FENs and extra whitespace are accepted", "[board][fen]") {
+    const Position p = parse_fen("  8/8/8/4k3/8/8/8/R3K3   b  -  - ").value();
+    REQUIRE(p.side_to_move == Color::Black);
+    REQUIRE(p.halfmove_clock == 0);
+    REQUIRE(p.fullmove_number == 1);
+}
+
+TEST_CASE("K vs K parses without a rook", "[board][fen]") {
+    const Position p = parse_fen("8/8/8/4k3/8/8/8/4K3 w - - 0 1").value();
+    REQUIRE_FALSE(p.has_rook());
+    REQUIRE(to_fen(p) == "8/8/8/4k3/8/8/8/4K3 w - - 0 1");
+}
+
+TEST_CASE("a position where black owns the rook is colour-flipped", "[board][fen]") {
+    const char* fen = "r3k3/8/8/8/4K3/8/8/8 b - - 3 9";
+    const auto o = parse_fen_oriented(fen).value();
+    REQUIRE(o.flipped);
+    // Ranks mirrored, colours swapped: black's rook a8 becomes white's rook a1, and so on.
+    REQUIRE(o.position.white_king == Square::E1);
+    REQUIRE(o.position.white_rook == Square::A1);
+    REQUIRE(o.position.black_king == Square::E5);
+    REQUIRE(o.position.side_to_move == Color::White);
+    REQUIRE(o.original_fen() == fen);
+    // White's Ra1-a7 in the flipped position is black's Ra8-a2 in the original.
+    REQUIRE(o.to_original(Move(Square::A1, Square::A7)) == Move(Square::A8, Square::A2));
+    REQUIRE(o.from_original(Move(Square::A8, Square::A2)) == Move(Square::A1, Square::A7));
+    REQUIRE_FALSE(parse_fen(fen).ok());
+    REQUIRE_FALSE(parse_fen_oriented("8/8/8/4k3/8/8/8/R3K3 w - - 0 1")->flipped);
+}
+
+TEST_CASE("malformed FENs are refused with a reason naming the field", "[board][fen]") {
+    const std::vector<std::pair<const char*, const char*>> cases = {
+        {"", "empty FEN"},
+        {"   ", "empty FEN"},
+        {"8/8/8/4k3/8/8/8/R3K3 w -", "FEN has 3 fields; expected 6 (or 4 without the clocks)"},
+        {"8/8/8/4k3/8/8/8/R3K3 w - - 0", "FEN has 5 fields; expected 6 (or 4 without the clocks)"},
+        {"8/8/8/4k3/8/8/R3K3 w - - 0 1", "placement: 7 ranks; expected 8"},
+        {"8/8/8/4k3/8/8/8/8/R3K3 w - - 0 1", "placement: 9 ranks; expected 8"},
+        {"8/8/8/4k3/8/72/8/R3K3 w - - 0 1", "placement: rank 3 has 9 files"},
+        {"8/8/8/4k3/8/8/8/R3K4 w - - 0 1", "placement: rank 1 has 9 files"},
+        {"8/8/8/4k3/8/8/8/R3K2 w - - 0 1", "placement: rank 1 has 7 files"},
+        {"8/8/8/4k3/8/8//R3K3 w - - 0 1", "placement: rank 2 has 0 files"},
+        {"8/8/8/4k3/8/8/8/R3K3x w - - 0 1", "placement: bad character 'x' in rank 1"},
+        {"8/8/8/4k3/8/8/8/R3K9 w - - 0 1", "placement: bad character '9' in rank 1"},
+        {"8/8/8/4k3/8/8/4p3/R3K3 w - - 0 1", "not a KRK position: 'p' on e2"},
+        {"8/8/8/4k3/8/8/8/R2QK3 w - - 0 1", "not a KRK position: 'Q' on d1"},
+        {"8/8/8/4k3/8/8/8/RR2K3 w - - 0 1", "not a KRK position: a second rook ('R' on b1)"},
+        {"8/8/8/4k3/8/8/8/R3KK2 w - - 0 1", "placement: two white kings"},
+        {"8/8/8/4kk2/8/8/8/R3K3 w - - 0 1", "placement: two black kings"},
+        {"8/8/8/8/8/8/8/R3K3 w - - 0 1", "black king missing"},
+        {"8/8/8/4k3/8/8/8/R7 w - - 0 1", "white king missing"},
+        {"8/8/8/4k3/8/8/8/R3K3 x - - 0 1", "side to move 'x' must be 'w' or 'b'"},
+        {"8/8/8/4k3/8/8/8/R3K3 w Q - 0 1", "castling rights 'Q' are not supported in KRK"},
+        {"8/8/8/4k3/8/8/8/R3K3 w KQkq - 0 1", "castling rights 'KQkq' are not supported in KRK"},
+        {"8/8/8/4k3/8/8/8/R3K3 w Z - 0 1", "castling field 'Z' is not valid"},
+        {"8/8/8/4k3/8/8/8/R3K3 w - e3 0 1", "en passant square 'e3' is impossible in KRK"},
+        {"8/8/8/4k3/8/8/8/R3K3 w - e9 0 1", "en passant field 'e9' is not valid"},
+        {"8/8/8/4k3/8/8/8/R3K3 w - - x 1", "halfmove clock 'x' is not a number >= 0"},
+        {"8/8/8/4k3/8/8/8/R3K3 w - - -1 1", "halfmove clock '-1' is not a number >= 0"},
+        {"8/8/8/4k3/8/8/8/R3K3 w - - 0 0", "fullmove number '0' is not a number >= 1"},
+        {"8/8/8/4k3/8/8/8/R3K3 w - - 0 1x", "fullmove number '1x' is not a number >= 1"},
+        {"8/8/8/4k3/8/8/8/R3K3 w - - 0 99999999999999999999",
+         "fullmove number '99999999999999999999' is out of range"},
+        {"8/8/8/4k3/8/8/8/R3K3 w - - 70000 1", "halfmove clock '70000' is out of range"},
+        {"8/8/8/8/8/8/3k4/R3K3 w - - 0 1", "kings are adjacent"},
+        {"k7/8/8/8/8/8/8/R3K3 w - - 0 1", "side not to move is in check"},
+        {"r3k3/8/8/8/8/8/8/K7 b - - 0 1", "side not to move is in check"},
+    };
+    for (const auto& [fen, message] : cases) {
+        INFO(fen);
+        const auto r = parse_fen_oriented(fen);
+        REQUIRE_FALSE(r.ok());
+        REQUIRE(r.error() == message);
+    }
+}
+
+TEST_CASE("the black king in check with black to move is legal", "[board][fen]") {
+    REQUIRE(parse_fen("k7/8/8/8/8/8/8/R3K3 b - - 0 1").ok());
+}

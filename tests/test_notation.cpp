@@ -1,0 +1,75 @@
+#include <catch2/catch.hpp>
+
+#include "board/fen.hpp"
+#include "board/movegen.hpp"
+#include "board/notation.hpp"
+#include "tests/random_positions.hpp"
+
+using namespace rookie;
+
+TEST_CASE("UCI and SAN round trip on every legal move", "[board][notation]") {
+    for (const Position& p : testing::random_positions(3, 500)) {
+        for (Move m : legal_moves(p)) {
+            INFO(to_fen(p) << " " << to_uci(m));
+            REQUIRE(parse_uci_move(p, to_uci(m)).value() == m);
+            REQUIRE(parse_san_move(p, to_san(p, m)).value() == m);
+            REQUIRE(parse_move(p, to_uci(m)).value() == m);
+            REQUIRE(parse_move(p, to_san(p, m)).value() == m);
+        }
+    }
+}
+
+TEST_CASE("SAN marks checks, mates and the capture of the rook", "[board][notation]") {
+    const Position mate = parse_fen("k7/7R/1K6/8/8/8/8/8 w - - 0 1").value();
+    REQUIRE(to_san(mate, Move(Square::H7, Square::H8)) == "Rh8#");
+    REQUIRE(to_san(mate, Move(Square::H7, Square::A7)) == "Ra7+");
+    REQUIRE(to_san(mate, Move(Square::B6, Square::C6)) == "Kc6");
+    const Position take = parse_fen("8/8/8/8/8/4K3/1k6/R7 b - - 0 1").value();
+    REQUIRE(to_san(take, Move(Square::B2, Square::A1)) == "Kxa1");
+    REQUIRE(parse_san_move(take, "Kxa1").value() == Move(Square::B2, Square::A1));
+    REQUIRE(parse_san_move(take, "Ka1").value() == Move(Square::B2, Square::A1));
+    REQUIRE(parse_san_move(mate, "Rh8").value() == Move(Square::H7, Square::H8));
+    REQUIRE(parse_san_move(mate, "Rh8#!").value() == Move(Square::H7, Square::H8));
+    REQUIRE(to_uci(Move::null()) == "0000");
+}
+
+TEST_CASE("malformed and illegal moves are refused with a reason", "[board][notation]") {
+    const Position white = parse_fen("8/8/8/4k3/8/8/8/R3K3 w - - 0 1").value();
+    const Position black = parse_fen("8/8/8/8/8/2K5/1R6/k7 b - - 0 1").value();
+    const std::vector<std::tuple<const Position*, const char*, const char*>> cases = {
+        {&white, "", "empty move"},
+        {&white, "e1", "move 'e1' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
+        {&white, "e1e9", "move 'e1e9': bad square 'e9'"},
+        {&white, "i1e2", "move 'i1e2' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
+        {&white, "e1e2q", "move 'e1e2q': no promotions in KRK"},
+        {&white, "0000", "the null move '0000' is not a legal move"},
+        {&white, "e1e3", "illegal move 'e1e3': a king moves one square"},
+        {&white, "e1e1", "illegal move 'e1e1': a piece cannot stay on its square"},
+        {&white, "a1b2", "illegal move 'a1b2': a rook moves along a file or rank"},
+        {&white, "d4d5", "illegal move 'd4d5': no piece on d4"},
+        {&white, "e5e4", "illegal move 'e5e4': it is white's move"},
+        {&white, "a1e1", "illegal move 'a1e1': the square is occupied"},
+        {&black, "c3c4", "illegal move 'c3c4': it is black's move"},
+        {&black, "a1b2", "illegal move 'a1b2': the rook is defended by the white king"},
+        {&black, "a1a2", "illegal move 'a1a2': the king would be in check"},
+        {&black, "Kb1", "illegal move 'Kb1': the king would be in check"},
+        {&black, "Rb5", "illegal move 'Rb5': black has no rook"},
+        {&white, "Qd1", "illegal move 'Qd1': no Q in KRK, only K and R"},
+        {&white, "O-O", "illegal move 'O-O': no castling in KRK"},
+        {&white, "Kxd2", "illegal move 'Kxd2': nothing to capture on d2"},
+        {&white, "Kd7", "illegal move 'Kd7': a king moves one square"},
+        {&white, "Ra9", "move 'Ra9' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
+        {&white, "Kf2xx", "move 'Kf2xx' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
+    };
+    for (const auto& [p, text, message] : cases) {
+        INFO(text);
+        const auto r = parse_move(*p, text);
+        REQUIRE_FALSE(r.ok());
+        REQUIRE(r.error() == message);
+    }
+    // The white king may not step next to the black king.
+    const Position close = parse_fen("8/8/8/4k3/8/4K3/8/R7 w - - 0 1").value();
+    REQUIRE(parse_move(close, "Ke4").error() ==
+            "illegal move 'Ke4': the king would stand next to the other king");
+    REQUIRE(parse_move(white, "a1h1").error() == "illegal move 'a1h1': the rook's path is blocked");
+}
