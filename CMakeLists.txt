@@ -13,6 +13,8 @@ find_package(fmt 9 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
 add_subdirectory(board)
+add_subdirectory(tablebase)
+add_subdirectory(store)
 add_subdirectory(bench)
 add_subdirectory(app)
 

@@ -1,8 +1,10 @@
 add_executable(rookie
-  main.cpp json.cpp perft_command.cpp bench_command.cpp demo_command.cpp)
+  main.cpp json.cpp perft_command.cpp bench_command.cpp demo_command.cpp
+  tablebase_command.cpp tablebase_source.cpp eval_command.cpp strategies.cpp)
 target_include_directories(rookie PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rookie PRIVATE ROOKIE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rookie PRIVATE rookie::board rookie::bench fmt::fmt CLI11::CLI11
+target_link_libraries(rookie PRIVATE rookie::board rookie::tablebase rookie::gaviota rookie::store
+                                     rookie::bench fmt::fmt CLI11::CLI11
                                      rookie::warnings)
 # The binary is build/rookie, as the README says.
 set_target_properties(rookie PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -3,7 +3,10 @@
 // calls one of these; each returns the process exit code and writes results to stdout, errors
 // as one line to stderr.
 
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace rookie {
 
@@ -24,5 +27,28 @@ struct BenchOptions {
 int run_bench(const BenchOptions& options);
 
 int run_demo();
+
+struct TablebaseOptions {
+    std::string action;  // build | probe | verify | stats
+    std::optional<std::string> db;
+    std::vector<std::string> fens;
+    std::optional<std::string> gaviota;
+    std::optional<std::string> krkopt;
+    bool json = false;
+    bool quiet = false;
+};
+int run_tablebase(const TablebaseOptions& options);
+
+struct EvalOptions {
+    std::string strategy = "tablebase";
+    std::string defender = "random";
+    int positions = 0;  // > 0: the paper's protocol; 0: exact over all starts
+    int repeat = 3;
+    std::uint64_t seed = 1;
+    std::optional<std::string> db;
+    bool json = false;
+    bool quiet = false;
+};
+int run_eval(const EvalOptions& options);
 
 }  // namespace rookie

@@ -6,6 +6,8 @@
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
+#include "app/strategies.hpp"
+#include "store/database.hpp"
 
 #ifndef ROOKIE_VERSION
 #define ROOKIE_VERSION "unknown"
@@ -63,6 +65,72 @@ int main(int argc, char** argv) {
     auto* demo_cmd =
         app.add_subcommand("demo", "The paper's experiments end to end (the main job)");
 
+    // rookie tablebase build|probe|verify|stats
+    rookie::TablebaseOptions tablebase;
+    auto* tb_cmd =
+        app.add_subcommand("tablebase", "Build, probe, verify and describe the KRK tablebase");
+    tb_cmd->require_subcommand(1);
+    auto add_db = [](CLI::App* cmd, std::optional<std::string>& db) {
+        cmd->add_option("--db", db, "Database file (default: $ROOKIE_DB, else rookie.db)");
+    };
+    auto* tb_build =
+        tb_cmd->add_subcommand("build", "Solve KRK by retrograde analysis and store it");
+    auto* tb_probe = tb_cmd->add_subcommand(
+        "probe", "Value and best moves of positions (FEN arguments, or one FEN per line on stdin)");
+    auto* tb_verify = tb_cmd->add_subcommand(
+        "verify", "Check the tablebase: Bellman consistency, optionally Gaviota and krkopt");
+    auto* tb_stats =
+        tb_cmd->add_subcommand("stats", "Counts and DTM histograms beside REFERENCE.md");
+    for (CLI::App* cmd : {tb_build, tb_probe, tb_verify, tb_stats}) {
+        add_db(cmd, tablebase.db);
+        cmd->add_flag("--json", tablebase.json, "JSON on stdout");
+        cmd->add_flag("--quiet", tablebase.quiet, "No notes on stderr");
+        cmd->callback([cmd, &tablebase] { tablebase.action = cmd->get_name(); });
+    }
+    tb_probe->add_option("fen", tablebase.fens, "Positions in FEN (default: read stdin)");
+    tb_verify->add_option("--gaviota", tablebase.gaviota,
+                          "Also compare every position with the Gaviota tables in this directory "
+                          "(e.g. /usr/share/gaviotatb/gtb4)");
+    tb_verify->add_option("--krkopt", tablebase.krkopt,
+                          "Also check the UCI krkopt data set row by row (e.g. krkopt.data)");
+
+    // rookie eval
+    rookie::EvalOptions eval;
+    std::vector<std::string> strategy_names;
+    std::string strategy_help = "White's strategy:";
+    for (const auto& s : rookie::strategies()) {
+        strategy_names.emplace_back(s.name);
+        strategy_help += fmt::format(" {} ({});", s.name, s.description);
+    }
+    auto* eval_cmd = app.add_subcommand(
+        "eval",
+        "Evaluate a strategy: exactly over all 175,168 starts (default), or by the "
+        "paper's protocol of played games (--positions N --repeat R --seed S)");
+    eval_cmd->add_option("--strategy", eval.strategy, strategy_help)
+        ->check(CLI::IsMember(strategy_names))
+        ->capture_default_str();
+    eval_cmd
+        ->add_option("--defender", eval.defender,
+                     "Black: random (uniform over legal moves) or optimal (exact: maximises "
+                     "this strategy's expected moves; played: the tablebase's longest "
+                     "resistance)")
+        ->check(CLI::IsMember({"random", "optimal"}))
+        ->capture_default_str();
+    bool exact = false;
+    auto* exact_flag = eval_cmd->add_flag("--exact", exact, "Exact over all starts (the default)");
+    auto* positions_opt =
+        eval_cmd->add_option("--positions", eval.positions, "Random starts of the paper's protocol")
+            ->check(CLI::Range(1, 10'000'000));
+    eval_cmd->add_option("--repeat", eval.repeat, "Games per start in the paper's protocol")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    eval_cmd->add_option("--seed", eval.seed, "Seed of the starts and of every random choice")
+        ->capture_default_str();
+    exact_flag->excludes(positions_opt);
+    add_db(eval_cmd, eval.db);
+    eval_cmd->add_flag("--json", eval.json, "One JSON object on stdout");
+    eval_cmd->add_flag("--quiet", eval.quiet, "No notes on stderr");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -75,12 +143,23 @@ int main(int argc, char** argv) {
         return usage_error(app, e);
     }
 
-    if (*perft_cmd) return rookie::run_perft(perft);
-    if (*bench_cmd) {
-        bench.stockfish = !no_stockfish;
-        return rookie::run_bench(bench);
+    try {
+        if (*perft_cmd) return rookie::run_perft(perft);
+        if (*bench_cmd) {
+            bench.stockfish = !no_stockfish;
+            return rookie::run_bench(bench);
+        }
+        if (*demo_cmd) return rookie::run_demo();
+        if (*tb_cmd) return rookie::run_tablebase(tablebase);
+        if (*eval_cmd) return rookie::run_eval(eval);
+    } catch (const rookie::store::StoreError& e) {
+        // A database refused or failing: a data or I/O error.
+        fmt::print(stderr, "rookie: {}\n", e.what());
+        return code(ExitCode::Data);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "rookie: {}\n", e.what());
+        return code(ExitCode::Failure);
     }
-    if (*demo_cmd) return rookie::run_demo();
 
     fmt::print(stderr, "rookie: a subcommand is required (see 'rookie --help')\n");
     return code(ExitCode::Usage);

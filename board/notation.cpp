@@ -56,6 +56,12 @@ std::string to_san(const Position& p, Move m) {
     return san;
 }
 
+std::string to_san(const OrientedPosition& o, Move m) {
+    std::string san = to_san(o.position, m);
+    const std::size_t at = san.find(to_string(m.to()));
+    return san.replace(at, 2, to_string(o.to_original(m).to()));
+}
+
 Result<Move> parse_uci_move(const Position& p, std::string_view text) {
     if (text == "0000") return Error{"the null move '0000' is not a legal move"};
     if (text.size() != 4 && text.size() != 5)

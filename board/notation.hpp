@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "board/fen.hpp"
 #include "board/move.hpp"
 #include "board/position.hpp"
 #include "board/result.hpp"
@@ -16,6 +17,10 @@ namespace rookie {
 
 /// The SAN of a legal move of `p`, with "+" or "#" when it checks or mates.
 [[nodiscard]] std::string to_san(const Position& p, Move m);
+
+/// The SAN of a legal move of `o.position`, written for the original (possibly colour-flipped)
+/// position.
+[[nodiscard]] std::string to_san(const OrientedPosition& o, Move m);
 
 /// Parses a move in UCI notation and checks that it is legal in `p`.
 [[nodiscard]] Result<Move> parse_uci_move(const Position& p, std::string_view text);

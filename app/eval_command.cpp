@@ -1,0 +1,95 @@
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+#include "app/exit_code.hpp"
+#include "app/json.hpp"
+#include "app/strategies.hpp"
+#include "app/tablebase_source.hpp"
+#include "store/rookie_db.hpp"
+#include "tablebase/play.hpp"
+
+namespace rookie {
+
+namespace {
+
+std::string number(double x) {
+    return std::isfinite(x) ? fmt::format("{:.6f}", x) : std::string("null");
+}
+
+int exact(const EvalOptions& o, const MovePolicy& policy, StrategyContext& ctx, Defender defender) {
+    const auto start = std::chrono::steady_clock::now();
+    const ExactEvaluation e = evaluate_exact(ctx.graph(), policy, defender);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (o.json) {
+        fmt::print(
+            "{{\"strategy\":{},\"defender\":\"{}\",\"mode\":\"exact\",\"starts\":{},\"mates\":{},"
+            "\"mean_white_moves\":{},\"sd_white_moves\":{},\"draw_probability\":{},"
+            "\"max_white_moves\":{},\"forced_draw_starts\":{},\"sweeps\":{},\"converged\":{},"
+            "\"seconds\":{:.3f}}}\n",
+            json_string(o.strategy), to_string(defender), e.starts, e.mates,
+            number(e.mean_white_moves), number(e.sd_white_moves), number(e.draw_probability_mean),
+            number(e.max_white_moves), e.forced_draw_starts, e.sweeps,
+            e.converged ? "true" : "false", seconds);
+    } else {
+        fmt::print("strategy {} against the {} defender, exact over all {} starts\n", o.strategy,
+                   to_string(defender), e.starts);
+        fmt::print("  mean white moves   {:.4f}  (sd {:.3f} over starts{})\n", e.mean_white_moves,
+                   e.sd_white_moves,
+                   e.forced_draw_starts ? ", forced-draw starts left out" : "");
+        fmt::print("  largest expected   {:.3f}\n", e.max_white_moves);
+        fmt::print("  draw probability   {:.6f}\n", e.draw_probability_mean);
+        fmt::print("  starts mated surely {}\n", e.mates);
+        fmt::print("  forced-draw starts {}\n", e.forced_draw_starts);
+        fmt::print("  value iteration    {} sweeps, {} ({:.2f} s)\n", e.sweeps,
+                   e.converged ? "converged" : "NOT converged", seconds);
+    }
+    if (!e.converged) {
+        fmt::print(stderr, "rookie eval: value iteration did not converge\n");
+        return code(ExitCode::Failure);
+    }
+    return code(ExitCode::Success);
+}
+
+int protocol(const EvalOptions& o, const MovePolicy& policy, const Tablebase& tb, Defender defender) {
+    const PlayedGames g = play_protocol(policy, defender, tb, o.positions, o.repeat, o.seed);
+    if (o.json) {
+        fmt::print(
+            "{{\"strategy\":{},\"defender\":\"{}\",\"mode\":\"protocol\",\"positions\":{},"
+            "\"repeat\":{},\"seed\":{},\"games\":{},\"mates\":{},\"mean_white_moves\":{},"
+            "\"sd_white_moves\":{},\"draw_probability\":{},\"max_white_moves\":{},"
+            "\"forced_draw_starts\":null}}\n",
+            json_string(o.strategy), to_string(defender), o.positions, o.repeat, o.seed, g.games,
+            g.mates, number(g.mean_white_moves), number(g.sd_white_moves), number(g.draw_fraction),
+            g.max_white_moves);
+    } else {
+        fmt::print("strategy {} against the {} defender, {} starts x {} (seed {})\n", o.strategy,
+                   to_string(defender), o.positions, o.repeat, o.seed);
+        fmt::print("  games              {}\n", g.games);
+        fmt::print("  mates              {}\n", g.mates);
+        fmt::print("  mean white moves   {:.3f}  (sd {:.3f})\n", g.mean_white_moves, g.sd_white_moves);
+        fmt::print("  longest game       {}\n", g.max_white_moves);
+        fmt::print("  draws              {:.4f}\n", g.draw_fraction);
+    }
+    return code(ExitCode::Success);
+}
+
+}  // namespace
+
+int run_eval(const EvalOptions& o) {
+    const Tablebase tb = load_tablebase(store::database_path(o.db), o.quiet || o.json);
+    StrategyContext ctx(tb);
+    const auto policy = make_strategy(o.strategy, ctx);
+    if (!policy) {
+        fmt::print(stderr, "rookie eval: unknown strategy '{}'\n", o.strategy);
+        return code(ExitCode::Usage);
+    }
+    const Defender defender = o.defender == "optimal" ? Defender::Optimal : Defender::Random;
+    if (o.positions > 0) return protocol(o, *policy, tb, defender);
+    return exact(o, *policy, ctx, defender);
+}
+
+}  // namespace rookie

@@ -1,0 +1,29 @@
+#include "app/tablebase_source.hpp"
+
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "store/rookie_db.hpp"
+#include "store/tablebase_table.hpp"
+#include "tablebase/retrograde.hpp"
+
+namespace rookie {
+
+Tablebase load_tablebase(const std::filesystem::path& path, bool quiet) {
+    if (auto db = store::open_for_reading(path)) {
+        if (auto stored = store::read_tablebase(*db)) return Tablebase(std::move(stored->values));
+    }
+    const auto start = std::chrono::steady_clock::now();
+    Tablebase tb = build_tablebase();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!quiet)
+        fmt::print(stderr,
+                   "rookie: no tablebase in '{}'; built one in memory ({:.1f} ms). "
+                   "'rookie tablebase build' stores it.\n",
+                   path.string(), ms);
+    return tb;
+}
+
+}  // namespace rookie

@@ -1,0 +1,81 @@
+#include "store/schema.hpp"
+
+#include <fmt/format.h>
+
+namespace rookie::store::detail {
+
+namespace {
+
+// The public view krk_tablebase over the blocks of the `tablebase_block` table. Block k holds
+// the 64 slots k*64 .. k*64+63 of the index ((stm*64 + wk)*64 + wr)*64 + bk, that is one byte
+// per black-king square for one (stm, wk, wr): 0..16 a DTM, 0xFE a draw, 0xFF an illegal
+// placement. The view crosses the blocks with the 64 black-king squares, keeps the legal
+// slots, decodes the byte through hex(), and writes the FEN by placing the three pieces in a
+// string of 64 '1's (rank 8 first) and folding runs of '1's into digits.
+std::string tablebase_view_sql() {
+    // pos(x): 1-based offset of square x in the rank-8-first board string.
+    auto pos = [](const char* sq) { return fmt::format("((7 - {0} / 8) * 8 + {0} % 8)", sq); };
+    auto place = [&](const std::string& board, const char* sq, char piece) {
+        return fmt::format("substr({0}, 1, {1}) || '{2}' || substr({0}, {1} + 2)", board,
+                           pos(sq), piece);
+    };
+    const std::string board =
+        place(place(place("'" + std::string(64, '1') + "'", "wk", 'K'), "wr", 'R'), "bk", 'k');
+    std::string ranks = "substr(b, 1, 8)";
+    for (int r = 1; r < 8; ++r) ranks += fmt::format(" || '/' || substr(b, {}, 8)", 8 * r + 1);
+    std::string folded = ranks;
+    for (int run = 8; run >= 2; --run)
+        folded = fmt::format("replace({}, '{}', '{}')", folded, std::string(std::size_t(run), '1'), run);
+    const char* square_name = "char(97 + {0} % 8, 49 + {0} / 8)";
+    return fmt::format(
+        R"(CREATE VIEW krk_tablebase (fen, stm, wk, wr, bk, result, dtm) AS
+WITH RECURSIVE
+  square(bk) AS (SELECT 0 UNION ALL SELECT bk + 1 FROM square WHERE bk < 63),
+  cell(stm, wk, wr, bk, h) AS (
+    SELECT block >> 12, (block >> 6) & 63, block & 63, bk, hex(substr(data, bk + 1, 1))
+    FROM tablebase_block, square),
+  legal(stm, wk, wr, bk, v) AS (
+    SELECT stm, wk, wr, bk,
+           CASE h WHEN 'FE' THEN NULL
+                  ELSE (instr('0123456789ABCDEF', substr(h, 1, 1)) - 1) * 16
+                       + instr('0123456789ABCDEF', substr(h, 2, 1)) - 1 END
+    FROM cell WHERE h <> 'FF'),
+  placed(stm, wk, wr, bk, v, b) AS (SELECT stm, wk, wr, bk, v, {board} FROM legal)
+SELECT {folded} || CASE stm WHEN 0 THEN ' w' ELSE ' b' END || ' - - 0 1',
+       CASE stm WHEN 0 THEN 'w' ELSE 'b' END,
+       {wk}, {wr}, {bk},
+       CASE WHEN v IS NULL THEN 'draw' WHEN v = 0 AND stm = 1 THEN 'mated' ELSE 'win' END,
+       v
+FROM placed;
+)",
+        fmt::arg("board", board), fmt::arg("folded", folded),
+        fmt::arg("wk", fmt::format(fmt::runtime(square_name), "wk")),
+        fmt::arg("wr", fmt::format(fmt::runtime(square_name), "wr")),
+        fmt::arg("bk", fmt::format(fmt::runtime(square_name), "bk")));
+}
+
+}  // namespace
+
+const std::vector<std::string>& migrations() {
+    static const std::vector<std::string> all = {
+        // 0 -> 1: metadata, the tablebase and its public view.
+        R"(CREATE TABLE meta (
+  key   TEXT PRIMARY KEY,
+  value TEXT NOT NULL
+);
+CREATE TABLE tablebase (
+  id            INTEGER PRIMARY KEY CHECK (id = 1),
+  format        TEXT NOT NULL,
+  built_at      TEXT NOT NULL,
+  build_seconds REAL NOT NULL
+);
+CREATE TABLE tablebase_block (
+  block INTEGER PRIMARY KEY CHECK (block BETWEEN 0 AND 8191),
+  data  BLOB NOT NULL CHECK (length(data) = 64)
+);
+)" + tablebase_view_sql(),
+    };
+    return all;
+}
+
+}  // namespace rookie::store::detail

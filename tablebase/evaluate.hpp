@@ -1,0 +1,81 @@
+#pragma once
+// Exact evaluation of a white move policy over all 175,168 KRK starts.
+//
+// The game from a start is a Markov chain (random defender) or a stochastic game (optimal
+// defender) on PositionGraph. For each start the evaluator computes, exactly up to the value
+// iteration tolerance (1e-10 on every value):
+//   - the expected number of white moves until the game ends (mate, or a draw: stalemate or
+//     the rook taken);
+//   - the probability that it ends in a draw.
+// Defenders:
+//   random   black picks uniformly among its legal moves, the capture of the rook included
+//            (the paper's opponent);
+//   optimal  black draws when it can (takes the rook, or is stalemated), and otherwise picks
+//            the reply that maximises white's expected number of moves under this very policy.
+// Starts from which the game may never end (random defender: a cycle the chain can stay in;
+// optimal defender: black can avoid mate, by a draw or by looping) are found exactly, by a
+// graph fixpoint before any arithmetic, and reported as forced-draw starts: their expected
+// length is infinite and they are left out of the means.
+
+#include <cstdint>
+#include <limits>
+#include <string_view>
+#include <vector>
+
+#include "tablebase/graph.hpp"
+#include "tablebase/policy.hpp"
+
+namespace rookie {
+
+enum class Defender { Random, Optimal };
+
+[[nodiscard]] std::string_view to_string(Defender d);
+
+struct ExactEvaluation {
+    Defender defender = Defender::Random;
+    std::vector<double> expected_moves;    // per start (graph id); +inf for forced-draw starts
+    std::vector<double> draw_probability;  // per start
+    std::size_t starts = 0;
+    std::size_t mates = 0;               // starts that end in mate with probability 1
+    std::size_t forced_draw_starts = 0;  // starts whose game may never end in mate
+    double mean_white_moves = 0;         // over the starts that are not forced draws
+    double sd_white_moves = 0;           // spread of the per-start expectations
+    double max_white_moves = 0;
+    double draw_probability_mean = 0;    // over all starts
+    int sweeps = 0;
+    bool converged = false;
+};
+
+inline constexpr double Infinite = std::numeric_limits<double>::infinity();
+
+/// Evaluates `policy` exactly against `defender`. Throws std::invalid_argument if the policy
+/// returns an empty distribution or an illegal move.
+[[nodiscard]] ExactEvaluation evaluate_exact(const PositionGraph& graph, const MovePolicy& policy,
+                                             Defender defender);
+
+// ---- Built-in policies ----------------------------------------------------------------------
+
+/// Uniformly random over the legal moves.
+[[nodiscard]] MovePolicy random_policy();
+
+/// Uniform over the DTM-optimal moves.
+[[nodiscard]] MovePolicy tablebase_policy(const Tablebase& tb);
+
+/// The policy that minimises the expected number of white moves against the random defender
+/// (value iteration over the MDP; never allows a draw), uniform over tied moves.
+class Expectimax {
+public:
+    explicit Expectimax(const PositionGraph& graph);
+    /// Optimal expected white moves from each start.
+    [[nodiscard]] const std::vector<double>& values() const { return value_; }
+    [[nodiscard]] MovePolicy policy() const;
+    [[nodiscard]] int sweeps() const { return sweeps_; }
+
+private:
+    const PositionGraph* graph_;
+    std::vector<double> value_;       // per start
+    std::vector<double> black_value_; // per black position
+    int sweeps_ = 0;
+};
+
+}  // namespace rookie

@@ -1,0 +1,78 @@
+#include "tablebase/play.hpp"
+
+#include <cmath>
+
+#include "board/movegen.hpp"
+
+namespace rookie {
+
+Position random_start(std::mt19937_64& rng) {
+    std::uniform_int_distribution<int> square(0, 63);
+    for (;;) {
+        Position p;
+        p.white_king = square_at(square(rng));
+        p.white_rook = square_at(square(rng));
+        p.black_king = square_at(square(rng));
+        if (is_legal(p)) return p;
+    }
+}
+
+namespace {
+
+Move pick(const MoveList& moves, std::mt19937_64& rng) {
+    std::uniform_int_distribution<std::size_t> k(0, moves.size() - 1);
+    return moves[k(rng)];
+}
+
+// White moves played from `start` until the game ends; `mated` tells how.
+int play_game(Position p, const MovePolicy& policy, Defender defender, const Tablebase& tb,
+              std::mt19937_64& rng, bool& mated) {
+    MoveDistribution dist;
+    mated = false;
+    for (int moves = 1; moves <= FiftyMoveLimit; ++moves) {
+        dist.clear();
+        policy(p, dist);
+        p = make_move(p, dist.sample(rng));
+        const MoveList replies = legal_moves(p);
+        if (replies.empty()) {
+            mated = in_check(p);
+            return moves;
+        }
+        const Move reply =
+            defender == Defender::Random ? pick(replies, rng) : pick(tb.best_moves(p), rng);
+        p = make_move(p, reply);
+        if (!p.has_rook()) return moves;
+    }
+    return FiftyMoveLimit;
+}
+
+}  // namespace
+
+PlayedGames play_protocol(const MovePolicy& policy, Defender defender, const Tablebase& tb,
+                          int positions, int repeat, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::vector<Position> starts;
+    for (int i = 0; i < positions; ++i) starts.push_back(random_start(rng));
+    PlayedGames out;
+    double sum = 0, sum_sq = 0;
+    for (int r = 0; r < repeat; ++r)
+        for (const Position& start : starts) {
+            bool mated = false;
+            const int n = play_game(start, policy, defender, tb, rng, mated);
+            out.lengths.push_back(n);
+            out.mates += mated;
+            sum += n;
+            sum_sq += double(n) * n;
+            out.max_white_moves = std::max(out.max_white_moves, n);
+        }
+    out.games = out.lengths.size();
+    if (out.games) {
+        const double g = double(out.games);
+        out.mean_white_moves = sum / g;
+        out.sd_white_moves = std::sqrt(std::max(0.0, sum_sq / g - out.mean_white_moves * out.mean_white_moves));
+        out.draw_fraction = double(out.games - out.mates) / g;
+    }
+    return out;
+}
+
+}  // namespace rookie

@@ -1,0 +1,37 @@
+#pragma once
+// The paper's protocol: games played from random starts, the fifty-move rule applied.
+//
+// `positions` random legal white-to-move starts (uniform over placements, from `seed`), each
+// played `repeat` times; white follows the policy (a move drawn from its distribution), black
+// is the defender: random (uniform over legal moves, the rook capture included) or optimal
+// (the tablebase's longest resistance: take the rook when possible, else maximise the DTM,
+// ties broken at random). A game ends in mate, in a draw (stalemate, the rook taken), or in a
+// draw by the fifty-move rule after white's 50th move.
+
+#include <cstdint>
+#include <vector>
+
+#include "tablebase/evaluate.hpp"
+
+namespace rookie {
+
+inline constexpr int FiftyMoveLimit = 50;  // white moves
+
+struct PlayedGames {
+    std::size_t games = 0;
+    std::size_t mates = 0;
+    double mean_white_moves = 0;  // over all games; a drawn game counts the moves it lasted
+    double sd_white_moves = 0;
+    int max_white_moves = 0;
+    double draw_fraction = 0;
+    std::vector<int> lengths;  // white moves of each game, in play order
+};
+
+[[nodiscard]] PlayedGames play_protocol(const MovePolicy& policy, Defender defender,
+                                        const Tablebase& tb, int positions, int repeat,
+                                        std::uint64_t seed);
+
+/// A uniformly random legal white-to-move KRK position.
+[[nodiscard]] Position random_start(std::mt19937_64& rng);
+
+}  // namespace rookie
