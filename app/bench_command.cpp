@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "app/commands.hpp"
@@ -7,6 +8,7 @@
 #include "app/json.hpp"
 #include "bench/perft_bench.hpp"
 #include "bench/stockfish.hpp"
+#include "bench/tablebase_bench.hpp"
 
 namespace rookie {
 
@@ -79,12 +81,31 @@ int bench_perft(const BenchOptions& options, bool& first_json_field) {
 
 }  // namespace
 
+int bench_tablebase(const BenchOptions& options, bool& first_json_field) {
+    const auto figures = run_tablebase_bench(options.repeat);
+    std::string json;
+    for (const auto& f : figures) {
+        if (!options.json)
+            fmt::print("tablebase {:<56} {:>9.3f} {:<2}  (target {})\n", f.name, f.value, f.unit,
+                       f.target.empty() ? "none" : f.target);
+        json += fmt::format("{}{{\"name\":{},\"value\":{:.6f},\"unit\":\"{}\"}}",
+                            json.empty() ? "" : ",", json_string(f.name), f.value, f.unit);
+    }
+    if (options.json) {
+        fmt::print("{}\"tablebase\":[{}]", first_json_field ? "" : ",", json);
+        first_json_field = false;
+    }
+    return code(ExitCode::Success);
+}
+
 int run_bench(const BenchOptions& options) {
     bool first = true;
     if (options.json) fmt::print("{{");
     int status = code(ExitCode::Success);
     try {
         if (options.what == "perft" || options.what == "all") status = bench_perft(options, first);
+        if (options.what == "tablebase" || options.what == "all")
+            status = std::max(status, bench_tablebase(options, first));
     } catch (const std::exception& e) {
         if (options.json) fmt::print("}}\n");
         fmt::print(stderr, "rookie bench: {}\n", e.what());

@@ -18,7 +18,7 @@ struct PerftOptions {
 int run_perft(const PerftOptions& options);
 
 struct BenchOptions {
-    std::string what = "all";  // perft | all
+    std::string what = "all";  // perft | tablebase | all
     int perft_depth = 8;
     int repeat = 1;
     bool stockfish = true;

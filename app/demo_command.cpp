@@ -2,30 +2,56 @@
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
+#include "app/strategies.hpp"
+#include "app/tablebase_source.hpp"
+#include "store/rookie_db.hpp"
+#include "store/tablebase_table.hpp"
+#include "tablebase/retrograde.hpp"
 
 namespace rookie {
 
-// `rookie demo` grows with the project: until the tablebase, learner and report exist it says
-// what it will run and shows the commands that work today.
+// `rookie demo` grows with the project. Today: the tablebase built (or reused) in rookie.db,
+// and the built-in strategies evaluated exactly, beside the paper's and REFERENCE.md's figures.
+// Still to come: the hand-made strategy, rQ-learning runs, grid and taxi, the report.
 int run_demo() {
+    const auto path = store::database_path(std::nullopt);
+    {
+        auto db = store::open_for_writing(path);
+        if (store::read_tablebase(db)) {
+            fmt::print("tablebase: reusing the one stored in '{}'\n", path.string());
+        } else {
+            RetrogradeTimings t;
+            const Tablebase tb = build_tablebase(&t);
+            store::write_tablebase(db, tb.values(), t.classify + t.propagate + t.finish);
+            fmt::print("tablebase: built in {:.1f} ms and stored in '{}'\n",
+                       (t.classify + t.propagate + t.finish) * 1e3, path.string());
+        }
+    }
+    const Tablebase tb = load_tablebase(path, false);
+    StrategyContext ctx(tb);
+
+    fmt::print("\nWhite moves to mate from all 175,168 KRK starts, evaluated exactly:\n\n");
+    fmt::print("  {:<44} {:>10} {:>12}\n", "white's policy", "vs random", "vs optimal");
+    fmt::print("  {:<44} {:>10} {:>12}\n", "paper: hand-made strategy (100 starts x 3)", "14.646",
+               "-");
+    fmt::print("  {:<44} {:>10} {:>12}\n", "paper: rQ-learning, 5,000 games", "12.07", "-");
+    for (const char* name : {"tablebase", "expectimax"}) {
+        const MovePolicy policy = *make_strategy(name, ctx);
+        const auto random = evaluate_exact(ctx.graph(), policy, Defender::Random);
+        const auto optimal = evaluate_exact(ctx.graph(), policy, Defender::Optimal);
+        const std::string worst = optimal.forced_draw_starts
+                                      ? fmt::format("{} draws", optimal.forced_draw_starts)
+                                      : fmt::format("{:.4f}", optimal.mean_white_moves);
+        fmt::print("  {:<44} {:>10.4f} {:>12}\n", fmt::format("rookie: {}", name),
+                   random.mean_white_moves, worst);
+    }
+    fmt::print("  {:<44} {:>10} {:>12}\n", "REFERENCE: the optimum against the random king",
+               "5.708", "");
     fmt::print(
-        "rookie demo: the paper's experiments end to end.\n"
-        "\n"
-        "When complete it will: build or reuse the KRK tablebase in rookie.db, evaluate the\n"
-        "hand-made strategy exactly, train three rQ-learning runs of 5,000 games, run the grid "
-        "and\n"
-        "taxi experiments, write reports/demo/report.md and print a summary beside the paper's\n"
-        "figures.\n"
-        "\n"
-        "Available now:\n"
-        "  rookie perft FEN DEPTH [--divide]   Stockfish-compatible perft counts\n"
-        "  rookie bench perft                  perft speed against Stockfish\n"
-        "\n"
-        "A taste, perft 6 of the first REFERENCE position:\n");
-    PerftOptions perft;
-    perft.fen = "8/8/8/4k3/8/8/8/R3K3 w - - 0 1";
-    perft.depth = 6;
-    return run_perft(perft);
+        "\nStill to come in the demo: the hand-made relational strategy, three rQ-learning runs\n"
+        "of 5,000 games, the grid and taxi experiments, and the report in reports/demo/.\n"
+        "Try: rookie tablebase probe '8/8/8/8/8/2k5/1R6/K7 w - - 0 1'\n");
+    return code(ExitCode::Success);
 }
 
 }  // namespace rookie

@@ -38,8 +38,7 @@ int exact(const EvalOptions& o, const MovePolicy& policy, StrategyContext& ctx, 
         fmt::print("strategy {} against the {} defender, exact over all {} starts\n", o.strategy,
                    to_string(defender), e.starts);
         fmt::print("  mean white moves   {:.4f}  (sd {:.3f} over starts{})\n", e.mean_white_moves,
-                   e.sd_white_moves,
-                   e.forced_draw_starts ? ", forced-draw starts left out" : "");
+                   e.sd_white_moves, e.forced_draw_starts ? ", forced-draw starts left out" : "");
         fmt::print("  largest expected   {:.3f}\n", e.max_white_moves);
         fmt::print("  draw probability   {:.6f}\n", e.draw_probability_mean);
         fmt::print("  starts mated surely {}\n", e.mates);
@@ -54,7 +53,8 @@ int exact(const EvalOptions& o, const MovePolicy& policy, StrategyContext& ctx, 
     return code(ExitCode::Success);
 }
 
-int protocol(const EvalOptions& o, const MovePolicy& policy, const Tablebase& tb, Defender defender) {
+int protocol(const EvalOptions& o, const MovePolicy& policy, const Tablebase& tb,
+             Defender defender) {
     const PlayedGames g = play_protocol(policy, defender, tb, o.positions, o.repeat, o.seed);
     if (o.json) {
         fmt::print(
@@ -70,7 +70,8 @@ int protocol(const EvalOptions& o, const MovePolicy& policy, const Tablebase& tb
                    to_string(defender), o.positions, o.repeat, o.seed);
         fmt::print("  games              {}\n", g.games);
         fmt::print("  mates              {}\n", g.mates);
-        fmt::print("  mean white moves   {:.3f}  (sd {:.3f})\n", g.mean_white_moves, g.sd_white_moves);
+        fmt::print("  mean white moves   {:.3f}  (sd {:.3f})\n", g.mean_white_moves,
+                   g.sd_white_moves);
         fmt::print("  longest game       {}\n", g.max_white_moves);
         fmt::print("  draws              {:.4f}\n", g.draw_fraction);
     }

@@ -15,13 +15,13 @@ namespace rookie {
 
 /// What strategies may need, built on first use and shared.
 class StrategyContext {
-public:
+  public:
     explicit StrategyContext(const Tablebase& tb) : tb_(tb) {}
     [[nodiscard]] const Tablebase& tablebase() const { return tb_; }
     [[nodiscard]] const PositionGraph& graph();
     [[nodiscard]] const Expectimax& expectimax();
 
-private:
+  private:
     const Tablebase& tb_;
     std::unique_ptr<PositionGraph> graph_;
     std::unique_ptr<Expectimax> expectimax_;

@@ -60,8 +60,8 @@ int print_stats(const TablebaseStats& s) {
     fmt::print("  {:<34} {:>9.4f} {:>11.4f}  {}\n", "mean DTM, white to move", s.mean_white_dtm,
                reference::MeanWhiteDtm, c.mark(mean_ok));
     fmt::print("\n  DTM histograms (placements; black also by symmetry class = UCI krkopt)\n");
-    fmt::print("  {:>4} {:>9} {:>9}   {:>9} {:>9}   {:>9} {:>9}\n", "dtm", "white", "ref",
-               "black", "ref", "classes", "krkopt");
+    fmt::print("  {:>4} {:>9} {:>9}   {:>9} {:>9}   {:>9} {:>9}\n", "dtm", "white", "ref", "black",
+               "ref", "classes", "krkopt");
     for (int n = 0; n <= MaxDtm; ++n) {
         const auto k = static_cast<std::size_t>(n);
         const bool same = s.histogram[0][k] == reference::WhiteHistogram[k] &&
@@ -101,10 +101,11 @@ int build(const TablebaseOptions& o) {
     const double store_ms = ms_since(start);
     const TablebaseStats s = compute_stats(tb);
     if (o.json) {
-        fmt::print("{{\"database\":{},\"phases_ms\":{{\"classify\":{:.3f},\"propagate\":{:.3f},"
-                   "\"finish\":{:.3f},\"store\":{:.3f}}},\"rounds\":{},\"stats\":{}}}\n",
-                   json_string(path.string()), t.classify * 1e3, t.propagate * 1e3,
-                   t.finish * 1e3, store_ms, t.iterations, stats_json(s));
+        fmt::print(
+            "{{\"database\":{},\"phases_ms\":{{\"classify\":{:.3f},\"propagate\":{:.3f},"
+            "\"finish\":{:.3f},\"store\":{:.3f}}},\"rounds\":{},\"stats\":{}}}\n",
+            json_string(path.string()), t.classify * 1e3, t.propagate * 1e3, t.finish * 1e3,
+            store_ms, t.iterations, stats_json(s));
         return code(ExitCode::Success);
     }
     fmt::print("KRK tablebase built and stored in '{}'\n\n", path.string());
@@ -115,7 +116,8 @@ int build(const TablebaseOptions& o) {
     fmt::print("  store (one transaction) {:>8.2f} ms\n\n", store_ms);
     const int mismatches = print_stats(s);
     if (mismatches) {
-        fmt::print(stderr, "rookie tablebase build: {} figures differ from REFERENCE.md\n", mismatches);
+        fmt::print(stderr, "rookie tablebase build: {} figures differ from REFERENCE.md\n",
+                   mismatches);
         return code(ExitCode::Verification);
     }
     return code(ExitCode::Success);
@@ -136,7 +138,8 @@ bool probe_one(const Tablebase& tb, const std::string& fen, const std::string& w
     const auto parsed = parse_fen_oriented(fen);
     if (!parsed) {
         if (json)
-            fmt::print("{{\"fen\":{},\"error\":{}}}\n", json_string(fen), json_string(parsed.error()));
+            fmt::print("{{\"fen\":{},\"error\":{}}}\n", json_string(fen),
+                       json_string(parsed.error()));
         else
             fmt::print(stderr, "rookie tablebase probe: {}: bad FEN: {}\n", where, parsed.error());
         return false;
@@ -158,8 +161,8 @@ bool probe_one(const Tablebase& tb, const std::string& fen, const std::string& w
                              : probe.outcome == Outcome::Draw ? "draw"
                                                               : "mated";
         fmt::print("{{\"fen\":{},\"stm\":\"{}\",\"result\":\"{}\",\"dtm\":{},\"best\":{}}}\n",
-                   json_string(fen), stm, result,
-                   probe.dtm ? std::to_string(*probe.dtm) : "null", best);
+                   json_string(fen), stm, result, probe.dtm ? std::to_string(*probe.dtm) : "null",
+                   best);
         return true;
     }
     std::string line = describe(probe);
@@ -224,8 +227,8 @@ int verify(const TablebaseOptions& o) {
         fmt::print("gaviota {} ({:.0f} ms): {} positions compared, {} disagreements\n", *o.gaviota,
                    ms_since(start), g.compared, g.disagreements);
         for (const auto& d : g.first)
-            fmt::print("  {}: rookie {}, gaviota {}\n", to_fen(position_from_index(d.index)), d.ours,
-                       d.gaviota);
+            fmt::print("  {}: rookie {}, gaviota {}\n", to_fen(position_from_index(d.index)),
+                       d.ours, d.gaviota);
         ok &= g.disagreements == 0;
     }
     return ok ? code(ExitCode::Success) : code(ExitCode::Verification);

@@ -3,21 +3,12 @@
 #include <algorithm>
 #include <chrono>
 
+#include "bench/median.hpp"
 #include "bench/stockfish.hpp"
 #include "board/fen.hpp"
 #include "board/perft.hpp"
 
 namespace rookie {
-
-namespace {
-
-double median(std::vector<double> xs) {
-    std::sort(xs.begin(), xs.end());
-    const std::size_t n = xs.size();
-    return n % 2 ? xs[n / 2] : (xs[n / 2 - 1] + xs[n / 2]) / 2;
-}
-
-}  // namespace
 
 std::vector<PerftBenchRow> run_perft_bench(int depth, int repeat, bool with_stockfish) {
     std::vector<std::string> fens(PerftBenchPositions.begin(), PerftBenchPositions.end());

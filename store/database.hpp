@@ -20,13 +20,13 @@ struct sqlite3_stmt;
 namespace rookie::store {
 
 class StoreError : public std::runtime_error {
-public:
+  public:
     StoreError(int sqlite_code, const std::string& message)
         : std::runtime_error(message), code_(sqlite_code) {}
     /// SQLite's (extended) result code, or 0 for errors rookie itself detected.
     [[nodiscard]] int sqlite_code() const { return code_; }
 
-private:
+  private:
     int code_;
 };
 
@@ -35,7 +35,7 @@ enum class OpenMode { ReadOnly, ReadWrite, ReadWriteCreate };
 class Statement;
 
 class Database {
-public:
+  public:
     /// Opens `path`; throws StoreError. ReadOnly never creates or modifies the file.
     Database(const std::filesystem::path& path, OpenMode mode);
     ~Database();
@@ -55,7 +55,7 @@ public:
     [[nodiscard]] bool read_only() const { return read_only_; }
     [[nodiscard]] sqlite3* handle() const { return db_; }
 
-private:
+  private:
     sqlite3* db_ = nullptr;
     std::filesystem::path path_;
     bool read_only_ = false;
@@ -63,7 +63,7 @@ private:
 
 /// A prepared statement. Parameters are numbered from 1, columns from 0.
 class Statement {
-public:
+  public:
     Statement(Database& db, std::string_view sql);
     ~Statement();
     Statement(Statement&& other) noexcept;
@@ -90,14 +90,14 @@ public:
     [[nodiscard]] std::string column_text(int col) const;
     [[nodiscard]] std::vector<std::uint8_t> column_blob(int col) const;
 
-private:
+  private:
     sqlite3_stmt* stmt_ = nullptr;
     sqlite3* db_ = nullptr;
 };
 
 /// BEGIN IMMEDIATE on construction; rolls back on destruction unless committed.
 class Transaction {
-public:
+  public:
     explicit Transaction(Database& db);
     ~Transaction();
     Transaction(const Transaction&) = delete;
@@ -105,7 +105,7 @@ public:
 
     void commit();
 
-private:
+  private:
     Database& db_;
     bool done_ = false;
 };

@@ -2,8 +2,8 @@
 
 #include <sqlite3.h>
 
-#include <cstdlib>
 #include <fmt/format.h>
+#include <cstdlib>
 
 #include "store/schema.hpp"
 
@@ -40,8 +40,9 @@ Inspection inspect(const fs::path& path) {
                                          static_cast<std::uint32_t>(app),
                                          static_cast<std::uint32_t>(ApplicationId)));
             if (tables > 0)
-                refuse(path, "is a SQLite database of another application (it has tables but "
-                             "no rookie application_id)");
+                refuse(path,
+                       "is a SQLite database of another application (it has tables but "
+                       "no rookie application_id)");
             result.fresh = true;
             return result;
         }
@@ -51,8 +52,11 @@ Inspection inspect(const fs::path& path) {
                                      "use a newer rookie",
                                      result.version, SchemaVersion));
         auto check = db.prepare("PRAGMA quick_check(1)");
-        if (check.step() && check.column_text(0) != "ok")
-            refuse(path, "is corrupt: " + check.column_text(0));
+        if (check.step() && check.column_text(0) != "ok") {
+            std::string first = check.column_text(0);
+            first = first.substr(0, first.find('\n'));  // one line
+            refuse(path, "is corrupt: " + first);
+        }
     } catch (const StoreError& e) {
         if (e.sqlite_code() == 0) throw;
         const int primary = e.sqlite_code() & 0xFF;

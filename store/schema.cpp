@@ -16,8 +16,8 @@ std::string tablebase_view_sql() {
     // pos(x): 1-based offset of square x in the rank-8-first board string.
     auto pos = [](const char* sq) { return fmt::format("((7 - {0} / 8) * 8 + {0} % 8)", sq); };
     auto place = [&](const std::string& board, const char* sq, char piece) {
-        return fmt::format("substr({0}, 1, {1}) || '{2}' || substr({0}, {1} + 2)", board,
-                           pos(sq), piece);
+        return fmt::format("substr({0}, 1, {1}) || '{2}' || substr({0}, {1} + 2)", board, pos(sq),
+                           piece);
     };
     const std::string board =
         place(place(place("'" + std::string(64, '1') + "'", "wk", 'K'), "wr", 'R'), "bk", 'k');
@@ -25,7 +25,8 @@ std::string tablebase_view_sql() {
     for (int r = 1; r < 8; ++r) ranks += fmt::format(" || '/' || substr(b, {}, 8)", 8 * r + 1);
     std::string folded = ranks;
     for (int run = 8; run >= 2; --run)
-        folded = fmt::format("replace({}, '{}', '{}')", folded, std::string(std::size_t(run), '1'), run);
+        folded =
+            fmt::format("replace({}, '{}', '{}')", folded, std::string(std::size_t(run), '1'), run);
     const char* square_name = "char(97 + {0} % 8, 49 + {0} / 8)";
     return fmt::format(
         R"(CREATE VIEW krk_tablebase (fen, stm, wk, wr, bk, result, dtm) AS

@@ -1,8 +1,8 @@
 #include "store/tablebase_table.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <algorithm>
 
 #include <fmt/format.h>
 
@@ -29,11 +29,11 @@ std::string utc_now() {
 void write_tablebase(Database& db, std::span<const std::uint8_t> values, double build_seconds,
                      const std::function<void()>& interrupt) {
     if (values.size() != Slots)
-        throw StoreError(0, fmt::format("tablebase has {} slots, expected {}", values.size(), Slots));
+        throw StoreError(0,
+                         fmt::format("tablebase has {} slots, expected {}", values.size(), Slots));
     Transaction tx(db);
     db.exec("DELETE FROM tablebase; DELETE FROM tablebase_block;");
-    db.prepare(
-          "INSERT INTO tablebase (id, format, built_at, build_seconds) VALUES (1, ?, ?, ?)")
+    db.prepare("INSERT INTO tablebase (id, format, built_at, build_seconds) VALUES (1, ?, ?, ?)")
         .bind(1, std::string_view(Format))
         .bind(2, std::string_view(utc_now()))
         .bind(3, build_seconds)
@@ -53,19 +53,23 @@ std::optional<StoredTablebase> read_tablebase(Database& db) {
     if (!meta.step()) return std::nullopt;
     const std::string where = fmt::format("database '{}': ", db.path().string());
     if (meta.column_text(0) != Format)
-        throw StoreError(0, where + fmt::format("tablebase format '{}' is unknown", meta.column_text(0)));
-    StoredTablebase out{std::vector<std::uint8_t>(Slots), meta.column_text(1), meta.column_double(2)};
+        throw StoreError(
+            0, where + fmt::format("tablebase format '{}' is unknown", meta.column_text(0)));
+    StoredTablebase out{std::vector<std::uint8_t>(Slots), meta.column_text(1),
+                        meta.column_double(2)};
     auto blocks = db.prepare("SELECT block, data FROM tablebase_block ORDER BY block");
     std::size_t expected = 0;
     while (blocks.step()) {
         const auto data = blocks.column_blob(1);
         if (blocks.column_int(0) != static_cast<std::int64_t>(expected) || data.size() != BlockSize)
             throw StoreError(0, where + fmt::format("tablebase block {} is damaged", expected));
-        std::copy(data.begin(), data.end(), out.values.begin() + static_cast<std::ptrdiff_t>(expected * BlockSize));
+        std::copy(data.begin(), data.end(),
+                  out.values.begin() + static_cast<std::ptrdiff_t>(expected * BlockSize));
         ++expected;
     }
     if (expected != Blocks)
-        throw StoreError(0, where + fmt::format("tablebase has {} of its {} blocks", expected, Blocks));
+        throw StoreError(
+            0, where + fmt::format("tablebase has {} of its {} blocks", expected, Blocks));
     return out;
 }
 

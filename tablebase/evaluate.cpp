@@ -118,7 +118,9 @@ Terminating terminating(const PositionGraph& g, const Support& s, Defender defen
 
 }  // namespace
 
-std::string_view to_string(Defender d) { return d == Defender::Random ? "random" : "optimal"; }
+std::string_view to_string(Defender d) {
+    return d == Defender::Random ? "random" : "optimal";
+}
 
 double MoveDistribution::total_weight() const {
     double t = 0;
@@ -233,8 +235,8 @@ ExactEvaluation evaluate_exact(const PositionGraph& g, const MovePolicy& policy,
     }
     if (finite) {
         out.mean_white_moves = sum / double(finite);
-        out.sd_white_moves =
-            std::sqrt(std::max(0.0, sum_sq / double(finite) - out.mean_white_moves * out.mean_white_moves));
+        out.sd_white_moves = std::sqrt(
+            std::max(0.0, sum_sq / double(finite) - out.mean_white_moves * out.mean_white_moves));
     }
     out.draw_probability_mean = draws / nw;
     return out;

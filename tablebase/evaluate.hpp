@@ -41,7 +41,7 @@ struct ExactEvaluation {
     double mean_white_moves = 0;         // over the starts that are not forced draws
     double sd_white_moves = 0;           // spread of the per-start expectations
     double max_white_moves = 0;
-    double draw_probability_mean = 0;    // over all starts
+    double draw_probability_mean = 0;  // over all starts
     int sweeps = 0;
     bool converged = false;
 };
@@ -64,17 +64,17 @@ inline constexpr double Infinite = std::numeric_limits<double>::infinity();
 /// The policy that minimises the expected number of white moves against the random defender
 /// (value iteration over the MDP; never allows a draw), uniform over tied moves.
 class Expectimax {
-public:
+  public:
     explicit Expectimax(const PositionGraph& graph);
     /// Optimal expected white moves from each start.
     [[nodiscard]] const std::vector<double>& values() const { return value_; }
     [[nodiscard]] MovePolicy policy() const;
     [[nodiscard]] int sweeps() const { return sweeps_; }
 
-private:
+  private:
     const PositionGraph* graph_;
-    std::vector<double> value_;       // per start
-    std::vector<double> black_value_; // per black position
+    std::vector<double> value_;        // per start
+    std::vector<double> black_value_;  // per black position
     int sweeps_ = 0;
 };
 

@@ -11,7 +11,7 @@ namespace {
 
 // Gaviota's library keeps global state; one initialisation per process and directory.
 class GaviotaSession {
-public:
+  public:
     explicit GaviotaSession(const std::string& directory) {
         paths_ = tbpaths_init();
         paths_ = tbpaths_add(paths_, directory.c_str());
@@ -29,16 +29,16 @@ public:
 
     // Gaviota's verdict in rookie's terms; nullopt if it calls the position illegal.
     std::optional<Probe> probe(const Position& p) const {
-        const unsigned white_squares[] = {unsigned(index(p.white_king)), unsigned(index(p.white_rook)),
-                                          tb_NOSQUARE};
+        const unsigned white_squares[] = {unsigned(index(p.white_king)),
+                                          unsigned(index(p.white_rook)), tb_NOSQUARE};
         const unsigned black_squares[] = {unsigned(index(p.black_king)), tb_NOSQUARE};
         const unsigned char white_pieces[] = {tb_KING, tb_ROOK, tb_NOPIECE};
         const unsigned char black_pieces[] = {tb_KING, tb_NOPIECE};
         const bool white = p.side_to_move == Color::White;
         unsigned info = 0, plies = 0;
-        const int ok = tb_probe_hard(white ? tb_WHITE_TO_MOVE : tb_BLACK_TO_MOVE, tb_NOSQUARE,
-                                     tb_NOCASTLE, white_squares, black_squares, white_pieces,
-                                     black_pieces, &info, &plies);
+        const int ok =
+            tb_probe_hard(white ? tb_WHITE_TO_MOVE : tb_BLACK_TO_MOVE, tb_NOSQUARE, tb_NOCASTLE,
+                          white_squares, black_squares, white_pieces, black_pieces, &info, &plies);
         if (!ok || info == tb_FORBID) return std::nullopt;
         if (info == tb_DRAW) return Probe{Outcome::Draw, std::nullopt};
         if (info == tb_WMATE) {
@@ -51,7 +51,7 @@ public:
         return std::nullopt;  // "black mates" cannot happen in KRK: reported as a disagreement
     }
 
-private:
+  private:
     void close() {
         if (!paths_) return;
         tbcache_done();
@@ -80,7 +80,8 @@ GaviotaComparison compare_with_gaviota(const Tablebase& tb, const std::string& d
         if (same) continue;
         ++out.disagreements;
         if (out.first.size() < keep)
-            out.first.push_back({i, describe(ours), theirs ? describe(*theirs) : "illegal or unknown"});
+            out.first.push_back(
+                {i, describe(ours), theirs ? describe(*theirs) : "illegal or unknown"});
     }
     return out;
 }

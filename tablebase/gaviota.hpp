@@ -12,7 +12,7 @@ namespace rookie {
 
 struct GaviotaDisagreement {
     std::uint32_t index = 0;
-    std::string ours;     // "mate in 12", "draw", "checkmated"
+    std::string ours;  // "mate in 12", "draw", "checkmated"
     std::string gaviota;
 };
 
@@ -24,7 +24,8 @@ struct GaviotaComparison {
 
 /// Probes Gaviota's KRK table in `directory` (e.g. /usr/share/gaviotatb/gtb4) for every legal
 /// position and compares with `tb`. Throws std::runtime_error when the tables cannot be used.
-[[nodiscard]] GaviotaComparison compare_with_gaviota(const Tablebase& tb, const std::string& directory,
+[[nodiscard]] GaviotaComparison compare_with_gaviota(const Tablebase& tb,
+                                                     const std::string& directory,
                                                      std::size_t keep = 10);
 
 }  // namespace rookie

@@ -12,8 +12,9 @@ PositionGraph::PositionGraph(const Tablebase& tb) : id_(IndexSize, NoId) {
     for (std::uint32_t i = 0; i < IndexSize; ++i)
         if (tb.value(i) != IllegalValue) order[i >> 18].push_back(i);
     for (auto& side : order)
-        std::stable_sort(side.begin(), side.end(),
-                         [&](std::uint32_t a, std::uint32_t b) { return tb.value(a) < tb.value(b); });
+        std::stable_sort(side.begin(), side.end(), [&](std::uint32_t a, std::uint32_t b) {
+            return tb.value(a) < tb.value(b);
+        });
     for (std::uint32_t k = 0; k < order[0].size(); ++k) {
         id_[order[0][k]] = k;
         white_.push_back(position_from_index(order[0][k]));

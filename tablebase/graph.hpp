@@ -18,7 +18,7 @@
 namespace rookie {
 
 class PositionGraph {
-public:
+  public:
     static constexpr std::uint32_t NoId = 0xFFFFFFFF;
 
     explicit PositionGraph(const Tablebase& tb);
@@ -49,11 +49,15 @@ public:
     }
     /// Black's legal moves in b, the capture of the rook included.
     [[nodiscard]] int black_move_count(std::uint32_t b) const { return black_moves_[b]; }
-    [[nodiscard]] bool black_can_take_rook(std::uint32_t b) const { return black_flags_[b] & CanTake; }
+    [[nodiscard]] bool black_can_take_rook(std::uint32_t b) const {
+        return black_flags_[b] & CanTake;
+    }
     [[nodiscard]] bool black_mated(std::uint32_t b) const { return black_flags_[b] & Mated; }
-    [[nodiscard]] bool black_stalemated(std::uint32_t b) const { return black_flags_[b] & Stalemated; }
+    [[nodiscard]] bool black_stalemated(std::uint32_t b) const {
+        return black_flags_[b] & Stalemated;
+    }
 
-private:
+  private:
     enum : std::uint8_t { Mated = 1, Stalemated = 2, CanTake = 4 };
 
     std::vector<Position> white_, black_;

@@ -69,7 +69,8 @@ PlayedGames play_protocol(const MovePolicy& policy, Defender defender, const Tab
     if (out.games) {
         const double g = double(out.games);
         out.mean_white_moves = sum / g;
-        out.sd_white_moves = std::sqrt(std::max(0.0, sum_sq / g - out.mean_white_moves * out.mean_white_moves));
+        out.sd_white_moves =
+            std::sqrt(std::max(0.0, sum_sq / g - out.mean_white_moves * out.mean_white_moves));
         out.draw_fraction = double(out.games - out.mates) / g;
     }
     return out;

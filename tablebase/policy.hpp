@@ -20,7 +20,7 @@ struct WeightedMove {
 
 /// Moves with positive weights; weights are relative (the evaluator normalises them).
 class MoveDistribution {
-public:
+  public:
     void add(Move m, double weight = 1.0) { moves_[size_++] = {m, weight}; }
     void clear() { size_ = 0; }
     [[nodiscard]] std::size_t size() const { return size_; }
@@ -32,7 +32,7 @@ public:
     /// Draws one move with probability proportional to its weight.
     [[nodiscard]] Move sample(std::mt19937_64& rng) const;
 
-private:
+  private:
     std::array<WeightedMove, MoveList::Capacity> moves_{};
     std::size_t size_ = 0;
 };

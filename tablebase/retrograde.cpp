@@ -132,7 +132,8 @@ struct Solver {
                 if (wk == wr) continue;
                 const std::size_t i = pair_of(wk, wr);
                 Bitboard reach = Empty;
-                for (Square to : squares(king_attacks(wk) & ~bb(wr))) reach |= lost_b[pair_of(to, wr)];
+                for (Square to : squares(king_attacks(wk) & ~bb(wr)))
+                    reach |= lost_b[pair_of(to, wr)];
                 for (std::size_t d = 0; d < 4; ++d) {
                     Bitboard passed = Empty;
                     const Bitboard ray = detail::Rays[d][static_cast<std::size_t>(index(wr))];
@@ -163,8 +164,8 @@ struct Solver {
             for (Square wr : AllSquares) {
                 if (wk == wr) continue;
                 const std::size_t i = pair_of(wk, wr);
-                const Bitboard fresh = legal_b[i] & ~draw_b[i] & ~lost_b[i] &
-                                       every_step_into(control[i] | won_w[i]);
+                const Bitboard fresh =
+                    legal_b[i] & ~draw_b[i] & ~lost_b[i] & every_step_into(control[i] | won_w[i]);
                 if (fresh) {
                     lost_b[i] |= fresh;
                     record(Color::Black, wk, wr, fresh, n);

@@ -38,7 +38,7 @@ struct Probe {
 };
 
 class Tablebase {
-public:
+  public:
     Tablebase() = default;
     /// Takes one byte per index slot (IndexSize of them).
     explicit Tablebase(std::vector<std::uint8_t> values);
@@ -58,7 +58,7 @@ public:
 
     bool operator==(const Tablebase&) const = default;
 
-private:
+  private:
     std::vector<std::uint8_t> values_;
 };
 
@@ -67,14 +67,14 @@ private:
 
 /// Counts over the whole table, as REFERENCE.md lists them.
 struct TablebaseStats {
-    std::array<long, 2> legal{};              // [white to move, black to move]
-    std::array<long, 2> unique{};             // symmetry classes of legal positions
-    long mated = 0;                           // black to move, checkmated
-    long stalemated = 0;                      // black to move, stalemated
-    long draws = 0;                           // black to move, draw (stalemate or rook lost)
-    long draw_classes = 0;                    // symmetry classes of those draws
-    std::array<int, 2> longest{};             // largest DTM per side
-    double mean_white_dtm = 0;                // mean over legal white-to-move positions
+    std::array<long, 2> legal{};   // [white to move, black to move]
+    std::array<long, 2> unique{};  // symmetry classes of legal positions
+    long mated = 0;                // black to move, checkmated
+    long stalemated = 0;           // black to move, stalemated
+    long draws = 0;                // black to move, draw (stalemate or rook lost)
+    long draw_classes = 0;         // symmetry classes of those draws
+    std::array<int, 2> longest{};  // largest DTM per side
+    double mean_white_dtm = 0;     // mean over legal white-to-move positions
     std::array<std::array<long, MaxDtm + 1>, 2> histogram{};  // [side][dtm] placements
     std::array<long, MaxDtm + 1> black_class_histogram{};     // the krkopt class distribution
     long white_losses_or_draws = 0;  // white to move and not won: 0 in a correct table

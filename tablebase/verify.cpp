@@ -24,7 +24,8 @@ VerifyReport check_consistency(const Tablebase& tb, std::size_t keep) {
         const Position p = position_from_index(i);
         const std::uint8_t v = tb.value(i);
         if (!is_legal(p)) {
-            if (v != IllegalValue) error(r, keep, "illegal placement has a value: index " + std::to_string(i));
+            if (v != IllegalValue)
+                error(r, keep, "illegal placement has a value: index " + std::to_string(i));
             continue;
         }
         ++r.checked;
@@ -35,8 +36,9 @@ VerifyReport check_consistency(const Tablebase& tb, std::size_t keep) {
         }
         for (Symmetry sym : AllSymmetries)
             if (tb.value(position_index(transform(sym, p))) != v)
-                error(r, keep, fen + ": value differs from its image under symmetry " +
-                                   std::to_string(static_cast<int>(sym)));
+                error(r, keep,
+                      fen + ": value differs from its image under symmetry " +
+                          std::to_string(static_cast<int>(sym)));
         const MoveList moves = legal_moves(p);
         if (p.side_to_move == Color::White) {
             if (v == DrawValue || v == 0) {
@@ -49,33 +51,38 @@ VerifyReport check_consistency(const Tablebase& tb, std::size_t keep) {
                 if (after != DrawValue) best = std::min<int>(best, after);
             }
             if (best + 1 != v)
-                error(r, keep, fen + ": mate in " + std::to_string(v) + " but the best move reaches " +
-                                   (best == 1000 ? std::string("no loss") : "a loss in " + std::to_string(best)));
+                error(r, keep,
+                      fen + ": mate in " + std::to_string(v) + " but the best move reaches " +
+                          (best == 1000 ? std::string("no loss")
+                                        : "a loss in " + std::to_string(best)));
             continue;
         }
-        const bool can_take = std::any_of(moves.begin(), moves.end(),
-                                          [&](Move m) { return m.to() == p.white_rook; });
+        const bool can_take =
+            std::any_of(moves.begin(), moves.end(), [&](Move m) { return m.to() == p.white_rook; });
         if (moves.empty()) {
             const std::uint8_t expected = in_check(p) ? 0 : DrawValue;
             if (v != expected) error(r, keep, fen + ": mate/stalemate value is wrong");
             continue;
         }
         if (can_take) {
-            if (v != DrawValue) error(r, keep, fen + ": black can take the rook but it is not a draw");
+            if (v != DrawValue)
+                error(r, keep, fen + ": black can take the rook but it is not a draw");
             continue;
         }
         int worst = -1;
-        for (Move m : moves) worst = std::max<int>(worst, tb.value(position_index(make_move(p, m))));
+        for (Move m : moves)
+            worst = std::max<int>(worst, tb.value(position_index(make_move(p, m))));
         if (v != worst)
-            error(r, keep, fen + ": value " + std::to_string(v) + " but the longest reply gives " +
-                               std::to_string(worst));
+            error(r, keep,
+                  fen + ": value " + std::to_string(v) + " but the longest reply gives " +
+                      std::to_string(worst));
     }
     return r;
 }
 
 VerifyReport check_krkopt(const Tablebase& tb, std::istream& rows, std::size_t keep) {
     static const std::array<const char*, 17> names = {
-        "zero", "one", "two", "three", "four", "five", "six", "seven", "eight",
+        "zero", "one", "two",    "three",  "four",     "five",     "six",     "seven",  "eight",
         "nine", "ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen"};
     VerifyReport r;
     std::string line;

@@ -24,6 +24,7 @@ struct VerifyReport {
 
 /// Agreement with the UCI krkopt data set ("wkf,wkr,wrf,wrr,bkf,bkr,class" rows, black to
 /// move, class "draw", "zero", "one", ..., "sixteen"), row by row.
-[[nodiscard]] VerifyReport check_krkopt(const Tablebase& tb, std::istream& rows, std::size_t keep = 10);
+[[nodiscard]] VerifyReport check_krkopt(const Tablebase& tb, std::istream& rows,
+                                        std::size_t keep = 10);
 
 }  // namespace rookie

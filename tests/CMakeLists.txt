@@ -17,5 +17,10 @@ rookie_test(test_board board
   test_square.cpp test_attacks.cpp test_movegen.cpp test_fen.cpp test_notation.cpp
   test_perft.cpp test_index.cpp)
 rookie_test(test_oracles oracle test_stockfish.cpp)
+rookie_test(test_tablebase tablebase test_tablebase.cpp test_evaluate.cpp)
+target_link_libraries(test_tablebase PRIVATE rookie::tablebase rookie::gaviota)
+target_compile_definitions(test_tablebase PRIVATE ROOKIE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+rookie_test(test_store store test_store.cpp)
+target_link_libraries(test_store PRIVATE rookie::store rookie::tablebase)
 rookie_test(test_cli cli test_cli.cpp)
 add_dependencies(test_cli rookie)

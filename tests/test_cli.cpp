@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "tests/run_command.hpp"
+#include "tests/temp_dir.hpp"
 
 using rookie::testing::rookie_binary;
 using rookie::testing::run_command;
@@ -71,4 +72,97 @@ TEST_CASE("bench perft runs at a small depth and agrees with Stockfish", "[cli]"
     REQUIRE(r.exit_code == 0);
     REQUIRE(r.out.find("\"mismatch\":false") != std::string::npos);
     REQUIRE(r.out.find("\"nodes\":13224") != std::string::npos);
+}
+
+TEST_CASE("tablebase build stores the table and prints the reference comparison", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = "'" + (dir / "r.db").string() + "'";
+    auto r = run_command(rookie_binary() + " tablebase build --db " + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("MISMATCH") == std::string::npos);
+    REQUIRE(r.out.find("propagate (17 rounds)") != std::string::npos);
+    REQUIRE(r.out.find("175168      175168  ok") != std::string::npos);
+
+    r = run_command(rookie_binary() + " tablebase stats --json --db " + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("\"legal_black\":223944") != std::string::npos);
+    REQUIRE(r.err.empty());  // read from the database, not rebuilt
+
+    r = run_command(rookie_binary() + " tablebase verify --db " + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("399112 positions checked, 0 errors") != std::string::npos);
+}
+
+TEST_CASE("tablebase probe answers arguments and stdin, text and JSON", "[cli]") {
+    auto r = run_command(rookie_binary() +
+                         " tablebase probe --db /nonexistent/r.db '8/8/8/8/8/2k5/1R6/K7 w - - 0 1' "
+                         "'k6R/8/1K6/8/8/8/8/8 b - - 0 1' '8/8/8/8/8/4K3/1k6/R7 b - - 0 1'");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out == "mate in 16 (Kb1 Ka2 Rb1 Ra2 Rg2 Rh2 Rb7 Rb8)\ncheckmated\ndraw\n");
+    // No database: built in memory, said once on stderr.
+    REQUIRE(r.err.find("built one in memory") != std::string::npos);
+
+    r = run_command(rookie_binary() + " tablebase probe --json --quiet",
+                    "k7/8/1K6/8/8/8/8/7R b - - 0 1\n\nnot a fen\n8/8/8/4k3/8/8/8/4K3 w - -\n");
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(r.out ==
+            "{\"fen\":\"k7/8/1K6/8/8/8/8/7R b - - 0 1\",\"stm\":\"b\",\"result\":\"win\",\"dtm\":1,"
+            "\"best\":[\"a8b8\"]}\n"
+            "{\"fen\":\"not a fen\",\"error\":\"FEN has 3 fields; expected 6 (or 4 without the "
+            "clocks)\"}\n"
+            "{\"fen\":\"8/8/8/4k3/8/8/8/4K3 w - -\",\"stm\":\"w\",\"result\":\"draw\",\"dtm\":null,"
+            "\"best\":[\"e1d1\",\"e1f1\",\"e1d2\",\"e1e2\",\"e1f2\"]}\n");
+
+    r = run_command(rookie_binary() + " tablebase probe --quiet",
+                    "8/8/8/8/8/2k5/1R6/K7 w - - 0 1\n8/8/8/8/8/2k5/1R6/K7 w Q - 0 1\n");
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(r.err ==
+            "rookie tablebase probe: line 2: bad FEN: castling rights 'Q' are not "
+            "supported in KRK\n");
+    REQUIRE(r.out.rfind("mate in 16", 0) == 0);
+}
+
+TEST_CASE("eval prints the exact figures as JSON", "[cli]") {
+    const auto r = run_command(rookie_binary() +
+                               " eval --strategy tablebase --defender random --exact --json");
+    REQUIRE(r.exit_code == 0);
+    for (const char* key : {"\"strategy\":\"tablebase\"", "\"defender\":\"random\"",
+                            "\"starts\":175168", "\"mates\":175168", "\"mean_white_moves\":6.8948",
+                            "\"sd_white_moves\":", "\"draw_probability\":0.000000",
+                            "\"max_white_moves\":", "\"forced_draw_starts\":0"})
+        REQUIRE_THAT(r.out, Catch::Contains(key));
+    REQUIRE(r.err.empty());  // --json keeps stderr quiet too
+}
+
+TEST_CASE("eval plays the paper's protocol", "[cli]") {
+    const auto r = run_command(
+        rookie_binary() + " eval --strategy expectimax --positions 100 --repeat 3 --seed 9 --json");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"games\":300"));
+    REQUIRE_THAT(r.out, Catch::Contains("\"mates\":300"));
+}
+
+TEST_CASE("eval and tablebase usage errors exit 2", "[cli]") {
+    for (const char* args :
+         {"eval --strategy nonsense", "eval --defender lazy", "eval --exact --positions 10",
+          "eval --positions 0", "tablebase", "tablebase frobnicate"}) {
+        INFO(args);
+        const auto r = run_command(rookie_binary() + " " + args);
+        REQUIRE(r.exit_code == 2);
+        REQUIRE(one_line(r.err));
+    }
+}
+
+TEST_CASE("a foreign database file is refused with exit 3 and not touched", "[cli]") {
+    rookie::testing::TempDir dir;
+    rookie::testing::write_file(dir / "x.db", "plain text, not SQLite\n");
+    const std::string db = "'" + (dir / "x.db").string() + "'";
+    for (const char* cmd : {"tablebase build", "tablebase stats", "eval"}) {
+        INFO(cmd);
+        const auto r = run_command(rookie_binary() + " " + cmd + " --db " + db);
+        REQUIRE(r.exit_code == 3);
+        REQUIRE(one_line(r.err));
+        REQUIRE_THAT(r.err, Catch::Contains("not a SQLite database"));
+        REQUIRE(rookie::testing::read_file(dir / "x.db") == "plain text, not SQLite\n");
+    }
 }

@@ -1,0 +1,181 @@
+#include <catch2/catch.hpp>
+
+#include "store/rookie_db.hpp"
+#include "store/tablebase_table.hpp"
+#include "tablebase/retrograde.hpp"
+#include "tests/temp_dir.hpp"
+
+using namespace rookie;
+using namespace rookie::store;
+using testing::read_file;
+using testing::TempDir;
+using testing::write_file;
+
+namespace {
+
+const Tablebase& solved() {
+    static const Tablebase tb = build_tablebase();
+    return tb;
+}
+
+// Opening the file for writing must fail with `message` in the error and leave it unchanged.
+void require_refused(const std::filesystem::path& path, const std::string& message) {
+    const std::string before = read_file(path);
+    try {
+        auto db = open_for_writing(path);
+        FAIL("opened " << path);
+    } catch (const StoreError& e) {
+        REQUIRE_THAT(e.what(), Catch::Contains(message));
+        REQUIRE(std::string(e.what()).find('\n') == std::string::npos);
+    }
+    REQUIRE_THROWS_AS(open_for_reading(path), StoreError);
+    REQUIRE(read_file(path) == before);
+}
+
+}  // namespace
+
+TEST_CASE("a tablebase written to the database reads back identical", "[store]") {
+    TempDir dir;
+    {
+        auto db = open_for_writing(dir / "r.db");
+        write_tablebase(db, solved().values(), 0.004);
+    }
+    auto db = open_for_reading(dir / "r.db");
+    REQUIRE(db.has_value());
+    REQUIRE(db->read_only());
+    const auto stored = read_tablebase(*db);
+    REQUIRE(stored.has_value());
+    REQUIRE(Tablebase(stored->values) == solved());
+    REQUIRE(stored->build_seconds == Approx(0.004));
+    REQUIRE(stored->built_at.size() == 20);
+    REQUIRE(db->query_int("PRAGMA application_id") == ApplicationId);
+    REQUIRE(db->query_int("PRAGMA user_version") == SchemaVersion);
+}
+
+TEST_CASE("the krk_tablebase view has one row per legal position", "[store]") {
+    TempDir dir;
+    auto db = open_for_writing(dir / "r.db");
+    write_tablebase(db, solved().values(), 0);
+    auto count = db.prepare(
+        "SELECT count(*), sum(stm = 'w'), sum(result = 'draw'), sum(result = 'mated'), max(dtm) "
+        "FROM krk_tablebase");
+    REQUIRE(count.step());
+    CHECK(count.column_int(0) == 399'112);
+    CHECK(count.column_int(1) == 175'168);
+    CHECK(count.column_int(2) == 22'244);
+    CHECK(count.column_int(3) == 216);
+    CHECK(count.column_int(4) == 16);
+    auto row = db.prepare(
+        "SELECT fen, result, dtm FROM krk_tablebase WHERE wk = 'a1' AND wr = 'b2' AND bk = 'c3' "
+        "AND stm = 'w'");
+    REQUIRE(row.step());
+    CHECK(row.column_text(0) == "8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
+    CHECK(row.column_text(1) == "win");
+    CHECK(row.column_int(2) == 16);
+    auto draw = db.prepare("SELECT result, dtm IS NULL FROM krk_tablebase WHERE fen = "
+                           "'8/8/8/8/8/4K3/1k6/R7 b - - 0 1'");
+    REQUIRE(draw.step());
+    CHECK(draw.column_text(0) == "draw");
+    CHECK(draw.column_int(1) == 1);
+}
+
+TEST_CASE("an interrupted write leaves the previous tablebase", "[store]") {
+    TempDir dir;
+    std::vector<std::uint8_t> previous(solved().values().begin(), solved().values().end());
+    previous[12345] = 7;  // any recognisable difference
+    {
+        auto db = open_for_writing(dir / "r.db");
+        write_tablebase(db, previous, 1.0);
+        REQUIRE_THROWS_AS(write_tablebase(db, solved().values(), 2.0,
+                                          [] { throw std::runtime_error("interrupted"); }),
+                          std::runtime_error);
+    }
+    auto db = open_for_reading(dir / "r.db");
+    const auto stored = read_tablebase(*db);
+    REQUIRE(stored->values == previous);
+    REQUIRE(stored->build_seconds == 1.0);
+    auto check = db->prepare("PRAGMA integrity_check");
+    REQUIRE(check.step());
+    REQUIRE(check.column_text(0) == "ok");
+}
+
+TEST_CASE("a file that is not SQLite is refused and left alone", "[store]") {
+    TempDir dir;
+    write_file(dir / "notes.db", "these are my notes, not a database\n");
+    require_refused(dir / "notes.db", "not a SQLite database");
+}
+
+TEST_CASE("another application's SQLite database is refused and left alone", "[store]") {
+    TempDir dir;
+    {
+        Database other(dir / "other.db", OpenMode::ReadWriteCreate);
+        other.exec("CREATE TABLE accounts (id INTEGER, balance REAL); INSERT INTO accounts VALUES (1, 2.5);");
+    }
+    require_refused(dir / "other.db", "another application");
+    {
+        Database other(dir / "tagged.db", OpenMode::ReadWriteCreate);
+        other.exec("PRAGMA application_id = 1234; CREATE TABLE t (x);");
+    }
+    require_refused(dir / "tagged.db", "application_id 0x000004d2");
+}
+
+TEST_CASE("a database of a newer schema is refused and left alone", "[store]") {
+    TempDir dir;
+    { auto db = open_for_writing(dir / "new.db"); }
+    {
+        Database raw(dir / "new.db", OpenMode::ReadWrite);
+        raw.exec("PRAGMA user_version = 99");
+    }
+    require_refused(dir / "new.db", "schema version 99, newer than this rookie's");
+}
+
+TEST_CASE("a database damaged in the middle is refused and left alone", "[store]") {
+    TempDir dir;
+    {
+        auto db = open_for_writing(dir / "r.db");
+        write_tablebase(db, solved().values(), 0);
+        db.exec("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE;");
+    }
+    std::string bytes = read_file(dir / "r.db");
+    REQUIRE(bytes.size() > 100'000);
+    // Overwrite pages in the middle of the file (B-tree pages of the block table).
+    for (std::size_t i = bytes.size() / 2; i < bytes.size() / 2 + 16384; ++i) bytes[i] = '\x5a';
+    write_file(dir / "r.db", bytes);
+    require_refused(dir / "r.db", "corrupt");
+}
+
+TEST_CASE("a missing directory is reported; a missing file is not created by readers", "[store]") {
+    TempDir dir;
+    try {
+        auto db = open_for_writing(dir / "no" / "such" / "r.db");
+        FAIL("opened a database in a missing directory");
+    } catch (const StoreError& e) {
+        REQUIRE_THAT(e.what(), Catch::Contains("does not exist"));
+    }
+    REQUIRE_FALSE(open_for_reading(dir / "absent.db").has_value());
+    REQUIRE_FALSE(std::filesystem::exists(dir / "absent.db"));
+}
+
+TEST_CASE("a transaction rolls back unless committed", "[store]") {
+    TempDir dir;
+    auto db = open_for_writing(dir / "r.db");
+    {
+        Transaction tx(db);
+        db.exec("INSERT INTO meta VALUES ('k', 'v')");
+    }
+    REQUIRE(db.query_int("SELECT count(*) FROM meta") == 0);
+    {
+        Transaction tx(db);
+        db.exec("INSERT INTO meta VALUES ('k', 'v')");
+        tx.commit();
+    }
+    REQUIRE(db.query_int("SELECT count(*) FROM meta") == 1);
+}
+
+TEST_CASE("the database path comes from the flag, then ROOKIE_DB, then rookie.db", "[store]") {
+    REQUIRE(database_path(std::string("x.db")) == "x.db");
+    setenv("ROOKIE_DB", "env.db", 1);
+    REQUIRE(database_path(std::nullopt) == "env.db");
+    unsetenv("ROOKIE_DB");
+    REQUIRE(database_path(std::nullopt) == "rookie.db");
+}

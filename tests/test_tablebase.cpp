@@ -1,0 +1,125 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "board/fen.hpp"
+#include "board/movegen.hpp"
+#include "tablebase/gaviota.hpp"
+#include "tablebase/retrograde.hpp"
+#include "tablebase/verify.hpp"
+
+using namespace rookie;
+
+namespace {
+
+const Tablebase& solved() {
+    static const Tablebase tb = build_tablebase();
+    return tb;
+}
+
+}  // namespace
+
+TEST_CASE("tablebase counts and histograms equal REFERENCE.md", "[tablebase]") {
+    const TablebaseStats s = compute_stats(solved());
+    CHECK(s.legal[0] == 175'168);
+    CHECK(s.legal[1] == 223'944);
+    CHECK(s.unique[0] == 21'959);
+    CHECK(s.unique[1] == 28'056);
+    CHECK(s.mated == 216);
+    CHECK(s.stalemated == 68);
+    CHECK(s.draws == 22'244);
+    CHECK(s.draw_classes == 2'796);
+    CHECK(s.white_losses_or_draws == 0);
+    CHECK(s.longest[0] == 16);
+    CHECK(s.longest[1] == 16);
+    CHECK(s.mean_white_dtm == Approx(9.8648).margin(5e-5));
+    const std::array<long, 17> white = {0,     1512,  4676,  3852,  1900,  4848,  8708,  11320, 17172,
+                                        20088, 19016, 20476, 21480, 17824, 16136, 5244,  916};
+    const std::array<long, 17> black = {216,   624,   1948,  648,   1584,  3768,  4728,  5444,  11448,
+                                        13672, 15872, 22788, 28732, 33516, 36372, 17284, 3056};
+    // The UCI krkopt class distribution (black to move, one row per symmetry class).
+    const std::array<long, 17> krkopt = {27,   78,   246,  81,   198,  471,  592,  683, 1433,
+                                         1712, 1985, 2854, 3597, 4194, 4553, 2166, 390};
+    CHECK(s.histogram[0] == white);
+    CHECK(s.histogram[1] == black);
+    CHECK(s.black_class_histogram == krkopt);
+}
+
+TEST_CASE("the tablebase satisfies the Bellman conditions and its symmetries", "[tablebase]") {
+    const VerifyReport r = check_consistency(solved());
+    CHECK(r.checked == 399'112);
+    CHECK(r.errors == 0);
+    for (const auto& e : r.first) FAIL(e);
+}
+
+TEST_CASE("the consistency check catches a wrong value", "[tablebase]") {
+    std::vector<std::uint8_t> values(solved().values().begin(), solved().values().end());
+    const Position p = parse_fen("8/8/8/8/8/2k5/1R6/K7 w - - 0 1").value();
+    values[position_index(p)] = 15;  // is 16
+    const VerifyReport r = check_consistency(Tablebase(std::move(values)));
+    // The position itself and its 7 symmetric images disagree.
+    REQUIRE(r.errors >= 1);
+}
+
+TEST_CASE("every legal position agrees with the Gaviota tables", "[tablebase][oracle]") {
+    const std::string dir = "/usr/share/gaviotatb/gtb4";
+    if (!std::filesystem::exists(dir + "/krk.gtb.cp4")) {
+        WARN("SKIPPED: Gaviota tables not installed in " << dir << " (make deps installs them)");
+        return;
+    }
+    const GaviotaComparison g = compare_with_gaviota(solved(), dir);
+    CHECK(g.compared == 399'112);
+    CHECK(g.disagreements == 0);
+    for (const auto& d : g.first) FAIL(to_fen(position_from_index(d.index)) << ": " << d.ours << " vs " << d.gaviota);
+}
+
+TEST_CASE("every row of the UCI krkopt data set agrees", "[tablebase][oracle]") {
+    const std::filesystem::path file = std::filesystem::path(ROOKIE_SHARED_DIR) / "data" / "krkopt.data";
+    std::ifstream in(file);
+    if (!in) {
+        WARN("SKIPPED: " << file << " not found");
+        return;
+    }
+    const VerifyReport r = check_krkopt(solved(), in);
+    CHECK(r.checked == 28'056);
+    CHECK(r.errors == 0);
+    std::istringstream wrong("a,1,b,3,c,2,five\na,1,b,3,c,9,one\n");
+    CHECK(check_krkopt(solved(), wrong).errors == 2);
+}
+
+TEST_CASE("probes and best moves", "[tablebase]") {
+    const Tablebase& tb = solved();
+    const Position deepest = parse_fen("8/8/8/8/8/2k5/1R6/K7 w - - 0 1").value();
+    REQUIRE(tb.probe(deepest).outcome == Outcome::Win);
+    REQUIRE(tb.probe(deepest).dtm == 16);
+    REQUIRE(describe(tb.probe(deepest)) == "mate in 16");
+    const Position mated = parse_fen("k6R/8/1K6/8/8/8/8/8 b - - 0 1").value();
+    REQUIRE(tb.probe(mated).outcome == Outcome::Mated);
+    REQUIRE(describe(tb.probe(mated)) == "checkmated");
+    const Position take = parse_fen("8/8/8/8/8/4K3/1k6/R7 b - - 0 1").value();
+    REQUIRE(tb.probe(take).outcome == Outcome::Draw);
+    REQUIRE(tb.best_moves(take).size() == 1);
+    REQUIRE(tb.best_moves(take)[0] == Move(Square::B2, Square::A1));
+    REQUIRE(tb.probe(parse_fen("8/8/8/4k3/8/8/8/4K3 w - - 0 1").value()).outcome == Outcome::Draw);
+
+    // Over many positions: white's best moves lose exactly one move of DTM, black's keep it.
+    for (std::uint32_t i = 0; i < IndexSize; i += 97) {
+        const Position p = position_from_index(i);
+        if (!is_legal(p) || tb.value(i) == DrawValue || count_moves(p) == 0) continue;
+        for (Move m : tb.best_moves(p)) {
+            const std::uint8_t after = tb.value(position_index(make_move(p, m)));
+            if (p.side_to_move == Color::White)
+                REQUIRE(after + 1 == tb.value(i));
+            else
+                REQUIRE(after == tb.value(i));
+        }
+    }
+}
+
+TEST_CASE("the build reports its phases", "[tablebase]") {
+    RetrogradeTimings t;
+    const Tablebase tb = build_tablebase(&t);
+    REQUIRE(tb == solved());
+    REQUIRE(t.iterations == 17);  // 16 rounds that add mates, one that finds nothing new
+}
