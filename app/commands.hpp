@@ -51,4 +51,19 @@ struct EvalOptions {
 };
 int run_eval(const EvalOptions& options);
 
+struct ExplainOptions {
+    std::string fen;
+    bool list = false;
+    bool markdown = false;
+    std::optional<std::string> db;
+    bool json = false;
+    bool quiet = false;
+};
+int run_explain(const ExplainOptions& options);
+
+struct RSpaceOptions {
+    bool json = false;
+};
+int run_rspace(const RSpaceOptions& options);
+
 }  // namespace rookie

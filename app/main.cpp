@@ -131,6 +131,23 @@ int main(int argc, char** argv) {
     eval_cmd->add_flag("--json", eval.json, "One JSON object on stdout");
     eval_cmd->add_flag("--quiet", eval.quiet, "No notes on stderr");
 
+    // rookie explain, rookie rspace
+    rookie::ExplainOptions explain;
+    auto* explain_cmd = app.add_subcommand(
+        "explain", "The relations, r-state and r-actions of a position, with each move's DTM");
+    explain_cmd->add_option("fen", explain.fen, "Position in FEN, the rook's side to move");
+    explain_cmd->add_flag("--list", explain.list, "List the relations and r-actions instead");
+    explain_cmd->add_flag("--markdown", explain.markdown,
+                          "With --list: the Markdown of docs/relations.md");
+    add_db(explain_cmd, explain.db);
+    explain_cmd->add_flag("--json", explain.json, "One JSON object on stdout");
+    explain_cmd->add_flag("--quiet", explain.quiet, "No notes on stderr");
+
+    rookie::RSpaceOptions rspace;
+    auto* rspace_cmd = app.add_subcommand(
+        "rspace", "Size of the r-space over all positions and where well-definedness fails");
+    rspace_cmd->add_flag("--json", rspace.json, "One JSON object on stdout");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -152,6 +169,16 @@ int main(int argc, char** argv) {
         if (*demo_cmd) return rookie::run_demo();
         if (*tb_cmd) return rookie::run_tablebase(tablebase);
         if (*eval_cmd) return rookie::run_eval(eval);
+        if (*explain_cmd) {
+            if (explain.fen.empty() && !explain.list) {
+                fmt::print(
+                    stderr,
+                    "rookie explain: a FEN or --list is required (see 'rookie explain --help')\n");
+                return code(ExitCode::Usage);
+            }
+            return rookie::run_explain(explain);
+        }
+        if (*rspace_cmd) return rookie::run_rspace(rspace);
     } catch (const rookie::store::StoreError& e) {
         // A database refused or failing: a data or I/O error.
         fmt::print(stderr, "rookie: {}\n", e.what());

@@ -1,5 +1,7 @@
 #include "app/strategies.hpp"
 
+#include "domains/krk/policies.hpp"
+
 namespace rookie {
 
 const PositionGraph& StrategyContext::graph() {
@@ -15,6 +17,7 @@ const Expectimax& StrategyContext::expectimax() {
 const std::vector<StrategyInfo>& strategies() {
     static const std::vector<StrategyInfo> all = {
         {"random", "a uniformly random legal move"},
+        {"manual", "the hand-made strategy: the first applicable r-action with a move"},
         {"tablebase", "a DTM-optimal move, uniformly among ties"},
         {"expectimax", "the move that minimises expected moves against the random king"},
     };
@@ -23,6 +26,7 @@ const std::vector<StrategyInfo>& strategies() {
 
 std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& ctx) {
     if (name == "random") return random_policy();
+    if (name == "manual") return krk::manual_policy();
     if (name == "tablebase") return tablebase_policy(ctx.tablebase());
     if (name == "expectimax") return ctx.expectimax().policy();
     return std::nullopt;

@@ -36,10 +36,12 @@ std::vector<BenchFigure> run_tablebase_bench(int repeat) {
     std::vector<double> t;
     Tablebase tb;
 
-    for (int i = 0; i < std::max(repeat, 5); ++i) t.push_back(time_ms([&] { tb = build_tablebase(); }));
+    for (int i = 0; i < std::max(repeat, 5); ++i)
+        t.push_back(time_ms([&] { tb = build_tablebase(); }));
     out.push_back({"retrograde build in memory", median(t), "ms", "<= 10 ms"});
 
-    const fs::path dir = fs::temp_directory_path() / ("rookie-bench-" + std::to_string(std::random_device{}()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("rookie-bench-" + std::to_string(std::random_device{}()));
     fs::create_directories(dir);
     t.clear();
     for (int i = 0; i < repeat; ++i) {
@@ -89,13 +91,15 @@ std::vector<BenchFigure> run_tablebase_bench(int repeat) {
         t.push_back(time_ms([&] {
             static_cast<void>(evaluate_exact(*graph, tablebase_policy(tb), Defender::Random));
         }));
-    out.push_back({"exact evaluation, tablebase policy vs random king", median(t), "ms", "<= 1000 ms"});
+    out.push_back(
+        {"exact evaluation, tablebase policy vs random king", median(t), "ms", "<= 1000 ms"});
     t.clear();
     for (int i = 0; i < repeat; ++i)
         t.push_back(time_ms([&] {
             static_cast<void>(evaluate_exact(*graph, tablebase_policy(tb), Defender::Optimal));
         }));
-    out.push_back({"exact evaluation, tablebase policy vs optimal defender", median(t), "ms", "<= 1000 ms"});
+    out.push_back(
+        {"exact evaluation, tablebase policy vs optimal defender", median(t), "ms", "<= 1000 ms"});
     return out;
 }
 

@@ -8,8 +8,8 @@ namespace rookie {
 
 struct BenchFigure {
     std::string name;
-    double value = 0;  // the median over the repeats
-    std::string unit;  // "ms", "ns", ...
+    double value = 0;    // the median over the repeats
+    std::string unit;    // "ms", "ns", ...
     std::string target;  // the target, for the reader
 };
 

@@ -74,8 +74,8 @@ TEST_CASE("a hand-checked mixture: half mate now, half a move that allows mate n
         if (replies.empty()) continue;
         bool all_mate_in_one = true;
         for (Move r : replies)
-            all_mate_in_one &= q.has_rook() && r.to() != q.white_rook &&
-                               f.tb.probe(make_move(q, r)).dtm == 1;
+            all_mate_in_one &=
+                q.has_rook() && r.to() != q.white_rook && f.tb.probe(make_move(q, r)).dtm == 1;
         if (all_mate_in_one) quiet = m;
     }
     REQUIRE_FALSE(quiet.is_null());

@@ -72,8 +72,9 @@ TEST_CASE("the krk_tablebase view has one row per legal position", "[store]") {
     CHECK(row.column_text(0) == "8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
     CHECK(row.column_text(1) == "win");
     CHECK(row.column_int(2) == 16);
-    auto draw = db.prepare("SELECT result, dtm IS NULL FROM krk_tablebase WHERE fen = "
-                           "'8/8/8/8/8/4K3/1k6/R7 b - - 0 1'");
+    auto draw = db.prepare(
+        "SELECT result, dtm IS NULL FROM krk_tablebase WHERE fen = "
+        "'8/8/8/8/8/4K3/1k6/R7 b - - 0 1'");
     REQUIRE(draw.step());
     CHECK(draw.column_text(0) == "draw");
     CHECK(draw.column_int(1) == 1);
@@ -109,7 +110,9 @@ TEST_CASE("another application's SQLite database is refused and left alone", "[s
     TempDir dir;
     {
         Database other(dir / "other.db", OpenMode::ReadWriteCreate);
-        other.exec("CREATE TABLE accounts (id INTEGER, balance REAL); INSERT INTO accounts VALUES (1, 2.5);");
+        other.exec(
+            "CREATE TABLE accounts (id INTEGER, balance REAL); INSERT INTO accounts VALUES (1, "
+            "2.5);");
     }
     require_refused(dir / "other.db", "another application");
     {

@@ -34,10 +34,12 @@ TEST_CASE("tablebase counts and histograms equal REFERENCE.md", "[tablebase]") {
     CHECK(s.longest[0] == 16);
     CHECK(s.longest[1] == 16);
     CHECK(s.mean_white_dtm == Approx(9.8648).margin(5e-5));
-    const std::array<long, 17> white = {0,     1512,  4676,  3852,  1900,  4848,  8708,  11320, 17172,
-                                        20088, 19016, 20476, 21480, 17824, 16136, 5244,  916};
-    const std::array<long, 17> black = {216,   624,   1948,  648,   1584,  3768,  4728,  5444,  11448,
-                                        13672, 15872, 22788, 28732, 33516, 36372, 17284, 3056};
+    const std::array<long, 17> white = {0,     1512,  4676,  3852,  1900,  4848,
+                                        8708,  11320, 17172, 20088, 19016, 20476,
+                                        21480, 17824, 16136, 5244,  916};
+    const std::array<long, 17> black = {216,   624,   1948,  648,   1584,  3768,
+                                        4728,  5444,  11448, 13672, 15872, 22788,
+                                        28732, 33516, 36372, 17284, 3056};
     // The UCI krkopt class distribution (black to move, one row per symmetry class).
     const std::array<long, 17> krkopt = {27,   78,   246,  81,   198,  471,  592,  683, 1433,
                                          1712, 1985, 2854, 3597, 4194, 4553, 2166, 390};
@@ -71,11 +73,13 @@ TEST_CASE("every legal position agrees with the Gaviota tables", "[tablebase][or
     const GaviotaComparison g = compare_with_gaviota(solved(), dir);
     CHECK(g.compared == 399'112);
     CHECK(g.disagreements == 0);
-    for (const auto& d : g.first) FAIL(to_fen(position_from_index(d.index)) << ": " << d.ours << " vs " << d.gaviota);
+    for (const auto& d : g.first)
+        FAIL(to_fen(position_from_index(d.index)) << ": " << d.ours << " vs " << d.gaviota);
 }
 
 TEST_CASE("every row of the UCI krkopt data set agrees", "[tablebase][oracle]") {
-    const std::filesystem::path file = std::filesystem::path(ROOKIE_SHARED_DIR) / "data" / "krkopt.data";
+    const std::filesystem::path file =
+        std::filesystem::path(ROOKIE_SHARED_DIR) / "data" / "krkopt.data";
     std::ifstream in(file);
     if (!in) {
         WARN("SKIPPED: " << file << " not found");

@@ -1,0 +1,4 @@
+# The KRK domain: binds board, relations, r-actions and the tablebase's policy types.
+add_library(rookie_krk STATIC policies.cpp)
+add_library(rookie::krk ALIAS rookie_krk)
+target_link_libraries(rookie_krk PUBLIC rookie::ractions rookie::tablebase PRIVATE rookie::warnings)

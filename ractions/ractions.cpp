@@ -1,0 +1,234 @@
+#include "ractions/ractions.hpp"
+
+#include <cstdlib>
+
+#include "board/movegen.hpp"
+#include "relations/advice.hpp"
+#include "relations/geometry.hpp"
+
+namespace rookie::krk {
+
+namespace {
+
+using R = Relation;
+
+// The legal moves of `p` for which pred(move, position after it) holds.
+template <class Pred>
+MoveList moves_where(const Position& p, Pred pred) {
+    MoveList out;
+    for (Move m : legal_moves(p))
+        if (pred(m, make_move(p, m))) out.push_back(m);
+    return out;
+}
+
+bool king_move(const Position& p, Move m) { return m.from() == p.white_king; }
+bool rook_move(const Position& p, Move m) { return m.from() == p.white_rook; }
+bool gives_check(const Position& after) { return in_check(after); }
+
+MoveList mates(const Position&, const Analysis& a) { return a.mates; }
+MoveList mate_in_2(const Position&, const Analysis& a) { return a.mate_in_two; }
+MoveList squeeze(const Position&, const Analysis& a) { return a.squeeze; }
+MoveList approach(const Position&, const Analysis& a) { return a.approach; }
+MoveList keep_room(const Position&, const Analysis& a) { return a.keep_room; }
+MoveList rook_home(const Position&, const Analysis& a) { return a.rook_home; }
+MoveList rook_safe(const Position&, const Analysis& a) { return a.rook_safe; }
+MoveList squeeze_any(const Position&, const Analysis& a) { return a.squeeze_any; }
+MoveList approach_any(const Position&, const Analysis& a) { return a.approach_any; }
+MoveList keep_room_any(const Position&, const Analysis& a) { return a.keep_room_any; }
+
+MoveList rescue_guard(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) {
+        return king_move(p, m) && distance(q.white_king, q.white_rook) == 1 && safe_after(q);
+    });
+}
+MoveList rescue_far(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) {
+        return rook_move(p, m) && distance(q.black_king, q.white_rook) >= 3 && count_moves(q) > 0;
+    });
+}
+MoveList take_opposition(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) {
+        return king_move(p, m) && kings_in_opposition(q) && safe_after(q);
+    });
+}
+MoveList king_to_cs(const Position& p, const Analysis&) {
+    const int before = manhattan(p.white_king, critical_square(p));
+    return moves_where(p, [&](Move m, const Position& q) {
+        return king_move(p, m) && manhattan(q.white_king, critical_square(q)) < before && safe_after(q);
+    });
+}
+MoveList approach_bk(const Position& p, const Analysis&) {
+    const int before = distance(p.white_king, p.black_king);
+    return moves_where(p, [&](Move m, const Position& q) {
+        return king_move(p, m) && distance(q.white_king, q.black_king) < before && safe_after(q);
+    });
+}
+MoveList make_l_pattern(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move, const Position& q) { return l_pattern(q) && safe_after(q); });
+}
+MoveList rook_far_side(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) {
+        const bool along = file_of(m.from()) == file_of(m.to()) || rank_of(m.from()) == rank_of(m.to());
+        return rook_move(p, m) && along && distance(q.black_king, q.white_rook) >= 3 && rook_divides(q) &&
+               safe_after(q);
+    });
+}
+MoveList safe_king_move(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) { return king_move(p, m) && safe_after(q); });
+}
+MoveList opposition_check(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) {
+        return rook_move(p, m) && gives_check(q) && kings_in_opposition(q) && safe_after(q);
+    });
+}
+MoveList shuffle_king(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) {
+        return king_move(p, m) && rook_divides(q) && safe_after(q);
+    });
+}
+MoveList rook_home_any(const Position& p, const Analysis&) {
+    const int wx = file_of(p.white_king), wy = rank_of(p.white_king);
+    return moves_where(p, [&](Move m, const Position& q) {
+        const bool next_line = std::abs(file_of(m.to()) - wx) == 1 || std::abs(rank_of(m.to()) - wy) == 1;
+        return rook_move(p, m) && next_line && safe_after(q);
+    });
+}
+MoveList safe_rook_move(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) { return rook_move(p, m) && safe_after(q); });
+}
+MoveList rook_retreat(const Position& p, const Analysis&) {
+    const int rx = file_of(p.white_rook), ry = rank_of(p.white_rook);
+    return moves_where(p, [&](Move m, const Position& q) {
+        const int x = file_of(m.to()), y = rank_of(m.to());
+        const bool new_edge = ((x == 0 || x == 7) && x != rx) || ((y == 0 || y == 7) && y != ry);
+        return rook_move(p, m) && new_edge && count_moves(q) > 0;
+    });
+}
+// The rook checks and the black king cannot take it (mates included).
+MoveList safe_check(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) {
+        const bool takeable = distance(q.black_king, q.white_rook) == 1 &&
+                              distance(q.white_king, q.white_rook) > 1;
+        return rook_move(p, m) && gives_check(q) && !takeable;
+    });
+}
+MoveList safe_move(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move, const Position& q) { return safe_after(q); });
+}
+MoveList cut_off(const Position& p, const Analysis&) {
+    return moves_where(p, [&](Move m, const Position& q) {
+        return rook_move(p, m) && rook_divides(q) && safe_after(q);
+    });
+}
+MoveList any_move(const Position& p, const Analysis&) { return legal_moves(p); }
+
+}  // namespace
+
+const std::array<RActionInfo, RActionCount>& raction_table() {
+    static const std::array<RActionInfo, RActionCount> table = {{
+        // Janičić's proven strategy, in its order: the hand-made strategy mates from every start
+        // against any defence with these seven alone.
+        {"mate", "checkmate now", "moves that checkmate", bit(R::CanMate), 0, mates},
+        {"mate_in_2", "force mate next move",
+         "moves after which the rook is safe, black is not stalemated and every reply allows mate",
+         bit(R::CanMateIn2), 0, mate_in_2},
+        {"squeeze", "shrink the black king's box as much as possible",
+         "rook moves: room shrinks to its smallest reachable value, rook not exposed and dividing, "
+         "no stalemate",
+         bit(R::CanSqueeze), 0, squeeze},
+        {"approach", "bring the king towards the critical square, diagonally when possible",
+         "king moves: md(WK, cs) shrinks, rook not exposed, dividing or L pattern, no stalemate, "
+         "not crowding a room <= 3 on a shared edge; the diagonal ones if any",
+         bit(R::CanApproach), 0, approach},
+        {"keep_room", "wait with the king, keeping every achievement, diagonally when possible",
+         "king moves: rook not exposed and dividing, d(WK, WR) does not grow, no stalemate, not "
+         "crowding a room <= 3 on a shared edge; the diagonal ones if any",
+         bit(R::CanKeepRoom), 0, keep_room},
+        {"rook_home", "bring the rook next to the white king on the black king's side",
+         "rook moves to file wx +- 1 or rank wy +- 1 towards the black king, rook not exposed, no "
+         "stalemate",
+         bit(R::CanRookHome), 0, rook_home},
+        {"rook_safe", "retreat the rook to a new edge line far from the black king",
+         "rook moves to an edge file or rank it is not on with d(BK, WR') > 2, no stalemate",
+         bit(R::CanRookSafe), 0, rook_safe},
+        // Alternatives for the learner. Each one's moves include those of the advice its
+        // precondition guarantees, so it always has a move where it applies.
+        {"squeeze_any", "shrink the box by any safe amount",
+         "rook moves: room shrinks, rook not exposed and dividing, no stalemate", bit(R::CanSqueeze), 0,
+         squeeze_any},
+        {"approach_any", "approach the critical square, diagonally or not",
+         "the approach moves without the diagonal preference", bit(R::CanApproach), 0, approach_any},
+        {"keep_room_any", "wait with the king, diagonally or not",
+         "the keep_room moves without the diagonal preference", bit(R::CanKeepRoom), 0, keep_room_any},
+        {"cut_off", "put or keep the rook between the kings",
+         "rook moves after which the rook divides the kings, rook not exposed, no stalemate",
+         bit(R::CanSqueeze), 0, cut_off},
+        {"king_to_cs", "step towards the critical square, even without division",
+         "king moves: md(WK, cs) shrinks, rook not exposed, no stalemate", bit(R::CanApproach), 0,
+         king_to_cs},
+        {"shuffle_king", "any king move that keeps the rook dividing",
+         "king moves after which the rook divides, rook not exposed, no stalemate",
+         bit(R::CanKeepRoom), 0, shuffle_king},
+        {"safe_king_move", "any king move that keeps the rook and avoids stalemate",
+         "king moves: rook not exposed, no stalemate", bit(R::CanKeepRoom), 0, safe_king_move},
+        {"rook_beside_king", "put the rook on a line next to the white king",
+         "rook moves to file wx +- 1 or rank wy +- 1, rook not exposed, no stalemate",
+         bit(R::CanRookHome), 0, rook_home_any},
+        {"safe_rook_move", "any rook move that keeps the rook and avoids stalemate",
+         "rook moves: rook not exposed, no stalemate", bit(R::CanRookHome), 0, safe_rook_move},
+        {"rook_retreat", "move the rook to a new edge line",
+         "rook moves to an edge file or rank it is not on, no stalemate", bit(R::CanRookSafe), 0,
+         rook_retreat},
+        {"safe_check", "check with the rook where it cannot be taken",
+         "rook moves that check, the rook not next to the black king unless defended", bit(R::CanMate),
+         0, safe_check},
+        {"safe_move", "any move that keeps the rook and avoids stalemate",
+         "moves after which the rook is not exposed and black is not stalemated", bit(R::CanMateIn2), 0,
+         safe_move},
+        // Rescues and king play, applicable by geometry alone.
+        {"rescue_far", "run the attacked rook far away", "rook moves to d(BK, WR') >= 3, no stalemate",
+         bit(R::RookEnPrise), 0, rescue_far},
+        {"rescue_guard", "defend the attacked rook with the king",
+         "king moves after which d(WK, WR) = 1, rook not exposed, no stalemate", bit(R::RookEnPrise), 0,
+         rescue_guard},
+        {"rook_far_side", "slide the attacked-but-defended rook away along its line",
+         "rook moves along its line to d(BK, WR') >= 3, still dividing, rook not exposed, no "
+         "stalemate",
+         bit(R::RookAttacked) | bit(R::RookDefended), 0, rook_far_side},
+        {"opposition_check", "check along the line of the opposition",
+         "rook checks after which the kings are in opposition, rook not exposed, no stalemate",
+         bit(R::KingsOpposition), 0, opposition_check},
+        {"take_opposition", "put the kings in opposition",
+         "king moves after which the kings are in opposition, rook not exposed, no stalemate",
+         bit(R::KingsClose), bit(R::KingsOpposition), take_opposition},
+        {"approach_bk", "step towards the black king",
+         "king moves: d(WK, BK) shrinks, rook not exposed, no stalemate", 0, bit(R::KingsClose),
+         approach_bk},
+        {"make_l_pattern", "set up the L pattern before the mating check",
+         "moves after which l_pattern holds, rook not exposed, no stalemate", bit(R::RoomLe6),
+         bit(R::LPattern), make_l_pattern},
+        {"any_move", "any legal move (keeps every primitive move reachable)", "every legal move", 0,
+         0, any_move},
+    }};
+    return table;
+}
+
+std::string describe_precondition(const RActionInfo& r) {
+    std::string out;
+    for (const auto& rel : relation_table()) {
+        if (r.required & bit(rel.relation)) out += (out.empty() ? "" : ", ") + std::string(rel.name);
+        if (r.excludes & bit(rel.relation)) out += (out.empty() ? "not " : ", not ") + std::string(rel.name);
+    }
+    return out.empty() ? "always" : out;
+}
+
+int manual_choice(const Position& p, const Analysis& a, RState s) {
+    const auto& table = raction_table();
+    for (int k = 0; k < RActionCount; ++k) {
+        const auto& r = table[static_cast<std::size_t>(k)];
+        if (applicable(r, s) && !r.instantiate(p, a).empty()) return k;
+    }
+    return RActionCount - 1;  // any_move has a move in every position white can move in
+}
+
+}  // namespace rookie::krk

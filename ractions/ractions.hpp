@@ -1,0 +1,43 @@
+#pragma once
+// The 27 KRK r-actions, in the fixed order of the hand-made strategy.
+//
+// An r-action has a precondition on the r-state (relations that must hold, relations that must
+// not), so its applicability depends on the r-state alone, as the paper requires, and stands
+// for every legal white move that satisfies its conditions on the move and on the position
+// after it; taking it means playing one of those moves at random. The hand-made strategy
+// fires the first r-action that is applicable and has a move. The last r-action, any_move,
+// has no condition, so every primitive move stays reachable.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "relations/relations.hpp"
+
+namespace rookie::krk {
+
+inline constexpr int RActionCount = 27;
+
+struct RActionInfo {
+    std::string_view name;
+    std::string_view meaning;       // one line
+    std::string_view moves;         // the moves it stands for, exactly
+    RState required = 0;            // relations that must hold
+    RState excludes = 0;            // relations that must not hold
+    MoveList (*instantiate)(const Position& p, const Analysis& a) = nullptr;
+};
+
+[[nodiscard]] const std::array<RActionInfo, RActionCount>& raction_table();
+
+[[nodiscard]] constexpr bool applicable(const RActionInfo& r, RState s) {
+    return (s & r.required) == r.required && (s & r.excludes) == 0;
+}
+
+/// "can_squeeze, not rook_en_prise" for documentation and explain.
+[[nodiscard]] std::string describe_precondition(const RActionInfo& r);
+
+/// The hand-made strategy's r-action: the first applicable one with at least one move.
+[[nodiscard]] int manual_choice(const Position& p, const Analysis& a, RState s);
+
+}  // namespace rookie::krk

@@ -1,0 +1,85 @@
+#pragma once
+// The 26 KRK relations over white-to-move positions, and the r-state: the set of those that
+// hold, as a 26-bit word (bit i = relation i, in the order of this table).
+//
+// Relations are domain knowledge: pure functions of the position, written from classical KRK
+// strategy (Bratko's advice, Janičić's proven strategy; ../shared/KRK.md). They never look up
+// solved values or perfect play. The last seven ("can_...") say that a kind of advice has a qualifying move;
+// they make the r-actions' applicability a function of the r-state alone.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "board/move.hpp"
+#include "board/position.hpp"
+
+namespace rookie::krk {
+
+enum class Relation : std::uint8_t {
+    BkOnEdge,
+    BkInCorner,
+    WkOnEdge,
+    KingsSameEdge,
+    KingsOpposition,
+    KingsKnight,
+    KingsClose,
+    RookAttacked,
+    RookDefended,
+    RookEnPrise,
+    RookExposed,
+    RookFar,
+    RookDivides,
+    BkEdgeConfined,
+    LPattern,
+    RoomLe3,
+    RoomLe6,
+    WkNearCs,
+    BkCramped,
+    CanMate,
+    CanMateIn2,
+    CanSqueeze,
+    CanApproach,
+    CanKeepRoom,
+    CanRookHome,
+    CanRookSafe,
+};
+
+inline constexpr int RelationCount = 26;
+
+struct RelationInfo {
+    Relation relation;
+    std::string_view name;        // snake_case, as explain, reports and docs print it
+    std::string_view meaning;     // one line
+    std::string_view definition;  // exact, in the coordinates of geometry.hpp
+};
+
+/// The 26 relations in bit order.
+[[nodiscard]] const std::array<RelationInfo, RelationCount>& relation_table();
+
+/// An r-state: bit i set when relation i holds.
+using RState = std::uint32_t;
+
+[[nodiscard]] constexpr bool holds(RState s, Relation r) {
+    return (s >> static_cast<int>(r)) & 1u;
+}
+[[nodiscard]] constexpr RState bit(Relation r) { return RState{1} << static_cast<int>(r); }
+
+/// The moves of each kind of advice in one position, computed once and shared by the
+/// relations and the r-actions (see advice.hpp for the conditions).
+struct Analysis {
+    MoveList mates, mate_in_two, squeeze, squeeze_any, approach, approach_any, keep_room,
+        keep_room_any, rook_home, rook_safe;
+};
+
+[[nodiscard]] Analysis analyse(const Position& p);
+
+/// The r-state of a legal white-to-move KRK position.
+[[nodiscard]] RState rstate(const Position& p, const Analysis& a);
+[[nodiscard]] RState rstate(const Position& p);
+
+/// "rook_divides room_le_6 can_squeeze ...": the relations that hold, in table order.
+[[nodiscard]] std::string describe_rstate(RState s);
+
+}  // namespace rookie::krk
