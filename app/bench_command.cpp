@@ -7,6 +7,7 @@
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
 #include "bench/perft_bench.hpp"
+#include "bench/relations_bench.hpp"
 #include "bench/stockfish.hpp"
 #include "bench/tablebase_bench.hpp"
 
@@ -81,18 +82,18 @@ int bench_perft(const BenchOptions& options, bool& first_json_field) {
 
 }  // namespace
 
-int bench_tablebase(const BenchOptions& options, bool& first_json_field) {
-    const auto figures = run_tablebase_bench(options.repeat);
+int print_figures(std::string_view group, const std::vector<BenchFigure>& figures,
+                  const BenchOptions& options, bool& first_json_field) {
     std::string json;
     for (const auto& f : figures) {
         if (!options.json)
-            fmt::print("tablebase {:<56} {:>9.3f} {:<2}  (target {})\n", f.name, f.value, f.unit,
-                       f.target.empty() ? "none" : f.target);
+            fmt::print("{} {:<68} {:>12.3f} {:<2}{}\n", group, f.name, f.value, f.unit,
+                       f.target.empty() ? "" : "  (target " + f.target + ")");
         json += fmt::format("{}{{\"name\":{},\"value\":{:.6f},\"unit\":\"{}\"}}",
                             json.empty() ? "" : ",", json_string(f.name), f.value, f.unit);
     }
     if (options.json) {
-        fmt::print("{}\"tablebase\":[{}]", first_json_field ? "" : ",", json);
+        fmt::print("{}\"{}\":[{}]", first_json_field ? "" : ",", group, json);
         first_json_field = false;
     }
     return code(ExitCode::Success);
@@ -105,7 +106,13 @@ int run_bench(const BenchOptions& options) {
     try {
         if (options.what == "perft" || options.what == "all") status = bench_perft(options, first);
         if (options.what == "tablebase" || options.what == "all")
-            status = std::max(status, bench_tablebase(options, first));
+            status = std::max(
+                status,
+                print_figures("tablebase", run_tablebase_bench(options.repeat), options, first));
+        if (options.what == "relations" || options.what == "all")
+            status = std::max(
+                status,
+                print_figures("relations", run_relations_bench(options.repeat), options, first));
     } catch (const std::exception& e) {
         if (options.json) fmt::print("}}\n");
         fmt::print(stderr, "rookie bench: {}\n", e.what());

@@ -18,7 +18,7 @@ struct PerftOptions {
 int run_perft(const PerftOptions& options);
 
 struct BenchOptions {
-    std::string what = "all";  // perft | tablebase | all
+    std::string what = "all";  // perft | tablebase | relations | all
     int perft_depth = 8;
     int repeat = 1;
     bool stockfish = true;

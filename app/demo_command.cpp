@@ -11,8 +11,8 @@
 namespace rookie {
 
 // `rookie demo` grows with the project. Today: the tablebase built (or reused) in rookie.db,
-// and the built-in strategies evaluated exactly, beside the paper's and REFERENCE.md's figures.
-// Still to come: the hand-made strategy, rQ-learning runs, grid and taxi, the report.
+// and the hand-made, tablebase and expectimax strategies evaluated exactly, beside the paper's
+// and REFERENCE.md's figures. Still to come: rQ-learning runs, grid and taxi, the report.
 int run_demo() {
     const auto path = store::database_path(std::nullopt);
     {
@@ -35,7 +35,7 @@ int run_demo() {
     fmt::print("  {:<44} {:>10} {:>12}\n", "paper: hand-made strategy (100 starts x 3)", "14.646",
                "-");
     fmt::print("  {:<44} {:>10} {:>12}\n", "paper: rQ-learning, 5,000 games", "12.07", "-");
-    for (const char* name : {"tablebase", "expectimax"}) {
+    for (const char* name : {"manual", "tablebase", "expectimax"}) {
         const MovePolicy policy = *make_strategy(name, ctx);
         const auto random = evaluate_exact(ctx.graph(), policy, Defender::Random);
         const auto optimal = evaluate_exact(ctx.graph(), policy, Defender::Optimal);
@@ -48,8 +48,8 @@ int run_demo() {
     fmt::print("  {:<44} {:>10} {:>12}\n", "REFERENCE: the optimum against the random king",
                "5.708", "");
     fmt::print(
-        "\nStill to come in the demo: the hand-made relational strategy, three rQ-learning runs\n"
-        "of 5,000 games, the grid and taxi experiments, and the report in reports/demo/.\n"
+        "\nStill to come in the demo: three rQ-learning runs of 5,000 games, the grid and taxi\n"
+        "experiments, and the report in reports/demo/.\n"
         "Try: rookie tablebase probe '8/8/8/8/8/2k5/1R6/K7 w - - 0 1'\n");
     return code(ExitCode::Success);
 }

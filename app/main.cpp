@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
 
     rookie::BenchOptions bench;
     auto* bench_cmd = app.add_subcommand("bench", "Speed figures, one line each");
-    bench_cmd->add_option("what", bench.what, "Which benchmark: perft, tablebase or all")
-        ->check(CLI::IsMember({"perft", "tablebase", "all"}))
+    bench_cmd->add_option("what", bench.what, "Which benchmark: perft, tablebase, relations or all")
+        ->check(CLI::IsMember({"perft", "tablebase", "relations", "all"}))
         ->capture_default_str();
     bench_cmd->add_option("--depth", bench.perft_depth, "Perft depth")
         ->check(CLI::Range(1, 10))

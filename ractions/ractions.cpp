@@ -21,20 +21,46 @@ MoveList moves_where(const Position& p, Pred pred) {
     return out;
 }
 
-bool king_move(const Position& p, Move m) { return m.from() == p.white_king; }
-bool rook_move(const Position& p, Move m) { return m.from() == p.white_rook; }
-bool gives_check(const Position& after) { return in_check(after); }
+bool king_move(const Position& p, Move m) {
+    return m.from() == p.white_king;
+}
+bool rook_move(const Position& p, Move m) {
+    return m.from() == p.white_rook;
+}
+bool gives_check(const Position& after) {
+    return in_check(after);
+}
 
-MoveList mates(const Position&, const Analysis& a) { return a.mates; }
-MoveList mate_in_2(const Position&, const Analysis& a) { return a.mate_in_two; }
-MoveList squeeze(const Position&, const Analysis& a) { return a.squeeze; }
-MoveList approach(const Position&, const Analysis& a) { return a.approach; }
-MoveList keep_room(const Position&, const Analysis& a) { return a.keep_room; }
-MoveList rook_home(const Position&, const Analysis& a) { return a.rook_home; }
-MoveList rook_safe(const Position&, const Analysis& a) { return a.rook_safe; }
-MoveList squeeze_any(const Position&, const Analysis& a) { return a.squeeze_any; }
-MoveList approach_any(const Position&, const Analysis& a) { return a.approach_any; }
-MoveList keep_room_any(const Position&, const Analysis& a) { return a.keep_room_any; }
+MoveList mates(const Position&, const Analysis& a) {
+    return a.mates;
+}
+MoveList mate_in_2(const Position&, const Analysis& a) {
+    return a.mate_in_two;
+}
+MoveList squeeze(const Position&, const Analysis& a) {
+    return a.squeeze;
+}
+MoveList approach(const Position&, const Analysis& a) {
+    return a.approach;
+}
+MoveList keep_room(const Position&, const Analysis& a) {
+    return a.keep_room;
+}
+MoveList rook_home(const Position&, const Analysis& a) {
+    return a.rook_home;
+}
+MoveList rook_safe(const Position&, const Analysis& a) {
+    return a.rook_safe;
+}
+MoveList squeeze_any(const Position&, const Analysis& a) {
+    return a.squeeze_any;
+}
+MoveList approach_any(const Position&, const Analysis& a) {
+    return a.approach_any;
+}
+MoveList keep_room_any(const Position&, const Analysis& a) {
+    return a.keep_room_any;
+}
 
 MoveList rescue_guard(const Position& p, const Analysis&) {
     return moves_where(p, [&](Move m, const Position& q) {
@@ -54,7 +80,8 @@ MoveList take_opposition(const Position& p, const Analysis&) {
 MoveList king_to_cs(const Position& p, const Analysis&) {
     const int before = manhattan(p.white_king, critical_square(p));
     return moves_where(p, [&](Move m, const Position& q) {
-        return king_move(p, m) && manhattan(q.white_king, critical_square(q)) < before && safe_after(q);
+        return king_move(p, m) && manhattan(q.white_king, critical_square(q)) < before &&
+               safe_after(q);
     });
 }
 MoveList approach_bk(const Position& p, const Analysis&) {
@@ -68,13 +95,15 @@ MoveList make_l_pattern(const Position& p, const Analysis&) {
 }
 MoveList rook_far_side(const Position& p, const Analysis&) {
     return moves_where(p, [&](Move m, const Position& q) {
-        const bool along = file_of(m.from()) == file_of(m.to()) || rank_of(m.from()) == rank_of(m.to());
-        return rook_move(p, m) && along && distance(q.black_king, q.white_rook) >= 3 && rook_divides(q) &&
-               safe_after(q);
+        const bool along =
+            file_of(m.from()) == file_of(m.to()) || rank_of(m.from()) == rank_of(m.to());
+        return rook_move(p, m) && along && distance(q.black_king, q.white_rook) >= 3 &&
+               rook_divides(q) && safe_after(q);
     });
 }
 MoveList safe_king_move(const Position& p, const Analysis&) {
-    return moves_where(p, [&](Move m, const Position& q) { return king_move(p, m) && safe_after(q); });
+    return moves_where(p,
+                       [&](Move m, const Position& q) { return king_move(p, m) && safe_after(q); });
 }
 MoveList opposition_check(const Position& p, const Analysis&) {
     return moves_where(p, [&](Move m, const Position& q) {
@@ -89,12 +118,14 @@ MoveList shuffle_king(const Position& p, const Analysis&) {
 MoveList rook_home_any(const Position& p, const Analysis&) {
     const int wx = file_of(p.white_king), wy = rank_of(p.white_king);
     return moves_where(p, [&](Move m, const Position& q) {
-        const bool next_line = std::abs(file_of(m.to()) - wx) == 1 || std::abs(rank_of(m.to()) - wy) == 1;
+        const bool next_line =
+            std::abs(file_of(m.to()) - wx) == 1 || std::abs(rank_of(m.to()) - wy) == 1;
         return rook_move(p, m) && next_line && safe_after(q);
     });
 }
 MoveList safe_rook_move(const Position& p, const Analysis&) {
-    return moves_where(p, [&](Move m, const Position& q) { return rook_move(p, m) && safe_after(q); });
+    return moves_where(p,
+                       [&](Move m, const Position& q) { return rook_move(p, m) && safe_after(q); });
 }
 MoveList rook_retreat(const Position& p, const Analysis&) {
     const int rx = file_of(p.white_rook), ry = rank_of(p.white_rook);
@@ -107,8 +138,8 @@ MoveList rook_retreat(const Position& p, const Analysis&) {
 // The rook checks and the black king cannot take it (mates included).
 MoveList safe_check(const Position& p, const Analysis&) {
     return moves_where(p, [&](Move m, const Position& q) {
-        const bool takeable = distance(q.black_king, q.white_rook) == 1 &&
-                              distance(q.white_king, q.white_rook) > 1;
+        const bool takeable =
+            distance(q.black_king, q.white_rook) == 1 && distance(q.white_king, q.white_rook) > 1;
         return rook_move(p, m) && gives_check(q) && !takeable;
     });
 }
@@ -120,7 +151,9 @@ MoveList cut_off(const Position& p, const Analysis&) {
         return rook_move(p, m) && rook_divides(q) && safe_after(q);
     });
 }
-MoveList any_move(const Position& p, const Analysis&) { return legal_moves(p); }
+MoveList any_move(const Position& p, const Analysis&) {
+    return legal_moves(p);
+}
 
 }  // namespace
 
@@ -154,12 +187,14 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
         // Alternatives for the learner. Each one's moves include those of the advice its
         // precondition guarantees, so it always has a move where it applies.
         {"squeeze_any", "shrink the box by any safe amount",
-         "rook moves: room shrinks, rook not exposed and dividing, no stalemate", bit(R::CanSqueeze), 0,
-         squeeze_any},
+         "rook moves: room shrinks, rook not exposed and dividing, no stalemate",
+         bit(R::CanSqueeze), 0, squeeze_any},
         {"approach_any", "approach the critical square, diagonally or not",
-         "the approach moves without the diagonal preference", bit(R::CanApproach), 0, approach_any},
+         "the approach moves without the diagonal preference", bit(R::CanApproach), 0,
+         approach_any},
         {"keep_room_any", "wait with the king, diagonally or not",
-         "the keep_room moves without the diagonal preference", bit(R::CanKeepRoom), 0, keep_room_any},
+         "the keep_room moves without the diagonal preference", bit(R::CanKeepRoom), 0,
+         keep_room_any},
         {"cut_off", "put or keep the rook between the kings",
          "rook moves after which the rook divides the kings, rook not exposed, no stalemate",
          bit(R::CanSqueeze), 0, cut_off},
@@ -180,17 +215,17 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
          "rook moves to an edge file or rank it is not on, no stalemate", bit(R::CanRookSafe), 0,
          rook_retreat},
         {"safe_check", "check with the rook where it cannot be taken",
-         "rook moves that check, the rook not next to the black king unless defended", bit(R::CanMate),
-         0, safe_check},
+         "rook moves that check, the rook not next to the black king unless defended",
+         bit(R::CanMate), 0, safe_check},
         {"safe_move", "any move that keeps the rook and avoids stalemate",
-         "moves after which the rook is not exposed and black is not stalemated", bit(R::CanMateIn2), 0,
-         safe_move},
+         "moves after which the rook is not exposed and black is not stalemated",
+         bit(R::CanMateIn2), 0, safe_move},
         // Rescues and king play, applicable by geometry alone.
-        {"rescue_far", "run the attacked rook far away", "rook moves to d(BK, WR') >= 3, no stalemate",
-         bit(R::RookEnPrise), 0, rescue_far},
+        {"rescue_far", "run the attacked rook far away",
+         "rook moves to d(BK, WR') >= 3, no stalemate", bit(R::RookEnPrise), 0, rescue_far},
         {"rescue_guard", "defend the attacked rook with the king",
-         "king moves after which d(WK, WR) = 1, rook not exposed, no stalemate", bit(R::RookEnPrise), 0,
-         rescue_guard},
+         "king moves after which d(WK, WR) = 1, rook not exposed, no stalemate",
+         bit(R::RookEnPrise), 0, rescue_guard},
         {"rook_far_side", "slide the attacked-but-defended rook away along its line",
          "rook moves along its line to d(BK, WR') >= 3, still dividing, rook not exposed, no "
          "stalemate",
@@ -216,8 +251,10 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
 std::string describe_precondition(const RActionInfo& r) {
     std::string out;
     for (const auto& rel : relation_table()) {
-        if (r.required & bit(rel.relation)) out += (out.empty() ? "" : ", ") + std::string(rel.name);
-        if (r.excludes & bit(rel.relation)) out += (out.empty() ? "not " : ", not ") + std::string(rel.name);
+        if (r.required & bit(rel.relation))
+            out += (out.empty() ? "" : ", ") + std::string(rel.name);
+        if (r.excludes & bit(rel.relation))
+            out += (out.empty() ? "not " : ", not ") + std::string(rel.name);
     }
     return out.empty() ? "always" : out;
 }

@@ -21,10 +21,10 @@ inline constexpr int RActionCount = 27;
 
 struct RActionInfo {
     std::string_view name;
-    std::string_view meaning;       // one line
-    std::string_view moves;         // the moves it stands for, exactly
-    RState required = 0;            // relations that must hold
-    RState excludes = 0;            // relations that must not hold
+    std::string_view meaning;  // one line
+    std::string_view moves;    // the moves it stands for, exactly
+    RState required = 0;       // relations that must hold
+    RState excludes = 0;       // relations that must not hold
     MoveList (*instantiate)(const Position& p, const Analysis& a) = nullptr;
 };
 

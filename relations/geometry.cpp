@@ -8,7 +8,9 @@ namespace rookie::krk {
 
 namespace {
 
-int side_extent(int rook, int king) { return king < rook ? rook : 7 - rook; }
+int side_extent(int rook, int king) {
+    return king < rook ? rook : 7 - rook;
+}
 
 }  // namespace
 
@@ -46,8 +48,10 @@ bool l_pattern(const Position& p) {
     const int rx = file_of(p.white_rook), ry = rank_of(p.white_rook);
     const int wx = file_of(p.white_king), wy = rank_of(p.white_king);
     const int bx = file_of(p.black_king), by = rank_of(p.black_king);
-    const bool along_rank = wy == by && std::abs(wx - bx) == 2 && rx == wx && std::abs(ry - wy) == 1;
-    const bool along_file = wx == bx && std::abs(wy - by) == 2 && ry == wy && std::abs(rx - wx) == 1;
+    const bool along_rank =
+        wy == by && std::abs(wx - bx) == 2 && rx == wx && std::abs(ry - wy) == 1;
+    const bool along_file =
+        wx == bx && std::abs(wy - by) == 2 && ry == wy && std::abs(rx - wx) == 1;
     return along_rank || along_file;
 }
 

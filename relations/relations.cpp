@@ -12,7 +12,8 @@ const std::array<RelationInfo, RelationCount>& relation_table() {
     static const std::array<RelationInfo, RelationCount> table = {{
         {R::BkOnEdge, "bk_on_edge", "the black king is on the edge of the board",
          "bx in {0, 7} or by in {0, 7}"},
-        {R::BkInCorner, "bk_in_corner", "the black king is in a corner", "bx in {0, 7} and by in {0, 7}"},
+        {R::BkInCorner, "bk_in_corner", "the black king is in a corner",
+         "bx in {0, 7} and by in {0, 7}"},
         {R::WkOnEdge, "wk_on_edge", "the white king is on the edge of the board",
          "wx in {0, 7} or wy in {0, 7}"},
         {R::KingsSameEdge, "kings_same_edge", "both kings stand on one edge line",
@@ -34,10 +35,12 @@ const std::array<RelationInfo, RelationCount>& relation_table() {
         {R::BkEdgeConfined, "bk_edge_confined",
          "the black king is held on an edge line by the rook on the next line",
          "for some edge: BK on it, WR on the adjacent parallel line, WK not on the edge side"},
-        {R::LPattern, "l_pattern", "kings in opposition with the rook beside the white king (Janičić)",
+        {R::LPattern, "l_pattern",
+         "kings in opposition with the rook beside the white king (Janičić)",
          "(wy = by, |wx - bx| = 2, rx = wx, |ry - wy| = 1) or files and ranks swapped"},
         {R::RoomLe3, "room_le_3", "the black king's box is tiny",
-         "room <= 3, room = (rx if bx < rx else 7 - rx) + (ry if by < ry else 7 - ry), 15 on the rook's line"},
+         "room <= 3, room = (rx if bx < rx else 7 - rx) + (ry if by < ry else 7 - ry), 15 on the "
+         "rook's line"},
         {R::RoomLe6, "room_le_6", "the black king's box is small", "room <= 6"},
         {R::WkNearCs, "wk_near_cs", "the white king is at or next to the critical square",
          "md(WK, cs) <= 1, cs = the square next to WR diagonally on the black king's side"},
@@ -47,7 +50,8 @@ const std::array<RelationInfo, RelationCount>& relation_table() {
         {R::CanMateIn2, "can_mate_in_2", "white can force mate in two",
          "some move keeps the rook safe, does not stalemate, and every reply allows a mate"},
         {R::CanSqueeze, "can_squeeze", "a safe rook move shrinks the room",
-         "some rook move: room(P') < room(P), not rook_exposed(P'), rook_divides(P'), no stalemate"},
+         "some rook move: room(P') < room(P), not rook_exposed(P'), rook_divides(P'), no "
+         "stalemate"},
         {R::CanApproach, "can_approach", "the white king can approach the critical square",
          "some king move: md(WK', cs(P')) < md(WK, cs(P)), not rook_exposed(P'), rook_divides(P') "
          "or l_pattern(P'), no stalemate, not (room(P') <= 3 and kings on one edge)"},
@@ -86,7 +90,8 @@ RState rstate(const Position& p, const Analysis& a) {
         if (v) s |= bit(rel);
     };
     set(Relation::BkOnEdge, on_edge(bk));
-    set(Relation::BkInCorner, (file_of(bk) == 0 || file_of(bk) == 7) && (rank_of(bk) == 0 || rank_of(bk) == 7));
+    set(Relation::BkInCorner,
+        (file_of(bk) == 0 || file_of(bk) == 7) && (rank_of(bk) == 0 || rank_of(bk) == 7));
     set(Relation::WkOnEdge, on_edge(wk));
     set(Relation::KingsSameEdge, on_common_edge(wk, bk));
     set(Relation::KingsOpposition, kings_in_opposition(p));
@@ -114,7 +119,9 @@ RState rstate(const Position& p, const Analysis& a) {
     return s;
 }
 
-RState rstate(const Position& p) { return rstate(p, analyse(p)); }
+RState rstate(const Position& p) {
+    return rstate(p, analyse(p));
+}
 
 std::string describe_rstate(RState s) {
     std::string out;

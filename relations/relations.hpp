@@ -4,8 +4,8 @@
 //
 // Relations are domain knowledge: pure functions of the position, written from classical KRK
 // strategy (Bratko's advice, Janičić's proven strategy; ../shared/KRK.md). They never look up
-// solved values or perfect play. The last seven ("can_...") say that a kind of advice has a qualifying move;
-// they make the r-actions' applicability a function of the r-state alone.
+// solved values or perfect play. The last seven ("can_...") say that a kind of advice has a
+// qualifying move; they make the r-actions' applicability a function of the r-state alone.
 
 #include <array>
 #include <cstdint>
@@ -64,7 +64,9 @@ using RState = std::uint32_t;
 [[nodiscard]] constexpr bool holds(RState s, Relation r) {
     return (s >> static_cast<int>(r)) & 1u;
 }
-[[nodiscard]] constexpr RState bit(Relation r) { return RState{1} << static_cast<int>(r); }
+[[nodiscard]] constexpr RState bit(Relation r) {
+    return RState{1} << static_cast<int>(r);
+}
 
 /// The moves of each kind of advice in one position, computed once and shared by the
 /// relations and the r-actions (see advice.hpp for the conditions).

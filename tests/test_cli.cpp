@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include "tests/run_command.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -165,4 +167,60 @@ TEST_CASE("a foreign database file is refused with exit 3 and not touched", "[cl
         REQUIRE_THAT(r.err, Catch::Contains("not a SQLite database"));
         REQUIRE(rookie::testing::read_file(dir / "x.db") == "plain text, not SQLite\n");
     }
+}
+
+TEST_CASE("docs/relations.md is what explain --list --markdown prints", "[cli]") {
+    const auto r = run_command(rookie_binary() + " explain --list --markdown");
+    REQUIRE(r.exit_code == 0);
+    const auto doc = rookie::testing::read_file(std::filesystem::path(ROOKIE_SOURCE_DIR) / "docs" /
+                                                "relations.md");
+    // Regenerate with: build/rookie explain --list --markdown > docs/relations.md
+    REQUIRE(doc == r.out);
+}
+
+TEST_CASE("explain shows relations, r-actions with moves and DTMs, and the manual choice",
+          "[cli]") {
+    auto r =
+        run_command(rookie_binary() + " explain '8/8/8/4k3/8/8/8/R3K3 w - - 0 1' --json --quiet");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("{\"name\":\"rook_far\",\"holds\":true}"));
+    REQUIRE_THAT(r.out, Catch::Contains("{\"name\":\"mate\",\"applicable\":false,\"moves\":[]}"));
+    REQUIRE_THAT(r.out, Catch::Contains("{\"name\":\"squeeze\",\"applicable\":true,\"moves\":[{"
+                                        "\"uci\":\"a1a4\",\"san\":\"Ra4\",\"dtm\":14}]}"));
+    REQUIRE_THAT(r.out, Catch::Contains("\"manual\":\"squeeze\""));
+    r = run_command(rookie_binary() + " explain '8/8/8/4k3/8/8/8/R3K3 w - - 0 1' --quiet");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("manual strategy: squeeze"));
+    // A black-owned rook is explained in the given orientation.
+    r = run_command(rookie_binary() + " explain 'r3k3/8/8/8/4K3/8/8/8 b - - 0 1' --quiet");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("(a8a4, dtm"));
+}
+
+TEST_CASE("explain refuses bad FENs and the defender's move with exit 3", "[cli]") {
+    auto r = run_command(rookie_binary() + " explain 'garbage'");
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(r.err ==
+            "rookie explain: bad FEN: FEN has 1 fields; expected 6 (or 4 without the clocks)\n");
+    r = run_command(rookie_binary() + " explain '8/8/8/4k3/8/8/8/R3K3 b - - 0 1'");
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(one_line(r.err));
+    r = run_command(rookie_binary() + " explain");
+    REQUIRE(r.exit_code == 2);
+}
+
+TEST_CASE("rspace reports the r-space as JSON", "[cli]") {
+    const auto r = run_command(rookie_binary() + " rspace --json");
+    REQUIRE(r.exit_code == 0);
+    for (const char* key :
+         {"\"positions\":175168", "\"relations\":26", "\"ractions\":27",
+          "\"rstates\":", "\"mean_applicable_ractions\":", "\"pairs\":", "\"violations\":["})
+        REQUIRE_THAT(r.out, Catch::Contains(key));
+}
+
+TEST_CASE("eval knows the manual strategy", "[cli]") {
+    const auto r = run_command(rookie_binary() + " eval --strategy manual --json --quiet");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"mates\":175168"));
+    REQUIRE_THAT(r.out, Catch::Contains("\"forced_draw_starts\":0"));
 }

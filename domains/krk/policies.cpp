@@ -39,7 +39,8 @@ RSpaceSurvey survey_rspace() {
         for (const auto& r : table) out.pairs += applicable(r, s);
     out.mean_applicable = out.rstates.empty() ? 0 : double(out.pairs) / double(out.rstates.size());
     for (const auto& [key, value] : empty)
-        out.violations.push_back({key.first, key.second, value.first, out.rstates[key.first], value.second});
+        out.violations.push_back(
+            {key.first, key.second, value.first, out.rstates[key.first], value.second});
     return out;
 }
 

@@ -21,8 +21,8 @@ struct RSpaceSurvey {
     struct Violation {
         RState rstate = 0;
         int raction = 0;
-        long positions = 0;      // positions of the r-state where it has no move
-        long of = 0;             // positions of the r-state
+        long positions = 0;         // positions of the r-state where it has no move
+        long of = 0;                // positions of the r-state
         std::uint32_t example = 0;  // board index of one such position
     };
     long positions = 0;

@@ -1,0 +1,81 @@
+#include <catch2/catch.hpp>
+
+#include <set>
+
+#include "board/index.hpp"
+#include "board/movegen.hpp"
+#include "domains/krk/policies.hpp"
+#include "tablebase/evaluate.hpp"
+#include "tablebase/play.hpp"
+#include "tablebase/retrograde.hpp"
+
+using namespace rookie;
+using namespace rookie::krk;
+
+TEST_CASE("there are 27 named r-actions and the last is any legal move", "[ractions]") {
+    const auto& table = raction_table();
+    REQUIRE(table.size() == 27);
+    std::set<std::string_view> names;
+    for (const auto& r : table) names.insert(r.name);
+    REQUIRE(names.size() == 27);
+    REQUIRE(table.back().name == "any_move");
+    REQUIRE(table.back().required == 0);
+    REQUIRE(table.back().excludes == 0);
+}
+
+TEST_CASE("r-actions stand for legal moves, any_move for all of them", "[ractions]") {
+    for (std::uint32_t i = 0; i < IndexSize / 2; i += 53) {
+        const Position p = position_from_index(i);
+        if (!is_legal(p)) continue;
+        const Analysis a = analyse(p);
+        const RState s = rstate(p, a);
+        const MoveList legal = legal_moves(p);
+        for (const auto& r : raction_table()) {
+            if (!applicable(r, s)) continue;
+            for (Move m : r.instantiate(p, a)) REQUIRE(legal.contains(m));
+        }
+        REQUIRE(raction_table().back().instantiate(p, a).size() == legal.size());
+        const int k = manual_choice(p, a, s);
+        REQUIRE(applicable(raction_table()[static_cast<std::size_t>(k)], s));
+        REQUIRE_FALSE(raction_table()[static_cast<std::size_t>(k)].instantiate(p, a).empty());
+    }
+}
+
+TEST_CASE("the hand-made strategy mates from every start against both defenders", "[ractions]") {
+    const Tablebase tb = build_tablebase();
+    const PositionGraph graph(tb);
+    const auto random = evaluate_exact(graph, manual_policy(), Defender::Random);
+    REQUIRE(random.converged);
+    CHECK(random.mates == 175'168);
+    CHECK(random.forced_draw_starts == 0);
+    CHECK(random.draw_probability_mean == Approx(0).margin(1e-9));
+    CHECK(random.mean_white_moves <= 14.646);  // the paper's hand-made strategy
+    const auto optimal = evaluate_exact(graph, manual_policy(), Defender::Optimal);
+    REQUIRE(optimal.converged);
+    CHECK(optimal.forced_draw_starts == 0);
+    CHECK(optimal.mates == 175'168);
+    CHECK(optimal.max_white_moves <= 50);  // within the fifty-move rule from every start
+    // Played games agree: every game is a mate.
+    const auto games = play_protocol(manual_policy(), Defender::Random, tb, 100, 3, 11);
+    CHECK(games.mates == 300);
+}
+
+TEST_CASE("the r-space survey counts r-states and pairs consistently", "[ractions]") {
+    const RSpaceSurvey s = survey_rspace();
+    REQUIRE(s.positions == 175'168);
+    long total = 0;
+    for (const auto& [state, n] : s.rstates) total += n;
+    REQUIRE(total == s.positions);
+    long fired = 0;
+    for (long n : s.manual_use) fired += n;
+    REQUIRE(fired == s.positions);
+    REQUIRE(s.manual_use.back() == 0);  // the proven steps always have a move
+    // Every violation names an r-action applicable in its r-state, with an example position.
+    for (const auto& v : s.violations) {
+        REQUIRE(applicable(raction_table()[static_cast<std::size_t>(v.raction)], v.rstate));
+        const Position p = position_from_index(v.example);
+        const Analysis a = analyse(p);
+        REQUIRE(rstate(p, a) == v.rstate);
+        REQUIRE(raction_table()[static_cast<std::size_t>(v.raction)].instantiate(p, a).empty());
+    }
+}

@@ -1,0 +1,211 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+
+#include "board/fen.hpp"
+#include "board/index.hpp"
+#include "board/movegen.hpp"
+#include "relations/relations.hpp"
+#include "tests/naive_movegen.hpp"
+
+using namespace rookie;
+using namespace rookie::krk;
+
+// An independent reference for every relation, from coordinates and the naive move generator
+// of tests/, never from relations/ or board/'s bitboards.
+namespace {
+
+struct Xy {
+    int x, y;
+};
+Xy xy(Square s) { return {static_cast<int>(s) % 8, static_cast<int>(s) / 8}; }
+int cheb(Xy a, Xy b) { return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)); }
+int manh(Xy a, Xy b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); }
+bool edge(Xy a) { return a.x == 0 || a.x == 7 || a.y == 0 || a.y == 7; }
+bool between(int a, int m, int b) { return (a < m && m < b) || (b < m && m < a); }
+
+struct Ref {
+    Xy wk, wr, bk;
+    bool white;
+};
+Ref ref(const Position& p) {
+    return {xy(p.white_king), xy(p.white_rook), xy(p.black_king), p.side_to_move == Color::White};
+}
+
+int ref_room(const Ref& r) {
+    if (r.wr.x == r.bk.x || r.wr.y == r.bk.y) return 15;
+    const int w = r.bk.x < r.wr.x ? r.wr.x : 7 - r.wr.x;
+    const int h = r.bk.y < r.wr.y ? r.wr.y : 7 - r.wr.y;
+    return w + h;
+}
+Xy ref_cs(const Ref& r) {
+    auto side = [](int rook, int king) { return king == rook ? rook : king < rook ? rook - 1 : rook + 1; };
+    return {side(r.wr.x, r.bk.x), side(r.wr.y, r.bk.y)};
+}
+bool ref_divides(const Ref& r) {
+    return between(r.wk.x, r.wr.x, r.bk.x) || between(r.wk.y, r.wr.y, r.bk.y);
+}
+bool ref_exposed(const Ref& r) {
+    return r.white ? cheb(r.wk, r.wr) > cheb(r.bk, r.wr) + 1 : cheb(r.wk, r.wr) > cheb(r.bk, r.wr);
+}
+bool ref_opposition(const Ref& r) {
+    return (r.wk.x == r.bk.x && std::abs(r.wk.y - r.bk.y) == 2) ||
+           (r.wk.y == r.bk.y && std::abs(r.wk.x - r.bk.x) == 2);
+}
+bool ref_lpatt(const Ref& r) {
+    return (r.wk.y == r.bk.y && std::abs(r.wk.x - r.bk.x) == 2 && r.wr.x == r.wk.x && std::abs(r.wr.y - r.wk.y) == 1) ||
+           (r.wk.x == r.bk.x && std::abs(r.wk.y - r.bk.y) == 2 && r.wr.y == r.wk.y && std::abs(r.wr.x - r.wk.x) == 1);
+}
+bool ref_same_edge(const Ref& r) {
+    return (r.wk.x == r.bk.x && (r.wk.x == 0 || r.wk.x == 7)) || (r.wk.y == r.bk.y && (r.wk.y == 0 || r.wk.y == 7));
+}
+
+// P' after a naive move, and what the advice asks of it.
+Position after(const Position& p, Move m) {
+    Position q = p;
+    if (m.from() == p.white_king) q.white_king = m.to(); else q.white_rook = m.to();
+    q.side_to_move = Color::Black;
+    return q;
+}
+bool no_moves(const Position& q) { return testing::naive_moves(q).empty(); }
+bool mated(const Position& q) { return no_moves(q) && testing::naive_in_check(q); }
+bool safe(const Position& q) { return !ref_exposed(ref(q)) && !no_moves(q); }
+bool crowded(const Position& q) { return ref_room(ref(q)) <= 3 && ref_same_edge(ref(q)); }
+
+bool any_mate(const Position& p) {
+    for (Move m : testing::naive_moves(p)) if (mated(after(p, m))) return true;
+    return false;
+}
+
+std::vector<bool> reference(const Position& p) {
+    const Ref r = ref(p);
+    const auto moves = testing::naive_moves(p);
+    bool mate = false, mate2 = false, squeeze = false, approach = false, keep = false, home = false,
+         safe_edge = false;
+    const int hx = r.bk.x > r.wk.x ? r.wk.x + 1 : r.bk.x < r.wk.x ? r.wk.x - 1 : -1;
+    const int hy = r.bk.y > r.wk.y ? r.wk.y + 1 : r.bk.y < r.wk.y ? r.wk.y - 1 : -1;
+    for (Move m : moves) {
+        const Position q = after(p, m);
+        const Ref s = ref(q);
+        const bool king = m.from() == p.white_king;
+        mate |= mated(q);
+        if (!mate2 && safe(q)) {
+            bool all = true;
+            for (Move reply : testing::naive_moves(q)) {
+                if (!all) break;
+                Position n = q;
+                n.black_king = reply.to();
+                if (reply.to() == q.white_rook) n.white_rook = Square::None;
+                n.side_to_move = Color::White;
+                all &= n.has_rook() && any_mate(n);
+            }
+            mate2 |= all;
+        }
+        if (!king) {
+            squeeze |= ref_room(s) < ref_room(r) && safe(q) && ref_divides(s);
+            home |= (s.wr.x == hx || s.wr.y == hy) && safe(q);
+            const bool new_edge = ((s.wr.x == 0 || s.wr.x == 7) && s.wr.x != r.wr.x) ||
+                                  ((s.wr.y == 0 || s.wr.y == 7) && s.wr.y != r.wr.y);
+            safe_edge |= new_edge && cheb(s.wr, s.bk) > 2 && !no_moves(q);
+        } else {
+            approach |= manh(s.wk, ref_cs(s)) < manh(r.wk, ref_cs(r)) && safe(q) &&
+                        (ref_divides(s) || ref_lpatt(s)) && !crowded(q);
+            keep |= safe(q) && ref_divides(s) && cheb(s.wk, s.wr) <= cheb(r.wk, r.wr) && !crowded(q);
+        }
+    }
+    int black_moves = 0;
+    {
+        Position b = p;
+        b.side_to_move = Color::Black;
+        black_moves = static_cast<int>(testing::naive_moves(b).size());
+    }
+    const int dx = std::abs(r.wk.x - r.bk.x), dy = std::abs(r.wk.y - r.bk.y);
+    return {edge(r.bk),
+            (r.bk.x == 0 || r.bk.x == 7) && (r.bk.y == 0 || r.bk.y == 7),
+            edge(r.wk),
+            ref_same_edge(r),
+            ref_opposition(r),
+            (dx == 1 && dy == 2) || (dx == 2 && dy == 1),
+            cheb(r.wk, r.bk) <= 3,
+            cheb(r.bk, r.wr) == 1,
+            cheb(r.wk, r.wr) == 1,
+            cheb(r.bk, r.wr) == 1 && cheb(r.wk, r.wr) > 1,
+            ref_exposed(r),
+            cheb(r.bk, r.wr) >= 3,
+            ref_divides(r),
+            (r.bk.x == 0 && r.wr.x == 1 && r.wk.x >= 1) || (r.bk.x == 7 && r.wr.x == 6 && r.wk.x <= 6) ||
+                (r.bk.y == 0 && r.wr.y == 1 && r.wk.y >= 1) || (r.bk.y == 7 && r.wr.y == 6 && r.wk.y <= 6),
+            ref_lpatt(r),
+            ref_room(r) <= 3,
+            ref_room(r) <= 6,
+            manh(r.wk, ref_cs(r)) <= 1,
+            black_moves <= 2,
+            mate,
+            mate2,
+            squeeze,
+            approach,
+            keep,
+            home,
+            safe_edge};
+}
+
+}  // namespace
+
+TEST_CASE("there are 26 relations with distinct snake_case names", "[relations]") {
+    const auto& table = relation_table();
+    REQUIRE(table.size() == 26);
+    std::set<std::string_view> names;
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        REQUIRE(static_cast<std::size_t>(table[i].relation) == i);
+        REQUIRE(table[i].name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_0123456789") == std::string_view::npos);
+        REQUIRE_FALSE(table[i].meaning.empty());
+        REQUIRE_FALSE(table[i].definition.empty());
+        names.insert(table[i].name);
+    }
+    REQUIRE(names.size() == 26);
+}
+
+TEST_CASE("every relation equals its brute-force reference on all 175,168 positions",
+          "[relations][slow]") {
+    std::array<long, RelationCount> held{};
+    long positions = 0;
+    for (std::uint32_t i = 0; i < IndexSize / 2; ++i) {
+        const Position p = position_from_index(i);
+        if (!is_legal(p)) continue;
+        ++positions;
+        const RState s = rstate(p);
+        const auto expected = reference(p);
+        for (int k = 0; k < RelationCount; ++k) {
+            const bool got = holds(s, static_cast<Relation>(k));
+            if (got != expected[static_cast<std::size_t>(k)])
+                FAIL(relation_table()[static_cast<std::size_t>(k)].name << " differs in " << to_fen(p));
+            held[static_cast<std::size_t>(k)] += got;
+        }
+    }
+    REQUIRE(positions == 175'168);
+    // Every relation both holds and fails somewhere, or it would tell the learner nothing.
+    for (int k = 0; k < RelationCount; ++k) {
+        INFO(relation_table()[static_cast<std::size_t>(k)].name);
+        CHECK(held[static_cast<std::size_t>(k)] > 0);
+        CHECK(held[static_cast<std::size_t>(k)] < positions);
+    }
+}
+
+TEST_CASE("relations are invariant under the 8 symmetries", "[relations]") {
+    for (std::uint32_t i = 0; i < IndexSize / 2; i += 37) {
+        const Position p = position_from_index(i);
+        if (!is_legal(p)) continue;
+        const RState s = rstate(p);
+        for (Symmetry sym : AllSymmetries) REQUIRE(rstate(transform(sym, p)) == s);
+    }
+}
+
+TEST_CASE("a few relations by hand", "[relations]") {
+    const Position p = parse_fen("8/8/8/4k3/8/8/8/R3K3 w - - 0 1").value();
+    REQUIRE(describe_rstate(rstate(p)) == "wk_on_edge rook_far can_squeeze can_rook_home can_rook_safe");
+    const Position mate = parse_fen("k7/8/1K6/8/8/8/8/7R w - - 0 1").value();
+    REQUIRE(holds(rstate(mate), Relation::CanMate));
+    REQUIRE(holds(rstate(mate), Relation::BkInCorner));
+}
