@@ -8,7 +8,7 @@
 PACKAGES := cmake g++ make catch2 libfmt-dev libsqlite3-dev sqlite3 libcli11-dev \
             stockfish polyglot gaviotatb libgaviotatb-dev clang-format
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
-SOURCES   = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
+SOURCES   = $(shell git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' 2>/dev/null)
 
 .PHONY: all deps configure build test test-release test-asan demo format format-check clean
 
@@ -44,7 +44,7 @@ test-asan: deps
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
-test: test-release format-check test-asan
+test: format-check test-release test-asan
 
 demo: build
 	./build/rookie demo
@@ -52,7 +52,7 @@ demo: build
 format:
 	clang-format -i $(SOURCES)
 
-format-check:
+format-check: deps
 	@clang-format --dry-run -Werror $(SOURCES) && echo "format-check: clean"
 
 clean:

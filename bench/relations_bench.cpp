@@ -32,7 +32,8 @@ std::vector<BenchFigure> run_relations_bench(int repeat) {
             const krk::Analysis a = krk::analyse(p);
             const krk::RState st = krk::rstate(p, a);
             for (const auto& ra : krk::raction_table())
-                if (krk::applicable(ra, st)) sum += static_cast<std::uint32_t>(ra.instantiate(p, a).size());
+                if (krk::applicable(ra, st))
+                    sum += static_cast<std::uint32_t>(ra.instantiate(p, a).size());
         }
         s = std::chrono::duration<double>(Clock::now() - start).count();
         instantiate_rate.push_back(double(positions.size()) / s);

@@ -3,19 +3,9 @@
 #include <cmath>
 
 #include "board/movegen.hpp"
+#include "board/random_position.hpp"
 
 namespace rookie {
-
-Position random_start(std::mt19937_64& rng) {
-    std::uniform_int_distribution<int> square(0, 63);
-    for (;;) {
-        Position p;
-        p.white_king = square_at(square(rng));
-        p.white_rook = square_at(square(rng));
-        p.black_king = square_at(square(rng));
-        if (is_legal(p)) return p;
-    }
-}
 
 namespace {
 
@@ -52,7 +42,7 @@ PlayedGames play_protocol(const MovePolicy& policy, Defender defender, const Tab
                           int positions, int repeat, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     std::vector<Position> starts;
-    for (int i = 0; i < positions; ++i) starts.push_back(random_start(rng));
+    for (int i = 0; i < positions; ++i) starts.push_back(random_position(rng, Color::White));
     PlayedGames out;
     double sum = 0, sum_sq = 0;
     for (int r = 0; r < repeat; ++r)

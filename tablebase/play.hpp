@@ -31,7 +31,4 @@ struct PlayedGames {
                                         const Tablebase& tb, int positions, int repeat,
                                         std::uint64_t seed);
 
-/// A uniformly random legal white-to-move KRK position.
-[[nodiscard]] Position random_start(std::mt19937_64& rng);
-
 }  // namespace rookie

@@ -9,9 +9,6 @@
 
 namespace rookie::testing {
 
-/// A uniformly random legal KRK position (rook present) with the given side to move.
-Position random_position(std::mt19937_64& rng, Color side_to_move);
-
 /// `count` random legal positions, alternating white and black to move.
 std::vector<Position> random_positions(std::uint64_t seed, int count);
 

@@ -20,11 +20,21 @@ namespace {
 struct Xy {
     int x, y;
 };
-Xy xy(Square s) { return {static_cast<int>(s) % 8, static_cast<int>(s) / 8}; }
-int cheb(Xy a, Xy b) { return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)); }
-int manh(Xy a, Xy b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); }
-bool edge(Xy a) { return a.x == 0 || a.x == 7 || a.y == 0 || a.y == 7; }
-bool between(int a, int m, int b) { return (a < m && m < b) || (b < m && m < a); }
+Xy xy(Square s) {
+    return {static_cast<int>(s) % 8, static_cast<int>(s) / 8};
+}
+int cheb(Xy a, Xy b) {
+    return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y));
+}
+int manh(Xy a, Xy b) {
+    return std::abs(a.x - b.x) + std::abs(a.y - b.y);
+}
+bool edge(Xy a) {
+    return a.x == 0 || a.x == 7 || a.y == 0 || a.y == 7;
+}
+bool between(int a, int m, int b) {
+    return (a < m && m < b) || (b < m && m < a);
+}
 
 struct Ref {
     Xy wk, wr, bk;
@@ -41,7 +51,9 @@ int ref_room(const Ref& r) {
     return w + h;
 }
 Xy ref_cs(const Ref& r) {
-    auto side = [](int rook, int king) { return king == rook ? rook : king < rook ? rook - 1 : rook + 1; };
+    auto side = [](int rook, int king) {
+        return king == rook ? rook : king < rook ? rook - 1 : rook + 1;
+    };
     return {side(r.wr.x, r.bk.x), side(r.wr.y, r.bk.y)};
 }
 bool ref_divides(const Ref& r) {
@@ -55,27 +67,42 @@ bool ref_opposition(const Ref& r) {
            (r.wk.y == r.bk.y && std::abs(r.wk.x - r.bk.x) == 2);
 }
 bool ref_lpatt(const Ref& r) {
-    return (r.wk.y == r.bk.y && std::abs(r.wk.x - r.bk.x) == 2 && r.wr.x == r.wk.x && std::abs(r.wr.y - r.wk.y) == 1) ||
-           (r.wk.x == r.bk.x && std::abs(r.wk.y - r.bk.y) == 2 && r.wr.y == r.wk.y && std::abs(r.wr.x - r.wk.x) == 1);
+    return (r.wk.y == r.bk.y && std::abs(r.wk.x - r.bk.x) == 2 && r.wr.x == r.wk.x &&
+            std::abs(r.wr.y - r.wk.y) == 1) ||
+           (r.wk.x == r.bk.x && std::abs(r.wk.y - r.bk.y) == 2 && r.wr.y == r.wk.y &&
+            std::abs(r.wr.x - r.wk.x) == 1);
 }
 bool ref_same_edge(const Ref& r) {
-    return (r.wk.x == r.bk.x && (r.wk.x == 0 || r.wk.x == 7)) || (r.wk.y == r.bk.y && (r.wk.y == 0 || r.wk.y == 7));
+    return (r.wk.x == r.bk.x && (r.wk.x == 0 || r.wk.x == 7)) ||
+           (r.wk.y == r.bk.y && (r.wk.y == 0 || r.wk.y == 7));
 }
 
 // P' after a naive move, and what the advice asks of it.
 Position after(const Position& p, Move m) {
     Position q = p;
-    if (m.from() == p.white_king) q.white_king = m.to(); else q.white_rook = m.to();
+    if (m.from() == p.white_king)
+        q.white_king = m.to();
+    else
+        q.white_rook = m.to();
     q.side_to_move = Color::Black;
     return q;
 }
-bool no_moves(const Position& q) { return testing::naive_moves(q).empty(); }
-bool mated(const Position& q) { return no_moves(q) && testing::naive_in_check(q); }
-bool safe(const Position& q) { return !ref_exposed(ref(q)) && !no_moves(q); }
-bool crowded(const Position& q) { return ref_room(ref(q)) <= 3 && ref_same_edge(ref(q)); }
+bool no_moves(const Position& q) {
+    return testing::naive_moves(q).empty();
+}
+bool mated(const Position& q) {
+    return no_moves(q) && testing::naive_in_check(q);
+}
+bool safe(const Position& q) {
+    return !ref_exposed(ref(q)) && !no_moves(q);
+}
+bool crowded(const Position& q) {
+    return ref_room(ref(q)) <= 3 && ref_same_edge(ref(q));
+}
 
 bool any_mate(const Position& p) {
-    for (Move m : testing::naive_moves(p)) if (mated(after(p, m))) return true;
+    for (Move m : testing::naive_moves(p))
+        if (mated(after(p, m))) return true;
     return false;
 }
 
@@ -112,7 +139,8 @@ std::vector<bool> reference(const Position& p) {
         } else {
             approach |= manh(s.wk, ref_cs(s)) < manh(r.wk, ref_cs(r)) && safe(q) &&
                         (ref_divides(s) || ref_lpatt(s)) && !crowded(q);
-            keep |= safe(q) && ref_divides(s) && cheb(s.wk, s.wr) <= cheb(r.wk, r.wr) && !crowded(q);
+            keep |=
+                safe(q) && ref_divides(s) && cheb(s.wk, s.wr) <= cheb(r.wk, r.wr) && !crowded(q);
         }
     }
     int black_moves = 0;
@@ -135,8 +163,10 @@ std::vector<bool> reference(const Position& p) {
             ref_exposed(r),
             cheb(r.bk, r.wr) >= 3,
             ref_divides(r),
-            (r.bk.x == 0 && r.wr.x == 1 && r.wk.x >= 1) || (r.bk.x == 7 && r.wr.x == 6 && r.wk.x <= 6) ||
-                (r.bk.y == 0 && r.wr.y == 1 && r.wk.y >= 1) || (r.bk.y == 7 && r.wr.y == 6 && r.wk.y <= 6),
+            (r.bk.x == 0 && r.wr.x == 1 && r.wk.x >= 1) ||
+                (r.bk.x == 7 && r.wr.x == 6 && r.wk.x <= 6) ||
+                (r.bk.y == 0 && r.wr.y == 1 && r.wk.y >= 1) ||
+                (r.bk.y == 7 && r.wr.y == 6 && r.wk.y <= 6),
             ref_lpatt(r),
             ref_room(r) <= 3,
             ref_room(r) <= 6,
@@ -159,7 +189,8 @@ TEST_CASE("there are 26 relations with distinct snake_case names", "[relations]"
     std::set<std::string_view> names;
     for (std::size_t i = 0; i < table.size(); ++i) {
         REQUIRE(static_cast<std::size_t>(table[i].relation) == i);
-        REQUIRE(table[i].name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_0123456789") == std::string_view::npos);
+        REQUIRE(table[i].name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_0123456789") ==
+                std::string_view::npos);
         REQUIRE_FALSE(table[i].meaning.empty());
         REQUIRE_FALSE(table[i].definition.empty());
         names.insert(table[i].name);
@@ -180,7 +211,8 @@ TEST_CASE("every relation equals its brute-force reference on all 175,168 positi
         for (int k = 0; k < RelationCount; ++k) {
             const bool got = holds(s, static_cast<Relation>(k));
             if (got != expected[static_cast<std::size_t>(k)])
-                FAIL(relation_table()[static_cast<std::size_t>(k)].name << " differs in " << to_fen(p));
+                FAIL(relation_table()[static_cast<std::size_t>(k)].name << " differs in "
+                                                                        << to_fen(p));
             held[static_cast<std::size_t>(k)] += got;
         }
     }
@@ -204,7 +236,8 @@ TEST_CASE("relations are invariant under the 8 symmetries", "[relations]") {
 
 TEST_CASE("a few relations by hand", "[relations]") {
     const Position p = parse_fen("8/8/8/4k3/8/8/8/R3K3 w - - 0 1").value();
-    REQUIRE(describe_rstate(rstate(p)) == "wk_on_edge rook_far can_squeeze can_rook_home can_rook_safe");
+    REQUIRE(describe_rstate(rstate(p)) ==
+            "wk_on_edge rook_far can_squeeze can_rook_home can_rook_safe");
     const Position mate = parse_fen("k7/8/1K6/8/8/8/8/7R w - - 0 1").value();
     REQUIRE(holds(rstate(mate), Relation::CanMate));
     REQUIRE(holds(rstate(mate), Relation::BkInCorner));
