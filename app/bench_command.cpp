@@ -10,6 +10,7 @@
 #include "bench/relations_bench.hpp"
 #include "bench/stockfish.hpp"
 #include "bench/tablebase_bench.hpp"
+#include "bench/train_bench.hpp"
 
 namespace rookie {
 
@@ -109,6 +110,9 @@ int run_bench(const BenchOptions& options) {
             status = std::max(
                 status,
                 print_figures("tablebase", run_tablebase_bench(options.repeat), options, first));
+        if (options.what == "train" || options.what == "all")
+            status = std::max(
+                status, print_figures("train", run_train_bench(options.repeat), options, first));
         if (options.what == "relations" || options.what == "all")
             status = std::max(
                 status,

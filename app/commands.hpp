@@ -18,7 +18,7 @@ struct PerftOptions {
 int run_perft(const PerftOptions& options);
 
 struct BenchOptions {
-    std::string what = "all";  // perft | tablebase | relations | all
+    std::string what = "all";  // perft | tablebase | relations | train | all
     int perft_depth = 8;
     int repeat = 1;
     bool stockfish = true;
@@ -41,6 +41,7 @@ int run_tablebase(const TablebaseOptions& options);
 
 struct EvalOptions {
     std::string strategy = "tablebase";
+    std::string policy;  // for strategy learned: a policy name, empty = the newest KRK policy
     std::string defender = "random";
     int positions = 0;  // > 0: the paper's protocol; 0: exact over all starts
     int repeat = 3;
@@ -60,6 +61,32 @@ struct ExplainOptions {
     bool quiet = false;
 };
 int run_explain(const ExplainOptions& options);
+
+struct TrainOptions {
+    std::string domain = "krk";
+    long episodes = 5000;
+    std::uint64_t seed = 1;
+    std::string name;  // default krk-<defender>-s<seed>; with --runs R: NAME-1 .. NAME-R
+    std::string defender = "random";
+    double alpha = 0.1, alpha_min = 0.0, gamma = 0.9, epsilon = 0.1, lambda = 0.9, q0 = 0.0;
+    std::string schedule = "visits";
+    bool one_step = false;
+    int runs = 1;
+    long checkpoint_every = 1000;
+    long curve_every = 500;
+    std::optional<std::string> db;
+    bool resume = false;
+    bool json = false;
+    bool no_progress = false;
+    bool quiet = false;
+};
+int run_train(const TrainOptions& options);
+
+struct PoliciesOptions {
+    std::optional<std::string> db;
+    bool json = false;
+};
+int run_policies(const PoliciesOptions& options);
 
 struct RSpaceOptions {
     bool json = false;

@@ -2,39 +2,69 @@
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
+#include "app/policy_source.hpp"
 #include "app/strategies.hpp"
 #include "app/tablebase_source.hpp"
+#include "domains/krk/domain.hpp"
+#include "domains/krk/learned.hpp"
+#include "learner/train.hpp"
+#include "store/policy_table.hpp"
 #include "store/rookie_db.hpp"
 #include "store/tablebase_table.hpp"
 #include "tablebase/retrograde.hpp"
 
 namespace rookie {
 
+namespace {
+
+// A trained Q-table as a stored policy row.
+store::PolicyRow demo_row(const std::string& name, const learn::LearnerSettings& set,
+                          std::uint64_t seed, long episodes) {
+    store::PolicyRow row;
+    row.name = name;
+    row.domain = "krk";
+    row.rspace = krk::rspace_names();
+    row.rspace_hash = krk::rspace_hash();
+    row.alpha = set.alpha;
+    row.alpha_min = set.alpha_min;
+    row.gamma = set.gamma;
+    row.epsilon = set.epsilon;
+    row.lambda = set.lambda;
+    row.q0 = set.q0;
+    row.traces = set.traces;
+    row.schedule = std::string(learn::to_string(set.schedule));
+    row.defender = "random";
+    row.seed = seed;
+    row.episodes = episodes;
+    return row;
+}
+
+}  // namespace
+
 // `rookie demo` grows with the project. Today: the tablebase built (or reused) in rookie.db,
-// and the hand-made, tablebase and expectimax strategies evaluated exactly, beside the paper's
-// and REFERENCE.md's figures. Still to come: rQ-learning runs, grid and taxi, the report.
+// the hand-made, tablebase and expectimax strategies evaluated exactly, and three rQ-learning
+// runs of 5,000 games for each step-size schedule (stored as policies), beside the paper's and
+// REFERENCE.md's figures. Still to come: grid and taxi, the report.
 int run_demo() {
     const auto path = store::database_path(std::nullopt);
-    {
-        auto db = store::open_for_writing(path);
-        if (store::read_tablebase(db)) {
-            fmt::print("tablebase: reusing the one stored in '{}'\n", path.string());
-        } else {
-            RetrogradeTimings t;
-            const Tablebase tb = build_tablebase(&t);
-            store::write_tablebase(db, tb.values(), t.classify + t.propagate + t.finish);
-            fmt::print("tablebase: built in {:.1f} ms and stored in '{}'\n",
-                       (t.classify + t.propagate + t.finish) * 1e3, path.string());
-        }
+    auto db = store::open_for_writing(path);
+    if (store::read_tablebase(db)) {
+        fmt::print("tablebase: reusing the one stored in '{}'\n", path.string());
+    } else {
+        RetrogradeTimings t;
+        const Tablebase tb = build_tablebase(&t);
+        store::write_tablebase(db, tb.values(), t.classify + t.propagate + t.finish);
+        fmt::print("tablebase: built in {:.1f} ms and stored in '{}'\n",
+                   (t.classify + t.propagate + t.finish) * 1e3, path.string());
     }
     const Tablebase tb = load_tablebase(path, false);
     StrategyContext ctx(tb);
 
     fmt::print("\nWhite moves to mate from all 175,168 KRK starts, evaluated exactly:\n\n");
-    fmt::print("  {:<44} {:>10} {:>12}\n", "white's policy", "vs random", "vs optimal");
-    fmt::print("  {:<44} {:>10} {:>12}\n", "paper: hand-made strategy (100 starts x 3)", "14.646",
+    fmt::print("  {:<46} {:>10} {:>14}\n", "white's policy", "vs random", "vs optimal");
+    fmt::print("  {:<46} {:>10} {:>14}\n", "paper: hand-made strategy (100 starts x 3)", "14.646",
                "-");
-    fmt::print("  {:<44} {:>10} {:>12}\n", "paper: rQ-learning, 5,000 games", "12.07", "-");
+    fmt::print("  {:<46} {:>10} {:>14}\n", "paper: rQ-learning, 5,000 games", "12.07", "-");
     for (const char* name : {"manual", "tablebase", "expectimax"}) {
         const MovePolicy policy = *make_strategy(name, ctx);
         const auto random = evaluate_exact(ctx.graph(), policy, Defender::Random);
@@ -42,15 +72,49 @@ int run_demo() {
         const std::string worst = optimal.forced_draw_starts
                                       ? fmt::format("{} draws", optimal.forced_draw_starts)
                                       : fmt::format("{:.4f}", optimal.mean_white_moves);
-        fmt::print("  {:<44} {:>10.4f} {:>12}\n", fmt::format("rookie: {}", name),
+        fmt::print("  {:<46} {:>10.4f} {:>14}\n", fmt::format("rookie: {}", name),
                    random.mean_white_moves, worst);
     }
-    fmt::print("  {:<44} {:>10} {:>12}\n", "REFERENCE: the optimum against the random king",
+    fmt::print("  {:<46} {:>10} {:>14}\n", "REFERENCE: the optimum against the random king",
                "5.708", "");
+
+    const krk::KrkTables tables(ctx.graph(), tb);
     fmt::print(
-        "\nStill to come in the demo: three rQ-learning runs of 5,000 games, the grid and taxi\n"
-        "experiments, and the report in reports/demo/.\n"
-        "Try: rookie tablebase probe '8/8/8/8/8/2k5/1R6/K7 w - - 0 1'\n");
+        "\nrQ-learning (Watkins's Q(lambda) 0.9, epsilon 0.1, gamma 0.9), 5,000 games against the\n"
+        "random king, seeds 1-3; each greedy policy evaluated exactly over all starts:\n\n");
+    fmt::print("  {:<46} {:>10} {:>24}\n", "step sizes", "mean", "seeds 1, 2, 3");
+    for (const auto schedule : {learn::AlphaSchedule::Constant, learn::AlphaSchedule::Visits}) {
+        std::vector<double> means;
+        for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+            learn::LearnerSettings set;
+            set.schedule = schedule;
+            learn::QTable q;
+            learn::Rng rng(seed);
+            krk::KrkTableDomain domain(Defender::Random, tables);
+            const auto result = learn::train(domain, q, set, rng, 0, 5000);
+            std::vector<store::CurveRow> curve;
+            for (const auto& c : result.curve)
+                curve.push_back({c.episode, c.mean_steps, c.sd_steps, c.min_steps, c.max_steps,
+                                 c.success_rate});
+            const std::string name = fmt::format("demo-{}-s{}", learn::to_string(schedule), seed);
+            store::save_policy(db, demo_row(name, set, seed, result.episodes_done), to_rows(q),
+                               curve);
+            means.push_back(evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Random)
+                                .mean_white_moves);
+        }
+        fmt::print("  {:<46} {:>10.4f} {:>24}\n",
+                   schedule == learn::AlphaSchedule::Constant
+                       ? "constant alpha 0.1 (the paper's settings)"
+                       : "alpha 1/n per pair (rookie's default)",
+                   (means[0] + means[1] + means[2]) / 3,
+                   fmt::format("{:.3f} {:.3f} {:.3f}", means[0], means[1], means[2]));
+    }
+    fmt::print("  {:<46} {:>10}\n", "paper: rQ-learning after 5,000 games", "12.07");
+    fmt::print(
+        "\nThe six policies are stored in '{}': rookie policies, rookie eval --strategy learned\n"
+        "--policy demo-visits-s1. Still to come in the demo: the grid and taxi experiments and\n"
+        "the report in reports/demo/.\n",
+        path.string());
     return code(ExitCode::Success);
 }
 

@@ -1,5 +1,6 @@
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -83,7 +84,14 @@ int protocol(const EvalOptions& o, const MovePolicy& policy, const Tablebase& tb
 int run_eval(const EvalOptions& o) {
     const Tablebase tb = load_tablebase(store::database_path(o.db), o.quiet || o.json);
     StrategyContext ctx(tb);
-    const auto policy = make_strategy(o.strategy, ctx);
+    ctx.set_policy_source(store::database_path(o.db), o.policy);
+    std::optional<MovePolicy> policy;
+    try {
+        policy = make_strategy(o.strategy, ctx);
+    } catch (const std::runtime_error& e) {
+        fmt::print(stderr, "rookie eval: {}\n", e.what());
+        return code(ExitCode::Data);
+    }
     if (!policy) {
         fmt::print(stderr, "rookie eval: unknown strategy '{}'\n", o.strategy);
         return code(ExitCode::Usage);

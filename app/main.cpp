@@ -49,8 +49,10 @@ int main(int argc, char** argv) {
 
     rookie::BenchOptions bench;
     auto* bench_cmd = app.add_subcommand("bench", "Speed figures, one line each");
-    bench_cmd->add_option("what", bench.what, "Which benchmark: perft, tablebase, relations or all")
-        ->check(CLI::IsMember({"perft", "tablebase", "relations", "all"}))
+    bench_cmd
+        ->add_option("what", bench.what,
+                     "Which benchmark: perft, tablebase, relations, train or all")
+        ->check(CLI::IsMember({"perft", "tablebase", "relations", "train", "all"}))
         ->capture_default_str();
     bench_cmd->add_option("--depth", bench.perft_depth, "Perft depth")
         ->check(CLI::Range(1, 10))
@@ -127,9 +129,75 @@ int main(int argc, char** argv) {
     eval_cmd->add_option("--seed", eval.seed, "Seed of the starts and of every random choice")
         ->capture_default_str();
     exact_flag->excludes(positions_opt);
+    eval_cmd->add_option("--policy", eval.policy,
+                         "With --strategy learned: the policy (default the newest)");
     add_db(eval_cmd, eval.db);
     eval_cmd->add_flag("--json", eval.json, "One JSON object on stdout");
     eval_cmd->add_flag("--quiet", eval.quiet, "No notes on stderr");
+
+    // rookie train, rookie policies
+    rookie::TrainOptions train;
+    auto* train_cmd = app.add_subcommand(
+        "train", "Self-play rQ-learning (Watkins's Q(lambda) by default), stored as a policy");
+    train_cmd
+        ->add_option("--domain", train.domain, "Learning domain (krk; grid and taxi arrive later)")
+        ->check(CLI::IsMember({"krk"}))
+        ->capture_default_str();
+    train_cmd->add_option("--episodes,--games", train.episodes, "Episodes to train up to")
+        ->check(CLI::Range(1L, 1'000'000'000L))
+        ->capture_default_str();
+    train_cmd->add_option("--seed", train.seed, "Seed of every random choice")
+        ->capture_default_str();
+    train_cmd->add_option("--name", train.name, "Policy name (default krk-<defender>-s<seed>)");
+    train_cmd->add_option("--defender", train.defender, "Black: random (the paper) or optimal")
+        ->check(CLI::IsMember({"random", "optimal"}))
+        ->capture_default_str();
+    train_cmd->add_option("--alpha", train.alpha, "Step size of the constant schedule")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    train_cmd
+        ->add_option(
+            "--alpha-schedule", train.schedule,
+            "visits: max(alpha-min, 1/n) with n the pair's visits (default); constant: --alpha "
+            "throughout (the paper)")
+        ->check(CLI::IsMember({"constant", "visits"}))
+        ->capture_default_str();
+    train_cmd->add_option("--alpha-min", train.alpha_min, "Floor of the visits schedule")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    train_cmd->add_option("--gamma", train.gamma, "Discount")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    train_cmd->add_option("--epsilon", train.epsilon, "Exploration rate")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    train_cmd->add_option("--lambda", train.lambda, "Trace decay of Q(lambda)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    train_cmd->add_flag("--one-step", train.one_step,
+                        "One-step rQ-learning exactly as the paper's Table 1");
+    train_cmd->add_option("--q0", train.q0, "Initial Q of every pair")->capture_default_str();
+    train_cmd->add_option("--runs", train.runs, "Independent runs (seeds S, S+1, ...), in parallel")
+        ->check(CLI::Range(1, 64))
+        ->capture_default_str();
+    train_cmd
+        ->add_option("--checkpoint-every", train.checkpoint_every, "Episodes between checkpoints")
+        ->check(CLI::Range(1L, 1'000'000'000L))
+        ->capture_default_str();
+    train_cmd->add_option("--curve-every", train.curve_every, "Episodes per learning-curve point")
+        ->check(CLI::Range(1L, 1'000'000'000L))
+        ->capture_default_str();
+    add_db(train_cmd, train.db);
+    train_cmd->add_flag("--resume", train.resume,
+                        "Continue the named policy from its last checkpoint");
+    train_cmd->add_flag("--json", train.json, "One JSON document on stdout");
+    train_cmd->add_flag("--no-progress", train.no_progress, "No progress on stderr");
+    train_cmd->add_flag("--quiet", train.quiet, "No notes or progress on stderr");
+
+    rookie::PoliciesOptions policies;
+    auto* policies_cmd = app.add_subcommand("policies", "The stored policies");
+    add_db(policies_cmd, policies.db);
+    policies_cmd->add_flag("--json", policies.json, "JSON on stdout");
 
     // rookie explain, rookie rspace
     rookie::ExplainOptions explain;
@@ -179,6 +247,8 @@ int main(int argc, char** argv) {
             return rookie::run_explain(explain);
         }
         if (*rspace_cmd) return rookie::run_rspace(rspace);
+        if (*train_cmd) return rookie::run_train(train);
+        if (*policies_cmd) return rookie::run_policies(policies);
     } catch (const rookie::store::StoreError& e) {
         // A database refused or failing: a data or I/O error.
         fmt::print(stderr, "rookie: {}\n", e.what());

@@ -1,5 +1,7 @@
 #include "app/strategies.hpp"
 
+#include "app/policy_source.hpp"
+#include "domains/krk/learned.hpp"
 #include "domains/krk/policies.hpp"
 
 namespace rookie {
@@ -14,10 +16,20 @@ const Expectimax& StrategyContext::expectimax() {
     return *expectimax_;
 }
 
+const learn::QTable& StrategyContext::learned() {
+    if (!learned_) {
+        const auto policy = load_krk_policy(policy_db_, policy_name_);
+        learned_ = std::make_unique<learn::QTable>(from_rows(policy.q, policy.info.q0));
+        learned_name_ = policy.info.name;
+    }
+    return *learned_;
+}
+
 const std::vector<StrategyInfo>& strategies() {
     static const std::vector<StrategyInfo> all = {
         {"random", "a uniformly random legal move"},
         {"manual", "the hand-made strategy: the first applicable r-action with a move"},
+        {"learned", "a stored rQ policy (--policy NAME, default the newest): greedy r-action"},
         {"tablebase", "a DTM-optimal move, uniformly among ties"},
         {"expectimax", "the move that minimises expected moves against the random king"},
     };
@@ -27,6 +39,7 @@ const std::vector<StrategyInfo>& strategies() {
 std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& ctx) {
     if (name == "random") return random_policy();
     if (name == "manual") return krk::manual_policy();
+    if (name == "learned") return krk::learned_policy(ctx.learned());
     if (name == "tablebase") return tablebase_policy(ctx.tablebase());
     if (name == "expectimax") return ctx.expectimax().policy();
     return std::nullopt;

@@ -3,12 +3,14 @@
 // MovePolicy for the exact evaluator and for played games; adding a strategy means adding a
 // row here, never changing the evaluator.
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "learner/qtable.hpp"
 #include "tablebase/evaluate.hpp"
 
 namespace rookie {
@@ -17,6 +19,14 @@ namespace rookie {
 class StrategyContext {
   public:
     explicit StrategyContext(const Tablebase& tb) : tb_(tb) {}
+    /// Where the `learned` strategy finds its policy: a database and a name (empty: newest).
+    void set_policy_source(std::filesystem::path db, std::string name) {
+        policy_db_ = std::move(db);
+        policy_name_ = std::move(name);
+    }
+    /// The learned Q-table, loaded on first use; throws std::runtime_error if unavailable.
+    [[nodiscard]] const learn::QTable& learned();
+    [[nodiscard]] const std::string& learned_name() const { return learned_name_; }
     [[nodiscard]] const Tablebase& tablebase() const { return tb_; }
     [[nodiscard]] const PositionGraph& graph();
     [[nodiscard]] const Expectimax& expectimax();
@@ -25,6 +35,9 @@ class StrategyContext {
     const Tablebase& tb_;
     std::unique_ptr<PositionGraph> graph_;
     std::unique_ptr<Expectimax> expectimax_;
+    std::filesystem::path policy_db_ = "rookie.db";
+    std::string policy_name_, learned_name_;
+    std::unique_ptr<learn::QTable> learned_;
 };
 
 struct StrategyInfo {

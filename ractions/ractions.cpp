@@ -1,5 +1,6 @@
 #include "ractions/ractions.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 
 #include "board/movegen.hpp"
@@ -132,7 +133,9 @@ MoveList rook_retreat(const Position& p, const Analysis&) {
     return moves_where(p, [&](Move m, const Position& q) {
         const int x = file_of(m.to()), y = rank_of(m.to());
         const bool new_edge = ((x == 0 || x == 7) && x != rx) || ((y == 0 || y == 7) && y != ry);
-        return rook_move(p, m) && new_edge && count_moves(q) > 0;
+        const bool takeable =
+            distance(q.black_king, q.white_rook) == 1 && distance(q.white_king, q.white_rook) > 1;
+        return rook_move(p, m) && new_edge && !takeable && count_moves(q) > 0;
     });
 }
 // The rook checks and the black king cannot take it (mates included).
@@ -212,8 +215,8 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
         {"safe_rook_move", "any rook move that keeps the rook and avoids stalemate",
          "rook moves: rook not exposed, no stalemate", bit(R::CanRookHome), 0, safe_rook_move},
         {"rook_retreat", "move the rook to a new edge line",
-         "rook moves to an edge file or rank it is not on, no stalemate", bit(R::CanRookSafe), 0,
-         rook_retreat},
+         "rook moves to an edge file or rank it is not on, not where it can be taken, no stalemate",
+         bit(R::CanRookSafe), 0, rook_retreat},
         {"safe_check", "check with the rook where it cannot be taken",
          "rook moves that check, the rook not next to the black king unless defended",
          bit(R::CanMate), 0, safe_check},
@@ -257,6 +260,39 @@ std::string describe_precondition(const RActionInfo& r) {
             out += (out.empty() ? "not " : ", not ") + std::string(rel.name);
     }
     return out.empty() ? "always" : out;
+}
+
+std::string rspace_names() {
+    std::string out = "relations:";
+    for (const auto& r : relation_table()) out += " " + std::string(r.name);
+    out += "; ractions:";
+    for (const auto& a : raction_table()) out += " " + std::string(a.name);
+    return out;
+}
+
+std::string rspace_hash() {
+    // FNV-1a, 64 bits, over every defining text and the precondition bits.
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    auto mix = [&](std::string_view text) {
+        for (char c : text) {
+            h ^= static_cast<unsigned char>(c);
+            h *= 0x100000001b3ULL;
+        }
+        h ^= 0xFF;
+        h *= 0x100000001b3ULL;
+    };
+    for (const auto& r : relation_table()) {
+        mix(r.name);
+        mix(r.definition);
+    }
+    for (const auto& a : raction_table()) {
+        mix(a.name);
+        mix(a.moves);
+        mix(std::to_string(a.required) + "/" + std::to_string(a.excludes));
+    }
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
 }
 
 int manual_choice(const Position& p, const Analysis& a, RState s) {

@@ -37,6 +37,12 @@ struct RActionInfo {
 /// "can_squeeze, not rook_en_prise" for documentation and explain.
 [[nodiscard]] std::string describe_precondition(const RActionInfo& r);
 
+/// The relation and r-action names, in order ("relations: ...; ractions: ..."), and a version
+/// hash of everything that defines them (names, definitions, preconditions, move conditions).
+/// A policy learned over another r-space has another hash and is refused.
+[[nodiscard]] std::string rspace_names();
+[[nodiscard]] std::string rspace_hash();
+
 /// The hand-made strategy's r-action: the first applicable one with at least one move.
 [[nodiscard]] int manual_choice(const Position& p, const Analysis& a, RState s);
 

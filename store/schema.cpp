@@ -75,6 +75,47 @@ CREATE TABLE tablebase_block (
   data  BLOB NOT NULL CHECK (length(data) = 64)
 );
 )" + tablebase_view_sql(),
+        // 1 -> 2: learned policies, their Q-values and learning curves.
+        R"(CREATE TABLE policy (
+  id          INTEGER PRIMARY KEY,
+  name        TEXT NOT NULL UNIQUE,
+  domain      TEXT NOT NULL,
+  rspace      TEXT NOT NULL,
+  rspace_hash TEXT NOT NULL,
+  alpha       REAL NOT NULL,
+  alpha_min   REAL NOT NULL,
+  gamma       REAL NOT NULL,
+  epsilon     REAL NOT NULL,
+  lambda      REAL NOT NULL,
+  q0          REAL NOT NULL,
+  traces      INTEGER NOT NULL,
+  schedule    TEXT NOT NULL,
+  defender    TEXT NOT NULL,
+  seed        INTEGER NOT NULL,
+  episodes    INTEGER NOT NULL,
+  rng_state   TEXT NOT NULL,
+  created_at  TEXT NOT NULL,
+  updated_at  TEXT NOT NULL
+);
+CREATE TABLE policy_q (
+  policy_id INTEGER NOT NULL REFERENCES policy (id) ON DELETE CASCADE,
+  rstate    INTEGER NOT NULL,
+  raction   INTEGER NOT NULL,
+  q         REAL NOT NULL,
+  visits    INTEGER NOT NULL,
+  PRIMARY KEY (policy_id, rstate, raction)
+) WITHOUT ROWID;
+CREATE TABLE policy_curve (
+  policy_id    INTEGER NOT NULL REFERENCES policy (id) ON DELETE CASCADE,
+  episode      INTEGER NOT NULL,
+  mean_steps   REAL NOT NULL,
+  sd_steps     REAL NOT NULL,
+  min_steps    INTEGER NOT NULL,
+  max_steps    INTEGER NOT NULL,
+  success_rate REAL NOT NULL,
+  PRIMARY KEY (policy_id, episode)
+) WITHOUT ROWID;
+)",
     };
     return all;
 }

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "store/policy_table.hpp"
+
 namespace rookie::store {
 
 namespace {
@@ -14,15 +16,6 @@ constexpr std::size_t Slots = 524288;  // one byte per slot of board/index.hpp's
 constexpr std::size_t BlockSize = 64;  // the black-king squares of one (stm, wk, wr)
 constexpr std::size_t Blocks = Slots / BlockSize;
 constexpr const char* Format = "dense-index-blocks-v1";
-
-std::string utc_now() {
-    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
 
 }  // namespace
 

@@ -224,3 +224,76 @@ TEST_CASE("eval knows the manual strategy", "[cli]") {
     REQUIRE_THAT(r.out, Catch::Contains("\"mates\":175168"));
     REQUIRE_THAT(r.out, Catch::Contains("\"forced_draw_starts\":0"));
 }
+
+namespace {
+
+// The Q rows of a stored policy, through sqlite3's CLI-independent view: the store API.
+std::string q_rows(const std::filesystem::path& db, const std::string& name) {
+    const auto r =
+        run_command("sqlite3 '" + db.string() +
+                    "' \"SELECT rstate, raction, q, visits FROM policy_q JOIN policy ON id = "
+                    "policy_id WHERE name = '" +
+                    name + "' ORDER BY rstate, raction\"");
+    return r.out;
+}
+
+}  // namespace
+
+TEST_CASE("train stores a policy that eval, policies and resume use", "[cli]") {
+    rookie::testing::TempDir dir;
+    const auto dbp = dir / "t.db";
+    const std::string db = " --db '" + dbp.string() + "'";
+    auto r = run_command(rookie_binary() +
+                         " train --episodes 600 --seed 4 --name full --json --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    for (const char* key : {"\"episodes\":600", "\"seconds\":", "\"episodes_per_second\":",
+                            "\"r_states\":", "\"pairs\":", "\"final_mean_white_moves\":"})
+        REQUIRE_THAT(r.out, Catch::Contains(key));
+
+    // Interrupted after 300 episodes (a checkpoint), then resumed: the same Q-table.
+    r = run_command(rookie_binary() +
+                    " train --episodes 300 --seed 4 --name split --quiet --checkpoint-every 100" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    r = run_command(rookie_binary() + " train --episodes 600 --name split --resume --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(q_rows(dbp, "full").size() > 1000);
+    REQUIRE(q_rows(dbp, "split") == q_rows(dbp, "full"));
+
+    // A name in use is not overwritten.
+    r = run_command(rookie_binary() + " train --episodes 10 --name full --quiet" + db);
+    REQUIRE(r.exit_code == 2);
+    REQUIRE_THAT(r.err, Catch::Contains("exists; use --resume"));
+
+    r = run_command(rookie_binary() + " policies" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("full"));
+    REQUIRE_THAT(r.out, Catch::Contains("split"));
+
+    r = run_command(rookie_binary() + " eval --strategy learned --policy full --json --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"mates\":175168"));
+
+    // A policy learned over another r-space is refused.
+    run_command("sqlite3 '" + dbp.string() +
+                "' \"UPDATE policy SET rspace_hash = 'feedfacefeedface' WHERE name = 'full'\"");
+    r = run_command(rookie_binary() + " eval --strategy learned --policy full --quiet" + db);
+    REQUIRE(r.exit_code == 3);
+    REQUIRE_THAT(r.err, Catch::Contains("learned over another r-space"));
+    REQUIRE(one_line(r.err));
+    r = run_command(rookie_binary() + " eval --strategy learned --policy nonesuch --quiet" + db);
+    REQUIRE(r.exit_code == 3);
+}
+
+TEST_CASE("SIGINT during train writes a checkpoint and exits 130", "[cli]") {
+    rookie::testing::TempDir dir;
+    const auto dbp = dir / "t.db";
+    const auto r =
+        run_command("timeout --preserve-status -s INT 6 " + rookie_binary() +
+                    " train --episodes 1000000000 --name long --quiet --db '" + dbp.string() + "'");
+    REQUIRE(r.exit_code == 130);
+    REQUIRE_THAT(r.err, Catch::Contains("checkpointed at"));
+    const auto rows = run_command("sqlite3 '" + dbp.string() +
+                                  "' \"SELECT episodes > 0 FROM policy WHERE name = 'long'\"");
+    REQUIRE(rows.out == "1\n");
+}

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include "store/policy_table.hpp"
 #include "store/rookie_db.hpp"
+#include "store/schema.hpp"
 #include "store/tablebase_table.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tests/temp_dir.hpp"
@@ -181,4 +183,60 @@ TEST_CASE("the database path comes from the flag, then ROOKIE_DB, then rookie.db
     REQUIRE(database_path(std::nullopt) == "env.db");
     unsetenv("ROOKIE_DB");
     REQUIRE(database_path(std::nullopt) == "rookie.db");
+}
+
+TEST_CASE("a database of an older schema is migrated, its content kept", "[store]") {
+    TempDir dir;
+    {
+        // Schema version 1 exactly as rookie 0.1 wrote it: the tablebase, no policies.
+        Database v1(dir / "old.db", OpenMode::ReadWriteCreate);
+        v1.exec(rookie::store::detail::migrations()[0]);
+        v1.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 1;");
+    }
+    {
+        Database v1(dir / "old.db", OpenMode::ReadWrite);
+        // write_tablebase needs no v2 table.
+        write_tablebase(v1, solved().values(), 0.5);
+    }
+    auto db = open_for_writing(dir / "old.db");
+    REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
+    REQUIRE(db.query_int("SELECT count(*) FROM policy") == 0);
+    REQUIRE(Tablebase(read_tablebase(db)->values) == solved());
+}
+
+TEST_CASE("a policy round-trips through the database", "[store]") {
+    TempDir dir;
+    auto db = open_for_writing(dir / "p.db");
+    PolicyRow row;
+    row.name = "p";
+    row.domain = "krk";
+    row.rspace = "relations: a; ractions: b";
+    row.rspace_hash = "0123456789abcdef";
+    row.alpha = 0.1;
+    row.gamma = 0.9;
+    row.epsilon = 0.1;
+    row.lambda = 0.9;
+    row.schedule = "visits";
+    row.defender = "random";
+    row.seed = 7;
+    row.episodes = 500;
+    row.rng_state = "1 2 3";
+    const std::vector<QRow> q = {{5, 1, 0.25, 3}, {5, 2, -0.5, 1}, {1u << 25, 26, 1.0, 9}};
+    save_policy(db, row, q, {{500, 12.5, 3.0, 4, 30, 1.0}});
+    row.episodes = 1000;
+    save_policy(db, row, q, {{1000, 11.5, 2.0, 3, 25, 1.0}});
+    const auto back = load_policy(db, "p", "krk");
+    REQUIRE(back.has_value());
+    REQUIRE(back->info.episodes == 1000);
+    REQUIRE(back->info.seed == 7);
+    REQUIRE(back->info.schedule == "visits");
+    REQUIRE(back->info.rng_state == "1 2 3");
+    REQUIRE(back->q.size() == 3);
+    REQUIRE(back->q[2].rstate == (1u << 25));
+    REQUIRE(back->q[1].q == -0.5);
+    REQUIRE(back->curve.size() == 2);
+    REQUIRE(back->curve[1].mean_steps == 11.5);
+    REQUIRE(load_policy(db, "", "krk")->info.name == "p");  // the newest
+    REQUIRE_FALSE(load_policy(db, "other", "krk").has_value());
+    REQUIRE(list_policies(db).size() == 1);
 }

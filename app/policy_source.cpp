@@ -1,0 +1,46 @@
+#include "app/policy_source.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "ractions/ractions.hpp"
+#include "store/rookie_db.hpp"
+
+namespace rookie {
+
+std::vector<store::QRow> to_rows(const learn::QTable& q) {
+    std::vector<store::QRow> rows;
+    for (const auto& [key, e] : q.sorted()) rows.push_back({key.first, key.second, e.q, e.visits});
+    return rows;
+}
+
+learn::QTable from_rows(const std::vector<store::QRow>& rows, double q0) {
+    learn::QTable q(q0);
+    for (const auto& r : rows) q.set(r.rstate, r.raction, {r.q, r.visits});
+    return q;
+}
+
+store::StoredPolicy load_krk_policy(const std::filesystem::path& path, const std::string& name) {
+    auto db = store::open_for_reading(path);
+    if (!db)
+        throw std::runtime_error(
+            fmt::format("no database '{}'; train a policy with 'rookie train'", path.string()));
+    auto policy = store::load_policy(*db, name, "krk");
+    if (!policy)
+        throw std::runtime_error(
+            name.empty()
+                ? fmt::format("no KRK policy in '{}'; train one with 'rookie train'", path.string())
+                : fmt::format("no policy '{}' in '{}'", name, path.string()));
+    if (policy->info.domain != "krk")
+        throw std::runtime_error(fmt::format("policy '{}' is a {} policy, not KRK",
+                                             policy->info.name, policy->info.domain));
+    if (policy->info.rspace_hash != krk::rspace_hash())
+        throw std::runtime_error(fmt::format(
+            "policy '{}' was learned over another r-space (version {}, this rookie's is {}); "
+            "retrain it",
+            policy->info.name, policy->info.rspace_hash, krk::rspace_hash()));
+    return *policy;
+}
+
+}  // namespace rookie

@@ -1,0 +1,15 @@
+#pragma once
+// A learned Q-table as a white move policy: the greedy r-action of the position's r-state
+// among those offered (any_move only when nothing else is: it exists so that learning can
+// reach every primitive move, and it is the one r-action that may hang the rook), a uniformly
+// random move among its instantiations; the hand-made strategy's choice in an r-state the
+// table never visited.
+
+#include "learner/qtable.hpp"
+#include "tablebase/policy.hpp"
+
+namespace rookie::krk {
+
+[[nodiscard]] MovePolicy learned_policy(const learn::QTable& q);
+
+}  // namespace rookie::krk

@@ -1,0 +1,82 @@
+#pragma once
+// The training loop: episodes of learning with hooks for progress, learning-curve points and
+// checkpoints, stoppable between episodes.
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "learner/rq_learning.hpp"
+
+namespace rookie::learn {
+
+/// Primitive steps per episode over a block of episodes (the paper's figure 9 plots these).
+struct CurvePoint {
+    long episode = 0;  // the last episode of the block
+    double mean_steps = 0;
+    double sd_steps = 0;
+    int min_steps = 0;
+    int max_steps = 0;
+    double success_rate = 0;
+};
+
+struct TrainHooks {
+    long curve_every = 500;
+    std::function<void(const CurvePoint&)> on_curve;
+    long checkpoint_every = 0;  // 0: none
+    std::function<void(long episodes_done)> on_checkpoint;
+    std::function<void(long episodes_done, const EpisodeResult&)> on_episode;
+    std::function<bool()> should_stop;  // checked between episodes
+};
+
+struct TrainResult {
+    long episodes_done = 0;  // the episode count reached (including earlier ones when resumed)
+    bool stopped = false;    // should_stop() ended it early
+    std::vector<CurvePoint> curve;
+};
+
+/// Learns from episode `first` (0, or where a resumed run left off) up to `last`.
+template <Domain D>
+TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, long first, long last,
+                  const TrainHooks& hooks = {}) {
+    TrainResult out;
+    out.episodes_done = first;
+    std::vector<EpisodeResult> block;
+    for (long e = first; e < last; ++e) {
+        if (hooks.should_stop && hooks.should_stop()) {
+            out.stopped = true;
+            break;
+        }
+        const EpisodeResult r = learn_episode(domain, q, set, rng);
+        out.episodes_done = e + 1;
+        block.push_back(r);
+        if (hooks.on_episode) hooks.on_episode(out.episodes_done, r);
+        if (hooks.curve_every > 0 && out.episodes_done % hooks.curve_every == 0) {
+            CurvePoint c;
+            c.episode = out.episodes_done;
+            double sum = 0, sq = 0, wins = 0;
+            c.min_steps = block.front().steps;
+            c.max_steps = block.front().steps;
+            for (const auto& b : block) {
+                sum += b.steps;
+                sq += double(b.steps) * b.steps;
+                wins += b.success;
+                c.min_steps = std::min(c.min_steps, b.steps);
+                c.max_steps = std::max(c.max_steps, b.steps);
+            }
+            const double n = double(block.size());
+            c.mean_steps = sum / n;
+            c.sd_steps = std::sqrt(std::max(0.0, sq / n - c.mean_steps * c.mean_steps));
+            c.success_rate = wins / n;
+            out.curve.push_back(c);
+            if (hooks.on_curve) hooks.on_curve(c);
+            block.clear();
+        }
+        if (hooks.checkpoint_every > 0 && out.episodes_done % hooks.checkpoint_every == 0 &&
+            hooks.on_checkpoint)
+            hooks.on_checkpoint(out.episodes_done);
+    }
+    return out;
+}
+
+}  // namespace rookie::learn

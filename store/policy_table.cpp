@@ -1,0 +1,157 @@
+#include "store/policy_table.hpp"
+
+#include <chrono>
+#include <ctime>
+
+namespace rookie::store {
+
+namespace {
+
+constexpr const char* Columns =
+    "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, q0, traces, "
+    "schedule, defender, seed, episodes, rng_state, created_at, updated_at";
+
+PolicyRow read_row(const Statement& s) {
+    PolicyRow r;
+    r.id = s.column_int(0);
+    r.name = s.column_text(1);
+    r.domain = s.column_text(2);
+    r.rspace = s.column_text(3);
+    r.rspace_hash = s.column_text(4);
+    r.alpha = s.column_double(5);
+    r.alpha_min = s.column_double(6);
+    r.gamma = s.column_double(7);
+    r.epsilon = s.column_double(8);
+    r.lambda = s.column_double(9);
+    r.q0 = s.column_double(10);
+    r.traces = s.column_int(11) != 0;
+    r.schedule = s.column_text(12);
+    r.defender = s.column_text(13);
+    r.seed = static_cast<std::uint64_t>(s.column_int(14));
+    r.episodes = s.column_int(15);
+    r.rng_state = s.column_text(16);
+    r.created_at = s.column_text(17);
+    r.updated_at = s.column_text(18);
+    return r;
+}
+
+}  // namespace
+
+std::string utc_now() {
+    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
+}
+
+std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& q,
+                         const std::vector<CurveRow>& new_curve) {
+    Transaction tx(db);
+    info.updated_at = utc_now();
+    auto find = db.prepare("SELECT id, created_at FROM policy WHERE name = ?");
+    find.bind(1, std::string_view(info.name));
+    if (find.step()) {
+        info.id = find.column_int(0);
+        info.created_at = find.column_text(1);
+    } else {
+        info.created_at = info.updated_at;
+        db.prepare(
+              "INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, "
+              "epsilon, lambda, q0, traces, schedule, defender, seed, episodes, rng_state, "
+              "created_at, updated_at) VALUES (?, '', '', '', 0, 0, 0, 0, 0, 0, 0, '', '', 0, 0, "
+              "'', ?, ?)")
+            .bind(1, std::string_view(info.name))
+            .bind(2, std::string_view(info.created_at))
+            .bind(3, std::string_view(info.updated_at))
+            .run();
+        info.id = db.query_int("SELECT last_insert_rowid()");
+    }
+    db.prepare(
+          "UPDATE policy SET domain = ?, rspace = ?, rspace_hash = ?, alpha = ?, alpha_min = ?, "
+          "gamma = ?, epsilon = ?, lambda = ?, q0 = ?, traces = ?, schedule = ?, defender = ?, "
+          "seed = ?, episodes = ?, rng_state = ?, updated_at = ? WHERE id = ?")
+        .bind(1, std::string_view(info.domain))
+        .bind(2, std::string_view(info.rspace))
+        .bind(3, std::string_view(info.rspace_hash))
+        .bind(4, info.alpha)
+        .bind(5, info.alpha_min)
+        .bind(6, info.gamma)
+        .bind(7, info.epsilon)
+        .bind(8, info.lambda)
+        .bind(9, info.q0)
+        .bind(10, std::int64_t{info.traces})
+        .bind(11, std::string_view(info.schedule))
+        .bind(12, std::string_view(info.defender))
+        .bind(13, static_cast<std::int64_t>(info.seed))
+        .bind(14, info.episodes)
+        .bind(15, std::string_view(info.rng_state))
+        .bind(16, std::string_view(info.updated_at))
+        .bind(17, info.id)
+        .run();
+    db.prepare("DELETE FROM policy_q WHERE policy_id = ?").bind(1, info.id).run();
+    auto insert = db.prepare(
+        "INSERT INTO policy_q (policy_id, rstate, raction, q, visits) VALUES (?, ?, ?, ?, ?)");
+    for (const QRow& r : q)
+        insert.bind(1, info.id)
+            .bind(2, static_cast<std::int64_t>(r.rstate))
+            .bind(3, std::int64_t{r.raction})
+            .bind(4, r.q)
+            .bind(5, static_cast<std::int64_t>(r.visits))
+            .run();
+    auto curve = db.prepare(
+        "INSERT OR REPLACE INTO policy_curve (policy_id, episode, mean_steps, sd_steps, min_steps, "
+        "max_steps, success_rate) VALUES (?, ?, ?, ?, ?, ?, ?)");
+    for (const CurveRow& c : new_curve)
+        curve.bind(1, info.id)
+            .bind(2, c.episode)
+            .bind(3, c.mean_steps)
+            .bind(4, c.sd_steps)
+            .bind(5, std::int64_t{c.min_steps})
+            .bind(6, std::int64_t{c.max_steps})
+            .bind(7, c.success_rate)
+            .run();
+    tx.commit();
+    return info.id;
+}
+
+std::optional<StoredPolicy> load_policy(Database& db, const std::string& name,
+                                        const std::string& domain) {
+    auto s =
+        name.empty()
+            ? db.prepare(std::string("SELECT ") + Columns +
+                         " FROM policy WHERE domain = ? ORDER BY updated_at DESC, id DESC LIMIT 1")
+            : db.prepare(std::string("SELECT ") + Columns + " FROM policy WHERE name = ?");
+    s.bind(1, std::string_view(name.empty() ? domain : name));
+    if (!s.step()) return std::nullopt;
+    StoredPolicy out;
+    out.info = read_row(s);
+    auto q = db.prepare(
+        "SELECT rstate, raction, q, visits FROM policy_q WHERE policy_id = ? "
+        "ORDER BY rstate, raction");
+    q.bind(1, out.info.id);
+    while (q.step())
+        out.q.push_back({static_cast<std::uint64_t>(q.column_int(0)),
+                         static_cast<int>(q.column_int(1)), q.column_double(2),
+                         static_cast<std::uint64_t>(q.column_int(3))});
+    auto c = db.prepare(
+        "SELECT episode, mean_steps, sd_steps, min_steps, max_steps, success_rate "
+        "FROM policy_curve WHERE policy_id = ? ORDER BY episode");
+    c.bind(1, out.info.id);
+    while (c.step())
+        out.curve.push_back({c.column_int(0), c.column_double(1), c.column_double(2),
+                             static_cast<int>(c.column_int(3)), static_cast<int>(c.column_int(4)),
+                             c.column_double(5)});
+    return out;
+}
+
+std::vector<PolicyRow> list_policies(Database& db) {
+    std::vector<PolicyRow> out;
+    auto s = db.prepare(std::string("SELECT ") + Columns +
+                        " FROM policy ORDER BY updated_at DESC, id DESC");
+    while (s.step()) out.push_back(read_row(s));
+    return out;
+}
+
+}  // namespace rookie::store

@@ -1,0 +1,65 @@
+#pragma once
+// Stored policies: a learned Q-table with everything needed to use, trust and resume it
+// (see docs/schema.md). Plain rows: store/ knows nothing of the learner's types.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "store/database.hpp"
+
+namespace rookie::store {
+
+struct PolicyRow {
+    std::int64_t id = 0;  // assigned by the database
+    std::string name;
+    std::string domain;       // "krk", "grid", "taxi"
+    std::string rspace;       // the relation and r-action names it was learned over
+    std::string rspace_hash;  // their version hash: another hash means another r-space
+    double alpha = 0, alpha_min = 0, gamma = 0, epsilon = 0, lambda = 0, q0 = 0;
+    bool traces = true;
+    std::string schedule;  // "constant" | "visits"
+    std::string defender;  // the environment it was trained against
+    std::uint64_t seed = 0;
+    std::int64_t episodes = 0;  // episodes trained so far (the last checkpoint)
+    std::string rng_state;      // the generator after `episodes`, to resume bit for bit
+    std::string created_at, updated_at;
+};
+
+struct QRow {
+    std::uint64_t rstate = 0;
+    int raction = 0;
+    double q = 0;
+    std::uint64_t visits = 0;
+};
+
+struct CurveRow {
+    std::int64_t episode = 0;
+    double mean_steps = 0, sd_steps = 0;
+    int min_steps = 0, max_steps = 0;
+    double success_rate = 0;
+};
+
+struct StoredPolicy {
+    PolicyRow info;
+    std::vector<QRow> q;
+    std::vector<CurveRow> curve;
+};
+
+/// Writes a checkpoint in one transaction: creates or updates the policy row (by name), replaces
+/// its Q-values and adds the new curve points. Returns the policy id.
+std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& q,
+                         const std::vector<CurveRow>& new_curve);
+
+/// The named policy, or (name empty) the newest of the domain; nullopt when there is none.
+[[nodiscard]] std::optional<StoredPolicy> load_policy(Database& db, const std::string& name,
+                                                      const std::string& domain);
+
+/// Every stored policy, newest first (Q-values and curves not loaded).
+[[nodiscard]] std::vector<PolicyRow> list_policies(Database& db);
+
+/// The current UTC time, ISO 8601.
+[[nodiscard]] std::string utc_now();
+
+}  // namespace rookie::store

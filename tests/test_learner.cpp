@@ -1,0 +1,213 @@
+#include <catch2/catch.hpp>
+
+#include "board/index.hpp"
+#include "domains/krk/domain.hpp"
+#include "domains/krk/learned.hpp"
+#include "learner/flat.hpp"
+#include "learner/train.hpp"
+#include "tablebase/play.hpp"
+#include "tablebase/retrograde.hpp"
+
+using namespace rookie;
+using namespace rookie::learn;
+
+namespace {
+
+// Two states. State 0 offers only action 1 (reward 0, to state 1); state 1 offers only action 0
+// (reward 2, the end). Every episode takes the same path, so the updates can be done by hand.
+struct Chain {
+    using State = int;
+    int action_count() const { return 2; }
+    State start(Rng&) const { return 0; }
+    RStateKey rstate(State s) const { return RStateKey(s); }
+    ActionMask applicable(State s) const { return s == 0 ? 0b10 : 0b01; }
+    Step<State> step(State s, int, Rng&) const {
+        if (s == 0) return {0.0, 1, false, false};
+        return {2.0, 1, true, true};
+    }
+};
+static_assert(Domain<Chain>);
+
+// A W x H grid with the paper's relations and r-actions: r-state = in_corner (goal not on the
+// agent's row or column); r-action 0 reduces the Manhattan distance, 1 increases it.
+struct MiniGrid {
+    struct State {
+        int x, y, gx, gy;
+    };
+    int w = 5, h = 5;
+    int action_count() const { return 2; }
+    State start(Rng& rng) const {
+        std::uniform_int_distribution<int> X(0, w - 1), Y(0, h - 1);
+        for (;;) {
+            State s{X(rng), Y(rng), X(rng), Y(rng)};
+            if (s.x != s.gx || s.y != s.gy) return s;
+        }
+    }
+    bool corner(const State& s) const {
+        return (s.x == 0 || s.x == w - 1) && (s.y == 0 || s.y == h - 1) && s.x != s.gx &&
+               s.y != s.gy;
+    }
+    RStateKey rstate(const State& s) const { return corner(s); }
+    ActionMask applicable(const State& s) const { return corner(s) ? 0b01 : 0b11; }
+    int dist(const State& s) const { return std::abs(s.x - s.gx) + std::abs(s.y - s.gy); }
+    Step<State> step(const State& s, int a, Rng& rng) const {
+        std::vector<State> next;
+        const int dx[] = {1, -1, 0, 0}, dy[] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+            State t = s;
+            t.x += dx[k];
+            t.y += dy[k];
+            if (t.x < 0 || t.y < 0 || t.x >= w || t.y >= h) continue;
+            if ((a == 0) == (dist(t) < dist(s))) next.push_back(t);
+        }
+        const State t = next[std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(rng)];
+        const bool done = dist(t) == 0;
+        return {done ? 1.0 : 0.0, t, done, done};
+    }
+    // The primitive view for flat Q-learning: state id and four moves.
+    int primitive_count() const { return 4; }
+    RStateKey state_id(const State& s) const {
+        return RStateKey(((s.x * h + s.y) * w + s.gx) * h + s.gy);
+    }
+    ActionMask primitive_applicable(const State& s) const {
+        ActionMask m = 0;
+        if (s.x + 1 < w) m |= 1;
+        if (s.x > 0) m |= 2;
+        if (s.y + 1 < h) m |= 4;
+        if (s.y > 0) m |= 8;
+        return m;
+    }
+    Step<State> primitive_step(const State& s, int a, Rng&) const {
+        State t = s;
+        const int dx[] = {1, -1, 0, 0}, dy[] = {0, 0, 1, -1};
+        t.x += dx[a];
+        t.y += dy[a];
+        const bool done = dist(t) == 0;
+        return {done ? 1.0 : 0.0, t, done, done};
+    }
+};
+static_assert(Domain<MiniGrid>);
+static_assert(PrimitiveDomain<MiniGrid>);
+
+}  // namespace
+
+TEST_CASE("one-step rQ-learning updates as Table 1, by hand", "[learner]") {
+    Chain d;
+    QTable q;
+    LearnerSettings set;
+    set.traces = false;
+    set.alpha = 0.1;
+    set.gamma = 0.9;
+    set.epsilon = 0;
+    Rng rng(1);
+    learn_episode(d, q, set, rng);
+    CHECK(q.value(0, 1) == Approx(0.0));  // 0 + 0.1 (0 + 0.9 * 0 - 0)
+    CHECK(q.value(1, 0) == Approx(0.2));  // 0 + 0.1 (2 - 0)
+    learn_episode(d, q, set, rng);
+    CHECK(q.value(0, 1) == Approx(0.018));  // 0 + 0.1 (0 + 0.9 * 0.2 - 0)
+    CHECK(q.value(1, 0) == Approx(0.38));   // 0.2 + 0.1 (2 - 0.2)
+    CHECK(q.entry(1, 0).visits == 2);
+}
+
+TEST_CASE("Watkins's Q(lambda) spreads the TD error along the trace, by hand", "[learner]") {
+    Chain d;
+    QTable q;
+    LearnerSettings set;
+    set.traces = true;
+    set.alpha = 0.1;
+    set.gamma = 0.9;
+    set.lambda = 0.9;
+    set.epsilon = 0;
+    Rng rng(1);
+    learn_episode(d, q, set, rng);
+    // Step 2's error 2 reaches (0, 1) through its trace gamma * lambda = 0.81.
+    CHECK(q.value(1, 0) == Approx(0.2));
+    CHECK(q.value(0, 1) == Approx(0.1 * 2 * 0.81));
+}
+
+TEST_CASE("the visits schedule uses 1/n", "[learner]") {
+    Chain d;
+    QTable q;
+    LearnerSettings set;
+    set.traces = false;
+    set.schedule = AlphaSchedule::Visits;
+    set.epsilon = 0;
+    Rng rng(1);
+    learn_episode(d, q, set, rng);
+    CHECK(q.value(1, 0) == Approx(2.0));  // alpha = 1/1
+    learn_episode(d, q, set, rng);
+    CHECK(q.value(1, 0) == Approx(2.0));              // the target is 2 again
+    CHECK(q.value(0, 1) == Approx(0.5 * 0.9 * 2.0));  // alpha = 1/2 on the second visit
+}
+
+TEST_CASE("the grid's two r-actions are learned in a handful of episodes", "[learner]") {
+    MiniGrid d;
+    QTable q;
+    LearnerSettings set;
+    Rng rng(5);
+    train(d, q, set, rng, 0, 30);
+    // Reducing the distance is preferred where there is a choice: greedy play is optimal.
+    REQUIRE(q.greedy(0, 0b11) == 0);
+    Rng eval(9);
+    double steps = 0, optimal = 0;
+    for (int i = 0; i < 500; ++i) {
+        Rng copy = eval;
+        const auto s = d.start(copy);
+        optimal += d.dist(s);
+        steps += play_greedy(d, q, eval).steps;
+    }
+    REQUIRE(steps == optimal);
+}
+
+TEST_CASE("flat Q-learning on the primitive view learns the grid too", "[learner]") {
+    MiniGrid d;
+    FlatView flat(d);
+    QTable q;
+    LearnerSettings set;
+    set.gamma = 0.9;
+    Rng rng(3);
+    TrainHooks hooks;
+    hooks.curve_every = 500;
+    const auto early = train(flat, q, set, rng, 0, 500, hooks);
+    const auto late = train(flat, q, set, rng, 500, 8000, hooks);
+    REQUIRE(q.rstates() > 300);  // primitive states, not two r-states
+    REQUIRE(late.curve.back().mean_steps < early.curve.front().mean_steps);
+}
+
+TEST_CASE("the same seed gives the same Q-table, bit for bit, with or without tables",
+          "[learner]") {
+    const Tablebase tb = build_tablebase();
+    const PositionGraph graph(tb);
+    const krk::KrkTables tables(graph, tb);
+    LearnerSettings set;
+    set.schedule = AlphaSchedule::Visits;
+    for (Defender defender : {Defender::Random, Defender::Optimal}) {
+        krk::KrkTableDomain fast(defender, tables);
+        krk::KrkDomain direct(defender, tb);
+        QTable a, b, c;
+        Rng ra(17), rb(17), rc(18);
+        train(fast, a, set, ra, 0, 150);
+        train(direct, b, set, rb, 0, 150);
+        train(fast, c, set, rc, 0, 150);
+        REQUIRE(a.pairs() > 100);
+        REQUIRE(a == b);
+        REQUIRE_FALSE(a == c);
+    }
+}
+
+TEST_CASE("a short KRK training run mates every game of a small evaluation", "[learner]") {
+    const Tablebase tb = build_tablebase();
+    const PositionGraph graph(tb);
+    const krk::KrkTables tables(graph, tb);
+    krk::KrkTableDomain domain(Defender::Random, tables);
+    QTable q;
+    LearnerSettings set;
+    set.schedule = AlphaSchedule::Visits;
+    Rng rng(1);
+    TrainHooks hooks;
+    hooks.curve_every = 100;
+    const auto result = train(domain, q, set, rng, 0, 400, hooks);
+    REQUIRE(result.curve.size() == 4);
+    const auto games = play_protocol(krk::learned_policy(q), Defender::Random, tb, 30, 1, 2);
+    REQUIRE(games.mates == 30);
+}
