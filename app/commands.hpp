@@ -89,7 +89,13 @@ struct PoliciesOptions {
 int run_policies(const PoliciesOptions& options);
 
 struct RSpaceOptions {
+    bool optimize = false;  // rspace optimize: policy iteration for the best r-space policy
+    std::string defender = "random";
+    std::string name;  // default best-<defender>
+    int max_iterations = 40;
+    std::optional<std::string> db;
     bool json = false;
+    bool quiet = false;
 };
 int run_rspace(const RSpaceOptions& options);
 

@@ -7,6 +7,7 @@
 #include "app/tablebase_source.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
+#include "domains/krk/optimize.hpp"
 #include "learner/train.hpp"
 #include "store/policy_table.hpp"
 #include "store/rookie_db.hpp"
@@ -43,8 +44,9 @@ store::PolicyRow demo_row(const std::string& name, const learn::LearnerSettings&
 
 // `rookie demo` grows with the project. Today: the tablebase built (or reused) in rookie.db,
 // the hand-made, tablebase and expectimax strategies evaluated exactly, and three rQ-learning
-// runs of 5,000 games for each step-size schedule (stored as policies), beside the paper's and
-// REFERENCE.md's figures. Still to come: grid and taxi, the report.
+// runs of 5,000 games for each step-size schedule and the best r-space policy by policy
+// iteration (all stored as policies), beside the paper's and REFERENCE.md's figures. Still to
+// come: grid and taxi, the report.
 int run_demo() {
     const auto path = store::database_path(std::nullopt);
     auto db = store::open_for_writing(path);
@@ -83,6 +85,7 @@ int run_demo() {
         "\nrQ-learning (Watkins's Q(lambda) 0.9, epsilon 0.1, gamma 0.9), 5,000 games against the\n"
         "random king, seeds 1-3; each greedy policy evaluated exactly over all starts:\n\n");
     fmt::print("  {:<46} {:>10} {:>24}\n", "step sizes", "mean", "seeds 1, 2, 3");
+    double visits_mean = 0;
     for (const auto schedule : {learn::AlphaSchedule::Constant, learn::AlphaSchedule::Visits}) {
         std::vector<double> means;
         for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -102,6 +105,7 @@ int run_demo() {
             means.push_back(evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Random)
                                 .mean_white_moves);
         }
+        visits_mean = (means[0] + means[1] + means[2]) / 3;
         fmt::print("  {:<46} {:>10.4f} {:>24}\n",
                    schedule == learn::AlphaSchedule::Constant
                        ? "constant alpha 0.1 (the paper's settings)"
@@ -110,10 +114,34 @@ int run_demo() {
                    fmt::format("{:.3f} {:.3f} {:.3f}", means[0], means[1], means[2]));
     }
     fmt::print("  {:<46} {:>10}\n", "paper: rQ-learning after 5,000 games", "12.07");
+    // The best policy this r-space allows, and where the learned policies' gap comes from.
     fmt::print(
-        "\nThe six policies are stored in '{}': rookie policies, rookie eval --strategy learned\n"
-        "--policy demo-visits-s1. Still to come in the demo: the grid and taxi experiments and\n"
-        "the report in reports/demo/.\n",
+        "\nThe best r-space policy (policy iteration over the exact model, about 20 s):\n\n");
+    const auto best = krk::optimize_rspace(tables, Defender::Random);
+    learn::QTable bq;
+    for (const auto& [s, a] : best.best) bq.set(s, a, {1.0, 1});
+    store::PolicyRow row =
+        demo_row("best-random", learn::LearnerSettings{}, 0, long(best.steps.size()));
+    row.schedule = "policy-iteration";
+    store::save_policy(db, row, to_rows(bq), {});
+    const double optimum =
+        evaluate_exact(ctx.graph(), ctx.expectimax().policy(), Defender::Random).mean_white_moves;
+    const char* ending = best.ending == krk::OptimizeResult::Ending::Converged ? "convergence"
+                         : best.ending == krk::OptimizeResult::Ending::Cycle
+                             ? "a cycle"
+                             : "the iteration limit";
+    fmt::print("  {:<46} {:>10.4f}   ({} iterations, ended by {})\n",
+               "best r-space policy (stored: best-random)", best.best_mean, best.steps.size(),
+               ending);
+    fmt::print("  {:<46} {:>10.4f}\n", "the optimum (expectimax)", optimum);
+    fmt::print("  {:<46} {:>10.4f}\n", "representation loss: best r-space - optimum",
+               best.best_mean - optimum);
+    fmt::print("  {:<46} {:>10.4f}\n", "learning loss: rQ (1/n, 5,000 games) - best",
+               visits_mean - best.best_mean);
+    fmt::print(
+        "\nThe policies are stored in '{}': rookie policies, rookie eval --strategy learned\n"
+        "--policy best-random. Still to come in the demo: the grid and taxi experiments and the\n"
+        "report in reports/demo/.\n",
         path.string());
     return code(ExitCode::Success);
 }

@@ -20,21 +20,65 @@ std::string number(double x) {
     return std::isfinite(x) ? fmt::format("{:.6f}", x) : std::string("null");
 }
 
+// For a learned policy against the random king: where its distance from the optimum comes
+// from. The optimum is expectimax's; the best r-space policy is the stored `best-random`
+// (rookie rspace optimize), when there is one.
+struct Losses {
+    double optimum = 0;
+    std::optional<double> rspace_best;
+};
+
+Losses losses(const EvalOptions& o, StrategyContext& ctx) {
+    Losses l;
+    l.optimum =
+        evaluate_exact(ctx.graph(), ctx.expectimax().policy(), Defender::Random).mean_white_moves;
+    try {
+        StrategyContext best(ctx.tablebase());
+        best.set_policy_source(store::database_path(o.db), "best-random");
+        l.rspace_best =
+            evaluate_exact(ctx.graph(), *make_strategy("learned", best), Defender::Random)
+                .mean_white_moves;
+    } catch (const std::runtime_error&) {  // no best-random policy stored: not reported
+    }
+    return l;
+}
+
 int exact(const EvalOptions& o, const MovePolicy& policy, StrategyContext& ctx, Defender defender) {
     const auto start = std::chrono::steady_clock::now();
     const ExactEvaluation e = evaluate_exact(ctx.graph(), policy, defender);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::string loss_json, loss_text;
+    if (o.strategy == "learned" && defender == Defender::Random) {
+        const Losses l = losses(o, ctx);
+        loss_json = fmt::format(",\"policy\":{},\"optimum\":{:.6f}",
+                                json_string(ctx.learned_name()), l.optimum);
+        loss_text =
+            fmt::format("  policy             {}\n  the optimum        {:.4f} (expectimax)\n",
+                        ctx.learned_name(), l.optimum);
+        if (l.rspace_best) {
+            loss_json += fmt::format(
+                ",\"rspace_best\":{:.6f},\"representation_loss\":{:.6f},\"learning_loss\":{:.6f}",
+                *l.rspace_best, *l.rspace_best - l.optimum, e.mean_white_moves - *l.rspace_best);
+            loss_text += fmt::format(
+                "  best r-space policy {:.4f} (representation loss {:.4f}, learning loss {:.4f})\n",
+                *l.rspace_best, *l.rspace_best - l.optimum, e.mean_white_moves - *l.rspace_best);
+        } else {
+            loss_json += ",\"rspace_best\":null";
+            loss_text +=
+                "  best r-space policy unknown (run 'rookie rspace optimize' to split the loss)\n";
+        }
+    }
     if (o.json) {
         fmt::print(
             "{{\"strategy\":{},\"defender\":\"{}\",\"mode\":\"exact\",\"starts\":{},\"mates\":{},"
             "\"mean_white_moves\":{},\"sd_white_moves\":{},\"draw_probability\":{},"
             "\"max_white_moves\":{},\"forced_draw_starts\":{},\"sweeps\":{},\"converged\":{},"
-            "\"seconds\":{:.3f}}}\n",
+            "\"seconds\":{:.3f}{}}}\n",
             json_string(o.strategy), to_string(defender), e.starts, e.mates,
             number(e.mean_white_moves), number(e.sd_white_moves), number(e.draw_probability_mean),
             number(e.max_white_moves), e.forced_draw_starts, e.sweeps,
-            e.converged ? "true" : "false", seconds);
+            e.converged ? "true" : "false", seconds, loss_json);
     } else {
         fmt::print("strategy {} against the {} defender, exact over all {} starts\n", o.strategy,
                    to_string(defender), e.starts);
@@ -46,6 +90,7 @@ int exact(const EvalOptions& o, const MovePolicy& policy, StrategyContext& ctx, 
         fmt::print("  forced-draw starts {}\n", e.forced_draw_starts);
         fmt::print("  value iteration    {} sweeps, {} ({:.2f} s)\n", e.sweeps,
                    e.converged ? "converged" : "NOT converged", seconds);
+        fmt::print("{}", loss_text);
     }
     if (!e.converged) {
         fmt::print(stderr, "rookie eval: value iteration did not converge\n");

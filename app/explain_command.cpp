@@ -1,13 +1,18 @@
+#include <chrono>
+
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
+#include "app/policy_source.hpp"
 #include "app/tablebase_source.hpp"
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
+#include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
+#include "store/policy_table.hpp"
 #include "store/rookie_db.hpp"
 
 namespace rookie {
@@ -137,7 +142,78 @@ int run_explain(const ExplainOptions& o) {
     return code(ExitCode::Success);
 }
 
+namespace {
+
+int optimize(const RSpaceOptions& o) {
+    const auto path = store::database_path(o.db);
+    auto db = store::open_for_writing(path);  // refused files fail before the long part
+    const std::string name = o.name.empty() ? "best-" + o.defender : o.name;
+    const Tablebase tb = load_tablebase(path, o.quiet || o.json);
+    const PositionGraph graph(tb);
+    const KrkTables tables(graph, tb);
+    const Defender defender = o.defender == "optimal" ? Defender::Optimal : Defender::Random;
+    const auto start = std::chrono::steady_clock::now();
+    const OptimizeResult r =
+        optimize_rspace(tables, defender, o.max_iterations, [&](const OptimizeStep& s) {
+            if (!o.quiet && !o.json)
+                fmt::print(stderr, "iteration {:>2}: {:.4f} white moves{}, {} r-states switched\n",
+                           s.iteration, s.mean_white_moves,
+                           s.forced_draw_starts
+                               ? fmt::format(" ({} forced-draw starts)", s.forced_draw_starts)
+                               : "",
+                           s.changed);
+        });
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const char* ending = r.ending == OptimizeResult::Ending::Converged ? "converged"
+                         : r.ending == OptimizeResult::Ending::Cycle   ? "cycle"
+                                                                       : "iteration limit";
+
+    // Stored as a Q-table: Q = 1 for the chosen r-action of each r-state, which the learned
+    // strategy plays greedily (falling back to the hand-made choice as the optimiser did).
+    learn::QTable q;
+    for (const auto& [s, a] : r.best) q.set(s, a, {1.0, 1});
+    store::PolicyRow row;
+    row.name = name;
+    row.domain = "krk";
+    row.rspace = rspace_names();
+    row.rspace_hash = rspace_hash();
+    row.schedule = "policy-iteration";
+    row.defender = o.defender;
+    row.episodes = static_cast<std::int64_t>(r.steps.size());
+    store::save_policy(db, row, to_rows(q), {});
+    const auto best_eval = evaluate_exact(graph, rspace_move_policy(tables, r.best), defender);
+    if (o.json) {
+        std::string steps;
+        for (const auto& s : r.steps)
+            steps += fmt::format(
+                "{}{{\"iteration\":{},\"mean_white_moves\":{:.6f},\"forced_draw_starts\":{},"
+                "\"changed\":{}}}",
+                steps.empty() ? "" : ",", s.iteration, s.mean_white_moves, s.forced_draw_starts,
+                s.changed);
+        fmt::print(
+            "{{\"name\":{},\"defender\":\"{}\",\"ending\":\"{}\",\"iterations\":[{}],"
+            "\"best_mean_white_moves\":{:.6f},\"forced_draw_starts\":{},\"r_states\":{},"
+            "\"seconds\":{:.1f}}}\n",
+            json_string(name), o.defender, ending, steps, best_eval.mean_white_moves,
+            best_eval.forced_draw_starts, r.best.size(), seconds);
+    } else {
+        fmt::print(
+            "best r-space policy against the {} defender: {:.4f} white moves (exact), {} "
+            "forced-draw "
+            "starts\n",
+            o.defender, best_eval.mean_white_moves, best_eval.forced_draw_starts);
+        fmt::print("  {} iterations, ended by {} ({:.1f} s); stored as policy '{}' in '{}'\n",
+                   r.steps.size(), ending, seconds, name, path.string());
+        fmt::print("  play it with: rookie eval --strategy learned --policy {}\n", name);
+    }
+    return code(ExitCode::Success);
+}
+
+}  // namespace
+
 int run_rspace(const RSpaceOptions& o) {
+    if (o.optimize) return optimize(o);
     const RSpaceSurvey sv = survey_rspace();
     long violating_positions = 0;
     for (const auto& v : sv.violations) violating_positions += v.positions;

@@ -215,6 +215,21 @@ int main(int argc, char** argv) {
     auto* rspace_cmd = app.add_subcommand(
         "rspace", "Size of the r-space over all positions and where well-definedness fails");
     rspace_cmd->add_flag("--json", rspace.json, "One JSON object on stdout");
+    auto* optimize_cmd = rspace_cmd->add_subcommand(
+        "optimize",
+        "The best r-space policy by policy iteration over the exact model, stored as a policy");
+    optimize_cmd->add_option("--defender", rspace.defender, "Optimise against random or optimal")
+        ->check(CLI::IsMember({"random", "optimal"}))
+        ->capture_default_str();
+    optimize_cmd->add_option("--name", rspace.name, "Policy name (default best-<defender>)");
+    optimize_cmd
+        ->add_option("--max-iterations", rspace.max_iterations, "Policy-iteration rounds at most")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    add_db(optimize_cmd, rspace.db);
+    optimize_cmd->add_flag("--json", rspace.json, "One JSON object on stdout");
+    optimize_cmd->add_flag("--quiet", rspace.quiet, "No progress on stderr");
+    optimize_cmd->callback([&rspace] { rspace.optimize = true; });
 
     try {
         app.parse(argc, argv);

@@ -297,3 +297,20 @@ TEST_CASE("SIGINT during train writes a checkpoint and exits 130", "[cli]") {
                                   "' \"SELECT episodes > 0 FROM policy WHERE name = 'long'\"");
     REQUIRE(rows.out == "1\n");
 }
+
+TEST_CASE("rspace optimize stores a policy whose fresh evaluation matches", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "o.db").string() + "'";
+    auto r = run_command(rookie_binary() +
+                         " rspace optimize --max-iterations 2 --name pi --json --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"ending\":\"iteration limit\""));
+    const auto at = r.out.find("\"best_mean_white_moves\":");
+    REQUIRE(at != std::string::npos);
+    const double best = std::stod(r.out.substr(at + 24));
+    REQUIRE(best < 11.4822);  // one improvement step already beats the hand-made order
+    r = run_command(rookie_binary() + " eval --strategy learned --policy pi --json --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    const auto mean_at = r.out.find("\"mean_white_moves\":");
+    REQUIRE(std::stod(r.out.substr(mean_at + 19)) == Approx(best).margin(1e-6));
+}

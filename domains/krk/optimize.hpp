@@ -1,0 +1,51 @@
+#pragma once
+// The best r-space policy: policy iteration over the exact model (issue: representation loss
+// against learning loss).
+//
+// An r-space policy chooses one r-action per r-state; in a position where that r-action has no
+// move it falls back to the hand-made strategy's choice, and it plays any_move only when
+// nothing else is offered (as the learned policies do). Each iteration:
+//   1. evaluates the policy exactly: E(w), white's expected moves from every start;
+//   2. computes how often the policy visits each position from a uniformly random start, d(w)
+//      (d = mu + P^T d, iterated);
+//   3. scores every r-action A in every r-state S by the d-weighted mean over S's positions of
+//      1 + the expected moves after A's moves (at random) when the policy is followed
+//      afterwards, positions where A has no move counting their fallback;
+//   4. switches each r-state to its best-scoring r-action (keeping the current one on ties).
+// Aggregation makes the problem non-Markovian: the iteration may cycle instead of converging.
+// It stops when no r-state changes, when a policy repeats (a cycle), or after max_iterations,
+// and returns the best policy seen.
+
+#include <cstdint>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+#include "domains/krk/domain.hpp"
+
+namespace rookie::krk {
+
+using RSpacePolicy = std::unordered_map<RState, int>;  // r-state -> r-action; absent: manual
+
+/// The move policy of an r-space policy, read from the tables.
+[[nodiscard]] MovePolicy rspace_move_policy(const KrkTables& tables, const RSpacePolicy& policy);
+
+struct OptimizeStep {
+    int iteration = 0;
+    double mean_white_moves = 0;  // exact, of the policy evaluated in this iteration
+    std::size_t forced_draw_starts = 0;
+    int changed = 0;  // r-states switched by this iteration's improvement
+};
+
+struct OptimizeResult {
+    RSpacePolicy best;
+    double best_mean = 0;
+    std::vector<OptimizeStep> steps;
+    enum class Ending { Converged, Cycle, IterationLimit } ending = Ending::Converged;
+};
+
+[[nodiscard]] OptimizeResult optimize_rspace(
+    const KrkTables& tables, Defender defender, int max_iterations = 40,
+    const std::function<void(const OptimizeStep&)>& progress = {});
+
+}  // namespace rookie::krk
