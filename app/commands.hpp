@@ -28,6 +28,8 @@ int run_bench(const BenchOptions& options);
 
 int run_demo();
 
+int run_uci();
+
 struct TablebaseOptions {
     std::string action;  // build | probe | verify | stats
     std::optional<std::string> db;

@@ -199,6 +199,8 @@ int main(int argc, char** argv) {
     add_db(policies_cmd, policies.db);
     policies_cmd->add_flag("--json", policies.json, "JSON on stdout");
 
+    auto* uci_cmd = app.add_subcommand("uci", "UCI engine on stdin/stdout (for chess GUIs)");
+
     // rookie explain, rookie rspace
     rookie::ExplainOptions explain;
     auto* explain_cmd = app.add_subcommand(
@@ -263,6 +265,7 @@ int main(int argc, char** argv) {
         }
         if (*rspace_cmd) return rookie::run_rspace(rspace);
         if (*train_cmd) return rookie::run_train(train);
+        if (*uci_cmd) return rookie::run_uci();
         if (*policies_cmd) return rookie::run_policies(policies);
     } catch (const rookie::store::StoreError& e) {
         // A database refused or failing: a data or I/O error.

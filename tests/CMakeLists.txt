@@ -10,7 +10,8 @@ function(rookie_test name prefix)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rookie_testing rookie::board rookie::bench
                                         Catch2::Catch2WithMain rookie::warnings)
-  catch_discover_tests(${name} TEST_PREFIX "${prefix}.")
+  # --warn NoTests: a name that matches no test (a ; in it, say) fails instead of passing.
+  catch_discover_tests(${name} TEST_PREFIX "${prefix}." EXTRA_ARGS --warn NoTests)
 endfunction()
 
 rookie_test(test_board board
@@ -24,6 +25,10 @@ rookie_test(test_relations relations test_relations.cpp test_ractions.cpp)
 target_link_libraries(test_relations PRIVATE rookie::krk)
 rookie_test(test_learner learner test_learner.cpp)
 target_link_libraries(test_learner PRIVATE rookie::krk rookie::learner)
+rookie_test(test_uci uci test_uci.cpp)
+target_link_libraries(test_uci PRIVATE rookie::tablebase)
+target_compile_definitions(test_uci PRIVATE ROOKIE_BINARY_PATH="$<TARGET_FILE:rookie>")
+add_dependencies(test_uci rookie)
 rookie_test(test_store store test_store.cpp)
 target_link_libraries(test_store PRIVATE rookie::store rookie::tablebase)
 rookie_test(test_cli cli test_cli.cpp)

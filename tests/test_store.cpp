@@ -149,7 +149,7 @@ TEST_CASE("a database damaged in the middle is refused and left alone", "[store]
     require_refused(dir / "r.db", "corrupt");
 }
 
-TEST_CASE("a missing directory is reported; a missing file is not created by readers", "[store]") {
+TEST_CASE("a missing directory is reported, and readers never create a missing file", "[store]") {
     TempDir dir;
     try {
         auto db = open_for_writing(dir / "no" / "such" / "r.db");

@@ -4,26 +4,29 @@
 
 namespace rookie::krk {
 
+int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a, RState s) {
+    const auto& table = raction_table();
+    if (q.seen(s)) {
+        learn::ActionMask offered = 0;
+        for (int k = 0; k < RActionCount; ++k)
+            if (applicable(table[std::size_t(k)], s) &&
+                !table[std::size_t(k)].instantiate(p, a).empty())
+                offered |= learn::ActionMask{1} << k;
+        // any_move is there for exploration (every primitive move stays reachable); the
+        // greedy policy plays it only when nothing else is offered.
+        const learn::ActionMask any = learn::ActionMask{1} << (RActionCount - 1);
+        if (offered & ~any) offered &= ~any;
+        if (offered) return q.greedy(s, offered);
+    }
+    return manual_choice(p, a, s);
+}
+
 MovePolicy learned_policy(const learn::QTable& q) {
     return [&q](const Position& p, MoveDistribution& out) {
         const Analysis a = analyse(p);
         const RState s = rstate(p, a);
-        const auto& table = raction_table();
-        int choice = -1;
-        if (q.seen(s)) {
-            learn::ActionMask offered = 0;
-            for (int k = 0; k < RActionCount; ++k)
-                if (applicable(table[std::size_t(k)], s) &&
-                    !table[std::size_t(k)].instantiate(p, a).empty())
-                    offered |= learn::ActionMask{1} << k;
-            // any_move is there for exploration (every primitive move stays reachable); the
-            // greedy policy plays it only when nothing else is offered.
-            const learn::ActionMask any = learn::ActionMask{1} << (RActionCount - 1);
-            if (offered & ~any) offered &= ~any;
-            if (offered) choice = q.greedy(s, offered);
-        }
-        if (choice < 0) choice = manual_choice(p, a, s);
-        for (Move m : table[std::size_t(choice)].instantiate(p, a)) out.add(m);
+        const int choice = learned_choice(q, p, a, s);
+        for (Move m : raction_table()[std::size_t(choice)].instantiate(p, a)) out.add(m);
     };
 }
 

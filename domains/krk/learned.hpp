@@ -6,10 +6,15 @@
 // table never visited.
 
 #include "learner/qtable.hpp"
+#include "relations/relations.hpp"
 #include "tablebase/policy.hpp"
 
 namespace rookie::krk {
 
 [[nodiscard]] MovePolicy learned_policy(const learn::QTable& q);
+
+/// The r-action the learned policy takes in a position (analysed, with its r-state).
+[[nodiscard]] int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a,
+                                 RState s);
 
 }  // namespace rookie::krk

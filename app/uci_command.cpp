@@ -1,0 +1,24 @@
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "app/commands.hpp"
+#include "app/exit_code.hpp"
+#include "app/uci_engine.hpp"
+
+namespace rookie {
+
+int run_uci() {
+    UciEngine engine([](const std::string& line) {
+        std::fwrite(line.data(), 1, line.size(), stdout);
+        std::fputc('\n', stdout);
+        std::fflush(stdout);
+    });
+    std::string line;
+    while (std::getline(std::cin, line))
+        if (!engine.handle(line)) return code(ExitCode::Success);
+    engine.quit();  // EOF means quit
+    return code(ExitCode::Success);
+}
+
+}  // namespace rookie

@@ -1,0 +1,302 @@
+#include <catch2/catch.hpp>
+
+#include <chrono>
+
+#include <unistd.h>
+
+#include "bench/child_process.hpp"
+#include "bench/stockfish.hpp"
+#include "board/fen.hpp"
+#include "board/movegen.hpp"
+#include "board/notation.hpp"
+#include "tablebase/retrograde.hpp"
+#include "tests/random_positions.hpp"
+
+using namespace rookie;
+using namespace std::chrono_literals;
+
+namespace {
+
+const Tablebase& solved() {
+    static const Tablebase tb = build_tablebase();
+    return tb;
+}
+
+// A UCI engine process and the lines it writes.
+class Engine {
+  public:
+    explicit Engine(std::vector<std::string> argv) : p_(std::move(argv)) {}
+    void send(const std::string& line) { REQUIRE(p_.write_line(line)); }
+    // Lines until one starts with `prefix` (returned); all lines seen are kept.
+    std::string until(const std::string& prefix, std::chrono::milliseconds timeout = 10s) {
+        for (;;) {
+            const auto line = p_.read_line(timeout);
+            if (!line) FAIL("no '" << prefix << "' from the engine");
+            seen.push_back(*line);
+            if (line->rfind(prefix, 0) == 0) return *line;
+        }
+    }
+    // No line starting with `prefix` within `quiet` (other lines are kept).
+    bool none_of(const std::string& prefix, std::chrono::milliseconds quiet) {
+        const auto deadline = std::chrono::steady_clock::now() + quiet;
+        for (;;) {
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                deadline - std::chrono::steady_clock::now());
+            if (left.count() <= 0) return true;
+            const auto line = p_.read_line(left);
+            if (!line) return true;
+            seen.push_back(*line);
+            if (line->rfind(prefix, 0) == 0) return false;
+        }
+    }
+    int wait() { return p_.wait(); }
+    std::vector<std::string> seen;
+
+  private:
+    ChildProcess p_;
+};
+
+Engine rookie_uci() {
+    return Engine({ROOKIE_BINARY_PATH, "uci"});
+}
+
+std::string bestmove_of(const std::string& line) {
+    return line.substr(9, line.find(' ', 9) - 9);
+}
+
+}  // namespace
+
+TEST_CASE("uci: handshake, options and isready", "[uci]") {
+    Engine e = rookie_uci();
+    e.send("uci");
+    e.until("uciok");
+    bool strategy = false, policy = false, database = false, hash = false, threads = false,
+         overhead = false;
+    for (const auto& l : e.seen) {
+        strategy |= l ==
+                    "option name Strategy type combo default tablebase var tablebase var manual "
+                    "var learned var random";
+        policy |= l.rfind("option name Policy type string", 0) == 0;
+        database |= l.rfind("option name Database type string", 0) == 0;
+        hash |= l.rfind("option name Hash type spin", 0) == 0;
+        threads |= l.rfind("option name Threads type spin", 0) == 0;
+        overhead |= l.rfind("option name Move Overhead type spin", 0) == 0;
+    }
+    REQUIRE((strategy && policy && database && hash && threads && overhead));
+    REQUIRE(e.seen.front().rfind("id name rookie", 0) == 0);
+    e.send("isready");
+    e.until("readyok");
+    e.send("quit");
+    REQUIRE(e.wait() == 0);
+}
+
+TEST_CASE("uci: go answers with mate scores from either side, and one bestmove each", "[uci]") {
+    Engine e = rookie_uci();
+    e.send("uci");
+    e.until("uciok");
+    e.send("position fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
+    e.send("go wtime 1000 btime 1000 winc 10 binc 10 movestogo 20");
+    REQUIRE_THAT(e.until("info depth 1"), Catch::StartsWith("info depth 1 score mate 16 pv "));
+    const std::string best = bestmove_of(e.until("bestmove"));
+    const Position p = parse_fen("8/8/8/8/8/2k5/1R6/K7 w - - 0 1").value();
+    REQUIRE(solved().best_moves(p).contains(parse_uci_move(p, best).value()));
+    // Black owns the rook and is to move: the engine is the attacker, colours flipped back.
+    e.send("position fen r3k3/8/8/8/4K3/8/8/8 b - - 0 1");
+    e.send("go depth 1");
+    REQUIRE_THAT(e.until("info depth 1"), Catch::StartsWith("info depth 1 score mate 14 pv "));
+    const std::string flipped = bestmove_of(e.until("bestmove"));
+    REQUIRE(parse_fen_oriented("r3k3/8/8/8/4K3/8/8/8 b - - 0 1")->position.side_to_move ==
+            Color::White);
+    REQUIRE((flipped[0] == 'a' || flipped[0] == 'e'));  // a rook (a8) or king (e8) move
+    // The defender resists: a negative mate score.
+    e.send("position fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1 moves a1b1");
+    e.send("go movetime 50");
+    REQUIRE_THAT(e.until("info depth 1"), Catch::StartsWith("info depth 1 score mate -15"));
+    e.until("bestmove");
+    // Mate and stalemate at the root, K vs K.
+    e.send("position fen k6R/8/1K6/8/8/8/8/8 b - - 0 1");
+    e.send("go");
+    REQUIRE(e.until("info depth 0") == "info depth 0 score mate 0");
+    REQUIRE(e.until("bestmove") == "bestmove 0000");
+    e.send("position fen k7/8/K7/8/8/8/8/1R6 b - - 0 1");
+    e.send("go");
+    REQUIRE(e.until("info depth 0") == "info depth 0 score cp 0");
+    REQUIRE(e.until("bestmove") == "bestmove 0000");
+    e.send("position fen 8/8/8/4k3/8/8/8/4K3 w - - 0 1 moves");
+    e.send("go nodes 1000 depth 3 mate 2");
+    REQUIRE_THAT(e.until("info depth 1"), Catch::StartsWith("info depth 1 score cp 0"));
+    e.until("bestmove");
+    e.send("quit");
+    REQUIRE(e.wait() == 0);
+}
+
+TEST_CASE(
+    "uci: go infinite holds bestmove until stop, isready answered meanwhile, a stray stop ignored",
+    "[uci]") {
+    Engine e = rookie_uci();
+    e.send("position fen 8/8/8/4k3/8/8/8/R3K3 w - - 0 1");
+    e.send("go infinite");
+    e.send("isready");
+    e.until("readyok");
+    REQUIRE(e.none_of("bestmove", 300ms));
+    e.send("stop");
+    e.until("bestmove");
+    e.send("stop");  // stray
+    e.send("isready");
+    e.until("readyok");
+    int bestmoves = 0;
+    for (const auto& l : e.seen) bestmoves += l.rfind("bestmove", 0) == 0;
+    REQUIRE(bestmoves == 1);
+    // ponder, then ponderhit.
+    e.send("go ponder");
+    REQUIRE(e.none_of("bestmove", 200ms));
+    e.send("ponderhit");
+    e.until("bestmove");
+    // quit while thinking.
+    e.send("go infinite");
+    e.send("quit");
+    REQUIRE(e.wait() == 0);
+}
+
+TEST_CASE("uci: bad input gets info string and bestmove 0000, never silence", "[uci]") {
+    Engine e = rookie_uci();
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"position startpos", "not a KRK position"},
+        {"position fen garbage", "FEN has 1 fields"},
+        {"position fen 8/8/8/4k3/8/8/4p3/R3K3 w - - 0 1", "not a KRK position: 'p' on e2"},
+        {"position fen 8/8/8/4k3/8/8/8/R3K3 w Q - 0 1", "castling rights 'Q'"},
+        {"position fen 8/8/8/4k3/8/8/8/R3K3 w - - 0 1 moves e1e3", "illegal move 'e1e3'"},
+        {"position fen 8/8/8/4k3/8/8/8/R3K3 w - - 0 1 moves e1", "not UCI notation"},
+    };
+    for (const auto& [cmd, reason] : cases) {
+        INFO(cmd);
+        e.send(cmd);
+        e.send("go");
+        REQUIRE_THAT(e.until("info string"), Catch::Contains(reason));
+        REQUIRE(e.until("bestmove") == "bestmove 0000");
+    }
+    // Garbage, then a valid position: the engine recovers. \r and extra spaces are fine.
+    e.send("  position   fen   8/8/8/8/8/2k5/1R6/K7   w  -  -   \r");
+    e.send("go\r");
+    REQUIRE_THAT(e.until("info depth 1"), Catch::Contains("score mate 16"));
+    e.until("bestmove");
+    e.send("frobnicate");
+    REQUIRE_THAT(e.until("info string"), Catch::Contains("unknown command 'frobnicate'"));
+    e.send("setoption name Strategy value nonsense");
+    REQUIRE_THAT(e.until("info string"), Catch::Contains("Strategy must be"));
+    e.send("setoption name strategy value MANUAL");  // names and values case-insensitive
+    e.send("position fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
+    e.send("go");
+    REQUIRE_THAT(e.until("info string rstate"), Catch::Contains("raction "));
+    e.until("bestmove");
+    e.send("setoption name Strategy value learned");
+    e.send("setoption name Database value /nonexistent/none.db");
+    e.send("go");
+    REQUIRE_THAT(e.until("info string"), Catch::Contains("playing the manual strategy"));
+    e.until("bestmove");
+    e.send("quit");
+    REQUIRE(e.wait() == 0);
+}
+
+TEST_CASE("uci: EOF on input means quit", "[uci]") {
+    Engine e = rookie_uci();
+    e.send("isready");
+    e.until("readyok");
+    REQUIRE(e.wait() == 0);  // closes stdin and waits
+}
+
+namespace {
+
+// Plays a game: `white` and `black` are UCI engines; returns white's moves until mate, or -1.
+int play(Engine& white, Engine& black, const std::string& fen, const std::string& go_black) {
+    Position p = parse_fen(fen).value();
+    std::string moves;
+    for (int white_moves = 1; white_moves <= 60; ++white_moves) {
+        white.send("position fen " + fen + (moves.empty() ? "" : " moves" + moves));
+        white.send("go movetime 10");
+        const std::string w = bestmove_of(white.until("bestmove"));
+        p = make_move(p, parse_uci_move(p, w).value());
+        moves += " " + w;
+        if (legal_moves(p).empty()) return in_check(p) ? white_moves : -1;
+        black.send("position fen " + fen + " moves" + moves);
+        black.send(go_black);
+        const std::string b = bestmove_of(black.until("bestmove"));
+        p = make_move(p, parse_uci_move(p, b).value());
+        moves += " " + b;
+        if (!p.has_rook()) return -1;
+    }
+    return -1;
+}
+
+}  // namespace
+
+TEST_CASE("uci: the tablebase strategy mates in exactly DTM against rookie's own defence",
+          "[uci]") {
+    Engine white = rookie_uci(), black = rookie_uci();
+    for (const Position& start : testing::random_positions(77, 40)) {
+        if (start.side_to_move != Color::White) continue;
+        const std::string fen = to_fen(start);
+        INFO(fen);
+        REQUIRE(play(white, black, fen, "go movetime 10") == *solved().probe(start).dtm);
+    }
+}
+
+TEST_CASE(
+    "uci: against Stockfish as the defender the tablebase mates within DTM and manual within 50",
+    "[uci][oracle]") {
+    if (!stockfish_available()) {
+        WARN("SKIPPED: " << StockfishPath << " is not installed (make deps installs it)");
+        return;
+    }
+    Engine stockfish({StockfishPath});
+    stockfish.send("uci");
+    stockfish.until("uciok");
+    for (const std::string strategy : {"tablebase", "manual"}) {
+        Engine white = rookie_uci();
+        white.send("setoption name Strategy value " + strategy);
+        int games = 0;
+        for (const Position& start : testing::random_positions(99, 40)) {
+            if (start.side_to_move != Color::White) continue;
+            const std::string fen = to_fen(start);
+            INFO(strategy << " " << fen);
+            const int n = play(white, stockfish, fen, "go depth 6");
+            REQUIRE(n > 0);
+            REQUIRE(n <= (strategy == "tablebase" ? *solved().probe(start).dtm : 50));
+            ++games;
+        }
+        REQUIRE(games == 20);
+    }
+}
+
+TEST_CASE("polyglot drives a whole game to its own 1-0 {White mates}", "[uci][oracle]") {
+    const std::string polyglot = "/usr/games/polyglot";
+    if (access(polyglot.c_str(), X_OK) != 0) {
+        WARN("SKIPPED: " << polyglot << " is not installed (make deps installs it)");
+        return;
+    }
+    Engine pg({polyglot, "-noini", "-ec", std::string(ROOKIE_BINARY_PATH) + " uci"});
+    pg.send("xboard");
+    pg.send("protover 2");
+    pg.until("feature done=1");
+    const std::string fen = "8/8/8/4k3/8/8/8/R3K3 w - - 0 1";
+    Position p = parse_fen(fen).value();
+    pg.send("new");
+    pg.send("force");
+    pg.send("setboard " + fen);
+    pg.send("go");
+    for (int white_moves = 1; white_moves <= 20; ++white_moves) {
+        const std::string line = pg.until("move ");
+        p = make_move(p, parse_uci_move(p, line.substr(5)).value());
+        if (legal_moves(p).empty()) {
+            REQUIRE(is_checkmate(p));
+            REQUIRE(pg.until("1-0") == "1-0 {White mates}");
+            REQUIRE(white_moves == *solved().probe(parse_fen(fen).value()).dtm);
+            pg.send("quit");
+            return;
+        }
+        const Move reply = solved().best_moves(p)[0];
+        p = make_move(p, reply);
+        pg.send("usermove " + to_uci(reply));
+    }
+    FAIL("no mate within 20 moves");
+}
