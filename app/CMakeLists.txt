@@ -2,7 +2,7 @@ add_executable(rookie
   main.cpp json.cpp perft_command.cpp bench_command.cpp demo_command.cpp
   tablebase_command.cpp tablebase_source.cpp eval_command.cpp strategies.cpp
   explain_command.cpp train_command.cpp policy_source.cpp
-  uci_engine.cpp uci_command.cpp)
+  uci_engine.cpp uci_command.cpp console.cpp play_command.cpp)
 target_include_directories(rookie PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rookie PRIVATE ROOKIE_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)

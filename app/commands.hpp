@@ -30,6 +30,17 @@ int run_demo();
 
 int run_uci();
 
+struct PlayOptions {
+    std::string as = "white";
+    std::string strategy = "tablebase";
+    std::string policy;
+    std::string fen;
+    std::uint64_t seed = 1;
+    bool ascii = false;
+    std::optional<std::string> db;
+};
+int run_play(const PlayOptions& options);
+
 struct TablebaseOptions {
     std::string action;  // build | probe | verify | stats
     std::optional<std::string> db;
@@ -44,6 +55,7 @@ int run_tablebase(const TablebaseOptions& options);
 struct EvalOptions {
     std::string strategy = "tablebase";
     std::string policy;  // for strategy learned: a policy name, empty = the newest KRK policy
+    std::string pgn;     // the paper's protocol: write the games to this PGN file
     std::string defender = "random";
     int positions = 0;  // > 0: the paper's protocol; 0: exact over all starts
     int repeat = 3;

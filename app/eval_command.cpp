@@ -1,5 +1,6 @@
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include "app/json.hpp"
 #include "app/strategies.hpp"
 #include "app/tablebase_source.hpp"
+#include "board/pgn.hpp"
 #include "store/rookie_db.hpp"
 #include "tablebase/play.hpp"
 
@@ -101,7 +103,26 @@ int exact(const EvalOptions& o, const MovePolicy& policy, StrategyContext& ctx, 
 
 int protocol(const EvalOptions& o, const MovePolicy& policy, const Tablebase& tb,
              Defender defender) {
-    const PlayedGames g = play_protocol(policy, defender, tb, o.positions, o.repeat, o.seed);
+    const PlayedGames g =
+        play_protocol(policy, defender, tb, o.positions, o.repeat, o.seed, !o.pgn.empty());
+    if (!o.pgn.empty()) {
+        std::ofstream file(o.pgn);
+        for (std::size_t i = 0; i < g.games && file; ++i) {
+            PgnGame game;
+            game.event = "rookie eval";
+            game.round = std::to_string(i + 1);
+            game.white = "rookie " + o.strategy;
+            game.black = std::string(to_string(defender)) + " defender";
+            game.result = g.mated[i] ? "1-0" : "1/2-1/2";
+            game.start = g.starts[i];
+            game.moves = g.moves[i];
+            file << to_pgn(game) << "\n";
+        }
+        if (!file) {
+            fmt::print(stderr, "rookie eval: cannot write '{}'\n", o.pgn);
+            return code(ExitCode::Data);
+        }
+    }
     if (o.json) {
         fmt::print(
             "{{\"strategy\":{},\"defender\":\"{}\",\"mode\":\"protocol\",\"positions\":{},"

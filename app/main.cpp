@@ -129,6 +129,7 @@ int main(int argc, char** argv) {
     eval_cmd->add_option("--seed", eval.seed, "Seed of the starts and of every random choice")
         ->capture_default_str();
     exact_flag->excludes(positions_opt);
+    eval_cmd->add_option("--pgn", eval.pgn, "With --positions: write every game to this PGN file");
     eval_cmd->add_option("--policy", eval.policy,
                          "With --strategy learned: the policy (default the newest)");
     add_db(eval_cmd, eval.db);
@@ -201,6 +202,24 @@ int main(int argc, char** argv) {
 
     auto* uci_cmd = app.add_subcommand("uci", "UCI engine on stdin/stdout (for chess GUIs)");
 
+    rookie::PlayOptions play;
+    auto* play_cmd =
+        app.add_subcommand("play", "Play KRK against rookie in the console (or through a pipe)");
+    play_cmd->add_option("--as", play.as, "white: attack against perfect defence; black: defend")
+        ->check(CLI::IsMember({"white", "black"}))
+        ->capture_default_str();
+    play_cmd->add_option("--strategy", play.strategy, "rookie's strategy when it attacks")
+        ->check(CLI::IsMember(strategy_names))
+        ->capture_default_str();
+    play_cmd->add_option("--policy", play.policy,
+                         "With --strategy learned: the policy (default the newest)");
+    play_cmd->add_option("--fen", play.fen, "Start position (default: a random one)");
+    play_cmd->add_option("--seed", play.seed, "Seed of random starts and choices")
+        ->capture_default_str();
+    play_cmd->add_flag("--ascii", play.ascii,
+                       "Draw the board with letters instead of Unicode pieces");
+    add_db(play_cmd, play.db);
+
     // rookie explain, rookie rspace
     rookie::ExplainOptions explain;
     auto* explain_cmd = app.add_subcommand(
@@ -266,6 +285,7 @@ int main(int argc, char** argv) {
         if (*rspace_cmd) return rookie::run_rspace(rspace);
         if (*train_cmd) return rookie::run_train(train);
         if (*uci_cmd) return rookie::run_uci();
+        if (*play_cmd) return rookie::run_play(play);
         if (*policies_cmd) return rookie::run_policies(policies);
     } catch (const rookie::store::StoreError& e) {
         // A database refused or failing: a data or I/O error.

@@ -1,5 +1,5 @@
 add_library(rookie_board STATIC
-  square.cpp position.cpp movegen.cpp fen.cpp notation.cpp perft.cpp random_position.cpp)
+  square.cpp position.cpp movegen.cpp fen.cpp notation.cpp perft.cpp random_position.cpp pgn.cpp)
 add_library(rookie::board ALIAS rookie_board)
 target_include_directories(rookie_board PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(rookie_board PUBLIC cxx_std_20)

@@ -16,13 +16,15 @@ Move pick(const MoveList& moves, std::mt19937_64& rng) {
 
 // White moves played from `start` until the game ends; `mated` tells how.
 int play_game(Position p, const MovePolicy& policy, Defender defender, const Tablebase& tb,
-              std::mt19937_64& rng, bool& mated) {
+              std::mt19937_64& rng, bool& mated, std::vector<Move>* record) {
     MoveDistribution dist;
     mated = false;
     for (int moves = 1; moves <= FiftyMoveLimit; ++moves) {
         dist.clear();
         policy(p, dist);
-        p = make_move(p, dist.sample(rng));
+        const Move move = dist.sample(rng);
+        if (record) record->push_back(move);
+        p = make_move(p, move);
         const MoveList replies = legal_moves(p);
         if (replies.empty()) {
             mated = in_check(p);
@@ -30,6 +32,7 @@ int play_game(Position p, const MovePolicy& policy, Defender defender, const Tab
         }
         const Move reply =
             defender == Defender::Random ? pick(replies, rng) : pick(tb.best_moves(p), rng);
+        if (record) record->push_back(reply);
         p = make_move(p, reply);
         if (!p.has_rook()) return moves;
     }
@@ -39,7 +42,7 @@ int play_game(Position p, const MovePolicy& policy, Defender defender, const Tab
 }  // namespace
 
 PlayedGames play_protocol(const MovePolicy& policy, Defender defender, const Tablebase& tb,
-                          int positions, int repeat, std::uint64_t seed) {
+                          int positions, int repeat, std::uint64_t seed, bool record) {
     std::mt19937_64 rng(seed);
     std::vector<Position> starts;
     for (int i = 0; i < positions; ++i) starts.push_back(random_position(rng, Color::White));
@@ -48,7 +51,14 @@ PlayedGames play_protocol(const MovePolicy& policy, Defender defender, const Tab
     for (int r = 0; r < repeat; ++r)
         for (const Position& start : starts) {
             bool mated = false;
-            const int n = play_game(start, policy, defender, tb, rng, mated);
+            std::vector<Move> moves;
+            const int n =
+                play_game(start, policy, defender, tb, rng, mated, record ? &moves : nullptr);
+            if (record) {
+                out.starts.push_back(start);
+                out.moves.push_back(std::move(moves));
+                out.mated.push_back(mated);
+            }
             out.lengths.push_back(n);
             out.mates += mated;
             sum += n;

@@ -25,10 +25,14 @@ struct PlayedGames {
     int max_white_moves = 0;
     double draw_fraction = 0;
     std::vector<int> lengths;  // white moves of each game, in play order
+    // With `record`: each game's start and moves, and whether it ended in mate.
+    std::vector<Position> starts;
+    std::vector<std::vector<Move>> moves;
+    std::vector<bool> mated;
 };
 
 [[nodiscard]] PlayedGames play_protocol(const MovePolicy& policy, Defender defender,
                                         const Tablebase& tb, int positions, int repeat,
-                                        std::uint64_t seed);
+                                        std::uint64_t seed, bool record = false);
 
 }  // namespace rookie

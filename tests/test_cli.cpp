@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "board/pgn.hpp"
 #include "tests/run_command.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -313,4 +314,54 @@ TEST_CASE("rspace optimize stores a policy whose fresh evaluation matches", "[cl
     REQUIRE(r.exit_code == 0);
     const auto mean_at = r.out.find("\"mean_white_moves\":");
     REQUIRE(std::stod(r.out.substr(mean_at + 19)) == Approx(best).margin(1e-6));
+}
+
+TEST_CASE("play through a pipe: garbage, a judged move, undo, mate, pgn", "[cli]") {
+    const auto r =
+        run_command(rookie_binary() + " play --ascii --fen 'k7/8/1K6/8/8/8/8/7R w - - 0 1'",
+                    "this is not a move\nRa1+\nundo\nRh8\nRh7\npgn\nquit\n");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("white to move; mate in 1"));
+    // One line saying why, then the prompt again.
+    REQUIRE_THAT(r.out, Catch::Contains("white> move 'this is not a move' is neither UCI"));
+    REQUIRE_THAT(r.out, Catch::Contains("Ra1+ loses 2 move(s): mate in 3 instead of 1"));
+    REQUIRE_THAT(r.out, Catch::Contains("rookie plays K"));  // the defender answered the check
+    REQUIRE_THAT(r.out, Catch::Contains("Rh8# is optimal"));
+    REQUIRE_THAT(r.out, Catch::Contains("game over: white mates"));
+    REQUIRE_THAT(r.out, Catch::Contains("the game is over (white mates)"));
+    REQUIRE_THAT(r.out, Catch::Contains("[FEN \"k7/8/1K6/8/8/8/8/7R w - - 0 1\"]"));
+    REQUIRE_THAT(r.out, Catch::Contains("1. Rh8# 1-0"));
+}
+
+TEST_CASE("play defends as black against the engine and refuses a bad FEN", "[cli]") {
+    auto r = run_command(
+        rookie_binary() + " play --as black --ascii --fen 'k7/8/1K6/8/8/8/8/7R w - - 0 1'",
+        "quit\n");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("rookie plays Rh8#"));
+    r = run_command(rookie_binary() + " play --fen 'nonsense'", "");
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(one_line(r.err));
+}
+
+TEST_CASE("eval writes the protocol's games as PGN that replays", "[cli]") {
+    rookie::testing::TempDir dir;
+    const auto file = dir / "games.pgn";
+    const auto r = run_command(rookie_binary() +
+                               " eval --strategy manual --positions 3 --repeat 1 --quiet --pgn '" +
+                               file.string() + "'");
+    REQUIRE(r.exit_code == 0);
+    const std::string text = rookie::testing::read_file(file);
+    REQUIRE_THAT(text, Catch::Contains("[White \"rookie manual\"]"));
+    // Three games, each read back by the SAN parser.
+    std::size_t games = 0;
+    for (std::size_t at = text.find("[Event"); at != std::string::npos;
+         at = text.find("[Event", at + 1)) {
+        const std::size_t end = text.find("[Event", at + 1);
+        REQUIRE(rookie::parse_pgn(
+                    text.substr(at, end == std::string::npos ? std::string::npos : end - at))
+                    .ok());
+        ++games;
+    }
+    REQUIRE(games == 3);
 }

@@ -3,6 +3,7 @@
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
+#include "board/pgn.hpp"
 #include "tests/random_positions.hpp"
 
 using namespace rookie;
@@ -72,4 +73,54 @@ TEST_CASE("malformed and illegal moves are refused with a reason", "[board][nota
     REQUIRE(parse_move(close, "Ke4").error() ==
             "illegal move 'Ke4': the king would stand next to the other king");
     REQUIRE(parse_move(white, "a1h1").error() == "illegal move 'a1h1': the rook's path is blocked");
+}
+
+TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the same game",
+          "[board][pgn]") {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        std::mt19937_64 rng(seed);
+        PgnGame g;
+        g.white = "rookie \"manual\"";
+        g.result = "1/2-1/2";
+        g.start = testing::random_positions(seed, 2)[1];  // black to move: "N..." first
+        g.start.fullmove_number = 7;
+        Position p = g.start;
+        for (int ply = 0; ply < 60; ++ply) {
+            const MoveList moves = legal_moves(p);
+            if (moves.empty() || !p.has_rook()) break;
+            const Move m =
+                moves[std::uniform_int_distribution<std::size_t>(0, moves.size() - 1)(rng)];
+            g.moves.push_back(m);
+            p = make_move(p, m);
+        }
+        const std::string text = to_pgn(g);
+        INFO(text);
+        const char* roster[] = {"[Event ", "[Site ",  "[Date ",  "[Round ",
+                                "[White ", "[Black ", "[Result "};
+        std::size_t at = 0;
+        for (const char* t : roster) {
+            const auto next = text.find(t);
+            REQUIRE(next != std::string::npos);
+            REQUIRE(next >= at);
+            at = next;
+        }
+        REQUIRE_THAT(text, Catch::Contains("[SetUp \"1\"]\n[FEN \"" + to_fen(g.start) + "\"]"));
+        REQUIRE_THAT(text, Catch::Contains("\n7... "));
+        REQUIRE_THAT(text, Catch::Contains("[White \"rookie \\\"manual\\\"\"]"));
+        std::size_t line_start = 0;
+        for (std::size_t i = 0; i <= text.size(); ++i)
+            if (i == text.size() || text[i] == '\n') {
+                REQUIRE(i - line_start < 80);
+                line_start = i + 1;
+            }
+        const auto back = parse_pgn(text);
+        REQUIRE(back.ok());
+        REQUIRE(back->moves == g.moves);
+        REQUIRE(back->start == g.start);
+        Position q = back->start;
+        for (Move m : back->moves) q = make_move(q, m);
+        REQUIRE(q == p);
+        REQUIRE(back->result == "1/2-1/2");
+    }
+    REQUIRE_FALSE(parse_pgn("[Event \"x\"]\n\n1. e4 *\n").ok());
 }

@@ -1,0 +1,109 @@
+#include "board/pgn.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <sstream>
+
+#include "board/fen.hpp"
+#include "board/movegen.hpp"
+#include "board/notation.hpp"
+
+namespace rookie {
+
+namespace {
+
+std::string today() {
+    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[16];
+    std::strftime(buf, sizeof buf, "%Y.%m.%d", &tm);
+    return buf;
+}
+
+std::string tag(const std::string& name, const std::string& value) {
+    std::string escaped;
+    for (char c : value) {
+        if (c == '"' || c == '\\') escaped += '\\';
+        escaped += c;
+    }
+    return "[" + name + " \"" + escaped + "\"]\n";
+}
+
+}  // namespace
+
+std::string to_pgn(const PgnGame& g) {
+    std::string out = tag("Event", g.event) + tag("Site", g.site) +
+                      tag("Date", g.date.empty() ? today() : g.date) + tag("Round", g.round) +
+                      tag("White", g.white) + tag("Black", g.black) + tag("Result", g.result) +
+                      tag("SetUp", "1") + tag("FEN", to_fen(g.start)) + "\n";
+    std::vector<std::string> tokens;
+    Position p = g.start;
+    for (std::size_t i = 0; i < g.moves.size(); ++i) {
+        if (p.side_to_move == Color::White)
+            tokens.push_back(std::to_string(p.fullmove_number) + ".");
+        else if (i == 0)
+            tokens.push_back(std::to_string(p.fullmove_number) + "...");
+        tokens.push_back(to_san(p, g.moves[i]));
+        p = make_move(p, g.moves[i]);
+    }
+    tokens.push_back(g.result);
+    std::string line;
+    for (const auto& t : tokens) {
+        if (!line.empty() && line.size() + 1 + t.size() >= 80) {
+            out += line + "\n";
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + t;
+    }
+    return out + line + "\n";
+}
+
+Result<PgnGame> parse_pgn(const std::string& text) {
+    PgnGame g;
+    std::istringstream in(text);
+    std::string line, movetext;
+    bool have_fen = false;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty()) continue;
+        if (line.front() == '[') {
+            const auto space = line.find(' ');
+            const auto open = line.find('"');
+            const auto close = line.rfind('"');
+            if (space == std::string::npos || open == std::string::npos || close <= open)
+                return Error{"bad tag line '" + line + "'"};
+            const std::string name = line.substr(1, space - 1);
+            const std::string value = line.substr(open + 1, close - open - 1);
+            if (name == "Event") g.event = value;
+            if (name == "Site") g.site = value;
+            if (name == "Date") g.date = value;
+            if (name == "Round") g.round = value;
+            if (name == "White") g.white = value;
+            if (name == "Black") g.black = value;
+            if (name == "Result") g.result = value;
+            if (name == "FEN") {
+                const auto start = parse_fen(value);
+                if (!start) return Error{"FEN tag: " + start.error()};
+                g.start = *start;
+                have_fen = true;
+            }
+            continue;
+        }
+        movetext += line + " ";
+    }
+    if (!have_fen) return Error{"no FEN tag"};
+    Position p = g.start;
+    std::istringstream tokens(movetext);
+    for (std::string t; tokens >> t;) {
+        if (t == "1-0" || t == "0-1" || t == "1/2-1/2" || t == "*") break;
+        if (t.back() == '.') continue;  // a move number: "12." or "12..."
+        const auto move = parse_san_move(p, t);
+        if (!move) return Error{move.error()};
+        g.moves.push_back(*move);
+        p = make_move(p, *move);
+    }
+    return g;
+}
+
+}  // namespace rookie
