@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cstdlib>
 
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include "board/notation.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tests/random_positions.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace rookie;
 using namespace std::chrono_literals;
@@ -251,9 +253,17 @@ TEST_CASE(
     Engine stockfish({StockfishPath});
     stockfish.send("uci");
     stockfish.until("uciok");
-    for (const std::string strategy : {"tablebase", "manual"}) {
+    rookie::testing::TempDir dir;
+    const std::string db = (dir / "p.db").string();
+    REQUIRE(std::system((std::string("'") + ROOKIE_BINARY_PATH +
+                         "' train --episodes 2000 --defender optimal --quiet --name sf --db '" +
+                         db + "' > /dev/null")
+                            .c_str()) == 0);
+    for (const std::string strategy : {"tablebase", "manual", "learned"}) {
         Engine white = rookie_uci();
         white.send("setoption name Strategy value " + strategy);
+        white.send("setoption name Database value " + db);
+        white.send("setoption name Policy value sf");
         int games = 0;
         for (const Position& start : testing::random_positions(99, 40)) {
             if (start.side_to_move != Color::White) continue;
