@@ -32,6 +32,19 @@ bool gives_check(const Position& after) {
     return in_check(after);
 }
 
+// The moves of the proven steps (the first seven r-actions) the hand-made strategy would play:
+// the fallback of the geometric r-actions below, so that they have a move wherever they apply.
+MoveList core_moves(const Analysis& a) {
+    for (const MoveList* m : {&a.mates, &a.mate_in_two, &a.squeeze, &a.approach, &a.keep_room,
+                              &a.rook_home, &a.rook_safe})
+        if (!m->empty()) return *m;
+    return {};
+}
+
+MoveList or_core(MoveList own, const Analysis& a) {
+    return own.empty() ? core_moves(a) : own;
+}
+
 MoveList mates(const Position&, const Analysis& a) {
     return a.mates;
 }
@@ -63,20 +76,27 @@ MoveList keep_room_any(const Position&, const Analysis& a) {
     return a.keep_room_any;
 }
 
-MoveList rescue_guard(const Position& p, const Analysis&) {
-    return moves_where(p, [&](Move m, const Position& q) {
-        return king_move(p, m) && distance(q.white_king, q.white_rook) == 1 && safe_after(q);
-    });
+MoveList rescue_guard(const Position& p, const Analysis& a) {
+    return or_core(moves_where(p,
+                               [&](Move m, const Position& q) {
+                                   return king_move(p, m) &&
+                                          distance(q.white_king, q.white_rook) == 1 &&
+                                          safe_after(q);
+                               }),
+                   a);
 }
 MoveList rescue_far(const Position& p, const Analysis&) {
     return moves_where(p, [&](Move m, const Position& q) {
         return rook_move(p, m) && distance(q.black_king, q.white_rook) >= 3 && count_moves(q) > 0;
     });
 }
-MoveList take_opposition(const Position& p, const Analysis&) {
-    return moves_where(p, [&](Move m, const Position& q) {
-        return king_move(p, m) && kings_in_opposition(q) && safe_after(q);
-    });
+MoveList take_opposition(const Position& p, const Analysis& a) {
+    return or_core(moves_where(p,
+                               [&](Move m, const Position& q) {
+                                   return king_move(p, m) && kings_in_opposition(q) &&
+                                          safe_after(q);
+                               }),
+                   a);
 }
 MoveList king_to_cs(const Position& p, const Analysis&) {
     const int before = manhattan(p.white_king, critical_square(p));
@@ -85,31 +105,42 @@ MoveList king_to_cs(const Position& p, const Analysis&) {
                safe_after(q);
     });
 }
-MoveList approach_bk(const Position& p, const Analysis&) {
+MoveList approach_bk(const Position& p, const Analysis& a) {
     const int before = distance(p.white_king, p.black_king);
-    return moves_where(p, [&](Move m, const Position& q) {
-        return king_move(p, m) && distance(q.white_king, q.black_king) < before && safe_after(q);
-    });
+    return or_core(moves_where(p,
+                               [&](Move m, const Position& q) {
+                                   return king_move(p, m) &&
+                                          distance(q.white_king, q.black_king) < before &&
+                                          safe_after(q);
+                               }),
+                   a);
 }
-MoveList make_l_pattern(const Position& p, const Analysis&) {
-    return moves_where(p, [&](Move, const Position& q) { return l_pattern(q) && safe_after(q); });
+MoveList make_l_pattern(const Position& p, const Analysis& a) {
+    return or_core(
+        moves_where(p, [&](Move, const Position& q) { return l_pattern(q) && safe_after(q); }), a);
 }
-MoveList rook_far_side(const Position& p, const Analysis&) {
-    return moves_where(p, [&](Move m, const Position& q) {
-        const bool along =
-            file_of(m.from()) == file_of(m.to()) || rank_of(m.from()) == rank_of(m.to());
-        return rook_move(p, m) && along && distance(q.black_king, q.white_rook) >= 3 &&
-               rook_divides(q) && safe_after(q);
-    });
+MoveList rook_far_side(const Position& p, const Analysis& a) {
+    return or_core(moves_where(p,
+                               [&](Move m, const Position& q) {
+                                   const bool along = file_of(m.from()) == file_of(m.to()) ||
+                                                      rank_of(m.from()) == rank_of(m.to());
+                                   return rook_move(p, m) && along &&
+                                          distance(q.black_king, q.white_rook) >= 3 &&
+                                          rook_divides(q) && safe_after(q);
+                               }),
+                   a);
 }
 MoveList safe_king_move(const Position& p, const Analysis&) {
     return moves_where(p,
                        [&](Move m, const Position& q) { return king_move(p, m) && safe_after(q); });
 }
-MoveList opposition_check(const Position& p, const Analysis&) {
-    return moves_where(p, [&](Move m, const Position& q) {
-        return rook_move(p, m) && gives_check(q) && kings_in_opposition(q) && safe_after(q);
-    });
+MoveList opposition_check(const Position& p, const Analysis& a) {
+    return or_core(moves_where(p,
+                               [&](Move m, const Position& q) {
+                                   return rook_move(p, m) && gives_check(q) &&
+                                          kings_in_opposition(q) && safe_after(q);
+                               }),
+                   a);
 }
 MoveList shuffle_king(const Position& p, const Analysis&) {
     return moves_where(p, [&](Move m, const Position& q) {
@@ -223,28 +254,37 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
         {"safe_move", "any move that keeps the rook and avoids stalemate",
          "moves after which the rook is not exposed and black is not stalemated",
          bit(R::CanMateIn2), 0, safe_move},
-        // Rescues and king play, applicable by geometry alone.
+        // Rescues and king play, applicable by geometry alone; where their own moves are missing
+        // they play the proven steps' move, so that each has a move wherever it applies.
         {"rescue_far", "run the attacked rook far away",
          "rook moves to d(BK, WR') >= 3, no stalemate", bit(R::RookEnPrise), 0, rescue_far},
         {"rescue_guard", "defend the attacked rook with the king",
-         "king moves after which d(WK, WR) = 1, rook not exposed, no stalemate",
+         "king moves after which d(WK, WR) = 1, rook not exposed, no stalemate; if none, the "
+         "hand-made strategy's moves",
          bit(R::RookEnPrise), 0, rescue_guard},
         {"rook_far_side", "slide the attacked-but-defended rook away along its line",
          "rook moves along its line to d(BK, WR') >= 3, still dividing, rook not exposed, no "
-         "stalemate",
+         "stalemate; if none, the hand-made strategy's moves",
          bit(R::RookAttacked) | bit(R::RookDefended), 0, rook_far_side},
         {"opposition_check", "check along the line of the opposition",
-         "rook checks after which the kings are in opposition, rook not exposed, no stalemate",
+         "rook checks after which the kings are in opposition, rook not exposed, no stalemate; if "
+         "none, "
+         "the hand-made strategy's moves",
          bit(R::KingsOpposition), 0, opposition_check},
         {"take_opposition", "put the kings in opposition",
-         "king moves after which the kings are in opposition, rook not exposed, no stalemate",
+         "king moves after which the kings are in opposition, rook not exposed, no stalemate; if "
+         "none, "
+         "the hand-made strategy's moves",
          bit(R::KingsClose), bit(R::KingsOpposition), take_opposition},
         {"approach_bk", "step towards the black king",
-         "king moves: d(WK, BK) shrinks, rook not exposed, no stalemate", 0, bit(R::KingsClose),
-         approach_bk},
+         "king moves: d(WK, BK) shrinks, rook not exposed, no stalemate; if none, the hand-made "
+         "strategy's moves",
+         0, bit(R::KingsClose), approach_bk},
         {"make_l_pattern", "set up the L pattern before the mating check",
-         "moves after which l_pattern holds, rook not exposed, no stalemate", bit(R::RoomLe6),
-         bit(R::LPattern), make_l_pattern},
+         "moves after which l_pattern holds, rook not exposed, no stalemate; if none, the "
+         "hand-made "
+         "strategy's moves",
+         bit(R::RoomLe6), bit(R::LPattern), make_l_pattern},
         {"any_move", "any legal move (keeps every primitive move reachable)", "every legal move", 0,
          0, any_move},
     }};

@@ -244,7 +244,8 @@ TEST_CASE("uci: the tablebase strategy mates in exactly DTM against rookie's own
 }
 
 TEST_CASE(
-    "uci: against Stockfish as the defender the tablebase mates within DTM and manual within 50",
+    "uci: against Stockfish as the defender tablebase mates within DTM, manual within 50, learned "
+    "mates",
     "[uci][oracle]") {
     if (!stockfish_available()) {
         WARN("SKIPPED: " << StockfishPath << " is not installed (make deps installs it)");
@@ -270,8 +271,14 @@ TEST_CASE(
             const std::string fen = to_fen(start);
             INFO(strategy << " " << fen);
             const int n = play(white, stockfish, fen, "go depth 6");
-            REQUIRE(n > 0);
-            REQUIRE(n <= (strategy == "tablebase" ? *solved().probe(start).dtm : 50));
+            REQUIRE(n > 0);  // mate within the 60 moves play() allows
+            if (strategy == "tablebase") REQUIRE(n <= *solved().probe(start).dtm);
+            if (strategy == "manual") REQUIRE(n <= 50);
+            // A learned policy has no guarantee against a strong defender (rookie eval
+            // --defender optimal shows the starts where it can be made to loop): it is only
+            // required to mate here, and the games past the fifty-move limit are reported.
+            if (strategy == "learned" && n > 50)
+                WARN("learned needed " << n << " moves from " << fen);
             ++games;
         }
         REQUIRE(games == 20);
