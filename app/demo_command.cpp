@@ -16,32 +16,6 @@
 
 namespace rookie {
 
-namespace {
-
-// A trained Q-table as a stored policy row.
-store::PolicyRow demo_row(const std::string& name, const learn::LearnerSettings& set,
-                          std::uint64_t seed, long episodes) {
-    store::PolicyRow row;
-    row.name = name;
-    row.domain = "krk";
-    row.rspace = krk::rspace_names();
-    row.rspace_hash = krk::rspace_hash();
-    row.alpha = set.alpha;
-    row.alpha_min = set.alpha_min;
-    row.gamma = set.gamma;
-    row.epsilon = set.epsilon;
-    row.lambda = set.lambda;
-    row.q0 = set.q0;
-    row.traces = set.traces;
-    row.schedule = std::string(learn::to_string(set.schedule));
-    row.defender = "random";
-    row.seed = seed;
-    row.episodes = episodes;
-    return row;
-}
-
-}  // namespace
-
 // `rookie demo` grows with the project. Today: the tablebase built (or reused) in rookie.db,
 // the hand-made, tablebase and expectimax strategies evaluated exactly, and three rQ-learning
 // runs of 5,000 games for each step-size schedule and the best r-space policy by policy
@@ -100,8 +74,8 @@ int run_demo() {
                 curve.push_back({c.episode, c.mean_steps, c.sd_steps, c.min_steps, c.max_steps,
                                  c.success_rate});
             const std::string name = fmt::format("demo-{}-s{}", learn::to_string(schedule), seed);
-            store::save_policy(db, demo_row(name, set, seed, result.episodes_done), to_rows(q),
-                               curve);
+            store::save_policy(db, krk_policy_row(name, set, "random", seed, result.episodes_done),
+                               to_rows(q), curve);
             means.push_back(evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Random)
                                 .mean_white_moves);
         }
@@ -118,12 +92,10 @@ int run_demo() {
     fmt::print(
         "\nThe best r-space policy (policy iteration over the exact model, about 20 s):\n\n");
     const auto best = krk::optimize_rspace(tables, Defender::Random);
-    learn::QTable bq;
-    for (const auto& [s, a] : best.best) bq.set(s, a, {1.0, 1});
-    store::PolicyRow row =
-        demo_row("best-random", learn::LearnerSettings{}, 0, long(best.steps.size()));
+    store::PolicyRow row = krk_policy_row("best-random", learn::LearnerSettings{}, "random", 0,
+                                          static_cast<std::int64_t>(best.steps.size()));
     row.schedule = "policy-iteration";
-    store::save_policy(db, row, to_rows(bq), {});
+    store::save_policy(db, row, to_rows(rspace_policy_table(best.best)), {});
     const double optimum =
         evaluate_exact(ctx.graph(), ctx.expectimax().policy(), Defender::Random).mean_white_moves;
     const char* ending = best.ending == krk::OptimizeResult::Ending::Converged ? "convergence"

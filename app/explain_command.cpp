@@ -171,17 +171,10 @@ int optimize(const RSpaceOptions& o) {
 
     // Stored as a Q-table: Q = 1 for the chosen r-action of each r-state, which the learned
     // strategy plays greedily (falling back to the hand-made choice as the optimiser did).
-    learn::QTable q;
-    for (const auto& [s, a] : r.best) q.set(s, a, {1.0, 1});
-    store::PolicyRow row;
-    row.name = name;
-    row.domain = "krk";
-    row.rspace = rspace_names();
-    row.rspace_hash = rspace_hash();
+    store::PolicyRow row = krk_policy_row(name, learn::LearnerSettings{}, o.defender, 0,
+                                          static_cast<std::int64_t>(r.steps.size()));
     row.schedule = "policy-iteration";
-    row.defender = o.defender;
-    row.episodes = static_cast<std::int64_t>(r.steps.size());
-    store::save_policy(db, row, to_rows(q), {});
+    store::save_policy(db, row, to_rows(rspace_policy_table(r.best)), {});
     const auto best_eval = evaluate_exact(graph, rspace_move_policy(tables, r.best), defender);
     if (o.json) {
         std::string steps;

@@ -21,6 +21,48 @@ learn::QTable from_rows(const std::vector<store::QRow>& rows, double q0) {
     return q;
 }
 
+store::PolicyRow krk_policy_row(const std::string& name, const learn::LearnerSettings& set,
+                                const std::string& defender, std::uint64_t seed,
+                                std::int64_t episodes) {
+    store::PolicyRow row;
+    row.name = name;
+    row.domain = "krk";
+    row.rspace = krk::rspace_names();
+    row.rspace_hash = krk::rspace_hash();
+    row.alpha = set.alpha;
+    row.alpha_min = set.alpha_min;
+    row.gamma = set.gamma;
+    row.epsilon = set.epsilon;
+    row.lambda = set.lambda;
+    row.q0 = set.q0;
+    row.traces = set.traces;
+    row.schedule = std::string(learn::to_string(set.schedule));
+    row.defender = defender;
+    row.seed = seed;
+    row.episodes = episodes;
+    return row;
+}
+
+learn::LearnerSettings settings_of(const store::PolicyRow& r) {
+    learn::LearnerSettings s;
+    s.alpha = r.alpha;
+    s.alpha_min = r.alpha_min;
+    s.schedule =
+        r.schedule == "visits" ? learn::AlphaSchedule::Visits : learn::AlphaSchedule::Constant;
+    s.gamma = r.gamma;
+    s.epsilon = r.epsilon;
+    s.lambda = r.lambda;
+    s.traces = r.traces;
+    s.q0 = r.q0;
+    return s;
+}
+
+learn::QTable rspace_policy_table(const krk::RSpacePolicy& policy) {
+    learn::QTable q;
+    for (const auto& [s, a] : policy) q.set(s, a, {1.0, 1});
+    return q;
+}
+
 store::StoredPolicy load_krk_policy(const std::filesystem::path& path, const std::string& name) {
     auto db = store::open_for_reading(path);
     if (!db)

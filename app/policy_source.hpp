@@ -6,7 +6,11 @@
 #include <optional>
 #include <string>
 
+#include <unordered_map>
+
+#include "domains/krk/optimize.hpp"
 #include "learner/qtable.hpp"
+#include "learner/rq_learning.hpp"
 #include "store/policy_table.hpp"
 
 namespace rookie {
@@ -16,6 +20,19 @@ namespace rookie {
 
 /// A Q-table from rows.
 [[nodiscard]] learn::QTable from_rows(const std::vector<store::QRow>& rows, double q0);
+
+/// A KRK policy row over the current r-space, with the learner's settings.
+[[nodiscard]] store::PolicyRow krk_policy_row(const std::string& name,
+                                              const learn::LearnerSettings& set,
+                                              const std::string& defender, std::uint64_t seed,
+                                              std::int64_t episodes);
+
+/// The learner's settings stored in a policy row (the inverse of krk_policy_row).
+[[nodiscard]] learn::LearnerSettings settings_of(const store::PolicyRow& row);
+
+/// An r-space policy (one r-action per r-state) as the Q-table the learned strategy plays:
+/// Q = 1 for the chosen r-action; elsewhere the hand-made choice, as the optimiser assumed.
+[[nodiscard]] learn::QTable rspace_policy_table(const krk::RSpacePolicy& policy);
 
 /// The named KRK policy (or the newest when `name` is empty) from the database at `path`.
 /// Throws std::runtime_error with a one-line reason when there is none or it was learned over

@@ -54,22 +54,7 @@ struct Run {
 };
 
 store::PolicyRow policy_row(const Run& r, const TrainOptions& o) {
-    store::PolicyRow row;
-    row.name = r.name;
-    row.domain = "krk";
-    row.rspace = krk::rspace_names();
-    row.rspace_hash = krk::rspace_hash();
-    row.alpha = r.settings.alpha;
-    row.alpha_min = r.settings.alpha_min;
-    row.gamma = r.settings.gamma;
-    row.epsilon = r.settings.epsilon;
-    row.lambda = r.settings.lambda;
-    row.q0 = r.settings.q0;
-    row.traces = r.settings.traces;
-    row.schedule = std::string(learn::to_string(r.settings.schedule));
-    row.defender = o.defender;
-    row.seed = r.seed;
-    row.episodes = r.done.load();
+    store::PolicyRow row = krk_policy_row(r.name, r.settings, o.defender, r.seed, r.done.load());
     row.rng_state = rng_text(r.rng);
     return row;
 }
@@ -85,20 +70,6 @@ learn::LearnerSettings settings_from(const TrainOptions& o) {
     s.lambda = o.lambda;
     s.traces = !o.one_step;
     s.q0 = o.q0;
-    return s;
-}
-
-learn::LearnerSettings settings_from(const store::PolicyRow& r) {
-    learn::LearnerSettings s;
-    s.alpha = r.alpha;
-    s.alpha_min = r.alpha_min;
-    s.schedule =
-        r.schedule == "visits" ? learn::AlphaSchedule::Visits : learn::AlphaSchedule::Constant;
-    s.gamma = r.gamma;
-    s.epsilon = r.epsilon;
-    s.lambda = r.lambda;
-    s.traces = r.traces;
-    s.q0 = r.q0;
     return s;
 }
 
@@ -142,7 +113,7 @@ int run_train(const TrainOptions& o) {
                            run->name, existing->info.rspace_hash, krk::rspace_hash());
                 return code(ExitCode::Data);
             }
-            run->settings = settings_from(existing->info);
+            run->settings = settings_of(existing->info);
             run->q = from_rows(existing->q, run->settings.q0);
             run->seed = existing->info.seed;
             std::istringstream state(existing->info.rng_state);
