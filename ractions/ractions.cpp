@@ -32,6 +32,12 @@ bool gives_check(const Position& after) {
     return in_check(after);
 }
 
+// Black, to move, could take the rook: it stands next to the black king, undefended.
+bool rook_takeable(const Position& after) {
+    return distance(after.black_king, after.white_rook) == 1 &&
+           distance(after.white_king, after.white_rook) > 1;
+}
+
 // The moves of the proven steps (the first seven r-actions) the hand-made strategy would play:
 // the fallback of the geometric r-actions below, so that they have a move wherever they apply.
 MoveList core_moves(const Analysis& a) {
@@ -164,17 +170,13 @@ MoveList rook_retreat(const Position& p, const Analysis&) {
     return moves_where(p, [&](Move m, const Position& q) {
         const int x = file_of(m.to()), y = rank_of(m.to());
         const bool new_edge = ((x == 0 || x == 7) && x != rx) || ((y == 0 || y == 7) && y != ry);
-        const bool takeable =
-            distance(q.black_king, q.white_rook) == 1 && distance(q.white_king, q.white_rook) > 1;
-        return rook_move(p, m) && new_edge && !takeable && count_moves(q) > 0;
+        return rook_move(p, m) && new_edge && !rook_takeable(q) && count_moves(q) > 0;
     });
 }
 // The rook checks and the black king cannot take it (mates included).
 MoveList safe_check(const Position& p, const Analysis&) {
     return moves_where(p, [&](Move m, const Position& q) {
-        const bool takeable =
-            distance(q.black_king, q.white_rook) == 1 && distance(q.white_king, q.white_rook) > 1;
-        return rook_move(p, m) && gives_check(q) && !takeable;
+        return rook_move(p, m) && gives_check(q) && !rook_takeable(q);
     });
 }
 MoveList safe_move(const Position& p, const Analysis&) {
