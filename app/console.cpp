@@ -180,10 +180,12 @@ bool Console::command(const std::string& raw) {
             moves_.pop_back();
             ++plies;
         }
-        if (plies == 0)
+        if (plies == 0) {
             out_ << "nothing to undo\n";
-        else
+        } else {
             show();
+            engine_moves();  // back at the start with rookie to move: it moves again
+        }
     } else if (word == "hint") {
         const Position p = history_.back();
         if (!game_over().empty()) {
