@@ -8,9 +8,13 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
+#include "app/policy_source.hpp"
 #include "app/strategies.hpp"
 #include "app/tablebase_source.hpp"
+#include "board/fen.hpp"
 #include "board/pgn.hpp"
+#include "domains/krk/learned.hpp"
+#include "domains/krk/optimize.hpp"
 #include "store/rookie_db.hpp"
 #include "tablebase/play.hpp"
 
@@ -28,6 +32,7 @@ std::string number(double x) {
 struct Losses {
     double optimum = 0;
     std::optional<double> rspace_best;
+    std::vector<krk::RStateDifference> differences;  // learned vs best, costliest first
 };
 
 Losses losses(const EvalOptions& o, StrategyContext& ctx) {
@@ -35,11 +40,17 @@ Losses losses(const EvalOptions& o, StrategyContext& ctx) {
     l.optimum =
         evaluate_exact(ctx.graph(), ctx.expectimax().policy(), Defender::Random).mean_white_moves;
     try {
-        StrategyContext best(ctx.tablebase());
-        best.set_policy_source(store::database_path(o.db), "best-random");
+        const auto stored = load_krk_policy(store::database_path(o.db), "best-random");
+        krk::RSpacePolicy best;
+        for (const auto& row : stored.q) best[static_cast<krk::RState>(row.rstate)] = row.raction;
+        const krk::KrkTables tables(ctx.graph(), ctx.tablebase());
         l.rspace_best =
-            evaluate_exact(ctx.graph(), *make_strategy("learned", best), Defender::Random)
+            evaluate_exact(ctx.graph(), krk::rspace_move_policy(tables, best), Defender::Random)
                 .mean_white_moves;
+        const learn::QTable& q = ctx.learned();
+        l.differences = krk::compare_to_reference(
+            tables, [&](std::uint32_t w) { return krk::learned_choice(q, tables, w); }, best,
+            Defender::Random);
     } catch (const std::runtime_error&) {  // no best-random policy stored: not reported
     }
     return l;
@@ -50,7 +61,7 @@ int exact(const EvalOptions& o, const MovePolicy& policy, StrategyContext& ctx, 
     const ExactEvaluation e = evaluate_exact(ctx.graph(), policy, defender);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::string loss_json, loss_text;
+    std::string loss_json, loss_text, diff_text;
     if (o.strategy == "learned" && defender == Defender::Random) {
         const Losses l = losses(o, ctx);
         loss_json = fmt::format(",\"policy\":{},\"optimum\":{:.6f}",
@@ -62,9 +73,35 @@ int exact(const EvalOptions& o, const MovePolicy& policy, StrategyContext& ctx, 
             loss_json += fmt::format(
                 ",\"rspace_best\":{:.6f},\"representation_loss\":{:.6f},\"learning_loss\":{:.6f}",
                 *l.rspace_best, *l.rspace_best - l.optimum, e.mean_white_moves - *l.rspace_best);
+            // The r-states where the learned choice costs most against the best r-space policy.
+            std::string rows;
+            const auto& names = krk::raction_table();
+            for (std::size_t i = 0; i < l.differences.size() && i < 20; ++i) {
+                const auto& d = l.differences[i];
+                rows += fmt::format(
+                    "{}{{\"rstate\":{},\"relations\":{},\"learned\":\"{}\",\"best\":\"{}\","
+                    "\"visit_share\":{:.6f},\"cost\":{:.6f},\"example\":{}}}",
+                    rows.empty() ? "" : ",", d.rstate, json_string(krk::describe_rstate(d.rstate)),
+                    names[std::size_t(d.chosen)].name, names[std::size_t(d.reference)].name,
+                    d.visit_share, d.cost,
+                    json_string(to_fen(ctx.graph().white_position(d.example))));
+            }
+            loss_json += fmt::format(",\"rstates_differing\":{},\"costliest_differences\":[{}]",
+                                     l.differences.size(), rows);
+            for (std::size_t i = 0; i < l.differences.size() && i < 5; ++i) {
+                const auto& d = l.differences[i];
+                diff_text += fmt::format("    costs {:.4f}: {} instead of {} in [{}]\n", d.cost,
+                                         names[std::size_t(d.chosen)].name,
+                                         names[std::size_t(d.reference)].name,
+                                         krk::describe_rstate(d.rstate));
+            }
             loss_text += fmt::format(
                 "  best r-space policy {:.4f} (representation loss {:.4f}, learning loss {:.4f})\n",
                 *l.rspace_best, *l.rspace_best - l.optimum, e.mean_white_moves - *l.rspace_best);
+            if (!diff_text.empty())
+                loss_text +=
+                    fmt::format("  where the learned choices cost most ({} r-states differ):\n{}",
+                                l.differences.size(), diff_text);
         } else {
             loss_json += ",\"rspace_best\":null";
             loss_text +=

@@ -3,6 +3,7 @@
 #include "board/index.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
+#include "domains/krk/optimize.hpp"
 #include "learner/flat.hpp"
 #include "learner/train.hpp"
 #include "tablebase/play.hpp"
@@ -210,4 +211,33 @@ TEST_CASE("a short KRK training run mates every game of a small evaluation", "[l
     REQUIRE(result.curve.size() == 4);
     const auto games = play_protocol(krk::learned_policy(q), Defender::Random, tb, 30, 1, 2);
     REQUIRE(games.mates == 30);
+}
+
+TEST_CASE("the per-r-state costs of a learned policy add up to its gap to the reference",
+          "[learner]") {
+    const Tablebase tb = build_tablebase();
+    const PositionGraph graph(tb);
+    const krk::KrkTables tables(graph, tb);
+    const auto best = krk::optimize_rspace(tables, Defender::Random, 2);
+    krk::KrkTableDomain domain(Defender::Random, tables);
+    QTable q;
+    LearnerSettings set;
+    set.schedule = AlphaSchedule::Visits;
+    Rng rng(8);
+    train(domain, q, set, rng, 0, 1000);
+    const double learned =
+        evaluate_exact(graph, krk::learned_policy(q), Defender::Random).mean_white_moves;
+    const double reference =
+        evaluate_exact(graph, krk::rspace_move_policy(tables, best.best), Defender::Random)
+            .mean_white_moves;
+    const auto diffs = krk::compare_to_reference(
+        tables, [&](std::uint32_t w) { return krk::learned_choice(q, tables, w); }, best.best,
+        Defender::Random);
+    double sum = 0;
+    for (const auto& d : diffs) sum += d.cost;
+    REQUIRE(diffs.size() > 10);
+    // The performance-difference identity: exact, not an estimate.
+    REQUIRE(sum == Approx(learned - reference).margin(1e-6));
+    REQUIRE(best.steps.size() == 2);
+    REQUIRE(best.best_mean == Approx(reference).margin(1e-9));
 }

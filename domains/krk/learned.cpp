@@ -1,8 +1,18 @@
 #include "domains/krk/learned.hpp"
 
+#include <bit>
+
 #include "ractions/ractions.hpp"
 
 namespace rookie::krk {
+
+int learned_choice(const learn::QTable& q, const KrkTables& tables, std::uint32_t w) {
+    learn::ActionMask offered = tables.applicable(w);
+    const learn::ActionMask any = learn::ActionMask{1} << (RActionCount - 1);
+    if (offered & ~any) offered &= ~any;
+    const RState s = tables.rstate(w);
+    return q.seen(s) ? q.greedy(s, offered) : std::countr_zero(offered);
+}
 
 int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a, RState s) {
     const auto& table = raction_table();

@@ -5,6 +5,7 @@
 // random move among its instantiations; the hand-made strategy's choice in an r-state the
 // table never visited.
 
+#include "domains/krk/domain.hpp"
 #include "learner/qtable.hpp"
 #include "relations/relations.hpp"
 #include "tablebase/policy.hpp"
@@ -12,6 +13,9 @@
 namespace rookie::krk {
 
 [[nodiscard]] MovePolicy learned_policy(const learn::QTable& q);
+
+/// The r-action the learned policy takes in start w, read from the tables (the same choice).
+[[nodiscard]] int learned_choice(const learn::QTable& q, const KrkTables& tables, std::uint32_t w);
 
 /// The r-action the learned policy takes in a position (analysed, with its r-state).
 [[nodiscard]] int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a,

@@ -23,6 +23,77 @@ int choice(const KrkTables& t, const RSpacePolicy& policy, std::uint32_t w) {
     return std::countr_zero(offered);  // the hand-made order's first offered r-action
 }
 
+// Expected white moves still to come after white's move, from each black position.
+std::vector<double> black_values(const KrkTables& t, const std::vector<double>& e,
+                                 Defender defender) {
+    const PositionGraph& g = t.graph();
+    std::vector<double> eb(g.black_count(), 0.0);
+    for (std::uint32_t b = 0; b < g.black_count(); ++b) {
+        if (g.black_mated(b) || g.black_stalemated(b)) continue;
+        double sum = 0, worst = 0;
+        for (std::uint32_t w2 : t.replies(b)) {
+            const double v = w2 == PositionGraph::NoId ? LoopCost : e[w2];
+            sum += v;
+            worst = std::max(worst, v);
+        }
+        eb[b] = defender == Defender::Random ? sum / double(t.replies(b).size()) : worst;
+    }
+    return eb;
+}
+
+// 1 + the expected moves after r-action a's moves (at random) from start w.
+double q_value(const KrkTables& t, const std::vector<double>& eb, std::uint32_t w, int a) {
+    const PositionGraph& g = t.graph();
+    const auto targets = g.white_targets(w);
+    double sum = 0;
+    int n = 0;
+    for (std::uint32_t bits = t.moves(w, a); bits; bits &= bits - 1, ++n) {
+        const std::uint32_t b = targets[std::size_t(std::countr_zero(bits))];
+        sum += g.black_stalemated(b) ? LoopCost : eb[b];
+    }
+    return 1 + sum / n;
+}
+
+// Expected visits of each start from a uniformly random start: d = mu + P^T d.
+std::vector<double> occupancy(const KrkTables& t, const std::function<int(std::uint32_t)>& choose,
+                              Defender defender) {
+    const PositionGraph& g = t.graph();
+    const std::uint32_t nw = g.white_count();
+    std::vector<double> d(nw, 1.0 / nw), next(nw);
+    for (int sweep = 0; sweep < 300; ++sweep) {
+        std::fill(next.begin(), next.end(), 1.0 / nw);
+        for (std::uint32_t w = 0; w < nw; ++w) {
+            const auto targets = g.white_targets(w);
+            const std::uint32_t bits = t.moves(w, choose(w));
+            const double share = d[w] / std::popcount(bits);
+            for (std::uint32_t m = bits; m; m &= m - 1) {
+                const std::uint32_t b = targets[std::size_t(std::countr_zero(m))];
+                const auto replies =
+                    defender == Defender::Random ? t.replies(b) : t.best_replies(b);
+                if (g.black_mated(b) || g.black_stalemated(b) || replies.empty()) continue;
+                for (std::uint32_t w2 : replies)
+                    if (w2 != PositionGraph::NoId) next[w2] += share / double(replies.size());
+            }
+        }
+        double change = 0;
+        for (std::uint32_t w = 0; w < nw; ++w) change = std::max(change, std::abs(next[w] - d[w]));
+        d.swap(next);
+        if (change < 1e-12) break;
+    }
+    return d;
+}
+
+// The exact expected moves of a policy, loops capped at LoopCost.
+std::vector<double> values_of(const KrkTables& t, const RSpacePolicy& policy, Defender defender,
+                              ExactEvaluation* evaluation = nullptr) {
+    const auto eval = evaluate_exact(t.graph(), rspace_move_policy(t, policy), defender);
+    std::vector<double> e(eval.expected_moves.size());
+    for (std::size_t w = 0; w < e.size(); ++w)
+        e[w] = std::isfinite(eval.expected_moves[w]) ? eval.expected_moves[w] : LoopCost;
+    if (evaluation) *evaluation = eval;
+    return e;
+}
+
 }  // namespace
 
 MovePolicy rspace_move_policy(const KrkTables& tables, const RSpacePolicy& policy) {
@@ -38,74 +109,24 @@ MovePolicy rspace_move_policy(const KrkTables& tables, const RSpacePolicy& polic
 OptimizeResult optimize_rspace(const KrkTables& t, Defender defender, int max_iterations,
                                const std::function<void(const OptimizeStep&)>& progress) {
     const PositionGraph& g = t.graph();
-    const std::uint32_t nw = g.white_count(), nb = g.black_count();
+    const std::uint32_t nw = g.white_count();
     OptimizeResult out;
     RSpacePolicy policy;
     std::set<std::map<RState, int>> seen;
     out.best_mean = Infinite;
 
     for (int it = 1;; ++it) {
-        const auto eval = evaluate_exact(g, rspace_move_policy(t, policy), defender);
+        ExactEvaluation eval;
+        const std::vector<double> e = values_of(t, policy, defender, &eval);
         OptimizeStep step{it, eval.mean_white_moves, eval.forced_draw_starts, 0};
         const double objective = eval.forced_draw_starts ? Infinite : eval.mean_white_moves;
         if (objective < out.best_mean) {
             out.best_mean = objective;
             out.best = policy;
         }
-        std::vector<double> e(nw);
-        for (std::uint32_t w = 0; w < nw; ++w)
-            e[w] = std::isfinite(eval.expected_moves[w]) ? eval.expected_moves[w] : LoopCost;
-
-        // Expected white moves still to come after white's move, from each black position.
-        std::vector<double> eb(nb, 0.0);
-        for (std::uint32_t b = 0; b < nb; ++b) {
-            if (g.black_mated(b) || g.black_stalemated(b)) continue;
-            if (defender == Defender::Random) {
-                double sum = 0;
-                for (std::uint32_t w2 : t.replies(b))
-                    sum += w2 == PositionGraph::NoId ? LoopCost : e[w2];
-                eb[b] = sum / double(t.replies(b).size());
-            } else {
-                double worst = 0;
-                for (std::uint32_t w2 : t.replies(b))
-                    worst = std::max(worst, w2 == PositionGraph::NoId ? LoopCost : e[w2]);
-                eb[b] = worst;
-            }
-        }
-        auto q_value = [&](std::uint32_t w, int a) {
-            const auto targets = g.white_targets(w);
-            double sum = 0;
-            int n = 0;
-            for (std::uint32_t bits = t.moves(w, a); bits; bits &= bits - 1, ++n) {
-                const std::uint32_t b = targets[std::size_t(std::countr_zero(bits))];
-                sum += g.black_stalemated(b) ? LoopCost : eb[b];
-            }
-            return 1 + sum / n;
-        };
-
-        // Visits of each start under the policy from a uniform start: d = mu + P^T d.
-        std::vector<double> d(nw, 1.0 / nw), next(nw);
-        for (int sweep = 0; sweep < 300; ++sweep) {
-            std::fill(next.begin(), next.end(), 1.0 / nw);
-            for (std::uint32_t w = 0; w < nw; ++w) {
-                const auto targets = g.white_targets(w);
-                const std::uint32_t bits = t.moves(w, choice(t, policy, w));
-                const double share = d[w] / std::popcount(bits);
-                for (std::uint32_t m = bits; m; m &= m - 1) {
-                    const std::uint32_t b = targets[std::size_t(std::countr_zero(m))];
-                    const auto replies =
-                        defender == Defender::Random ? t.replies(b) : t.best_replies(b);
-                    if (g.black_mated(b) || g.black_stalemated(b) || replies.empty()) continue;
-                    for (std::uint32_t w2 : replies)
-                        if (w2 != PositionGraph::NoId) next[w2] += share / double(replies.size());
-                }
-            }
-            double change = 0;
-            for (std::uint32_t w = 0; w < nw; ++w)
-                change = std::max(change, std::abs(next[w] - d[w]));
-            d.swap(next);
-            if (change < 1e-12) break;
-        }
+        const std::vector<double> eb = black_values(t, e, defender);
+        const std::vector<double> d = occupancy(
+            t, [&](std::uint32_t w) { return choice(t, policy, w); }, defender);
 
         // Score every offered r-action in every r-state; positions where it has no move count
         // their fallback.
@@ -120,12 +141,12 @@ OptimizeResult optimize_rspace(const KrkTables& t, Defender defender, int max_it
         for (std::uint32_t w = 0; w < nw; ++w) {
             const RState s = t.rstate(w);
             const int fallback = choice(t, {}, w);
-            const double fallback_q = q_value(w, fallback);
+            const double fallback_q = q_value(t, eb, w, fallback);
             auto& sc = score[s];
             for (learn::ActionMask m = candidates[s]; m; m &= m - 1) {
                 const int a = std::countr_zero(m);
                 sc[std::size_t(a)] +=
-                    d[w] * ((t.applicable(w) >> a & 1) ? q_value(w, a) : fallback_q);
+                    d[w] * ((t.applicable(w) >> a & 1) ? q_value(t, eb, w, a) : fallback_q);
             }
         }
         RSpacePolicy improved = policy;
@@ -163,6 +184,37 @@ OptimizeResult optimize_rspace(const KrkTables& t, Defender defender, int max_it
         }
         policy = std::move(improved);
     }
+    return out;
+}
+
+std::vector<RStateDifference> compare_to_reference(const KrkTables& t,
+                                                   const std::function<int(std::uint32_t)>& choose,
+                                                   const RSpacePolicy& reference,
+                                                   Defender defender) {
+    const std::uint32_t nw = t.graph().white_count();
+    const std::vector<double> eb = black_values(t, values_of(t, reference, defender), defender);
+    const std::vector<double> d = occupancy(t, choose, defender);
+    double total = 0;
+    for (double x : d) total += x;
+    std::unordered_map<RState, RStateDifference> by_state;
+    std::unordered_map<RState, double> best_visits;
+    for (std::uint32_t w = 0; w < nw; ++w) {
+        const int mine = choose(w), theirs = choice(t, reference, w);
+        if (mine == theirs) continue;
+        RStateDifference& diff = by_state[t.rstate(w)];
+        diff.rstate = t.rstate(w);
+        diff.visit_share += d[w] / total;
+        diff.cost += d[w] * (q_value(t, eb, w, mine) - q_value(t, eb, w, theirs));
+        if (d[w] > best_visits[diff.rstate]) {
+            best_visits[diff.rstate] = d[w];
+            diff.chosen = mine;
+            diff.reference = theirs;
+            diff.example = w;
+        }
+    }
+    std::vector<RStateDifference> out;
+    for (const auto& [s, diff] : by_state) out.push_back(diff);
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.cost > b.cost; });
     return out;
 }
 

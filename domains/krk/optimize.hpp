@@ -44,6 +44,25 @@ struct OptimizeResult {
     enum class Ending { Converged, Cycle, IterationLimit } ending = Ending::Converged;
 };
 
+/// Where a policy's r-action choice differs from a reference r-space policy's (normally the
+/// best one) and what it costs: for each such r-state, the share of the policy's visits that
+/// fall in it and the expected white moves per start it loses there, judged by the reference
+/// policy's exact values: the visit-weighted sum of Q_ref(w, chosen) - Q_ref(w, reference's).
+/// By the performance-difference identity the costs add up to the policy's mean minus the
+/// reference's (exactly, when neither loops).
+struct RStateDifference {
+    RState rstate = 0;
+    int chosen = 0;     // the policy's r-action (in the r-state's most visited position)
+    int reference = 0;  // the reference policy's
+    double visit_share = 0;
+    double cost = 0;            // expected white moves per start
+    std::uint32_t example = 0;  // graph id of the most visited position where they differ
+};
+
+[[nodiscard]] std::vector<RStateDifference> compare_to_reference(
+    const KrkTables& tables, const std::function<int(std::uint32_t w)>& choice,
+    const RSpacePolicy& reference, Defender defender);
+
 [[nodiscard]] OptimizeResult optimize_rspace(
     const KrkTables& tables, Defender defender, int max_iterations = 40,
     const std::function<void(const OptimizeStep&)>& progress = {});
