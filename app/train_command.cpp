@@ -131,6 +131,9 @@ int run_train(const TrainOptions& o) {
         runs.push_back(std::move(run));
     }
 
+    // Ctrl-C from here on: training stops at the next episode and checkpoints.
+    interrupted = false;
+    const auto previous = std::signal(SIGINT, on_sigint);
     const bool quiet_notes = o.quiet || o.json;
     const Tablebase tb = load_tablebase(path, quiet_notes);
     const auto prepare = Clock::now();
@@ -141,8 +144,11 @@ int run_train(const TrainOptions& o) {
             stderr, "rookie train: tabulated r-states and r-actions of {} positions in {:.1f} s\n",
             graph.white_count(), std::chrono::duration<double>(Clock::now() - prepare).count());
 
-    interrupted = false;
-    const auto previous = std::signal(SIGINT, on_sigint);
+    if (interrupted) {
+        std::signal(SIGINT, previous);
+        fmt::print(stderr, "rookie train: interrupted before training started; nothing changed\n");
+        return code(ExitCode::Interrupted);
+    }
     std::mutex db_mutex;
     const Defender defender = o.defender == "optimal" ? Defender::Optimal : Defender::Random;
 

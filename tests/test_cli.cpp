@@ -289,11 +289,18 @@ TEST_CASE("train stores a policy that eval, policies and resume use", "[cli]") {
 TEST_CASE("SIGINT during train writes a checkpoint and exits 130", "[cli]") {
     rookie::testing::TempDir dir;
     const auto dbp = dir / "t.db";
-    const auto r =
-        run_command("timeout --preserve-status -s INT 6 " + rookie_binary() +
-                    " train --episodes 1000000000 --name long --quiet --db '" + dbp.string() + "'");
-    REQUIRE(r.exit_code == 130);
-    REQUIRE_THAT(r.err, Catch::Contains("checkpointed at"));
+    const auto err = dir / "err";
+    // Interrupt only once training runs (tabulating takes long under the sanitizers).
+    rookie::testing::write_file(
+        dir / "run.sh", rookie_binary() +
+                            " train --episodes 1000000000 --name long --no-progress --db '" +
+                            dbp.string() + "' 2>'" + err.string() + "' &\npid=$!\n" +
+                            "for i in $(seq 1 1200); do grep -q tabulated '" + err.string() +
+                            "' && break; sleep 0.1; done\n" +
+                            "sleep 1\nkill -INT $pid\nwait $pid\necho \"exit=$?\"\n");
+    const auto r = run_command("sh '" + (dir / "run.sh").string() + "'");
+    REQUIRE(r.out == "exit=130\n");
+    REQUIRE_THAT(rookie::testing::read_file(err), Catch::Contains("checkpointed at"));
     const auto rows = run_command("sqlite3 '" + dbp.string() +
                                   "' \"SELECT episodes > 0 FROM policy WHERE name = 'long'\"");
     REQUIRE(rows.out == "1\n");
