@@ -262,11 +262,40 @@ int run_train(const TrainOptions& o) {
                 exact.mean_white_moves, exact.draw_probability_mean);
         }
     }
+    // With several runs, the paper's figure 9: per block of games, the mean over runs of the
+    // white moves per game, and the smallest and largest run.
+    std::string figure;
+    if (runs.size() > 1) {
+        std::size_t points = runs[0]->curve.size();
+        for (const auto& r : runs) points = std::min(points, r->curve.size());
+        if (!o.json && points)
+            fmt::print(
+                "\nwhite moves per game over the {} runs (the paper's figure 9):\n  {:>9} {:>8} "
+                "{:>8} {:>8}\n",
+                runs.size(), "games", "mean", "min", "max");
+        for (std::size_t i = 0; i < points; ++i) {
+            double sum = 0, lo = 1e9, hi = 0;
+            for (const auto& r : runs) {
+                const double m = r->curve[i].mean_steps;
+                sum += m;
+                lo = std::min(lo, m);
+                hi = std::max(hi, m);
+            }
+            const double mean = sum / double(runs.size());
+            if (o.json)
+                figure += fmt::format(
+                    "{}{{\"episode\":{},\"mean\":{:.4f},\"min\":{:.4f},\"max\":{:.4f}}}",
+                    figure.empty() ? "" : ",", runs[0]->curve[i].episode, mean, lo, hi);
+            else
+                fmt::print("  {:>9} {:>8.3f} {:>8.3f} {:>8.3f}\n", runs[0]->curve[i].episode, mean,
+                           lo, hi);
+        }
+    }
     if (o.json) {
         if (runs.size() == 1)
             fmt::print("{}\n", json_runs);
         else
-            fmt::print("{{\"runs\":[{}]}}\n", json_runs);
+            fmt::print("{{\"runs\":[{}],\"curve\":[{}]}}\n", json_runs, figure);
     }
     return code(ExitCode::Success);
 }

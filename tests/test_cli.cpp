@@ -261,6 +261,14 @@ TEST_CASE("train stores a policy that eval, policies and resume use", "[cli]") {
     REQUIRE(q_rows(dbp, "full").size() > 1000);
     REQUIRE(q_rows(dbp, "split") == q_rows(dbp, "full"));
 
+    // Several runs in parallel, with the paper's figure 9 over them.
+    r = run_command(rookie_binary() + " train --runs 2 --episodes 1000 --name pair --json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"name\":\"pair-1\""));
+    REQUIRE_THAT(r.out, Catch::Contains("\"name\":\"pair-2\""));
+    REQUIRE_THAT(r.out, Catch::Contains("\"curve\":[{\"episode\":500,"));
+
     // A name in use is not overwritten.
     r = run_command(rookie_binary() + " train --episodes 10 --name full --quiet" + db);
     REQUIRE(r.exit_code == 2);
