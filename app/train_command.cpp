@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <exception>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -39,6 +40,7 @@ std::string rng_text(const learn::Rng& rng) {
 // One training run's state, shared with the progress monitor.
 struct Run {
     std::string name;
+    std::string defender;  // the environment: a resumed run keeps the stored one
     std::uint64_t seed = 0;
     learn::LearnerSettings settings;
     learn::QTable q;
@@ -53,8 +55,8 @@ struct Run {
     double seconds = 0;
 };
 
-store::PolicyRow policy_row(const Run& r, const TrainOptions& o) {
-    store::PolicyRow row = krk_policy_row(r.name, r.settings, o.defender, r.seed, r.done.load());
+store::PolicyRow policy_row(const Run& r) {
+    store::PolicyRow row = krk_policy_row(r.name, r.settings, r.defender, r.seed, r.done.load());
     row.rng_state = rng_text(r.rng);
     return row;
 }
@@ -114,6 +116,7 @@ int run_train(const TrainOptions& o) {
                 return code(ExitCode::Data);
             }
             run->settings = settings_of(existing->info);
+            run->defender = existing->info.defender;
             run->q = from_rows(existing->q, run->settings.q0);
             run->seed = existing->info.seed;
             std::istringstream state(existing->info.rng_state);
@@ -124,6 +127,7 @@ int run_train(const TrainOptions& o) {
                                       c.success_rate});
         } else {
             run->settings = settings_from(o);
+            run->defender = o.defender;
             run->q = learn::QTable(run->settings.q0);
             run->rng.seed(run->seed);
         }
@@ -150,16 +154,17 @@ int run_train(const TrainOptions& o) {
         return code(ExitCode::Interrupted);
     }
     std::mutex db_mutex;
-    const Defender defender = o.defender == "optimal" ? Defender::Optimal : Defender::Random;
 
     auto checkpoint = [&](Run& r) {
         std::lock_guard lock(db_mutex);
-        store::save_policy(db, policy_row(r, o), to_rows(r.q), r.unsaved_curve);
+        store::save_policy(db, policy_row(r), to_rows(r.q), r.unsaved_curve);
         r.unsaved_curve.clear();
     };
 
-    auto work = [&](Run& r) {
-        krk::KrkTableDomain domain(defender, tables);
+    std::atomic<bool> stop_all{false};
+    auto train_run = [&](Run& r) {
+        krk::KrkTableDomain domain(r.defender == "optimal" ? Defender::Optimal : Defender::Random,
+                                   tables);
         learn::TrainHooks hooks;
         hooks.curve_every = o.curve_every;
         hooks.on_curve = [&](const learn::CurvePoint& c) {
@@ -174,7 +179,7 @@ int run_train(const TrainOptions& o) {
         };
         hooks.checkpoint_every = o.checkpoint_every;
         hooks.on_checkpoint = [&](long) { checkpoint(r); };
-        hooks.should_stop = [] { return interrupted.load(); };
+        hooks.should_stop = [&] { return interrupted.load() || stop_all.load(); };
         const auto start = Clock::now();
         const auto result =
             learn::train(domain, r.q, r.settings, r.rng, r.first, o.episodes, hooks);
@@ -182,6 +187,19 @@ int run_train(const TrainOptions& o) {
         r.stopped = result.stopped;
         r.done = result.episodes_done;
         checkpoint(r);
+    };
+    // A failure in a run (a database error at a checkpoint, say) stops every run; the main
+    // thread reports it after the join.
+    std::mutex failure_mutex;
+    std::exception_ptr failure;
+    auto work = [&](Run& r) {
+        try {
+            train_run(r);
+        } catch (...) {
+            std::lock_guard lock(failure_mutex);
+            if (!failure) failure = std::current_exception();
+            stop_all = true;
+        }
     };
 
     // Runs in parallel (the machine's cores), a monitor on this thread.
@@ -201,7 +219,7 @@ int run_train(const TrainOptions& o) {
         long done = 0;
         for (const auto& r : runs) {
             done += r->done.load() - r->first;
-            running |= r->done.load() < o.episodes && !interrupted;
+            running |= r->done.load() < o.episodes && !interrupted && !stop_all;
         }
         if (progress) {
             const double secs = std::chrono::duration<double>(Clock::now() - started).count();
@@ -224,6 +242,7 @@ int run_train(const TrainOptions& o) {
     }
     for (auto& t : threads) t.join();
     std::signal(SIGINT, previous);
+    if (failure) std::rethrow_exception(failure);
     if (progress && tty) fmt::print(stderr, "\n");
 
     if (interrupted) {
@@ -255,8 +274,12 @@ int run_train(const TrainOptions& o) {
         } else {
             fmt::print("{}: {} episodes in {:.2f} s ({:.0f} episodes/s), {} r-states, {} pairs\n",
                        r->name, r->done.load(), r->seconds, eps, r->q.rstates(), r->q.pairs());
-            fmt::print("  white moves per game, last {} games: {:.3f}\n", o.curve_every,
-                       final_mean);
+            if (r->curve.empty())
+                fmt::print("  white moves per game: no curve point yet (one every {} games)\n",
+                           o.curve_every);
+            else
+                fmt::print("  white moves per game, last {} games: {:.3f}\n", o.curve_every,
+                           final_mean);
             fmt::print(
                 "  exact against the random king: {:.4f} white moves, draw probability {:.6f}\n",
                 exact.mean_white_moves, exact.draw_probability_mean);

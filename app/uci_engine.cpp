@@ -262,6 +262,21 @@ void UciEngine::go(std::string_view args) {
 
 void UciEngine::think(bool hold) {
     std::string best = "0000";
+    try {
+        best = choose_move();
+    } catch (const std::exception& e) {  // never silence: say why and answer 0000
+        send(fmt::format("info string cannot play: {}", e.what()));
+        best = "0000";
+    }
+    if (hold) {
+        std::unique_lock lock(search_mutex_);
+        released_.wait(lock, [this] { return release_; });
+    }
+    send("bestmove " + best);
+}
+
+std::string UciEngine::choose_move() {
+    std::string best = "0000";
     if (!position_) {
         send("info string " + position_error_);
     } else {
@@ -275,7 +290,6 @@ void UciEngine::think(bool hold) {
             send(fmt::format("info depth 1 score cp 0 pv {}", best));
         } else {
             const Tablebase& tb = tablebase();
-            const Probe probe = tb.probe(p);
             Move move = legal[0];
             if (p.side_to_move == Color::Black) {
                 // The defender: the longest resistance (the first of the best replies).
@@ -323,22 +337,22 @@ void UciEngine::think(bool hold) {
                 pv += " " + to_uci(o.to_original(next[0]));
                 q = make_move(q, next[0]);
             }
+            // The score of the move played (a strategy may play worse than the best move).
+            const Position after = make_move(p, move);
+            const Probe next =
+                after.has_rook() ? tb.probe(after) : Probe{Outcome::Draw, std::nullopt};
             std::string score;
-            if (probe.outcome == Outcome::Draw)
+            if (next.outcome == Outcome::Draw)
                 score = "cp 0";
             else if (p.side_to_move == Color::White)
-                score = fmt::format("mate {}", *probe.dtm);
+                score = fmt::format("mate {}", *next.dtm + 1);
             else
-                score = fmt::format("mate -{}", *probe.dtm);
+                score = fmt::format("mate -{}", *next.dtm);
             send(fmt::format("info depth 1 score {} pv {}", score, pv));
             best = to_uci(o.to_original(move));
         }
     }
-    if (hold) {
-        std::unique_lock lock(search_mutex_);
-        released_.wait(lock, [this] { return release_; });
-    }
-    send("bestmove " + best);
+    return best;
 }
 
 }  // namespace rookie

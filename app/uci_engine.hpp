@@ -43,6 +43,7 @@ class UciEngine {
     void set_position(std::string_view args);
     void go(std::string_view args);
     void think(bool hold);
+    std::string choose_move();  // the bestmove text; sends the info lines
     void finish_search();
     const Tablebase& tablebase();
 

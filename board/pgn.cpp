@@ -74,7 +74,11 @@ Result<PgnGame> parse_pgn(const std::string& text) {
             if (space == std::string::npos || open == std::string::npos || close <= open)
                 return Error{"bad tag line '" + line + "'"};
             const std::string name = line.substr(1, space - 1);
-            const std::string value = line.substr(open + 1, close - open - 1);
+            std::string value;
+            for (std::size_t i = open + 1; i < close; ++i) {
+                if (line[i] == '\\' && i + 1 < close) ++i;  // \" and \\ as to_pgn escapes them
+                value += line[i];
+            }
             if (name == "Event") g.event = value;
             if (name == "Site") g.site = value;
             if (name == "Date") g.date = value;

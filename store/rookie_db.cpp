@@ -53,8 +53,15 @@ Inspection inspect(const fs::path& path) {
                                      result.version, SchemaVersion));
         auto check = db.prepare("PRAGMA quick_check(1)");
         if (check.step() && check.column_text(0) != "ok") {
-            std::string first = check.column_text(0);
-            first = first.substr(0, first.find('\n'));  // one line
+            // SQLite's report starts with a "*** in database main ***" header line; keep the
+            // first line that says what is wrong, so the message stays one line.
+            std::string report = check.column_text(0), first;
+            for (std::size_t at = 0;
+                 at < report.size() && (first.empty() || first.rfind("***", 0) == 0);) {
+                const std::size_t nl = report.find('\n', at);
+                first = report.substr(at, nl == std::string::npos ? std::string::npos : nl - at);
+                at = nl == std::string::npos ? report.size() : nl + 1;
+            }
             refuse(path, "is corrupt: " + first);
         }
     } catch (const StoreError& e) {
