@@ -117,6 +117,7 @@ bool UciEngine::handle(std::string_view raw) {
     } else if (cmd == "ucinewgame") {
         finish_search();
         rng_.seed(20261212);
+        context_.reset();  // a policy retrained since is loaded afresh
     } else if (cmd == "position") {
         finish_search();
         set_position(rest);
