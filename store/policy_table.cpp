@@ -50,46 +50,36 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
                          const std::vector<CurveRow>& new_curve) {
     Transaction tx(db);
     info.updated_at = utc_now();
-    auto find = db.prepare("SELECT id, created_at FROM policy WHERE name = ?");
-    find.bind(1, std::string_view(info.name));
-    if (find.step()) {
-        info.id = find.column_int(0);
-        info.created_at = find.column_text(1);
-    } else {
-        info.created_at = info.updated_at;
-        db.prepare(
-              "INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, "
-              "epsilon, lambda, q0, traces, schedule, defender, seed, episodes, rng_state, "
-              "created_at, updated_at) VALUES (?, '', '', '', 0, 0, 0, 0, 0, 0, 0, '', '', 0, 0, "
-              "'', ?, ?)")
-            .bind(1, std::string_view(info.name))
-            .bind(2, std::string_view(info.created_at))
-            .bind(3, std::string_view(info.updated_at))
-            .run();
-        info.id = db.query_int("SELECT last_insert_rowid()");
-    }
-    db.prepare(
-          "UPDATE policy SET domain = ?, rspace = ?, rspace_hash = ?, alpha = ?, alpha_min = ?, "
-          "gamma = ?, epsilon = ?, lambda = ?, q0 = ?, traces = ?, schedule = ?, defender = ?, "
-          "seed = ?, episodes = ?, rng_state = ?, updated_at = ? WHERE id = ?")
-        .bind(1, std::string_view(info.domain))
-        .bind(2, std::string_view(info.rspace))
-        .bind(3, std::string_view(info.rspace_hash))
-        .bind(4, info.alpha)
-        .bind(5, info.alpha_min)
-        .bind(6, info.gamma)
-        .bind(7, info.epsilon)
-        .bind(8, info.lambda)
-        .bind(9, info.q0)
-        .bind(10, std::int64_t{info.traces})
-        .bind(11, std::string_view(info.schedule))
-        .bind(12, std::string_view(info.defender))
-        .bind(13, static_cast<std::int64_t>(info.seed))
-        .bind(14, info.episodes)
-        .bind(15, std::string_view(info.rng_state))
-        .bind(16, std::string_view(info.updated_at))
-        .bind(17, info.id)
-        .run();
+    // One statement creates the row or updates everything but its creation time.
+    auto upsert = db.prepare(
+        "INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, "
+        "lambda, q0, traces, schedule, defender, seed, episodes, rng_state, created_at, "
+        "updated_at) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?17) "
+        "ON CONFLICT (name) DO UPDATE SET domain = ?2, rspace = ?3, rspace_hash = ?4, alpha = ?5, "
+        "alpha_min = ?6, gamma = ?7, epsilon = ?8, lambda = ?9, q0 = ?10, traces = ?11, "
+        "schedule = ?12, defender = ?13, seed = ?14, episodes = ?15, rng_state = ?16, "
+        "updated_at = ?17 RETURNING id");
+    upsert.bind(1, std::string_view(info.name))
+        .bind(2, std::string_view(info.domain))
+        .bind(3, std::string_view(info.rspace))
+        .bind(4, std::string_view(info.rspace_hash))
+        .bind(5, info.alpha)
+        .bind(6, info.alpha_min)
+        .bind(7, info.gamma)
+        .bind(8, info.epsilon)
+        .bind(9, info.lambda)
+        .bind(10, info.q0)
+        .bind(11, std::int64_t{info.traces})
+        .bind(12, std::string_view(info.schedule))
+        .bind(13, std::string_view(info.defender))
+        .bind(14, static_cast<std::int64_t>(info.seed))
+        .bind(15, info.episodes)
+        .bind(16, std::string_view(info.rng_state))
+        .bind(17, std::string_view(info.updated_at));
+    if (!upsert.step()) throw StoreError(0, "saving policy '" + info.name + "' returned no id");
+    info.id = upsert.column_int(0);
+    upsert.reset();
     db.prepare("DELETE FROM policy_q WHERE policy_id = ?").bind(1, info.id).run();
     auto insert = db.prepare(
         "INSERT INTO policy_q (policy_id, rstate, raction, q, visits) VALUES (?, ?, ?, ?, ?)");

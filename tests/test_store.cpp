@@ -223,11 +223,14 @@ TEST_CASE("a policy round-trips through the database", "[store]") {
     row.rng_state = "1 2 3";
     const std::vector<QRow> q = {{5, 1, 0.25, 3}, {5, 2, -0.5, 1}, {1u << 25, 26, 1.0, 9}};
     save_policy(db, row, q, {{500, 12.5, 3.0, 4, 30, 1.0}});
+    db.exec("UPDATE policy SET created_at = '2020-01-01T00:00:00Z'");
     row.episodes = 1000;
     save_policy(db, row, q, {{1000, 11.5, 2.0, 3, 25, 1.0}});
     const auto back = load_policy(db, "p", "krk");
     REQUIRE(back.has_value());
     REQUIRE(back->info.episodes == 1000);
+    REQUIRE(back->info.created_at == "2020-01-01T00:00:00Z");  // an update keeps the creation time
+    REQUIRE(back->info.updated_at != back->info.created_at);
     REQUIRE(back->info.seed == 7);
     REQUIRE(back->info.schedule == "visits");
     REQUIRE(back->info.rng_state == "1 2 3");
