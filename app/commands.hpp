@@ -53,6 +53,9 @@ struct TablebaseOptions {
 int run_tablebase(const TablebaseOptions& options);
 
 struct EvalOptions {
+    std::string domain = "krk";                // krk | grid | taxi
+    std::optional<std::string> size, variant;  // grid, taxi: where to play (default: as learned)
+    int paths = 0;                             // grid, taxi: example episodes to show
     std::string strategy = "tablebase";
     std::string policy;  // for strategy learned: a policy name, empty = the newest KRK policy
     std::string pgn;     // the paper's protocol: write the games to this PGN file
@@ -67,6 +70,7 @@ struct EvalOptions {
 int run_eval(const EvalOptions& options);
 
 struct ExplainOptions {
+    std::string domain = "krk";  // krk | grid | taxi (--list only)
     std::string fen;
     bool list = false;
     bool markdown = false;
@@ -77,17 +81,22 @@ struct ExplainOptions {
 int run_explain(const ExplainOptions& options);
 
 struct TrainOptions {
-    std::string domain = "krk";
-    long episodes = 5000;
+    std::string domain = "krk";    // krk | grid | taxi
+    std::optional<long> episodes;  // default: krk 5,000, grid 100, taxi 500
     std::uint64_t seed = 1;
-    std::string name;  // default krk-<defender>-s<seed>; with --runs R: NAME-1 .. NAME-R
-    std::string defender = "random";
-    double alpha = 0.1, alpha_min = 0.0, gamma = 0.9, epsilon = 0.1, lambda = 0.9, q0 = 0.0;
-    std::string schedule = "visits";
+    std::string name;  // default krk-<defender>-s<seed>, grid-<size>-s<seed>,
+                       // taxi-<variant>[-flat]-s<seed>; with --runs R: NAME-1 .. NAME-R
+    std::string defender = "random";  // krk
+    std::string size = "5x5";         // grid
+    std::string variant = "classic";  // taxi
+    std::string baseline = "none";    // grid, taxi: flat = one-step Q-learning, primitive view
+    double alpha = 0.1, alpha_min = 0.0, epsilon = 0.1, lambda = 0.9, q0 = 0.0;
+    std::optional<double> gamma;          // default: krk 0.9, grid and taxi 0.99
+    std::optional<std::string> schedule;  // default: krk visits, grid and taxi constant
     bool one_step = false;
     int runs = 1;
     long checkpoint_every = 1000;
-    long curve_every = 500;
+    std::optional<long> curve_every;  // default: krk 500, grid 1, taxi 10
     std::optional<std::string> db;
     bool resume = false;
     bool json = false;

@@ -72,7 +72,7 @@ int run_demo() {
             std::vector<store::CurveRow> curve;
             for (const auto& c : result.curve)
                 curve.push_back({c.episode, c.mean_steps, c.sd_steps, c.min_steps, c.max_steps,
-                                 c.success_rate});
+                                 c.success_rate, c.greedy_mean, c.greedy_success});
             const std::string name = fmt::format("demo-{}-s{}", learn::to_string(schedule), seed);
             store::save_policy(db, krk_policy_row(name, set, "random", seed, result.episodes_done),
                                to_rows(q), curve);

@@ -9,6 +9,7 @@
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
 #include "app/policy_source.hpp"
+#include "app/small_domains.hpp"
 #include "app/strategies.hpp"
 #include "app/tablebase_source.hpp"
 #include "board/fen.hpp"
@@ -182,9 +183,104 @@ int protocol(const EvalOptions& o, const MovePolicy& policy, const Tablebase& tb
     return code(ExitCode::Success);
 }
 
+// A grid or taxi policy: its greedy steps where it learned, or on another size or variant
+// (no further learning: the relational policy transfers, a flat one cannot).
+int small_eval(const EvalOptions& o) {
+    if (o.positions > 0) {
+        fmt::print(stderr,
+                   "rookie eval: --positions is the KRK protocol; {} is evaluated exactly\n",
+                   o.domain);
+        return code(ExitCode::Usage);
+    }
+    if ((o.size && o.domain != "grid") || (o.variant && o.domain != "taxi")) {
+        fmt::print(stderr, "rookie eval: {} applies to --domain {}\n",
+                   o.size ? "--size" : "--variant", o.size ? "grid" : "taxi");
+        return code(ExitCode::Usage);
+    }
+    store::StoredPolicy stored;
+    try {
+        stored = load_small_policy(store::database_path(o.db), o.policy, o.domain);
+    } catch (const std::runtime_error& e) {
+        fmt::print(stderr, "rookie eval: {}\n", e.what());
+        return code(ExitCode::Data);
+    }
+    const bool flat = is_flat(stored.info);
+    const std::string learned_on = stored.info.defender;
+    std::unique_ptr<SmallDomain> domain;
+    try {
+        domain = SmallDomain::make(o.domain, o.size.value_or(o.variant.value_or(learned_on)), flat);
+    } catch (const std::invalid_argument& e) {
+        fmt::print(stderr, "rookie eval: {}\n", e.what());
+        return code(ExitCode::Usage);
+    }
+    if (flat && domain->environment() != learned_on) {
+        fmt::print(stderr,
+                   "rookie eval: policy '{}' is flat: its states exist only in {} {}, not in {}\n",
+                   stored.info.name, o.domain, learned_on, domain->environment());
+        return code(ExitCode::Usage);
+    }
+    const learn::QTable q = from_rows(stored.q, stored.info.q0);
+    const auto start = std::chrono::steady_clock::now();
+    const SmallEvaluation e = domain->evaluate(q, o.seed);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    learn::Rng rng(o.seed);
+    const std::vector<Path> paths = domain->paths(q, o.paths, rng);
+    if (o.json) {
+        std::string list;
+        auto cell = [](const std::array<int, 2>& c) { return fmt::format("[{},{}]", c[0], c[1]); };
+        for (const Path& p : paths) {
+            std::string cells;
+            for (const auto& c : p.cells) cells += (cells.empty() ? "" : ",") + cell(c);
+            std::string actions;
+            for (const auto& a : p.actions) actions += (actions.empty() ? "\"" : ",\"") + a + "\"";
+            list += fmt::format(
+                "{}{{\"steps\":{},\"success\":{},\"goal\":{},\"passenger\":{},\"pickup_step\":{},"
+                "\"cells\":[{}],\"actions\":[{}]}}",
+                list.empty() ? "" : ",", p.cells.size() - 1, p.success ? "true" : "false",
+                cell(p.goal), p.passenger ? cell(*p.passenger) : "null",
+                p.pickup_step < 0 ? "null" : std::to_string(p.pickup_step), cells, actions);
+        }
+        fmt::print(
+            "{{\"policy\":{},\"domain\":\"{}\",\"learned_on\":{},\"environment\":{},\"flat\":{},"
+            "\"episodes\":{},\"r_states\":{},\"pairs\":{},\"method\":\"{}\",\"starts\":{},"
+            "\"mean_steps\":{},\"optimal_steps\":{},\"success_rate\":{},\"worst_steps\":{},"
+            "\"seconds\":{:.3f},\"paths\":[{}]}}\n",
+            json_string(stored.info.name), o.domain, json_string(learned_on),
+            json_string(domain->environment()), flat ? "true" : "false", stored.info.episodes,
+            q.rstates(), q.pairs(), e.method, e.starts, number(e.mean_steps),
+            number(e.optimal_steps), number(e.success_rate), number(e.worst_steps), seconds, list);
+        return code(ExitCode::Success);
+    }
+    fmt::print("policy {} ({} {}{}, {} episodes) on {} {}\n", stored.info.name, o.domain,
+               learned_on, flat ? ", flat" : "", stored.info.episodes, o.domain,
+               domain->environment());
+    fmt::print("  {:<18} {} over {} {} ({:.3f} s)\n", "evaluated", e.method, e.starts,
+               e.method == "exact" ? "starts" : "episodes", seconds);
+    fmt::print("  {:<18} {:.4f}\n", "mean steps", e.mean_steps);
+    fmt::print("  {:<18} {:.4f}\n", "optimal steps", e.optimal_steps);
+    fmt::print("  {:<18} {:.4f}\n", "success rate", e.success_rate);
+    fmt::print("  {:<18} {:.2f}\n", "worst start", e.worst_steps);
+    fmt::print("  {:<18} {} {}, {} pairs\n", "learned", q.rstates(), flat ? "states" : "r-states",
+               q.pairs());
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        const Path& p = paths[i];
+        std::string cells;
+        for (const auto& c : p.cells) cells += fmt::format(" ({},{})", c[0], c[1]);
+        fmt::print("  path {}: {} steps, {}, goal ({},{}){}:{}\n", i + 1, p.cells.size() - 1,
+                   p.success ? "reached" : "not reached", p.goal[0], p.goal[1],
+                   p.passenger ? fmt::format(", passenger at ({},{}) picked up at step {}",
+                                             (*p.passenger)[0], (*p.passenger)[1], p.pickup_step)
+                               : "",
+                   cells);
+    }
+    return code(ExitCode::Success);
+}
+
 }  // namespace
 
 int run_eval(const EvalOptions& o) {
+    if (o.domain != "krk") return small_eval(o);
     const Tablebase tb = load_tablebase(store::database_path(o.db), o.quiet || o.json);
     StrategyContext ctx(tb);
     ctx.set_policy_source(store::database_path(o.db), o.policy);

@@ -107,7 +107,19 @@ int main(int argc, char** argv) {
     auto* eval_cmd = app.add_subcommand(
         "eval",
         "Evaluate a strategy: exactly over all 175,168 starts (default), or by the "
-        "paper's protocol of played games (--positions N --repeat R --seed S)");
+        "paper's protocol of played games (--positions N --repeat R --seed S); with --domain "
+        "grid or taxi, a learned policy's greedy steps against the optimum");
+    eval_cmd->add_option("--domain", eval.domain, "krk, or grid or taxi (a policy learned there)")
+        ->check(CLI::IsMember({"krk", "grid", "taxi"}))
+        ->capture_default_str();
+    eval_cmd->add_option("--size", eval.size,
+                         "grid: play on this WxH grid (default the one it learned on)");
+    eval_cmd
+        ->add_option("--variant", eval.variant,
+                     "taxi: play on this variant (default the one it learned on)")
+        ->check(CLI::IsMember({"classic", "augmented", "modified"}));
+    eval_cmd->add_option("--paths", eval.paths, "grid, taxi: also show N greedy episodes")
+        ->check(CLI::Range(0, 1000));
     eval_cmd->add_option("--strategy", eval.strategy, strategy_help)
         ->check(CLI::IsMember(strategy_names))
         ->capture_default_str();
@@ -131,7 +143,8 @@ int main(int argc, char** argv) {
     exact_flag->excludes(positions_opt);
     eval_cmd->add_option("--pgn", eval.pgn, "With --positions: write every game to this PGN file");
     eval_cmd->add_option("--policy", eval.policy,
-                         "With --strategy learned: the policy (default the newest)");
+                         "With --strategy learned, or --domain grid|taxi: the policy (default "
+                         "the domain's newest)");
     add_db(eval_cmd, eval.db);
     eval_cmd->add_flag("--json", eval.json, "One JSON object on stdout");
     eval_cmd->add_flag("--quiet", eval.quiet, "No notes on stderr");
@@ -141,34 +154,48 @@ int main(int argc, char** argv) {
     auto* train_cmd = app.add_subcommand(
         "train", "Self-play rQ-learning (Watkins's Q(lambda) by default), stored as a policy");
     train_cmd
-        ->add_option("--domain", train.domain, "Learning domain (krk; grid and taxi arrive later)")
-        ->check(CLI::IsMember({"krk"}))
+        ->add_option("--domain", train.domain,
+                     "Learning domain: krk, grid (the paper's section 4) or taxi (section 4.1)")
+        ->check(CLI::IsMember({"krk", "grid", "taxi"}))
         ->capture_default_str();
-    train_cmd->add_option("--episodes,--games", train.episodes, "Episodes to train up to")
-        ->check(CLI::Range(1L, 1'000'000'000L))
-        ->capture_default_str();
+    train_cmd
+        ->add_option("--episodes,--games", train.episodes,
+                     "Episodes to train up to (default: krk 5000, grid 100, taxi 500)")
+        ->check(CLI::Range(1L, 1'000'000'000L));
     train_cmd->add_option("--seed", train.seed, "Seed of every random choice")
         ->capture_default_str();
-    train_cmd->add_option("--name", train.name, "Policy name (default krk-<defender>-s<seed>)");
-    train_cmd->add_option("--defender", train.defender, "Black: random (the paper) or optimal")
+    train_cmd->add_option("--name", train.name,
+                          "Policy name (default krk-<defender>-s<seed>, grid-<size>-s<seed>, "
+                          "taxi-<variant>[-flat]-s<seed>)");
+    train_cmd->add_option("--defender", train.defender, "krk: black random (the paper) or optimal")
         ->check(CLI::IsMember({"random", "optimal"}))
+        ->capture_default_str();
+    train_cmd->add_option("--size", train.size, "grid: the grid's size WxH")->capture_default_str();
+    train_cmd
+        ->add_option("--variant", train.variant,
+                     "taxi: classic (Taxi-v3), augmented (a row on top) or modified (augmented, "
+                     "two more walls, a fifth rank)")
+        ->check(CLI::IsMember({"classic", "augmented", "modified"}))
+        ->capture_default_str();
+    train_cmd
+        ->add_option("--baseline", train.baseline,
+                     "grid, taxi: flat = ordinary one-step Q-learning over the primitive states "
+                     "and actions, the baseline")
+        ->check(CLI::IsMember({"none", "flat"}))
         ->capture_default_str();
     train_cmd->add_option("--alpha", train.alpha, "Step size of the constant schedule")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
     train_cmd
-        ->add_option(
-            "--alpha-schedule", train.schedule,
-            "visits: max(alpha-min, 1/n) with n the pair's visits (default); constant: --alpha "
-            "throughout (the paper)")
-        ->check(CLI::IsMember({"constant", "visits"}))
-        ->capture_default_str();
+        ->add_option("--alpha-schedule", train.schedule,
+                     "visits: max(alpha-min, 1/n) with n the pair's visits (krk's default); "
+                     "constant: --alpha throughout (the paper; grid's and taxi's default)")
+        ->check(CLI::IsMember({"constant", "visits"}));
     train_cmd->add_option("--alpha-min", train.alpha_min, "Floor of the visits schedule")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
-    train_cmd->add_option("--gamma", train.gamma, "Discount")
-        ->check(CLI::Range(0.0, 1.0))
-        ->capture_default_str();
+    train_cmd->add_option("--gamma", train.gamma, "Discount (default: krk 0.9, grid and taxi 0.99)")
+        ->check(CLI::Range(0.0, 1.0));
     train_cmd->add_option("--epsilon", train.epsilon, "Exploration rate")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
@@ -185,9 +212,10 @@ int main(int argc, char** argv) {
         ->add_option("--checkpoint-every", train.checkpoint_every, "Episodes between checkpoints")
         ->check(CLI::Range(1L, 1'000'000'000L))
         ->capture_default_str();
-    train_cmd->add_option("--curve-every", train.curve_every, "Episodes per learning-curve point")
-        ->check(CLI::Range(1L, 1'000'000'000L))
-        ->capture_default_str();
+    train_cmd
+        ->add_option("--curve-every", train.curve_every,
+                     "Episodes per learning-curve point (default: krk 500, grid 1, taxi 10)")
+        ->check(CLI::Range(1L, 1'000'000'000L));
     add_db(train_cmd, train.db);
     train_cmd->add_flag("--resume", train.resume,
                         "Continue the named policy from its last checkpoint");
@@ -226,6 +254,11 @@ int main(int argc, char** argv) {
         "explain", "The relations, r-state and r-actions of a position, with each move's DTM");
     explain_cmd->add_option("fen", explain.fen, "Position in FEN, the rook's side to move");
     explain_cmd->add_flag("--list", explain.list, "List the relations and r-actions instead");
+    explain_cmd
+        ->add_option("--domain", explain.domain,
+                     "Whose relations and r-actions: krk, grid or taxi (with --list)")
+        ->check(CLI::IsMember({"krk", "grid", "taxi"}))
+        ->capture_default_str();
     explain_cmd->add_flag("--markdown", explain.markdown,
                           "With --list: the Markdown of docs/relations.md");
     add_db(explain_cmd, explain.db);

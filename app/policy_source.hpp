@@ -27,6 +27,27 @@ namespace rookie {
                                               const std::string& defender, std::uint64_t seed,
                                               std::int64_t episodes);
 
+/// A policy row of any domain: `environment` goes to the `defender` column (KRK's defender,
+/// the grid's size, the taxi's variant).
+[[nodiscard]] store::PolicyRow policy_row(const std::string& name, const std::string& domain,
+                                          const std::string& rspace, const std::string& rspace_hash,
+                                          const learn::LearnerSettings& set,
+                                          const std::string& environment, std::uint64_t seed,
+                                          std::int64_t episodes);
+
+/// Was the stored policy learned by the flat baseline (primitive states and actions)?
+[[nodiscard]] bool is_flat(const store::PolicyRow& row);
+
+/// The r-space hash the running rookie has for the row's domain (and environment, for a flat
+/// policy); empty when rookie knows no such domain or environment.
+[[nodiscard]] std::string current_rspace_hash(const store::PolicyRow& row);
+
+/// The named grid or taxi policy (or the newest of `domain` when `name` is empty), refused
+/// with a one-line std::runtime_error as load_krk_policy does.
+[[nodiscard]] store::StoredPolicy load_small_policy(const std::filesystem::path& path,
+                                                    const std::string& name,
+                                                    const std::string& domain);
+
 /// The learner's settings stored in a policy row (the inverse of krk_policy_row).
 [[nodiscard]] learn::LearnerSettings settings_of(const store::PolicyRow& row);
 

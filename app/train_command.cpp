@@ -14,6 +14,7 @@
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
 #include "app/policy_source.hpp"
+#include "app/small_domains.hpp"
 #include "app/tablebase_source.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
@@ -37,10 +38,115 @@ std::string rng_text(const learn::Rng& rng) {
     return s.str();
 }
 
+// What a run learns: the domain, the environment it learns in (KRK's defender, the grid's
+// size, the taxi's variant) and whether over the flat view.
+struct Target {
+    std::string domain, environment;
+    bool flat = false;
+};
+
+// A run's last words: lines for the console and fields for its JSON object.
+struct RunReport {
+    std::string text, json;
+};
+
+// The domain-specific half of `train`: the r-space, one run's learning, the greedy policy's
+// evaluation at curve points and at the end. `train` and `assess` run on the runs' threads.
+class Trainer {
+  public:
+    virtual ~Trainer() = default;
+    [[nodiscard]] virtual std::string rspace(const Target& t) const = 0;
+    [[nodiscard]] virtual std::string rspace_hash(const Target& t) const = 0;
+    [[nodiscard]] virtual const char* unit() const = 0;  // what a step is called
+    virtual void prepare(const std::filesystem::path&, bool) {}
+    virtual learn::TrainResult train(const Target& t, learn::QTable& q,
+                                     const learn::LearnerSettings& set, learn::Rng& rng, long first,
+                                     long last, const learn::TrainHooks& hooks) = 0;
+    virtual void assess(const Target& t, const learn::QTable& q, learn::CurvePoint& c) = 0;
+    virtual RunReport report(const Target& t, const learn::QTable& q) = 0;
+};
+
+class KrkTrainer final : public Trainer {
+  public:
+    std::string rspace(const Target&) const override { return krk::rspace_names(); }
+    std::string rspace_hash(const Target&) const override { return krk::rspace_hash(); }
+    const char* unit() const override { return "white moves"; }
+    void prepare(const std::filesystem::path& path, bool quiet) override {
+        tb_ = std::make_unique<Tablebase>(load_tablebase(path, quiet));
+        const auto start = Clock::now();
+        graph_ = std::make_unique<PositionGraph>(*tb_);
+        tables_ = std::make_unique<krk::KrkTables>(*graph_, *tb_);
+        if (!quiet)
+            fmt::print(stderr,
+                       "rookie train: tabulated r-states and r-actions of {} positions in {:.1f} "
+                       "s\n",
+                       graph_->white_count(),
+                       std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    learn::TrainResult train(const Target& t, learn::QTable& q, const learn::LearnerSettings& set,
+                             learn::Rng& rng, long first, long last,
+                             const learn::TrainHooks& hooks) override {
+        krk::KrkTableDomain domain(
+            t.environment == "optimal" ? Defender::Optimal : Defender::Random, *tables_);
+        return learn::train(domain, q, set, rng, first, last, hooks);
+    }
+    void assess(const Target&, const learn::QTable& q, learn::CurvePoint& c) override {
+        const auto e = evaluate_exact(*graph_, krk::learned_policy(q), Defender::Random);
+        c.greedy_mean = e.mean_white_moves;
+        c.greedy_success = 1 - e.draw_probability_mean;
+    }
+    RunReport report(const Target&, const learn::QTable& q) override {
+        const auto e = evaluate_exact(*graph_, krk::learned_policy(q), Defender::Random);
+        return {fmt::format("  exact against the random king: {:.4f} white moves, draw probability "
+                            "{:.6f}\n",
+                            e.mean_white_moves, e.draw_probability_mean),
+                fmt::format(",\"exact_mean_white_moves\":{:.6f},\"exact_draw_probability\":{:.6f}",
+                            e.mean_white_moves, e.draw_probability_mean)};
+    }
+
+  private:
+    std::unique_ptr<Tablebase> tb_;
+    std::unique_ptr<PositionGraph> graph_;
+    std::unique_ptr<krk::KrkTables> tables_;
+};
+
+class SmallTrainer final : public Trainer {
+  public:
+    std::string rspace(const Target& t) const override { return make(t)->rspace(); }
+    std::string rspace_hash(const Target& t) const override { return make(t)->rspace_hash(); }
+    const char* unit() const override { return "steps"; }
+    learn::TrainResult train(const Target& t, learn::QTable& q, const learn::LearnerSettings& set,
+                             learn::Rng& rng, long first, long last,
+                             const learn::TrainHooks& hooks) override {
+        return make(t)->train(q, set, rng, first, last, hooks);
+    }
+    void assess(const Target& t, const learn::QTable& q, learn::CurvePoint& c) override {
+        const SmallEvaluation e = make(t)->evaluate(q, 1);
+        c.greedy_mean = e.mean_steps;
+        c.greedy_success = e.success_rate;
+    }
+    RunReport report(const Target& t, const learn::QTable& q) override {
+        const SmallEvaluation e = make(t)->evaluate(q, 1);
+        return {
+            fmt::format("  greedy policy ({} over {} {}): {:.4f} steps, optimum {:.4f}, "
+                        "success {:.4f}\n",
+                        e.method, e.starts, e.method == "exact" ? "starts" : "episodes",
+                        e.mean_steps, e.optimal_steps, e.success_rate),
+            fmt::format(",\"mean_steps\":{:.6f},\"optimal_steps\":{:.6f},\"success_rate\":{:.6f},"
+                        "\"method\":\"{}\"",
+                        e.mean_steps, e.optimal_steps, e.success_rate, e.method)};
+    }
+
+  private:
+    static std::unique_ptr<SmallDomain> make(const Target& t) {
+        return SmallDomain::make(t.domain, t.environment, t.flat);
+    }
+};
+
 // One training run's state, shared with the progress monitor.
 struct Run {
     std::string name;
-    std::string defender;  // the environment: a resumed run keeps the stored one
+    Target target;  // a resumed run keeps the stored one
     std::uint64_t seed = 0;
     learn::LearnerSettings settings;
     learn::QTable q;
@@ -55,22 +161,17 @@ struct Run {
     double seconds = 0;
 };
 
-store::PolicyRow policy_row(const Run& r) {
-    store::PolicyRow row = krk_policy_row(r.name, r.settings, r.defender, r.seed, r.done.load());
-    row.rng_state = rng_text(r.rng);
-    return row;
-}
-
-learn::LearnerSettings settings_from(const TrainOptions& o) {
+learn::LearnerSettings settings_from(const TrainOptions& o, bool krk, bool flat) {
     learn::LearnerSettings s;
     s.alpha = o.alpha;
     s.alpha_min = o.alpha_min;
+    const std::string schedule = o.schedule.value_or(krk ? "visits" : "constant");
     s.schedule =
-        o.schedule == "visits" ? learn::AlphaSchedule::Visits : learn::AlphaSchedule::Constant;
-    s.gamma = o.gamma;
+        schedule == "visits" ? learn::AlphaSchedule::Visits : learn::AlphaSchedule::Constant;
+    s.gamma = o.gamma.value_or(krk ? 0.9 : 0.99);
     s.epsilon = o.epsilon;
     s.lambda = o.lambda;
-    s.traces = !o.one_step;
+    s.traces = !o.one_step && !flat;  // the flat baseline is ordinary one-step Q-learning
     s.q0 = o.q0;
     return s;
 }
@@ -81,21 +182,51 @@ std::string bar(double fraction, int width) {
            std::string(std::size_t(width - std::clamp(filled, 0, width)), '.');
 }
 
+store::CurveRow curve_row(const learn::CurvePoint& c) {
+    return {c.episode,   c.mean_steps,   c.sd_steps,    c.min_steps,
+            c.max_steps, c.success_rate, c.greedy_mean, c.greedy_success};
+}
+
 }  // namespace
 
 int run_train(const TrainOptions& o) {
+    const bool krk = o.domain == "krk";
+    const bool flat = o.baseline == "flat";
+    if (krk && flat) {
+        fmt::print(stderr, "rookie train: --baseline flat is for the grid and taxi domains\n");
+        return code(ExitCode::Usage);
+    }
+    Target wanted{o.domain, krk ? o.defender : o.domain == "grid" ? o.size : o.variant, flat};
+    std::unique_ptr<Trainer> trainer;
+    if (krk) {
+        trainer = std::make_unique<KrkTrainer>();
+    } else {
+        try {
+            wanted.environment =
+                SmallDomain::make(o.domain, wanted.environment, flat)->environment();
+        } catch (const std::invalid_argument& e) {
+            fmt::print(stderr, "rookie train: {}\n", e.what());
+            return code(ExitCode::Usage);
+        }
+        trainer = std::make_unique<SmallTrainer>();
+    }
+    const long episodes = o.episodes.value_or(krk ? 5000 : o.domain == "grid" ? 100 : 500);
+    const long curve_every = o.curve_every.value_or(krk ? 500 : o.domain == "grid" ? 1 : 10);
+
     const auto path = store::database_path(o.db);
     // Validate the database before the long part: a refused file fails now, untouched.
     store::Database db = store::open_for_writing(path);
 
     std::vector<std::unique_ptr<Run>> runs;
-    const std::string base =
-        o.name.empty() ? fmt::format("krk-{}-s{}", o.defender, o.seed) : o.name;
+    const std::string base = !o.name.empty() ? o.name
+                             : krk           ? fmt::format("krk-{}-s{}", o.defender, o.seed)
+                                   : fmt::format("{}-{}{}-s{}", o.domain, wanted.environment,
+                                                 flat ? "-flat" : "", o.seed);
     for (int i = 0; i < o.runs; ++i) {
         auto run = std::make_unique<Run>();
         run->name = o.runs == 1 ? base : fmt::format("{}-{}", base, i + 1);
         run->seed = o.seed + static_cast<std::uint64_t>(i);
-        const auto existing = store::load_policy(db, run->name, "krk");
+        const auto existing = store::load_policy(db, run->name, o.domain);
         if (existing && !o.resume) {
             fmt::print(
                 stderr,
@@ -108,15 +239,21 @@ int run_train(const TrainOptions& o) {
             return code(ExitCode::Usage);
         }
         if (existing) {
-            if (existing->info.rspace_hash != krk::rspace_hash()) {
+            if (existing->info.domain != o.domain) {
+                fmt::print(stderr, "rookie train: policy '{}' is a {} policy, not {}\n", run->name,
+                           existing->info.domain, o.domain);
+                return code(ExitCode::Usage);
+            }
+            run->target = {o.domain, existing->info.defender, is_flat(existing->info)};
+            const std::string hash = current_rspace_hash(existing->info);
+            if (existing->info.rspace_hash != hash) {
                 fmt::print(stderr,
                            "rookie train: policy '{}' was learned over another r-space (version "
                            "{}, this rookie's is {})\n",
-                           run->name, existing->info.rspace_hash, krk::rspace_hash());
+                           run->name, existing->info.rspace_hash, hash);
                 return code(ExitCode::Data);
             }
             run->settings = settings_of(existing->info);
-            run->defender = existing->info.defender;
             run->q = from_rows(existing->q, run->settings.q0);
             run->seed = existing->info.seed;
             std::istringstream state(existing->info.rng_state);
@@ -124,10 +261,10 @@ int run_train(const TrainOptions& o) {
             run->first = existing->info.episodes;
             for (const auto& c : existing->curve)
                 run->curve.push_back({c.episode, c.mean_steps, c.sd_steps, c.min_steps, c.max_steps,
-                                      c.success_rate});
+                                      c.success_rate, c.greedy_mean, c.greedy_success});
         } else {
-            run->settings = settings_from(o);
-            run->defender = o.defender;
+            run->target = wanted;
+            run->settings = settings_from(o, krk, flat);
             run->q = learn::QTable(run->settings.q0);
             run->rng.seed(run->seed);
         }
@@ -139,14 +276,7 @@ int run_train(const TrainOptions& o) {
     interrupted = false;
     const auto previous = std::signal(SIGINT, on_sigint);
     const bool quiet_notes = o.quiet || o.json;
-    const Tablebase tb = load_tablebase(path, quiet_notes);
-    const auto prepare = Clock::now();
-    const PositionGraph graph(tb);
-    const krk::KrkTables tables(graph, tb);
-    if (!quiet_notes)
-        fmt::print(
-            stderr, "rookie train: tabulated r-states and r-actions of {} positions in {:.1f} s\n",
-            graph.white_count(), std::chrono::duration<double>(Clock::now() - prepare).count());
+    trainer->prepare(path, quiet_notes);
 
     if (interrupted) {
         std::signal(SIGINT, previous);
@@ -157,20 +287,25 @@ int run_train(const TrainOptions& o) {
 
     auto checkpoint = [&](Run& r) {
         std::lock_guard lock(db_mutex);
-        store::save_policy(db, policy_row(r), to_rows(r.q), r.unsaved_curve);
+        store::PolicyRow row = policy_row(r.name, r.target.domain, trainer->rspace(r.target),
+                                          trainer->rspace_hash(r.target), r.settings,
+                                          r.target.environment, r.seed, r.done.load());
+        row.rng_state = rng_text(r.rng);
+        store::save_policy(db, row, to_rows(r.q), r.unsaved_curve);
         r.unsaved_curve.clear();
     };
 
     std::atomic<bool> stop_all{false};
     auto train_run = [&](Run& r) {
-        krk::KrkTableDomain domain(r.defender == "optimal" ? Defender::Optimal : Defender::Random,
-                                   tables);
         learn::TrainHooks hooks;
-        hooks.curve_every = o.curve_every;
+        hooks.curve_every = curve_every;
+        // The greedy policy's exact evaluation: at every curve point of the small domains, at
+        // checkpoints for KRK (each costs about 0.1 s there).
+        hooks.assess_every = krk ? o.checkpoint_every : curve_every;
+        hooks.assess = [&](learn::CurvePoint& c) { trainer->assess(r.target, r.q, c); };
         hooks.on_curve = [&](const learn::CurvePoint& c) {
             r.curve.push_back(c);
-            r.unsaved_curve.push_back(
-                {c.episode, c.mean_steps, c.sd_steps, c.min_steps, c.max_steps, c.success_rate});
+            r.unsaved_curve.push_back(curve_row(c));
             r.recent_mean = c.mean_steps;
         };
         hooks.on_episode = [&](long done, const learn::EpisodeResult&) {
@@ -182,7 +317,7 @@ int run_train(const TrainOptions& o) {
         hooks.should_stop = [&] { return interrupted.load() || stop_all.load(); };
         const auto start = Clock::now();
         const auto result =
-            learn::train(domain, r.q, r.settings, r.rng, r.first, o.episodes, hooks);
+            trainer->train(r.target, r.q, r.settings, r.rng, r.first, episodes, hooks);
         r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
         r.stopped = result.stopped;
         r.done = result.episodes_done;
@@ -211,7 +346,7 @@ int run_train(const TrainOptions& o) {
     auto last_line = started;
     long total_target = 0, total_first = 0;
     for (const auto& r : runs) {
-        total_target += o.episodes - r->first;
+        total_target += std::max(0L, episodes - r->first);
         total_first += r->first;
     }
     for (bool running = true; running;) {
@@ -219,17 +354,17 @@ int run_train(const TrainOptions& o) {
         long done = 0;
         for (const auto& r : runs) {
             done += r->done.load() - r->first;
-            running |= r->done.load() < o.episodes && !interrupted && !stop_all;
+            running |= r->done.load() < episodes && !interrupted && !stop_all;
         }
         if (progress) {
             const double secs = std::chrono::duration<double>(Clock::now() - started).count();
             const double rate = secs > 0 ? double(done) / secs : 0;
             const double eta = rate > 0 ? double(total_target - done) / rate : 0;
             const std::string line = fmt::format(
-                "{} {}/{} episodes  {:.0f}/s  mean white moves (last {}) {:.2f}  r-states {}  ETA "
+                "{} {}/{} episodes  {:.0f}/s  mean {} (last {}) {:.2f}  r-states {}  ETA "
                 "{:.0f} s",
                 bar(total_target ? double(done) / double(total_target) : 1.0, 24),
-                done + total_first, total_target + total_first, rate, o.curve_every,
+                done + total_first, total_target + total_first, rate, trainer->unit(), curve_every,
                 runs[0]->recent_mean.load(), runs[0]->rstates.load(), eta);
             if (tty) {
                 fmt::print(stderr, "\r{}\x1b[K", line);
@@ -254,48 +389,50 @@ int run_train(const TrainOptions& o) {
         return code(ExitCode::Interrupted);
     }
 
-    // Report: the last curve point, and the exact evaluation of each learned policy.
+    // Report: the last curve point, and the evaluation of each learned policy.
     std::string json_runs;
     for (const auto& r : runs) {
         const long trained = r->done.load() - r->first;
         const double eps = r->seconds > 0 ? double(trained) / r->seconds : 0;
         const double final_mean = r->curve.empty() ? 0 : r->curve.back().mean_steps;
-        const MovePolicy policy = krk::learned_policy(r->q);
-        const auto exact = evaluate_exact(graph, policy, Defender::Random);
+        const RunReport report = trainer->report(r->target, r->q);
         if (o.json) {
             json_runs += fmt::format(
-                "{}{{\"name\":{},\"seed\":{},\"episodes\":{},\"seconds\":{:.3f},\"episodes_per_"
-                "second\":{:.0f},"
-                "\"r_states\":{},\"pairs\":{},\"final_mean_white_moves\":{:.4f},"
-                "\"exact_mean_white_moves\":{:.6f},\"exact_draw_probability\":{:.6f}}}",
-                json_runs.empty() ? "" : ",", json_string(r->name), r->seed, r->done.load(),
-                r->seconds, eps, r->q.rstates(), r->q.pairs(), final_mean, exact.mean_white_moves,
-                exact.draw_probability_mean);
+                "{}{{\"name\":{},\"domain\":\"{}\",\"environment\":{},\"flat\":{},\"seed\":{},"
+                "\"episodes\":{},\"seconds\":{:.3f},\"episodes_per_second\":{:.0f},"
+                "\"r_states\":{},\"pairs\":{},\"final_mean_{}\":{:.4f}{}}}",
+                json_runs.empty() ? "" : ",", json_string(r->name), r->target.domain,
+                json_string(r->target.environment), r->target.flat ? "true" : "false", r->seed,
+                r->done.load(), r->seconds, eps, r->q.rstates(), r->q.pairs(),
+                krk ? "white_moves" : "steps", final_mean, report.json);
         } else {
-            fmt::print("{}: {} episodes in {:.2f} s ({:.0f} episodes/s), {} r-states, {} pairs\n",
-                       r->name, r->done.load(), r->seconds, eps, r->q.rstates(), r->q.pairs());
+            fmt::print("{}: {} episodes in {:.2f} s ({:.0f} episodes/s), {} {}, {} pairs\n",
+                       r->name, r->done.load(), r->seconds, eps, r->q.rstates(),
+                       r->target.flat ? "states" : "r-states", r->q.pairs());
             if (r->curve.empty())
-                fmt::print("  white moves per game: no curve point yet (one every {} games)\n",
-                           o.curve_every);
+                fmt::print("  {} per episode: no curve point yet (one every {} episodes)\n",
+                           trainer->unit(), curve_every);
             else
-                fmt::print("  white moves per game, last {} games: {:.3f}\n", o.curve_every,
-                           final_mean);
-            fmt::print(
-                "  exact against the random king: {:.4f} white moves, draw probability {:.6f}\n",
-                exact.mean_white_moves, exact.draw_probability_mean);
+                fmt::print("  {} per episode, last {} episodes (exploring): {:.3f}\n",
+                           trainer->unit(), curve_every, final_mean);
+            fmt::print("{}", report.text);
         }
     }
-    // With several runs, the paper's figure 9: per block of games, the mean over runs of the
-    // white moves per game, and the smallest and largest run.
+    // With several runs, the paper's figures 3, 6 and 9: per block of episodes, the mean over
+    // runs of the steps per episode, and the smallest and largest run.
     std::string figure;
     if (runs.size() > 1) {
         std::size_t points = runs[0]->curve.size();
         for (const auto& r : runs) points = std::min(points, r->curve.size());
         if (!o.json && points)
             fmt::print(
-                "\nwhite moves per game over the {} runs (the paper's figure 9):\n  {:>9} {:>8} "
+                "\n{} per episode over the {} runs (the paper's figure {}):\n  {:>9} {:>8} "
                 "{:>8} {:>8}\n",
-                runs.size(), "games", "mean", "min", "max");
+                trainer->unit(), runs.size(),
+                krk                  ? 9
+                : o.domain == "grid" ? 3
+                                     : 6,
+                "episodes", "mean", "min", "max");
         for (std::size_t i = 0; i < points; ++i) {
             double sum = 0, lo = 1e9, hi = 0;
             for (const auto& r : runs) {
@@ -336,7 +473,7 @@ int run_policies(const PoliciesOptions& o) {
                 "\"rspace_hash\":\"{}\",\"current_rspace\":{},\"updated_at\":\"{}\"}}",
                 out.empty() ? "" : ",", json_string(r.name), r.domain, r.episodes, r.defender,
                 r.seed, r.alpha, r.gamma, r.epsilon, r.lambda, r.traces ? "true" : "false",
-                r.rspace_hash, r.rspace_hash == krk::rspace_hash() ? "true" : "false",
+                r.rspace_hash, r.rspace_hash == current_rspace_hash(r) ? "true" : "false",
                 r.updated_at);
         fmt::print("[{}]\n", out);
         return code(ExitCode::Success);
@@ -353,7 +490,7 @@ int run_policies(const PoliciesOptions& o) {
                    fmt::format("a={} g={} e={} l={}{}", r.alpha, r.gamma, r.epsilon, r.lambda,
                                r.traces ? "" : " 1-step"),
                    r.updated_at,
-                   r.rspace_hash == krk::rspace_hash() ? "" : "  (other r-space: refused)");
+                   r.rspace_hash == current_rspace_hash(r) ? "" : "  (other r-space: refused)");
     return code(ExitCode::Success);
 }
 

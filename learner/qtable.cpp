@@ -37,6 +37,16 @@ int QTable::greedy(RStateKey s, ActionMask applicable) const {
     return best;
 }
 
+int QTable::greedy_known(RStateKey s, ActionMask applicable) const {
+    if (!applicable) return -1;
+    const Row* row = find(s);
+    ActionMask known = 0;
+    if (row)
+        for (ActionMask m = applicable & row->touched; m; m &= m - 1)
+            if (row->e[std::size_t(std::countr_zero(m))].visits) known |= m & -m;
+    return known ? greedy(s, known) : std::countr_zero(applicable);
+}
+
 double QTable::best_value(RStateKey s, ActionMask applicable) const {
     return applicable ? value(s, greedy(s, applicable)) : 0.0;
 }

@@ -39,6 +39,10 @@ class QTable {
     /// The greedy action among the applicable ones: the largest Q, ties to the lowest id
     /// (so an untouched r-state chooses the domain's first applicable action).
     [[nodiscard]] int greedy(RStateKey s, ActionMask applicable) const;
+    /// The greedy action among the applicable pairs that were ever visited; the lowest
+    /// applicable id when none was (how a learned policy acts where it has no experience:
+    /// an untouched pair's initial Q says nothing about it).
+    [[nodiscard]] int greedy_known(RStateKey s, ActionMask applicable) const;
     /// The largest Q over the applicable actions (0 when none is applicable).
     [[nodiscard]] double best_value(RStateKey s, ActionMask applicable) const;
 

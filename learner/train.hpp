@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "learner/rq_learning.hpp"
@@ -18,11 +19,17 @@ struct CurvePoint {
     int min_steps = 0;
     int max_steps = 0;
     double success_rate = 0;
+    // The greedy policy at this point, evaluated by the domain (exactly where it can), when
+    // the hooks ask for it: mean steps and success probability.
+    std::optional<double> greedy_mean, greedy_success;
 };
 
 struct TrainHooks {
     long curve_every = 500;
     std::function<void(const CurvePoint&)> on_curve;
+    // Fills a curve point's greedy_* fields, at every assess_every-th episode (0: never).
+    long assess_every = 0;
+    std::function<void(CurvePoint&)> assess;
     long checkpoint_every = 0;  // 0: none
     std::function<void(long episodes_done)> on_checkpoint;
     std::function<void(long episodes_done, const EpisodeResult&)> on_episode;
@@ -68,6 +75,9 @@ TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, lo
             c.mean_steps = sum / n;
             c.sd_steps = std::sqrt(std::max(0.0, sq / n - c.mean_steps * c.mean_steps));
             c.success_rate = wins / n;
+            if (hooks.assess && hooks.assess_every > 0 &&
+                out.episodes_done % hooks.assess_every == 0)
+                hooks.assess(c);
             out.curve.push_back(c);
             if (hooks.on_curve) hooks.on_curve(c);
             block.clear();

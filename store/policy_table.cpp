@@ -35,6 +35,12 @@ PolicyRow read_row(const Statement& s) {
     return r;
 }
 
+// Schema 1 (rookie 0.1) has no policy tables, and a reader does not migrate: such a file
+// simply holds no policies.
+bool has_policies(Database& db) {
+    return db.query_int("PRAGMA user_version") >= 2;
+}
+
 }  // namespace
 
 std::string utc_now() {
@@ -92,22 +98,32 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
             .run();
     auto curve = db.prepare(
         "INSERT OR REPLACE INTO policy_curve (policy_id, episode, mean_steps, sd_steps, min_steps, "
-        "max_steps, success_rate) VALUES (?, ?, ?, ?, ?, ?, ?)");
-    for (const CurveRow& c : new_curve)
+        "max_steps, success_rate, greedy_mean, greedy_success) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    for (const CurveRow& c : new_curve) {
         curve.bind(1, info.id)
             .bind(2, c.episode)
             .bind(3, c.mean_steps)
             .bind(4, c.sd_steps)
             .bind(5, std::int64_t{c.min_steps})
             .bind(6, std::int64_t{c.max_steps})
-            .bind(7, c.success_rate)
-            .run();
+            .bind(7, c.success_rate);
+        if (c.greedy_mean)
+            curve.bind(8, *c.greedy_mean);
+        else
+            curve.bind_null(8);
+        if (c.greedy_success)
+            curve.bind(9, *c.greedy_success);
+        else
+            curve.bind_null(9);
+        curve.run();
+    }
     tx.commit();
     return info.id;
 }
 
 std::optional<StoredPolicy> load_policy(Database& db, const std::string& name,
                                         const std::string& domain) {
+    if (!has_policies(db)) return std::nullopt;
     auto s =
         name.empty()
             ? db.prepare(std::string("SELECT ") + Columns +
@@ -126,18 +142,28 @@ std::optional<StoredPolicy> load_policy(Database& db, const std::string& name,
                          static_cast<int>(q.column_int(1)), q.column_double(2),
                          static_cast<std::uint64_t>(q.column_int(3))});
     auto c = db.prepare(
-        "SELECT episode, mean_steps, sd_steps, min_steps, max_steps, success_rate "
-        "FROM policy_curve WHERE policy_id = ? ORDER BY episode");
+        "SELECT episode, mean_steps, sd_steps, min_steps, max_steps, success_rate, greedy_mean, "
+        "greedy_success FROM policy_curve WHERE policy_id = ? ORDER BY episode");
     c.bind(1, out.info.id);
-    while (c.step())
-        out.curve.push_back({c.column_int(0), c.column_double(1), c.column_double(2),
-                             static_cast<int>(c.column_int(3)), static_cast<int>(c.column_int(4)),
-                             c.column_double(5)});
+    while (c.step()) {
+        CurveRow row{c.column_int(0),
+                     c.column_double(1),
+                     c.column_double(2),
+                     static_cast<int>(c.column_int(3)),
+                     static_cast<int>(c.column_int(4)),
+                     c.column_double(5),
+                     std::nullopt,
+                     std::nullopt};
+        if (!c.is_null(6)) row.greedy_mean = c.column_double(6);
+        if (!c.is_null(7)) row.greedy_success = c.column_double(7);
+        out.curve.push_back(row);
+    }
     return out;
 }
 
 std::vector<PolicyRow> list_policies(Database& db) {
     std::vector<PolicyRow> out;
+    if (!has_policies(db)) return out;
     auto s = db.prepare(std::string("SELECT ") + Columns +
                         " FROM policy ORDER BY updated_at DESC, id DESC");
     while (s.step()) out.push_back(read_row(s));

@@ -39,6 +39,8 @@ struct CurveRow {
     double mean_steps = 0, sd_steps = 0;
     int min_steps = 0, max_steps = 0;
     double success_rate = 0;
+    // The greedy policy's evaluation at this point, where it was made (schema version 3).
+    std::optional<double> greedy_mean, greedy_success;
 };
 
 struct StoredPolicy {

@@ -116,6 +116,10 @@ CREATE TABLE policy_curve (
   PRIMARY KEY (policy_id, episode)
 ) WITHOUT ROWID;
 )",
+        // 2 -> 3: the greedy policy's evaluation at learning-curve points (NULL where none).
+        R"(ALTER TABLE policy_curve ADD COLUMN greedy_mean REAL;
+ALTER TABLE policy_curve ADD COLUMN greedy_success REAL;
+)",
     };
     return all;
 }

@@ -222,10 +222,10 @@ TEST_CASE("a policy round-trips through the database", "[store]") {
     row.episodes = 500;
     row.rng_state = "1 2 3";
     const std::vector<QRow> q = {{5, 1, 0.25, 3}, {5, 2, -0.5, 1}, {1u << 25, 26, 1.0, 9}};
-    save_policy(db, row, q, {{500, 12.5, 3.0, 4, 30, 1.0}});
+    save_policy(db, row, q, {{500, 12.5, 3.0, 4, 30, 1.0, std::nullopt, std::nullopt}});
     db.exec("UPDATE policy SET created_at = '2020-01-01T00:00:00Z'");
     row.episodes = 1000;
-    save_policy(db, row, q, {{1000, 11.5, 2.0, 3, 25, 1.0}});
+    save_policy(db, row, q, {{1000, 11.5, 2.0, 3, 25, 1.0, 9.75, 0.5}});
     const auto back = load_policy(db, "p", "krk");
     REQUIRE(back.has_value());
     REQUIRE(back->info.episodes == 1000);
@@ -239,6 +239,9 @@ TEST_CASE("a policy round-trips through the database", "[store]") {
     REQUIRE(back->q[1].q == -0.5);
     REQUIRE(back->curve.size() == 2);
     REQUIRE(back->curve[1].mean_steps == 11.5);
+    REQUIRE_FALSE(back->curve[0].greedy_mean.has_value());  // not evaluated: NULL
+    REQUIRE(back->curve[1].greedy_mean == 9.75);
+    REQUIRE(back->curve[1].greedy_success == 0.5);
     REQUIRE(load_policy(db, "", "krk")->info.name == "p");  // the newest
     REQUIRE_FALSE(load_policy(db, "other", "krk").has_value());
     REQUIRE(list_policies(db).size() == 1);
