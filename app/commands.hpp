@@ -111,6 +111,15 @@ struct PoliciesOptions {
 };
 int run_policies(const PoliciesOptions& options);
 
+struct ReportOptions {
+    std::string out = "reports/latest";
+    std::optional<std::string> db;
+    std::vector<std::string> policies;  // KRK policies to include (default: every one stored)
+    std::uint64_t seed = 1;             // the paper's protocol and the example paths
+    bool quiet = false;
+};
+int run_report(const ReportOptions& options);
+
 struct RSpaceOptions {
     bool optimize = false;  // rspace optimize: policy iteration for the best r-space policy
     std::string defender = "random";

@@ -223,6 +223,21 @@ int main(int argc, char** argv) {
     train_cmd->add_flag("--no-progress", train.no_progress, "No progress on stderr");
     train_cmd->add_flag("--quiet", train.quiet, "No notes or progress on stderr");
 
+    // rookie report
+    rookie::ReportOptions report;
+    auto* report_cmd = app.add_subcommand(
+        "report",
+        "The comparison report: Markdown with SVG plots and CSV files (tablebase, every strategy "
+        "exactly, learning curves, the r-space, grid and taxi)");
+    report_cmd->add_option("--out", report.out, "Directory to write report.md and its files to")
+        ->capture_default_str();
+    add_db(report_cmd, report.db);
+    report_cmd->add_option("--policy", report.policies,
+                           "KRK policies to include (repeatable; default every stored one)");
+    report_cmd->add_option("--seed", report.seed, "Seed of the protocol games and example paths")
+        ->capture_default_str();
+    report_cmd->add_flag("--quiet", report.quiet, "No progress on stderr");
+
     rookie::PoliciesOptions policies;
     auto* policies_cmd = app.add_subcommand("policies", "The stored policies");
     add_db(policies_cmd, policies.db);
@@ -317,6 +332,7 @@ int main(int argc, char** argv) {
         }
         if (*rspace_cmd) return rookie::run_rspace(rspace);
         if (*train_cmd) return rookie::run_train(train);
+        if (*report_cmd) return rookie::run_report(report);
         if (*uci_cmd) return rookie::run_uci();
         if (*play_cmd) return rookie::run_play(play);
         if (*policies_cmd) return rookie::run_policies(policies);

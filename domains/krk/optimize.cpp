@@ -218,4 +218,38 @@ std::vector<RStateDifference> compare_to_reference(const KrkTables& t,
     return out;
 }
 
+int rspace_choice(const KrkTables& tables, const RSpacePolicy& policy, std::uint32_t w) {
+    return choice(tables, policy, w);
+}
+
+std::vector<RStateLoss> losses_to_optimum(const KrkTables& t,
+                                          const std::function<int(std::uint32_t)>& choose,
+                                          const std::vector<double>& optimum) {
+    const std::uint32_t nw = t.graph().white_count();
+    const std::vector<double> eb = black_values(t, optimum, Defender::Random);
+    const std::vector<double> d = occupancy(t, choose, Defender::Random);
+    double total = 0;
+    for (double x : d) total += x;
+    std::unordered_map<RState, RStateLoss> by_state;
+    std::unordered_map<RState, double> worst;
+    for (std::uint32_t w = 0; w < nw; ++w) {
+        const int a = choose(w);
+        const double excess = d[w] * (q_value(t, eb, w, a) - optimum[w]);
+        RStateLoss& loss = by_state[t.rstate(w)];
+        loss.rstate = t.rstate(w);
+        loss.visit_share += d[w] / total;
+        loss.cost += excess;
+        const auto [it, fresh] = worst.try_emplace(loss.rstate, excess);
+        if (fresh || excess > it->second) {
+            it->second = excess;
+            loss.example = w;
+            loss.raction = a;
+        }
+    }
+    std::vector<RStateLoss> out;
+    for (const auto& [s, loss] : by_state) out.push_back(loss);
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.cost > b.cost; });
+    return out;
+}
+
 }  // namespace rookie::krk

@@ -63,6 +63,27 @@ struct RStateDifference {
     const KrkTables& tables, const std::function<int(std::uint32_t w)>& choice,
     const RSpacePolicy& reference, Defender defender);
 
+/// Where a policy loses against the optimum, per r-state: the share of the policy's visits
+/// that fall in it and the expected white moves per start lost there, judged by the optimal
+/// values `optimum` (per start, e.g. Expectimax::values()): the visit-weighted sum of
+/// Q*(w, the policy's r-action) - V*(w). The losses add up to the policy's mean minus the
+/// optimum's (the performance-difference identity; a lost rook is scored as in the optimiser).
+struct RStateLoss {
+    RState rstate = 0;
+    double visit_share = 0;
+    double cost = 0;            // expected white moves per start
+    std::uint32_t example = 0;  // graph id of the position that loses most
+    int raction = 0;            // the policy's r-action there
+};
+
+[[nodiscard]] std::vector<RStateLoss> losses_to_optimum(
+    const KrkTables& tables, const std::function<int(std::uint32_t w)>& choice,
+    const std::vector<double>& optimum);
+
+/// The r-action an r-space policy plays at start w (the hand-made choice where it names none).
+[[nodiscard]] int rspace_choice(const KrkTables& tables, const RSpacePolicy& policy,
+                                std::uint32_t w);
+
 [[nodiscard]] OptimizeResult optimize_rspace(
     const KrkTables& tables, Defender defender, int max_iterations = 40,
     const std::function<void(const OptimizeStep&)>& progress = {});
