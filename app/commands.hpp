@@ -114,8 +114,9 @@ int run_policies(const PoliciesOptions& options);
 struct ReportOptions {
     std::string out = "reports/latest";
     std::optional<std::string> db;
-    std::vector<std::string> policies;  // KRK policies to include (default: every one stored)
-    std::uint64_t seed = 1;             // the paper's protocol and the example paths
+    std::vector<std::string> policies;    // KRK policies to include (default: every one stored)
+    std::vector<std::string> strategies;  // built-in strategies (default: all; manual always)
+    std::uint64_t seed = 1;               // the paper's protocol and the example paths
     bool quiet = false;
 };
 int run_report(const ReportOptions& options);

@@ -234,6 +234,11 @@ int main(int argc, char** argv) {
     add_db(report_cmd, report.db);
     report_cmd->add_option("--policy", report.policies,
                            "KRK policies to include (repeatable; default every stored one)");
+    report_cmd
+        ->add_option("--strategy", report.strategies,
+                     "Built-in strategies to include: random, tablebase, expectimax (repeatable; "
+                     "default all; the hand-made one is always there)")
+        ->check(CLI::IsMember({"random", "manual", "tablebase", "expectimax"}));
     report_cmd->add_option("--seed", report.seed, "Seed of the protocol games and example paths")
         ->capture_default_str();
     report_cmd->add_flag("--quiet", report.quiet, "No progress on stderr");

@@ -309,6 +309,10 @@ int run_report(const ReportOptions& o) {
     std::vector<StrategyRow> rows;
     std::vector<learn::QTable> tables_of;  // the learned Q-tables, for the r-space section
     tables_of.reserve(krk_policies.size());
+    auto wanted = [&](std::string_view name) {
+        return o.strategies.empty() ||
+               std::find(o.strategies.begin(), o.strategies.end(), name) != o.strategies.end();
+    };
     auto evaluate = [&](const std::string& name, const std::string& source, const MovePolicy& p) {
         StrategyRow r;
         r.name = name;
@@ -331,7 +335,8 @@ int run_report(const ReportOptions& o) {
         rows.push_back(std::move(r));
         note("evaluated " + name);
     };
-    evaluate("random", "uniform over the legal moves", random_policy());
+    if (wanted("random")) evaluate("random", "uniform over the legal moves", random_policy());
+    // The hand-made strategy is always there: the r-space section falls back on it.
     evaluate("manual", "the hand-made strategy (first applicable r-action)", krk::manual_policy());
     for (const auto& p : krk_policies) {
         tables_of.push_back(from_rows(p.q, p.info.q0));
@@ -343,8 +348,10 @@ int run_report(const ReportOptions& o) {
                               p.info.traces ? "Q(lambda)" : "one-step", p.info.seed);
         evaluate("learned: " + p.info.name, how, krk::learned_policy(tables_of.back()));
     }
-    evaluate("tablebase", "uniform over the DTM-optimal moves", tablebase_policy(tb));
-    evaluate("expectimax", "optimal against the random king", ctx.expectimax().policy());
+    if (wanted("tablebase"))
+        evaluate("tablebase", "uniform over the DTM-optimal moves", tablebase_policy(tb));
+    if (wanted("expectimax"))
+        evaluate("expectimax", "optimal against the random king", ctx.expectimax().policy());
 
     w.md += "## KRK strategies\n\n";
     w.md +=
@@ -486,28 +493,36 @@ int run_report(const ReportOptions& o) {
             krk::RelationCount, krk::RActionCount, survey.rstates.size(), survey.mean_applicable,
             survey.pairs, survey.violations.size());
         // Where the best learned policy (or the hand-made one) loses against the optimum.
-        std::size_t pick = 1;  // manual
-        for (std::size_t i = 0; i < rows.size(); ++i)
-            if (rows[i].name.starts_with("learned: ") &&
-                rows[i].random.mean_white_moves < rows[pick].random.mean_white_moves &&
-                rows[i].random.forced_draw_starts == 0)
+        std::size_t pick = 0, learned_index = 0;
+        std::optional<std::size_t> pick_table;
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            if (rows[i].name == "manual" && !pick_table) pick = i;
+            if (!rows[i].name.starts_with("learned: ")) continue;
+            if (rows[i].random.forced_draw_starts == 0 &&
+                (!pick_table ||
+                 rows[i].random.mean_white_moves < rows[pick].random.mean_white_moves)) {
                 pick = i;
+                pick_table = learned_index;
+            }
+            ++learned_index;
+        }
         std::function<int(std::uint32_t)> choose;
-        if (pick == 1) {
+        if (!pick_table) {
             choose = [&](std::uint32_t s) { return krk::rspace_choice(tables, {}, s); };
         } else {
-            const learn::QTable& q = tables_of[pick - 2];
+            const learn::QTable& q = tables_of[*pick_table];
             choose = [&](std::uint32_t s) { return krk::learned_choice(q, tables, s); };
         }
         const auto losses = krk::losses_to_optimum(tables, choose, ctx.expectimax().values());
+        const double optimum =
+            evaluate_exact(graph, ctx.expectimax().policy(), Defender::Random).mean_white_moves;
         double total = 0;
         for (const auto& l : losses) total += l.cost;
         w.md += fmt::format(
             "Where *{}* ({:.4f} white moves) loses against the optimum ({:.4f}): per r-state, "
             "the share of its visits and the expected white moves per start lost there "
             "(visits x excess moves over the optimal values; they add up to {:.4f}).\n\n",
-            rows[pick].name, rows[pick].random.mean_white_moves,
-            rows.back().random.mean_white_moves, total);
+            rows[pick].name, rows[pick].random.mean_white_moves, optimum, total);
         w.md +=
             "| r-state (the relations that hold) | visits | moves lost | its r-action | example "
             "(white to move) |\n|---|---:|---:|---|---|\n";

@@ -1,0 +1,103 @@
+// plot/: every chart is a well-formed SVG document that holds its data.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "plot/svg.hpp"
+#include "tests/xml_check.hpp"
+
+using namespace rookie::plot;
+using rookie::testing::xml_problem;
+
+namespace {
+
+std::size_t count(const std::string& s, std::string_view what) {
+    std::size_t n = 0;
+    for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("the XML checker finds what is wrong", "[plot]") {
+    REQUIRE(xml_problem("<svg a=\"1\"><g><line/></g><text>x &amp; y</text></svg>").empty());
+    REQUIRE_FALSE(xml_problem("<svg><g></svg>").empty());
+    REQUIRE_FALSE(xml_problem("<svg a=1/>").empty());
+    REQUIRE_FALSE(xml_problem("<svg>a & b</svg>").empty());
+    REQUIRE_FALSE(xml_problem("<svg t=\"<\"/>").empty());
+    REQUIRE_FALSE(xml_problem("<svg/><svg/>").empty());
+    REQUIRE_FALSE(xml_problem("<svg>").empty());
+    REQUIRE_FALSE(xml_problem("").empty());
+}
+
+TEST_CASE("text is escaped for XML", "[plot]") {
+    REQUIRE(escape("a<b & \"c\" 'd'>") == "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+    LineChart c;
+    c.title = "Q(s, a) < 0 & more";
+    c.series.push_back({"x<y", {0, 1}, {1, 2}});
+    const std::string svg = render(c);
+    REQUIRE(xml_problem(svg).empty());
+    REQUIRE(svg.find("Q(s, a) &lt; 0 &amp; more") != std::string::npos);
+}
+
+TEST_CASE("ticks are round numbers covering the range", "[plot]") {
+    REQUIRE(nice_ticks(0, 10, 5) == std::vector<double>{0, 2, 4, 6, 8, 10});
+    REQUIRE(nice_ticks(0, 6000, 8) == std::vector<double>{0, 1000, 2000, 3000, 4000, 5000, 6000});
+    const auto t = nice_ticks(3.3, 17.9, 6);
+    REQUIRE(t.front() >= 3.3);
+    REQUIRE(t.back() <= 17.9);
+    REQUIRE(t.size() >= 3);
+    REQUIRE(nice_ticks(1, 1).size() == 1);
+}
+
+TEST_CASE("a line chart draws each series, band and reference line", "[plot]") {
+    LineChart c{"curves", "episodes", "steps", {}, {}, {}, {}, {}, {}, {}};
+    c.bands.push_back({"band", {1, 2, 3}, {1, 1, 1}, {3, 3, 3}});
+    c.series.push_back({"a", {1, 2, 3}, {2, 2.5, 2}, colour(0)});
+    c.series.push_back({"b", {1, 2, 3}, {1, std::nan(""), 3}, colour(1), true, true, false});
+    c.references.push_back({"optimum", 1.5});
+    const std::string svg = render(c);
+    REQUIRE(xml_problem(svg).empty());
+    REQUIRE(count(svg, "<polyline") == 1);  // b has no line, only markers
+    REQUIRE(count(svg, "<circle") == 2);    // b's finite points
+    REQUIRE(count(svg, "<polygon") == 1);
+    REQUIRE(count(svg, "stroke-dasharray=\"6 4\"") == 2);  // the reference and its legend key
+    REQUIRE(svg.find("nan") == std::string::npos);
+    REQUIRE(svg.find("inf") == std::string::npos);
+    // Points beyond x_max are left out.
+    c.x_max = 2;
+    REQUIRE(count(render(c), "<circle") == 1);
+}
+
+TEST_CASE("empty or degenerate data still gives a well-formed chart", "[plot]") {
+    REQUIRE(xml_problem(render(LineChart{})).empty());
+    REQUIRE(xml_problem(render(BarChart{})).empty());
+    LineChart flat;
+    flat.series.push_back({"constant", {0, 1}, {5, 5}});
+    flat.series.push_back({"infinite", {0, 1}, {std::numeric_limits<double>::infinity(), 1}});
+    const std::string svg = render(flat);
+    REQUIRE(xml_problem(svg).empty());
+    REQUIRE(svg.find("nan") == std::string::npos);
+}
+
+TEST_CASE("a bar chart has one bar per category and group", "[plot]") {
+    BarChart c{"h", "dtm", "n", {"0", "1", "2"}, {}};
+    c.groups.push_back({"white", {1, 2, 3}});
+    c.groups.push_back({"black", {3, 2, 1}, colour(1)});
+    const std::string svg = render(c);
+    REQUIRE(xml_problem(svg).empty());
+    REQUIRE(count(svg, "<rect x=") == 6 + 1);  // six bars and the plot frame
+}
+
+TEST_CASE("a grid picture draws walls, marks and paths", "[plot]") {
+    GridPicture p{"taxi", 5, 5, {{0, 1}, {1, 1}}, {{0, 0, "R"}}, {}};
+    p.paths.push_back({{{0, 0}, {1, 0}, {2, 0}}, colour(0), "path 1"});
+    const std::string svg = render(p);
+    REQUIRE(xml_problem(svg).empty());
+    REQUIRE(count(svg, "stroke-width=\"4\"") == 2);  // the walls
+    REQUIRE(count(svg, "<polyline") == 1);
+    REQUIRE(svg.find(">R</text>") != std::string::npos);
+    REQUIRE(svg.find(">path 1</text>") != std::string::npos);
+}

@@ -1,0 +1,140 @@
+// rookie report on a small database: the files it writes, their form, and its numbers against
+// rookie eval's for the same policies.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "tests/run_command.hpp"
+#include "tests/temp_dir.hpp"
+#include "tests/xml_check.hpp"
+
+using rookie::testing::read_file;
+using rookie::testing::rookie_binary;
+using rookie::testing::run_command;
+using rookie::testing::xml_problem;
+
+namespace {
+
+// The value of "key":<number> in a JSON line.
+double json_number(const std::string& json, const std::string& key) {
+    const std::regex re("\"" + key + "\":(-?[0-9.]+)");
+    std::smatch m;
+    REQUIRE(std::regex_search(json, m, re));
+    return std::stod(m[1]);
+}
+
+// The CSV row that starts with `first` (a quoted name), split at commas outside quotes.
+std::vector<std::string> csv_row(const std::string& csv, const std::string& first) {
+    std::istringstream in(csv);
+    for (std::string line; std::getline(in, line);) {
+        if (!line.starts_with(first)) continue;
+        std::vector<std::string> cells(1);
+        bool quoted = false;
+        for (char c : line) {
+            if (c == '"')
+                quoted = !quoted;
+            else if (c == ',' && !quoted)
+                cells.emplace_back();
+            else
+                cells.back() += c;
+        }
+        return cells;
+    }
+    FAIL("no row " << first);
+    return {};
+}
+
+}  // namespace
+
+TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are eval's",
+          "[report]") {
+    const rookie::testing::TempDir dir;
+    const std::string db = " --db " + (dir / "r.db").string();
+    const std::string out = (dir / "report").string();
+    for (const char* train :
+         {"train --episodes 600 --curve-every 100 --checkpoint-every 300 --name k",
+          "train --domain grid --episodes 10 --runs 3 --name g",
+          "train --domain taxi --episodes 60 --runs 2 --name t",
+          "train --domain taxi --baseline flat --episodes 300 --curve-every 50 --runs 2 --name f",
+          "train --domain taxi --variant augmented --episodes 60 --name a"}) {
+        const auto r = run_command(rookie_binary() + " " + train + " --quiet" + db);
+        INFO(train << ": " << r.err);
+        REQUIRE(r.exit_code == 0);
+    }
+    const auto r =
+        run_command(rookie_binary() + " report --strategy tablebase --quiet --out " + out + db);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const std::string md = read_file(std::filesystem::path(out) / "report.md");
+    REQUIRE_THAT(md, Catch::Contains("## The tablebase"));
+    REQUIRE_THAT(md, Catch::Contains("differ from the reference in 0 of 34 bins"));
+
+    // Every file the Markdown links exists; every SVG parses.
+    const std::regex link(R"(\]\(([^)]+)\))");
+    int links = 0;
+    for (auto it = std::sregex_iterator(md.begin(), md.end(), link); it != std::sregex_iterator();
+         ++it) {
+        const auto file = std::filesystem::path(out) / (*it)[1].str();
+        CAPTURE(file);
+        REQUIRE(std::filesystem::exists(file));
+        if (file.extension() == ".svg") REQUIRE(xml_problem(read_file(file)).empty());
+        ++links;
+    }
+    REQUIRE(links >= 15);
+    for (const char* svg :
+         {"tablebase_histogram.svg", "by_dtm.svg", "learning_k.svg", "grid_steps.svg",
+          "grid_paths.svg", "taxi_learning.svg", "taxi_learning_start.svg", "taxi_transfer.svg"})
+        REQUIRE(std::filesystem::exists(std::filesystem::path(out) / svg));
+
+    // The strategy table's figures are rookie eval's.
+    const std::string csv = read_file(std::filesystem::path(out) / "strategies.csv");
+    for (const auto& [row, args] : std::vector<std::pair<std::string, std::string>>{
+             {"\"learned: k\"", "--strategy learned --policy k"},
+             {"\"manual\"", "--strategy manual"},
+             {"\"tablebase\"", "--strategy tablebase"}}) {
+        const auto e = run_command(rookie_binary() + " eval --json --quiet " + args + db);
+        REQUIRE(e.exit_code == 0);
+        const auto cells = csv_row(csv, row);
+        CAPTURE(row, e.out);
+        REQUIRE(std::stod(cells[2]) == Approx(json_number(e.out, "mean_white_moves")).margin(1e-6));
+        REQUIRE(std::stod(cells[3]) == Approx(json_number(e.out, "draw_probability")).margin(1e-6));
+    }
+    // The grid's figure on 25 x 20 and the taxi's transfer are eval --domain's.
+    auto four = [](double v) {
+        return std::to_string(int(std::lround(v * 1e4)) / 10000) + "." + [&] {
+            auto f = std::to_string(int(std::lround(v * 1e4)) % 10000);
+            return std::string(4 - f.size(), '0') + f;
+        }();
+    };
+    auto e =
+        run_command(rookie_binary() + " eval --domain grid --policy g-1 --size 25x20 --json" + db);
+    REQUIRE(e.exit_code == 0);
+    REQUIRE_THAT(md, Catch::Contains("**" + four(json_number(e.out, "mean_steps")) + "** steps"));
+    e = run_command(rookie_binary() + " eval --domain taxi --policy a --variant modified --json" +
+                    db);
+    REQUIRE(e.exit_code == 0);
+    REQUIRE_THAT(md, Catch::Contains("mean " + four(json_number(e.out, "mean_steps")) + " steps"));
+}
+
+TEST_CASE("report refuses what it cannot do with one line", "[report]") {
+    const rookie::testing::TempDir dir;
+    const std::string db = " --db " + (dir / "r.db").string();
+    auto r = run_command(rookie_binary() + " report --policy missing --out " +
+                         (dir / "out").string() + db);
+    REQUIRE(r.exit_code == 3);
+    REQUIRE_THAT(r.err, Catch::Contains("no KRK policy 'missing'"));
+    // The output directory cannot be a file.
+    {
+        std::ofstream f(dir / "file");
+        f << "keep";
+    }
+    r = run_command(rookie_binary() + " report --out " + (dir / "file").string() + db);
+    REQUIRE(r.exit_code == 3);
+    REQUIRE_THAT(r.err, Catch::Contains("cannot create the directory"));
+    REQUIRE(read_file(dir / "file") == "keep");
+}
