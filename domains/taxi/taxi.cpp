@@ -106,22 +106,13 @@ const std::array<Named, RelationCount>& relation_table() {
 
 const std::array<Named, RActionCount>& raction_table() {
     static const std::array<Named, RActionCount> table{{
-        {"pick_up", "in_pickup_position: pick the passenger up"},
-        {"drop_off", "in_delivery_position: drop the passenger off"},
-        {"approach_target",
-         "not in_blocked_area: a move that shortens the Manhattan distance to the target and "
-         "does not enter a blocked area"},
-        {"approach_horizontally",
-         "not in_blocked_area: a move east or west toward the target's column"},
-        {"approach_vertically",
-         "not in_blocked_area: a move north or south toward the target's row that does not "
-         "enter a blocked area"},
+        {"enter_blocked_area", "not in_blocked_area: a move north or south into a blocked area"},
+        {"approach_in_blocked_area",
+         "in_blocked_area: a move east or west toward the target's column (toward the wall)"},
         {"leave_blocked_area",
          "on_border_of_blocked_area: the move through the open end that leaves every blocked area"},
         {"move_toward_opening",
          "in_blocked_area: a move north or south toward the open end of the blocking wall"},
-        {"approach_in_blocked_area",
-         "in_blocked_area: a move east or west toward the target's column (toward the wall)"},
         {"retreat_from_target",
          "not in_blocked_area: a move that lengthens the Manhattan distance to the target and "
          "does not enter a blocked area"},
@@ -130,11 +121,20 @@ const std::array<Named, RActionCount>& raction_table() {
         {"retreat_vertically",
          "not in_blocked_area: a move north or south away from the target's row that does not "
          "enter a blocked area"},
-        {"enter_blocked_area", "not in_blocked_area: a move north or south into a blocked area"},
-        {"drop_off_at_other_rank",
-         "with_passenger on a rank that is not the destination: drop the passenger there"},
+        {"approach_target",
+         "not in_blocked_area: a move that shortens the Manhattan distance to the target and "
+         "does not enter a blocked area"},
+        {"approach_horizontally",
+         "not in_blocked_area: a move east or west toward the target's column"},
+        {"approach_vertically",
+         "not in_blocked_area: a move north or south toward the target's row that does not "
+         "enter a blocked area"},
         {"pick_up_at_empty_rank",
          "without the passenger, on a rank where they do not wait: try a pickup"},
+        {"pick_up", "in_pickup_position: pick the passenger up"},
+        {"drop_off_at_other_rank",
+         "with_passenger on a rank that is not the destination: drop the passenger there"},
+        {"drop_off", "in_delivery_position: drop the passenger off"},
     }};
     return table;
 }

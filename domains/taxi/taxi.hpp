@@ -97,20 +97,20 @@ enum Relation : int {
 inline constexpr int RelationCount = 8;
 
 enum RAction : int {
-    PickUp,
-    DropOff,
-    ApproachTarget,
-    ApproachHorizontally,
-    ApproachVertically,
+    EnterBlockedArea,
+    ApproachInBlockedArea,
     LeaveBlockedArea,
     MoveTowardOpening,
-    ApproachInBlockedArea,
     RetreatFromTarget,
     RetreatHorizontally,
     RetreatVertically,
-    EnterBlockedArea,
-    DropOffAtOtherRank,
+    ApproachTarget,
+    ApproachHorizontally,
+    ApproachVertically,
     PickUpAtEmptyRank,
+    PickUp,
+    DropOffAtOtherRank,
+    DropOff,
 };
 inline constexpr int RActionCount = 14;
 
