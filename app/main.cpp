@@ -336,7 +336,17 @@ int main(int argc, char** argv) {
             return rookie::run_explain(explain);
         }
         if (*rspace_cmd) return rookie::run_rspace(rspace);
-        if (*train_cmd) return rookie::run_train(train);
+        if (*train_cmd) {
+            // Options of one domain given to another are a mistake, not a silent no-op.
+            const std::pair<const char*, const char*> only[] = {
+                {"--defender", "krk"}, {"--size", "grid"}, {"--variant", "taxi"}};
+            for (const auto& [option, domain] : only)
+                if (train_cmd->count(option) && train.domain != domain) {
+                    fmt::print(stderr, "rookie train: {} applies to --domain {}\n", option, domain);
+                    return rookie::code(rookie::ExitCode::Usage);
+                }
+            return rookie::run_train(train);
+        }
         if (*report_cmd) return rookie::run_report(report);
         if (*uci_cmd) return rookie::run_uci();
         if (*play_cmd) return rookie::run_play(play);

@@ -468,7 +468,8 @@ int run_policies(const PoliciesOptions& o) {
         std::string out;
         for (const auto& r : rows)
             out += fmt::format(
-                "{}{{\"name\":{},\"domain\":\"{}\",\"episodes\":{},\"defender\":\"{}\",\"seed\":{},"
+                "{}{{\"name\":{},\"domain\":\"{}\",\"episodes\":{},\"environment\":\"{}\",\"seed\":"
+                "{},"
                 "\"alpha\":{},\"gamma\":{},\"epsilon\":{},\"lambda\":{},\"traces\":{},"
                 "\"rspace_hash\":\"{}\",\"current_rspace\":{},\"updated_at\":\"{}\"}}",
                 out.empty() ? "" : ",", json_string(r.name), r.domain, r.episodes, r.defender,
@@ -483,7 +484,7 @@ int run_policies(const PoliciesOptions& o) {
         return code(ExitCode::Success);
     }
     fmt::print("{:<28} {:<6} {:>9} {:<9} {:>6} {:<32} {}\n", "name", "domain", "episodes",
-               "defender", "seed", "settings", "updated");
+               "trained in", "seed", "settings", "updated");
     for (const auto& r : rows)
         fmt::print("{:<28} {:<6} {:>9} {:<9} {:>6} {:<32} {}{}\n", r.name, r.domain, r.episodes,
                    r.defender, r.seed,
