@@ -1,16 +1,20 @@
 # rookie's two set-up commands are `make demo` and `make test` (see README.md).
 #   make deps    install the missing Debian packages (as root), or print the apt-get command
 #   make build   deps, configure Release into build/, build build/rookie
-#   make test    build, run the whole suite, then again under address+undefined sanitizers
+#   make test    build, run the whole suite, then again under address+undefined sanitizers,
+#                fuzz each harness for FUZZ_SECONDS, and run the UCI tests under ThreadSanitizer
+#   make fuzz    build the libFuzzer harnesses with clang (build-fuzz/), run each FUZZ_SECONDS
 #   make demo    build, then run `build/rookie demo`
 #   make format  reformat the sources; make format-check fails on unformatted files
 
 PACKAGES := cmake g++ make catch2 libfmt-dev libsqlite3-dev sqlite3 libcli11-dev \
-            stockfish polyglot gaviotatb libgaviotatb-dev clang-format
+            stockfish polyglot gaviotatb libgaviotatb-dev clang-format \
+            clang-14 libclang-rt-14-dev
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 SOURCES   = $(shell git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' 2>/dev/null)
 
-.PHONY: all deps configure build test test-release test-asan demo format format-check clean
+.PHONY: all deps configure build test test-release test-asan demo format format-check clean \
+        fuzz test-tsan
 
 all: build
 
@@ -44,7 +48,7 @@ test-asan: deps
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
-test: format-check test-release test-asan
+test: format-check test-release test-asan fuzz test-tsan
 
 demo: build
 	./build/rookie demo
@@ -56,4 +60,31 @@ format-check: deps
 	@clang-format --dry-run -Werror $(SOURCES) && echo "format-check: clean"
 
 clean:
-	rm -rf build build-asan
+	rm -rf build build-asan build-fuzz build-tsan
+
+# libFuzzer harnesses (fuzz/, docs/robustness.md), each run for FUZZ_SECONDS on a scratch copy
+# of its committed seed corpus (new inputs go to build-fuzz/corpus/, never to fuzz/corpus/).
+FUZZ_SECONDS ?= 30
+FUZZERS      := fuzz_fen fuzz_move fuzz_uci fuzz_console fuzz_database
+
+fuzz: deps
+	cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DROOKIE_FUZZ=ON -DROOKIE_SANITIZE=ON -DROOKIE_WERROR=ON -DBUILD_TESTING=OFF
+	cmake --build build-fuzz -j $(JOBS) --target rookie_fuzzers
+	@mkdir -p build-fuzz/artifacts
+	@for f in $(FUZZERS); do \
+	  mkdir -p build-fuzz/corpus/$$f && cp fuzz/corpus/$$f/* build-fuzz/corpus/$$f/ && \
+	  echo "fuzz: $$f for $(FUZZ_SECONDS) s" && \
+	  build-fuzz/fuzz/$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 -print_final_stats=1 \
+	    -artifact_prefix=build-fuzz/artifacts/$$f- build-fuzz/corpus/$$f 2>build-fuzz/$$f.log || \
+	    { tail -n 60 build-fuzz/$$f.log; echo "fuzz: $$f failed; the input is in build-fuzz/artifacts/"; exit 1; }; \
+	  grep -E '^(Done|stat::number_of_executed_units)' build-fuzz/$$f.log; \
+	done
+
+# The UCI engine's threads under ThreadSanitizer (gcc), the uci.* tests only. Not -Werror:
+# with -fsanitize=thread GCC 12 reports a false -Wnull-dereference inside CLI11's headers.
+test-tsan: deps
+	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROOKIE_TSAN=ON
+	cmake --build build-tsan -j $(JOBS) --target rookie test_uci
+	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+	  ctest --output-on-failure -j $(JOBS) -R '^uci\.'

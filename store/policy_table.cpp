@@ -141,9 +141,12 @@ std::optional<StoredPolicy> load_policy(Database& db, const std::string& name,
         out.q.push_back({static_cast<std::uint64_t>(q.column_int(0)),
                          static_cast<int>(q.column_int(1)), q.column_double(2),
                          static_cast<std::uint64_t>(q.column_int(3))});
+    // Schema 2 has no greedy-evaluation columns, and a reader does not migrate.
+    const bool greedy = db.query_int("PRAGMA user_version") >= 3;
     auto c = db.prepare(
-        "SELECT episode, mean_steps, sd_steps, min_steps, max_steps, success_rate, greedy_mean, "
-        "greedy_success FROM policy_curve WHERE policy_id = ? ORDER BY episode");
+        std::string("SELECT episode, mean_steps, sd_steps, min_steps, max_steps, success_rate, ") +
+        (greedy ? "greedy_mean, greedy_success" : "NULL, NULL") +
+        " FROM policy_curve WHERE policy_id = ? ORDER BY episode");
     c.bind(1, out.info.id);
     while (c.step()) {
         CurveRow row{c.column_int(0),

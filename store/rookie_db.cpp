@@ -51,6 +51,9 @@ Inspection inspect(const fs::path& path) {
             refuse(path, fmt::format("has schema version {}, newer than this rookie's {}; "
                                      "use a newer rookie",
                                      result.version, SchemaVersion));
+        if (result.version < 0)  // user_version is any 32-bit integer; no rookie writes these
+            refuse(path,
+                   fmt::format("has schema version {}, which no rookie writes", result.version));
         auto check = db.prepare("PRAGMA quick_check(1)");
         if (check.step() && check.column_text(0) != "ok") {
             // SQLite's report starts with a "*** in database main ***" header line; keep the
@@ -105,8 +108,12 @@ Database open_for_writing(const fs::path& path) {
     }
     try {
         Database db(path, exists ? OpenMode::ReadWrite : OpenMode::ReadWriteCreate);
-        db.exec("PRAGMA journal_mode = WAL");
-        db.exec("PRAGMA synchronous = NORMAL");
+        // SQLite opens a file it may not write read-only without a word; say so now, before
+        // the command does its work, not at its first write.
+        if (sqlite3_db_readonly(db.handle(), "main") == 1)
+            refuse(path, "is read-only (no permission to write it)");
+        // Migrate before turning WAL on: a migration that fails rolls back to the bytes the
+        // file had, but switching the journal mode rewrites the header at once.
         if (info.version < SchemaVersion) {
             const auto& steps = detail::migrations();
             Transaction tx(db);
@@ -116,6 +123,8 @@ Database open_for_writing(const fs::path& path) {
             db.exec(fmt::format("PRAGMA user_version = {}", SchemaVersion));
             tx.commit();
         }
+        db.exec("PRAGMA journal_mode = WAL");
+        db.exec("PRAGMA synchronous = NORMAL");
         return db;
     } catch (const StoreError& e) {
         if (e.sqlite_code() == 0) throw;

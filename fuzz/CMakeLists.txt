@@ -1,0 +1,35 @@
+# libFuzzer harnesses, one executable each (docs/robustness.md; `make fuzz` runs them).
+# Configured with clang and -DROOKIE_FUZZ=ON -DROOKIE_SANITIZE=ON: every rookie library is
+# instrumented for coverage through rookie::sanitizers, which all of them link, and only the
+# harnesses link libFuzzer's main. Assertions stay on: a failed assert is a finding.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "ROOKIE_FUZZ needs clang for libFuzzer (-DCMAKE_CXX_COMPILER=clang++-14)")
+endif()
+target_compile_options(rookie_sanitizers INTERFACE -fsanitize=fuzzer-no-link -UNDEBUG)
+
+# The app/ sources the UCI and console harnesses drive in-process (the rookie binary keeps
+# them in its executable, so they are compiled here once more).
+find_package(Threads REQUIRED)
+add_library(rookie_fuzz_app STATIC
+  ${PROJECT_SOURCE_DIR}/app/uci_engine.cpp ${PROJECT_SOURCE_DIR}/app/console.cpp
+  ${PROJECT_SOURCE_DIR}/app/strategies.cpp ${PROJECT_SOURCE_DIR}/app/policy_source.cpp
+  ${PROJECT_SOURCE_DIR}/app/tablebase_source.cpp ${PROJECT_SOURCE_DIR}/app/small_domains.cpp)
+target_include_directories(rookie_fuzz_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rookie_fuzz_app PUBLIC rookie::board rookie::tablebase rookie::store
+                                             rookie::krk rookie::grid rookie::taxi fmt::fmt
+                                             Threads::Threads
+                                      PRIVATE rookie::warnings)
+
+add_custom_target(rookie_fuzzers)
+function(rookie_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} rookie::warnings)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(rookie_fuzzers ${name})
+endfunction()
+
+rookie_fuzzer(fuzz_fen rookie::board)
+rookie_fuzzer(fuzz_move rookie::board)
+rookie_fuzzer(fuzz_uci rookie_fuzz_app)
+rookie_fuzzer(fuzz_console rookie_fuzz_app)
+rookie_fuzzer(fuzz_database rookie::store)

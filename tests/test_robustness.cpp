@@ -1,0 +1,591 @@
+// Hardening, end to end through the real binary (docs/robustness.md): input at the limits,
+// damaged and unwritable database files, kill -9 in the middle of writes, and readers beside a
+// writer.
+
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <random>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include "store/policy_table.hpp"
+#include "store/rookie_db.hpp"
+#include "store/tablebase_table.hpp"
+#include "tablebase/retrograde.hpp"
+#include "tests/run_command.hpp"
+#include "tests/temp_dir.hpp"
+
+using namespace std::chrono_literals;
+using rookie::testing::read_file;
+using rookie::testing::rookie_binary;
+using rookie::testing::run_command;
+using rookie::testing::TempDir;
+using rookie::testing::write_file;
+namespace fs = std::filesystem;
+namespace store = rookie::store;
+
+namespace {
+
+// A command that hangs fails with exit 124 instead of hanging the suite.
+const std::string Rookie = "timeout 300 " + rookie_binary();
+
+bool one_line(const std::string& s) {
+    return !s.empty() && s.back() == '\n' && s.find('\n') == s.size() - 1;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++n;
+    return n;
+}
+
+std::string quoted(const fs::path& p) {
+    return "'" + p.string() + "'";
+}
+
+const rookie::Tablebase& solved() {
+    static const rookie::Tablebase tb = rookie::build_tablebase();
+    return tb;
+}
+
+std::string integrity(const fs::path& db) {
+    store::Database d(db, store::OpenMode::ReadOnly);
+    auto s = d.prepare("PRAGMA integrity_check");
+    return s.step() ? s.column_text(0) : "no answer";
+}
+
+// A rookie database holding the tablebase, in rollback-journal mode: one file, no -wal.
+void make_database(const fs::path& db) {
+    const auto r = run_command(Rookie + " tablebase build --quiet --db " + quoted(db));
+    REQUIRE(r.exit_code == 0);
+    store::Database d(db, store::OpenMode::ReadWrite);
+    d.exec("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE;");
+}
+
+// A rookie process in the background, stdin from /dev/null, stdout and stderr to `log`.
+class Background {
+  public:
+    Background(const std::vector<std::string>& args, const fs::path& log) {
+        std::vector<char*> argv;
+        argv.push_back(const_cast<char*>(ROOKIE_BINARY_PATH));
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        pid_ = fork();
+        if (pid_ == 0) {
+            const int in = open("/dev/null", O_RDONLY);
+            const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            dup2(in, 0);
+            dup2(out, 1);
+            dup2(out, 2);
+            execv(argv[0], argv.data());
+            _exit(127);
+        }
+        REQUIRE(pid_ > 0);
+    }
+    ~Background() {
+        if (pid_ > 0) {
+            kill(pid_, SIGKILL);
+            waitpid(pid_, nullptr, 0);
+        }
+    }
+    Background(const Background&) = delete;
+    Background& operator=(const Background&) = delete;
+
+    [[nodiscard]] pid_t pid() const { return pid_; }
+    [[nodiscard]] bool running() {
+        if (pid_ <= 0) return false;
+        if (waitpid(pid_, &status_, WNOHANG) == 0) return true;
+        pid_ = -1;
+        return false;
+    }
+    // Sends `sig` and returns the wait status.
+    int stop(int sig) {
+        if (pid_ > 0) {
+            kill(pid_, sig);
+            waitpid(pid_, &status_, 0);
+            pid_ = -1;
+        }
+        return status_;
+    }
+
+  private:
+    pid_t pid_ = -1;
+    int status_ = 0;
+};
+
+// Whether process `pid` has the file `path` open (so it is past parsing and solving).
+bool has_open(pid_t pid, const fs::path& path) {
+    std::error_code ec;
+    const fs::path want = fs::canonical(path, ec);
+    if (ec) return false;
+    for (fs::directory_iterator it(fs::path("/proc") / std::to_string(pid) / "fd", ec), end;
+         !ec && it != end; it.increment(ec))
+        if (fs::read_symlink(it->path(), ec) == want) return true;
+    return false;
+}
+
+// The stored policy `name`, read as any reader reads it; nullopt while there is none.
+std::optional<store::StoredPolicy> policy(const fs::path& db, const std::string& name) {
+    try {
+        auto d = store::open_for_reading(db);
+        if (!d) return std::nullopt;
+        return store::load_policy(*d, name, "krk");
+    } catch (const store::StoreError&) {  // not created yet (an empty file being set up)
+        return std::nullopt;
+    }
+}
+
+// Waits (up to five minutes: tabulating is slow under the sanitizers) until the trainer has
+// checkpointed `name` at `episodes` or more.
+void wait_for_checkpoint(Background& trainer, const fs::path& db, const std::string& name,
+                         long episodes) {
+    for (int i = 0; i < 3000; ++i) {
+        const auto p = policy(db, name);
+        if (p && p->info.episodes >= episodes) return;
+        REQUIRE(trainer.running());
+        std::this_thread::sleep_for(100ms);
+    }
+    FAIL("no checkpoint of " << name << " at " << episodes << " episodes");
+}
+
+// A stored policy is one checkpoint: its curve has every point up to its episode count, each
+// made when that many episodes were done, and its Q-values were visited.
+void require_consistent(const store::StoredPolicy& p, long curve_every) {
+    INFO(p.info.name << " at " << p.info.episodes << " episodes");
+    REQUIRE(p.curve.size() == std::size_t(p.info.episodes / curve_every));
+    for (std::size_t i = 0; i < p.curve.size(); ++i)
+        REQUIRE(p.curve[i].episode == long(i + 1) * curve_every);
+    REQUIRE_FALSE(p.q.empty());
+    std::uint64_t visits = 0;
+    for (const auto& q : p.q) visits += q.visits;
+    REQUIRE(visits >= std::uint64_t(p.info.episodes));  // at least one white move a game
+}
+
+std::string shell_quoted(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+// Random bytes without a line break, starting with a non-space: never a FEN.
+std::string random_line(std::mt19937& rng) {
+    std::uniform_int_distribution<int> byte(1, 255), length(1, 120);
+    std::string s;
+    for (int n = length(rng); int(s.size()) < n;) {
+        const char c = static_cast<char>(byte(rng));
+        if (c == '\n' || c == '\r' || (s.empty() && (c == ' ' || c == '\t'))) continue;
+        s += c;
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("uci: a 10 MB line gets an info string, and the engine goes on", "[robustness]") {
+    const std::string huge(10'000'000, 'x');
+    const auto r = run_command(
+        Rookie + " uci", huge + "\nposition fen " + huge + "\nposition fen 8/8/8/" + huge +
+                             " w - - 0 1\nisready\nposition fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1\n"
+                             "go\nquit\n");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.err.empty());
+    REQUIRE(count(r.out, "info string unknown command") == 1);
+    REQUIRE(count(r.out, "info string cannot play this position") == 2);
+    REQUIRE_THAT(r.out, Catch::Contains("\nreadyok\n"));
+    REQUIRE_THAT(r.out, Catch::Contains("score mate 16"));
+    REQUIRE_THAT(r.out, Catch::EndsWith("\nbestmove a1b1\n"));
+}
+
+TEST_CASE("play: a 10 MB line gets one line saying why, and the prompt again", "[robustness]") {
+    const std::string huge(10'000'000, 'x');
+    const auto r = run_command(Rookie + " play --ascii --fen 'k7/8/1K6/8/8/8/8/7R w - - 0 1'",
+                               huge + "\nnew " + huge + "\nRh8\nquit\n");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("white> move 'xxx"));
+    REQUIRE_THAT(r.out, Catch::Contains("white> bad FEN: "));
+    REQUIRE_THAT(r.out, Catch::Contains("Rh8# is optimal"));
+    REQUIRE_THAT(r.out, Catch::Contains("game over: white mates"));
+}
+
+TEST_CASE("uci: a move list of 100,000 moves is played, an illegal one in it reported",
+          "[robustness]") {
+    std::string shuffle, broken;
+    for (int i = 0; i < 25'000; ++i) shuffle += " a1a2 e5e6 a2a1 e6e5";
+    for (int i = 0; i < 12'500; ++i) broken += " a1a2 e5e6 a2a1 e6e5";
+    broken += " e1e3";  // the king cannot move two squares
+    for (int i = 0; i < 49'999; ++i) broken += " a1a2";
+    const std::string start = "position fen 8/8/8/4k3/8/8/8/R3K3 w - - 0 1 moves";
+    const auto r =
+        run_command(Rookie + " uci", start + shuffle + "\ngo\n" + start + broken + "\ngo\nquit\n");
+    REQUIRE(r.exit_code == 0);
+    // Back where it started after 100,000 plies: the start's DTM.
+    REQUIRE_THAT(r.out, Catch::StartsWith("info depth 1 score mate 14 pv "));
+    REQUIRE_THAT(r.out, Catch::Contains("info string illegal move 'e1e3' in the move list"));
+    REQUIRE(count(r.out, "bestmove ") == 2);
+    REQUIRE_THAT(r.out, Catch::EndsWith("bestmove 0000\n"));
+}
+
+TEST_CASE("FENs of random bytes get an error each, in probe, uci and play", "[robustness]") {
+    std::mt19937 rng(9);
+    std::vector<std::string> lines;
+    std::string input, session;
+    for (int i = 0; i < 100; ++i) {
+        lines.push_back(random_line(rng));
+        input += lines.back() + "\n";
+        session += "position fen " + lines.back() + "\ngo\n";
+    }
+    auto r = run_command(Rookie + " tablebase probe --quiet", input);
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(r.out.empty());
+    REQUIRE(count(r.err, "\n") == 100);
+    REQUIRE(count(r.err, "rookie tablebase probe: line ") == 100);
+
+    r = run_command(Rookie + " tablebase probe --quiet --json", input);
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(count(r.out, "\n") == 100);
+    REQUIRE(count(r.out, "\"error\":") == 100);
+
+    r = run_command(Rookie + " uci", session);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(count(r.out, "bestmove 0000\n") == 100);
+    REQUIRE(count(r.out, "bestmove ") == 100);
+
+    for (std::size_t i = 0; i < 10; ++i) {
+        INFO(i);
+        r = run_command(Rookie + " play --fen " + shell_quoted(lines[i]), "quit\n");
+        REQUIRE(r.exit_code == 3);
+        REQUIRE(one_line(r.err));
+        REQUIRE_THAT(r.err, Catch::StartsWith("rookie play: bad FEN: "));
+    }
+}
+
+TEST_CASE("damaged database files are refused by every command: exit 3, one line, untouched",
+          "[robustness]") {
+    TempDir dir;
+    const fs::path good = dir / "good.db";
+    make_database(good);
+    const std::string bytes = read_file(good);
+    REQUIRE(bytes.size() > 100'000);
+
+    struct Kind {
+        std::string name, bytes, reason;
+    };
+    std::vector<Kind> kinds = {
+        {"not SQLite", "these are my notes, not a database\n", "not a SQLite database"},
+        {"truncated", bytes.substr(0, bytes.size() / 2), "is corrupt"},
+        {"truncated in the header", bytes.substr(0, 60), "is corrupt"},
+    };
+    std::string middle = bytes;
+    for (std::size_t i = bytes.size() / 2; i < bytes.size() / 2 + 16384; ++i) middle[i] = '\x5a';
+    kinds.push_back({"corrupt in the middle", middle, "is corrupt"});
+    for (const auto& [name, sql, reason] :
+         {std::tuple<const char*, const char*, const char*>{
+              "another application's", "PRAGMA application_id = 1234",
+              "belongs to another application (application_id 0x000004d2"},
+          {"a newer schema", "PRAGMA user_version = 99",
+           "has schema version 99, newer than this rookie's"},
+          {"a negative schema version", "PRAGMA user_version = -5",
+           "has schema version -5, which no rookie writes"}}) {
+        const fs::path p = dir / "edit.db";
+        write_file(p, bytes);
+        store::Database(p, store::OpenMode::ReadWrite).exec(sql);
+        kinds.push_back({name, read_file(p), reason});
+    }
+
+    const std::string fen = " '8/8/8/4k3/8/8/8/R3K3 w - - 0 1'";
+    const std::vector<std::pair<std::string, std::string>> commands = {
+        {"tablebase build", ""},
+        {"tablebase probe" + fen, ""},
+        {"tablebase stats", ""},
+        {"tablebase verify", ""},
+        {"eval --strategy learned", ""},
+        {"eval --strategy manual", ""},
+        {"train --episodes 10", ""},
+        {"policies", ""},
+        {"explain" + fen, ""},
+        {"rspace optimize --max-iterations 1", ""},
+        {"play --fen 'k7/8/1K6/8/8/8/8/7R w - - 0 1'", "quit\n"},
+    };
+    for (const Kind& kind : kinds) {
+        const fs::path db = dir / "damaged.db";
+        write_file(db, kind.bytes);
+        for (const auto& [command, input] : commands) {
+            INFO(kind.name << ": rookie " << command);
+            const auto r = run_command(Rookie + " " + command + " --db " + quoted(db), input);
+            REQUIRE(r.exit_code == 3);
+            REQUIRE(one_line(r.err));
+            REQUIRE_THAT(r.err, Catch::Contains(kind.reason));
+            REQUIRE(read_file(db) == kind.bytes);
+            REQUIRE_FALSE(fs::exists(dir / "damaged.db-wal"));
+        }
+        INFO(kind.name << ": rookie demo");
+        const auto demo = run_command("ROOKIE_DB=" + quoted(db) + " " + Rookie + " demo");
+        REQUIRE(demo.exit_code == 3);
+        REQUIRE(one_line(demo.err));
+        REQUIRE(read_file(db) == kind.bytes);
+        // The UCI engine names the problem and plays from a tablebase built in memory.
+        const auto uci =
+            run_command(Rookie + " uci", "setoption name Database value " + db.string() +
+                                             "\nposition fen 8/8/8/8/8/2k5/1R6/K7 w "
+                                             "- - 0 1\ngo\nquit\n");
+        REQUIRE(uci.exit_code == 0);
+        REQUIRE_THAT(uci.out, Catch::Contains(kind.reason));
+        REQUIRE_THAT(uci.out, Catch::Contains("using a tablebase built in memory"));
+        REQUIRE_THAT(uci.out, Catch::Contains("score mate 16"));
+        REQUIRE(read_file(db) == kind.bytes);
+    }
+}
+
+TEST_CASE("a file whose migration fails is refused, byte for byte as it was", "[robustness]") {
+    // Schema 1 with a damaged page that PRAGMA quick_check(1) does not reach (a fuzzer found
+    // it): the migration fails, and must leave the file exactly as it was.
+    const std::string bytes = read_file(fs::path(ROOKIE_SOURCE_DIR) / "fuzz" / "corpus" /
+                                        "fuzz_database" / "malformed_v1");
+    REQUIRE(bytes.size() == 6144);
+    TempDir dir;
+    const fs::path db = dir / "old.db";
+    write_file(db, bytes);
+    for (const char* command : {"tablebase build", "train --episodes 10"}) {
+        INFO(command);
+        const auto r = run_command(Rookie + " " + command + " --db " + quoted(db));
+        REQUIRE(r.exit_code == 3);
+        REQUIRE(one_line(r.err));
+        REQUIRE_THAT(r.err, Catch::Contains("malformed"));
+        REQUIRE(read_file(db) == bytes);
+    }
+}
+
+TEST_CASE("readers read the policies of an older schema without migrating the file",
+          "[robustness]") {
+    TempDir dir;
+    const fs::path db = dir / "old.db";
+    REQUIRE(run_command(Rookie +
+                        " train --episodes 500 --curve-every 250 --name old --quiet --db " +
+                        quoted(db))
+                .exit_code == 0);
+    {
+        // Back to schema 2, as every rookie before the greedy-evaluation columns wrote it.
+        store::Database d(db, store::OpenMode::ReadWrite);
+        d.exec(
+            "ALTER TABLE policy_curve DROP COLUMN greedy_mean; ALTER TABLE policy_curve DROP "
+            "COLUMN greedy_success; PRAGMA user_version = 2; PRAGMA wal_checkpoint(TRUNCATE); "
+            "PRAGMA journal_mode = DELETE;");
+    }
+    std::string bytes = read_file(db);
+    auto r = run_command(Rookie + " eval --strategy learned --policy old --json --quiet --db " +
+                         quoted(db));
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"policy\":\"old\""));
+    r = run_command(Rookie + " policies --db " + quoted(db));
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("old"));
+    REQUIRE(read_file(db) == bytes);
+    {
+        // Schema 1: the tablebase only.
+        store::Database d(db, store::OpenMode::ReadWrite);
+        d.exec(
+            "DROP TABLE policy_curve; DROP TABLE policy_q; DROP TABLE policy; PRAGMA user_version "
+            "= 1;");
+    }
+    bytes = read_file(db);
+    r = run_command(Rookie + " policies --db " + quoted(db));
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::StartsWith("no policies in"));
+    r = run_command(Rookie + " eval --strategy learned --quiet --db " + quoted(db));
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(one_line(r.err));
+    REQUIRE_THAT(r.err, Catch::Contains("no KRK policy in"));
+    REQUIRE(read_file(db) == bytes);
+}
+
+TEST_CASE("a read-only database is read, and writers refuse it with exit 3, untouched",
+          "[robustness]") {
+    TempDir dir;
+    // Only the file is read-only; the directory is open to all (to nobody's processes below).
+    fs::permissions(dir.path(), fs::perms::all);
+    const fs::path db = dir / "ro.db";
+    make_database(db);
+    fs::permissions(db, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    const std::string bytes = read_file(db);
+    // Root writes to any file whatever its mode: run the commands as nobody then, if we can.
+    std::string as = "";
+    if (geteuid() == 0) {
+        as = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+        if (run_command(as + "test -x " + rookie_binary() + " -a ! -w " + quoted(db)).exit_code !=
+            0) {
+            WARN("SKIPPED: running as root, and cannot run rookie as an unprivileged user");
+            return;
+        }
+    }
+    auto r = run_command(as + Rookie + " eval --strategy manual --json --db " + quoted(db));
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.err.empty());  // the stored tablebase, read
+    r = run_command(as + Rookie + " tablebase probe --db " + quoted(db) +
+                    " '8/8/8/8/8/2k5/1R6/K7 w - - 0 1'");
+    REQUIRE(r.exit_code == 0);
+    for (const char* command :
+         {"tablebase build", "train --episodes 10", "rspace optimize --max-iterations 1", "demo"}) {
+        INFO(command);
+        r = run_command(as + (std::string(command) == "demo" ? "env ROOKIE_DB=" + quoted(db) : "") +
+                        " " + Rookie + " " + command +
+                        (std::string(command) == "demo" ? "" : " --db " + quoted(db)));
+        REQUIRE(r.exit_code == 3);
+        REQUIRE(one_line(r.err));
+        REQUIRE_THAT(r.err, Catch::Contains("is read-only"));
+        REQUIRE(read_file(db) == bytes);
+    }
+}
+
+TEST_CASE("a missing directory: writers refuse with exit 3 and create nothing", "[robustness]") {
+    TempDir dir;
+    const fs::path db = dir / "no" / "such" / "r.db";
+    for (const char* command :
+         {"tablebase build", "train --episodes 10", "rspace optimize --max-iterations 1"}) {
+        INFO(command);
+        const auto r = run_command(Rookie + " " + command + " --db " + quoted(db));
+        REQUIRE(r.exit_code == 3);
+        REQUIRE(one_line(r.err));
+        REQUIRE_THAT(r.err, Catch::Contains("does not exist"));
+        REQUIRE_FALSE(fs::exists(dir / "no"));
+    }
+}
+
+TEST_CASE("kill -9 during tablebase build leaves the old or the new tablebase, never a mix",
+          "[robustness]") {
+    TempDir dir;
+    const fs::path db = dir / "tb.db";
+    make_database(db);
+    int old_kept = 0, new_found = 0;
+    for (const int delay_us : {0, 500, 1000, 2000, 4000, 8000, 16000, 32000}) {
+        INFO("killed " << delay_us << " us after it opened the database");
+        {
+            // The last committed state, recognisable: block 0 zeroed, a build time of 12345 s.
+            store::Database d(db, store::OpenMode::ReadWrite);
+            d.exec(
+                "UPDATE tablebase SET build_seconds = 12345; UPDATE tablebase_block SET data = "
+                "zeroblob(64) WHERE block = 0");
+        }
+        Background build({"tablebase", "build", "--db", db.string()}, dir / "log");
+        while (build.running() && !has_open(build.pid(), db)) std::this_thread::yield();
+        std::this_thread::sleep_for(std::chrono::microseconds(delay_us));
+        build.stop(SIGKILL);
+
+        REQUIRE(integrity(db) == "ok");
+        auto d = store::open_for_reading(db);
+        REQUIRE(d.has_value());
+        const auto stored = store::read_tablebase(*d);
+        REQUIRE(stored.has_value());
+        std::vector<std::uint8_t> expected(solved().values().begin(), solved().values().end());
+        if (stored->build_seconds == 12345) {
+            std::fill(expected.begin(), expected.begin() + 64, std::uint8_t{0});
+            ++old_kept;
+        } else {
+            ++new_found;
+        }
+        REQUIRE(stored->values == expected);
+    }
+    // Which of the two each kill left depends on the timing; both are whole.
+    INFO(old_kept << " kills left the old tablebase, " << new_found << " the new one");
+    SUCCEED();
+}
+
+TEST_CASE("kill -9 during train leaves the last checkpoint, and --resume finishes from it",
+          "[robustness]") {
+    TempDir dir;
+    const fs::path db = dir / "t.db";
+    Background trainer(
+        {"train", "--episodes", "1000000000", "--checkpoint-every", "500", "--curve-every", "500",
+         "--name", "k", "--no-progress", "--db", db.string()},
+        dir / "log");
+    wait_for_checkpoint(trainer, db, "k", 2000);
+    const int status = trainer.stop(SIGKILL);
+    REQUIRE(WIFSIGNALED(status));
+    REQUIRE(WTERMSIG(status) == SIGKILL);
+
+    REQUIRE(integrity(db) == "ok");
+    const auto killed = policy(db, "k");
+    REQUIRE(killed.has_value());
+    REQUIRE(killed->info.episodes % 500 == 0);
+    require_consistent(*killed, 500);
+
+    const long target = killed->info.episodes + 1000;
+    const auto r = run_command(Rookie + " train --resume --name k --quiet --json --episodes " +
+                               std::to_string(target) + " --db " + quoted(db));
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"episodes\":" + std::to_string(target) + ","));
+    const auto resumed = policy(db, "k");
+    REQUIRE(resumed->info.episodes == target);
+    REQUIRE(resumed->info.created_at == killed->info.created_at);
+    require_consistent(*resumed, 500);
+    REQUIRE(integrity(db) == "ok");
+}
+
+TEST_CASE("uci, eval and policies read a database while train writes checkpoints to it",
+          "[robustness]") {
+    TempDir dir;
+    const fs::path db = dir / "c.db";
+    REQUIRE(run_command(Rookie + " tablebase build --quiet --db " + quoted(db)).exit_code == 0);
+    Background trainer(
+        {"train", "--episodes", "1000000000", "--checkpoint-every", "200", "--curve-every", "200",
+         "--name", "c", "--no-progress", "--db", db.string()},
+        dir / "log");
+    wait_for_checkpoint(trainer, db, "c", 200);
+
+    // Readers in this process: each read is one checkpoint, and checkpoints only move on.
+    long last = 0;
+    for (int i = 0; i < 20; ++i) {
+        const auto p = policy(db, "c");
+        REQUIRE(p.has_value());
+        require_consistent(*p, 200);
+        REQUIRE(p->info.episodes >= last);
+        last = p->info.episodes;
+        std::this_thread::sleep_for(10ms);
+    }
+
+    std::string session = "setoption name Strategy value learned\nsetoption name Database value " +
+                          db.string() + "\nsetoption name Policy value c\n";
+    for (const char* fen : {"8/8/8/4k3/8/8/8/R3K3 w - - 0 1", "8/8/8/8/8/2k5/1R6/K7 w - - 0 1",
+                            "7k/8/8/8/8/8/8/R3K3 w - - 0 1", "8/8/3k4/8/8/8/8/R3K3 w - - 0 1"})
+        for (int i = 0; i < 5; ++i)
+            session += std::string("ucinewgame\nposition fen ") + fen + "\ngo\nisready\n";
+    auto r = run_command(Rookie + " uci", session + "quit\n");
+    REQUIRE(r.exit_code == 0);
+    INFO(r.out);
+    REQUIRE(count(r.out, "info string rstate ") == 20);
+    REQUIRE(count(r.out, "bestmove ") == 20);
+    REQUIRE(count(r.out, "bestmove 0000") == 0);
+    REQUIRE(count(r.out, "readyok") == 20);
+    REQUIRE_FALSE(r.out.find("manual strategy") != std::string::npos);
+    REQUIRE_FALSE(r.out.find("locked") != std::string::npos);
+
+    r = run_command(Rookie + " eval --strategy learned --policy c --json --db " + quoted(db));
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.err.empty());
+    REQUIRE_THAT(r.out, Catch::Contains("\"starts\":175168"));
+    REQUIRE_THAT(r.out, Catch::Contains("\"policy\":\"c\""));
+
+    r = run_command(Rookie + " policies --json --db " + quoted(db));
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"name\":\"c\""));
+
+    // The writer was writing all along, and stops cleanly.
+    REQUIRE(trainer.running());
+    REQUIRE(policy(db, "c")->info.episodes > last);
+    const int status = trainer.stop(SIGINT);
+    REQUIRE(WIFEXITED(status));
+    REQUIRE(WEXITSTATUS(status) == 130);
+    require_consistent(*policy(db, "c"), 200);
+    REQUIRE(integrity(db) == "ok");
+}
