@@ -42,18 +42,11 @@ std::string_view primitive_name(int action) {
 }
 
 std::string rspace_names() {
-    std::string out = "relations:";
-    for (const auto& r : relation_table()) out += " " + std::string(r.name);
-    out += "; ractions:";
-    for (const auto& a : raction_table()) out += " " + std::string(a.name);
-    return out;
+    return learn::rspace_names(relation_table(), raction_table());
 }
 
 std::string rspace_hash() {
-    std::vector<std::string_view> texts{"grid"};
-    for (const auto& r : relation_table()) texts.insert(texts.end(), {r.name, r.meaning});
-    for (const auto& a : raction_table()) texts.insert(texts.end(), {a.name, a.meaning});
-    return learn::fingerprint(texts);
+    return learn::rspace_fingerprint("grid", relation_table(), raction_table());
 }
 
 std::optional<std::pair<int, int>> parse_size(std::string_view text, std::string& error) {
