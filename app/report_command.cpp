@@ -476,6 +476,36 @@ int run_report(const ReportOptions& o) {
         w.svg(file, plot::render(chart), "learning curve " + f.name);
     }
     if (!curves) w.md += "No KRK policy with a learning curve is stored.\n\n";
+    {
+        // The experiments side by side: each family's greedy policy, exact, at its checkpoints.
+        plot::LineChart all{"KRK: the greedy policy's exact mean, experiments side by side",
+                            "games",
+                            "white moves against the random king (exact)",
+                            {},
+                            {},
+                            {},
+                            0.0,
+                            std::nullopt,
+                            0.0,
+                            std::nullopt};
+        std::size_t k = 0;
+        for (const auto& f : krk_families) {
+            const Across gr = across(f, greedy);
+            if (gr.x.empty()) continue;
+            all.bands.push_back({"", gr.x, gr.lo, gr.hi, plot::colour(k)});
+            all.series.push_back({fmt::format("{} (mean of {})", f.name, f.runs.size()), gr.x,
+                                  gr.mean, plot::colour(k), false, true, true});
+            ++k;
+        }
+        if (k >= 2) {
+            all.references.push_back({"paper: 12.07", PaperLearned, "#ff7f0e"});
+            if (best_rspace)
+                all.references.push_back({fmt::format("best r-space policy {:.3f}", *best_rspace),
+                                          *best_rspace, "#2ca02c"});
+            all.references.push_back({"optimum 5.708", Optimum, "#000000"});
+            w.svg("learning_side_by_side.svg", plot::render(all), "learning curves side by side");
+        }
+    }
     w.md += "[CSV](learning_curves.csv)\n\n";
     w.file("learning_curves.csv", lcsv);
     note("learning curves");
