@@ -61,6 +61,7 @@ class Impl final : public SmallDomain {
     std::string rspace() const override { return rspace_; }
     std::string rspace_hash() const override { return hash_; }
     int max_steps() const override { return world_.max_steps(); }
+    long state_count() const override { return world_.state_count(); }
 
     learn::TrainResult train(learn::QTable& q, const learn::LearnerSettings& set, learn::Rng& rng,
                              long first, long last, const learn::TrainHooks& hooks) const override {

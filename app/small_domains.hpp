@@ -52,6 +52,7 @@ class SmallDomain {
     [[nodiscard]] virtual std::string rspace() const = 0;
     [[nodiscard]] virtual std::string rspace_hash() const = 0;
     [[nodiscard]] virtual int max_steps() const = 0;
+    [[nodiscard]] virtual long state_count() const = 0;  // primitive states
 
     virtual learn::TrainResult train(learn::QTable& q, const learn::LearnerSettings& set,
                                      learn::Rng& rng, long first, long last,

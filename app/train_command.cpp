@@ -299,9 +299,13 @@ int run_train(const TrainOptions& o) {
     auto train_run = [&](Run& r) {
         learn::TrainHooks hooks;
         hooks.curve_every = curve_every;
-        // The greedy policy's exact evaluation: at every curve point of the small domains, at
-        // checkpoints for KRK (each costs about 0.1 s there).
-        hooks.assess_every = krk ? o.checkpoint_every : curve_every;
+        // The greedy policy's evaluation: at every curve point of a small domain, at
+        // checkpoints for KRK and for grids too large to evaluate in milliseconds (a KRK
+        // evaluation costs about a second).
+        const bool cheap =
+            !krk && SmallDomain::make(r.target.domain, r.target.environment, r.target.flat)
+                            ->state_count() <= 300'000;
+        hooks.assess_every = cheap ? curve_every : o.checkpoint_every;
         hooks.assess = [&](learn::CurvePoint& c) { trainer->assess(r.target, r.q, c); };
         hooks.on_curve = [&](const learn::CurvePoint& c) {
             r.curve.push_back(c);
