@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "tests/run_command.hpp"
@@ -20,12 +20,24 @@ using rookie::testing::xml_problem;
 
 namespace {
 
-// The value of "key":<number> in a JSON line.
+// The value of "key":<number> in a JSON line. (No std::regex: GCC 12 warns inside it under
+// the sanitizers.)
 double json_number(const std::string& json, const std::string& key) {
-    const std::regex re("\"" + key + "\":(-?[0-9.]+)");
-    std::smatch m;
-    REQUIRE(std::regex_search(json, m, re));
-    return std::stod(m[1]);
+    const std::string needle = "\"" + key + "\":";
+    const auto at = json.find(needle);
+    REQUIRE(at != std::string::npos);
+    return std::strtod(json.c_str() + at + needle.size(), nullptr);
+}
+
+// The targets of the Markdown links and images: every "](target)".
+std::vector<std::string> link_targets(const std::string& md) {
+    std::vector<std::string> out;
+    for (auto at = md.find("]("); at != std::string::npos; at = md.find("](", at + 2)) {
+        const auto end = md.find(')', at + 2);
+        if (end == std::string::npos) break;
+        out.push_back(md.substr(at + 2, end - at - 2));
+    }
+    return out;
 }
 
 // The CSV row that starts with `first` (a quoted name), split at commas outside quotes.
@@ -75,11 +87,9 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     REQUIRE_THAT(md, Catch::Contains("differ from the reference in 0 of 34 bins"));
 
     // Every file the Markdown links exists; every SVG parses.
-    const std::regex link(R"(\]\(([^)]+)\))");
     int links = 0;
-    for (auto it = std::sregex_iterator(md.begin(), md.end(), link); it != std::sregex_iterator();
-         ++it) {
-        const auto file = std::filesystem::path(out) / (*it)[1].str();
+    for (const std::string& target : link_targets(md)) {
+        const auto file = std::filesystem::path(out) / target;
         CAPTURE(file);
         REQUIRE(std::filesystem::exists(file));
         if (file.extension() == ".svg") REQUIRE(xml_problem(read_file(file)).empty());
