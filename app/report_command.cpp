@@ -514,6 +514,57 @@ int run_report(const ReportOptions& o) {
     {
         const auto survey = krk::survey_rspace();
         w.md += "## The KRK r-space\n\n";
+        // Representation loss and learning loss of each learned policy, against the best
+        // r-space policy stored as best-random (rookie rspace optimize).
+        const double optimum_value =
+            evaluate_exact(graph, ctx.expectimax().policy(), Defender::Random).mean_white_moves;
+        std::optional<std::size_t> best_index;
+        for (std::size_t i = 0; i < krk_policies.size(); ++i)
+            if (krk_policies[i].info.name == "best-random") best_index = i;
+        if (best_index && krk_policies.size() > 1) {
+            krk::RSpacePolicy best;
+            for (const auto& q : krk_policies[*best_index].q)
+                best[static_cast<krk::RState>(q.rstate)] = q.raction;
+            w.md += fmt::format(
+                "Where each learned policy's distance from the optimum ({:.4f}) comes from: the "
+                "*representation loss* is the best r-space policy ({:.4f}, `best-random`) against "
+                "the optimum, the *learning loss* the learned policy against the best r-space "
+                "policy.\n\n| policy | exact mean | best r-space | optimum | representation loss "
+                "| learning loss | r-states choosing otherwise | the costliest of them |\n"
+                "|---|---:|---:|---:|---:|---:|---:|---|\n",
+                optimum_value, *best_rspace);
+            std::string gcsv = "policy,rstate,relations,chosen,best,visit_share,cost,example_fen\n";
+            for (std::size_t i = 0; i < krk_policies.size(); ++i) {
+                if (i == *best_index) continue;
+                const learn::QTable& q = tables_of[i];
+                const auto diffs = krk::compare_to_reference(
+                    tables, [&](std::uint32_t x) { return krk::learned_choice(q, tables, x); },
+                    best, Defender::Random);
+                const double mean = rows[i + (wanted("random") ? 2 : 1)].random.mean_white_moves;
+                std::string worst = "-";
+                if (!diffs.empty())
+                    worst = fmt::format("`{}` instead of `{}` ({:.4f} moves)",
+                                        krk::raction_table()[std::size_t(diffs[0].chosen)].name,
+                                        krk::raction_table()[std::size_t(diffs[0].reference)].name,
+                                        diffs[0].cost);
+                w.md += fmt::format(
+                    "| {} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {} | {} |\n",
+                    krk_policies[i].info.name, mean, *best_rspace, optimum_value,
+                    *best_rspace - optimum_value, mean - *best_rspace, diffs.size(), worst);
+                for (const auto& d : diffs)
+                    gcsv += fmt::format(
+                        "{},{},\"{}\",{},{},{:.6f},{:.6f},\"{}\"\n", krk_policies[i].info.name,
+                        d.rstate, krk::describe_rstate(d.rstate),
+                        krk::raction_table()[std::size_t(d.chosen)].name,
+                        krk::raction_table()[std::size_t(d.reference)].name, d.visit_share, d.cost,
+                        to_fen(graph.white_position(d.example)));
+            }
+            w.file("learning_loss.csv", gcsv);
+            w.md +=
+                "\nEvery r-state where a learned policy chooses otherwise than the best one, with "
+                "its share of the visits and its cost (they add up to the learning loss): "
+                "[learning_loss.csv](learning_loss.csv).\n\n";
+        }
         w.md += fmt::format(
             "| figure | rookie | paper |\n|---|---:|---:|\n| relations | {} | 26 |\n| r-actions "
             "| {} | 27 |\n| r-states over all starts | {} | 1,318 |\n| mean applicable r-actions "
