@@ -180,6 +180,11 @@ std::unique_ptr<SmallDomain> SmallDomain::make(const std::string& domain,
         if (!size) throw std::invalid_argument(error);
         grid::GridWorld w(size->first, size->second);
         const std::string env = fmt::format("{}x{}", size->first, size->second);
+        if (flat && w.state_count() > ExactStateLimit)
+            throw std::invalid_argument(fmt::format(
+                "the flat baseline keeps a table over every state: a {} grid has {}; use one of "
+                "at most {} states (44x44)",
+                env, w.state_count(), ExactStateLimit));
         if (flat)
             return std::make_unique<Impl<grid::GridWorld, true>>(w, domain, env, flat_text,
                                                                  flat_hash);

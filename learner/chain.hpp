@@ -26,7 +26,7 @@ namespace rookie::learn {
 
 template <class D>
 concept EnumerableDomain = requires(const D& d, const typename D::State& s, int state, int a) {
-    { d.state_count() } -> std::convertible_to<int>;
+    { d.state_count() } -> std::convertible_to<std::int64_t>;  // must fit an int to enumerate
     { d.state_at(state) } -> std::same_as<typename D::State>;
     { d.index_of(s) } -> std::convertible_to<int>;
     { d.outcome(s, a) } -> std::same_as<Step<typename D::State>>;
@@ -50,7 +50,7 @@ ChainResult evaluate_chain(const D& d, Moves moves, const std::vector<int>& star
         int next;
         double p;
     };
-    const int n = d.state_count();
+    const int n = static_cast<int>(d.state_count());
     std::vector<std::uint32_t> begin(std::size_t(n) + 1, 0);
     std::vector<Edge> edges;
     for (int i = 0; i < n; ++i) {
@@ -115,7 +115,7 @@ ChainResult evaluate_chain(const D& d, Moves moves, const std::vector<int>& star
 /// actions, 0..actions-1); -1 where success cannot be reached.
 template <EnumerableDomain D>
 std::vector<int> shortest_steps(const D& d, int actions) {
-    const int n = d.state_count();
+    const int n = static_cast<int>(d.state_count());
     // Bellman-Ford on unit costs: steps(s) = 1 + min over a of steps(next), 0 past the end.
     std::vector<int> steps(std::size_t(n), -1);
     for (bool changed = true; changed;) {

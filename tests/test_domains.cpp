@@ -554,6 +554,7 @@ TEST_CASE("grid and taxi commands refuse bad input with one line", "[cli-domains
     const std::vector<Case> cases = {
         {"train --domain grid --size 0x5", 2, "grid size '0x5'"},
         {"train --domain grid --size big", 2, "is not WxH"},
+        {"train --domain grid --size 1000x1000 --baseline flat", 2, "keeps a table over every"},
         {"train --domain taxi --variant huge", 2, "huge"},
         {"train --domain krk --baseline flat", 2, "--baseline flat is for"},
         {"train --domain grid --defender optimal", 2, "--defender applies to --domain krk"},

@@ -149,7 +149,7 @@ State GridWorld::state_at(int i) const {
 std::vector<int> GridWorld::starts() const {
     std::vector<int> out;
     out.reserve(std::size_t(cells()) * std::size_t(cells() - 1));
-    for (int i = 0; i < state_count(); ++i)
+    for (int i = 0; i < int(state_count()); ++i)
         if (i / cells() != i % cells()) out.push_back(i);
     return out;
 }

@@ -23,6 +23,7 @@
 // r-state/r-action pairs.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -93,14 +94,19 @@ class GridWorld {
     // The primitive view (flat Q-learning) and the enumeration (exact evaluation).
     [[nodiscard]] int primitive_count() const { return PrimitiveCount; }
     [[nodiscard]] learn::RStateKey state_id(const State& s) const {
-        return learn::RStateKey(index_of(s));
+        return learn::RStateKey(s.agent.y * w_ + s.agent.x) * learn::RStateKey(cells()) +
+               learn::RStateKey(s.goal.y * w_ + s.goal.x);
     }
     [[nodiscard]] learn::ActionMask primitive_applicable(const State&) const { return 0xF; }
     [[nodiscard]] learn::Step<State> primitive_step(const State& s, int a, learn::Rng&) const {
         return outcome(s, a);
     }
     [[nodiscard]] learn::Step<State> outcome(const State& s, int a) const;
-    [[nodiscard]] int state_count() const { return cells() * cells(); }
+    /// (W H)^2: up to 10^12 on a 1000 x 1000 grid, so 64 bits; the enumeration below (index_of,
+    /// state_at, starts) is for grids whose states fit an int, the ones evaluated exactly.
+    [[nodiscard]] std::int64_t state_count() const {
+        return std::int64_t{cells()} * std::int64_t{cells()};
+    }
     [[nodiscard]] int index_of(const State& s) const {
         return (s.agent.y * w_ + s.agent.x) * cells() + s.goal.y * w_ + s.goal.x;
     }
