@@ -84,7 +84,7 @@ struct TrainOptions {
     std::string domain = "krk";    // krk | grid | taxi
     std::optional<long> episodes;  // default: krk 5,000, grid 100, taxi 500
     std::uint64_t seed = 1;
-    std::string name;  // default krk-<defender>-s<seed>, grid-<size>-s<seed>,
+    std::string name;  // default krk-<defender>-s<seed>, grid-<size>[-flat]-s<seed>,
                        // taxi-<variant>[-flat]-s<seed>; with --runs R: NAME-1 .. NAME-R
     std::string defender = "random";  // krk
     std::string size = "5x5";         // grid
@@ -99,6 +99,7 @@ struct TrainOptions {
     std::optional<long> curve_every;  // default: krk 500, grid 1, taxi 10
     std::optional<std::string> db;
     bool resume = false;
+    bool environment_given = false;  // --defender, --size, --variant or --baseline was given
     bool json = false;
     bool no_progress = false;
     bool quiet = false;

@@ -203,6 +203,9 @@ int small_eval(const EvalOptions& o) {
     } catch (const std::runtime_error& e) {
         fmt::print(stderr, "rookie eval: {}\n", e.what());
         return code(ExitCode::Data);
+    } catch (const std::invalid_argument& e) {  // a stored environment this rookie cannot make
+        fmt::print(stderr, "rookie eval: {}\n", e.what());
+        return code(ExitCode::Data);
     }
     const bool flat = is_flat(stored.info);
     const std::string learned_on = stored.info.defender;
@@ -269,9 +272,12 @@ int small_eval(const EvalOptions& o) {
         for (const auto& c : p.cells) cells += fmt::format(" ({},{})", c[0], c[1]);
         fmt::print("  path {}: {} steps, {}, goal ({},{}){}:{}\n", i + 1, p.cells.size() - 1,
                    p.success ? "reached" : "not reached", p.goal[0], p.goal[1],
-                   p.passenger ? fmt::format(", passenger at ({},{}) picked up at step {}",
-                                             (*p.passenger)[0], (*p.passenger)[1], p.pickup_step)
-                               : "",
+                   p.passenger
+                       ? fmt::format(
+                             ", passenger at ({},{}) {}", (*p.passenger)[0], (*p.passenger)[1],
+                             p.pickup_step < 0 ? std::string("never picked up")
+                                               : fmt::format("picked up at step {}", p.pickup_step))
+                       : "",
                    cells);
     }
     return code(ExitCode::Success);

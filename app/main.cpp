@@ -164,9 +164,10 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1L, 1'000'000'000L));
     train_cmd->add_option("--seed", train.seed, "Seed of every random choice")
         ->capture_default_str();
-    train_cmd->add_option("--name", train.name,
-                          "Policy name (default krk-<defender>-s<seed>, grid-<size>-s<seed>, "
-                          "taxi-<variant>[-flat]-s<seed>)");
+    train_cmd->add_option(
+        "--name", train.name,
+        "Policy name (default krk-<defender>-s<seed>, grid-<size>[-flat]-s<seed>, "
+        "taxi-<variant>[-flat]-s<seed>)");
     train_cmd->add_option("--defender", train.defender, "krk: black random (the paper) or optimal")
         ->check(CLI::IsMember({"random", "optimal"}))
         ->capture_default_str();
@@ -345,6 +346,8 @@ int main(int argc, char** argv) {
                     fmt::print(stderr, "rookie train: {} applies to --domain {}\n", option, domain);
                     return rookie::code(rookie::ExitCode::Usage);
                 }
+            for (const char* option : {"--defender", "--size", "--variant", "--baseline"})
+                train.environment_given |= train_cmd->count(option) > 0;
             return rookie::run_train(train);
         }
         if (*report_cmd) return rookie::run_report(report);

@@ -628,9 +628,9 @@ int run_report(const ReportOptions& o) {
     w.md += "## Grid world\n\n";
     {
         const auto fams = families(grid_policies);
-        const Family* f = nullptr;
+        const Family* f = nullptr;  // the relational experiment with the most runs
         for (const auto& x : fams)
-            if (!f || x.runs.size() > f->runs.size()) f = &x;
+            if (!is_flat(x.runs[0].info) && (!f || x.runs.size() > f->runs.size())) f = &x;
         if (!f) {
             w.md += "No grid policy is stored (`rookie train --domain grid --runs 35`).\n\n";
         } else {
@@ -652,17 +652,21 @@ int run_report(const ReportOptions& o) {
             chart.bands.push_back({"min-max over runs", ex.x, ex.lo, ex.hi, plot::colour(0)});
             chart.series.push_back({"mean over runs (exploring)", ex.x, ex.mean, plot::colour(0)});
             if (!gr.x.empty())
-                chart.series.push_back({"greedy policy, exact (mean over runs)", gr.x, gr.mean,
+                chart.series.push_back({"greedy policy (mean over runs)", gr.x, gr.mean,
                                         plot::colour(1), false, true, true});
             chart.references.push_back({fmt::format("optimum {:.3f}", opt), opt, "#000000"});
             w.svg("grid_steps.svg", plot::render(chart), "grid steps per trial");
             std::vector<std::optional<long>> firsts;
             for (const auto& r : f->runs) firsts.push_back(settles(r, opt, 0));
+            std::map<double, double> greedy_at;  // greedy points may be sparser than the curve
+            for (std::size_t i = 0; i < gr.x.size(); ++i) greedy_at[gr.x[i]] = gr.mean[i];
             std::string gcsv = "episode,mean,min,max,greedy_mean\n";
-            for (std::size_t i = 0; i < ex.x.size(); ++i)
+            for (std::size_t i = 0; i < ex.x.size(); ++i) {
+                const auto g = greedy_at.find(ex.x[i]);
                 gcsv += fmt::format("{},{:.4f},{:.4f},{:.4f},{}\n", ex.x[i], ex.mean[i], ex.lo[i],
                                     ex.hi[i],
-                                    i < gr.mean.size() ? fmt::format("{:.6f}", gr.mean[i]) : "");
+                                    g == greedy_at.end() ? "" : fmt::format("{:.6f}", g->second));
+            }
             w.file("grid_steps.csv", gcsv);
             // The first run's policy on 25 x 20, exactly and on six random paths (figure 4).
             const learn::QTable q = from_rows(f->runs[0].q, f->runs[0].info.q0);
@@ -671,7 +675,8 @@ int run_report(const ReportOptions& o) {
             learn::Rng rng(o.seed);
             const auto paths = big->paths(q, 6, rng);
             plot::GridPicture pic{
-                "Six paths on 25 x 20 with the policy learned on 5 x 5 (figure 4)",
+                fmt::format("Six paths on 25 x 20 with the policy learned on {} (figure 4)",
+                            f->runs[0].info.defender),
                 20,
                 25,
                 {},
@@ -812,8 +817,11 @@ int run_report(const ReportOptions& o) {
                 for (std::size_t i = 0; i < paths.size(); ++i)
                     pic.paths.push_back(
                         {paths[i].cells, plot::colour(i),
-                         fmt::format("path {}: {} steps, passenger picked up at step {}", i + 1,
-                                     paths[i].cells.size() - 1, paths[i].pickup_step)});
+                         fmt::format("path {}: {} steps, {}", i + 1, paths[i].cells.size() - 1,
+                                     paths[i].pickup_step < 0
+                                         ? std::string("passenger never picked up")
+                                         : fmt::format("passenger picked up at step {}",
+                                                       paths[i].pickup_step))});
                 w.svg("taxi_transfer.svg", plot::render(pic), "two paths on the modified taxi");
             }
         }

@@ -183,7 +183,7 @@ std::unique_ptr<SmallDomain> SmallDomain::make(const std::string& domain,
         if (flat && w.state_count() > ExactStateLimit)
             throw std::invalid_argument(fmt::format(
                 "the flat baseline keeps a table over every state: a {} grid has {}; use one of "
-                "at most {} states (44x44)",
+                "at most {} states (44 x 45 is the largest square-ish grid)",
                 env, w.state_count(), ExactStateLimit));
         if (flat)
             return std::make_unique<Impl<grid::GridWorld, true>>(w, domain, env, flat_text,

@@ -121,12 +121,12 @@ class SmallTrainer final : public Trainer {
         return make(t)->train(q, set, rng, first, last, hooks);
     }
     void assess(const Target& t, const learn::QTable& q, learn::CurvePoint& c) override {
-        const SmallEvaluation e = make(t)->evaluate(q, 1);
+        const SmallEvaluation e = evaluate(t, q);
         c.greedy_mean = e.mean_steps;
         c.greedy_success = e.success_rate;
     }
     RunReport report(const Target& t, const learn::QTable& q) override {
-        const SmallEvaluation e = make(t)->evaluate(q, 1);
+        const SmallEvaluation e = evaluate(t, q);
         return {
             fmt::format("  greedy policy ({} over {} {}): {:.4f} steps, optimum {:.4f}, "
                         "success {:.4f}\n",
@@ -141,6 +141,15 @@ class SmallTrainer final : public Trainer {
     static std::unique_ptr<SmallDomain> make(const Target& t) {
         return SmallDomain::make(t.domain, t.environment, t.flat);
     }
+    // An exact evaluation of a large grid takes up to half a gigabyte: one at a time, however
+    // many runs train in parallel.
+    SmallEvaluation evaluate(const Target& t, const learn::QTable& q) {
+        const auto d = make(t);
+        if (d->state_count() <= 300'000) return d->evaluate(q, 1);
+        std::lock_guard lock(large_);
+        return d->evaluate(q, 1);
+    }
+    std::mutex large_;
 };
 
 // One training run's state, shared with the progress monitor.
@@ -245,6 +254,15 @@ int run_train(const TrainOptions& o) {
                 return code(ExitCode::Usage);
             }
             run->target = {o.domain, existing->info.defender, is_flat(existing->info)};
+            // A resumed run keeps where it learned; asking for another place is a mistake.
+            if (o.environment_given && (run->target.environment != wanted.environment ||
+                                        run->target.flat != wanted.flat)) {
+                fmt::print(stderr,
+                           "rookie train: policy '{}' learned in {}{}; --resume keeps that (drop "
+                           "the option or train another --name)\n",
+                           run->name, run->target.environment, run->target.flat ? " (flat)" : "");
+                return code(ExitCode::Usage);
+            }
             const std::string hash = current_rspace_hash(existing->info);
             if (existing->info.rspace_hash != hash) {
                 fmt::print(stderr,

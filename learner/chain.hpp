@@ -18,6 +18,8 @@
 #include <cmath>
 #include <concepts>
 #include <cstdint>
+#include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "learner/domain.hpp"
@@ -50,6 +52,8 @@ ChainResult evaluate_chain(const D& d, Moves moves, const std::vector<int>& star
         int next;
         double p;
     };
+    if (d.state_count() > std::numeric_limits<int>::max())
+        throw std::length_error("evaluate_chain: too many states to enumerate");
     const int n = static_cast<int>(d.state_count());
     std::vector<std::uint32_t> begin(std::size_t(n) + 1, 0);
     std::vector<Edge> edges;
@@ -115,6 +119,8 @@ ChainResult evaluate_chain(const D& d, Moves moves, const std::vector<int>& star
 /// actions, 0..actions-1); -1 where success cannot be reached.
 template <EnumerableDomain D>
 std::vector<int> shortest_steps(const D& d, int actions) {
+    if (d.state_count() > std::numeric_limits<int>::max())
+        throw std::length_error("shortest_steps: too many states to enumerate");
     const int n = static_cast<int>(d.state_count());
     // Bellman-Ford on unit costs: steps(s) = 1 + min over a of steps(next), 0 past the end.
     std::vector<int> steps(std::size_t(n), -1);

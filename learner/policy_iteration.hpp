@@ -63,6 +63,8 @@ ChainResult evaluate_rspace(const D& d, const RSpaceChoice& choice, const std::v
 template <RelationalDomain D>
 RSpaceIteration optimize_rspace(const D& d, const std::vector<int>& starts, int horizon,
                                 RSpaceChoice choice = {}, int max_iterations = 50) {
+    if (d.state_count() > std::numeric_limits<int>::max())
+        throw std::length_error("optimize_rspace: too many states to enumerate");
     const int n = static_cast<int>(d.state_count());
     std::vector<int> all(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) all[std::size_t(i)] = i;

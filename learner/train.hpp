@@ -27,7 +27,8 @@ struct CurvePoint {
 struct TrainHooks {
     long curve_every = 500;
     std::function<void(const CurvePoint&)> on_curve;
-    // Fills a curve point's greedy_* fields, at every assess_every-th episode (0: never).
+    // Fills a curve point's greedy_* fields at the first curve point at or after every
+    // multiple of assess_every (0: never).
     long assess_every = 0;
     std::function<void(CurvePoint&)> assess;
     long checkpoint_every = 0;  // 0: none
@@ -49,6 +50,8 @@ TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, lo
     TrainResult out;
     out.episodes_done = first;
     std::vector<EpisodeResult> block;
+    long next_assess =
+        hooks.assess_every > 0 ? (first / hooks.assess_every + 1) * hooks.assess_every : 0;
     for (long e = first; e < last; ++e) {
         if (hooks.should_stop && hooks.should_stop()) {
             out.stopped = true;
@@ -75,9 +78,11 @@ TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, lo
             c.mean_steps = sum / n;
             c.sd_steps = std::sqrt(std::max(0.0, sq / n - c.mean_steps * c.mean_steps));
             c.success_rate = wins / n;
-            if (hooks.assess && hooks.assess_every > 0 &&
-                out.episodes_done % hooks.assess_every == 0)
+            // The first curve point at or after each multiple of assess_every.
+            if (hooks.assess && hooks.assess_every > 0 && out.episodes_done >= next_assess) {
                 hooks.assess(c);
+                next_assess = (out.episodes_done / hooks.assess_every + 1) * hooks.assess_every;
+            }
             out.curve.push_back(c);
             if (hooks.on_curve) hooks.on_curve(c);
             block.clear();

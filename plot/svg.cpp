@@ -144,8 +144,12 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
             break;
         }
     std::vector<double> out;
-    for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step)
+    const double first = std::ceil(lo / step - 1e-9) * step;
+    for (int k = 0; k <= 4 * count + 4; ++k) {  // bounded: step may be below t's precision
+        const double t = first + k * step;
+        if (t > hi + step * 1e-9) break;
         out.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
+    }
     return out;
 }
 

@@ -125,6 +125,12 @@ TEST_CASE("grid: a policy learned on 5x5 in 20 episodes is optimal on any rectan
         learn::train(g, q, small_settings(g.max_steps()), rng, 0, 20);
         CAPTURE(seed);
         REQUIRE(q.rstates() == 2);
+        // What learning decided (the untried fallback, reduce, would be optimal too): both
+        // r-actions were tried where both apply, and reduce is the better.
+        const grid::State open{{2, 2}, {0, 4}};
+        const auto rs = g.rstate(open);
+        REQUIRE(q.entry(rs, grid::IncreaseDistance).visits > 0);
+        REQUIRE(q.value(rs, grid::ReduceDistance) > q.value(rs, grid::IncreaseDistance));
         for (auto [w, h] : {std::pair{5, 5}, {25, 20}, {7, 3}, {1, 9}}) {
             const grid::GridWorld big(w, h);
             const auto r =
@@ -500,8 +506,9 @@ TEST_CASE("train and eval --domain grid: learned on 5x5, optimal on 25x20", "[cl
     REQUIRE_THAT(r.out, Catch::Contains("\"method\":\"exact\",\"starts\":249500"));
     REQUIRE_THAT(r.out, Catch::Contains("\"mean_steps\":15.000000,\"optimal_steps\":15.000000,"
                                         "\"success_rate\":1.000000"));
-    // A grid too large for the exact chain is evaluated from 10,000 episodes, and says so.
-    r = run_command(rookie_binary() + " eval --domain grid --size 60x60 --json --db " + db);
+    // A grid too large for the exact chain is evaluated from 10,000 episodes, and says so
+    // (300 x 300: 8.1e9 states, more than an int holds).
+    r = run_command(rookie_binary() + " eval --domain grid --size 300x300 --json --db " + db);
     REQUIRE(r.exit_code == 0);
     REQUIRE_THAT(r.out, Catch::Contains("\"method\":\"sampled\",\"starts\":10000"));
     REQUIRE_THAT(r.out, Catch::Contains("\"success_rate\":1.000000"));
@@ -541,6 +548,13 @@ TEST_CASE("train and eval --domain taxi: relational, flat, transfer", "[cli-doma
     REQUIRE(r.exit_code == 0);
     REQUIRE_THAT(r.out, Catch::Contains("\"environment\":\"classic\",\"flat\":true"));
     REQUIRE_THAT(r.out, Catch::Contains("\"episodes\":300"));
+    // ... and asking for another place on resume is refused.
+    r = run_command(rookie_binary() +
+                    " train --domain taxi --name taxi-classic-flat-s1 --resume --episodes 400 "
+                    "--variant augmented --db " +
+                    db);
+    REQUIRE(r.exit_code == 2);
+    REQUIRE_THAT(r.err, Catch::Contains("--resume keeps that"));
 }
 
 TEST_CASE("grid and taxi commands refuse bad input with one line", "[cli-domains]") {
