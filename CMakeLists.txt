@@ -11,6 +11,7 @@ include(cmake/Sanitizers.cmake)
 
 find_package(fmt 9 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 
 add_subdirectory(board)
 add_subdirectory(tablebase)
@@ -23,6 +24,7 @@ add_subdirectory(domains/krk)
 add_subdirectory(domains/grid)
 add_subdirectory(domains/taxi)
 add_subdirectory(bench)
+add_subdirectory(experiments)
 add_subdirectory(app)
 
 include(CTest)

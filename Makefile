@@ -1,13 +1,13 @@
 # rookie's two set-up commands are `make demo` and `make test` (see README.md).
 #   make deps    install the missing Debian packages (as root), or print the apt-get command
-#   make build   deps, configure Release into build/, build build/rookie
-#   make test    build, run the whole suite, then again under address+undefined sanitizers,
+#   make build   deps, configure Release into build/, build build/rookie (and only what it needs)
+#   make test    build the tests too, run the whole suite, then again under address+undefined sanitizers,
 #                fuzz each harness for FUZZ_SECONDS, and run the UCI tests under ThreadSanitizer
 #   make fuzz    build the libFuzzer harnesses with clang (build-fuzz/), run each FUZZ_SECONDS
 #   make demo    build, then run `build/rookie demo`
 #   make format  reformat the sources; make format-check fails on unformatted files
 
-PACKAGES := cmake g++ make catch2 libfmt-dev libsqlite3-dev sqlite3 libcli11-dev \
+PACKAGES := cmake g++ make catch2 libfmt-dev libsqlite3-dev sqlite3 libcli11-dev nlohmann-json3-dev \
             stockfish polyglot gaviotatb libgaviotatb-dev clang-format \
             clang-14 libclang-rt-14-dev
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
@@ -37,9 +37,10 @@ configure: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DROOKIE_WERROR=ON
 
 build: configure
-	cmake --build build -j $(JOBS)
+	cmake --build build -j $(JOBS) --target rookie
 
-test-release: build
+test-release: configure
+	cmake --build build -j $(JOBS)
 	cd build && ctest --output-on-failure -j $(JOBS)
 
 test-asan: deps

@@ -1,13 +1,19 @@
-add_executable(rookie
-  main.cpp json.cpp perft_command.cpp bench_command.cpp demo_command.cpp
-  tablebase_command.cpp tablebase_source.cpp eval_command.cpp strategies.cpp
-  explain_command.cpp train_command.cpp policy_source.cpp small_domains.cpp report_command.cpp
-  uci_engine.cpp uci_command.cpp console.cpp play_command.cpp)
-target_include_directories(rookie PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(rookie PRIVATE ROOKIE_VERSION="${PROJECT_VERSION}")
+# The command line: every command as a library (tests and fuzzers link it), and a small main.
 find_package(Threads REQUIRED)
-target_link_libraries(rookie PRIVATE Threads::Threads rookie::board rookie::tablebase rookie::gaviota rookie::store rookie::krk rookie::grid rookie::taxi rookie::plot
-                                     rookie::bench fmt::fmt CLI11::CLI11
-                                     rookie::warnings)
+add_library(rookie_app STATIC
+  cli.cpp json.cpp version.cpp perft_command.cpp bench_command.cpp demo_command.cpp
+  tablebase_command.cpp eval_command.cpp explain_command.cpp rspace_command.cpp train_command.cpp
+  report_command.cpp uci_engine.cpp uci_command.cpp console.cpp play_command.cpp)
+add_library(rookie::app ALIAS rookie_app)
+target_include_directories(rookie_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rookie_app PRIVATE ROOKIE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rookie_app PUBLIC rookie::experiments rookie::board rookie::tablebase
+                                        rookie::store fmt::fmt nlohmann_json::nlohmann_json
+                                        Threads::Threads
+                                 PRIVATE rookie::gaviota rookie::plot rookie::bench CLI11::CLI11
+                                         rookie::warnings)
+
+add_executable(rookie main.cpp)
+target_link_libraries(rookie PRIVATE rookie::app rookie::warnings)
 # The binary is build/rookie, as the README says.
 set_target_properties(rookie PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

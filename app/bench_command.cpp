@@ -1,6 +1,10 @@
+// `rookie bench`: speed figures, one line each (or one JSON object): perft beside Stockfish's,
+// the tablebase, the relations and training.
+
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 #include "app/commands.hpp"
@@ -16,114 +20,149 @@ namespace rookie {
 
 namespace {
 
-int bench_perft(const BenchOptions& options, bool& first_json_field) {
-    if (!options.json && options.stockfish && !stockfish_available())
-        fmt::print(stderr, "rookie bench: {} not found; timing rookie alone\n", StockfishPath);
-    const auto rows = run_perft_bench(options.perft_depth, options.repeat, options.stockfish);
+// perft on the reference positions, rookie's timings beside Stockfish's where it ran.
+struct PerftBench {
+    int depth = 0, repeat = 0;
+    std::vector<PerftBenchRow> rows;
+    PerftTiming rookie, stockfish;  // totals; stockfish.seconds = 0 when it did not run
+    bool mismatch = false;          // a node count differs from Stockfish's
+};
 
-    bool mismatch = false;
-    double rookie_nodes = 0, rookie_seconds = 0, sf_nodes = 0, sf_seconds = 0;
-    std::string json_rows;
-    for (const auto& row : rows) {
-        rookie_nodes += double(row.rookie.nodes);
-        rookie_seconds += row.rookie.seconds;
-        std::string line = fmt::format("perft {} {:<34} {:>11} leaves {:7.3f} s {:7.1f} M/s",
-                                       options.perft_depth, row.fen, row.rookie.nodes,
-                                       row.rookie.seconds, row.rookie.leaves_per_second() / 1e6);
-        std::string json =
-            fmt::format("{{\"fen\":{},\"nodes\":{},\"seconds\":{:.6f},\"leaves_per_second\":{:.0f}",
-                        json_string(row.fen), row.rookie.nodes, row.rookie.seconds,
-                        row.rookie.leaves_per_second());
+PerftBench bench_perft(const BenchOptions& options) {
+    PerftBench b;
+    b.depth = options.perft_depth;
+    b.repeat = options.repeat;
+    b.rows = run_perft_bench(options.perft_depth, options.repeat, options.stockfish);
+    for (const auto& row : b.rows) {
+        b.rookie.nodes += row.rookie.nodes;
+        b.rookie.seconds += row.rookie.seconds;
         if (const auto& sf = row.stockfish) {
-            sf_nodes += double(sf->nodes);
-            sf_seconds += sf->seconds;
-            const double ratio = row.rookie.leaves_per_second() / sf->leaves_per_second();
-            const bool same = sf->nodes == row.rookie.nodes;
-            mismatch |= !same;
-            line += fmt::format(" | stockfish {:7.3f} s {:7.1f} M/s | {:5.2f}x{}", sf->seconds,
-                                sf->leaves_per_second() / 1e6, ratio,
-                                same ? "" : fmt::format("  MISMATCH: stockfish {}", sf->nodes));
-            json += fmt::format(
-                ",\"stockfish_nodes\":{},\"stockfish_seconds\":{:.6f},"
-                "\"stockfish_leaves_per_second\":{:.0f},\"ratio\":{:.3f}",
-                sf->nodes, sf->seconds, sf->leaves_per_second(), ratio);
+            b.stockfish.nodes += sf->nodes;
+            b.stockfish.seconds += sf->seconds;
+            b.mismatch |= sf->nodes != row.rookie.nodes;
         }
-        if (!json_rows.empty()) json_rows += ",";
-        json_rows += json + "}";
-        if (!options.json) fmt::print("{}\n", line);
     }
+    return b;
+}
 
-    const double rookie_rate = rookie_nodes / rookie_seconds;
+double rate(const PerftTiming& t) {
+    return double(t.nodes) / t.seconds;
+}
+
+Json to_json(const PerftBench& b) {
+    Json positions = Json::array();
+    for (const auto& row : b.rows) {
+        Json p = {{"fen", row.fen},
+                  {"nodes", row.rookie.nodes},
+                  {"seconds", row.rookie.seconds},
+                  {"leaves_per_second", row.rookie.leaves_per_second()}};
+        if (const auto& sf = row.stockfish) {
+            p["stockfish_nodes"] = sf->nodes;
+            p["stockfish_seconds"] = sf->seconds;
+            p["stockfish_leaves_per_second"] = sf->leaves_per_second();
+            p["ratio"] = finite_or_null(row.rookie.leaves_per_second() / sf->leaves_per_second());
+        }
+        positions.push_back(std::move(p));
+    }
+    Json j = {{"depth", b.depth}, {"repeat", b.repeat}, {"positions", std::move(positions)}};
+    j["leaves_per_second"] = finite_or_null(rate(b.rookie));
+    if (b.stockfish.seconds > 0) {
+        j["stockfish_leaves_per_second"] = finite_or_null(rate(b.stockfish));
+        j["ratio"] = finite_or_null(rate(b.rookie) / rate(b.stockfish));
+    }
+    j["mismatch"] = b.mismatch;
+    return j;
+}
+
+void print_text(const PerftBench& b) {
+    for (const auto& row : b.rows) {
+        std::string line =
+            fmt::format("perft {} {:<34} {:>11} leaves {:7.3f} s {:7.1f} M/s", b.depth, row.fen,
+                        row.rookie.nodes, row.rookie.seconds, row.rookie.leaves_per_second() / 1e6);
+        if (const auto& sf = row.stockfish) {
+            const bool same = sf->nodes == row.rookie.nodes;
+            line += fmt::format(" | stockfish {:7.3f} s {:7.1f} M/s | {:5.2f}x{}", sf->seconds,
+                                sf->leaves_per_second() / 1e6,
+                                row.rookie.leaves_per_second() / sf->leaves_per_second(),
+                                same ? "" : fmt::format("  MISMATCH: stockfish {}", sf->nodes));
+        }
+        fmt::print("{}\n", line);
+    }
     std::string total =
-        fmt::format("perft {} total {:>41.0f} leaves {:7.3f} s {:7.1f} M/s", options.perft_depth,
-                    rookie_nodes, rookie_seconds, rookie_rate / 1e6);
-    std::string json_total = fmt::format("\"leaves_per_second\":{:.0f}", rookie_rate);
-    if (sf_seconds > 0) {
-        const double sf_rate = sf_nodes / sf_seconds;
-        total += fmt::format(" | stockfish {:7.3f} s {:7.1f} M/s | {:5.2f}x", sf_seconds,
-                             sf_rate / 1e6, rookie_rate / sf_rate);
-        json_total += fmt::format(",\"stockfish_leaves_per_second\":{:.0f},\"ratio\":{:.3f}",
-                                  sf_rate, rookie_rate / sf_rate);
+        fmt::format("perft {} total {:>41.0f} leaves {:7.3f} s {:7.1f} M/s", b.depth,
+                    double(b.rookie.nodes), b.rookie.seconds, rate(b.rookie) / 1e6);
+    if (b.stockfish.seconds > 0)
+        total += fmt::format(" | stockfish {:7.3f} s {:7.1f} M/s | {:5.2f}x", b.stockfish.seconds,
+                             rate(b.stockfish) / 1e6, rate(b.rookie) / rate(b.stockfish));
+    fmt::print("{}\n", total);
+}
+
+Json to_json(const std::vector<BenchFigure>& figures) {
+    Json j = Json::array();
+    for (const auto& f : figures)
+        j.push_back({{"name", f.name}, {"value", finite_or_null(f.value)}, {"unit", f.unit}});
+    return j;
+}
+
+void print_text(std::string_view group, const std::vector<BenchFigure>& figures) {
+    for (const auto& f : figures)
+        fmt::print("{} {:<68} {:>12.3f} {:<2}{}\n", group, f.name, f.value, f.unit,
+                   f.target.empty() ? "" : "  (target " + f.target + ")");
+}
+
+struct FigureGroup {
+    std::string_view name;
+    std::vector<BenchFigure> (*run)(int repeat);
+};
+
+constexpr std::array<FigureGroup, 3> FigureGroups = {{{"tablebase", run_tablebase_bench},
+                                                      {"train", run_train_bench},
+                                                      {"relations", run_relations_bench}}};
+
+// Runs what was asked, printing text as each part ends, or collecting the JSON object in
+// `json`; the exit code.
+int bench(const BenchOptions& options, Json& json) {
+    const auto wanted = [&](std::string_view what) {
+        return options.what == what || options.what == "all";
+    };
+    int status = code(ExitCode::Success);
+    if (wanted("perft")) {
+        if (!options.json && options.stockfish && !stockfish_available())
+            fmt::print(stderr, "rookie bench: {} not found; timing rookie alone\n", StockfishPath);
+        const PerftBench b = bench_perft(options);
+        if (options.json)
+            json["perft"] = to_json(b);
+        else
+            print_text(b);
+        if (b.mismatch) {
+            fmt::print(stderr, "rookie bench: perft counts differ from Stockfish's\n");
+            status = code(ExitCode::Verification);
+        }
     }
-    if (options.json) {
-        fmt::print(
-            "{}\"perft\":{{\"depth\":{},\"repeat\":{},\"positions\":[{}],{},\"mismatch\":{}}}",
-            first_json_field ? "" : ",", options.perft_depth, options.repeat, json_rows, json_total,
-            mismatch ? "true" : "false");
-        first_json_field = false;
-    } else {
-        fmt::print("{}\n", total);
+    for (const auto& group : FigureGroups) {
+        if (!wanted(group.name)) continue;
+        const auto figures = group.run(options.repeat);
+        if (options.json)
+            json[std::string(group.name)] = to_json(figures);
+        else
+            print_text(group.name, figures);
     }
-    if (mismatch) {
-        fmt::print(stderr, "rookie bench: perft counts differ from Stockfish's\n");
-        return code(ExitCode::Verification);
-    }
-    return code(ExitCode::Success);
+    return status;
 }
 
 }  // namespace
 
-int print_figures(std::string_view group, const std::vector<BenchFigure>& figures,
-                  const BenchOptions& options, bool& first_json_field) {
-    std::string json;
-    for (const auto& f : figures) {
-        if (!options.json)
-            fmt::print("{} {:<68} {:>12.3f} {:<2}{}\n", group, f.name, f.value, f.unit,
-                       f.target.empty() ? "" : "  (target " + f.target + ")");
-        json += fmt::format("{}{{\"name\":{},\"value\":{:.6f},\"unit\":\"{}\"}}",
-                            json.empty() ? "" : ",", json_string(f.name), f.value, f.unit);
-    }
-    if (options.json) {
-        fmt::print("{}\"{}\":[{}]", first_json_field ? "" : ",", group, json);
-        first_json_field = false;
-    }
-    return code(ExitCode::Success);
-}
-
 int run_bench(const BenchOptions& options) {
-    bool first = true;
-    if (options.json) fmt::print("{{");
-    int status = code(ExitCode::Success);
+    Json json = Json::object();
     try {
-        if (options.what == "perft" || options.what == "all") status = bench_perft(options, first);
-        if (options.what == "tablebase" || options.what == "all")
-            status = std::max(
-                status,
-                print_figures("tablebase", run_tablebase_bench(options.repeat), options, first));
-        if (options.what == "train" || options.what == "all")
-            status = std::max(
-                status, print_figures("train", run_train_bench(options.repeat), options, first));
-        if (options.what == "relations" || options.what == "all")
-            status = std::max(
-                status,
-                print_figures("relations", run_relations_bench(options.repeat), options, first));
+        const int status = bench(options, json);
+        if (options.json) print_json(json);
+        return status;
     } catch (const std::exception& e) {
-        if (options.json) fmt::print("}}\n");
+        if (options.json) print_json(json);  // what was measured before the failure
         fmt::print(stderr, "rookie bench: {}\n", e.what());
         return code(ExitCode::Failure);
     }
-    if (options.json) fmt::print("}}\n");
-    return status;
 }
 
 }  // namespace rookie

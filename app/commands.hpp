@@ -1,5 +1,5 @@
 #pragma once
-// The subcommands of `rookie`. main.cpp parses the command line (CLI11 lives there alone) and
+// The subcommands of `rookie`. cli.cpp parses the command line (CLI11 lives there alone) and
 // calls one of these; each returns the process exit code and writes results to stdout, errors
 // as one line to stderr.
 
@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "experiments/registry.hpp"
 
 namespace rookie {
 
@@ -53,9 +55,11 @@ struct TablebaseOptions {
 int run_tablebase(const TablebaseOptions& options);
 
 struct EvalOptions {
-    std::string domain = "krk";                // krk | grid | taxi
-    std::optional<std::string> size, variant;  // grid, taxi: where to play (default: as learned)
-    int paths = 0;                             // grid, taxi: example episodes to show
+    std::string domain = "krk";  // a name of the registry
+    // grid, taxi: where to play (default: where the policy learned); --size, --variant
+    EnvironmentOptions environment;
+    std::vector<std::string> given;  // the environment options given, as flags
+    int paths = 0;                   // grid, taxi: example episodes to show
     std::string strategy = "tablebase";
     std::string policy;  // for strategy learned: a policy name, empty = the newest KRK policy
     std::string pgn;     // the paper's protocol: write the games to this PGN file
@@ -81,25 +85,22 @@ struct ExplainOptions {
 int run_explain(const ExplainOptions& options);
 
 struct TrainOptions {
-    std::string domain = "krk";    // krk | grid | taxi
-    std::optional<long> episodes;  // default: krk 5,000, grid 100, taxi 500
+    std::string domain = "krk";      // a name of the registry (experiments/registry.hpp)
+    EnvironmentOptions environment;  // --defender, --size, --variant, --baseline flat
+    std::vector<std::string> given;  // the environment options given, as flags
+    std::optional<long> episodes;    // default: the domain's
     std::uint64_t seed = 1;
-    std::string name;  // default krk-<defender>-s<seed>, grid-<size>[-flat]-s<seed>,
-                       // taxi-<variant>[-flat]-s<seed>; with --runs R: NAME-1 .. NAME-R
-    std::string defender = "random";  // krk
-    std::string size = "5x5";         // grid
-    std::string variant = "classic";  // taxi
-    std::string baseline = "none";    // grid, taxi: flat = one-step Q-learning, primitive view
+    std::string name;        // default: default_policy_name; with --runs R: NAME-1 .. NAME-R
+    std::string experiment;  // default: the name without its seed or run number
     double alpha = 0.1, alpha_min = 0.0, epsilon = 0.1, lambda = 0.9, q0 = 0.0;
-    std::optional<double> gamma;          // default: krk 0.9, grid and taxi 0.99
-    std::optional<std::string> schedule;  // default: krk visits, grid and taxi constant
+    std::optional<double> gamma;          // default: the domain's
+    std::optional<std::string> schedule;  // constant | visits; default: the domain's
     bool one_step = false;
     int runs = 1;
     long checkpoint_every = 1000;
-    std::optional<long> curve_every;  // default: krk 500, grid 1, taxi 10
+    std::optional<long> curve_every;  // default: the domain's
     std::optional<std::string> db;
     bool resume = false;
-    bool environment_given = false;  // --defender, --size, --variant or --baseline was given
     bool json = false;
     bool no_progress = false;
     bool quiet = false;

@@ -4,13 +4,13 @@
 
 #include <fmt/format.h>
 
-#include "app/strategies.hpp"
 #include "board/fen.hpp"
 #include "board/index.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
 #include "board/random_position.hpp"
 #include "domains/krk/learned.hpp"
+#include "experiments/strategies.hpp"
 #include "ractions/ractions.hpp"
 
 namespace rookie {
@@ -163,88 +163,101 @@ bool Console::command(const std::string& raw) {
     const std::string word = line.substr(0, line.find(' '));
     const std::string arg = line.size() > word.size() ? trim(line.substr(word.size())) : "";
     if (word == "quit" || word == "exit") return false;
-    if (word == "help") {
+    if (word == "help")
         out_ << "moves in SAN (Kd2, Ra8+) or UCI (e1d2); commands: new [FEN|random], undo, hint, "
                 "explain, fen, pgn, help, quit\n";
-    } else if (word == "new") {
+    else if (word == "new")
         new_game(arg);
-    } else if (word == "fen") {
+    else if (word == "fen")
         out_ << to_fen(history_.back()) << "\n";
-    } else if (word == "pgn") {
+    else if (word == "pgn")
         print_pgn();
-    } else if (word == "undo") {
-        // Take back to the human's previous turn.
-        std::size_t plies = 0;
-        while (history_.size() > 1 && (plies == 0 || !human_to_move())) {
-            history_.pop_back();
-            moves_.pop_back();
-            ++plies;
-        }
-        if (plies == 0) {
-            out_ << "nothing to undo\n";
-        } else {
-            show();
-            engine_moves();  // back at the start with rookie to move: it moves again
-        }
-    } else if (word == "hint") {
-        const Position p = history_.back();
-        if (!game_over().empty()) {
-            out_ << "the game is over\n";
-        } else {
-            std::string hint;
-            for (Move m : tb_.best_moves(p)) hint += (hint.empty() ? "" : " ") + to_san(p, m);
-            out_ << (p.side_to_move == Color::White ? "DTM-optimal: " : "longest resistance: ")
-                 << hint << "\n";
-        }
-    } else if (word == "explain") {
-        const Position p = history_.back();
-        if (p.side_to_move != Color::White || !game_over().empty()) {
-            out_ << "explain needs white to move\n";
-        } else {
-            const krk::Analysis a = krk::analyse(p);
-            const krk::RState s = krk::rstate(p, a);
-            const int manual = krk::manual_choice(p, a, s);
-            out_ << "r-state: " << krk::describe_rstate(s) << "\n";
-            out_ << "the hand-made strategy plays "
-                 << krk::raction_table()[std::size_t(manual)].name << ":";
-            for (Move m : krk::raction_table()[std::size_t(manual)].instantiate(p, a))
-                out_ << " " << to_san(p, m);
-            out_ << "\n";
-        }
-    } else {
-        // A move.
-        const Position p = history_.back();
-        if (!game_over().empty()) {
-            out_ << "the game is over (" << game_over() << "); try new, undo or pgn\n";
-            return true;
-        }
-        if (!human_to_move()) {
-            out_ << "it is rookie's move\n";
-            return true;
-        }
-        const auto move = parse_move(p, line);
-        if (!move) {
-            out_ << move.error() << " (help lists the commands)\n";
-            return true;
-        }
-        const Probe before = tb_.probe(p);
-        play(*move);
-        const Position& after = history_.back();
-        if (p.side_to_move == Color::White && before.dtm) {
-            const Probe now = tb_.probe(after);
-            if (now.outcome == Outcome::Draw)
-                out_ << to_san(p, *move) << " throws the win away\n";
-            else if (*now.dtm + 1 == *before.dtm)
-                out_ << to_san(p, *move) << " is optimal\n";
-            else
-                out_ << to_san(p, *move) << " loses " << (*now.dtm + 1 - *before.dtm)
-                     << " move(s): mate in " << *now.dtm + 1 << " instead of " << *before.dtm
-                     << "\n";
-        }
-        show();
-        engine_moves();
-    }
+    else if (word == "undo")
+        undo();
+    else if (word == "hint")
+        hint();
+    else if (word == "explain")
+        explain();
+    else
+        human_move(line);
     return true;
+}
+
+void Console::undo() {
+    // Take back to the human's previous turn.
+    std::size_t plies = 0;
+    while (history_.size() > 1 && (plies == 0 || !human_to_move())) {
+        history_.pop_back();
+        moves_.pop_back();
+        ++plies;
+    }
+    if (plies == 0) {
+        out_ << "nothing to undo\n";
+        return;
+    }
+    show();
+    engine_moves();  // back at the start with rookie to move: it moves again
+}
+
+void Console::hint() {
+    const Position p = history_.back();
+    if (!game_over().empty()) {
+        out_ << "the game is over\n";
+        return;
+    }
+    std::string hint;
+    for (Move m : tb_.best_moves(p)) hint += (hint.empty() ? "" : " ") + to_san(p, m);
+    out_ << (p.side_to_move == Color::White ? "DTM-optimal: " : "longest resistance: ") << hint
+         << "\n";
+}
+
+void Console::explain() {
+    const Position p = history_.back();
+    if (p.side_to_move != Color::White || !game_over().empty()) {
+        out_ << "explain needs white to move\n";
+        return;
+    }
+    const krk::Analysis a = krk::analyse(p);
+    const krk::RState s = krk::rstate(p, a);
+    const auto& manual = krk::raction_table()[std::size_t(krk::manual_choice(p, a, s))];
+    out_ << "r-state: " << krk::describe_rstate(s) << "\n";
+    out_ << "the hand-made strategy plays " << manual.name << ":";
+    for (Move m : manual.instantiate(p, a)) out_ << " " << to_san(p, m);
+    out_ << "\n";
+}
+
+void Console::human_move(const std::string& line) {
+    const Position p = history_.back();
+    if (!game_over().empty()) {
+        out_ << "the game is over (" << game_over() << "); try new, undo or pgn\n";
+        return;
+    }
+    if (!human_to_move()) {
+        out_ << "it is rookie's move\n";
+        return;
+    }
+    const auto move = parse_move(p, line);
+    if (!move) {
+        out_ << move.error() << " (help lists the commands)\n";
+        return;
+    }
+    const Probe before = tb_.probe(p);
+    play(*move);
+    if (p.side_to_move == Color::White && before.dtm) judge(p, *move, *before.dtm);
+    show();
+    engine_moves();
+}
+
+void Console::judge(const Position& p, Move move, int dtm_before) {
+    const Probe now = tb_.probe(history_.back());
+    const std::string san = to_san(p, move);
+    if (now.outcome == Outcome::Draw)
+        out_ << san << " throws the win away\n";
+    else if (*now.dtm + 1 == dtm_before)
+        out_ << san << " is optimal\n";
+    else
+        out_ << san << " loses " << (*now.dtm + 1 - dtm_before) << " move(s): mate in "
+             << *now.dtm + 1 << " instead of " << dtm_before << "\n";
 }
 
 void Console::run(std::istream& in) {

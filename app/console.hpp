@@ -35,6 +35,11 @@ class Console {
 
   private:
     bool command(const std::string& line);  // false on quit
+    void undo();
+    void hint();
+    void explain();
+    void human_move(const std::string& line);
+    void judge(const Position& p, Move move, int dtm_before);  // says how good the move was
     void new_game(const std::string& arg);
     void show();
     void engine_moves();

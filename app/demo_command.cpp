@@ -1,22 +1,23 @@
+// `rookie demo`: the paper's experiments end to end. The tablebase built (or reused) in
+// rookie.db; the hand-made, tablebase and expectimax strategies evaluated exactly; three
+// rQ-learning runs of 5,000 games for each step-size schedule and the best r-space policy by
+// policy iteration; the grid (35 runs on 5 x 5, applied to 25 x 20) and the taxi (rQ-learning
+// against flat Q-learning, and the transfer from `augmented` to `modified`); all stored as
+// policies; the report written to reports/demo/; a summary beside the paper's figures.
+
 #include <algorithm>
 #include <chrono>
 #include <map>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
-#include "app/policy_source.hpp"
-#include "app/small_domains.hpp"
-#include "app/strategies.hpp"
-#include "app/tablebase_source.hpp"
-#include "domains/krk/domain.hpp"
-#include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
-#include "learner/train.hpp"
-#include "store/policy_table.hpp"
+#include "experiments/analysis.hpp"
+#include "experiments/policies.hpp"
+#include "experiments/strategies.hpp"
 #include "store/rookie_db.hpp"
 #include "store/tablebase_table.hpp"
 #include "tablebase/retrograde.hpp"
@@ -26,14 +27,6 @@ namespace rookie {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::vector<store::CurveRow> rows_of(const std::vector<learn::CurvePoint>& curve) {
-    std::vector<store::CurveRow> out;
-    for (const auto& c : curve)
-        out.push_back({c.episode, c.mean_steps, c.sd_steps, c.min_steps, c.max_steps,
-                       c.success_rate, c.greedy_mean, c.greedy_success});
-    return out;
-}
 
 // Progress on stderr: what is being done and the time so far.
 class Progress {
@@ -47,222 +40,248 @@ class Progress {
     Clock::time_point start_ = Clock::now();
 };
 
-struct SmallRuns {
+// One experiment of the demo: `runs` runs of seeds 1.., stored as NAME-1 .. NAME-runs (KRK:
+// NAME-s1 ..), the greedy policy assessed every `assess_every` episodes.
+struct DemoExperiment {
+    std::string name;
+    Environment environment;
+    learn::LearnerSettings settings;
+    int runs = 0;
+    long episodes = 0, curve_every = 0, assess_every = 0;
+    std::string run_suffix = "-";  // the name of run i: NAME + suffix + i
+};
+
+struct ExperimentResult {
     std::vector<double> final_greedy;       // per run, the greedy policy's mean at the end
     std::vector<std::optional<long>> near;  // per run, first episode within 2% for good
     std::size_t rstates = 0, pairs = 0;
-    double optimum = 0;
+    double optimum = 0;  // the environment's optimum where the task knows it
 };
 
-// `runs` runs of a grid or taxi experiment, stored as NAME-1 .. NAME-runs.
-SmallRuns small_runs(store::Database& db, const std::string& name, const std::string& domain,
-                     const std::string& environment, bool flat, int runs, long episodes,
-                     long curve_every) {
-    const auto d = SmallDomain::make(domain, environment, flat);
-    SmallRuns out;
-    for (int i = 1; i <= runs; ++i) {
-        learn::LearnerSettings set;  // the paper's: alpha 0.1, epsilon 0.1, lambda 0.9, Q0 0
-        set.gamma = 0.99;
-        set.traces = !flat;  // the baseline is ordinary one-step Q-learning
-        learn::QTable q;
+ExperimentResult run_experiment(store::Database& db, TaskContext& context,
+                                const DemoExperiment& x) {
+    const auto task = spec_of(x.environment.domain).make_task(x.environment, context);
+    ExperimentResult out;
+    for (int i = 1; i <= x.runs; ++i) {
+        learn::QTable q(x.settings.q0);
         learn::Rng rng{static_cast<std::uint64_t>(i)};
         learn::TrainHooks hooks;
-        hooks.curve_every = curve_every;
-        hooks.assess_every = curve_every;
-        std::optional<long> near;
+        hooks.curve_every = x.curve_every;
+        hooks.assess_every = x.assess_every;
+        std::optional<SettleTracker> near;
         hooks.assess = [&](learn::CurvePoint& c) {
-            const SmallEvaluation e = d->evaluate(q, 1);
-            c.greedy_mean = e.mean_steps;
-            c.greedy_success = e.success_rate;
-            out.optimum = e.optimal_steps;
-            if (e.mean_steps <= 1.02 * e.optimal_steps + 1e-9) {
-                if (!near) near = c.episode;
-            } else {
-                near.reset();
-            }
+            const Assessment a = task->assess(q);
+            c.greedy_mean = a.mean;
+            c.greedy_success = a.success;
+            if (!a.optimal) return;
+            out.optimum = *a.optimal;
+            if (!near) near.emplace(*a.optimal, 0.02);
+            near->add(c.episode, a.mean);
         };
-        const auto result = d->train(q, set, rng, 0, episodes, hooks);
+        const auto result = task->train(q, x.settings, rng, 0, x.episodes, hooks);
+        const PolicyIdentity who{fmt::format("{}{}{}", x.name, x.run_suffix, i), x.name,
+                                 std::uint64_t(i), result.episodes_done};
         store::PolicyRow row =
-            policy_row(fmt::format("{}-{}", name, i), domain, d->rspace(), d->rspace_hash(), set,
-                       environment, std::uint64_t(i), result.episodes_done);
-        std::ostringstream state;
-        state << rng;
-        row.rng_state = state.str();
-        store::save_policy(db, row, to_rows(q), rows_of(result.curve));
+            policy_row(who, x.environment, task->rspace(), task->rspace_hash(), x.settings);
+        row.rng_state = rng_state(rng);
+        store::save_policy(db, row, to_rows(q), to_rows(result.curve));
         out.final_greedy.push_back(result.curve.empty() ? 0 : *result.curve.back().greedy_mean);
-        out.near.push_back(near);
+        out.near.push_back(near ? near->first() : std::nullopt);
         out.rstates = std::max(out.rstates, q.rstates());
         out.pairs = std::max(out.pairs, q.pairs());
     }
     return out;
 }
 
-double mean_of(const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0 : s / double(v.size());
+// A grid or taxi experiment with the paper's settings (alpha 0.1, epsilon 0.1, lambda 0.9,
+// Q0 0, gamma 0.99; the flat baseline one-step Q-learning), assessed at every curve point.
+DemoExperiment small(std::string name, const EnvironmentOptions& options, DomainId domain, int runs,
+                     long episodes, long curve_every) {
+    DemoExperiment x;
+    x.name = std::move(name);
+    x.environment = *spec_of(domain).parse_environment(options);
+    x.settings.gamma = 0.99;
+    x.settings.traces = !options.flat;
+    x.runs = runs;
+    x.episodes = episodes;
+    x.curve_every = x.assess_every = curve_every;
+    return x;
 }
 
-std::string near_summary(const std::vector<std::optional<long>>& v) {
-    std::vector<long> got;
-    for (const auto& x : v)
-        if (x) got.push_back(*x);
-    if (got.empty()) return "never";
-    std::sort(got.begin(), got.end());
-    return fmt::format(
-        "median {}, max {}{}", got[got.size() / 2], got.back(),
-        got.size() < v.size() ? fmt::format(" ({} runs never)", v.size() - got.size()) : "");
+void build_or_reuse_tablebase(store::Database& db, const std::filesystem::path& path,
+                              const Progress& progress) {
+    if (store::read_tablebase(db)) {
+        progress(fmt::format("reusing the tablebase stored in '{}'", path.string()));
+        return;
+    }
+    RetrogradeTimings t;
+    const Tablebase tb = build_tablebase(&t);
+    store::write_tablebase(db, tb.values(), t.classify + t.propagate + t.finish);
+    progress(fmt::format("tablebase built in {:.1f} ms and stored in '{}'",
+                         (t.classify + t.propagate + t.finish) * 1e3, path.string()));
+}
+
+// Every figure the summary prints.
+struct DemoFigures {
+    double optimum = 0, manual = 0, manual_worst_optimal = 0, tablebase = 0, best_rspace = 0;
+    std::map<learn::AlphaSchedule, double> krk;  // mean over the runs, by schedule
+    ExperimentResult grid, taxi, flat, augmented;
+    double grid_big = 0;               // the first grid policy on 25 x 20
+    std::vector<Assessment> transfer;  // each augmented policy on modified
+    double modified_optimum = 0;
+};
+
+void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
+                 const Progress& progress) {
+    StrategyContext& ctx = context.krk();
+    f.optimum = ctx.optimum();
+    f.manual = evaluate_exact(ctx.graph(), krk::manual_policy(), Defender::Random).mean_white_moves;
+    f.manual_worst_optimal =
+        evaluate_exact(ctx.graph(), krk::manual_policy(), Defender::Optimal).max_white_moves;
+    f.tablebase = evaluate_exact(ctx.graph(), tablebase_policy(ctx.tablebase()), Defender::Random)
+                      .mean_white_moves;
+    progress("evaluated the hand-made, tablebase and expectimax strategies");
+    // Three runs of 5,000 games for each step-size schedule, the greedy policy evaluated
+    // exactly at every 1,000 games.
+    for (const auto schedule : {learn::AlphaSchedule::Constant, learn::AlphaSchedule::Visits}) {
+        DemoExperiment x;
+        x.name = fmt::format("demo-{}", learn::to_string(schedule));
+        x.settings.schedule = schedule;
+        x.runs = 3;
+        x.episodes = 5000;
+        x.curve_every = 500;
+        x.assess_every = 1000;
+        x.run_suffix = "-s";
+        f.krk[schedule] = mean_of(run_experiment(db, context, x).final_greedy);
+        progress(fmt::format("KRK: 3 runs of 5,000 games, alpha {}", learn::to_string(schedule)));
+    }
+    // The best policy this r-space allows, which the report splits the learned policies'
+    // losses against.
+    const auto best = krk::optimize_rspace(ctx.tables(), Defender::Random);
+    store::PolicyRow row =
+        krk_policy_row({std::string(BestRandomPolicy), std::string(BestRandomPolicy), 0,
+                        static_cast<std::int64_t>(best.steps.size())},
+                       Defender::Random, learn::LearnerSettings{});
+    row.schedule = "policy-iteration";
+    store::save_policy(db, row, to_rows(rspace_policy_table(best.best)), {});
+    f.best_rspace = best.best_mean;
+    progress("KRK: the best r-space policy by policy iteration");
+}
+
+void small_figures(store::Database& db, TaskContext& context, DemoFigures& f,
+                   const Progress& progress) {
+    f.grid = run_experiment(db, context, small("demo-grid", {}, DomainId::Grid, 35, 100, 1));
+    const auto big =
+        spec_of(DomainId::Grid)
+            .make_task(*spec_of(DomainId::Grid).parse_environment({.size = "25x20"}), context);
+    const auto first =
+        store::load_policy(db, "demo-grid-1", std::string(spec_of(DomainId::Grid).name));
+    f.grid_big = big->assess(from_rows(first->q, 0)).mean;
+    progress("grid: 35 runs of 100 trials on 5 x 5");
+    f.taxi = run_experiment(db, context, small("demo-taxi", {}, DomainId::Taxi, 10, 500, 10));
+    f.flat = run_experiment(db, context,
+                            small("demo-taxi-flat", {.flat = true}, DomainId::Taxi, 10, 6000, 100));
+    f.augmented = run_experiment(
+        db, context,
+        small("demo-taxi-augmented", {.variant = "augmented"}, DomainId::Taxi, 10, 500, 10));
+    const DomainSpec& taxi = spec_of(DomainId::Taxi);
+    const auto modified = taxi.make_task(*taxi.parse_environment({.variant = "modified"}), context);
+    for (int i = 1; i <= 10; ++i) {
+        const auto p = store::load_policy(db, fmt::format("demo-taxi-augmented-{}", i),
+                                          std::string(taxi.name));
+        f.transfer.push_back(modified->assess(from_rows(p->q, 0)));
+    }
+    f.modified_optimum = f.transfer.front().optimal.value_or(0);
+    progress("taxi: rQ-learning, flat Q-learning and the transfer, 10 runs each");
+}
+
+std::string settle_text(const std::vector<std::optional<long>>& near) {
+    const SettleSummary s = summarize(near);
+    if (!s.median) return "never";
+    return fmt::format("median {}, max {}{}", *s.median, *s.max,
+                       s.never ? fmt::format(" ({} runs never)", s.never) : "");
+}
+
+void line(std::string_view what, std::string_view rookie, std::string_view paper) {
+    fmt::print("  {:<58} {:>16} {:>10}\n", what, rookie, paper);
+}
+
+std::string four(double x) {
+    return fmt::format("{:.4f}", x);
+}
+
+void render_krk(const DemoFigures& f) {
+    const double visits = f.krk.at(learn::AlphaSchedule::Visits);
+    line("", "rookie", "paper");
+    line("KRK, white moves against the random king:", "", "");
+    line("  hand-made strategy", four(f.manual), "14.646");
+    line("  hand-made strategy, worst case against perfect defence",
+         fmt::format("{:.0f}", f.manual_worst_optimal), "-");
+    line("  rQ-learning, 5,000 games, alpha 0.1 (the paper's), mean of 3",
+         four(f.krk.at(learn::AlphaSchedule::Constant)), "12.07");
+    line("  rQ-learning, 5,000 games, alpha 1/n (rookie's), mean of 3", four(visits), "12.07");
+    line("  best r-space policy (policy iteration)", four(f.best_rspace), "-");
+    line("  tablebase (DTM-optimal moves)", four(f.tablebase), "-");
+    line("  the optimum (expectimax)", four(f.optimum), "-");
+    const LossSplit split{f.optimum, f.best_rspace, visits};
+    line("  representation loss: best r-space - optimum", four(split.representation()), "-");
+    line("  learning loss: rQ (1/n) - best r-space", four(split.learning()), "-");
+}
+
+void render_small(const DemoFigures& f) {
+    line("Grid, 35 runs on 5 x 5:", "", "");
+    line("  r-states / pairs", fmt::format("{} / {}", f.grid.rstates, f.grid.pairs), "2 / 3");
+    line("  first trial from which the greedy policy is optimal", settle_text(f.grid.near), "-");
+    line("  5 x 5 policy on 25 x 20: mean steps (optimum 15.0)", four(f.grid_big), "optimal");
+    line("Taxi (classic, Taxi-v3's 300 starts), 10 runs each:", "", "");
+    line("  r-states / pairs", fmt::format("{} / {}", f.taxi.rstates, f.taxi.pairs), "32 / 80");
+    line(fmt::format("  rQ-learning after 500 episodes (optimum {:.2f})", f.taxi.optimum),
+         four(mean_of(f.taxi.final_greedy)), "-");
+    line("  rQ-learning: episodes until within 2% for good", settle_text(f.taxi.near), "-");
+    line("  flat Q-learning after 6,000 episodes", four(mean_of(f.flat.final_greedy)), "-");
+    line("  flat Q-learning: episodes until within 2% for good", settle_text(f.flat.near), "-");
+    std::vector<double> means;
+    double worst_success = 1;
+    for (const auto& a : f.transfer) {
+        means.push_back(a.mean);
+        worst_success = std::min(worst_success, a.success);
+    }
+    line(fmt::format("  augmented -> modified, no further learning (optimum {:.2f})",
+                     f.modified_optimum),
+         four(mean_of(means)), "solved");
+    line("  ... its worst success rate over the 10 policies", four(worst_success), "-");
 }
 
 }  // namespace
 
-// `rookie demo`: the paper's experiments end to end. The tablebase built (or reused) in
-// rookie.db; the hand-made, tablebase and expectimax strategies evaluated exactly; three
-// rQ-learning runs of 5,000 games for each step-size schedule and the best r-space policy by
-// policy iteration; the grid (35 runs on 5 x 5, applied to 25 x 20) and the taxi (rQ-learning
-// against flat Q-learning, and the transfer from `augmented` to `modified`); all stored as
-// policies; the report written to reports/demo/; a summary beside the paper's figures.
 int run_demo() {
     const Progress progress;
     const auto path = store::database_path(std::nullopt);
     auto db = store::open_for_writing(path);
-    if (store::read_tablebase(db)) {
-        progress(fmt::format("reusing the tablebase stored in '{}'", path.string()));
-    } else {
-        RetrogradeTimings t;
-        const Tablebase tb = build_tablebase(&t);
-        store::write_tablebase(db, tb.values(), t.classify + t.propagate + t.finish);
-        progress(fmt::format("tablebase built in {:.1f} ms and stored in '{}'",
-                             (t.classify + t.propagate + t.finish) * 1e3, path.string()));
-    }
-    const Tablebase tb = load_tablebase(path, true);
-    StrategyContext ctx(tb);
-    const krk::KrkTables tables(ctx.graph(), tb);
-    const double optimum =
-        evaluate_exact(ctx.graph(), ctx.expectimax().policy(), Defender::Random).mean_white_moves;
-    const auto manual = evaluate_exact(ctx.graph(), krk::manual_policy(), Defender::Random);
-    const auto manual_optimal =
-        evaluate_exact(ctx.graph(), krk::manual_policy(), Defender::Optimal);
-    const auto tablebase =
-        evaluate_exact(ctx.graph(), tablebase_policy(tb), Defender::Random).mean_white_moves;
-    progress("evaluated the hand-made, tablebase and expectimax strategies");
-
-    // KRK: three runs of 5,000 games for each step-size schedule, the greedy policy evaluated
-    // exactly at every 1,000 games.
-    std::map<learn::AlphaSchedule, std::vector<double>> krk_means;
-    std::vector<std::string> report_policies;
-    for (const auto schedule : {learn::AlphaSchedule::Constant, learn::AlphaSchedule::Visits}) {
-        for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-            learn::LearnerSettings set;
-            set.schedule = schedule;
-            learn::QTable q;
-            learn::Rng rng(seed);
-            krk::KrkTableDomain domain(Defender::Random, tables);
-            learn::TrainHooks hooks;
-            hooks.assess_every = 1000;
-            hooks.assess = [&](learn::CurvePoint& c) {
-                const auto e =
-                    evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Random);
-                c.greedy_mean = e.mean_white_moves;
-                c.greedy_success = 1 - e.draw_probability_mean;
-            };
-            const auto result = learn::train(domain, q, set, rng, 0, 5000, hooks);
-            const std::string name = fmt::format("demo-{}-s{}", learn::to_string(schedule), seed);
-            store::PolicyRow row = krk_policy_row(name, set, "random", seed, result.episodes_done);
-            std::ostringstream state;
-            state << rng;
-            row.rng_state = state.str();
-            store::save_policy(db, row, to_rows(q), rows_of(result.curve));
-            krk_means[schedule].push_back(*result.curve.back().greedy_mean);
-            report_policies.push_back(name);
-        }
-        progress(fmt::format("KRK: 3 runs of 5,000 games, alpha {}", learn::to_string(schedule)));
-    }
-
-    // The best policy this r-space allows, and where the learned policies' gap comes from.
-    const auto best = krk::optimize_rspace(tables, Defender::Random);
-    store::PolicyRow row = krk_policy_row("best-random", learn::LearnerSettings{}, "random", 0,
-                                          static_cast<std::int64_t>(best.steps.size()));
-    row.schedule = "policy-iteration";
-    store::save_policy(db, row, to_rows(rspace_policy_table(best.best)), {});
-    report_policies.push_back("best-random");
-    progress("KRK: the best r-space policy by policy iteration");
-
-    // Grid and taxi.
-    const SmallRuns grid = small_runs(db, "demo-grid", "grid", "5x5", false, 35, 100, 1);
-    const auto grid_q = store::load_policy(db, "demo-grid-1", "grid");
-    const SmallEvaluation grid_big =
-        SmallDomain::make("grid", "25x20", false)->evaluate(from_rows(grid_q->q, 0), 1);
-    progress("grid: 35 runs of 100 trials on 5 x 5");
-    const SmallRuns taxi = small_runs(db, "demo-taxi", "taxi", "classic", false, 10, 500, 10);
-    const SmallRuns flat = small_runs(db, "demo-taxi-flat", "taxi", "classic", true, 10, 6000, 100);
-    const SmallRuns augmented =
-        small_runs(db, "demo-taxi-augmented", "taxi", "augmented", false, 10, 500, 10);
-    const auto modified = SmallDomain::make("taxi", "modified", false);
-    std::vector<double> transfer, transfer_success;
-    for (int i = 1; i <= 10; ++i) {
-        const auto p = store::load_policy(db, fmt::format("demo-taxi-augmented-{}", i), "taxi");
-        const SmallEvaluation e = modified->evaluate(from_rows(p->q, 0), 1);
-        transfer.push_back(e.mean_steps);
-        transfer_success.push_back(e.success_rate);
-    }
-    const double modified_optimum = modified->evaluate(learn::QTable(), 1).optimal_steps;
-    progress("taxi: rQ-learning, flat Q-learning and the transfer, 10 runs each");
+    build_or_reuse_tablebase(db, path, progress);
+    TaskContext context(path, true);
+    DemoFigures f;
+    krk_figures(db, context, f, progress);
+    small_figures(db, context, f, progress);
 
     ReportOptions report;
     report.out = "reports/demo";
-    report.policies = report_policies;
+    report.policies = {
+        "demo-constant-s1", "demo-constant-s2", "demo-constant-s3",           "demo-visits-s1",
+        "demo-visits-s2",   "demo-visits-s3",   std::string(BestRandomPolicy)};
     report.quiet = true;
     if (const int rc = run_report(report); rc != 0) return rc;
     progress("report written to reports/demo/report.md");
 
-    const double visits = mean_of(krk_means[learn::AlphaSchedule::Visits]);
-    const double constant = mean_of(krk_means[learn::AlphaSchedule::Constant]);
-    auto line = [](std::string_view what, std::string_view rookie, std::string_view paper) {
-        fmt::print("  {:<58} {:>16} {:>10}\n", what, rookie, paper);
-    };
     fmt::print(
         "\nrookie demo: the paper's experiments, exact figures (KRK: all 175,168 starts)\n\n");
-    line("", "rookie", "paper");
-    line("KRK, white moves against the random king:", "", "");
-    line("  hand-made strategy", fmt::format("{:.4f}", manual.mean_white_moves), "14.646");
-    line("  hand-made strategy, worst case against perfect defence",
-         fmt::format("{:.0f}", manual_optimal.max_white_moves), "-");
-    line("  rQ-learning, 5,000 games, alpha 0.1 (the paper's), mean of 3",
-         fmt::format("{:.4f}", constant), "12.07");
-    line("  rQ-learning, 5,000 games, alpha 1/n (rookie's), mean of 3",
-         fmt::format("{:.4f}", visits), "12.07");
-    line("  best r-space policy (policy iteration)", fmt::format("{:.4f}", best.best_mean), "-");
-    line("  tablebase (DTM-optimal moves)", fmt::format("{:.4f}", tablebase), "-");
-    line("  the optimum (expectimax)", fmt::format("{:.4f}", optimum), "-");
-    line("  representation loss: best r-space - optimum",
-         fmt::format("{:.4f}", best.best_mean - optimum), "-");
-    line("  learning loss: rQ (1/n) - best r-space", fmt::format("{:.4f}", visits - best.best_mean),
-         "-");
-    line("Grid, 35 runs on 5 x 5:", "", "");
-    line("  r-states / pairs", fmt::format("{} / {}", grid.rstates, grid.pairs), "2 / 3");
-    line("  first trial from which the greedy policy is optimal", near_summary(grid.near), "-");
-    line("  5 x 5 policy on 25 x 20: mean steps (optimum 15.0)",
-         fmt::format("{:.4f}", grid_big.mean_steps), "optimal");
-    line("Taxi (classic, Taxi-v3's 300 starts), 10 runs each:", "", "");
-    line("  r-states / pairs", fmt::format("{} / {}", taxi.rstates, taxi.pairs), "32 / 80");
-    line(fmt::format("  rQ-learning after 500 episodes (optimum {:.2f})", taxi.optimum),
-         fmt::format("{:.4f}", mean_of(taxi.final_greedy)), "-");
-    line("  rQ-learning: episodes until within 2% for good", near_summary(taxi.near), "-");
-    line("  flat Q-learning after 6,000 episodes",
-         fmt::format("{:.4f}", mean_of(flat.final_greedy)), "-");
-    line("  flat Q-learning: episodes until within 2% for good", near_summary(flat.near), "-");
-    line(fmt::format("  augmented -> modified, no further learning (optimum {:.2f})",
-                     modified_optimum),
-         fmt::format("{:.4f}", mean_of(transfer)), "solved");
-    line("  ... its worst success rate over the 10 policies",
-         fmt::format("{:.4f}", *std::min_element(transfer_success.begin(), transfer_success.end())),
-         "-");
+    render_krk(f);
+    render_small(f);
     fmt::print(
         "\nThe report (Markdown, SVG plots, CSV): reports/demo/report.md. The policies are in "
-        "'{}': rookie policies, rookie eval --strategy learned --policy best-random, rookie eval "
+        "'{}': rookie policies, rookie eval --strategy learned --policy {}, rookie eval "
         "--domain taxi --policy demo-taxi-augmented-1 --variant modified.\n",
-        path.string());
+        path.string(), BestRandomPolicy);
     return code(ExitCode::Success);
 }
 

@@ -1,3 +1,5 @@
+// `rookie play`: a human against the engine in the console (app/console.hpp).
+
 #include <iostream>
 
 #include <fmt/format.h>
@@ -5,9 +7,9 @@
 #include "app/commands.hpp"
 #include "app/console.hpp"
 #include "app/exit_code.hpp"
-#include "app/strategies.hpp"
-#include "app/tablebase_source.hpp"
 #include "board/fen.hpp"
+#include "experiments/strategies.hpp"
+#include "experiments/tablebase_source.hpp"
 #include "store/rookie_db.hpp"
 
 namespace rookie {
@@ -26,13 +28,13 @@ int run_play(const PlayOptions& o) {
     const Tablebase tb = load_tablebase(path, true);
     StrategyContext ctx(tb);
     ctx.set_policy_source(path, o.policy);
-    ConsoleOptions c;
-    c.human_white = o.as == "white";
-    c.strategy = o.strategy;
-    c.policy = o.policy;
-    c.fen = o.fen;
-    c.seed = o.seed;
-    c.ascii = o.ascii;
+    const ConsoleOptions c{.human_white = o.as == "white",
+                           .strategy = o.strategy,
+                           .policy = o.policy,
+                           .database = path.string(),
+                           .fen = o.fen,
+                           .seed = o.seed,
+                           .ascii = o.ascii};
     Console console(c, tb, ctx, std::cout);
     console.run(std::cin);
     return code(ExitCode::Success);

@@ -1,17 +1,23 @@
+// `rookie tablebase build|probe|verify|stats`: the KRK tablebase solved and stored, probed
+// FEN by FEN, checked against its conditions and outside references, and its figures beside
+// docs/reference.md.
+
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
-#include "app/tablebase_source.hpp"
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
+#include "experiments/tablebase_source.hpp"
 #include "store/rookie_db.hpp"
 #include "store/tablebase_table.hpp"
 #include "tablebase/gaviota.hpp"
@@ -74,48 +80,78 @@ int print_stats(const TablebaseStats& s) {
     return c.mismatches;
 }
 
-std::string stats_json(const TablebaseStats& s) {
+Json stats_json(const TablebaseStats& s) {
     auto list = [](const std::array<long, MaxDtm + 1>& h, int from) {
-        std::string out = "[";
-        for (int n = from; n <= MaxDtm; ++n)
-            out += fmt::format("{}{}", n > from ? "," : "", h[static_cast<std::size_t>(n)]);
-        return out + "]";
+        Json out = Json::array();
+        for (int n = from; n <= MaxDtm; ++n) out.push_back(h[static_cast<std::size_t>(n)]);
+        return out;
     };
-    return fmt::format(
-        "{{\"legal_white\":{},\"legal_black\":{},\"unique_white\":{},\"unique_black\":{},"
-        "\"mated\":{},\"stalemated\":{},\"draws\":{},\"draw_classes\":{},\"longest_white\":{},"
-        "\"longest_black\":{},\"mean_white_dtm\":{:.6f},\"white_histogram\":{},"
-        "\"black_histogram\":{},\"black_class_histogram\":{}}}",
-        s.legal[0], s.legal[1], s.unique[0], s.unique[1], s.mated, s.stalemated, s.draws,
-        s.draw_classes, s.longest[0], s.longest[1], s.mean_white_dtm, list(s.histogram[0], 1),
-        list(s.histogram[1], 0), list(s.black_class_histogram, 0));
+    Json j;
+    j["legal_white"] = s.legal[0];
+    j["legal_black"] = s.legal[1];
+    j["unique_white"] = s.unique[0];
+    j["unique_black"] = s.unique[1];
+    j["mated"] = s.mated;
+    j["stalemated"] = s.stalemated;
+    j["draws"] = s.draws;
+    j["draw_classes"] = s.draw_classes;
+    j["longest_white"] = s.longest[0];
+    j["longest_black"] = s.longest[1];
+    j["mean_white_dtm"] = s.mean_white_dtm;
+    j["white_histogram"] = list(s.histogram[0], 1);
+    j["black_histogram"] = list(s.histogram[1], 0);
+    j["black_class_histogram"] = list(s.black_class_histogram, 0);
+    return j;
 }
 
-int build(const TablebaseOptions& o) {
-    const auto path = store::database_path(o.db);
-    RetrogradeTimings t;
-    const Tablebase tb = build_tablebase(&t);
-    auto start = Clock::now();
-    store::Database db = store::open_for_writing(path);
-    store::write_tablebase(db, tb.values(), t.classify + t.propagate + t.finish);
-    const double store_ms = ms_since(start);
-    const TablebaseStats s = compute_stats(tb);
-    if (o.json) {
-        fmt::print(
-            "{{\"database\":{},\"phases_ms\":{{\"classify\":{:.3f},\"propagate\":{:.3f},"
-            "\"finish\":{:.3f},\"store\":{:.3f}}},\"rounds\":{},\"stats\":{}}}\n",
-            json_string(path.string()), t.classify * 1e3, t.propagate * 1e3, t.finish * 1e3,
-            store_ms, t.iterations, stats_json(s));
-        return code(ExitCode::Success);
-    }
-    fmt::print("KRK tablebase built and stored in '{}'\n\n", path.string());
+// A build: the phases' times, the store's, and the table's figures.
+struct Build {
+    std::string database;
+    RetrogradeTimings timings;
+    double store_ms = 0;
+    TablebaseStats stats;
+};
+
+Json to_json(const Build& b) {
+    Json j;
+    j["database"] = b.database;
+    j["phases_ms"] = {{"classify", b.timings.classify * 1e3},
+                      {"propagate", b.timings.propagate * 1e3},
+                      {"finish", b.timings.finish * 1e3},
+                      {"store", b.store_ms}};
+    j["rounds"] = b.timings.iterations;
+    j["stats"] = stats_json(b.stats);
+    return j;
+}
+
+// The phases and the stats table; returns the number of figures that differ from the reference.
+int print_text(const Build& b) {
+    const RetrogradeTimings& t = b.timings;
+    fmt::print("KRK tablebase built and stored in '{}'\n\n", b.database);
     fmt::print("  phase                      time\n");
     fmt::print("  classify (mates, draws) {:>8.2f} ms\n", t.classify * 1e3);
     fmt::print("  propagate ({} rounds)    {:>8.2f} ms\n", t.iterations, t.propagate * 1e3);
     fmt::print("  finish                  {:>8.2f} ms\n", t.finish * 1e3);
-    fmt::print("  store (one transaction) {:>8.2f} ms\n\n", store_ms);
-    const int mismatches = print_stats(s);
-    if (mismatches) {
+    fmt::print("  store (one transaction) {:>8.2f} ms\n\n", b.store_ms);
+    return print_stats(b.stats);
+}
+
+int build(const TablebaseOptions& o) {
+    const auto path = store::database_path(o.db);
+    Build b;
+    b.database = path.string();
+    const Tablebase tb = build_tablebase(&b.timings);
+    const auto start = Clock::now();
+    store::Database db = store::open_for_writing(path);
+    const RetrogradeTimings& t = b.timings;
+    store::write_tablebase(db, tb.values(), t.classify + t.propagate + t.finish);
+    b.store_ms = ms_since(start);
+    b.stats = compute_stats(tb);
+    if (o.json) {
+        print_json(to_json(b));
+        return code(ExitCode::Success);
+    }
+    if (const int mismatches = print_text(b)) {
         fmt::print(stderr, "rookie tablebase build: {} figures differ from REFERENCE.md\n",
                    mismatches);
         return code(ExitCode::Verification);
@@ -127,52 +163,87 @@ int stats(const TablebaseOptions& o) {
     const Tablebase tb = load_tablebase(store::database_path(o.db), o.quiet);
     const TablebaseStats s = compute_stats(tb);
     if (o.json) {
-        fmt::print("{}\n", stats_json(s));
+        print_json(stats_json(s));
         return code(ExitCode::Success);
     }
     return print_stats(s) ? code(ExitCode::Verification) : code(ExitCode::Success);
 }
 
-// One probe answer, in text or JSON; false on a bad FEN (reported as the mode wants).
-bool probe_one(const Tablebase& tb, const std::string& fen, const std::string& where, bool json) {
+// One probe answer: the table's value of a FEN and its best moves, or why the FEN is refused.
+struct ProbeAnswer {
+    std::string fen;                   // as given (any bytes)
+    std::optional<std::string> error;  // the parser's message for a bad FEN
+    char stm = 'w';                    // the side to move as given
+    Probe probe;
+    // DTM-optimal moves (black: the longest resistance), for the position as given (colours
+    // flipped back when black owned the rook).
+    std::vector<std::string> uci, san;
+};
+
+ProbeAnswer probe_fen(const Tablebase& tb, const std::string& fen) {
+    ProbeAnswer a;
+    a.fen = fen;
     const auto parsed = parse_fen_oriented(fen);
     if (!parsed) {
-        if (json)
-            fmt::print("{{\"fen\":{},\"error\":{}}}\n", json_string(fen),
-                       json_string(parsed.error()));
-        else
-            fmt::print(stderr, "rookie tablebase probe: {}: bad FEN: {}\n", where, parsed.error());
-        return false;
+        a.error = parsed.error();
+        return a;
     }
     const Position& p = parsed->position;
-    const Probe probe = tb.probe(p);
-    // Moves are written for the position as given (colours flipped back when black owned the rook).
-    std::vector<std::string> uci, san;
+    a.probe = tb.probe(p);
     for (Move m : tb.best_moves(p)) {
-        uci.push_back(to_uci(parsed->to_original(m)));
-        san.push_back(to_san(*parsed, m));
+        a.uci.push_back(to_uci(parsed->to_original(m)));
+        a.san.push_back(to_san(*parsed, m));
     }
-    const char stm = (p.side_to_move == Color::White) != parsed->flipped ? 'w' : 'b';
-    if (json) {
-        std::string best = "[";
-        for (std::size_t i = 0; i < uci.size(); ++i) best += (i ? "," : "") + json_string(uci[i]);
-        best += "]";
-        const char* result = probe.outcome == Outcome::Win    ? "win"
-                             : probe.outcome == Outcome::Draw ? "draw"
-                                                              : "mated";
-        fmt::print("{{\"fen\":{},\"stm\":\"{}\",\"result\":\"{}\",\"dtm\":{},\"best\":{}}}\n",
-                   json_string(fen), stm, result, probe.dtm ? std::to_string(*probe.dtm) : "null",
-                   best);
-        return true;
+    a.stm = (p.side_to_move == Color::White) != parsed->flipped ? 'w' : 'b';
+    return a;
+}
+
+std::string_view result_name(Outcome outcome) {
+    switch (outcome) {
+        case Outcome::Win:
+            return "win";
+        case Outcome::Draw:
+            return "draw";
+        case Outcome::Mated:
+            return "mated";
     }
-    std::string line = describe(probe);
-    if (probe.outcome == Outcome::Win && !san.empty()) {
-        line += " (";
-        for (std::size_t i = 0; i < san.size(); ++i) line += (i ? " " : "") + san[i];
-        line += ")";
+    return "";
+}
+
+Json to_json(const ProbeAnswer& a) {
+    Json j;
+    j["fen"] = a.fen;
+    if (a.error) {
+        j["error"] = *a.error;
+        return j;
     }
+    j["stm"] = std::string(1, a.stm);
+    j["result"] = result_name(a.probe.outcome);
+    j["dtm"] = value_or_null(a.probe.dtm);
+    j["best"] = a.uci;
+    return j;
+}
+
+// The answer as one line on stdout, or a bad FEN's message on stderr naming `where` it was.
+void print_text(const ProbeAnswer& a, std::string_view where) {
+    if (a.error) {
+        fmt::print(stderr, "rookie tablebase probe: {}: bad FEN: {}\n", where, *a.error);
+        return;
+    }
+    std::string line = describe(a.probe);
+    if (a.probe.outcome == Outcome::Win && !a.san.empty())
+        line += fmt::format(" ({})", fmt::join(a.san, " "));
     fmt::print("{}\n", line);
-    return true;
+}
+
+// Answers one FEN in text or JSON; false on a bad FEN.
+bool probe_one(const Tablebase& tb, const std::string& fen, std::string_view where, bool json) {
+    const ProbeAnswer a = probe_fen(tb, fen);
+    if (json)
+        print_json(to_json(a));
+    else
+        print_text(a, where);
+    return !a.error;
 }
 
 int probe(const TablebaseOptions& o) {

@@ -1,11 +1,16 @@
+// `rookie train` and `rookie policies`. Train: resolve the domain and environment through the
+// registry, prepare each run (new or resumed from its checkpoint), learn on one thread per
+// run with a progress monitor here, checkpoint to the database, and render the result as
+// text or JSON.
+
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <exception>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -13,11 +18,8 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
-#include "app/policy_source.hpp"
-#include "app/small_domains.hpp"
-#include "app/tablebase_source.hpp"
-#include "domains/krk/domain.hpp"
-#include "domains/krk/learned.hpp"
+#include "experiments/analysis.hpp"
+#include "experiments/policies.hpp"
 #include "learner/train.hpp"
 #include "store/rookie_db.hpp"
 
@@ -32,131 +34,16 @@ extern "C" void on_sigint(int) {
     interrupted = true;
 }
 
-std::string rng_text(const learn::Rng& rng) {
-    std::ostringstream s;
-    s << rng;
-    return s.str();
-}
-
-// What a run learns: the domain, the environment it learns in (KRK's defender, the grid's
-// size, the taxi's variant) and whether over the flat view.
-struct Target {
-    std::string domain, environment;
-    bool flat = false;
-};
-
-// A run's last words: lines for the console and fields for its JSON object.
-struct RunReport {
-    std::string text, json;
-};
-
-// The domain-specific half of `train`: the r-space, one run's learning, the greedy policy's
-// evaluation at curve points and at the end. `train` and `assess` run on the runs' threads.
-class Trainer {
-  public:
-    virtual ~Trainer() = default;
-    [[nodiscard]] virtual std::string rspace(const Target& t) const = 0;
-    [[nodiscard]] virtual std::string rspace_hash(const Target& t) const = 0;
-    [[nodiscard]] virtual const char* unit() const = 0;  // what a step is called
-    virtual void prepare(const std::filesystem::path&, bool) {}
-    virtual learn::TrainResult train(const Target& t, learn::QTable& q,
-                                     const learn::LearnerSettings& set, learn::Rng& rng, long first,
-                                     long last, const learn::TrainHooks& hooks) = 0;
-    virtual void assess(const Target& t, const learn::QTable& q, learn::CurvePoint& c) = 0;
-    virtual RunReport report(const Target& t, const learn::QTable& q) = 0;
-};
-
-class KrkTrainer final : public Trainer {
-  public:
-    std::string rspace(const Target&) const override { return krk::rspace_names(); }
-    std::string rspace_hash(const Target&) const override { return krk::rspace_hash(); }
-    const char* unit() const override { return "white moves"; }
-    void prepare(const std::filesystem::path& path, bool quiet) override {
-        tb_ = std::make_unique<Tablebase>(load_tablebase(path, quiet));
-        const auto start = Clock::now();
-        graph_ = std::make_unique<PositionGraph>(*tb_);
-        tables_ = std::make_unique<krk::KrkTables>(*graph_, *tb_);
-        if (!quiet)
-            fmt::print(stderr,
-                       "rookie train: tabulated r-states and r-actions of {} positions in {:.1f} "
-                       "s\n",
-                       graph_->white_count(),
-                       std::chrono::duration<double>(Clock::now() - start).count());
-    }
-    learn::TrainResult train(const Target& t, learn::QTable& q, const learn::LearnerSettings& set,
-                             learn::Rng& rng, long first, long last,
-                             const learn::TrainHooks& hooks) override {
-        krk::KrkTableDomain domain(
-            t.environment == "optimal" ? Defender::Optimal : Defender::Random, *tables_);
-        return learn::train(domain, q, set, rng, first, last, hooks);
-    }
-    void assess(const Target&, const learn::QTable& q, learn::CurvePoint& c) override {
-        const auto e = evaluate_exact(*graph_, krk::learned_policy(q), Defender::Random);
-        c.greedy_mean = e.mean_white_moves;
-        c.greedy_success = 1 - e.draw_probability_mean;
-    }
-    RunReport report(const Target&, const learn::QTable& q) override {
-        const auto e = evaluate_exact(*graph_, krk::learned_policy(q), Defender::Random);
-        return {fmt::format("  exact against the random king: {:.4f} white moves, draw probability "
-                            "{:.6f}\n",
-                            e.mean_white_moves, e.draw_probability_mean),
-                fmt::format(",\"exact_mean_white_moves\":{:.6f},\"exact_draw_probability\":{:.6f}",
-                            e.mean_white_moves, e.draw_probability_mean)};
-    }
-
-  private:
-    std::unique_ptr<Tablebase> tb_;
-    std::unique_ptr<PositionGraph> graph_;
-    std::unique_ptr<krk::KrkTables> tables_;
-};
-
-class SmallTrainer final : public Trainer {
-  public:
-    std::string rspace(const Target& t) const override { return make(t)->rspace(); }
-    std::string rspace_hash(const Target& t) const override { return make(t)->rspace_hash(); }
-    const char* unit() const override { return "steps"; }
-    learn::TrainResult train(const Target& t, learn::QTable& q, const learn::LearnerSettings& set,
-                             learn::Rng& rng, long first, long last,
-                             const learn::TrainHooks& hooks) override {
-        return make(t)->train(q, set, rng, first, last, hooks);
-    }
-    void assess(const Target& t, const learn::QTable& q, learn::CurvePoint& c) override {
-        const SmallEvaluation e = evaluate(t, q);
-        c.greedy_mean = e.mean_steps;
-        c.greedy_success = e.success_rate;
-    }
-    RunReport report(const Target& t, const learn::QTable& q) override {
-        const SmallEvaluation e = evaluate(t, q);
-        return {
-            fmt::format("  greedy policy ({} over {} {}): {:.4f} steps, optimum {:.4f}, "
-                        "success {:.4f}\n",
-                        e.method, e.starts, e.method == "exact" ? "starts" : "episodes",
-                        e.mean_steps, e.optimal_steps, e.success_rate),
-            fmt::format(",\"mean_steps\":{:.6f},\"optimal_steps\":{:.6f},\"success_rate\":{:.6f},"
-                        "\"method\":\"{}\"",
-                        e.mean_steps, e.optimal_steps, e.success_rate, e.method)};
-    }
-
-  private:
-    static std::unique_ptr<SmallDomain> make(const Target& t) {
-        return SmallDomain::make(t.domain, t.environment, t.flat);
-    }
-    // An exact evaluation of a large grid takes up to half a gigabyte: one at a time, however
-    // many runs train in parallel.
-    SmallEvaluation evaluate(const Target& t, const learn::QTable& q) {
-        const auto d = make(t);
-        if (d->state_count() <= 300'000) return d->evaluate(q, 1);
-        std::lock_guard lock(large_);
-        return d->evaluate(q, 1);
-    }
-    std::mutex large_;
+// A refusal before anything was written: the message and the exit code.
+struct Refusal {
+    std::string message;
+    ExitCode exit = ExitCode::Usage;
 };
 
 // One training run's state, shared with the progress monitor.
 struct Run {
-    std::string name;
-    Target target;  // a resumed run keeps the stored one
-    std::uint64_t seed = 0;
+    PolicyIdentity who;
+    Environment environment;  // a resumed run keeps the stored one
     learn::LearnerSettings settings;
     learn::QTable q;
     learn::Rng rng;
@@ -166,18 +53,24 @@ struct Run {
     std::atomic<std::size_t> rstates{0};
     std::vector<learn::CurvePoint> curve;
     std::vector<store::CurveRow> unsaved_curve;
-    bool stopped = false;
     double seconds = 0;
 };
 
-learn::LearnerSettings settings_from(const TrainOptions& o, bool krk, bool flat) {
+// What `train` resolved from its options: the domain, where to learn, how long.
+struct Plan {
+    const DomainSpec* spec = nullptr;
+    Environment environment;
+    long episodes = 0, curve_every = 0;
+};
+
+learn::LearnerSettings settings_from(const TrainOptions& o, const DomainSpec& spec, bool flat) {
     learn::LearnerSettings s;
     s.alpha = o.alpha;
     s.alpha_min = o.alpha_min;
-    const std::string schedule = o.schedule.value_or(krk ? "visits" : "constant");
-    s.schedule =
-        schedule == "visits" ? learn::AlphaSchedule::Visits : learn::AlphaSchedule::Constant;
-    s.gamma = o.gamma.value_or(krk ? 0.9 : 0.99);
+    s.schedule = !o.schedule               ? spec.train.schedule
+                 : *o.schedule == "visits" ? learn::AlphaSchedule::Visits
+                                           : learn::AlphaSchedule::Constant;
+    s.gamma = o.gamma.value_or(spec.train.gamma);
     s.epsilon = o.epsilon;
     s.lambda = o.lambda;
     s.traces = !o.one_step && !flat;  // the flat baseline is ordinary one-step Q-learning
@@ -185,335 +78,438 @@ learn::LearnerSettings settings_from(const TrainOptions& o, bool krk, bool flat)
     return s;
 }
 
-std::string bar(double fraction, int width) {
-    const int filled = static_cast<int>(fraction * width + 0.5);
-    return std::string(std::size_t(std::clamp(filled, 0, width)), '#') +
-           std::string(std::size_t(width - std::clamp(filled, 0, width)), '.');
+// The domain and environment, with the options of one domain given to another refused.
+std::optional<Refusal> make_plan(const TrainOptions& o, Plan& plan) {
+    plan.spec = find_domain(o.domain);
+    if (!plan.spec) return Refusal{fmt::format("unknown domain '{}'", o.domain)};
+    const DomainSpec& spec = *plan.spec;
+    for (const std::string& flag : o.given)
+        if (std::find(spec.options.begin(), spec.options.end(), flag) == spec.options.end() &&
+            flag != "--baseline")
+            return Refusal{fmt::format("{} does not apply to --domain {}", flag, spec.name)};
+    if (o.environment.flat && !spec.flat_baseline)
+        return Refusal{
+            fmt::format("--baseline flat is for the grid and taxi domains, not {}", spec.name)};
+    const auto env = spec.parse_environment(o.environment);
+    if (!env) return Refusal{env.error()};
+    plan.environment = *env;
+    plan.episodes = o.episodes.value_or(spec.train.episodes);
+    plan.curve_every = o.curve_every.value_or(spec.train.curve_every);
+    return std::nullopt;
 }
 
-store::CurveRow curve_row(const learn::CurvePoint& c) {
-    return {c.episode,   c.mean_steps,   c.sd_steps,    c.min_steps,
-            c.max_steps, c.success_rate, c.greedy_mean, c.greedy_success};
+// A stored run to continue: refused when it learned elsewhere or over another r-space.
+std::optional<Refusal> resume_run(const TrainOptions& o, const Plan& plan,
+                                  const store::StoredPolicy& stored, Run& run) {
+    const auto env = environment_of(stored.info);
+    if (!env) return Refusal{env.error(), ExitCode::Data};
+    if (env->domain != plan.environment.domain)
+        return Refusal{fmt::format("policy '{}' is a {} policy, not {}", run.who.name,
+                                   stored.info.domain, plan.spec->name)};
+    // A resumed run keeps where it learned; asking for another place is a mistake.
+    if (!o.given.empty() && !(*env == plan.environment))
+        return Refusal{fmt::format(
+            "policy '{}' learned in {}{}; --resume keeps that (drop the option or train another "
+            "--name)",
+            run.who.name, env->label(), env->flat ? " (flat)" : "")};
+    const std::string hash = current_rspace_hash(stored.info);
+    if (stored.info.rspace_hash != hash)
+        return Refusal{fmt::format("policy '{}' was learned over another r-space (version {}, "
+                                   "this rookie's is {})",
+                                   run.who.name, stored.info.rspace_hash, hash),
+                       ExitCode::Data};
+    if (!restore_rng(stored.info.rng_state, run.rng))
+        return Refusal{
+            fmt::format("policy '{}' has no generator state to resume from", run.who.name),
+            ExitCode::Data};
+    run.environment = *env;
+    run.who.seed = stored.info.seed;
+    run.who.experiment = stored.info.experiment;
+    run.settings = settings_of(stored.info);
+    run.q = from_rows(stored.q, run.settings.q0);
+    run.first = stored.info.episodes;
+    for (const auto& c : stored.curve) run.curve.push_back(to_point(c));
+    return std::nullopt;
 }
 
-}  // namespace
-
-int run_train(const TrainOptions& o) {
-    const bool krk = o.domain == "krk";
-    const bool flat = o.baseline == "flat";
-    if (krk && flat) {
-        fmt::print(stderr, "rookie train: --baseline flat is for the grid and taxi domains\n");
-        return code(ExitCode::Usage);
-    }
-    Target wanted{o.domain, krk ? o.defender : o.domain == "grid" ? o.size : o.variant, flat};
-    std::unique_ptr<Trainer> trainer;
-    if (krk) {
-        trainer = std::make_unique<KrkTrainer>();
-    } else {
-        try {
-            wanted.environment =
-                SmallDomain::make(o.domain, wanted.environment, flat)->environment();
-        } catch (const std::invalid_argument& e) {
-            fmt::print(stderr, "rookie train: {}\n", e.what());
-            return code(ExitCode::Usage);
-        }
-        trainer = std::make_unique<SmallTrainer>();
-    }
-    const long episodes = o.episodes.value_or(krk ? 5000 : o.domain == "grid" ? 100 : 500);
-    const long curve_every = o.curve_every.value_or(krk ? 500 : o.domain == "grid" ? 1 : 10);
-
-    const auto path = store::database_path(o.db);
-    // Validate the database before the long part: a refused file fails now, untouched.
-    store::Database db = store::open_for_writing(path);
-
-    std::vector<std::unique_ptr<Run>> runs;
-    const std::string base = !o.name.empty() ? o.name
-                             : krk           ? fmt::format("krk-{}-s{}", o.defender, o.seed)
-                                   : fmt::format("{}-{}{}-s{}", o.domain, wanted.environment,
-                                                 flat ? "-flat" : "", o.seed);
+// Every run, new or resumed; nothing is written yet.
+std::optional<Refusal> prepare_runs(const TrainOptions& o, const Plan& plan, store::Database& db,
+                                    std::vector<std::unique_ptr<Run>>& runs) {
+    const std::string base =
+        !o.name.empty() ? o.name : default_policy_name(plan.environment, o.seed);
     for (int i = 0; i < o.runs; ++i) {
         auto run = std::make_unique<Run>();
-        run->name = o.runs == 1 ? base : fmt::format("{}-{}", base, i + 1);
-        run->seed = o.seed + static_cast<std::uint64_t>(i);
-        const auto existing = store::load_policy(db, run->name, o.domain);
-        if (existing && !o.resume) {
-            fmt::print(
-                stderr,
-                "rookie train: policy '{}' exists; use --resume to continue it or another --name\n",
-                run->name);
-            return code(ExitCode::Usage);
-        }
-        if (!existing && o.resume) {
-            fmt::print(stderr, "rookie train: no policy '{}' to resume\n", run->name);
-            return code(ExitCode::Usage);
-        }
+        run->who.name = o.runs == 1 ? base : fmt::format("{}-{}", base, i + 1);
+        run->who.seed = o.seed + static_cast<std::uint64_t>(i);
+        run->who.experiment = !o.experiment.empty() ? o.experiment
+                              : o.runs > 1          ? base
+                                                    : default_experiment(base);
+        const auto existing = store::load_policy(db, run->who.name, std::string(plan.spec->name));
+        if (existing && !o.resume)
+            return Refusal{
+                fmt::format("policy '{}' exists; use --resume to continue it or another --name",
+                            run->who.name)};
+        if (!existing && o.resume)
+            return Refusal{fmt::format("no policy '{}' to resume", run->who.name)};
         if (existing) {
-            if (existing->info.domain != o.domain) {
-                fmt::print(stderr, "rookie train: policy '{}' is a {} policy, not {}\n", run->name,
-                           existing->info.domain, o.domain);
-                return code(ExitCode::Usage);
-            }
-            run->target = {o.domain, existing->info.defender, is_flat(existing->info)};
-            // A resumed run keeps where it learned; asking for another place is a mistake.
-            if (o.environment_given && (run->target.environment != wanted.environment ||
-                                        run->target.flat != wanted.flat)) {
-                fmt::print(stderr,
-                           "rookie train: policy '{}' learned in {}{}; --resume keeps that (drop "
-                           "the option or train another --name)\n",
-                           run->name, run->target.environment, run->target.flat ? " (flat)" : "");
-                return code(ExitCode::Usage);
-            }
-            const std::string hash = current_rspace_hash(existing->info);
-            if (existing->info.rspace_hash != hash) {
-                fmt::print(stderr,
-                           "rookie train: policy '{}' was learned over another r-space (version "
-                           "{}, this rookie's is {})\n",
-                           run->name, existing->info.rspace_hash, hash);
-                return code(ExitCode::Data);
-            }
-            run->settings = settings_of(existing->info);
-            run->q = from_rows(existing->q, run->settings.q0);
-            run->seed = existing->info.seed;
-            std::istringstream state(existing->info.rng_state);
-            state >> run->rng;
-            run->first = existing->info.episodes;
-            for (const auto& c : existing->curve)
-                run->curve.push_back({c.episode, c.mean_steps, c.sd_steps, c.min_steps, c.max_steps,
-                                      c.success_rate, c.greedy_mean, c.greedy_success});
+            if (auto refused = resume_run(o, plan, *existing, *run)) return refused;
         } else {
-            run->target = wanted;
-            run->settings = settings_from(o, krk, flat);
+            run->environment = plan.environment;
+            run->settings = settings_from(o, *plan.spec, plan.environment.flat);
             run->q = learn::QTable(run->settings.q0);
-            run->rng.seed(run->seed);
+            run->rng.seed(run->who.seed);
         }
         run->done = run->first;
         runs.push_back(std::move(run));
     }
+    return std::nullopt;
+}
 
-    // Ctrl-C from here on: training stops at the next episode and checkpoints.
-    interrupted = false;
-    const auto previous = std::signal(SIGINT, on_sigint);
-    const bool quiet_notes = o.quiet || o.json;
-    trainer->prepare(path, quiet_notes);
+std::string bar(double fraction, int width) {
+    const int filled = std::clamp(static_cast<int>(fraction * width + 0.5), 0, width);
+    return std::string(std::size_t(filled), '#') + std::string(std::size_t(width - filled), '.');
+}
 
-    if (interrupted) {
-        std::signal(SIGINT, previous);
-        fmt::print(stderr, "rookie train: interrupted before training started; nothing changed\n");
-        return code(ExitCode::Interrupted);
+// The runs learning on their threads, the checkpoints they write, and the monitor's line.
+class Trainer {
+  public:
+    Trainer(const TrainOptions& o, const Plan& plan, const Task& task, store::Database& db)
+        : o_(o), plan_(plan), task_(task), db_(db) {}
+
+    void run_all(std::vector<std::unique_ptr<Run>>& runs) {
+        std::vector<std::thread> threads;
+        for (auto& r : runs) threads.emplace_back([this, &r] { guarded(*r); });
+        monitor(runs);
+        for (auto& t : threads) t.join();
+        if (failure_) std::rethrow_exception(failure_);
     }
-    std::mutex db_mutex;
 
-    auto checkpoint = [&](Run& r) {
-        std::lock_guard lock(db_mutex);
-        store::PolicyRow row = policy_row(r.name, r.target.domain, trainer->rspace(r.target),
-                                          trainer->rspace_hash(r.target), r.settings,
-                                          r.target.environment, r.seed, r.done.load());
-        row.rng_state = rng_text(r.rng);
-        store::save_policy(db, row, to_rows(r.q), r.unsaved_curve);
+  private:
+    void checkpoint(Run& r) {
+        const std::lock_guard lock(db_mutex_);
+        PolicyIdentity who = r.who;
+        who.episodes = r.done.load();
+        store::PolicyRow row =
+            policy_row(who, r.environment, task_.rspace(), task_.rspace_hash(), r.settings);
+        row.rng_state = rng_state(r.rng);
+        store::save_policy(db_, row, to_rows(r.q), r.unsaved_curve);
         r.unsaved_curve.clear();
-    };
+    }
 
-    std::atomic<bool> stop_all{false};
-    auto train_run = [&](Run& r) {
+    void train(Run& r) {
         learn::TrainHooks hooks;
-        hooks.curve_every = curve_every;
-        // The greedy policy's evaluation: at every curve point of a small domain, at
-        // checkpoints for KRK and for grids too large to evaluate in milliseconds (a KRK
-        // evaluation costs about a second).
-        const bool cheap =
-            !krk && SmallDomain::make(r.target.domain, r.target.environment, r.target.flat)
-                            ->state_count() <= 300'000;
-        hooks.assess_every = cheap ? curve_every : o.checkpoint_every;
-        hooks.assess = [&](learn::CurvePoint& c) { trainer->assess(r.target, r.q, c); };
+        hooks.curve_every = plan_.curve_every;
+        // The greedy policy's evaluation: at every curve point where it is cheap, else at
+        // checkpoints (a KRK evaluation costs about a second).
+        hooks.assess_every = task_.cheap_assessment() ? plan_.curve_every : o_.checkpoint_every;
+        hooks.assess = [&](learn::CurvePoint& c) {
+            const Assessment a = task_.assess(r.q);
+            c.greedy_mean = a.mean;
+            c.greedy_success = a.success;
+        };
         hooks.on_curve = [&](const learn::CurvePoint& c) {
             r.curve.push_back(c);
-            r.unsaved_curve.push_back(curve_row(c));
+            r.unsaved_curve.push_back(to_row(c));
             r.recent_mean = c.mean_steps;
         };
         hooks.on_episode = [&](long done, const learn::EpisodeResult&) {
             r.done = done;
             r.rstates = r.q.rstates();
         };
-        hooks.checkpoint_every = o.checkpoint_every;
+        hooks.checkpoint_every = o_.checkpoint_every;
         hooks.on_checkpoint = [&](long) { checkpoint(r); };
-        hooks.should_stop = [&] { return interrupted.load() || stop_all.load(); };
+        hooks.should_stop = [&] { return interrupted.load() || stop_all_.load(); };
         const auto start = Clock::now();
-        const auto result =
-            trainer->train(r.target, r.q, r.settings, r.rng, r.first, episodes, hooks);
+        const auto result = task_.train(r.q, r.settings, r.rng, r.first, plan_.episodes, hooks);
         r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-        r.stopped = result.stopped;
         r.done = result.episodes_done;
         checkpoint(r);
-    };
-    // A failure in a run (a database error at a checkpoint, say) stops every run; the main
-    // thread reports it after the join.
-    std::mutex failure_mutex;
-    std::exception_ptr failure;
-    auto work = [&](Run& r) {
+    }
+
+    // A failure in a run (a database error at a checkpoint, say) stops every run; run_all
+    // rethrows it after the join.
+    void guarded(Run& r) {
         try {
-            train_run(r);
+            train(r);
         } catch (...) {
-            std::lock_guard lock(failure_mutex);
-            if (!failure) failure = std::current_exception();
-            stop_all = true;
+            const std::lock_guard lock(failure_mutex_);
+            if (!failure_) failure_ = std::current_exception();
+            stop_all_ = true;
         }
-    };
-
-    // Runs in parallel (the machine's cores), a monitor on this thread.
-    std::vector<std::thread> threads;
-    for (auto& r : runs) threads.emplace_back(work, std::ref(*r));
-    const bool tty = isatty(STDERR_FILENO) != 0;
-    const bool progress = !o.no_progress && !o.json && !o.quiet;
-    const auto started = Clock::now();
-    auto last_line = started;
-    long total_target = 0, total_first = 0;
-    for (const auto& r : runs) {
-        total_target += std::max(0L, episodes - r->first);
-        total_first += r->first;
     }
-    for (bool running = true; running;) {
-        running = false;
-        long done = 0;
+
+    void monitor(const std::vector<std::unique_ptr<Run>>& runs) {
+        const bool tty = isatty(STDERR_FILENO) != 0;
+        const bool progress = !o_.no_progress && !o_.json && !o_.quiet;
+        const auto started = Clock::now();
+        auto last_line = started;
+        long total_target = 0, total_first = 0;
         for (const auto& r : runs) {
-            done += r->done.load() - r->first;
-            running |= r->done.load() < episodes && !interrupted && !stop_all;
+            total_target += std::max(0L, plan_.episodes - r->first);
+            total_first += r->first;
         }
-        if (progress) {
-            const double secs = std::chrono::duration<double>(Clock::now() - started).count();
-            const double rate = secs > 0 ? double(done) / secs : 0;
-            const double eta = rate > 0 ? double(total_target - done) / rate : 0;
-            const std::string line = fmt::format(
-                "{} {}/{} episodes  {:.0f}/s  mean {} (last {}) {:.2f}  r-states {}  ETA "
-                "{:.0f} s",
-                bar(total_target ? double(done) / double(total_target) : 1.0, 24),
-                done + total_first, total_target + total_first, rate, trainer->unit(), curve_every,
-                runs[0]->recent_mean.load(), runs[0]->rstates.load(), eta);
-            if (tty) {
-                fmt::print(stderr, "\r{}\x1b[K", line);
-            } else if (std::chrono::duration<double>(Clock::now() - last_line).count() >= 5) {
-                fmt::print(stderr, "{}\n", line);
-                last_line = Clock::now();
+        for (bool running = true; running;) {
+            running = false;
+            long done = 0;
+            for (const auto& r : runs) {
+                done += r->done.load() - r->first;
+                running |= r->done.load() < plan_.episodes && !interrupted && !stop_all_;
             }
+            if (progress) {
+                const double secs = std::chrono::duration<double>(Clock::now() - started).count();
+                const double rate = secs > 0 ? double(done) / secs : 0;
+                const std::string line = fmt::format(
+                    "{} {}/{} episodes  {:.0f}/s  mean {} (last {}) {:.2f}  r-states {}  ETA "
+                    "{:.0f} s",
+                    bar(total_target ? double(done) / double(total_target) : 1.0, 24),
+                    done + total_first, total_target + total_first, rate, plan_.spec->unit,
+                    plan_.curve_every, runs[0]->recent_mean.load(), runs[0]->rstates.load(),
+                    rate > 0 ? double(total_target - done) / rate : 0);
+                if (tty) {
+                    fmt::print(stderr, "\r{}\x1b[K", line);
+                } else if (std::chrono::duration<double>(Clock::now() - last_line).count() >= 5) {
+                    fmt::print(stderr, "{}\n", line);
+                    last_line = Clock::now();
+                }
+            }
+            if (running) std::this_thread::sleep_for(std::chrono::milliseconds(200));
         }
-        if (running) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        if (progress && tty) fmt::print(stderr, "\n");
     }
-    for (auto& t : threads) t.join();
-    std::signal(SIGINT, previous);
-    if (failure) std::rethrow_exception(failure);
-    if (progress && tty) fmt::print(stderr, "\n");
 
+    const TrainOptions& o_;
+    const Plan& plan_;
+    const Task& task_;
+    store::Database& db_;
+    std::mutex db_mutex_, failure_mutex_;
+    std::exception_ptr failure_;
+    std::atomic<bool> stop_all_{false};
+};
+
+// ---- the result, rendered as text or JSON ----
+
+struct RunResult {
+    std::string name;
+    Environment environment;
+    std::uint64_t seed = 0;
+    long episodes = 0;
+    double seconds = 0, episodes_per_second = 0;
+    std::size_t rstates = 0, pairs = 0;
+    std::optional<double> final_mean;  // the last curve point's steps (exploring)
+    Assessment greedy;
+};
+
+struct TrainResult {
+    const DomainSpec* spec = nullptr;
+    long curve_every = 0;
+    std::vector<RunResult> runs;
+    CurveAcross curve;  // with several runs: the paper's learning-curve figure
+};
+
+TrainResult result_of(const Plan& plan, const Task& task,
+                      const std::vector<std::unique_ptr<Run>>& runs) {
+    TrainResult out{plan.spec, plan.curve_every, {}, {}};
+    Experiment all;
+    for (const auto& r : runs) {
+        const long trained = r->done.load() - r->first;
+        out.runs.push_back(
+            {r->who.name, r->environment, r->who.seed, r->done.load(), r->seconds,
+             r->seconds > 0 ? double(trained) / r->seconds : 0, r->q.rstates(), r->q.pairs(),
+             r->curve.empty() ? std::nullopt : std::optional(r->curve.back().mean_steps),
+             task.assess(r->q)});
+        all.runs.push_back({{}, {}, to_rows(r->curve)});
+    }
+    if (runs.size() > 1) out.curve = across(all, CurveValue::Exploring);
+    return out;
+}
+
+Json to_json(const RunResult& r, const DomainSpec& spec) {
+    const bool krk = spec.id == DomainId::Krk;
+    Json j = {{"name", r.name},
+              {"domain", spec.name},
+              {"environment", r.environment.label()},
+              {"flat", r.environment.flat},
+              {"seed", r.seed},
+              {"episodes", r.episodes},
+              {"seconds", r.seconds},
+              {"episodes_per_second", r.episodes_per_second},
+              {"r_states", r.rstates},
+              {"pairs", r.pairs},
+              {krk ? "final_mean_white_moves" : "final_mean_steps", r.final_mean.value_or(0)}};
+    if (krk) {
+        j["exact_mean_white_moves"] = r.greedy.mean;
+        j["exact_draw_probability"] = 1 - r.greedy.success;
+    } else {
+        j["mean_steps"] = r.greedy.mean;
+        j["optimal_steps"] = value_or_null(r.greedy.optimal);
+        j["success_rate"] = r.greedy.success;
+        j["method"] = r.greedy.method;
+    }
+    return j;
+}
+
+void render_json(const TrainResult& t) {
+    if (t.runs.size() == 1) return print_json(to_json(t.runs[0], *t.spec));
+    Json runs = Json::array(), curve = Json::array();
+    for (const auto& r : t.runs) runs.push_back(to_json(r, *t.spec));
+    for (std::size_t i = 0; i < t.curve.x.size(); ++i)
+        curve.push_back({{"episode", t.curve.x[i]},
+                         {"mean", t.curve.mean[i]},
+                         {"min", t.curve.lo[i]},
+                         {"max", t.curve.hi[i]}});
+    print_json(Json{{"runs", runs}, {"curve", curve}});
+}
+
+void render_text(const TrainResult& t) {
+    const std::string_view unit = t.spec->unit;
+    for (const auto& r : t.runs) {
+        fmt::print("{}: {} episodes in {:.2f} s ({:.0f} episodes/s), {} {}, {} pairs\n", r.name,
+                   r.episodes, r.seconds, r.episodes_per_second, r.rstates,
+                   r.environment.flat ? "states" : "r-states", r.pairs);
+        if (!r.final_mean)
+            fmt::print("  {} per episode: no curve point yet (one every {} episodes)\n", unit,
+                       t.curve_every);
+        else
+            fmt::print("  {} per episode, last {} episodes (exploring): {:.3f}\n", unit,
+                       t.curve_every, *r.final_mean);
+        if (t.spec->id == DomainId::Krk)
+            fmt::print(
+                "  exact against the random king: {:.4f} white moves, draw probability "
+                "{:.6f}\n",
+                r.greedy.mean, 1 - r.greedy.success);
+        else
+            fmt::print(
+                "  greedy policy ({} over {} {}): {:.4f} steps, optimum {:.4f}, success "
+                "{:.4f}\n",
+                r.greedy.method, r.greedy.starts,
+                r.greedy.method == "exact" ? "starts" : "episodes", r.greedy.mean,
+                r.greedy.optimal.value_or(0), r.greedy.success);
+    }
+    // With several runs, the paper's figures 3, 6 and 9: per block of episodes, the mean over
+    // runs of the steps per episode, and the smallest and largest run.
+    if (t.curve.x.empty()) return;
+    fmt::print(
+        "\n{} per episode over the {} runs (the paper's figure {}):\n  {:>9} {:>8} {:>8} "
+        "{:>8}\n",
+        unit, t.runs.size(), t.spec->train.paper_figure, "episodes", "mean", "min", "max");
+    for (std::size_t i = 0; i < t.curve.x.size(); ++i)
+        fmt::print("  {:>9} {:>8.3f} {:>8.3f} {:>8.3f}\n", t.curve.x[i], t.curve.mean[i],
+                   t.curve.lo[i], t.curve.hi[i]);
+}
+
+int refuse(const Refusal& r) {
+    fmt::print(stderr, "rookie train: {}\n", r.message);
+    return code(r.exit);
+}
+
+}  // namespace
+
+int run_train(const TrainOptions& o) {
+    Plan plan;
+    if (auto refused = make_plan(o, plan)) return refuse(*refused);
+    const auto path = store::database_path(o.db);
+    // Validate the database before the long part: a refused file fails now, untouched.
+    store::Database db = store::open_for_writing(path);
+    std::vector<std::unique_ptr<Run>> runs;
+    if (auto refused = prepare_runs(o, plan, db, runs)) return refuse(*refused);
+
+    // Ctrl-C from here on: training stops at the next episode and checkpoints.
+    interrupted = false;
+    const auto previous = std::signal(SIGINT, on_sigint);
+    const bool quiet_notes = o.quiet || o.json;
+    TaskContext context(path, quiet_notes);
+    std::unique_ptr<Task> task;
+    try {
+        const auto start = Clock::now();
+        task = plan.spec->make_task(runs[0]->environment, context);
+        if (!quiet_notes && !task->cheap_assessment())
+            fmt::print(stderr, "rookie train: tabulated {} ({}) in {:.1f} s\n", plan.spec->title,
+                       runs[0]->environment.label(),
+                       std::chrono::duration<double>(Clock::now() - start).count());
+    } catch (const std::invalid_argument& e) {
+        std::signal(SIGINT, previous);
+        return refuse({e.what()});
+    }
+    if (interrupted) {
+        std::signal(SIGINT, previous);
+        return refuse(
+            {"interrupted before training started; nothing changed", ExitCode::Interrupted});
+    }
+    Trainer trainer(o, plan, *task, db);
+    try {
+        trainer.run_all(runs);
+    } catch (...) {
+        std::signal(SIGINT, previous);
+        throw;
+    }
+    std::signal(SIGINT, previous);
     if (interrupted) {
         for (const auto& r : runs)
             fmt::print(stderr,
                        "rookie train: interrupted; '{}' checkpointed at {} episodes (--resume "
                        "continues)\n",
-                       r->name, r->done.load());
+                       r->who.name, r->done.load());
         return code(ExitCode::Interrupted);
     }
-
-    // Report: the last curve point, and the evaluation of each learned policy.
-    std::string json_runs;
-    for (const auto& r : runs) {
-        const long trained = r->done.load() - r->first;
-        const double eps = r->seconds > 0 ? double(trained) / r->seconds : 0;
-        const double final_mean = r->curve.empty() ? 0 : r->curve.back().mean_steps;
-        const RunReport report = trainer->report(r->target, r->q);
-        if (o.json) {
-            json_runs += fmt::format(
-                "{}{{\"name\":{},\"domain\":\"{}\",\"environment\":{},\"flat\":{},\"seed\":{},"
-                "\"episodes\":{},\"seconds\":{:.3f},\"episodes_per_second\":{:.0f},"
-                "\"r_states\":{},\"pairs\":{},\"final_mean_{}\":{:.4f}{}}}",
-                json_runs.empty() ? "" : ",", json_string(r->name), r->target.domain,
-                json_string(r->target.environment), r->target.flat ? "true" : "false", r->seed,
-                r->done.load(), r->seconds, eps, r->q.rstates(), r->q.pairs(),
-                krk ? "white_moves" : "steps", final_mean, report.json);
-        } else {
-            fmt::print("{}: {} episodes in {:.2f} s ({:.0f} episodes/s), {} {}, {} pairs\n",
-                       r->name, r->done.load(), r->seconds, eps, r->q.rstates(),
-                       r->target.flat ? "states" : "r-states", r->q.pairs());
-            if (r->curve.empty())
-                fmt::print("  {} per episode: no curve point yet (one every {} episodes)\n",
-                           trainer->unit(), curve_every);
-            else
-                fmt::print("  {} per episode, last {} episodes (exploring): {:.3f}\n",
-                           trainer->unit(), curve_every, final_mean);
-            fmt::print("{}", report.text);
-        }
-    }
-    // With several runs, the paper's figures 3, 6 and 9: per block of episodes, the mean over
-    // runs of the steps per episode, and the smallest and largest run.
-    std::string figure;
-    if (runs.size() > 1) {
-        std::size_t points = runs[0]->curve.size();
-        for (const auto& r : runs) points = std::min(points, r->curve.size());
-        if (!o.json && points)
-            fmt::print(
-                "\n{} per episode over the {} runs (the paper's figure {}):\n  {:>9} {:>8} "
-                "{:>8} {:>8}\n",
-                trainer->unit(), runs.size(),
-                krk                  ? 9
-                : o.domain == "grid" ? 3
-                                     : 6,
-                "episodes", "mean", "min", "max");
-        for (std::size_t i = 0; i < points; ++i) {
-            double sum = 0, lo = 1e9, hi = 0;
-            for (const auto& r : runs) {
-                const double m = r->curve[i].mean_steps;
-                sum += m;
-                lo = std::min(lo, m);
-                hi = std::max(hi, m);
-            }
-            const double mean = sum / double(runs.size());
-            if (o.json)
-                figure += fmt::format(
-                    "{}{{\"episode\":{},\"mean\":{:.4f},\"min\":{:.4f},\"max\":{:.4f}}}",
-                    figure.empty() ? "" : ",", runs[0]->curve[i].episode, mean, lo, hi);
-            else
-                fmt::print("  {:>9} {:>8.3f} {:>8.3f} {:>8.3f}\n", runs[0]->curve[i].episode, mean,
-                           lo, hi);
-        }
-    }
-    if (o.json) {
-        if (runs.size() == 1)
-            fmt::print("{}\n", json_runs);
-        else
-            fmt::print("{{\"runs\":[{}],\"curve\":[{}]}}\n", json_runs, figure);
-    }
+    const TrainResult result = result_of(plan, *task, runs);
+    if (o.json)
+        render_json(result);
+    else
+        render_text(result);
     return code(ExitCode::Success);
 }
+
+// ---- policies ----
+
+namespace {
+
+Json to_json(const store::PolicyRow& r) {
+    const auto env = environment_of(r);
+    return {{"name", r.name},
+            {"domain", r.domain},
+            {"episodes", r.episodes},
+            {"environment", env ? env->label() : std::string()},
+            {"experiment", r.experiment},
+            {"seed", r.seed},
+            {"alpha", r.alpha},
+            {"gamma", r.gamma},
+            {"epsilon", r.epsilon},
+            {"lambda", r.lambda},
+            {"traces", r.traces},
+            {"rspace_hash", r.rspace_hash},
+            {"current_rspace", r.rspace_hash == current_rspace_hash(r)},
+            {"updated_at", r.updated_at}};
+}
+
+void render_text(const std::vector<store::PolicyRow>& rows) {
+    fmt::print("{:<28} {:<6} {:>9} {:<9} {:>6} {:<32} {}\n", "name", "domain", "episodes",
+               "trained in", "seed", "settings", "updated");
+    for (const auto& r : rows) {
+        const auto env = environment_of(r);
+        fmt::print("{:<28} {:<6} {:>9} {:<9} {:>6} {:<32} {}{}\n", r.name, r.domain, r.episodes,
+                   env ? env->label() : "?", r.seed,
+                   fmt::format("a={} g={} e={} l={}{}", r.alpha, r.gamma, r.epsilon, r.lambda,
+                               r.traces ? "" : " 1-step"),
+                   r.updated_at,
+                   r.rspace_hash == current_rspace_hash(r) ? "" : "  (other r-space: refused)");
+    }
+}
+
+}  // namespace
 
 int run_policies(const PoliciesOptions& o) {
     const auto path = store::database_path(o.db);
     auto db = store::open_for_reading(path);
     const auto rows = db ? store::list_policies(*db) : std::vector<store::PolicyRow>{};
     if (o.json) {
-        std::string out;
-        for (const auto& r : rows)
-            out += fmt::format(
-                "{}{{\"name\":{},\"domain\":\"{}\",\"episodes\":{},\"environment\":\"{}\",\"seed\":"
-                "{},"
-                "\"alpha\":{},\"gamma\":{},\"epsilon\":{},\"lambda\":{},\"traces\":{},"
-                "\"rspace_hash\":\"{}\",\"current_rspace\":{},\"updated_at\":\"{}\"}}",
-                out.empty() ? "" : ",", json_string(r.name), r.domain, r.episodes, r.defender,
-                r.seed, r.alpha, r.gamma, r.epsilon, r.lambda, r.traces ? "true" : "false",
-                r.rspace_hash, r.rspace_hash == current_rspace_hash(r) ? "true" : "false",
-                r.updated_at);
-        fmt::print("[{}]\n", out);
-        return code(ExitCode::Success);
-    }
-    if (rows.empty()) {
+        Json list = Json::array();
+        for (const auto& r : rows) list.push_back(to_json(r));
+        print_json(list);
+    } else if (rows.empty()) {
         fmt::print("no policies in '{}'\n", path.string());
-        return code(ExitCode::Success);
+    } else {
+        render_text(rows);
     }
-    fmt::print("{:<28} {:<6} {:>9} {:<9} {:>6} {:<32} {}\n", "name", "domain", "episodes",
-               "trained in", "seed", "settings", "updated");
-    for (const auto& r : rows)
-        fmt::print("{:<28} {:<6} {:>9} {:<9} {:>6} {:<32} {}{}\n", r.name, r.domain, r.episodes,
-                   r.defender, r.seed,
-                   fmt::format("a={} g={} e={} l={}{}", r.alpha, r.gamma, r.epsilon, r.lambda,
-                               r.traces ? "" : " 1-step"),
-                   r.updated_at,
-                   r.rspace_hash == current_rspace_hash(r) ? "" : "  (other r-space: refused)");
     return code(ExitCode::Success);
 }
 

@@ -1,17 +1,19 @@
 #include "app/uci_engine.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <sstream>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "app/strategies.hpp"
-#include "app/tablebase_source.hpp"
+#include "app/version.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
 #include "domains/krk/learned.hpp"
+#include "experiments/strategies.hpp"
+#include "experiments/tablebase_source.hpp"
 #include "ractions/ractions.hpp"
 #include "store/database.hpp"
 #include "store/rookie_db.hpp"
@@ -46,6 +48,33 @@ std::string join(const std::vector<std::string_view>& w, std::size_t from, std::
 }
 
 constexpr std::string_view StartPos = "rnbqkbnr/pppppppp/8/8/8/8/PPPPPPPP/RNBQKBNR w KQkq - 0 1";
+
+// The strategies the Strategy option offers (experiments/strategies.hpp makes each), the
+// default first.
+constexpr std::array<std::string_view, 4> UciStrategies = {"tablebase", "manual", "learned",
+                                                           "random"};
+
+// The principal variation: `move`, then best play by both sides, in the original colours.
+std::string principal_variation(const Tablebase& tb, const OrientedPosition& o, Move move) {
+    std::string pv = to_uci(o.to_original(move));
+    Position q = make_move(o.position, move);
+    for (int plies = 0; plies < 64 && q.has_rook(); ++plies) {
+        const MoveList next = tb.best_moves(q);
+        if (next.empty()) break;
+        pv += " " + to_uci(o.to_original(next[0]));
+        q = make_move(q, next[0]);
+    }
+    return pv;
+}
+
+// The UCI score of `move` from p (a strategy may play worse than the best move).
+std::string score_of(const Tablebase& tb, const Position& p, Move move) {
+    const Position after = make_move(p, move);
+    const Probe next = after.has_rook() ? tb.probe(after) : Probe{Outcome::Draw, std::nullopt};
+    if (next.outcome == Outcome::Draw) return "cp 0";
+    if (p.side_to_move == Color::White) return fmt::format("mate {}", *next.dtm + 1);
+    return fmt::format("mate -{}", *next.dtm);
+}
 
 }  // namespace
 
@@ -96,17 +125,7 @@ bool UciEngine::handle(std::string_view raw) {
     const std::string_view rest =
         w.size() > 1 ? line.substr(std::size_t(w[1].data() - line.data())) : "";
     if (cmd == "uci") {
-        send("id name rookie 0.1.0");
-        send("id author the rookie developers");
-        send(
-            "option name Strategy type combo default tablebase var tablebase var manual var "
-            "learned var random");
-        send("option name Policy type string default <empty>");
-        send("option name Database type string default <empty>");
-        send("option name Hash type spin default 16 min 1 max 1024");
-        send("option name Threads type spin default 1 min 1 max 64");
-        send("option name Move Overhead type spin default 10 min 0 max 5000");
-        send("uciok");
+        identify();
     } else if (cmd == "isready") {
         send("readyok");
     } else if (cmd == "debug") {
@@ -140,6 +159,21 @@ bool UciEngine::handle(std::string_view raw) {
     return true;
 }
 
+void UciEngine::identify() {
+    send("id name rookie " + std::string(version()));
+    send("id author the rookie developers");
+    std::string strategies =
+        fmt::format("option name Strategy type combo default {}", UciStrategies[0]);
+    for (std::string_view s : UciStrategies) strategies += fmt::format(" var {}", s);
+    send(strategies);
+    send("option name Policy type string default <empty>");
+    send("option name Database type string default <empty>");
+    send("option name Hash type spin default 16 min 1 max 1024");
+    send("option name Threads type spin default 1 min 1 max 64");
+    send("option name Move Overhead type spin default 10 min 0 max 5000");
+    send("uciok");
+}
+
 void UciEngine::set_option(std::string_view args) {
     // setoption name <id, may contain spaces> [value <x, may contain spaces>]
     const auto w = words(args);
@@ -160,7 +194,7 @@ void UciEngine::set_option(std::string_view args) {
     if (value == "<empty>") value.clear();
     if (name == "strategy") {
         const std::string v = lower(value);
-        if (v == "tablebase" || v == "manual" || v == "learned" || v == "random")
+        if (std::find(UciStrategies.begin(), UciStrategies.end(), v) != UciStrategies.end())
             strategy_ = v;
         else
             send(fmt::format(
@@ -277,83 +311,69 @@ void UciEngine::think(bool hold) {
 }
 
 std::string UciEngine::choose_move() {
-    std::string best = "0000";
     if (!position_) {
         send("info string " + position_error_);
-    } else {
-        const OrientedPosition& o = *position_;
-        const Position& p = o.position;
-        const MoveList legal = legal_moves(p);
-        if (legal.empty()) {
-            send(in_check(p) ? "info depth 0 score mate 0" : "info depth 0 score cp 0");
-        } else if (!p.has_rook()) {
-            best = to_uci(o.to_original(legal[0]));
-            send(fmt::format("info depth 1 score cp 0 pv {}", best));
-        } else {
-            const Tablebase& tb = tablebase();
-            Move move = legal[0];
-            if (p.side_to_move == Color::Black) {
-                // The defender: the longest resistance (the first of the best replies).
-                move = tb.best_moves(p)[0];
-            } else if (strategy_ == "tablebase") {
-                move = tb.best_moves(p)[0];
-            } else {
-                const std::string key = strategy_ + "\n" + policy_ + "\n" + database_;
-                if (!context_ || context_key_ != key) {
-                    context_ = std::make_unique<StrategyContext>(tb);
-                    context_->set_policy_source(database_.empty()
-                                                    ? store::database_path(std::nullopt)
-                                                    : std::filesystem::path(database_),
-                                                policy_);
-                    context_key_ = key;
-                }
-                std::string note;
-                std::optional<MovePolicy> policy;
-                try {
-                    policy = make_strategy(strategy_, *context_);
-                } catch (const std::exception& e) {
-                    note = fmt::format("info string {}; playing the manual strategy", e.what());
-                    policy = make_strategy("manual", *context_);
-                }
-                if (!note.empty()) send(note);
-                MoveDistribution dist;
-                (*policy)(p, dist);
-                move = dist.sample(rng_);
-                if (strategy_ != "random") {
-                    const krk::Analysis a = krk::analyse(p);
-                    const krk::RState s = krk::rstate(p, a);
-                    const int choice = strategy_ == "learned" && note.empty()
-                                           ? krk::learned_choice(context_->learned(), p, a, s)
-                                           : krk::manual_choice(p, a, s);
-                    send(fmt::format("info string rstate {} raction {}", krk::describe_rstate(s),
-                                     krk::raction_table()[std::size_t(choice)].name));
-                }
-            }
-            // The principal variation: this move, then best play by both sides.
-            std::string pv = to_uci(o.to_original(move));
-            Position q = make_move(p, move);
-            for (int plies = 0; plies < 64 && q.has_rook(); ++plies) {
-                const MoveList next = tb.best_moves(q);
-                if (next.empty()) break;
-                pv += " " + to_uci(o.to_original(next[0]));
-                q = make_move(q, next[0]);
-            }
-            // The score of the move played (a strategy may play worse than the best move).
-            const Position after = make_move(p, move);
-            const Probe next =
-                after.has_rook() ? tb.probe(after) : Probe{Outcome::Draw, std::nullopt};
-            std::string score;
-            if (next.outcome == Outcome::Draw)
-                score = "cp 0";
-            else if (p.side_to_move == Color::White)
-                score = fmt::format("mate {}", *next.dtm + 1);
-            else
-                score = fmt::format("mate -{}", *next.dtm);
-            send(fmt::format("info depth 1 score {} pv {}", score, pv));
-            best = to_uci(o.to_original(move));
-        }
+        return "0000";
     }
-    return best;
+    const OrientedPosition& o = *position_;
+    const Position& p = o.position;
+    const MoveList legal = legal_moves(p);
+    if (legal.empty()) {
+        send(in_check(p) ? "info depth 0 score mate 0" : "info depth 0 score cp 0");
+        return "0000";
+    }
+    if (!p.has_rook()) {
+        const std::string best = to_uci(o.to_original(legal[0]));
+        send(fmt::format("info depth 1 score cp 0 pv {}", best));
+        return best;
+    }
+    const Tablebase& tb = tablebase();
+    // The defender plays the longest resistance (the first of the best replies).
+    const Move move = p.side_to_move == Color::Black || strategy_ == UciStrategies[0]
+                          ? tb.best_moves(p)[0]
+                          : strategy_move(tb, p);
+    send(fmt::format("info depth 1 score {} pv {}", score_of(tb, p, move),
+                     principal_variation(tb, o, move)));
+    return to_uci(o.to_original(move));
+}
+
+StrategyContext& UciEngine::strategy_context(const Tablebase& tb) {
+    const std::string key = strategy_ + "\n" + policy_ + "\n" + database_;
+    if (!context_ || context_key_ != key) {
+        context_ = std::make_unique<StrategyContext>(tb);
+        context_->set_policy_source(database_.empty() ? store::database_path(std::nullopt)
+                                                      : std::filesystem::path(database_),
+                                    policy_);
+        context_key_ = key;
+    }
+    return *context_;
+}
+
+Move UciEngine::strategy_move(const Tablebase& tb, const Position& p) {
+    StrategyContext& context = strategy_context(tb);
+    bool fallback = false;
+    std::optional<MovePolicy> policy;
+    try {
+        policy = make_strategy(strategy_, context);
+    } catch (const std::exception& e) {
+        send(fmt::format("info string {}; playing the manual strategy", e.what()));
+        policy = make_strategy("manual", context);
+        fallback = true;
+    }
+    MoveDistribution dist;
+    (*policy)(p, dist);
+    const Move move = dist.sample(rng_);
+    if (strategy_ != "random") {
+        // The relational view of the choice: the r-state and the r-action it played.
+        const krk::Analysis a = krk::analyse(p);
+        const krk::RState s = krk::rstate(p, a);
+        const int choice = strategy_ == "learned" && !fallback
+                               ? krk::learned_choice(context.learned(), p, a, s)
+                               : krk::manual_choice(p, a, s);
+        send(fmt::format("info string rstate {} raction {}", krk::describe_rstate(s),
+                         krk::raction_table()[std::size_t(choice)].name));
+    }
+    return move;
 }
 
 }  // namespace rookie

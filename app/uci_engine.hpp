@@ -39,11 +39,14 @@ class UciEngine {
 
   private:
     void send(const std::string& line);
+    void identify();  // the answer to `uci`: id, options, uciok
     void set_option(std::string_view args);
     void set_position(std::string_view args);
     void go(std::string_view args);
     void think(bool hold);
     std::string choose_move();  // the bestmove text; sends the info lines
+    Move strategy_move(const Tablebase& tb, const Position& p);  // white, by strategy_
+    StrategyContext& strategy_context(const Tablebase& tb);      // made afresh when options change
     void finish_search();
     const Tablebase& tablebase();
 

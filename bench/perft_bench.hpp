@@ -1,5 +1,5 @@
 #pragma once
-// `rookie bench perft`: rookie's perft against Stockfish's on the REFERENCE.md positions.
+// `rookie bench perft`: rookie's perft against Stockfish's on the docs/reference.md positions.
 
 #include <array>
 #include <cstdint>
@@ -9,7 +9,7 @@
 
 namespace rookie {
 
-/// The five perft positions of REFERENCE.md.
+/// The five perft positions of docs/reference.md.
 inline constexpr std::array<const char*, 5> PerftBenchPositions = {
     "8/8/8/4k3/8/8/8/R3K3 w - - 0 1", "8/8/8/8/8/2k5/1R6/K7 w - - 0 1",
     "8/8/8/8/8/8/1Rk5/K7 b - - 0 1", "4k3/8/8/8/8/8/8/4K2R w - - 0 1",

@@ -14,6 +14,20 @@ using Bitboard = std::uint64_t;
 
 inline constexpr Bitboard Empty = 0;
 
+/// The squares of file 0..7 (a..h) and of rank 0..7 (1..8), in the numbering of square.hpp.
+[[nodiscard]] constexpr Bitboard file_bb(int file) {
+    return Bitboard{0x0101010101010101} << file;
+}
+[[nodiscard]] constexpr Bitboard rank_bb(int rank) {
+    return Bitboard{0xFF} << (8 * rank);
+}
+
+/// The edge lines.
+inline constexpr Bitboard FileA = file_bb(0);
+inline constexpr Bitboard FileH = file_bb(7);
+inline constexpr Bitboard Rank1 = rank_bb(0);
+inline constexpr Bitboard Rank8 = rank_bb(7);
+
 [[nodiscard]] constexpr Bitboard bb(Square s) {
     return s == Square::None ? Empty : Bitboard{1} << index(s);
 }

@@ -7,18 +7,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 target_compile_options(rookie_sanitizers INTERFACE -fsanitize=fuzzer-no-link -UNDEBUG)
 
-# The app/ sources the UCI and console harnesses drive in-process (the rookie binary keeps
-# them in its executable, so they are compiled here once more).
-find_package(Threads REQUIRED)
-add_library(rookie_fuzz_app STATIC
-  ${PROJECT_SOURCE_DIR}/app/uci_engine.cpp ${PROJECT_SOURCE_DIR}/app/console.cpp
-  ${PROJECT_SOURCE_DIR}/app/strategies.cpp ${PROJECT_SOURCE_DIR}/app/policy_source.cpp
-  ${PROJECT_SOURCE_DIR}/app/tablebase_source.cpp ${PROJECT_SOURCE_DIR}/app/small_domains.cpp)
-target_include_directories(rookie_fuzz_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rookie_fuzz_app PUBLIC rookie::board rookie::tablebase rookie::store
-                                             rookie::krk rookie::grid rookie::taxi fmt::fmt
-                                             Threads::Threads
-                                      PRIVATE rookie::warnings)
+# The UCI and console harnesses drive the app library (app/) in-process, as the tests do.
 
 add_custom_target(rookie_fuzzers)
 function(rookie_fuzzer name)
@@ -30,6 +19,6 @@ endfunction()
 
 rookie_fuzzer(fuzz_fen rookie::board)
 rookie_fuzzer(fuzz_move rookie::board)
-rookie_fuzzer(fuzz_uci rookie_fuzz_app)
-rookie_fuzzer(fuzz_console rookie_fuzz_app)
+rookie_fuzzer(fuzz_uci rookie::app)
+rookie_fuzzer(fuzz_console rookie::app)
 rookie_fuzzer(fuzz_database rookie::store)

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "app/console.hpp"
-#include "app/strategies.hpp"
+#include "experiments/strategies.hpp"
 #include "fuzz/sample_database.hpp"
 
 namespace {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "app/policy_source.hpp"
 #include "board/random_position.hpp"
+#include "experiments/policies.hpp"
 #include "relations/relations.hpp"
 #include "store/rookie_db.hpp"
 #include "store/tablebase_table.hpp"
@@ -38,7 +38,7 @@ inline std::filesystem::path make_sample_database() {
         choice.emplace(krk::rstate(random_position(rng, Color::White)), i % 27);
     std::vector<store::QRow> q;
     for (const auto& [s, a] : choice) q.push_back({s, a, 1.0, 1});
-    auto row = krk_policy_row("sample", learn::LearnerSettings{}, "random", 7, 100);
+    auto row = krk_policy_row({"sample", "", 7, 100}, Defender::Random, learn::LearnerSettings{});
     row.rng_state = "0";
     store::save_policy(db, row, q, {});
     return path;

@@ -3,10 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 namespace rookie::plot {
+
+// Callers write these with designated initialisers (svg.hpp).
+static_assert(std::is_aggregate_v<Series> && std::is_aggregate_v<Band> &&
+              std::is_aggregate_v<Reference> && std::is_aggregate_v<LineChart> &&
+              std::is_aggregate_v<BarGroup> && std::is_aggregate_v<BarChart> &&
+              std::is_aggregate_v<GridPicture>);
 
 namespace {
 

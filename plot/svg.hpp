@@ -15,66 +15,90 @@
 
 namespace rookie::plot {
 
+// Every chart and its parts are plain aggregates with defaults, meant to be written with C++20
+// designated initialisers, naming only what differs from the default, in declaration order:
+//
+//   plot::LineChart chart{.title = "Steps per trial", .x_label = "trial", .y_label = "steps",
+//                         .y_min = 0.0};
+//   chart.series.push_back({.label = "greedy", .x = xs, .y = ys, .color = plot::colour(1),
+//                           .markers = true});
+//
+// Every member has a default ({} or a value), so that leaving one out draws no
+// -Wmissing-field-initializers. Members are never reordered: a positional initialiser written
+// before would silently change meaning.
+
+/// A polyline through (x[i], y[i]); non-finite points and those outside x_min..x_max are left out.
 struct Series {
-    std::string label;
-    std::vector<double> x, y;
+    std::string label{};           // its legend entry; none when empty
+    std::vector<double> x{}, y{};  // the points, as many of each
     std::string color = "#1f77b4";
-    bool dashed = false;
-    bool markers = false;  // a dot at each point (and no line when `line` is false)
-    bool line = true;
+    bool dashed = false;   // a dashed line
+    bool markers = false;  // a dot at each point
+    bool line = true;      // the line itself (markers alone when false)
 };
 
-struct Band {  // a shaded region between lo and hi, e.g. the min and max over runs
-    std::string label;
-    std::vector<double> x, lo, hi;
+/// A shaded region between lo and hi, e.g. the min and max over runs.
+struct Band {
+    std::string label{};                  // its legend entry; none when empty
+    std::vector<double> x{}, lo{}, hi{};  // the lower and upper bound at each x
     std::string color = "#1f77b4";
 };
 
-struct Reference {  // a horizontal line across the plot
-    std::string label;
+/// A dashed horizontal line across the plot.
+struct Reference {
+    std::string label{};  // its legend entry; none when empty
     double y = 0;
     std::string color = "#555555";
 };
 
+/// Bands, then reference lines, then series; the legend lists every non-empty label.
 struct LineChart {
-    std::string title, x_label, y_label;
-    std::vector<Band> bands;
-    std::vector<Series> series;
-    std::vector<Reference> references;
-    std::optional<double> y_min, y_max, x_min, x_max;  // default: the data's range
+    std::string title{};                  // above the plot
+    std::string x_label{};                // under the x axis
+    std::string y_label{};                // beside the y axis
+    std::vector<Band> bands{};            // drawn first, under everything
+    std::vector<Series> series{};         // drawn last, over the bands and references
+    std::vector<Reference> references{};  // over the bands
+    // The axes' ends; default: the data's range.
+    std::optional<double> y_min{}, y_max{}, x_min{}, x_max{};
 };
 
+/// One bar in each category, in one colour.
 struct BarGroup {
-    std::string label;
-    std::vector<double> values;  // one per category
+    std::string label{};           // its legend entry; none when empty
+    std::vector<double> values{};  // one per category, in the order of BarChart::categories
     std::string color = "#1f77b4";
 };
 
+/// Groups of bars side by side in each category; the y axis always includes 0.
 struct BarChart {
-    std::string title, x_label, y_label;
-    std::vector<std::string> categories;
-    std::vector<BarGroup> groups;
+    std::string title{};                    // above the plot
+    std::string x_label{};                  // under the categories
+    std::string y_label{};                  // beside the y axis
+    std::vector<std::string> categories{};  // the labels under the bars, left to right
+    std::vector<BarGroup> groups{};
 };
 
+/// A grid of cells, row 0 at the top and column 0 at the left.
 struct GridPicture {
-    std::string title;
+    std::string title{};
     int rows = 0, cols = 0;
-    struct Wall {  // between (row, col) and (row, col + 1)
+    struct Wall {  // a wall between (row, col) and (row, col + 1)
         int row = 0, col = 0;
     };
-    std::vector<Wall> walls;
-    struct Mark {
+    std::vector<Wall> walls{};
+    struct Mark {  // text centred in a cell
         int row = 0, col = 0;
-        std::string text;
+        std::string text{};
         std::string color = "#000000";
     };
-    std::vector<Mark> marks;
-    struct Path {
-        std::vector<std::array<int, 2>> cells;  // (row, col)
+    std::vector<Mark> marks{};
+    struct Path {  // a line through cell centres, a dot at its start and a square at its end
+        std::vector<std::array<int, 2>> cells{};  // (row, col)
         std::string color = "#d62728";
-        std::string label;
+        std::string label{};  // its legend entry under the grid; none when empty
     };
-    std::vector<Path> paths;
+    std::vector<Path> paths{};
 };
 
 [[nodiscard]] std::string render(const LineChart& chart);

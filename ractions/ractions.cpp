@@ -1,9 +1,10 @@
 #include "ractions/ractions.hpp"
 
-#include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "board/movegen.hpp"
+#include "learner/fingerprint.hpp"
 #include "relations/advice.hpp"
 #include "relations/geometry.hpp"
 
@@ -305,36 +306,22 @@ std::string describe_precondition(const RActionInfo& r) {
 }
 
 std::string rspace_names() {
-    std::string out = "relations:";
-    for (const auto& r : relation_table()) out += " " + std::string(r.name);
-    out += "; ractions:";
-    for (const auto& a : raction_table()) out += " " + std::string(a.name);
-    return out;
+    return learn::rspace_names(relation_table(), raction_table());
 }
 
 std::string rspace_hash() {
-    // FNV-1a, 64 bits, over every defining text and the precondition bits.
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    auto mix = [&](std::string_view text) {
-        for (char c : text) {
-            h ^= static_cast<unsigned char>(c);
-            h *= 0x100000001b3ULL;
-        }
-        h ^= 0xFF;
-        h *= 0x100000001b3ULL;
-    };
-    for (const auto& r : relation_table()) {
-        mix(r.name);
-        mix(r.definition);
+    // Every defining text in table order: each relation's name and definition, then each
+    // r-action's name, moves and precondition bits ("required/excludes" in decimal).
+    std::vector<std::string> preconditions;
+    for (const auto& a : raction_table())
+        preconditions.push_back(std::to_string(a.required) + "/" + std::to_string(a.excludes));
+    std::vector<std::string_view> texts;
+    for (const auto& r : relation_table()) texts.insert(texts.end(), {r.name, r.definition});
+    for (std::size_t k = 0; k < raction_table().size(); ++k) {
+        const auto& a = raction_table()[k];
+        texts.insert(texts.end(), {a.name, a.moves, preconditions[k]});
     }
-    for (const auto& a : raction_table()) {
-        mix(a.name);
-        mix(a.moves);
-        mix(std::to_string(a.required) + "/" + std::to_string(a.excludes));
-    }
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
+    return learn::fingerprint(texts);
 }
 
 int manual_choice(const Position& p, const Analysis& a, RState s) {

@@ -7,6 +7,11 @@
 // after it; taking it means playing one of those moves at random. The hand-made strategy
 // fires the first r-action that is applicable and has a move. The last r-action, any_move,
 // has no condition, so every primitive move stays reachable.
+//
+// R-actions are numbered from 0, as relations are: r-action k is raction_table()[k], the
+// learner's action k (bit k of an applicable mask, a Q-table's action k, the `raction` column
+// of the database) and the number manual_choice returns; docs, explain and reports print the
+// same number.
 
 #include <array>
 #include <optional>
@@ -38,12 +43,14 @@ struct RActionInfo {
 [[nodiscard]] std::string describe_precondition(const RActionInfo& r);
 
 /// The relation and r-action names, in order ("relations: ...; ractions: ..."), and a version
-/// hash of everything that defines them (names, definitions, preconditions, move conditions).
-/// A policy learned over another r-space has another hash and is refused.
+/// hash of everything that defines them (names, definitions, preconditions, move conditions),
+/// learn::rspace_names and learn::fingerprint (learner/fingerprint.hpp) as for every domain. A
+/// policy learned over another r-space has another hash and is refused.
 [[nodiscard]] std::string rspace_names();
 [[nodiscard]] std::string rspace_hash();
 
-/// The hand-made strategy's r-action: the first applicable one with at least one move.
+/// The hand-made strategy's r-action (its number, 0..RActionCount - 1): the first applicable one
+/// with at least one move.
 [[nodiscard]] int manual_choice(const Position& p, const Analysis& a, RState s);
 
 }  // namespace rookie::krk

@@ -1,5 +1,5 @@
 #pragma once
-// The KRK geometry the relations and r-actions are written in (see ../shared/KRK.md).
+// The KRK geometry the relations and r-actions are written in (see docs/relations.md).
 //
 // Coordinates: files x = 0..7, ranks y = 0..7; WK = (wx, wy), WR = (rx, ry), BK = (bx, by).
 // All functions expect a position with the rook on the board and are invariant under the 8

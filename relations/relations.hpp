@@ -3,7 +3,7 @@
 // hold, as a 26-bit word (bit i = relation i, in the order of this table).
 //
 // Relations are domain knowledge: pure functions of the position, written from classical KRK
-// strategy (Bratko's advice, Janičić's proven strategy; ../shared/KRK.md). They never look up
+// strategy (Bratko's advice, Janičić's proven strategy; docs/relations.md). They never look up
 // solved values or perfect play. The last seven ("can_...") say that a kind of advice has a
 // qualifying move; they make the r-actions' applicability a function of the r-state alone.
 

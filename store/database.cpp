@@ -2,6 +2,10 @@
 
 #include <sqlite3.h>
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
 #include <utility>
 
 namespace rookie::store {
@@ -15,6 +19,17 @@ namespace {
 
 void check(sqlite3* db, int code, std::string_view what) {
     if (code != SQLITE_OK) fail(db, code, what);
+}
+
+// For tests only (tests/test_robustness.cpp, docs/robustness.md): when the environment variable
+// ROOKIE_TEST_PAUSE_IN_WRITE names a file, every write transaction, just before its COMMIT,
+// creates that file and sleeps 60 s, so that a test can see the file and kill the process
+// provably inside the transaction. Nothing else sets or reads it; never set it otherwise.
+void pause_in_write_for_tests() {
+    const char* marker = std::getenv("ROOKIE_TEST_PAUSE_IN_WRITE");
+    if (marker == nullptr || *marker == '\0') return;
+    if (std::FILE* f = std::fopen(marker, "w")) std::fclose(f);
+    std::this_thread::sleep_for(std::chrono::seconds(60));
 }
 
 }  // namespace
@@ -171,6 +186,7 @@ Transaction::~Transaction() {
 }
 
 void Transaction::commit() {
+    pause_in_write_for_tests();
     db_.exec("COMMIT");
     done_ = true;
 }

@@ -103,6 +103,7 @@ class Transaction {
     Transaction(const Transaction&) = delete;
     Transaction& operator=(const Transaction&) = delete;
 
+    /// COMMIT. (For tests only, $ROOKIE_TEST_PAUSE_IN_WRITE pauses just before it: database.cpp.)
     void commit();
 
   private:

@@ -3,13 +3,29 @@
 #include <chrono>
 #include <ctime>
 
+#include "store/schema.hpp"
+
 namespace rookie::store {
 
 namespace {
 
 constexpr const char* Columns =
     "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, q0, traces, "
-    "schedule, defender, seed, episodes, rng_state, created_at, updated_at";
+    "schedule, defender, seed, episodes, rng_state, created_at, updated_at, grid_size, "
+    "taxi_variant, experiment";
+
+// A file of schema 2 or 3 keeps the environment in `defender` and has no experiment column; a
+// reader does not migrate, so it reads them through the expressions migration 3 -> 4 applies
+// (store/schema.cpp).
+std::string columns(Database& db) {
+    if (db.query_int("PRAGMA user_version") >= 4) return Columns;
+    return std::string(
+               "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, "
+               "q0, traces, schedule, ") +
+           detail::DefenderFromV3 + ", seed, episodes, rng_state, created_at, updated_at, " +
+           detail::GridSizeFromV3 + ", " + detail::TaxiVariantFromV3 + ", " +
+           detail::ExperimentFromV3;
+}
 
 PolicyRow read_row(const Statement& s) {
     PolicyRow r;
@@ -32,6 +48,9 @@ PolicyRow read_row(const Statement& s) {
     r.rng_state = s.column_text(16);
     r.created_at = s.column_text(17);
     r.updated_at = s.column_text(18);
+    r.grid_size = s.column_text(19);
+    r.taxi_variant = s.column_text(20);
+    r.experiment = s.column_text(21);
     return r;
 }
 
@@ -60,12 +79,13 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
     auto upsert = db.prepare(
         "INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, "
         "lambda, q0, traces, schedule, defender, seed, episodes, rng_state, created_at, "
-        "updated_at) "
-        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?17) "
+        "updated_at, grid_size, taxi_variant, experiment) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?17, "
+        "?18, ?19, ?20) "
         "ON CONFLICT (name) DO UPDATE SET domain = ?2, rspace = ?3, rspace_hash = ?4, alpha = ?5, "
         "alpha_min = ?6, gamma = ?7, epsilon = ?8, lambda = ?9, q0 = ?10, traces = ?11, "
         "schedule = ?12, defender = ?13, seed = ?14, episodes = ?15, rng_state = ?16, "
-        "updated_at = ?17 RETURNING id");
+        "updated_at = ?17, grid_size = ?18, taxi_variant = ?19, experiment = ?20 RETURNING id");
     upsert.bind(1, std::string_view(info.name))
         .bind(2, std::string_view(info.domain))
         .bind(3, std::string_view(info.rspace))
@@ -82,7 +102,10 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
         .bind(14, static_cast<std::int64_t>(info.seed))
         .bind(15, info.episodes)
         .bind(16, std::string_view(info.rng_state))
-        .bind(17, std::string_view(info.updated_at));
+        .bind(17, std::string_view(info.updated_at))
+        .bind(18, std::string_view(info.grid_size))
+        .bind(19, std::string_view(info.taxi_variant))
+        .bind(20, std::string_view(info.experiment));
     if (!upsert.step()) throw StoreError(0, "saving policy '" + info.name + "' returned no id");
     info.id = upsert.column_int(0);
     upsert.reset();
@@ -126,9 +149,9 @@ std::optional<StoredPolicy> load_policy(Database& db, const std::string& name,
     if (!has_policies(db)) return std::nullopt;
     auto s =
         name.empty()
-            ? db.prepare(std::string("SELECT ") + Columns +
+            ? db.prepare("SELECT " + columns(db) +
                          " FROM policy WHERE domain = ? ORDER BY updated_at DESC, id DESC LIMIT 1")
-            : db.prepare(std::string("SELECT ") + Columns + " FROM policy WHERE name = ?");
+            : db.prepare("SELECT " + columns(db) + " FROM policy WHERE name = ?");
     s.bind(1, std::string_view(name.empty() ? domain : name));
     if (!s.step()) return std::nullopt;
     StoredPolicy out;
@@ -167,8 +190,7 @@ std::optional<StoredPolicy> load_policy(Database& db, const std::string& name,
 std::vector<PolicyRow> list_policies(Database& db) {
     std::vector<PolicyRow> out;
     if (!has_policies(db)) return out;
-    auto s = db.prepare(std::string("SELECT ") + Columns +
-                        " FROM policy ORDER BY updated_at DESC, id DESC");
+    auto s = db.prepare("SELECT " + columns(db) + " FROM policy ORDER BY updated_at DESC, id DESC");
     while (s.step()) out.push_back(read_row(s));
     return out;
 }

@@ -20,7 +20,10 @@ struct PolicyRow {
     double alpha = 0, alpha_min = 0, gamma = 0, epsilon = 0, lambda = 0, q0 = 0;
     bool traces = true;
     std::string schedule;  // "constant" | "visits"
-    std::string defender;  // the environment it was trained against
+    // Where it learned, one column each (schema 4): KRK's defender ("random", "optimal"), the
+    // grid's size ("5x5"), the taxi's variant ("classic"); empty where the domain has none.
+    std::string defender, grid_size, taxi_variant;
+    std::string experiment;  // the group of runs it belongs to (the report's unit)
     std::uint64_t seed = 0;
     std::int64_t episodes = 0;  // episodes trained so far (the last checkpoint)
     std::string rng_state;      // the generator after `episodes`, to resume bit for bit

@@ -120,6 +120,14 @@ CREATE TABLE policy_curve (
         R"(ALTER TABLE policy_curve ADD COLUMN greedy_mean REAL;
 ALTER TABLE policy_curve ADD COLUMN greedy_success REAL;
 )",
+        // 3 -> 4: one column per environment option, and the experiment a run belongs to.
+        fmt::format(R"(ALTER TABLE policy ADD COLUMN grid_size TEXT NOT NULL DEFAULT '';
+ALTER TABLE policy ADD COLUMN taxi_variant TEXT NOT NULL DEFAULT '';
+ALTER TABLE policy ADD COLUMN experiment TEXT NOT NULL DEFAULT '';
+UPDATE policy SET grid_size = {}, taxi_variant = {}, experiment = {};
+UPDATE policy SET defender = {};
+)",
+                    GridSizeFromV3, TaxiVariantFromV3, ExperimentFromV3, DefenderFromV3),
     };
     return all;
 }

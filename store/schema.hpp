@@ -9,4 +9,23 @@ namespace rookie::store::detail {
 /// migrations()[v] brings a database from schema version v to v + 1 (v = 0: a new file).
 [[nodiscard]] const std::vector<std::string>& migrations();
 
+// Schema 3 kept a policy's environment in `defender` (KRK's defender, the grid's size or the
+// taxi's variant) and grouped runs by name only. These expressions over a schema-3 row give
+// the schema-4 columns; migration 3 -> 4 applies them, and readers of older files select them.
+// The experiment is the name without a trailing run number ("demo-visits-s2" -> "demo-visits",
+// "demo-grid-7" -> "demo-grid"), as rookie 0.1 grouped runs.
+inline constexpr const char* DefenderFromV3 =
+    "(CASE WHEN domain = 'krk' THEN defender ELSE '' END)";
+inline constexpr const char* GridSizeFromV3 =
+    "(CASE WHEN domain = 'grid' THEN defender ELSE '' END)";
+inline constexpr const char* TaxiVariantFromV3 =
+    "(CASE WHEN domain = 'taxi' THEN defender ELSE '' END)";
+inline constexpr const char* ExperimentFromV3 =
+    "(CASE WHEN rtrim(name, '0123456789') IN (name, '') THEN name "
+    "WHEN rtrim(name, '0123456789') LIKE '%-s' "
+    "THEN substr(name, 1, length(rtrim(name, '0123456789')) - 2) "
+    "WHEN rtrim(name, '0123456789') LIKE '%-' "
+    "THEN substr(name, 1, length(rtrim(name, '0123456789')) - 1) "
+    "ELSE name END)";
+
 }  // namespace rookie::store::detail

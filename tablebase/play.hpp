@@ -6,16 +6,15 @@
 // is the defender: random (uniform over legal moves, the rook capture included) or optimal
 // (the tablebase's longest resistance: take the rook when possible, else maximise the DTM,
 // ties broken at random). A game ends in mate, in a draw (stalemate, the rook taken), or in a
-// draw by the fifty-move rule after white's 50th move.
+// draw by the fifty-move rule after white's 50th move (FiftyMoveLimit, board/rules.hpp).
 
 #include <cstdint>
 #include <vector>
 
+#include "board/rules.hpp"
 #include "tablebase/evaluate.hpp"
 
 namespace rookie {
-
-inline constexpr int FiftyMoveLimit = 50;  // white moves
 
 struct PlayedGames {
     std::size_t games = 0;

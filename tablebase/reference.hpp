@@ -1,5 +1,5 @@
 #pragma once
-// Published KRK figures (REFERENCE.md), printed beside rookie's own by `tablebase build` and
+// Published KRK figures (docs/reference.md), printed beside rookie's own by `tablebase build` and
 // `tablebase stats` so that a reader sees at once whether they agree.
 
 #include <array>

@@ -47,11 +47,6 @@ struct Step {
     Bitboard origin;  // squares from which the step stays on the board
 };
 
-constexpr Bitboard FileA = 0x0101010101010101ULL;
-constexpr Bitboard FileH = FileA << 7;
-constexpr Bitboard Rank1 = 0xFFULL;
-constexpr Bitboard Rank8 = Rank1 << 56;
-
 constexpr std::array<Step, 8> KingSteps = [] {
     std::array<Step, 8> steps{};
     std::size_t i = 0;

@@ -1,7 +1,7 @@
 #pragma once
 // The KRK tablebase: the game-theoretic value of every KRK position, both sides to move.
 //
-// Values are depths to mate in *white moves* (REFERENCE.md): with white to move, n means
+// Values are depths to mate in *white moves* (docs/reference.md): with white to move, n means
 // white mates on its n-th move; with black to move, n means white still needs n moves after
 // black's reply, and 0 means black is checkmated now. Draws are the black-to-move positions
 // where black is stalemated or can take the rook; every legal white-to-move position is won.
@@ -65,7 +65,7 @@ class Tablebase {
 /// "mate in n", "draw" or "checkmated", as rookie prints a probe.
 [[nodiscard]] std::string describe(const Probe& probe);
 
-/// Counts over the whole table, as REFERENCE.md lists them.
+/// Counts over the whole table, as docs/reference.md lists them.
 struct TablebaseStats {
     std::array<long, 2> legal{};   // [white to move, black to move]
     std::array<long, 2> unique{};  // symmetry classes of legal positions

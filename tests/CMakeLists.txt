@@ -6,12 +6,20 @@ target_include_directories(rookie_testing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rookie_testing PUBLIC rookie::board PRIVATE rookie::warnings)
 target_compile_definitions(rookie_testing PRIVATE ROOKIE_BINARY="$<TARGET_FILE:rookie>")
 
+# rookie_test(name prefix [TIMEOUT seconds] sources...): one ctest per TEST_CASE, named
+# prefix.<test case>. Each has a timeout (300 s unless TIMEOUT says more, for programs whose
+# cases are slow under the sanitizers), and exit code 77 (tests/skip.hpp) counts as skipped.
 function(rookie_test name prefix)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "TIMEOUT" "")
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE rookie_testing rookie::board rookie::bench
                                         Catch2::Catch2WithMain rookie::warnings)
   # --warn NoTests: a name that matches no test (a ; in it, say) fails instead of passing.
-  catch_discover_tests(${name} TEST_PREFIX "${prefix}." EXTRA_ARGS --warn NoTests)
+  catch_discover_tests(${name} TEST_PREFIX "${prefix}." EXTRA_ARGS --warn NoTests
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${arg_TIMEOUT})
 endfunction()
 
 rookie_test(test_board board
@@ -20,7 +28,7 @@ rookie_test(test_board board
 rookie_test(test_oracles oracle test_stockfish.cpp)
 rookie_test(test_tablebase tablebase test_tablebase.cpp test_evaluate.cpp)
 target_link_libraries(test_tablebase PRIVATE rookie::tablebase rookie::gaviota)
-target_compile_definitions(test_tablebase PRIVATE ROOKIE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_compile_definitions(test_tablebase PRIVATE ROOKIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rookie_test(test_relations relations test_relations.cpp test_ractions.cpp)
 target_link_libraries(test_relations PRIVATE rookie::krk)
 rookie_test(test_learner learner test_learner.cpp)

@@ -16,7 +16,7 @@ TEST_CASE("the position index is a bijection on legal positions", "[board]") {
         mated += is_checkmate(p);
         stalemated += is_stalemate(p);
     }
-    // REFERENCE.md: legal placements, mates and stalemates.
+    // docs/reference.md: legal placements, mates and stalemates.
     REQUIRE(white == 175'168);
     REQUIRE(black == 223'944);
     REQUIRE(mated == 216);

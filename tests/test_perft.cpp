@@ -12,7 +12,7 @@ namespace {
 
 struct PerftCase {
     const char* fen;
-    std::array<std::uint64_t, 8> counts;  // depths 1..8, from REFERENCE.md (Stockfish 15.1)
+    std::array<std::uint64_t, 8> counts;  // depths 1..8, from docs/reference.md (Stockfish 15.1)
 };
 
 constexpr std::array<PerftCase, 5> Reference = {{
@@ -27,7 +27,7 @@ constexpr std::array<PerftCase, 5> Reference = {{
 
 }  // namespace
 
-TEST_CASE("perft matches the REFERENCE table at depths 1 to 7", "[board][perft]") {
+TEST_CASE("perft matches the docs/reference.md table at depths 1 to 7", "[board][perft]") {
     for (const auto& c : Reference) {
         const Position p = parse_fen(c.fen).value();
         for (int depth = 1; depth <= 7; ++depth) {
@@ -37,7 +37,7 @@ TEST_CASE("perft matches the REFERENCE table at depths 1 to 7", "[board][perft]"
     }
 }
 
-TEST_CASE("perft matches the REFERENCE table at depth 8", "[board][perft][slow]") {
+TEST_CASE("perft matches the docs/reference.md table at depth 8", "[board][perft][slow]") {
     for (const auto& c : Reference) {
         INFO(c.fen);
         REQUIRE(perft(parse_fen(c.fen).value(), 8) == c.counts[7]);

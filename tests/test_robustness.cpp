@@ -15,6 +15,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <tuple>
 #include <vector>
@@ -24,12 +25,14 @@
 #include "store/tablebase_table.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tests/run_command.hpp"
+#include "tests/skip.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace std::chrono_literals;
 using rookie::testing::read_file;
 using rookie::testing::rookie_binary;
 using rookie::testing::run_command;
+using rookie::testing::skip_test;
 using rookie::testing::TempDir;
 using rookie::testing::write_file;
 namespace fs = std::filesystem;
@@ -74,14 +77,26 @@ void make_database(const fs::path& db) {
     d.exec("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE;");
 }
 
-// A rookie process in the background, stdin from /dev/null, stdout and stderr to `log`.
+// A rookie process in the background, stdin from /dev/null, stdout and stderr to `log`. With
+// `pause_marker`, its environment has ROOKIE_TEST_PAUSE_IN_WRITE=pause_marker: each of its write
+// transactions creates that file just before COMMIT and sleeps (store/database.cpp).
 class Background {
   public:
-    Background(const std::vector<std::string>& args, const fs::path& log) {
+    Background(const std::vector<std::string>& args, const fs::path& log,
+               const std::optional<fs::path>& pause_marker = std::nullopt) {
         std::vector<char*> argv;
         argv.push_back(const_cast<char*>(ROOKIE_BINARY_PATH));
         for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
         argv.push_back(nullptr);
+        // The child's environment, made before fork: only async-signal-safe calls after it.
+        const std::string pause =
+            pause_marker ? "ROOKIE_TEST_PAUSE_IN_WRITE=" + pause_marker->string() : "";
+        std::vector<char*> envp;
+        for (char** e = environ; *e != nullptr; ++e)
+            if (std::string_view(*e).substr(0, 27) != "ROOKIE_TEST_PAUSE_IN_WRITE=")
+                envp.push_back(*e);
+        if (pause_marker) envp.push_back(const_cast<char*>(pause.c_str()));
+        envp.push_back(nullptr);
         pid_ = fork();
         if (pid_ == 0) {
             const int in = open("/dev/null", O_RDONLY);
@@ -89,7 +104,7 @@ class Background {
             dup2(in, 0);
             dup2(out, 1);
             dup2(out, 2);
-            execv(argv[0], argv.data());
+            execve(argv[0], argv.data(), envp.data());
             _exit(127);
         }
         REQUIRE(pid_ > 0);
@@ -171,6 +186,58 @@ void require_consistent(const store::StoredPolicy& p, long curve_every) {
     std::uint64_t visits = 0;
     for (const auto& q : p.q) visits += q.visits;
     REQUIRE(visits >= std::uint64_t(p.info.episodes));  // at least one white move a game
+}
+
+// Waits (up to five minutes, for the sanitizers) until `process`, started with `marker` as its
+// pause marker, is paused inside a write transaction: the marker exists, and the database's
+// write lock is held (another writer is refused at once with SQLITE_BUSY).
+void wait_inside_write_transaction(Background& process, const fs::path& marker,
+                                   const fs::path& db) {
+    for (int i = 0; i < 30'000 && !fs::exists(marker); ++i) {
+        REQUIRE(process.running());
+        std::this_thread::sleep_for(10ms);
+    }
+    INFO("pause marker " << marker);
+    REQUIRE(fs::exists(marker));
+    REQUIRE(process.running());
+    constexpr int SqliteBusy = 5;  // SQLITE_BUSY, the low byte of an extended result code
+    store::Database other(db, store::OpenMode::ReadWrite);
+    other.exec("PRAGMA busy_timeout = 0");
+    int code = 0;
+    try {
+        other.exec("BEGIN IMMEDIATE");
+        other.exec("ROLLBACK");
+    } catch (const store::StoreError& e) {
+        code = e.sqlite_code();
+    }
+    REQUIRE((code & 0xff) == SqliteBusy);
+}
+
+// Kills `process` with SIGKILL and requires that the signal, not an exit, ended it.
+void kill_9(Background& process) {
+    const int status = process.stop(SIGKILL);
+    REQUIRE(WIFSIGNALED(status));
+    REQUIRE(WTERMSIG(status) == SIGKILL);
+}
+
+// Two reads of a stored policy are the same checkpoint: every field, Q-value and curve point.
+void require_same(const store::StoredPolicy& a, const store::StoredPolicy& b) {
+    REQUIRE(a.info.episodes == b.info.episodes);
+    REQUIRE(a.info.updated_at == b.info.updated_at);
+    REQUIRE(a.info.rng_state == b.info.rng_state);
+    REQUIRE(a.q.size() == b.q.size());
+    for (std::size_t i = 0; i < a.q.size(); ++i) {
+        REQUIRE(a.q[i].rstate == b.q[i].rstate);
+        REQUIRE(a.q[i].raction == b.q[i].raction);
+        REQUIRE(a.q[i].q == b.q[i].q);
+        REQUIRE(a.q[i].visits == b.q[i].visits);
+    }
+    REQUIRE(a.curve.size() == b.curve.size());
+    for (std::size_t i = 0; i < a.curve.size(); ++i) {
+        REQUIRE(a.curve[i].episode == b.curve[i].episode);
+        REQUIRE(a.curve[i].mean_steps == b.curve[i].mean_steps);
+        REQUIRE(a.curve[i].success_rate == b.curve[i].success_rate);
+    }
 }
 
 std::string shell_quoted(const std::string& s) {
@@ -424,10 +491,8 @@ TEST_CASE("a read-only database is read, and writers refuse it with exit 3, unto
     if (geteuid() == 0) {
         as = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
         if (run_command(as + "test -x " + rookie_binary() + " -a ! -w " + quoted(db)).exit_code !=
-            0) {
-            WARN("SKIPPED: running as root, and cannot run rookie as an unprivileged user");
-            return;
-        }
+            0)
+            skip_test("running as root, and cannot run rookie as an unprivileged user");
     }
     auto r = run_command(as + Rookie + " eval --strategy manual --json --db " + quoted(db));
     REQUIRE(r.exit_code == 0);
@@ -467,38 +532,47 @@ TEST_CASE("kill -9 during tablebase build leaves the old or the new tablebase, n
     TempDir dir;
     const fs::path db = dir / "tb.db";
     make_database(db);
-    int old_kept = 0, new_found = 0;
-    for (const int delay_us : {0, 500, 1000, 2000, 4000, 8000, 16000, 32000}) {
-        INFO("killed " << delay_us << " us after it opened the database");
-        {
-            // The last committed state, recognisable: block 0 zeroed, a build time of 12345 s.
-            store::Database d(db, store::OpenMode::ReadWrite);
-            d.exec(
-                "UPDATE tablebase SET build_seconds = 12345; UPDATE tablebase_block SET data = "
-                "zeroblob(64) WHERE block = 0");
-        }
-        Background build({"tablebase", "build", "--db", db.string()}, dir / "log");
-        while (build.running() && !has_open(build.pid(), db)) std::this_thread::yield();
-        std::this_thread::sleep_for(std::chrono::microseconds(delay_us));
-        build.stop(SIGKILL);
-
+    // The last committed state, recognisable: block 0 zeroed, a build time of 12345 s.
+    const auto mark_old = [&] {
+        store::Database d(db, store::OpenMode::ReadWrite);
+        d.exec(
+            "UPDATE tablebase SET build_seconds = 12345; UPDATE tablebase_block SET data = "
+            "zeroblob(64) WHERE block = 0");
+    };
+    // Whole and one of the two; returns whether it is the old one.
+    const auto old_or_new = [&] {
         REQUIRE(integrity(db) == "ok");
         auto d = store::open_for_reading(db);
         REQUIRE(d.has_value());
         const auto stored = store::read_tablebase(*d);
         REQUIRE(stored.has_value());
         std::vector<std::uint8_t> expected(solved().values().begin(), solved().values().end());
-        if (stored->build_seconds == 12345) {
-            std::fill(expected.begin(), expected.begin() + 64, std::uint8_t{0});
-            ++old_kept;
-        } else {
-            ++new_found;
-        }
+        const bool old = stored->build_seconds == 12345;
+        if (old) std::fill(expected.begin(), expected.begin() + 64, std::uint8_t{0});
         REQUIRE(stored->values == expected);
+        return old;
+    };
+
+    SECTION("killed inside the write transaction, just before COMMIT: the old one") {
+        mark_old();
+        const fs::path marker = dir / "paused";
+        Background build({"tablebase", "build", "--db", db.string()}, dir / "log", marker);
+        wait_inside_write_transaction(build, marker, db);
+        kill_9(build);
+        REQUIRE(old_or_new());
     }
-    // Which of the two each kill left depends on the timing; both are whole.
-    INFO(old_kept << " kills left the old tablebase, " << new_found << " the new one");
-    SUCCEED();
+
+    SECTION("killed at eight moments after it opened the database: whole, old or new") {
+        for (const int delay_us : {0, 500, 1000, 2000, 4000, 8000, 16000, 32000}) {
+            INFO("killed " << delay_us << " us after it opened the database");
+            mark_old();
+            Background build({"tablebase", "build", "--db", db.string()}, dir / "log");
+            while (build.running() && !has_open(build.pid(), db)) std::this_thread::yield();
+            std::this_thread::sleep_for(std::chrono::microseconds(delay_us));
+            build.stop(SIGKILL);
+            old_or_new();  // which of the two depends on the timing; either is whole
+        }
+    }
 }
 
 TEST_CASE("kill -9 during train leaves the last checkpoint, and --resume finishes from it",
@@ -519,6 +593,22 @@ TEST_CASE("kill -9 during train leaves the last checkpoint, and --resume finishe
     REQUIRE(killed.has_value());
     REQUIRE(killed->info.episodes % 500 == 0);
     require_consistent(*killed, 500);
+
+    // Killed provably inside a checkpoint's write transaction, just before its COMMIT: the
+    // file is whole and holds the checkpoint before it, to the last Q-value.
+    {
+        const fs::path marker = dir / "paused";
+        Background paused(
+            {"train", "--resume", "--episodes", "1000000000", "--checkpoint-every", "500",
+             "--curve-every", "500", "--name", "k", "--no-progress", "--db", db.string()},
+            dir / "log", marker);
+        wait_inside_write_transaction(paused, marker, db);
+        kill_9(paused);
+        REQUIRE(integrity(db) == "ok");
+        const auto after = policy(db, "k");
+        REQUIRE(after.has_value());
+        require_same(*after, *killed);
+    }
 
     const long target = killed->info.episodes + 1000;
     const auto r = run_command(Rookie + " train --resume --name k --quiet --json --episodes " +

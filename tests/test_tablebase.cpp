@@ -8,6 +8,7 @@
 #include "tablebase/gaviota.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tablebase/verify.hpp"
+#include "tests/skip.hpp"
 
 using namespace rookie;
 
@@ -20,7 +21,7 @@ const Tablebase& solved() {
 
 }  // namespace
 
-TEST_CASE("tablebase counts and histograms equal REFERENCE.md", "[tablebase]") {
+TEST_CASE("tablebase counts and histograms equal docs/reference.md", "[tablebase]") {
     const TablebaseStats s = compute_stats(solved());
     CHECK(s.legal[0] == 175'168);
     CHECK(s.legal[1] == 223'944);
@@ -66,10 +67,8 @@ TEST_CASE("the consistency check catches a wrong value", "[tablebase]") {
 
 TEST_CASE("every legal position agrees with the Gaviota tables", "[tablebase][oracle]") {
     const std::string dir = "/usr/share/gaviotatb/gtb4";
-    if (!std::filesystem::exists(dir + "/krk.gtb.cp4")) {
-        WARN("SKIPPED: Gaviota tables not installed in " << dir << " (make deps installs them)");
-        return;
-    }
+    if (!std::filesystem::exists(dir + "/krk.gtb.cp4"))
+        testing::skip_test("Gaviota tables not installed in " + dir + " (make deps installs them)");
     const GaviotaComparison g = compare_with_gaviota(solved(), dir);
     CHECK(g.compared == 399'112);
     CHECK(g.disagreements == 0);
@@ -78,13 +77,12 @@ TEST_CASE("every legal position agrees with the Gaviota tables", "[tablebase][or
 }
 
 TEST_CASE("every row of the UCI krkopt data set agrees", "[tablebase][oracle]") {
+    // Part of the repository (tests/data/README.md): missing is a failure, not a skip.
     const std::filesystem::path file =
-        std::filesystem::path(ROOKIE_SHARED_DIR) / "data" / "krkopt.data";
+        std::filesystem::path(ROOKIE_SOURCE_DIR) / "tests" / "data" / "krkopt.data";
+    INFO(file);
     std::ifstream in(file);
-    if (!in) {
-        WARN("SKIPPED: " << file << " not found");
-        return;
-    }
+    REQUIRE(in.good());
     const VerifyReport r = check_krkopt(solved(), in);
     CHECK(r.checked == 28'056);
     CHECK(r.errors == 0);

@@ -12,6 +12,7 @@
 #include "board/notation.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tests/random_positions.hpp"
+#include "tests/skip.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace rookie;
@@ -247,10 +248,9 @@ TEST_CASE(
     "uci: against Stockfish as the defender tablebase mates within DTM, manual within 50, learned "
     "mates",
     "[uci][oracle]") {
-    if (!stockfish_available()) {
-        WARN("SKIPPED: " << StockfishPath << " is not installed (make deps installs it)");
-        return;
-    }
+    if (!stockfish_available())
+        testing::skip_test(std::string(StockfishPath) +
+                           " is not installed (make deps installs it)");
     Engine stockfish({StockfishPath});
     stockfish.send("uci");
     stockfish.until("uciok");
@@ -287,10 +287,8 @@ TEST_CASE(
 
 TEST_CASE("polyglot drives a whole game to its own 1-0 {White mates}", "[uci][oracle]") {
     const std::string polyglot = "/usr/games/polyglot";
-    if (access(polyglot.c_str(), X_OK) != 0) {
-        WARN("SKIPPED: " << polyglot << " is not installed (make deps installs it)");
-        return;
-    }
+    if (access(polyglot.c_str(), X_OK) != 0)
+        testing::skip_test(polyglot + " is not installed (make deps installs it)");
     Engine pg({polyglot, "-noini", "-ec", std::string(ROOKIE_BINARY_PATH) + " uci"});
     pg.send("xboard");
     pg.send("protover 2");

@@ -64,7 +64,7 @@ learn::Step<KrkState> KrkDomain::step(const State& s, int action, learn::Rng& rn
         }();
     const Position next = make_move(after, reply);
     out.next = {next, s.moves + 1};
-    if (!next.has_rook() || s.moves + 1 >= MoveLimit) {
+    if (!next.has_rook() || s.moves + 1 >= FiftyMoveLimit) {
         out.done = true;
         out.reward = DrawReward;
     }
@@ -126,7 +126,7 @@ learn::Step<KrkTableState> KrkTableDomain::step(const State& s, int action, lear
     }
     const auto replies = defender_ == Defender::Random ? t_.replies(b) : t_.best_replies(b);
     const std::uint32_t w = replies[pick_index(replies.size(), rng)];
-    if (w == PositionGraph::NoId || s.moves + 1 >= MoveLimit) {
+    if (w == PositionGraph::NoId || s.moves + 1 >= FiftyMoveLimit) {
         out.done = true;
         out.reward = DrawReward;
         if (w != PositionGraph::NoId) out.next.w = w;

@@ -13,8 +13,9 @@
 //              random).
 //   Start      a uniformly random legal white-to-move position.
 //   Rewards    +1 for mate (success); -1 for a draw: stalemate, the rook taken, or the
-//              fifty-move rule (no mate by white's 50th move); 0 otherwise. With gamma < 1 the
-//              learner prefers shorter mates.
+//              fifty-move rule (no mate by white's 50th move: FiftyMoveLimit,
+//              board/rules.hpp); 0 otherwise. With gamma < 1 the learner prefers shorter
+//              mates.
 //
 // Two implementations with identical behaviour for the same generator: KrkDomain computes
 // relations and instantiations as it goes; KrkTableDomain reads them from KrkTables,
@@ -24,6 +25,7 @@
 #include <span>
 #include <vector>
 
+#include "board/rules.hpp"
 #include "learner/domain.hpp"
 #include "ractions/ractions.hpp"
 #include "tablebase/evaluate.hpp"
@@ -33,7 +35,6 @@ namespace rookie::krk {
 
 inline constexpr double MateReward = 1.0;
 inline constexpr double DrawReward = -1.0;
-inline constexpr int MoveLimit = 50;  // white moves: the fifty-move rule
 
 struct KrkState {
     Position position;

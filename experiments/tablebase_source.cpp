@@ -1,4 +1,4 @@
-#include "app/tablebase_source.hpp"
+#include "experiments/tablebase_source.hpp"
 
 #include <chrono>
 

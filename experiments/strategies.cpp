@@ -1,8 +1,8 @@
-#include "app/strategies.hpp"
+#include "experiments/strategies.hpp"
 
-#include "app/policy_source.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/policies.hpp"
+#include "experiments/policies.hpp"
 
 namespace rookie {
 
@@ -14,6 +14,18 @@ const PositionGraph& StrategyContext::graph() {
 const Expectimax& StrategyContext::expectimax() {
     if (!expectimax_) expectimax_ = std::make_unique<Expectimax>(graph());
     return *expectimax_;
+}
+
+const krk::KrkTables& StrategyContext::tables() {
+    if (!tables_) tables_ = std::make_unique<krk::KrkTables>(graph(), tb_);
+    return *tables_;
+}
+
+double StrategyContext::optimum() {
+    if (!optimum_)
+        optimum_ =
+            evaluate_exact(graph(), expectimax().policy(), Defender::Random).mean_white_moves;
+    return *optimum_;
 }
 
 const learn::QTable& StrategyContext::learned() {
@@ -29,11 +41,18 @@ const std::vector<StrategyInfo>& strategies() {
     static const std::vector<StrategyInfo> all = {
         {"random", "a uniformly random legal move"},
         {"manual", "the hand-made strategy: the first applicable r-action with a move"},
-        {"learned", "a stored rQ policy (--policy NAME, default the newest): greedy r-action"},
+        {"learned", "a stored rQ policy (--policy NAME, default the newest): greedy r-action",
+         true},
         {"tablebase", "a DTM-optimal move, uniformly among ties"},
         {"expectimax", "the move that minimises expected moves against the random king"},
     };
     return all;
+}
+
+const StrategyInfo* find_strategy(std::string_view name) {
+    for (const auto& s : strategies())
+        if (s.name == name) return &s;
+    return nullptr;
 }
 
 std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& ctx) {

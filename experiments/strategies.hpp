@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "domains/krk/domain.hpp"
 #include "learner/qtable.hpp"
 #include "tablebase/evaluate.hpp"
 
@@ -30,11 +31,18 @@ class StrategyContext {
     [[nodiscard]] const Tablebase& tablebase() const { return tb_; }
     [[nodiscard]] const PositionGraph& graph();
     [[nodiscard]] const Expectimax& expectimax();
+    /// The r-states, r-actions and replies of every position, tabulated (about a second).
+    [[nodiscard]] const krk::KrkTables& tables();
+    /// The optimum against the random king: expectimax's exact mean white moves, evaluated
+    /// once.
+    [[nodiscard]] double optimum();
 
   private:
     const Tablebase& tb_;
     std::unique_ptr<PositionGraph> graph_;
     std::unique_ptr<Expectimax> expectimax_;
+    std::unique_ptr<krk::KrkTables> tables_;
+    std::optional<double> optimum_;
     std::filesystem::path policy_db_ = "rookie.db";
     std::string policy_name_, learned_name_;
     std::unique_ptr<learn::QTable> learned_;
@@ -43,10 +51,14 @@ class StrategyContext {
 struct StrategyInfo {
     std::string_view name;
     std::string_view description;
+    bool learned = false;  // plays a stored policy
 };
 
 /// Every strategy, in the order help texts list them.
 [[nodiscard]] const std::vector<StrategyInfo>& strategies();
+
+/// The named strategy; nullptr for a name no strategy has.
+[[nodiscard]] const StrategyInfo* find_strategy(std::string_view name);
 
 /// The policy of a named strategy; nullopt for an unknown name.
 [[nodiscard]] std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& ctx);

@@ -1,5 +1,10 @@
-#include "app/small_domains.hpp"
+// The grid world and the taxi as tasks (experiments/task.hpp): learning over the relational
+// view (rQ-learning) or the flat one (Q-learning, the baseline), the greedy policy's
+// evaluation, and example episodes for the paper's path figures.
 
+#include "experiments/small_task.hpp"
+
+#include <mutex>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -14,8 +19,14 @@ namespace rookie {
 
 namespace {
 
-// Larger state spaces are evaluated from played episodes (a 44 x 45 grid is about the limit).
+// Up to this many primitive states, the greedy policy is evaluated exactly as a Markov chain
+// over every start (a 44 x 45 grid is about the limit, half a gigabyte); beyond, from played
+// episodes. Up to CheapStates, an exact evaluation takes milliseconds and is made at every
+// learning-curve point; beyond, at checkpoints only, one at a time across parallel runs.
 constexpr long ExactStateLimit = 4'000'000;
+constexpr long CheapStates = 300'000;
+constexpr long SampledEpisodes = 10'000;
+std::mutex large_evaluation;
 
 std::array<int, 2> cell_of(const grid::State& s) {
     return {s.agent.y, s.agent.x};
@@ -44,24 +55,19 @@ std::string_view action_name(const taxi::TaxiWorld&, int a) {
 }
 
 template <class World, bool Flat>
-class Impl final : public SmallDomain {
+class SmallTask final : public Task {
   public:
     using State = typename World::State;
-    Impl(World world, std::string domain, std::string environment, std::string rspace,
-         std::string hash)
-        : world_(std::move(world)),
-          domain_(std::move(domain)),
-          environment_(std::move(environment)),
+    SmallTask(World world, const Environment& environment, std::string rspace, std::string hash)
+        : Task(environment),
+          world_(std::move(world)),
           rspace_(std::move(rspace)),
-          hash_(std::move(hash)) {}
+          hash_(std::move(hash)),
+          optimal_(optimal()) {}
 
-    std::string domain() const override { return domain_; }
-    std::string environment() const override { return environment_; }
-    bool flat() const override { return Flat; }
     std::string rspace() const override { return rspace_; }
     std::string rspace_hash() const override { return hash_; }
-    int max_steps() const override { return world_.max_steps(); }
-    long state_count() const override { return world_.state_count(); }
+    bool cheap_assessment() const override { return world_.state_count() <= CheapStates; }
 
     learn::TrainResult train(learn::QTable& q, const learn::LearnerSettings& set, learn::Rng& rng,
                              long first, long last, const learn::TrainHooks& hooks) const override {
@@ -99,34 +105,39 @@ class Impl final : public SmallDomain {
         }
     }
 
-    SmallEvaluation evaluate(const learn::QTable& q, std::uint64_t seed,
-                             long episodes) const override {
-        SmallEvaluation out;
-        out.optimal_steps = optimal();
-        if (world_.state_count() <= ExactStateLimit) {
-            const auto starts = world_.starts();
-            const auto r = learn::evaluate_chain(
-                world_, [&](const State& s) { return moves(q, s); }, starts, world_.max_steps());
-            out.method = "exact";
-            out.mean_steps = r.mean_steps;
-            out.success_rate = r.success_rate;
-            out.worst_steps = r.worst_steps;
-            out.starts = long(starts.size());
-            return out;
-        }
-        learn::Rng rng(seed);
-        double steps = 0, wins = 0;
-        for (long e = 0; e < episodes; ++e) {
+    Assessment assess(const learn::QTable& q) const override {
+        if (world_.state_count() <= CheapStates) return exact(q);
+        const std::lock_guard lock(large_evaluation);
+        return world_.state_count() <= ExactStateLimit ? exact(q) : sampled(q);
+    }
+
+    Assessment exact(const learn::QTable& q) const {
+        const auto starts = world_.starts();
+        const auto r = learn::evaluate_chain(
+            world_, [&](const State& s) { return moves(q, s); }, starts, world_.max_steps());
+        return {.mean = r.mean_steps,
+                .success = r.success_rate,
+                .optimal = optimal_,
+                .worst = r.worst_steps,
+                .method = "exact",
+                .starts = long(starts.size())};
+    }
+
+    Assessment sampled(const learn::QTable& q) const {
+        learn::Rng rng(1);
+        double steps = 0, wins = 0, worst = 0;
+        for (long e = 0; e < SampledEpisodes; ++e) {
             const Path p = play(q, rng);
             steps += double(p.cells.size() - 1);
             wins += p.success;
-            out.worst_steps = std::max(out.worst_steps, double(p.cells.size() - 1));
+            worst = std::max(worst, double(p.cells.size() - 1));
         }
-        out.method = "sampled";
-        out.mean_steps = steps / double(episodes);
-        out.success_rate = wins / double(episodes);
-        out.starts = episodes;
-        return out;
+        return {.mean = steps / double(SampledEpisodes),
+                .success = wins / double(SampledEpisodes),
+                .optimal = optimal_,
+                .worst = worst,
+                .method = "sampled",
+                .starts = SampledEpisodes};
     }
 
     Path play(const learn::QTable& q, learn::Rng& rng) const {
@@ -161,49 +172,45 @@ class Impl final : public SmallDomain {
 
   private:
     World world_;
-    std::string domain_, environment_, rspace_, hash_;
+    std::string rspace_, hash_;
+    double optimal_;
 };
 
 }  // namespace
 
-std::string flat_rspace(const std::string& domain, const std::string& environment) {
+std::string flat_rspace(std::string_view domain, std::string_view environment) {
     return fmt::format("flat: the primitive states and actions of {} {}", domain, environment);
 }
 
-std::unique_ptr<SmallDomain> SmallDomain::make(const std::string& domain,
-                                               const std::string& environment, bool flat) {
-    const std::string flat_text = flat_rspace(domain, environment);
-    const std::string flat_hash = learn::fingerprint({flat_text});
-    if (domain == "grid") {
-        std::string error;
-        const auto size = grid::parse_size(environment, error);
-        if (!size) throw std::invalid_argument(error);
-        grid::GridWorld w(size->first, size->second);
-        const std::string env = fmt::format("{}x{}", size->first, size->second);
-        if (flat && w.state_count() > ExactStateLimit)
+std::unique_ptr<Task> make_grid_task(const Environment& env) {
+    const grid::GridWorld w(env.width, env.height);
+    if (env.flat) {
+        if (w.state_count() > ExactStateLimit)
             throw std::invalid_argument(fmt::format(
                 "the flat baseline keeps a table over every state: a {} grid has {}; use one of "
                 "at most {} states (44 x 45 is the largest square-ish grid)",
-                env, w.state_count(), ExactStateLimit));
-        if (flat)
-            return std::make_unique<Impl<grid::GridWorld, true>>(w, domain, env, flat_text,
-                                                                 flat_hash);
-        return std::make_unique<Impl<grid::GridWorld, false>>(w, domain, env, grid::rspace_names(),
-                                                              grid::rspace_hash());
+                env.label(), w.state_count(), ExactStateLimit));
+        const std::string text = flat_rspace("grid", env.label());
+        return std::make_unique<SmallTask<grid::GridWorld, true>>(w, env, text,
+                                                                  learn::fingerprint({text}));
     }
-    if (domain == "taxi") {
-        auto layout = taxi::layout_named(environment);
-        if (!layout)
-            throw std::invalid_argument(fmt::format(
-                "unknown taxi variant '{}' (classic, augmented or modified)", environment));
-        taxi::TaxiWorld w(*layout);
-        if (flat)
-            return std::make_unique<Impl<taxi::TaxiWorld, true>>(w, domain, environment, flat_text,
-                                                                 flat_hash);
-        return std::make_unique<Impl<taxi::TaxiWorld, false>>(
-            w, domain, environment, taxi::rspace_names(), taxi::rspace_hash());
+    return std::make_unique<SmallTask<grid::GridWorld, false>>(w, env, grid::rspace_names(),
+                                                               grid::rspace_hash());
+}
+
+std::unique_ptr<Task> make_taxi_task(const Environment& env) {
+    const auto layout = taxi::layout_named(env.variant);
+    if (!layout)
+        throw std::invalid_argument(
+            fmt::format("unknown taxi variant '{}' (classic, augmented or modified)", env.variant));
+    const taxi::TaxiWorld w(*layout);
+    if (env.flat) {
+        const std::string text = flat_rspace("taxi", env.label());
+        return std::make_unique<SmallTask<taxi::TaxiWorld, true>>(w, env, text,
+                                                                  learn::fingerprint({text}));
     }
-    throw std::invalid_argument(fmt::format("unknown domain '{}' (krk, grid or taxi)", domain));
+    return std::make_unique<SmallTask<taxi::TaxiWorld, false>>(w, env, taxi::rspace_names(),
+                                                               taxi::rspace_hash());
 }
 
 }  // namespace rookie

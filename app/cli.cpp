@@ -1,0 +1,431 @@
+// The `rookie` command line. CLI11 is confined to this translation unit (it compiles slowly);
+// each subcommand is declared by one add_* function below, and runs one of app/commands.hpp.
+// Domain, defender and strategy names come from their registries (experiments/).
+
+#include "app/cli.hpp"
+
+#include <functional>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "app/exit_code.hpp"
+#include "app/version.hpp"
+#include "experiments/strategies.hpp"
+#include "store/database.hpp"
+
+namespace rookie {
+
+namespace {
+
+// CLI11's messages, reduced to the one line rookie promises on stderr.
+int usage_error(const CLI::App& app, const CLI::Error& e) {
+    std::string where = app.get_name();
+    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    fmt::print(stderr, "{}: {} (see '{} --help')\n", app.get_name(), e.what(), where);
+    return code(ExitCode::Usage);
+}
+
+// A declared subcommand and what runs it once parsed.
+struct Command {
+    CLI::App* cli = nullptr;
+    std::function<int()> run;
+};
+
+void add_db(CLI::App* cmd, std::optional<std::string>& db) {
+    cmd->add_option("--db", db, "Database file (default: $ROOKIE_DB, else rookie.db)");
+}
+
+std::vector<std::string> strategy_names() {
+    std::vector<std::string> out;
+    for (const auto& s : strategies()) out.emplace_back(s.name);
+    return out;
+}
+
+std::string strategy_help() {
+    std::string help = "White's strategy:";
+    for (const auto& s : strategies()) help += fmt::format(" {} ({});", s.name, s.description);
+    return help;
+}
+
+// "krk 5000, grid 100, taxi 500": a training default of every domain, for help texts.
+std::string per_domain(const std::function<std::string(const DomainSpec&)>& value) {
+    std::string out;
+    for (const auto& d : domains())
+        out += fmt::format("{}{} {}", out.empty() ? "" : ", ", d.name, value(d));
+    return out;
+}
+
+// The environment options (--defender, --size, --variant, --baseline) given on the command
+// line, as flags: the commands refuse those that do not apply to their domain.
+std::vector<std::string> given_options(const CLI::App* cmd, bool with_defender) {
+    std::vector<std::string> out;
+    for (const char* flag : {"--defender", "--size", "--variant", "--baseline"})
+        if ((with_defender || std::string_view(flag) != "--defender") &&
+            cmd->get_option_no_throw(flag) && cmd->count(flag) > 0)
+            out.emplace_back(flag);
+    return out;
+}
+
+Command add_perft(CLI::App& app, PerftOptions& o) {
+    auto* cmd = app.add_subcommand(
+        "perft", "Count leaf nodes of the legal move tree (Stockfish-compatible)");
+    cmd->add_option("fen", o.fen, "Position in FEN (either side may own the rook)")->required();
+    cmd->add_option("depth", o.depth, "Depth in plies")->required()->check(CLI::Range(0, 20));
+    cmd->add_flag("--divide", o.divide, "Print the count below each root move");
+    return {cmd, [&o] { return run_perft(o); }};
+}
+
+Command add_bench(CLI::App& app, BenchOptions& o, bool& no_stockfish) {
+    auto* cmd = app.add_subcommand("bench", "Speed figures, one line each");
+    cmd->add_option("what", o.what, "Which benchmark: perft, tablebase, relations, train or all")
+        ->check(CLI::IsMember({"perft", "tablebase", "relations", "train", "all"}))
+        ->capture_default_str();
+    cmd->add_option("--depth", o.perft_depth, "Perft depth")
+        ->check(CLI::Range(1, 10))
+        ->capture_default_str();
+    cmd->add_option("--repeat", o.repeat, "Runs per measurement (the median is shown)")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
+    cmd->add_flag("--no-stockfish", no_stockfish, "Do not time Stockfish beside rookie");
+    cmd->add_flag("--json", o.json, "One JSON document on stdout");
+    return {cmd, [&o, &no_stockfish] {
+                o.stockfish = !no_stockfish;
+                return run_bench(o);
+            }};
+}
+
+Command add_tablebase(CLI::App& app, TablebaseOptions& o) {
+    auto* cmd =
+        app.add_subcommand("tablebase", "Build, probe, verify and describe the KRK tablebase");
+    cmd->require_subcommand(1);
+    auto* build = cmd->add_subcommand("build", "Solve KRK by retrograde analysis and store it");
+    auto* probe = cmd->add_subcommand(
+        "probe", "Value and best moves of positions (FEN arguments, or one FEN per line on stdin)");
+    auto* verify = cmd->add_subcommand(
+        "verify", "Check the tablebase: Bellman consistency, optionally Gaviota and krkopt");
+    auto* stats =
+        cmd->add_subcommand("stats", "Counts and DTM histograms beside docs/reference.md");
+    for (CLI::App* sub : {build, probe, verify, stats}) {
+        add_db(sub, o.db);
+        sub->add_flag("--json", o.json, "JSON on stdout");
+        sub->add_flag("--quiet", o.quiet, "No notes on stderr");
+        sub->callback([sub, &o] { o.action = sub->get_name(); });
+    }
+    probe->add_option("fen", o.fens, "Positions in FEN (default: read stdin)");
+    verify->add_option("--gaviota", o.gaviota,
+                       "Also compare every position with the Gaviota tables in this directory "
+                       "(e.g. /usr/share/gaviotatb/gtb4)");
+    verify->add_option("--krkopt", o.krkopt,
+                       "Also check the UCI krkopt data set row by row (e.g. "
+                       "tests/data/krkopt.data)");
+    return {cmd, [&o] { return run_tablebase(o); }};
+}
+
+void add_eval_krk_options(CLI::App* cmd, EvalOptions& o, bool& exact_flag) {
+    cmd->add_option("--strategy", o.strategy, strategy_help())
+        ->check(CLI::IsMember(strategy_names()))
+        ->capture_default_str();
+    cmd->add_option("--defender", o.defender,
+                    "Black: random (uniform over legal moves) or optimal (exact: maximises this "
+                    "strategy's expected moves; played: the tablebase's longest resistance)")
+        ->check(CLI::IsMember(defender_names()))
+        ->capture_default_str();
+    CLI::Option* exact =
+        cmd->add_flag("--exact", exact_flag, "Exact over all starts (the default)");
+    auto* positions =
+        cmd->add_option("--positions", o.positions, "Random starts of the paper's protocol")
+            ->check(CLI::Range(1, 10'000'000));
+    exact->excludes(positions);
+    cmd->add_option("--repeat", o.repeat, "Games per start in the paper's protocol")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    cmd->add_option("--pgn", o.pgn, "With --positions: write every game to this PGN file");
+}
+
+Command add_eval(CLI::App& app, EvalOptions& o, bool& exact) {
+    auto* cmd = app.add_subcommand(
+        "eval",
+        "Evaluate a strategy: exactly over all 175,168 starts (default), or by the paper's "
+        "protocol of played games (--positions N --repeat R --seed S); with --domain grid or "
+        "taxi, a learned policy's greedy steps against the optimum");
+    cmd->add_option("--domain", o.domain, "krk, or grid or taxi (a policy learned there)")
+        ->check(CLI::IsMember(domain_names()))
+        ->capture_default_str();
+    cmd->add_option("--size", o.environment.size,
+                    "grid: play on this WxH grid (default the one it learned on)");
+    cmd->add_option("--variant", o.environment.variant,
+                    "taxi: play on this variant: classic, augmented or modified (default the "
+                    "one it learned on)");
+    cmd->add_option("--paths", o.paths, "grid, taxi: also show N greedy episodes")
+        ->check(CLI::Range(0, 1000));
+    add_eval_krk_options(cmd, o, exact);
+    cmd->add_option("--seed", o.seed, "Seed of the starts and of every random choice")
+        ->capture_default_str();
+    cmd->add_option("--policy", o.policy,
+                    "With --strategy learned, or --domain grid|taxi: the policy (default the "
+                    "domain's newest)");
+    add_db(cmd, o.db);
+    cmd->add_flag("--json", o.json, "One JSON object on stdout");
+    cmd->add_flag("--quiet", o.quiet, "No notes on stderr");
+    return {cmd, [&o, cmd] {
+                o.given = given_options(cmd, false);
+                return run_eval(o);
+            }};
+}
+
+void add_train_settings(CLI::App* cmd, TrainOptions& o) {
+    cmd->add_option("--alpha", o.alpha, "Step size of the constant schedule")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    cmd->add_option("--alpha-schedule", o.schedule,
+                    "visits: max(alpha-min, 1/n) with n the pair's visits (krk's default); "
+                    "constant: --alpha throughout (the paper; grid's and taxi's default)")
+        ->check(CLI::IsMember({"constant", "visits"}));
+    cmd->add_option("--alpha-min", o.alpha_min, "Floor of the visits schedule")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    cmd->add_option("--gamma", o.gamma, "Discount (default: " + per_domain([](const DomainSpec& d) {
+                                            return fmt::format("{}", d.train.gamma);
+                                        }) + ")")
+        ->check(CLI::Range(0.0, 1.0));
+    cmd->add_option("--epsilon", o.epsilon, "Exploration rate")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    cmd->add_option("--lambda", o.lambda, "Trace decay of Q(lambda)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    cmd->add_flag("--one-step", o.one_step, "One-step rQ-learning exactly as the paper's Table 1");
+    cmd->add_option("--q0", o.q0, "Initial Q of every pair")->capture_default_str();
+}
+
+Command add_train(CLI::App& app, TrainOptions& o, std::string& baseline) {
+    auto* cmd = app.add_subcommand(
+        "train", "Self-play rQ-learning (Watkins's Q(lambda) by default), stored as a policy");
+    cmd->add_option("--domain", o.domain,
+                    "Learning domain: krk, grid (the paper's section 4) or taxi (section 4.1)")
+        ->check(CLI::IsMember(domain_names()))
+        ->capture_default_str();
+    cmd->add_option("--episodes,--games", o.episodes,
+                    "Episodes to train up to (default: " + per_domain([](const DomainSpec& d) {
+                        return std::to_string(d.train.episodes);
+                    }) + ")")
+        ->check(CLI::Range(1L, 1'000'000'000L));
+    cmd->add_option("--seed", o.seed, "Seed of every random choice")->capture_default_str();
+    cmd->add_option("--name", o.name,
+                    "Policy name (default <domain>-<defender, size or variant>[-flat]-s<seed>)");
+    cmd->add_option("--experiment", o.experiment,
+                    "The experiment the runs belong to, as the report groups them (default: "
+                    "the name without its seed or run number)");
+    cmd->add_option("--defender", o.environment.defender,
+                    "krk: black random (the paper, the default) or optimal")
+        ->check(CLI::IsMember(defender_names()));
+    cmd->add_option("--size", o.environment.size, "grid: the grid's size WxH (default 5x5)");
+    cmd->add_option("--variant", o.environment.variant,
+                    "taxi: classic (Taxi-v3, the default), augmented (a row on top) or "
+                    "modified (augmented, two more walls, a fifth rank)");
+    cmd->add_option("--baseline", baseline,
+                    "grid, taxi: flat = ordinary one-step Q-learning over the primitive states "
+                    "and actions, the baseline")
+        ->check(CLI::IsMember({"none", "flat"}))
+        ->capture_default_str();
+    add_train_settings(cmd, o);
+    return {cmd, [&o, &baseline, cmd] {
+                o.environment.flat = baseline == "flat";
+                o.given = given_options(cmd, true);
+                return run_train(o);
+            }};
+}
+
+void add_train_run_options(CLI::App* cmd, TrainOptions& o) {
+    cmd->add_option("--runs", o.runs, "Independent runs (seeds S, S+1, ...), in parallel")
+        ->check(CLI::Range(1, 64))
+        ->capture_default_str();
+    cmd->add_option("--checkpoint-every", o.checkpoint_every, "Episodes between checkpoints")
+        ->check(CLI::Range(1L, 1'000'000'000L))
+        ->capture_default_str();
+    cmd->add_option(
+           "--curve-every", o.curve_every,
+           "Episodes per learning-curve point (default: " + per_domain([](const DomainSpec& d) {
+               return std::to_string(d.train.curve_every);
+           }) + ")")
+        ->check(CLI::Range(1L, 1'000'000'000L));
+    add_db(cmd, o.db);
+    cmd->add_flag("--resume", o.resume, "Continue the named policy from its last checkpoint");
+    cmd->add_flag("--json", o.json, "One JSON document on stdout");
+    cmd->add_flag("--no-progress", o.no_progress, "No progress on stderr");
+    cmd->add_flag("--quiet", o.quiet, "No notes or progress on stderr");
+}
+
+Command add_report(CLI::App& app, ReportOptions& o) {
+    auto* cmd = app.add_subcommand(
+        "report",
+        "The comparison report: Markdown with SVG plots and CSV files (tablebase, every strategy "
+        "exactly, learning curves, the r-space, grid and taxi)");
+    cmd->add_option("--out", o.out, "Directory to write report.md and its files to")
+        ->capture_default_str();
+    add_db(cmd, o.db);
+    cmd->add_option("--policy", o.policies,
+                    "KRK policies to include (repeatable; default every stored one)");
+    cmd->add_option("--strategy", o.strategies,
+                    "Built-in strategies to include: random, tablebase, expectimax (repeatable; "
+                    "default all; the hand-made one is always there)")
+        ->check(CLI::IsMember({"random", "manual", "tablebase", "expectimax"}));
+    cmd->add_option("--seed", o.seed, "Seed of the protocol games and example paths")
+        ->capture_default_str();
+    cmd->add_flag("--quiet", o.quiet, "No progress on stderr");
+    return {cmd, [&o] { return run_report(o); }};
+}
+
+Command add_policies(CLI::App& app, PoliciesOptions& o) {
+    auto* cmd = app.add_subcommand("policies", "The stored policies");
+    add_db(cmd, o.db);
+    cmd->add_flag("--json", o.json, "JSON on stdout");
+    return {cmd, [&o] { return run_policies(o); }};
+}
+
+Command add_play(CLI::App& app, PlayOptions& o) {
+    auto* cmd =
+        app.add_subcommand("play", "Play KRK against rookie in the console (or through a pipe)");
+    cmd->add_option("--as", o.as, "white: attack against perfect defence; black: defend")
+        ->check(CLI::IsMember({"white", "black"}))
+        ->capture_default_str();
+    cmd->add_option("--strategy", o.strategy, "rookie's strategy when it attacks")
+        ->check(CLI::IsMember(strategy_names()))
+        ->capture_default_str();
+    cmd->add_option("--policy", o.policy,
+                    "With --strategy learned: the policy (default the newest)");
+    cmd->add_option("--fen", o.fen, "Start position (default: a random one)");
+    cmd->add_option("--seed", o.seed, "Seed of random starts and choices")->capture_default_str();
+    cmd->add_flag("--ascii", o.ascii, "Draw the board with letters instead of Unicode pieces");
+    add_db(cmd, o.db);
+    return {cmd, [&o] { return run_play(o); }};
+}
+
+Command add_explain(CLI::App& app, ExplainOptions& o) {
+    auto* cmd = app.add_subcommand(
+        "explain", "The relations, r-state and r-actions of a position, with each move's DTM");
+    cmd->add_option("fen", o.fen, "Position in FEN, the rook's side to move");
+    cmd->add_flag("--list", o.list, "List the relations and r-actions instead");
+    cmd->add_option("--domain", o.domain,
+                    "Whose relations and r-actions: krk, grid or taxi (with --list)")
+        ->check(CLI::IsMember(domain_names()))
+        ->capture_default_str();
+    cmd->add_flag("--markdown", o.markdown, "With --list: the Markdown of docs/relations.md");
+    add_db(cmd, o.db);
+    cmd->add_flag("--json", o.json, "One JSON object on stdout");
+    cmd->add_flag("--quiet", o.quiet, "No notes on stderr");
+    return {cmd, [&o] {
+                if (o.fen.empty() && !o.list) {
+                    fmt::print(stderr,
+                               "rookie explain: a FEN or --list is required (see "
+                               "'rookie explain --help')\n");
+                    return code(ExitCode::Usage);
+                }
+                return run_explain(o);
+            }};
+}
+
+Command add_rspace(CLI::App& app, RSpaceOptions& o) {
+    auto* cmd = app.add_subcommand(
+        "rspace", "Size of the r-space over all positions and where well-definedness fails");
+    cmd->add_flag("--json", o.json, "One JSON object on stdout");
+    auto* optimize = cmd->add_subcommand(
+        "optimize",
+        "The best r-space policy by policy iteration over the exact model, stored as a policy");
+    optimize->add_option("--defender", o.defender, "Optimise against random or optimal")
+        ->check(CLI::IsMember(defender_names()))
+        ->capture_default_str();
+    optimize->add_option("--name", o.name, "Policy name (default best-<defender>)");
+    optimize->add_option("--max-iterations", o.max_iterations, "Policy-iteration rounds at most")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    add_db(optimize, o.db);
+    optimize->add_flag("--json", o.json, "One JSON object on stdout");
+    optimize->add_flag("--quiet", o.quiet, "No progress on stderr");
+    optimize->callback([&o] { o.optimize = true; });
+    return {cmd, [&o] { return run_rspace(o); }};
+}
+
+// Every option struct the subcommands fill.
+struct Options {
+    PerftOptions perft;
+    BenchOptions bench;
+    bool no_stockfish = false;
+    TablebaseOptions tablebase;
+    EvalOptions eval;
+    bool exact = false;  // --exact: the default made explicit
+    TrainOptions train;
+    std::string baseline = "none";
+    ReportOptions report;
+    PoliciesOptions policies;
+    PlayOptions play;
+    ExplainOptions explain;
+    RSpaceOptions rspace;
+};
+
+std::vector<Command> add_commands(CLI::App& app, Options& o) {
+    std::vector<Command> all;
+    all.push_back(add_perft(app, o.perft));
+    all.push_back(add_bench(app, o.bench, o.no_stockfish));
+    all.push_back({app.add_subcommand("demo", "The paper's experiments end to end (the main job)"),
+                   [] { return run_demo(); }});
+    all.push_back(add_tablebase(app, o.tablebase));
+    all.push_back(add_eval(app, o.eval, o.exact));
+    Command train = add_train(app, o.train, o.baseline);
+    add_train_run_options(train.cli, o.train);
+    all.push_back(train);
+    all.push_back(add_report(app, o.report));
+    all.push_back(add_policies(app, o.policies));
+    all.push_back({app.add_subcommand("uci", "UCI engine on stdin/stdout (for chess GUIs)"),
+                   [] { return run_uci(); }});
+    all.push_back(add_play(app, o.play));
+    all.push_back(add_explain(app, o.explain));
+    all.push_back(add_rspace(app, o.rspace));
+    return all;
+}
+
+// The command's own failures that escape it: a database refused or failing is a data or I/O
+// error, anything else a runtime failure.
+int run_guarded(const Command& command) {
+    try {
+        return command.run();
+    } catch (const store::StoreError& e) {
+        fmt::print(stderr, "rookie: {}\n", e.what());
+        return code(ExitCode::Data);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "rookie: {}\n", e.what());
+        return code(ExitCode::Failure);
+    }
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+    CLI::App app{
+        "rookie: a King+Rook vs King engine, tablebase and relational reinforcement learner",
+        "rookie"};
+    app.set_version_flag("--version", "rookie " + std::string(version()));
+    app.require_subcommand(0, 1);
+    app.fallthrough(false);
+    Options options;
+    const std::vector<Command> commands = add_commands(app, options);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return usage_error(app, e);
+    }
+    for (const Command& command : commands)
+        if (*command.cli) return run_guarded(command);
+    fmt::print(stderr, "rookie: a subcommand is required (see 'rookie --help')\n");
+    return code(ExitCode::Usage);
+}
+
+}  // namespace rookie

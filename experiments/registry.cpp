@@ -1,0 +1,242 @@
+#include "experiments/registry.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "domains/grid/grid.hpp"
+#include "domains/taxi/taxi.hpp"
+#include "experiments/krk_task.hpp"
+#include "experiments/policies.hpp"
+#include "experiments/report_sections.hpp"
+#include "experiments/small_task.hpp"
+#include "experiments/strategies.hpp"
+#include "experiments/tablebase_source.hpp"
+#include "learner/fingerprint.hpp"
+#include "ractions/ractions.hpp"
+
+namespace rookie {
+
+namespace {
+
+Result<Environment> parse_krk(const EnvironmentOptions& o) {
+    Environment env;
+    env.domain = DomainId::Krk;
+    if (o.defender) {
+        const auto d = parse_defender(*o.defender);
+        if (!d) return Error{fmt::format("unknown defender '{}' (random or optimal)", *o.defender)};
+        env.defender = *d;
+    }
+    return env;
+}
+
+Result<Environment> parse_grid(const EnvironmentOptions& o) {
+    std::string error;
+    const auto size = grid::parse_size(o.size.value_or("5x5"), error);
+    if (!size) return Error{error};
+    Environment env;
+    env.domain = DomainId::Grid;
+    env.width = size->first;
+    env.height = size->second;
+    env.flat = o.flat;
+    return env;
+}
+
+Result<Environment> parse_taxi(const EnvironmentOptions& o) {
+    const std::string variant = o.variant.value_or("classic");
+    if (!taxi::layout_named(variant))
+        return Error{
+            fmt::format("unknown taxi variant '{}' (classic, augmented or modified)", variant)};
+    Environment env;
+    env.domain = DomainId::Taxi;
+    env.variant = variant;
+    env.flat = o.flat;
+    return env;
+}
+
+std::vector<DomainSpec> make_registry() {
+    std::vector<DomainSpec> all;
+    all.push_back({
+        .id = DomainId::Krk,
+        .name = "krk",
+        .title = "KRK",
+        .description = "King+Rook vs King (the paper's section 5)",
+        .train_command = "rookie train",
+        .unit = "white moves",
+        .train = {.episodes = 5000,
+                  .curve_every = 500,
+                  .gamma = 0.9,
+                  .schedule = learn::AlphaSchedule::Visits,
+                  .paper_figure = 9},
+        .options = {"--defender"},
+        .flat_baseline = false,
+        .parse_environment = parse_krk,
+        .make_task = [](const Environment& env,
+                        TaskContext& ctx) { return make_krk_task(env, ctx.krk()); },
+        .rspace_hash = [](const Environment&) { return krk::rspace_hash(); },
+        .report_sections = {krk_report},
+    });
+    all.push_back({
+        .id = DomainId::Grid,
+        .name = "grid",
+        .title = "grid",
+        .description = "the grid world (the paper's section 4)",
+        .train_command = "rookie train --domain grid",
+        .unit = "steps",
+        .train = {.episodes = 100,
+                  .curve_every = 1,
+                  .gamma = 0.99,
+                  .schedule = learn::AlphaSchedule::Constant,
+                  .paper_figure = 3},
+        .options = {"--size"},
+        .flat_baseline = true,
+        .parse_environment = parse_grid,
+        .make_task = [](const Environment& env, TaskContext&) { return make_grid_task(env); },
+        .rspace_hash =
+            [](const Environment& env) {
+                return env.flat ? learn::fingerprint({flat_rspace("grid", env.label())})
+                                : grid::rspace_hash();
+            },
+        .report_sections = {grid_report},
+    });
+    all.push_back({
+        .id = DomainId::Taxi,
+        .name = "taxi",
+        .title = "taxi",
+        .description = "the taxi (the paper's section 4.1, Gymnasium's Taxi-v3)",
+        .train_command = "rookie train --domain taxi",
+        .unit = "steps",
+        .train = {.episodes = 500,
+                  .curve_every = 10,
+                  .gamma = 0.99,
+                  .schedule = learn::AlphaSchedule::Constant,
+                  .paper_figure = 6},
+        .options = {"--variant"},
+        .flat_baseline = true,
+        .parse_environment = parse_taxi,
+        .make_task = [](const Environment& env, TaskContext&) { return make_taxi_task(env); },
+        .rspace_hash =
+            [](const Environment& env) {
+                return env.flat ? learn::fingerprint({flat_rspace("taxi", env.label())})
+                                : taxi::rspace_hash();
+            },
+        .report_sections = {taxi_report},
+    });
+    return all;
+}
+
+}  // namespace
+
+std::string Environment::label() const {
+    switch (domain) {
+        case DomainId::Krk:
+            return std::string(to_string(defender));
+        case DomainId::Grid:
+            return fmt::format("{}x{}", width, height);
+        case DomainId::Taxi:
+            return variant;
+    }
+    return {};
+}
+
+struct TaskContext::Krk {
+    Tablebase tb;
+    StrategyContext ctx;
+    explicit Krk(Tablebase t) : tb(std::move(t)), ctx(tb) {}
+};
+
+TaskContext::TaskContext(std::filesystem::path db, bool quiet)
+    : db_(std::move(db)), quiet_(quiet) {}
+TaskContext::~TaskContext() = default;
+
+StrategyContext& TaskContext::krk() {
+    if (!krk_) krk_ = std::make_unique<Krk>(load_tablebase(db_, quiet_));
+    return krk_->ctx;
+}
+
+const std::vector<DomainSpec>& domains() {
+    static const std::vector<DomainSpec> all = make_registry();
+    return all;
+}
+
+std::vector<std::string> domain_names() {
+    std::vector<std::string> out;
+    for (const auto& d : domains()) out.emplace_back(d.name);
+    return out;
+}
+
+const DomainSpec* find_domain(std::string_view name) {
+    for (const auto& d : domains())
+        if (d.name == name) return &d;
+    return nullptr;
+}
+
+const DomainSpec& spec_of(DomainId id) {
+    for (const auto& d : domains())
+        if (d.id == id) return d;
+    throw std::logic_error("a domain without a spec");
+}
+
+std::optional<Defender> parse_defender(std::string_view name) {
+    for (const Defender d : {Defender::Random, Defender::Optimal})
+        if (to_string(d) == name) return d;
+    return std::nullopt;
+}
+
+std::vector<std::string> defender_names() {
+    return {std::string(to_string(Defender::Random)), std::string(to_string(Defender::Optimal))};
+}
+
+Result<Environment> environment_of(const store::PolicyRow& row) {
+    const DomainSpec* spec = find_domain(row.domain);
+    if (!spec)
+        return Error{
+            fmt::format("policy '{}' is of domain '{}', which this rookie does "
+                        "not know (krk, grid or taxi)",
+                        row.name, row.domain)};
+    EnvironmentOptions o;
+    o.flat = is_flat(row);
+    switch (spec->id) {
+        case DomainId::Krk:
+            o.defender = row.defender;
+            break;
+        case DomainId::Grid:
+            o.size = row.grid_size;
+            break;
+        case DomainId::Taxi:
+            o.variant = row.taxi_variant;
+            break;
+    }
+    auto env = spec->parse_environment(o);
+    if (!env) return Error{fmt::format("policy '{}': {}", row.name, env.error())};
+    return env;
+}
+
+void set_environment(store::PolicyRow& row, const Environment& env) {
+    row.domain = std::string(spec_of(env.domain).name);
+    row.defender = row.grid_size = row.taxi_variant = "";
+    switch (env.domain) {
+        case DomainId::Krk:
+            row.defender = env.label();
+            break;
+        case DomainId::Grid:
+            row.grid_size = env.label();
+            break;
+        case DomainId::Taxi:
+            row.taxi_variant = env.label();
+            break;
+    }
+}
+
+std::string default_policy_name(const Environment& env, std::uint64_t seed) {
+    return fmt::format("{}-{}{}-s{}", spec_of(env.domain).name, env.label(),
+                       env.flat ? "-flat" : "", seed);
+}
+
+std::string current_rspace_hash(const store::PolicyRow& row) {
+    const auto env = environment_of(row);
+    return env ? spec_of(env->domain).rspace_hash(*env) : std::string();
+}
+
+}  // namespace rookie

@@ -1,0 +1,111 @@
+#pragma once
+// The registry of learning domains: one declarative spec per domain (krk, grid, taxi), as
+// Gymnasium's EnvSpec is per environment. A spec holds the domain's defaults, the environment
+// options it accepts and their parsing, how to make a task (its trainer and evaluator, with
+// its r-space identity), and the report sections that show it. Commands look domains up here
+// and never compare domain or defender names themselves; adding a domain means adding a spec
+// here and the domain's own folder.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "board/result.hpp"
+#include "experiments/environment.hpp"
+#include "experiments/task.hpp"
+#include "store/policy_table.hpp"
+
+namespace rookie {
+
+class StrategyContext;
+struct ReportInput;
+struct ReportOutput;
+
+/// Environment options as given on the command line; nullopt: the domain's default.
+struct EnvironmentOptions {
+    std::optional<std::string> defender;  // krk
+    std::optional<std::string> size;      // grid: WxH
+    std::optional<std::string> variant;   // taxi
+    bool flat = false;                    // grid, taxi: --baseline flat
+};
+
+/// Training defaults of a domain (the command line overrides each).
+struct TrainDefaults {
+    long episodes = 0;
+    long curve_every = 0;  // episodes per learning-curve point
+    double gamma = 0;
+    learn::AlphaSchedule schedule = learn::AlphaSchedule::Constant;
+    int paper_figure = 0;  // the paper's figure of its learning curve over runs
+};
+
+/// What making a task may need, built on first use: the KRK tablebase and its tables come
+/// from the database (or are built in memory, with a note unless quiet).
+class TaskContext {
+  public:
+    TaskContext(std::filesystem::path db, bool quiet);
+    ~TaskContext();
+    [[nodiscard]] StrategyContext& krk();
+
+  private:
+    std::filesystem::path db_;
+    bool quiet_;
+    struct Krk;
+    std::unique_ptr<Krk> krk_;
+};
+
+using ReportSection = void (*)(ReportInput&, ReportOutput&);
+
+struct DomainSpec {
+    DomainId id = DomainId::Krk;
+    std::string_view name;           // as on the command line and in the database: "krk"
+    std::string_view title;          // in messages: "KRK", "grid", "taxi"
+    std::string_view description;    // one line, for help texts
+    std::string_view train_command;  // how to learn a policy of it, for messages
+    std::string_view unit;           // what an episode's length is counted in
+    TrainDefaults train;
+    /// The environment options this domain accepts, as command-line flags ("--defender").
+    std::vector<std::string_view> options;
+    bool flat_baseline = false;  // whether --baseline flat applies
+    /// The environment from the options (defaults where absent), or a one-line reason.
+    std::function<Result<Environment>(const EnvironmentOptions&)> parse_environment;
+    /// A task; throws std::invalid_argument with a one-line reason for an environment this
+    /// rookie cannot make (a flat grid too large to tabulate, say).
+    std::function<std::unique_ptr<Task>(const Environment&, TaskContext&)> make_task;
+    /// The version hash of the r-space a task of this environment learns over, without
+    /// making one (Task::rspace_hash gives the same).
+    std::function<std::string(const Environment&)> rspace_hash;
+    /// The report's sections about this domain, in order.
+    std::vector<ReportSection> report_sections;
+};
+
+/// Every domain, in the order help texts list them.
+[[nodiscard]] const std::vector<DomainSpec>& domains();
+[[nodiscard]] std::vector<std::string> domain_names();
+/// The named domain; nullptr for a name no domain has.
+[[nodiscard]] const DomainSpec* find_domain(std::string_view name);
+[[nodiscard]] const DomainSpec& spec_of(DomainId id);
+
+/// "random" or "optimal"; nullopt for anything else.
+[[nodiscard]] std::optional<Defender> parse_defender(std::string_view name);
+[[nodiscard]] std::vector<std::string> defender_names();
+
+/// The environment a stored policy learned in, from its columns; a one-line reason when this
+/// rookie knows no such domain or environment.
+[[nodiscard]] Result<Environment> environment_of(const store::PolicyRow& row);
+/// Writes the environment's columns (and the domain) into a policy row.
+void set_environment(store::PolicyRow& row, const Environment& environment);
+
+/// The default name of a run: krk-<defender>-s<seed>, grid-<size>[-flat]-s<seed>,
+/// taxi-<variant>[-flat]-s<seed>.
+[[nodiscard]] std::string default_policy_name(const Environment& environment, std::uint64_t seed);
+
+/// The r-space hash this rookie has for the row's domain (and environment, for a flat
+/// policy); empty when rookie knows no such domain or environment.
+[[nodiscard]] std::string current_rspace_hash(const store::PolicyRow& row);
+
+}  // namespace rookie

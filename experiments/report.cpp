@@ -1,0 +1,66 @@
+// The report's output and what its sections share: number and CSV formatting, safe file
+// names for names read from the database, and the choice of an experiment to show.
+
+#include "experiments/report.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "experiments/registry.hpp"
+#include "experiments/report_sections.hpp"
+
+namespace rookie {
+
+void ReportOutput::svg(std::string name, std::string content, std::string_view alt) {
+    md += fmt::format("![{}]({})\n\n", alt, name);
+    file(std::move(name), std::move(content));
+}
+
+std::string fixed(double v, int digits) {
+    return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
+}
+
+std::string csv_text(std::string_view text) {
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"') out += '"';
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string file_name(const ReportOutput& out, std::string_view stem, std::string_view extension) {
+    std::string safe;
+    for (const char c : stem) {
+        const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
+                          (c == '.' && !safe.empty());  // no leading dot: no "..", no hidden file
+        safe += keep ? c : '_';
+    }
+    auto taken = [&](const std::string& name) {
+        return std::any_of(out.files.begin(), out.files.end(),
+                           [&](const ReportFile& f) { return f.name == name; });
+    };
+    std::string name = fmt::format("{}.{}", safe, extension);
+    for (int k = 2; taken(name); ++k) name = fmt::format("{}-{}.{}", safe, k, extension);
+    return name;
+}
+
+void progress(const ReportInput& in, std::string_view what) {
+    if (in.note) in.note(what);
+}
+
+const Experiment* largest_experiment(const std::vector<Experiment>& experiments,
+                                     const std::function<bool(const Environment&)>& keep) {
+    const Experiment* best = nullptr;
+    for (const auto& e : experiments) {
+        if (e.runs.empty()) continue;
+        const auto env = environment_of(e.runs[0].info);
+        if (env && keep(*env) && (!best || e.runs.size() > best->runs.size())) best = &e;
+    }
+    return best;
+}
+
+}  // namespace rookie

@@ -1,0 +1,51 @@
+#pragma once
+// The report's sections of each domain (experiments/report.hpp); the registry lists them in
+// each DomainSpec's `report_sections`. Below them, what the sections share.
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "experiments/analysis.hpp"
+#include "experiments/environment.hpp"
+
+namespace rookie {
+
+struct ReportInput;
+struct ReportOutput;
+
+/// KRK: the tablebase against docs/reference.md, every strategy evaluated exactly (and by the
+/// paper's protocol), expected moves by starting DTM, the learning curves of the stored
+/// policies, and the r-space with the split of each policy's loss.
+void krk_report(ReportInput& in, ReportOutput& out);
+/// The grid world: the largest relational experiment's curves and its policy on 25 x 20.
+void grid_report(ReportInput& in, ReportOutput& out);
+/// The taxi: rQ-learning against the flat baseline on the classic taxi, and the transfer of
+/// policies learned on the augmented taxi to the modified one.
+void taxi_report(ReportInput& in, ReportOutput& out);
+
+// ---- shared by the sections ----
+
+/// `v` with `digits` decimals; "-" when it is not finite.
+[[nodiscard]] std::string fixed(double v, int digits = 4);
+
+/// A CSV string field: quoted, embedded quotes doubled (RFC 4180).
+[[nodiscard]] std::string csv_text(std::string_view text);
+
+/// A file name for the report's directory from a name read from the database: letters,
+/// digits, '-', '_' and '.' kept, anything else (a '/', say) replaced by '_'; a suffix makes
+/// it differ from the files `out` already has.
+[[nodiscard]] std::string file_name(const ReportOutput& out, std::string_view stem,
+                                    std::string_view extension);
+
+/// Progress on the input's note, if any.
+void progress(const ReportInput& in, std::string_view what);
+
+/// The experiment with the most runs (the first of those, by name) whose environment `keep`
+/// accepts; nullptr when there is none.
+[[nodiscard]] const Experiment* largest_experiment(
+    const std::vector<Experiment>& experiments,
+    const std::function<bool(const Environment&)>& keep);
+
+}  // namespace rookie
