@@ -9,6 +9,7 @@
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
 #include "board/random_position.hpp"
+#include "board/rules.hpp"
 #include "domains/krk/learned.hpp"
 #include "experiments/strategies.hpp"
 #include "ractions/ractions.hpp"
@@ -39,7 +40,7 @@ std::string Console::game_over() const {
     if (!p.has_rook()) return "draw: the rook is lost (K vs K)";
     if (is_checkmate(p)) return p.side_to_move == Color::Black ? "white mates" : "black mates";
     if (is_stalemate(p)) return "draw: stalemate";
-    if (p.halfmove_clock >= 100) return "draw: the fifty-move rule";
+    if (p.halfmove_clock >= FiftyMovePlies) return "draw: the fifty-move rule";
     int repeats = 0;
     for (const Position& q : history_)
         repeats += q.side_to_move == p.side_to_move && q.white_king == p.white_king &&

@@ -196,10 +196,7 @@ void small_figures(store::Database& db, TaskContext& context, DemoFigures& f,
 }
 
 std::string settle_text(const std::vector<std::optional<long>>& near) {
-    const SettleSummary s = summarize(near);
-    if (!s.median) return "never";
-    return fmt::format("median {}, max {}{}", *s.median, *s.max,
-                       s.never ? fmt::format(" ({} runs never)", s.never) : "");
+    return to_text(summarize(near));
 }
 
 void line(std::string_view what, std::string_view rookie, std::string_view paper) {

@@ -389,10 +389,7 @@ int small_eval(const EvalOptions& o, const DomainSpec& spec) {
 int run_eval(const EvalOptions& o) {
     const DomainSpec* spec = find_domain(o.domain);
     if (!spec) return fail(ExitCode::Usage, fmt::format("unknown domain '{}'", o.domain));
-    for (const std::string& flag : o.given)
-        if (std::find(spec->options.begin(), spec->options.end(), flag) == spec->options.end())
-            return fail(ExitCode::Usage,
-                        fmt::format("{} does not apply to --domain {}", flag, spec->name));
+    if (auto misplaced = misplaced_option(*spec, o.given)) return fail(ExitCode::Usage, *misplaced);
     if (spec->id == DomainId::Krk) return krk_eval(o);
     return small_eval(o, *spec);
 }

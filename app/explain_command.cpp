@@ -124,8 +124,7 @@ int run_explain(const ExplainOptions& o) {
         return code(ExitCode::Usage);
     }
     if (o.list) {
-        fmt::print("{}",
-                   domain_tables(domain->id, o.markdown ? DocFormat::Markdown : DocFormat::Text));
+        fmt::print("{}", domain->tables(o.markdown ? DocFormat::Markdown : DocFormat::Text));
         return code(ExitCode::Success);
     }
     if (domain->id != DomainId::Krk) {

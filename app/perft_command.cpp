@@ -1,3 +1,5 @@
+// `rookie perft`: move-path counts of a position, optionally divided by the first move.
+
 #include <fmt/format.h>
 
 #include "app/commands.hpp"

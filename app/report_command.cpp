@@ -63,11 +63,11 @@ PoliciesByDomain load_policies(const fs::path& path, const ReportOptions& o) {
 }
 
 // The first --policy name no loaded KRK policy has.
-std::optional<std::string> missing_policy(const ReportOptions& o, PoliciesByDomain& loaded) {
-    const auto& krk = loaded[DomainId::Krk];
+std::optional<std::string> missing_policy(const ReportOptions& o, const PoliciesByDomain& loaded) {
+    const auto krk = loaded.find(DomainId::Krk);
     for (const auto& name : o.policies)
-        if (std::none_of(krk.begin(), krk.end(),
-                         [&](const auto& p) { return p.info.name == name; }))
+        if (krk == loaded.end() || std::none_of(krk->second.begin(), krk->second.end(),
+                                                [&](const auto& p) { return p.info.name == name; }))
             return name;
     return std::nullopt;
 }

@@ -83,10 +83,7 @@ std::optional<Refusal> make_plan(const TrainOptions& o, Plan& plan) {
     plan.spec = find_domain(o.domain);
     if (!plan.spec) return Refusal{fmt::format("unknown domain '{}'", o.domain)};
     const DomainSpec& spec = *plan.spec;
-    for (const std::string& flag : o.given)
-        if (std::find(spec.options.begin(), spec.options.end(), flag) == spec.options.end() &&
-            flag != "--baseline")
-            return Refusal{fmt::format("{} does not apply to --domain {}", flag, spec.name)};
+    if (auto misplaced = misplaced_option(spec, o.given)) return Refusal{*misplaced};
     if (o.environment.flat && !spec.flat_baseline)
         return Refusal{
             fmt::format("--baseline flat is for the grid and taxi domains, not {}", spec.name)};
@@ -353,7 +350,7 @@ void render_json(const TrainResult& t) {
     Json runs = Json::array(), curve = Json::array();
     for (const auto& r : t.runs) runs.push_back(to_json(r, *t.spec));
     for (std::size_t i = 0; i < t.curve.x.size(); ++i)
-        curve.push_back({{"episode", t.curve.x[i]},
+        curve.push_back({{"episode", static_cast<long>(t.curve.x[i])},
                          {"mean", t.curve.mean[i]},
                          {"min", t.curve.lo[i]},
                          {"max", t.curve.hi[i]}});

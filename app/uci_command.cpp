@@ -1,3 +1,6 @@
+// `rookie uci`: the UCI engine (app/uci_engine.hpp) on stdin and stdout.
+
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -9,6 +12,9 @@
 namespace rookie {
 
 int run_uci() {
+    // A GUI may close its end before the engine's last line (a bestmove released by `quit`):
+    // that write then fails with EPIPE instead of killing the engine, which still exits 0.
+    std::signal(SIGPIPE, SIG_IGN);
     UciEngine engine([](const std::string& line) {
         std::fwrite(line.data(), 1, line.size(), stdout);
         std::fputc('\n', stdout);

@@ -72,17 +72,18 @@ ExitStatus decode(int status) {
     return {};
 }
 
-// This process's environment with `additions` ("NAME=value") replacing or adding entries.
-std::vector<std::string> merged_environment(const std::vector<std::string>& additions) {
+// This process's environment changed by `changes`: "NAME=value" sets NAME, "NAME" removes it.
+std::vector<std::string> merged_environment(const std::vector<std::string>& changes) {
     std::vector<std::string> out;
     auto name = [](std::string_view entry) { return entry.substr(0, entry.find('=')); };
     for (char** e = environ; *e != nullptr; ++e) {
         const std::string_view entry(*e);
-        if (std::none_of(additions.begin(), additions.end(),
-                         [&](const std::string& a) { return name(a) == name(entry); }))
+        if (std::none_of(changes.begin(), changes.end(),
+                         [&](const std::string& c) { return name(c) == name(entry); }))
             out.emplace_back(entry);
     }
-    out.insert(out.end(), additions.begin(), additions.end());
+    for (const auto& c : changes)
+        if (c.find('=') != std::string::npos) out.push_back(c);
     return out;
 }
 
@@ -95,8 +96,8 @@ std::vector<char*> c_strings(const std::vector<std::string>& strings) {
 }
 
 // Starts argv[0] with stdin, stdout and stderr on the descriptors `stdio` (-1: this
-// process's own), `environment` added to this process's, SIGPIPE at its default action and no
-// signal blocked; with `own_group` the child leads a new process group.
+// process's own), this process's environment changed by `environment`, SIGPIPE at its default
+// action and no signal blocked; with `own_group` the child leads a new process group.
 pid_t spawn(const std::vector<std::string>& argv, const std::array<int, 3>& stdio,
             const std::vector<std::string>& environment, bool own_group) {
     if (argv.empty()) throw std::runtime_error("cannot start a child: no program given");
@@ -248,7 +249,8 @@ bool ChildProcess::write_line(const std::string& line) {
 }
 
 std::optional<std::string> ChildProcess::read_line(std::chrono::milliseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::optional<std::chrono::steady_clock::time_point> deadline;
+    if (timeout != NoTimeout) deadline = std::chrono::steady_clock::now() + timeout;
     for (;;) {
         if (const auto nl = buffer_.find('\n'); nl != std::string::npos) {
             std::string line = buffer_.substr(0, nl);
@@ -258,7 +260,7 @@ std::optional<std::string> ChildProcess::read_line(std::chrono::milliseconds tim
         }
         if (from_child_ < 0) return std::nullopt;
         const int left = poll_timeout(deadline);
-        if (left <= 0) return std::nullopt;
+        if (left == 0) return std::nullopt;
         pollfd fd{from_child_, POLLIN, 0};
         const int ready = poll(&fd, 1, left);
         if (ready < 0 && errno == EINTR) continue;
@@ -306,6 +308,19 @@ ExitStatus ChildProcess::stop(int signal) {
 
 ExitStatus ChildProcess::wait_status() {
     close_stdin();
+    // Keep reading until the child has ended, so that its last words (a UCI engine's final
+    // bestmove after quit) find an open pipe rather than SIGPIPE; they stay for read_line.
+    while (from_child_ >= 0 && running()) {
+        pollfd fd{from_child_, POLLIN, 0};
+        if (poll(&fd, 1, 10) <= 0) continue;
+        char chunk[4096];
+        const ssize_t n = ::read(from_child_, chunk, sizeof chunk);
+        if (n > 0) buffer_.append(chunk, static_cast<std::size_t>(n));
+        if (n == 0 || (n < 0 && errno != EINTR)) {
+            close(from_child_);
+            from_child_ = -1;
+        }
+    }
     if (from_child_ >= 0) close(from_child_);
     from_child_ = -1;
     reap(0);

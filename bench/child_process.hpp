@@ -11,8 +11,8 @@
 //                            stderr to the file) and watch it, signal it, wait for it.
 //
 // argv[0] is the program's path (no PATH search; run_shell runs /bin/sh -c). Children get this
-// process's environment with the "NAME=value" entries of `environment` added (each replacing
-// NAME), SIGPIPE at its default action and an empty signal mask, whatever this process has, and
+// process's environment changed by `environment` ("NAME=value" sets NAME, a bare "NAME" removes
+// it), SIGPIPE at its default action and an empty signal mask, whatever this process has, and
 // no descriptor but their three standard streams. This process ignores SIGPIPE once it
 // has started a child, so that writing to a child that has exited fails instead of killing it.
 // A program that cannot be started throws std::runtime_error.
@@ -62,7 +62,7 @@ struct ChildOptions {
     /// In the background: stdin from /dev/null, stdout and stderr to this file (created, or
     /// truncated), and nothing for write_line and read_line to talk to.
     std::optional<std::filesystem::path> log{};
-    /// "NAME=value" entries added to the child's environment, each replacing NAME.
+    /// Changes to the child's environment: "NAME=value" sets NAME, a bare "NAME" removes it.
     std::vector<std::string> environment{};
 };
 
@@ -81,7 +81,7 @@ class ChildProcess {
 
     /// The next line of the child's stdout (without the newline, or a final "\r"), the last
     /// unterminated line at end of file, or nullopt at end of file or when nothing arrives
-    /// within `timeout`.
+    /// within `timeout` (NoTimeout: wait as long as it takes).
     std::optional<std::string> read_line(std::chrono::milliseconds timeout);
 
     /// Closes the child's stdin, so that it reads end of file.
@@ -96,7 +96,8 @@ class ChildProcess {
     /// Sends `signal` to the child if it is still running and waits for it to end.
     ExitStatus stop(int signal);
 
-    /// Closes the child's stdin and stdout and waits for it to end.
+    /// Closes the child's stdin and waits for it to end, reading its stdout meanwhile (so that
+    /// it can finish writing; read_line still returns those lines).
     ExitStatus wait_status();
 
     /// wait_status()'s exit code (-1 when a signal ended the child).

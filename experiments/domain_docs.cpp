@@ -128,21 +128,22 @@ constexpr SmallDocs TaxiDocs = {
 
 }  // namespace
 
-std::string domain_tables(DomainId domain, DocFormat format) {
-    const bool markdown = format == DocFormat::Markdown;
-    switch (domain) {
-        case DomainId::Krk:
-            return markdown ? krk_markdown() : krk_text();
-        case DomainId::Grid:
-            return markdown ? small_markdown(domain, GridDocs, grid::relation_table(),
-                                             grid::raction_table())
-                            : small_text(grid::relation_table(), grid::raction_table());
-        case DomainId::Taxi:
-            return markdown ? small_markdown(domain, TaxiDocs, taxi::relation_table(),
-                                             taxi::raction_table())
-                            : small_text(taxi::relation_table(), taxi::raction_table());
-    }
-    return {};
+std::string krk_tables(DocFormat format) {
+    return format == DocFormat::Markdown ? krk_markdown() : krk_text();
+}
+
+std::string grid_tables(DocFormat format) {
+    return format == DocFormat::Markdown
+               ? small_markdown(DomainId::Grid, GridDocs, grid::relation_table(),
+                                grid::raction_table())
+               : small_text(grid::relation_table(), grid::raction_table());
+}
+
+std::string taxi_tables(DocFormat format) {
+    return format == DocFormat::Markdown
+               ? small_markdown(DomainId::Taxi, TaxiDocs, taxi::relation_table(),
+                                taxi::raction_table())
+               : small_text(taxi::relation_table(), taxi::raction_table());
 }
 
 }  // namespace rookie

@@ -16,7 +16,10 @@ namespace rookie {
 
 enum class DocFormat { Text, Markdown };
 
-/// The domain's relation and r-action tables: Text for a terminal, Markdown for its docs page.
-[[nodiscard]] std::string domain_tables(DomainId domain, DocFormat format);
+/// Each domain's relation and r-action tables: Text for a terminal, Markdown for its docs
+/// page. The registry's specs hold them (DomainSpec::tables).
+[[nodiscard]] std::string krk_tables(DocFormat format);
+[[nodiscard]] std::string grid_tables(DocFormat format);
+[[nodiscard]] std::string taxi_tables(DocFormat format);
 
 }  // namespace rookie

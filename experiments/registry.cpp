@@ -40,6 +40,7 @@ Result<Environment> parse_grid(const EnvironmentOptions& o) {
     env.width = size->first;
     env.height = size->second;
     env.flat = o.flat;
+    if (auto refused = grid_refusal(env)) return Error{*refused};
     return env;
 }
 
@@ -75,6 +76,7 @@ std::vector<DomainSpec> make_registry() {
         .make_task = [](const Environment& env,
                         TaskContext& ctx) { return make_krk_task(env, ctx.krk()); },
         .rspace_hash = [](const Environment&) { return krk::rspace_hash(); },
+        .tables = krk_tables,
         .report_sections = {krk_report},
     });
     all.push_back({
@@ -98,6 +100,7 @@ std::vector<DomainSpec> make_registry() {
                 return env.flat ? learn::fingerprint({flat_rspace("grid", env.label())})
                                 : grid::rspace_hash();
             },
+        .tables = grid_tables,
         .report_sections = {grid_report},
     });
     all.push_back({
@@ -121,6 +124,7 @@ std::vector<DomainSpec> make_registry() {
                 return env.flat ? learn::fingerprint({flat_rspace("taxi", env.label())})
                                 : taxi::rspace_hash();
             },
+        .tables = taxi_tables,
         .report_sections = {taxi_report},
     });
     return all;
@@ -176,6 +180,21 @@ const DomainSpec& spec_of(DomainId id) {
     for (const auto& d : domains())
         if (d.id == id) return d;
     throw std::logic_error("a domain without a spec");
+}
+
+std::optional<std::string> misplaced_option(const DomainSpec& domain,
+                                            const std::vector<std::string>& given) {
+    auto accepts = [](const DomainSpec& d, std::string_view flag) {
+        return std::find(d.options.begin(), d.options.end(), flag) != d.options.end();
+    };
+    for (const std::string& flag : given) {
+        if (flag == "--baseline" || accepts(domain, flag)) continue;
+        for (const auto& other : domains())
+            if (accepts(other, flag))
+                return fmt::format("{} applies to --domain {}", flag, other.name);
+        return fmt::format("{} applies to no domain", flag);
+    }
+    return std::nullopt;
 }
 
 std::optional<Defender> parse_defender(std::string_view name) {

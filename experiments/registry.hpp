@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "board/result.hpp"
+#include "experiments/domain_docs.hpp"
 #include "experiments/environment.hpp"
 #include "experiments/task.hpp"
 #include "store/policy_table.hpp"
@@ -79,6 +80,9 @@ struct DomainSpec {
     /// The version hash of the r-space a task of this environment learns over, without
     /// making one (Task::rspace_hash gives the same).
     std::function<std::string(const Environment&)> rspace_hash;
+    /// Its relations and r-actions as `rookie explain --list` prints them (experiments/
+    /// domain_docs.hpp): text, or the Markdown of its generated docs page.
+    std::function<std::string(DocFormat)> tables;
     /// The report's sections about this domain, in order.
     std::vector<ReportSection> report_sections;
 };
@@ -89,6 +93,11 @@ struct DomainSpec {
 /// The named domain; nullptr for a name no domain has.
 [[nodiscard]] const DomainSpec* find_domain(std::string_view name);
 [[nodiscard]] const DomainSpec& spec_of(DomainId id);
+
+/// Why environment options given as flags ("--size") do not fit the domain ("--size applies
+/// to --domain grid"); nullopt when they all do. --baseline is checked by flat_baseline.
+[[nodiscard]] std::optional<std::string> misplaced_option(const DomainSpec& domain,
+                                                          const std::vector<std::string>& given);
 
 /// "random" or "optimal"; nullopt for anything else.
 [[nodiscard]] std::optional<Defender> parse_defender(std::string_view name);

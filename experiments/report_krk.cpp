@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -508,6 +509,7 @@ void rspace_section(const ReportInput& in, const KrkFigures& fig, ReportOutput& 
 }  // namespace
 
 void krk_report(ReportInput& in, ReportOutput& out) {
+    assert(in.krk && "the KRK sections need the tablebase and its tables");
     StrategyContext& ctx = *in.krk;
     tablebase_section(ctx.tablebase(), out);
     progress(in, "tablebase");

@@ -96,7 +96,8 @@ plot::GridPicture paths_picture(std::string title, const taxi::Layout& layout,
                                 const std::vector<Path>& paths) {
     plot::GridPicture pic{.title = std::move(title), .rows = layout.rows, .cols = layout.cols};
     for (const auto& wall : layout.walls)
-        for (int r = wall.top; r <= wall.bottom; ++r) pic.walls.push_back({r, wall.col});
+        for (int r = wall.top; r <= wall.bottom; ++r)
+            pic.walls.push_back({.row = r, .col = wall.col});
     for (std::size_t k = 0; k < layout.ranks.size(); ++k)
         pic.marks.push_back({.row = layout.ranks[k].row,
                              .col = layout.ranks[k].col,

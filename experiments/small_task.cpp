@@ -182,14 +182,19 @@ std::string flat_rspace(std::string_view domain, std::string_view environment) {
     return fmt::format("flat: the primitive states and actions of {} {}", domain, environment);
 }
 
+std::optional<std::string> grid_refusal(const Environment& env) {
+    const grid::GridWorld w(env.width, env.height);
+    if (!env.flat || w.state_count() <= ExactStateLimit) return std::nullopt;
+    return fmt::format(
+        "the flat baseline keeps a table over every state: a {} grid has {}; use one of at most "
+        "{} states (44 x 45 is the largest square-ish grid)",
+        env.label(), w.state_count(), ExactStateLimit);
+}
+
 std::unique_ptr<Task> make_grid_task(const Environment& env) {
     const grid::GridWorld w(env.width, env.height);
     if (env.flat) {
-        if (w.state_count() > ExactStateLimit)
-            throw std::invalid_argument(fmt::format(
-                "the flat baseline keeps a table over every state: a {} grid has {}; use one of "
-                "at most {} states (44 x 45 is the largest square-ish grid)",
-                env.label(), w.state_count(), ExactStateLimit));
+        if (auto refused = grid_refusal(env)) throw std::invalid_argument(*refused);
         const std::string text = flat_rspace("grid", env.label());
         return std::make_unique<SmallTask<grid::GridWorld, true>>(w, env, text,
                                                                   learn::fingerprint({text}));

@@ -3,6 +3,7 @@
 // primitive states and actions, the baseline). Made through the registry.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -10,7 +11,9 @@
 
 namespace rookie {
 
-/// Throws std::invalid_argument with a one-line reason (a flat grid too large to tabulate).
+/// Why a grid task cannot be made (a flat grid too large to tabulate); nullopt when it can.
+[[nodiscard]] std::optional<std::string> grid_refusal(const Environment& environment);
+/// Throws std::invalid_argument with grid_refusal's reason.
 [[nodiscard]] std::unique_ptr<Task> make_grid_task(const Environment& environment);
 /// Throws std::invalid_argument for a variant the taxi does not have.
 [[nodiscard]] std::unique_ptr<Task> make_taxi_task(const Environment& environment);

@@ -8,10 +8,10 @@
 // fires the first r-action that is applicable and has a move. The last r-action, any_move,
 // has no condition, so every primitive move stays reachable.
 //
-// R-actions are numbered from 0, as relations are: r-action k is raction_table()[k], the
-// learner's action k (bit k of an applicable mask, a Q-table's action k, the `raction` column
-// of the database) and the number manual_choice returns; docs, explain and reports print the
-// same number.
+// Numbering: the code indexes r-actions from 0. Index k is raction_table()[k], the learner's
+// action k (bit k of an applicable mask, a Q-table's action k, the `raction` column of the
+// database) and what manual_choice returns. People read them numbered from 1: docs, explain
+// and reports print index k as r-action k + 1. (Relations are bits and keep their bit index.)
 
 #include <array>
 #include <optional>
@@ -49,7 +49,7 @@ struct RActionInfo {
 [[nodiscard]] std::string rspace_names();
 [[nodiscard]] std::string rspace_hash();
 
-/// The hand-made strategy's r-action (its number, 0..RActionCount - 1): the first applicable one
+/// The hand-made strategy's r-action (its index, 0..RActionCount - 1): the first applicable one
 /// with at least one move.
 [[nodiscard]] int manual_choice(const Position& p, const Analysis& a, RState s);
 

@@ -7,8 +7,11 @@ target_link_libraries(rookie_testing PUBLIC rookie::board PRIVATE rookie::warnin
 target_compile_definitions(rookie_testing PRIVATE ROOKIE_BINARY="$<TARGET_FILE:rookie>")
 
 # rookie_test(name prefix [TIMEOUT seconds] sources...): one ctest per TEST_CASE, named
-# prefix.<test case>. Each has a timeout (300 s unless TIMEOUT says more, for programs whose
-# cases are slow under the sanitizers), and exit code 77 (tests/skip.hpp) counts as skipped.
+# prefix.<test case>, and exit code 77 (tests/skip.hpp) counts as skipped. Each case has a
+# timeout: 300 s, or TIMEOUT for programs with slower cases. Measured on 2 shared cores, ctest
+# -j2, the slowest case of each program took at most 110 s in Release, under ASan and (uci.*)
+# under TSan, except relations' brute-force check (71 s Release, 230 s ASan: 900); cli,
+# robustness and report (80-110 s) get 600.
 function(rookie_test name prefix)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "TIMEOUT" "")
   if(NOT arg_TIMEOUT)
@@ -29,7 +32,7 @@ rookie_test(test_oracles oracle test_stockfish.cpp)
 rookie_test(test_tablebase tablebase test_tablebase.cpp test_evaluate.cpp)
 target_link_libraries(test_tablebase PRIVATE rookie::tablebase rookie::gaviota)
 target_compile_definitions(test_tablebase PRIVATE ROOKIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-rookie_test(test_relations relations test_relations.cpp test_ractions.cpp)
+rookie_test(test_relations relations TIMEOUT 900 test_relations.cpp test_ractions.cpp)
 target_link_libraries(test_relations PRIVATE rookie::krk)
 rookie_test(test_learner learner test_learner.cpp)
 target_link_libraries(test_learner PRIVATE rookie::krk rookie::learner)
@@ -39,10 +42,10 @@ target_compile_definitions(test_uci PRIVATE ROOKIE_BINARY_PATH="$<TARGET_FILE:ro
 add_dependencies(test_uci rookie)
 rookie_test(test_store store test_store.cpp)
 target_link_libraries(test_store PRIVATE rookie::store rookie::tablebase)
-rookie_test(test_cli cli test_cli.cpp)
+rookie_test(test_cli cli TIMEOUT 600 test_cli.cpp)
 add_dependencies(test_cli rookie)
 target_compile_definitions(test_cli PRIVATE ROOKIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-rookie_test(test_robustness robustness test_robustness.cpp)
+rookie_test(test_robustness robustness TIMEOUT 600 test_robustness.cpp)
 target_link_libraries(test_robustness PRIVATE rookie::store rookie::tablebase)
 target_compile_definitions(test_robustness PRIVATE ROOKIE_BINARY_PATH="$<TARGET_FILE:rookie>"
                                                    ROOKIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -53,5 +56,5 @@ target_compile_definitions(test_domains PRIVATE ROOKIE_SOURCE_DIR="${PROJECT_SOU
 add_dependencies(test_domains rookie)
 rookie_test(test_plot plot test_plot.cpp)
 target_link_libraries(test_plot PRIVATE rookie::plot)
-rookie_test(test_report report test_report.cpp)
+rookie_test(test_report report TIMEOUT 600 test_report.cpp)
 add_dependencies(test_report rookie)

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 
@@ -129,11 +130,16 @@ TEST_CASE("eval prints the exact figures as JSON", "[cli]") {
     const auto r = run_command(rookie_binary() +
                                " eval --strategy tablebase --defender random --exact --json");
     REQUIRE(r.exit_code == 0);
-    for (const char* key : {"\"strategy\":\"tablebase\"", "\"defender\":\"random\"",
-                            "\"starts\":175168", "\"mates\":175168", "\"mean_white_moves\":6.8948",
-                            "\"sd_white_moves\":", "\"draw_probability\":0.000000",
-                            "\"max_white_moves\":", "\"forced_draw_starts\":0"})
-        REQUIRE_THAT(r.out, Catch::Contains(key));
+    const auto j = nlohmann::json::parse(r.out);
+    REQUIRE(j.at("strategy") == "tablebase");
+    REQUIRE(j.at("defender") == "random");
+    REQUIRE(j.at("starts") == 175168);
+    REQUIRE(j.at("mates") == 175168);
+    REQUIRE(j.at("mean_white_moves").get<double>() == Approx(6.8948).margin(5e-5));
+    REQUIRE(j.at("sd_white_moves").is_number());
+    REQUIRE(j.at("draw_probability").get<double>() == Approx(0).margin(1e-9));
+    REQUIRE(j.at("max_white_moves").is_number());
+    REQUIRE(j.at("forced_draw_starts") == 0);
     REQUIRE(r.err.empty());  // --json keeps stderr quiet too
 }
 
@@ -379,4 +385,49 @@ TEST_CASE("eval writes the protocol's games as PGN that replays", "[cli]") {
         ++games;
     }
     REQUIRE(games == 3);
+}
+
+TEST_CASE("policies --json stays valid JSON and UTF-8 for hostile names and bytes", "[cli]") {
+    rookie::testing::TempDir dir;
+    const auto dbp = dir / "h.db";
+    const std::string db = " --db '" + dbp.string() + "'";
+    auto r = run_command(rookie_binary() + " train --domain grid --episodes 2 --quiet --name " +
+                         "'q\"uote\\back' " + db);
+    REQUIRE(r.exit_code == 0);
+    // Bytes that are not UTF-8 and control characters, in every text column the output shows.
+    r = run_command("sqlite3 '" + dbp.string() +
+                    "' \"UPDATE policy SET name = name || X'FF0A01', experiment = X'C3', "
+                    "rspace_hash = X'E2809F80', domain = 'gr' || X'FE' || 'id', "
+                    "updated_at = X'1B5B'\"");
+    REQUIRE(r.exit_code == 0);
+    r = run_command(rookie_binary() + " policies --json" + db);
+    REQUIRE(r.exit_code == 0);
+    nlohmann::json j;
+    REQUIRE_NOTHROW(j = nlohmann::json::parse(r.out));  // throws on invalid UTF-8
+    REQUIRE(j.size() == 1);
+    REQUIRE(j[0].at("name") == "q\"uote\\back\xEF\xBF\xBD\n\x01");
+    REQUIRE(j[0].at("experiment") == "\xEF\xBF\xBD");
+    REQUIRE(j[0].at("domain") == "gr\xEF\xBF\xBDid");
+    REQUIRE(j[0].at("current_rspace") == false);
+    // The text listing goes on too.
+    REQUIRE(run_command(rookie_binary() + " policies" + db).exit_code == 0);
+}
+
+TEST_CASE("probe --json stays valid JSON and UTF-8 for bytes that are not UTF-8", "[cli]") {
+    const std::string lines[] = {"8/8/8/4k3/8/8/8/R3K3 w - - 0 1\xFF", "\xE9t\xC3\xA9\x01\x1B[2J",
+                                 "\"\\", "8/8/8/4k3/8/8/8/R3K3 w - - 0 1"};
+    std::string input;
+    for (const auto& l : lines) input += l + "\n";
+    const auto r = run_command(rookie_binary() + " tablebase probe --json --quiet", input);
+    REQUIRE(r.exit_code == 3);  // the bad lines
+    std::size_t start = 0, n = 0;
+    for (std::size_t end; (end = r.out.find('\n', start)) != std::string::npos; start = end + 1) {
+        INFO(r.out.substr(start, end - start));
+        nlohmann::json j;
+        REQUIRE_NOTHROW(j = nlohmann::json::parse(r.out.substr(start, end - start)));
+        REQUIRE(j.contains("fen"));
+        REQUIRE(j.contains(n < 3 ? "error" : "result"));
+        ++n;
+    }
+    REQUIRE(n == 4);
 }

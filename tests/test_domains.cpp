@@ -2,6 +2,7 @@
 // relations against independent references, learning, transfer and policy iteration.
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -503,15 +504,21 @@ TEST_CASE("train and eval --domain grid: learned on 5x5, optimal on 25x20", "[cl
     r = run_command(rookie_binary() + " eval --domain grid --size 25x20 --paths 6 --json --db " +
                     db);
     REQUIRE(r.exit_code == 0);
-    REQUIRE_THAT(r.out, Catch::Contains("\"method\":\"exact\",\"starts\":249500"));
-    REQUIRE_THAT(r.out, Catch::Contains("\"mean_steps\":15.000000,\"optimal_steps\":15.000000,"
-                                        "\"success_rate\":1.000000"));
+    auto j = nlohmann::json::parse(r.out);
+    REQUIRE(j.at("method") == "exact");
+    REQUIRE(j.at("starts") == 249500);
+    REQUIRE(j.at("mean_steps").get<double>() == Approx(15.0).margin(1e-9));
+    REQUIRE(j.at("optimal_steps").get<double>() == Approx(15.0).margin(1e-9));
+    REQUIRE(j.at("success_rate").get<double>() == Approx(1.0).margin(1e-12));
+    REQUIRE(j.at("paths").size() == 6);
     // A grid too large for the exact chain is evaluated from 10,000 episodes, and says so
     // (300 x 300: 8.1e9 states, more than an int holds).
     r = run_command(rookie_binary() + " eval --domain grid --size 300x300 --json --db " + db);
     REQUIRE(r.exit_code == 0);
-    REQUIRE_THAT(r.out, Catch::Contains("\"method\":\"sampled\",\"starts\":10000"));
-    REQUIRE_THAT(r.out, Catch::Contains("\"success_rate\":1.000000"));
+    j = nlohmann::json::parse(r.out);
+    REQUIRE(j.at("method") == "sampled");
+    REQUIRE(j.at("starts") == 10000);
+    REQUIRE(j.at("success_rate").get<double>() == Approx(1.0).margin(1e-12));
 }
 
 TEST_CASE("train and eval --domain taxi: relational, flat, transfer", "[cli-domains]") {
@@ -526,9 +533,10 @@ TEST_CASE("train and eval --domain taxi: relational, flat, transfer", "[cli-doma
                     "--db " +
                     db);
     REQUIRE(r.exit_code == 0);
-    REQUIRE_THAT(r.out,
-                 Catch::Contains("\"learned_on\":\"augmented\",\"environment\":\"modified\""));
-    REQUIRE_THAT(r.out, Catch::Contains("\"success_rate\":1.000000"));
+    const auto j = nlohmann::json::parse(r.out);
+    REQUIRE(j.at("learned_on") == "augmented");
+    REQUIRE(j.at("environment") == "modified");
+    REQUIRE(j.at("success_rate").get<double>() == Approx(1.0).margin(1e-12));
 
     r = run_command(rookie_binary() +
                     " train --domain taxi --baseline flat --episodes 200 --quiet --db " + db);

@@ -40,15 +40,19 @@ std::vector<std::string> link_targets(const std::string& md) {
     return out;
 }
 
-// The CSV row that starts with `first` (a quoted name), split at commas outside quotes.
+// The CSV row that starts with `first` (a quoted name), split into its cells (RFC 4180:
+// commas inside quotes belong to the cell, a doubled quote inside quotes is one quote).
 std::vector<std::string> csv_row(const std::string& csv, const std::string& first) {
     std::istringstream in(csv);
     for (std::string line; std::getline(in, line);) {
         if (!line.starts_with(first)) continue;
         std::vector<std::string> cells(1);
         bool quoted = false;
-        for (char c : line) {
-            if (c == '"')
+        for (std::size_t i = 0; i < line.size(); ++i) {
+            const char c = line[i];
+            if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"')
+                cells.back() += line[++i];
+            else if (c == '"')
                 quoted = !quoted;
             else if (c == ',' && !quoted)
                 cells.emplace_back();
@@ -73,7 +77,11 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
           "train --domain grid --episodes 10 --runs 3 --name g",
           "train --domain taxi --episodes 60 --runs 2 --name t",
           "train --domain taxi --baseline flat --episodes 300 --curve-every 50 --runs 2 --name f",
-          "train --domain taxi --variant augmented --episodes 60 --name a"}) {
+          "train --domain taxi --variant augmented --episodes 60 --name a",
+          // Grouped with t-1 and t-2 by its experiment column, not by its name.
+          "train --domain taxi --episodes 60 --name other --experiment t",
+          // Names from the database go into CSV cells and file names.
+          "train --episodes 300 --curve-every 100 --name 'q\"x, y' --experiment '../e\"x'"}) {
         const auto r = run_command(rookie_binary() + " " + train + " --quiet" + db);
         INFO(train << ": " << r.err);
         REQUIRE(r.exit_code == 0);
@@ -101,16 +109,28 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
           "grid_paths.svg", "taxi_learning.svg", "taxi_learning_start.svg", "taxi_transfer.svg"})
         REQUIRE(std::filesystem::exists(std::filesystem::path(out) / svg));
 
+    // Runs are grouped by their experiment; a name from the database makes a safe file name
+    // and quoted CSV cells.
+    REQUIRE_THAT(md, Catch::Contains("| rQ-learning | 3 |"));
+    REQUIRE_THAT(md, Catch::Contains("](learning_.._e_x.svg)"));
+    const std::string curves = read_file(std::filesystem::path(out) / "learning_curves.csv");
+    const auto curve = csv_row(curves, "\"../e\"\"x\"");
+    REQUIRE(curve.size() == 5);
+    REQUIRE(curve[0] == "../e\"x");
+    REQUIRE(curve[1] == "q\"x, y");
+
     // The strategy table's figures are rookie eval's.
     const std::string csv = read_file(std::filesystem::path(out) / "strategies.csv");
     for (const auto& [row, args] : std::vector<std::pair<std::string, std::string>>{
              {"\"learned: k\"", "--strategy learned --policy k"},
              {"\"manual\"", "--strategy manual"},
+             {"\"learned: q\"\"x, y\"", "--strategy learned --policy 'q\"x, y'"},
              {"\"tablebase\"", "--strategy tablebase"}}) {
         const auto e = run_command(rookie_binary() + " eval --json --quiet " + args + db);
         REQUIRE(e.exit_code == 0);
         const auto cells = csv_row(csv, row);
         CAPTURE(row, e.out);
+        REQUIRE(cells.size() == 10);
         REQUIRE(std::stod(cells[2]) == Approx(json_number(e.out, "mean_white_moves")).margin(1e-6));
         REQUIRE(std::stod(cells[3]) == Approx(json_number(e.out, "draw_probability")).margin(1e-6));
     }

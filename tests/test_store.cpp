@@ -246,3 +246,57 @@ TEST_CASE("a policy round-trips through the database", "[store]") {
     REQUIRE_FALSE(load_policy(db, "other", "krk").has_value());
     REQUIRE(list_policies(db).size() == 1);
 }
+
+// A version-3 file: policies whose `defender` column holds the environment of every domain.
+void write_v3_policies(const std::filesystem::path& path) {
+    Database v3(path, OpenMode::ReadWriteCreate);
+    for (int v = 0; v < 3; ++v) v3.exec(rookie::store::detail::migrations()[std::size_t(v)]);
+    v3.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 3;");
+    const char* rows[][3] = {{"demo-visits-s2", "krk", "optimal"},
+                             {"demo-grid-7", "grid", "7x3"},
+                             {"taxi-augmented-flat-s1", "taxi", "augmented"},
+                             {"best-random", "krk", "random"},
+                             {"12", "taxi", "modified"}};
+    for (const auto& [name, domain, env] : rows)
+        v3.exec(std::string("INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, "
+                            "alpha_min, gamma, epsilon, lambda, q0, traces, schedule, defender, "
+                            "seed, episodes, rng_state, created_at, updated_at) VALUES ('") +
+                name + "', '" + domain + "', 'r', 'h', 0.1, 0, 0.9, 0.1, 0.9, 0, 1, 'visits', '" +
+                env + "', 2, 10, '', 't', 't')");
+}
+
+TEST_CASE("schema 3 to 4 moves each environment to its column and names the experiment",
+          "[store]") {
+    TempDir dir;
+    write_v3_policies(dir / "v3.db");
+    struct Want {
+        const char *name, *defender, *grid, *taxi, *experiment;
+    };
+    const Want want[] = {{"demo-visits-s2", "optimal", "", "", "demo-visits"},
+                         {"demo-grid-7", "", "7x3", "", "demo-grid"},
+                         {"taxi-augmented-flat-s1", "", "", "augmented", "taxi-augmented-flat"},
+                         {"best-random", "random", "", "", "best-random"},
+                         {"12", "", "", "modified", "12"}};
+    auto check = [&](Database& db) {
+        for (const Want& w : want) {
+            INFO(w.name);
+            const auto p = load_policy(db, w.name, "");
+            REQUIRE(p.has_value());
+            CHECK(p->info.defender == w.defender);
+            CHECK(p->info.grid_size == w.grid);
+            CHECK(p->info.taxi_variant == w.taxi);
+            CHECK(p->info.experiment == w.experiment);
+        }
+        CHECK(list_policies(db).size() == std::size(want));
+    };
+    {
+        // A reader does not migrate: it reads the version-3 file through the same expressions.
+        auto reader = open_for_reading(dir / "v3.db");
+        REQUIRE(reader.has_value());
+        REQUIRE(reader->query_int("PRAGMA user_version") == 3);
+        check(*reader);
+    }
+    auto db = open_for_writing(dir / "v3.db");
+    REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
+    check(db);
+}

@@ -16,9 +16,9 @@
 //   in_goal_position  the agent is on the goal
 //   in_corner         the agent is in a corner of the grid and the goal is on neither its row
 //                     nor its column
-//   r-action 0 reduce_distance    not in_goal_position; a move that decreases the Manhattan
-//                                 distance to the goal
-//   r-action 1 increase_distance  not in_corner; a move that increases it
+//   r-action 1 reduce_distance    not in_goal_position; a move that decreases the Manhattan
+//                                 distance to the goal (index 0 in the code)
+//   r-action 2 increase_distance  not in_corner; a move that increases it (index 1)
 // The goal is absorbing, so two r-states occur (neither relation, or in_corner) and three
 // r-state/r-action pairs.
 
