@@ -1,5 +1,5 @@
 #pragma once
-// The exit codes of every rookie command (DESIGN.md).
+// The exit codes of every rookie command (README.md, "Command reference").
 
 namespace rookie {
 

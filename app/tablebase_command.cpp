@@ -44,7 +44,7 @@ struct Comparison {
     }
 };
 
-// The stats table beside REFERENCE.md; returns the number of mismatches.
+// The stats table beside docs/reference.md; returns the number of mismatches.
 int print_stats(const TablebaseStats& s) {
     Comparison c;
     auto row = [&](std::string_view name, long ours, long ref) {
@@ -152,7 +152,7 @@ int build(const TablebaseOptions& o) {
         return code(ExitCode::Success);
     }
     if (const int mismatches = print_text(b)) {
-        fmt::print(stderr, "rookie tablebase build: {} figures differ from REFERENCE.md\n",
+        fmt::print(stderr, "rookie tablebase build: {} figures differ from docs/reference.md\n",
                    mismatches);
         return code(ExitCode::Verification);
     }

@@ -3,7 +3,7 @@ include(Catch)
 # Shared test helpers: random legal positions, a naive move generator, running the binary.
 add_library(rookie_testing STATIC random_positions.cpp naive_movegen.cpp run_command.cpp)
 target_include_directories(rookie_testing PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rookie_testing PUBLIC rookie::board PRIVATE rookie::warnings)
+target_link_libraries(rookie_testing PUBLIC rookie::board rookie::bench PRIVATE rookie::warnings)
 target_compile_definitions(rookie_testing PRIVATE ROOKIE_BINARY="$<TARGET_FILE:rookie>")
 
 # rookie_test(name prefix [TIMEOUT seconds] sources...): one ctest per TEST_CASE, named

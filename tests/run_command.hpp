@@ -1,16 +1,14 @@
 #pragma once
 // Runs a shell command and captures its exit code, stdout and stderr (for end-to-end tests of
-// the real binary).
+// the real binary), through rookie's one child-process helper (bench/child_process.hpp).
 
 #include <string>
 
+#include "bench/child_process.hpp"
+
 namespace rookie::testing {
 
-struct CommandResult {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
+using rookie::CommandResult;
 
 /// Runs `command` with /bin/sh, stdin from `input`.
 CommandResult run_command(const std::string& command, const std::string& input = "");

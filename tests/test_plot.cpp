@@ -36,7 +36,7 @@ TEST_CASE("text is escaped for XML", "[plot]") {
     REQUIRE(escape("a<b & \"c\" 'd'>") == "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
     LineChart c;
     c.title = "Q(s, a) < 0 & more";
-    c.series.push_back({"x<y", {0, 1}, {1, 2}});
+    c.series.push_back({.label = "x<y", .x = {0, 1}, .y = {1, 2}});
     const std::string svg = render(c);
     REQUIRE(xml_problem(svg).empty());
     REQUIRE(svg.find("Q(s, a) &lt; 0 &amp; more") != std::string::npos);
@@ -53,11 +53,17 @@ TEST_CASE("ticks are round numbers covering the range", "[plot]") {
 }
 
 TEST_CASE("a line chart draws each series, band and reference line", "[plot]") {
-    LineChart c{"curves", "episodes", "steps", {}, {}, {}, {}, {}, {}, {}};
-    c.bands.push_back({"band", {1, 2, 3}, {1, 1, 1}, {3, 3, 3}});
-    c.series.push_back({"a", {1, 2, 3}, {2, 2.5, 2}, colour(0)});
-    c.series.push_back({"b", {1, 2, 3}, {1, std::nan(""), 3}, colour(1), true, true, false});
-    c.references.push_back({"optimum", 1.5});
+    LineChart c{.title = "curves", .x_label = "episodes", .y_label = "steps"};
+    c.bands.push_back({.label = "band", .x = {1, 2, 3}, .lo = {1, 1, 1}, .hi = {3, 3, 3}});
+    c.series.push_back({.label = "a", .x = {1, 2, 3}, .y = {2, 2.5, 2}, .color = colour(0)});
+    c.series.push_back({.label = "b",
+                        .x = {1, 2, 3},
+                        .y = {1, std::nan(""), 3},
+                        .color = colour(1),
+                        .dashed = true,
+                        .markers = true,
+                        .line = false});
+    c.references.push_back({.label = "optimum", .y = 1.5});
     const std::string svg = render(c);
     REQUIRE(xml_problem(svg).empty());
     REQUIRE(count(svg, "<polyline") == 1);  // b has no line, only markers
@@ -75,25 +81,30 @@ TEST_CASE("empty or degenerate data still gives a well-formed chart", "[plot]") 
     REQUIRE(xml_problem(render(LineChart{})).empty());
     REQUIRE(xml_problem(render(BarChart{})).empty());
     LineChart flat;
-    flat.series.push_back({"constant", {0, 1}, {5, 5}});
-    flat.series.push_back({"infinite", {0, 1}, {std::numeric_limits<double>::infinity(), 1}});
+    flat.series.push_back({.label = "constant", .x = {0, 1}, .y = {5, 5}});
+    flat.series.push_back(
+        {.label = "infinite", .x = {0, 1}, .y = {std::numeric_limits<double>::infinity(), 1}});
     const std::string svg = render(flat);
     REQUIRE(xml_problem(svg).empty());
     REQUIRE(svg.find("nan") == std::string::npos);
 }
 
 TEST_CASE("a bar chart has one bar per category and group", "[plot]") {
-    BarChart c{"h", "dtm", "n", {"0", "1", "2"}, {}};
-    c.groups.push_back({"white", {1, 2, 3}});
-    c.groups.push_back({"black", {3, 2, 1}, colour(1)});
+    BarChart c{.title = "h", .x_label = "dtm", .y_label = "n", .categories = {"0", "1", "2"}};
+    c.groups.push_back({.label = "white", .values = {1, 2, 3}});
+    c.groups.push_back({.label = "black", .values = {3, 2, 1}, .color = colour(1)});
     const std::string svg = render(c);
     REQUIRE(xml_problem(svg).empty());
     REQUIRE(count(svg, "<rect x=") == 6 + 1);  // six bars and the plot frame
 }
 
 TEST_CASE("a grid picture draws walls, marks and paths", "[plot]") {
-    GridPicture p{"taxi", 5, 5, {{0, 1}, {1, 1}}, {{0, 0, "R"}}, {}};
-    p.paths.push_back({{{0, 0}, {1, 0}, {2, 0}}, colour(0), "path 1"});
+    GridPicture p{.title = "taxi",
+                  .rows = 5,
+                  .cols = 5,
+                  .walls = {{.row = 0, .col = 1}, {.row = 1, .col = 1}},
+                  .marks = {{.row = 0, .col = 0, .text = "R"}}};
+    p.paths.push_back({.cells = {{0, 0}, {1, 0}, {2, 0}}, .color = colour(0), .label = "path 1"});
     const std::string svg = render(p);
     REQUIRE(xml_problem(svg).empty());
     REQUIRE(count(svg, "stroke-width=\"4\"") == 2);  // the walls

@@ -4,7 +4,9 @@
 
 #include "board/index.hpp"
 #include "board/movegen.hpp"
+#include "board/rules.hpp"
 #include "domains/krk/policies.hpp"
+#include "ractions/ractions.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/play.hpp"
 #include "tablebase/retrograde.hpp"
@@ -54,7 +56,8 @@ TEST_CASE("the hand-made strategy mates from every start against both defenders"
     REQUIRE(optimal.converged);
     CHECK(optimal.forced_draw_starts == 0);
     CHECK(optimal.mates == 175'168);
-    CHECK(optimal.max_white_moves <= 50);  // within the fifty-move rule from every start
+    CHECK(optimal.max_white_moves <=
+          FiftyMoveLimit);  // within the fifty-move rule from every start
     // Played games agree: every game is a mate.
     const auto games = play_protocol(manual_policy(), Defender::Random, tb, 100, 3, 11);
     CHECK(games.mates == 300);
@@ -78,4 +81,10 @@ TEST_CASE("the r-space survey counts r-states and pairs consistently", "[raction
         REQUIRE(rstate(p, a) == v.rstate);
         REQUIRE(raction_table()[static_cast<std::size_t>(v.raction)].instantiate(p, a).empty());
     }
+}
+
+TEST_CASE("the KRK r-space keeps its version hash, which stored policies carry", "[ractions]") {
+    // A change to a relation's or r-action's definition changes the hash on purpose, and
+    // makes rookie refuse the policies learned before it; a refactor must not.
+    REQUIRE(krk::rspace_hash() == "ebf6b1904fb2dbd1");
 }

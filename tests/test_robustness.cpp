@@ -20,6 +20,7 @@
 #include <tuple>
 #include <vector>
 
+#include "bench/child_process.hpp"
 #include "store/policy_table.hpp"
 #include "store/rookie_db.hpp"
 #include "store/tablebase_table.hpp"
@@ -29,6 +30,8 @@
 #include "tests/temp_dir.hpp"
 
 using namespace std::chrono_literals;
+using rookie::ChildOptions;
+using rookie::ChildProcess;
 using rookie::testing::read_file;
 using rookie::testing::rookie_binary;
 using rookie::testing::run_command;
@@ -79,66 +82,17 @@ void make_database(const fs::path& db) {
 
 // A rookie process in the background, stdin from /dev/null, stdout and stderr to `log`. With
 // `pause_marker`, its environment has ROOKIE_TEST_PAUSE_IN_WRITE=pause_marker: each of its write
-// transactions creates that file just before COMMIT and sleeps (store/database.cpp).
-class Background {
-  public:
-    Background(const std::vector<std::string>& args, const fs::path& log,
-               const std::optional<fs::path>& pause_marker = std::nullopt) {
-        std::vector<char*> argv;
-        argv.push_back(const_cast<char*>(ROOKIE_BINARY_PATH));
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        // The child's environment, made before fork: only async-signal-safe calls after it.
-        const std::string pause =
-            pause_marker ? "ROOKIE_TEST_PAUSE_IN_WRITE=" + pause_marker->string() : "";
-        std::vector<char*> envp;
-        for (char** e = environ; *e != nullptr; ++e)
-            if (std::string_view(*e).substr(0, 27) != "ROOKIE_TEST_PAUSE_IN_WRITE=")
-                envp.push_back(*e);
-        if (pause_marker) envp.push_back(const_cast<char*>(pause.c_str()));
-        envp.push_back(nullptr);
-        pid_ = fork();
-        if (pid_ == 0) {
-            const int in = open("/dev/null", O_RDONLY);
-            const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-            dup2(in, 0);
-            dup2(out, 1);
-            dup2(out, 2);
-            execve(argv[0], argv.data(), envp.data());
-            _exit(127);
-        }
-        REQUIRE(pid_ > 0);
-    }
-    ~Background() {
-        if (pid_ > 0) {
-            kill(pid_, SIGKILL);
-            waitpid(pid_, nullptr, 0);
-        }
-    }
-    Background(const Background&) = delete;
-    Background& operator=(const Background&) = delete;
-
-    [[nodiscard]] pid_t pid() const { return pid_; }
-    [[nodiscard]] bool running() {
-        if (pid_ <= 0) return false;
-        if (waitpid(pid_, &status_, WNOHANG) == 0) return true;
-        pid_ = -1;
-        return false;
-    }
-    // Sends `sig` and returns the wait status.
-    int stop(int sig) {
-        if (pid_ > 0) {
-            kill(pid_, sig);
-            waitpid(pid_, &status_, 0);
-            pid_ = -1;
-        }
-        return status_;
-    }
-
-  private:
-    pid_t pid_ = -1;
-    int status_ = 0;
-};
+// transactions creates that file just before COMMIT and sleeps (store/database.cpp); without,
+// the variable is removed from its environment.
+std::unique_ptr<ChildProcess> background(
+    const std::vector<std::string>& args, const fs::path& log,
+    const std::optional<fs::path>& pause_marker = std::nullopt) {
+    std::vector<std::string> argv = {ROOKIE_BINARY_PATH};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const std::string pause = pause_marker ? "ROOKIE_TEST_PAUSE_IN_WRITE=" + pause_marker->string()
+                                           : std::string("ROOKIE_TEST_PAUSE_IN_WRITE");
+    return std::make_unique<ChildProcess>(argv, ChildOptions{.log = log, .environment = {pause}});
+}
 
 // Whether process `pid` has the file `path` open (so it is past parsing and solving).
 bool has_open(pid_t pid, const fs::path& path) {
@@ -164,7 +118,7 @@ std::optional<store::StoredPolicy> policy(const fs::path& db, const std::string&
 
 // Waits (up to five minutes: tabulating is slow under the sanitizers) until the trainer has
 // checkpointed `name` at `episodes` or more.
-void wait_for_checkpoint(Background& trainer, const fs::path& db, const std::string& name,
+void wait_for_checkpoint(ChildProcess& trainer, const fs::path& db, const std::string& name,
                          long episodes) {
     for (int i = 0; i < 3000; ++i) {
         const auto p = policy(db, name);
@@ -191,7 +145,7 @@ void require_consistent(const store::StoredPolicy& p, long curve_every) {
 // Waits (up to five minutes, for the sanitizers) until `process`, started with `marker` as its
 // pause marker, is paused inside a write transaction: the marker exists, and the database's
 // write lock is held (another writer is refused at once with SQLITE_BUSY).
-void wait_inside_write_transaction(Background& process, const fs::path& marker,
+void wait_inside_write_transaction(ChildProcess& process, const fs::path& marker,
                                    const fs::path& db) {
     for (int i = 0; i < 30'000 && !fs::exists(marker); ++i) {
         REQUIRE(process.running());
@@ -214,10 +168,8 @@ void wait_inside_write_transaction(Background& process, const fs::path& marker,
 }
 
 // Kills `process` with SIGKILL and requires that the signal, not an exit, ended it.
-void kill_9(Background& process) {
-    const int status = process.stop(SIGKILL);
-    REQUIRE(WIFSIGNALED(status));
-    REQUIRE(WTERMSIG(status) == SIGKILL);
+void kill_9(ChildProcess& process) {
+    REQUIRE(process.stop(SIGKILL).signal == SIGKILL);
 }
 
 // Two reads of a stored policy are the same checkpoint: every field, Q-value and curve point.
@@ -556,9 +508,10 @@ TEST_CASE("kill -9 during tablebase build leaves the old or the new tablebase, n
     SECTION("killed inside the write transaction, just before COMMIT: the old one") {
         mark_old();
         const fs::path marker = dir / "paused";
-        Background build({"tablebase", "build", "--db", db.string()}, dir / "log", marker);
-        wait_inside_write_transaction(build, marker, db);
-        kill_9(build);
+        const auto build =
+            background({"tablebase", "build", "--db", db.string()}, dir / "log", marker);
+        wait_inside_write_transaction(*build, marker, db);
+        kill_9(*build);
         REQUIRE(old_or_new());
     }
 
@@ -566,10 +519,10 @@ TEST_CASE("kill -9 during tablebase build leaves the old or the new tablebase, n
         for (const int delay_us : {0, 500, 1000, 2000, 4000, 8000, 16000, 32000}) {
             INFO("killed " << delay_us << " us after it opened the database");
             mark_old();
-            Background build({"tablebase", "build", "--db", db.string()}, dir / "log");
-            while (build.running() && !has_open(build.pid(), db)) std::this_thread::yield();
+            const auto build = background({"tablebase", "build", "--db", db.string()}, dir / "log");
+            while (build->running() && !has_open(build->pid(), db)) std::this_thread::yield();
             std::this_thread::sleep_for(std::chrono::microseconds(delay_us));
-            build.stop(SIGKILL);
+            build->stop(SIGKILL);
             old_or_new();  // which of the two depends on the timing; either is whole
         }
     }
@@ -579,14 +532,12 @@ TEST_CASE("kill -9 during train leaves the last checkpoint, and --resume finishe
           "[robustness]") {
     TempDir dir;
     const fs::path db = dir / "t.db";
-    Background trainer(
-        {"train", "--episodes", "1000000000", "--checkpoint-every", "500", "--curve-every", "500",
-         "--name", "k", "--no-progress", "--db", db.string()},
-        dir / "log");
-    wait_for_checkpoint(trainer, db, "k", 2000);
-    const int status = trainer.stop(SIGKILL);
-    REQUIRE(WIFSIGNALED(status));
-    REQUIRE(WTERMSIG(status) == SIGKILL);
+    const auto trainer =
+        background({"train", "--episodes", "1000000000", "--checkpoint-every", "500",
+                    "--curve-every", "500", "--name", "k", "--no-progress", "--db", db.string()},
+                   dir / "log");
+    wait_for_checkpoint(*trainer, db, "k", 2000);
+    REQUIRE(trainer->stop(SIGKILL).signal == SIGKILL);
 
     REQUIRE(integrity(db) == "ok");
     const auto killed = policy(db, "k");
@@ -598,12 +549,12 @@ TEST_CASE("kill -9 during train leaves the last checkpoint, and --resume finishe
     // file is whole and holds the checkpoint before it, to the last Q-value.
     {
         const fs::path marker = dir / "paused";
-        Background paused(
+        const auto paused = background(
             {"train", "--resume", "--episodes", "1000000000", "--checkpoint-every", "500",
              "--curve-every", "500", "--name", "k", "--no-progress", "--db", db.string()},
             dir / "log", marker);
-        wait_inside_write_transaction(paused, marker, db);
-        kill_9(paused);
+        wait_inside_write_transaction(*paused, marker, db);
+        kill_9(*paused);
         REQUIRE(integrity(db) == "ok");
         const auto after = policy(db, "k");
         REQUIRE(after.has_value());
@@ -627,11 +578,11 @@ TEST_CASE("uci, eval and policies read a database while train writes checkpoints
     TempDir dir;
     const fs::path db = dir / "c.db";
     REQUIRE(run_command(Rookie + " tablebase build --quiet --db " + quoted(db)).exit_code == 0);
-    Background trainer(
-        {"train", "--episodes", "1000000000", "--checkpoint-every", "200", "--curve-every", "200",
-         "--name", "c", "--no-progress", "--db", db.string()},
-        dir / "log");
-    wait_for_checkpoint(trainer, db, "c", 200);
+    const auto trainer =
+        background({"train", "--episodes", "1000000000", "--checkpoint-every", "200",
+                    "--curve-every", "200", "--name", "c", "--no-progress", "--db", db.string()},
+                   dir / "log");
+    wait_for_checkpoint(*trainer, db, "c", 200);
 
     // Readers in this process: each read is one checkpoint, and checkpoints only move on.
     long last = 0;
@@ -671,11 +622,9 @@ TEST_CASE("uci, eval and policies read a database while train writes checkpoints
     REQUIRE_THAT(r.out, Catch::Contains("\"name\":\"c\""));
 
     // The writer was writing all along, and stops cleanly.
-    REQUIRE(trainer.running());
+    REQUIRE(trainer->running());
     REQUIRE(policy(db, "c")->info.episodes > last);
-    const int status = trainer.stop(SIGINT);
-    REQUIRE(WIFEXITED(status));
-    REQUIRE(WEXITSTATUS(status) == 130);
+    REQUIRE(trainer->stop(SIGINT).code == 130);
     require_consistent(*policy(db, "c"), 200);
     REQUIRE(integrity(db) == "ok");
 }

@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <set>
 #include <vector>
 
+#include "board/bitboard.hpp"
 #include "board/square.hpp"
 
 using namespace rookie;
@@ -56,4 +58,18 @@ TEST_CASE("the 8 symmetries are distinct bijections forming a group", "[board]")
     }
     REQUIRE(images.size() == 8);
     REQUIRE(transform(Symmetry::Identity, Square::None) == Square::None);
+}
+
+TEST_CASE("file and rank masks hold the eight squares of their line", "[board]") {
+    STATIC_REQUIRE(file_bb(0) == 0x0101010101010101ULL);
+    STATIC_REQUIRE(FileH == 0x8080808080808080ULL);
+    STATIC_REQUIRE(Rank1 == 0xFFULL);
+    STATIC_REQUIRE(Rank8 == 0xFF00000000000000ULL);
+    for (int i = 0; i < 8; ++i) {
+        REQUIRE(std::popcount(file_bb(i)) == 8);
+        REQUIRE(std::popcount(rank_bb(i)) == 8);
+        REQUIRE(std::popcount(file_bb(i) & rank_bb(7 - i)) == 1);
+        for (int j = 0; j < 8; ++j)
+            if (i != j) REQUIRE((file_bb(i) & file_bb(j)) == 0);
+    }
 }

@@ -10,6 +10,7 @@
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
+#include "board/rules.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tests/random_positions.hpp"
 #include "tests/skip.hpp"
@@ -256,10 +257,9 @@ TEST_CASE(
     stockfish.until("uciok");
     rookie::testing::TempDir dir;
     const std::string db = (dir / "p.db").string();
-    REQUIRE(std::system((std::string("'") + ROOKIE_BINARY_PATH +
-                         "' train --episodes 2000 --defender optimal --quiet --name sf --db '" +
-                         db + "' > /dev/null")
-                            .c_str()) == 0);
+    REQUIRE(run_program({ROOKIE_BINARY_PATH, "train", "--episodes", "2000", "--defender", "optimal",
+                         "--quiet", "--name", "sf", "--db", db})
+                .exit_code == 0);
     for (const std::string strategy : {"tablebase", "manual", "learned"}) {
         Engine white = rookie_uci();
         white.send("setoption name Strategy value " + strategy);
@@ -273,11 +273,11 @@ TEST_CASE(
             const int n = play(white, stockfish, fen, "go depth 6");
             REQUIRE(n > 0);  // mate within the 60 moves play() allows
             if (strategy == "tablebase") REQUIRE(n <= *solved().probe(start).dtm);
-            if (strategy == "manual") REQUIRE(n <= 50);
+            if (strategy == "manual") REQUIRE(n <= FiftyMoveLimit);
             // A learned policy has no guarantee against a strong defender (rookie eval
             // --defender optimal shows the starts where it can be made to loop): it is only
             // required to mate here, and the games past the fifty-move limit are reported.
-            if (strategy == "learned" && n > 50)
+            if (strategy == "learned" && n > FiftyMoveLimit)
                 WARN("learned needed " << n << " moves from " << fen);
             ++games;
         }
