@@ -217,7 +217,8 @@ Command add_train(CLI::App& app, TrainOptions& o, std::string& baseline) {
                     "Policy name (default <domain>-<defender, size or variant>[-flat]-s<seed>)");
     cmd->add_option("--experiment", o.experiment,
                     "The experiment the runs belong to, as the report groups them (default: "
-                    "the name without its seed or run number)");
+                    "with --runs R, the name; else the name without a trailing -s<seed> or "
+                    "-<number>)");
     cmd->add_option("--defender", o.environment.defender,
                     "krk: black random (the paper, the default) or optimal")
         ->check(CLI::IsMember(defender_names()));

@@ -1,4 +1,4 @@
-// `rookie`: everything is in the app library (app/cli.hpp); tests and fuzzers link it too.
+// `rookie`: everything is in the app library (app/cli.hpp), which the fuzzers link too.
 
 #include "app/cli.hpp"
 

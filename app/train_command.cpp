@@ -119,6 +119,9 @@ std::optional<Refusal> resume_run(const TrainOptions& o, const Plan& plan,
         return Refusal{
             fmt::format("policy '{}' has no generator state to resume from", run.who.name),
             ExitCode::Data};
+    if (!o.experiment.empty() && o.experiment != stored.info.experiment)
+        return Refusal{fmt::format("policy '{}' belongs to experiment '{}'; --resume keeps that",
+                                   run.who.name, stored.info.experiment)};
     run.environment = *env;
     run.who.seed = stored.info.seed;
     run.who.experiment = stored.info.experiment;
@@ -157,6 +160,12 @@ std::optional<Refusal> prepare_runs(const TrainOptions& o, const Plan& plan, sto
             run->rng.seed(run->who.seed);
         }
         run->done = run->first;
+        // One task trains every run: resumed runs must have learned in one place.
+        if (!runs.empty() && !(run->environment == runs[0]->environment))
+            return Refusal{
+                fmt::format("policies '{}' and '{}' learned in different places; "
+                            "resume them one at a time",
+                            runs[0]->who.name, run->who.name)};
         runs.push_back(std::move(run));
     }
     return std::nullopt;
@@ -419,7 +428,8 @@ int run_train(const TrainOptions& o) {
     try {
         const auto start = Clock::now();
         task = plan.spec->make_task(runs[0]->environment, context);
-        if (!quiet_notes && !task->cheap_assessment())
+        // Making the KRK task tabulates every position (about a second): say how long.
+        if (!quiet_notes && std::chrono::duration<double>(Clock::now() - start).count() >= 0.05)
             fmt::print(stderr, "rookie train: tabulated {} ({}) in {:.1f} s\n", plan.spec->title,
                        runs[0]->environment.label(),
                        std::chrono::duration<double>(Clock::now() - start).count());

@@ -13,7 +13,8 @@
 // argv[0] is the program's path (no PATH search; run_shell runs /bin/sh -c). Children get this
 // process's environment changed by `environment` ("NAME=value" sets NAME, a bare "NAME" removes
 // it), SIGPIPE at its default action and an empty signal mask, whatever this process has, and
-// no descriptor but their three standard streams. This process ignores SIGPIPE once it
+// none of the pipes to other children (they are opened close-on-exec; descriptors this process
+// opened otherwise are inherited as usual). This process ignores SIGPIPE once it
 // has started a child, so that writing to a child that has exited fails instead of killing it.
 // A program that cannot be started throws std::runtime_error.
 

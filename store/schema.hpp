@@ -15,16 +15,16 @@ namespace rookie::store::detail {
 // The experiment is the name without a trailing run number ("demo-visits-s2" -> "demo-visits",
 // "demo-grid-7" -> "demo-grid"), as rookie 0.1 grouped runs.
 inline constexpr const char* DefenderFromV3 =
-    "(CASE WHEN domain = 'krk' THEN defender ELSE '' END)";
+    "(CASE WHEN domain IN ('grid', 'taxi') THEN '' ELSE defender END)";
 inline constexpr const char* GridSizeFromV3 =
     "(CASE WHEN domain = 'grid' THEN defender ELSE '' END)";
 inline constexpr const char* TaxiVariantFromV3 =
     "(CASE WHEN domain = 'taxi' THEN defender ELSE '' END)";
 inline constexpr const char* ExperimentFromV3 =
     "(CASE WHEN rtrim(name, '0123456789') IN (name, '') THEN name "
-    "WHEN rtrim(name, '0123456789') LIKE '%-s' "
+    "WHEN rtrim(name, '0123456789') GLOB '*-s' "
     "THEN substr(name, 1, length(rtrim(name, '0123456789')) - 2) "
-    "WHEN rtrim(name, '0123456789') LIKE '%-' "
+    "WHEN rtrim(name, '0123456789') GLOB '*-' "
     "THEN substr(name, 1, length(rtrim(name, '0123456789')) - 1) "
     "ELSE name END)";
 

@@ -1,0 +1,194 @@
+// experiments/: the registry's parsing and stored environments, and the analysis the commands
+// share (settling, summaries, curves across runs, experiments), checked on small hand-made
+// inputs.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "experiments/analysis.hpp"
+#include "experiments/policies.hpp"
+#include "experiments/registry.hpp"
+#include "ractions/ractions.hpp"
+#include "store/database.hpp"
+#include "store/schema.hpp"
+#include "tests/temp_dir.hpp"
+
+using namespace rookie;
+
+namespace {
+
+store::CurveRow point(long episode, std::optional<double> greedy, double steps = 10) {
+    return {episode, steps, 0, 1, 20, 1, greedy, greedy ? std::optional(1.0) : std::nullopt};
+}
+
+store::StoredPolicy run(std::string name, std::string experiment, std::uint64_t seed,
+                        std::vector<store::CurveRow> curve) {
+    store::StoredPolicy p;
+    p.info.name = std::move(name);
+    p.info.experiment = std::move(experiment);
+    p.info.seed = seed;
+    p.curve = std::move(curve);
+    return p;
+}
+
+}  // namespace
+
+TEST_CASE("a run settles at the first point from which it stays within the tolerance",
+          "[experiments]") {
+    const std::vector<store::CurveRow> curve = {point(10, 20.0), point(20, 10.1),
+                                                point(30, 11.0), point(40, std::nullopt),
+                                                point(50, 10.0), point(60, 10.19)};
+    REQUIRE(settles_within(curve, 10.0, 0.02) == 50);  // 11.0 at 30 breaks the first stretch
+    REQUIRE(settles_within(curve, 10.0, 0.0) == std::nullopt);  // 10.19 at the end is above
+    REQUIRE(settles_within(curve, 20.0, 0.0) == 10);            // every point is at or below 20
+    REQUIRE(settles_within({}, 10.0, 0.02) == std::nullopt);
+}
+
+TEST_CASE("the settling summary gives the median, the largest and the runs that never did",
+          "[experiments]") {
+    const SettleSummary s = summarize({40, std::nullopt, 20, 70, 30});
+    REQUIRE(s.median == 40);
+    REQUIRE(s.max == 70);
+    REQUIRE(s.never == 1);
+    REQUIRE(s.runs == 5);
+    REQUIRE(to_text(s) == "median 40, at most 70 (1 of 5 runs never)");
+    REQUIRE(to_text(summarize({5})) == "median 5, at most 5");
+    REQUIRE(to_text(summarize({std::nullopt, std::nullopt})) == "not reached");
+}
+
+TEST_CASE(
+    "the default experiment is the name without its seed or run number, in C++ and in "
+    "the SQL of migration 3 to 4",
+    "[experiments]") {
+    const std::pair<const char*, const char*> names[] = {
+        {"demo-visits-s2", "demo-visits"},
+        {"demo-grid-17", "demo-grid"},
+        {"grid-5x5-s1-3", "grid-5x5-s1"},
+        {"best-random", "best-random"},
+        {"12", "12"},
+        {"run-S2", "run-S2"},  // only a lower-case s marks a seed
+        {"x2", "x2"},
+        {"-s3", ""},
+        {"", ""},
+    };
+    rookie::testing::TempDir dir;
+    store::Database db(dir / "e.db", store::OpenMode::ReadWriteCreate);
+    db.exec("CREATE TABLE policy (name TEXT)");
+    for (const auto& [name, want] : names) {
+        INFO(name);
+        REQUIRE(default_experiment(name) == want);
+        db.exec("DELETE FROM policy");
+        auto insert = db.prepare("INSERT INTO policy (name) VALUES (?)");
+        insert.bind(1, std::string_view(name)).run();
+        auto s =
+            db.prepare(std::string("SELECT ") + store::detail::ExperimentFromV3 + " FROM policy");
+        REQUIRE(s.step());
+        REQUIRE(s.column_text(0) == want);
+    }
+}
+
+TEST_CASE("runs are grouped by their experiment column, and curves taken across them",
+          "[experiments]") {
+    std::vector<store::StoredPolicy> policies = {
+        run("b-2", "b", 2, {point(10, 4.0), point(20, 2.0)}),
+        run("other", "b", 1, {point(10, 6.0), point(20, 4.0), point(30, 3.0)}),
+        run("a-s1", "", 1, {point(10, 1.0)}),
+    };
+    const auto experiments = group_by_experiment(policies);
+    REQUIRE(experiments.size() == 2);
+    REQUIRE(experiments[0].name == "a");  // no column: the default from the name
+    REQUIRE(experiments[1].name == "b");
+    REQUIRE(experiments[1].runs[0].info.name == "other");  // by seed
+    const CurveAcross g = across(experiments[1], CurveValue::Greedy);
+    REQUIRE(g.x == std::vector<double>{10, 20});  // 30: only one run has it
+    REQUIRE(g.mean == std::vector<double>{5.0, 3.0});
+    REQUIRE(g.lo == std::vector<double>{4.0, 2.0});
+    REQUIRE(g.hi == std::vector<double>{6.0, 4.0});
+    REQUIRE(across(experiments[1], CurveValue::Exploring).mean == std::vector<double>{10, 10});
+    REQUIRE(final_greedy_mean(experiments[1]) == Approx(2.5));  // (2 + 3) / 2
+}
+
+TEST_CASE("the generator's state round-trips as text", "[experiments]") {
+    learn::Rng rng(7);
+    for (int i = 0; i < 100; ++i) static_cast<void>(rng());
+    learn::Rng back;
+    REQUIRE(restore_rng(rng_state(rng), back));
+    REQUIRE(back() == rng());
+    REQUIRE_FALSE(restore_rng("not a state", back));
+    REQUIRE_FALSE(restore_rng("", back));
+}
+
+TEST_CASE(
+    "environments parse with defaults, refuse bad options, and round-trip through a "
+    "policy row",
+    "[experiments]") {
+    const DomainSpec& krk = spec_of(DomainId::Krk);
+    const DomainSpec& grid = spec_of(DomainId::Grid);
+    const DomainSpec& taxi = spec_of(DomainId::Taxi);
+    REQUIRE(find_domain("krk") == &krk);
+    REQUIRE(find_domain("chess") == nullptr);
+    REQUIRE(krk.parse_environment({})->defender == Defender::Random);
+    REQUIRE(grid.parse_environment({})->label() == "5x5");
+    REQUIRE(taxi.parse_environment({})->label() == "classic");
+    REQUIRE(krk.parse_environment({.defender = "optimal"})->defender == Defender::Optimal);
+    REQUIRE_THAT(krk.parse_environment({.defender = "strong"}).error(),
+                 Catch::Contains("unknown defender 'strong'"));
+    REQUIRE_THAT(grid.parse_environment({.size = "0x5"}).error(), Catch::Contains("0x5"));
+    REQUIRE_THAT(grid.parse_environment({.size = "1000x1000", .flat = true}).error(),
+                 Catch::Contains("keeps a table over every state"));
+    REQUIRE_THAT(taxi.parse_environment({.variant = "huge"}).error(), Catch::Contains("huge"));
+
+    REQUIRE(misplaced_option(grid, {"--size"}) == std::nullopt);
+    REQUIRE(misplaced_option(grid, {"--baseline"}) == std::nullopt);
+    REQUIRE(misplaced_option(grid, {"--defender"}) == "--defender applies to --domain krk");
+    REQUIRE(misplaced_option(krk, {"--variant"}) == "--variant applies to --domain taxi");
+
+    for (const EnvironmentOptions& o :
+         {EnvironmentOptions{.defender = "optimal"}, EnvironmentOptions{.size = "7x3"},
+          EnvironmentOptions{.size = "7x3", .flat = true},
+          EnvironmentOptions{.variant = "modified"}}) {
+        const DomainSpec& spec = o.defender ? krk : o.size ? grid : taxi;
+        const Environment env = *spec.parse_environment(o);
+        INFO(env.label());
+        TaskContext none("", true);
+        store::PolicyRow row;
+        if (env.domain == DomainId::Krk) {
+            row = krk_policy_row({"p", "", 1, 0}, env.defender, {});
+        } else {
+            const auto task = spec.make_task(env, none);
+            row = policy_row({"p", "", 1, 0}, env, task->rspace(), task->rspace_hash(), {});
+            REQUIRE(task->rspace_hash() == spec.rspace_hash(env));
+        }
+        REQUIRE(row.domain == spec.name);
+        REQUIRE(*environment_of(row) == env);
+        REQUIRE(current_rspace_hash(row) == row.rspace_hash);
+    }
+    store::PolicyRow unknown;
+    unknown.name = "u";
+    unknown.domain = "chess";
+    REQUIRE_THAT(environment_of(unknown).error(), Catch::Contains("'chess'"));
+    REQUIRE(current_rspace_hash(unknown).empty());
+}
+
+TEST_CASE("the r-spaces keep their version hashes, which stored policies carry", "[experiments]") {
+    // A changed relation or r-action changes its hash on purpose (stored policies are then
+    // refused); a refactor must not.
+    REQUIRE(spec_of(DomainId::Krk).rspace_hash({}) == krk::rspace_hash());
+    Environment grid;
+    grid.domain = DomainId::Grid;
+    grid.width = grid.height = 5;
+    REQUIRE(spec_of(DomainId::Grid).rspace_hash(grid) == "5b9a3287854890a7");
+    Environment taxi;
+    taxi.domain = DomainId::Taxi;
+    taxi.variant = "classic";
+    REQUIRE(spec_of(DomainId::Taxi).rspace_hash(taxi) == "c525f8f0ca993911");
+    // The relational hash does not depend on the environment (a policy transfers); the flat
+    // one does.
+    taxi.variant = "modified";
+    REQUIRE(spec_of(DomainId::Taxi).rspace_hash(taxi) == "c525f8f0ca993911");
+    taxi.flat = true;
+    const std::string modified_flat = spec_of(DomainId::Taxi).rspace_hash(taxi);
+    taxi.variant = "classic";
+    REQUIRE(spec_of(DomainId::Taxi).rspace_hash(taxi) != modified_flat);
+}
