@@ -158,11 +158,10 @@ void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
     // The best policy this r-space allows, which the report splits the learned policies'
     // losses against.
     const auto best = krk::optimize_rspace(ctx.tables(), Defender::Random);
-    store::PolicyRow row =
-        krk_policy_row({std::string(BestRandomPolicy), std::string(BestRandomPolicy), 0,
-                        static_cast<std::int64_t>(best.steps.size())},
-                       Defender::Random, learn::LearnerSettings{});
-    row.schedule = "policy-iteration";
+    const store::PolicyRow row =
+        rspace_policy_row({std::string(BestRandomPolicy), std::string(BestRandomPolicy), 0,
+                           static_cast<std::int64_t>(best.steps.size())},
+                          Defender::Random);
     store::save_policy(db, row, to_rows(rspace_policy_table(best.best)), {});
     f.best_rspace = best.best_mean;
     progress("KRK: the best r-space policy by policy iteration");

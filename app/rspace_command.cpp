@@ -161,8 +161,7 @@ Optimization optimize(const RSpaceOptions& o, Defender defender) {
                              .experiment = "",  // default_experiment(name)
                              .seed = 0,
                              .episodes = static_cast<std::int64_t>(out.result.steps.size())};
-    store::PolicyRow row = krk_policy_row(who, defender, learn::LearnerSettings{});
-    row.schedule = "policy-iteration";
+    const store::PolicyRow row = rspace_policy_row(who, defender);
     store::save_policy(db, row, to_rows(rspace_policy_table(out.result.best)), {});
     out.best = evaluate_exact(graph, krk::rspace_move_policy(tables, out.result.best), defender);
     return out;

@@ -52,6 +52,12 @@ store::PolicyRow krk_policy_row(const PolicyIdentity& who, Defender defender,
     return policy_row(who, env, krk::rspace_names(), krk::rspace_hash(), set);
 }
 
+store::PolicyRow rspace_policy_row(const PolicyIdentity& who, Defender defender) {
+    store::PolicyRow row = krk_policy_row(who, defender, learn::LearnerSettings{});
+    row.schedule = std::string(PolicyIterationSchedule);
+    return row;
+}
+
 bool is_flat(const store::PolicyRow& row) {
     return row.rspace.starts_with("flat:");
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "domains/krk/optimize.hpp"
@@ -40,6 +41,14 @@ struct PolicyIdentity {
 /// A KRK policy row over the current r-space.
 [[nodiscard]] store::PolicyRow krk_policy_row(const PolicyIdentity& who, Defender defender,
                                               const learn::LearnerSettings& set);
+
+/// The `schedule` of an r-space policy found by policy iteration (rookie rspace optimize),
+/// not learned.
+inline constexpr std::string_view PolicyIterationSchedule = "policy-iteration";
+
+/// The row of an r-space policy found by policy iteration over `who.episodes` rounds; its
+/// Q-table is rspace_policy_table's.
+[[nodiscard]] store::PolicyRow rspace_policy_row(const PolicyIdentity& who, Defender defender);
 
 /// Was the stored policy learned by the flat baseline (primitive states and actions)?
 [[nodiscard]] bool is_flat(const store::PolicyRow& row);

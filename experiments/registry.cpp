@@ -13,7 +13,6 @@
 #include "experiments/small_task.hpp"
 #include "experiments/strategies.hpp"
 #include "experiments/tablebase_source.hpp"
-#include "learner/fingerprint.hpp"
 #include "ractions/ractions.hpp"
 
 namespace rookie {
@@ -97,8 +96,7 @@ std::vector<DomainSpec> make_registry() {
         .make_task = [](const Environment& env, TaskContext&) { return make_grid_task(env); },
         .rspace_hash =
             [](const Environment& env) {
-                return env.flat ? learn::fingerprint({flat_rspace("grid", env.label())})
-                                : grid::rspace_hash();
+                return env.flat ? flat_rspace_hash("grid", env.label()) : grid::rspace_hash();
             },
         .tables = grid_tables,
         .report_sections = {grid_report},
@@ -121,8 +119,7 @@ std::vector<DomainSpec> make_registry() {
         .make_task = [](const Environment& env, TaskContext&) { return make_taxi_task(env); },
         .rspace_hash =
             [](const Environment& env) {
-                return env.flat ? learn::fingerprint({flat_rspace("taxi", env.label())})
-                                : taxi::rspace_hash();
+                return env.flat ? flat_rspace_hash("taxi", env.label()) : taxi::rspace_hash();
             },
         .tables = taxi_tables,
         .report_sections = {taxi_report},

@@ -156,7 +156,7 @@ std::array<double, MaxDtm + 1> mean_by_dtm(const ExactEvaluation& e, const std::
         n[std::size_t(dtm[i])] += 1;
     }
     for (std::size_t d = 0; d <= std::size_t(MaxDtm); ++d)
-        out[d] = n[d] ? sum[d] / n[d] : std::nan("");
+        out[d] = n[d] > 0 ? sum[d] / n[d] : std::nan("");
     return out;
 }
 
@@ -172,7 +172,7 @@ void evaluate_row(StrategyRow& r, const MovePolicy& policy, StrategyContext& ctx
 }
 
 std::string learned_source(const store::PolicyRow& p) {
-    if (p.schedule == "policy-iteration") return "best r-space policy (policy iteration)";
+    if (p.schedule == PolicyIterationSchedule) return "best r-space policy (policy iteration)";
     return fmt::format("rQ-learning, {} episodes, alpha {} {}, seed {}", p.episodes,
                        p.schedule == "visits" ? "1/n" : fmt::format("{}", p.alpha),
                        p.traces ? "Q(lambda)" : "one-step", p.seed);

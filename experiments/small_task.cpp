@@ -182,6 +182,10 @@ std::string flat_rspace(std::string_view domain, std::string_view environment) {
     return fmt::format("flat: the primitive states and actions of {} {}", domain, environment);
 }
 
+std::string flat_rspace_hash(std::string_view domain, std::string_view environment) {
+    return learn::fingerprint({flat_rspace(domain, environment)});
+}
+
 std::optional<std::string> grid_refusal(const Environment& env) {
     const grid::GridWorld w(env.width, env.height);
     if (!env.flat || w.state_count() <= ExactStateLimit) return std::nullopt;
@@ -195,9 +199,8 @@ std::unique_ptr<Task> make_grid_task(const Environment& env) {
     const grid::GridWorld w(env.width, env.height);
     if (env.flat) {
         if (auto refused = grid_refusal(env)) throw std::invalid_argument(*refused);
-        const std::string text = flat_rspace("grid", env.label());
-        return std::make_unique<SmallTask<grid::GridWorld, true>>(w, env, text,
-                                                                  learn::fingerprint({text}));
+        return std::make_unique<SmallTask<grid::GridWorld, true>>(
+            w, env, flat_rspace("grid", env.label()), flat_rspace_hash("grid", env.label()));
     }
     return std::make_unique<SmallTask<grid::GridWorld, false>>(w, env, grid::rspace_names(),
                                                                grid::rspace_hash());
@@ -210,9 +213,8 @@ std::unique_ptr<Task> make_taxi_task(const Environment& env) {
             fmt::format("unknown taxi variant '{}' (classic, augmented or modified)", env.variant));
     const taxi::TaxiWorld w(*layout);
     if (env.flat) {
-        const std::string text = flat_rspace("taxi", env.label());
-        return std::make_unique<SmallTask<taxi::TaxiWorld, true>>(w, env, text,
-                                                                  learn::fingerprint({text}));
+        return std::make_unique<SmallTask<taxi::TaxiWorld, true>>(
+            w, env, flat_rspace("taxi", env.label()), flat_rspace_hash("taxi", env.label()));
     }
     return std::make_unique<SmallTask<taxi::TaxiWorld, false>>(w, env, taxi::rspace_names(),
                                                                taxi::rspace_hash());

@@ -18,7 +18,10 @@ namespace rookie {
 /// Throws std::invalid_argument for a variant the taxi does not have.
 [[nodiscard]] std::unique_ptr<Task> make_taxi_task(const Environment& environment);
 
-/// The flat view's r-space text for a domain and environment (its hash is its fingerprint).
+/// The flat view's r-space text for a domain and environment, and its version hash (the
+/// text's fingerprint): the flat view's states are the environment's own, so a flat policy
+/// belongs to one environment.
 [[nodiscard]] std::string flat_rspace(std::string_view domain, std::string_view environment);
+[[nodiscard]] std::string flat_rspace_hash(std::string_view domain, std::string_view environment);
 
 }  // namespace rookie
