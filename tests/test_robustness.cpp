@@ -66,8 +66,11 @@ const rookie::Tablebase& solved() {
     return tb;
 }
 
+// PRAGMA integrity_check through a read-write connection, as the next rookie writer would
+// open the file: a kill in rollback-journal mode leaves a hot journal, which only a connection
+// that may write can roll back (a read-only one gets SQLITE_READONLY until then).
 std::string integrity(const fs::path& db) {
-    store::Database d(db, store::OpenMode::ReadOnly);
+    store::Database d(db, store::OpenMode::ReadWrite);
     auto s = d.prepare("PRAGMA integrity_check");
     return s.step() ? s.column_text(0) : "no answer";
 }
