@@ -1,0 +1,239 @@
+#include "domains/krk/shield.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+
+#include "domains/krk/learned.hpp"
+
+namespace rookie::krk {
+
+namespace {
+
+// The hand-made strategy's r-action in start w: the first applicable one with a move (the
+// tables offer an r-action only where it has one).
+int manual_in(const KrkTables& t, std::uint32_t w) { return std::countr_zero(t.applicable(w)); }
+
+}  // namespace
+
+Choices learned_choices(const learn::QTable& q, const KrkTables& tables) {
+    Choices out(tables.graph().white_count());
+    const learn::ActionMask any = learn::ActionMask{1} << (RActionCount - 1);
+    for (std::uint32_t w = 0; w < out.size(); ++w) {
+        out[w] = {NoChoice, NoChoice, NoChoice};
+        out[w][0] = std::uint8_t(learned_choice(q, tables, w));
+        const RState s = tables.rstate(w);
+        learn::ActionMask rest = 0;
+        for (learn::ActionMask m = tables.applicable(w) & ~any; m; m &= m - 1)
+            if (const int a = std::countr_zero(m); a != out[w][0] && q.entry(s, a).visits)
+                rest |= m & -m;
+        for (std::size_t rank = 1; rank < out[w].size() && rest; ++rank) {
+            const int a = q.greedy(s, rest);
+            out[w][rank] = std::uint8_t(a);
+            rest &= ~(learn::ActionMask{1} << a);
+        }
+    }
+    return out;
+}
+
+// A least fixpoint, by sweeps from "unproven" everywhere: after n sweeps every start from which
+// white forces mate in at most n moves (with the hand-made r-action's moves, against any
+// defender) has its exact bound, and a start never reached stays unproven.
+Certificate::Certificate(const KrkTables& tables) {
+    const PositionGraph& g = tables.graph();
+    bound_.assign(g.white_count(), Unproven);
+    after_.assign(g.black_count(), Unproven);
+    for (std::uint32_t b = 0; b < g.black_count(); ++b)
+        if (g.black_mated(b)) after_[b] = 0;
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::uint32_t w = 0; w < g.white_count(); ++w) {
+            const auto targets = g.white_targets(w);
+            int best = Unproven;
+            for (std::uint32_t bits = tables.moves(w, manual_in(tables, w)); bits; bits &= bits - 1)
+                best = std::min(best, after_[targets[std::size_t(std::countr_zero(bits))]]);
+            if (best != Unproven && best + 1 < bound_[w]) {
+                bound_[w] = best + 1;
+                changed = true;
+            }
+        }
+        for (std::uint32_t b = 0; b < g.black_count(); ++b) {
+            if (g.black_mated(b) || g.black_stalemated(b) || g.black_can_take_rook(b)) continue;
+            int worst = 0;
+            for (std::uint32_t w : g.black_targets(b)) worst = std::max(worst, bound_[w]);
+            if (worst < after_[b]) {
+                after_[b] = worst;
+                changed = true;
+            }
+        }
+    }
+    long sum = 0;
+    for (int v : bound_) {
+        if (v == Unproven)
+            throw std::logic_error("the hand-made strategy does not force mate from every start");
+        max_bound_ = std::max(max_bound_, v);
+        sum += v;
+    }
+    mean_bound_ = bound_.empty() ? 0 : double(sum) / double(bound_.size());
+}
+
+Shield::Shield(const KrkTables& tables, const Certificate& certificate, Choices choices)
+    : tables_(tables), certificate_(certificate), choices_(std::move(choices)) {
+    if (choices_.size() != tables.graph().white_count())
+        throw std::invalid_argument("a shield needs one choice per start");
+}
+
+void Shield::moves(std::uint32_t w, int budget, MoveDistribution& out, bool* overridden) const {
+    const PositionGraph& g = tables_.graph();
+    const auto moves = g.white_moves(w);
+    const auto targets = g.white_targets(w);
+    auto add_within = [&](int action) {
+        for (std::uint32_t bits = tables_.moves(w, action); bits; bits &= bits - 1) {
+            const auto k = std::size_t(std::countr_zero(bits));
+            if (certificate_.after(targets[k]) < budget) out.add(moves[k]);
+        }
+        return !out.empty();
+    };
+    out.clear();
+    bool own = false;
+    for (std::uint8_t c : choices_[w])
+        if (c != NoChoice && (own = add_within(c))) break;
+    if (overridden) *overridden = !own;
+    if (!own && !add_within(manual_in(tables_, w)))
+        throw std::logic_error("the shield's budget fell below the start's bound");
+}
+
+MovePolicy Shield::game_policy(ShieldMemory memory) const {
+    struct Game {
+        std::uint32_t last = PositionGraph::NoId;  // the start the last move was chosen in
+        int budget = 0;                           // the budget it was chosen with
+        std::vector<std::uint32_t> targets;       // the black positions its moves lead to
+    };
+    auto game = std::make_shared<Game>();
+    return [this, memory, game](const Position& p, MoveDistribution& out) {
+        const PositionGraph& g = tables_.graph();
+        const std::uint32_t w = g.id(p);
+        bool follows = false;
+        for (std::uint32_t b : game->targets) {
+            const auto next = g.black_targets(b);
+            follows |= std::find(next.begin(), next.end(), w) != next.end();
+        }
+        int budget = certificate_.bound(w);
+        if (memory == ShieldMemory::Budget && game->last != PositionGraph::NoId && follows)
+            budget = std::max(budget, game->budget - 1);
+        moves(w, budget, out);
+        game->last = w;
+        game->budget = budget;
+        game->targets.clear();
+        const auto moves = g.white_moves(w);
+        const auto targets = g.white_targets(w);
+        for (const WeightedMove& m : out)
+            game->targets.push_back(
+                targets[std::size_t(std::find(moves.begin(), moves.end(), m.move) - moves.begin())]);
+    };
+}
+
+namespace {
+
+// Expected white moves to the end (E), probability of a draw (D) and expected overrides (O).
+struct Outlook {
+    double e = 0, d = 0, o = 0;
+};
+
+// Black to move in b, the white starts after it valued by `next`: the random defender's mean
+// (the capture of the rook a draw), or the optimal defender's draw where it can, else its
+// longest expected game.
+Outlook black_outlook(const PositionGraph& g, std::uint32_t b, Defender defender,
+                      const std::vector<Outlook>& next) {
+    if (g.black_mated(b)) return {};
+    if (g.black_stalemated(b)) return {.e = 0, .d = 1, .o = 0};
+    const bool takes = g.black_can_take_rook(b);
+    if (defender == Defender::Optimal) {
+        if (takes) return {.e = 0, .d = 1, .o = 0};
+        Outlook worst{.e = -1, .d = 0, .o = 0};
+        for (std::uint32_t w : g.black_targets(b))
+            if (next[w].d > worst.d || (next[w].d == worst.d && next[w].e > worst.e))
+                worst = next[w];
+        return worst;
+    }
+    Outlook sum{.e = 0, .d = takes ? 1.0 : 0.0, .o = 0};
+    for (std::uint32_t w : g.black_targets(b)) {
+        sum.e += next[w].e;
+        sum.d += next[w].d;
+        sum.o += next[w].o;
+    }
+    const double n = g.black_move_count(b);  // the capture of the rook included
+    return {.e = sum.e / n, .d = sum.d / n, .o = sum.o / n};
+}
+
+}  // namespace
+
+// Layer by layer in the budget: a start with budget B moves to black positions whose replies
+// are evaluated with budget B - 1 (memoryless: with their own bounds, all below B), so every
+// value is computed once from values already final, with no iteration and no tolerance.
+ExactEvaluation evaluate_shielded(const Shield& shield, Defender defender, ShieldMemory memory,
+                                  std::vector<double>* overrides) {
+    const Certificate& cert = shield.certificate();
+    const PositionGraph& g = shield.tables().graph();
+    const std::uint32_t nw = g.white_count();
+    const bool budgeted = memory == ShieldMemory::Budget;
+    // Budget memory: `below` holds layer B - 1 while `layer` receives layer B. Memoryless:
+    // `own` holds each start's value at its own bound.
+    std::vector<Outlook> below(nw), layer(nw), own(nw), start(nw);
+    MoveDistribution dist;
+    for (int budget = 1; budget <= cert.max_bound(); ++budget) {
+        const std::vector<Outlook>& next = budgeted ? below : own;
+        std::vector<Outlook>& here = budgeted ? layer : own;
+        for (std::uint32_t w = 0; w < nw; ++w) {
+            const int bound = cert.bound(w);
+            if (budgeted ? bound > budget : bound != budget) continue;
+            bool overridden = false;
+            shield.moves(w, budget, dist, &overridden);
+            const auto legal = g.white_moves(w);
+            const auto targets = g.white_targets(w);
+            const double total = dist.total_weight();
+            Outlook v{.e = 1, .d = 0, .o = overridden ? 1.0 : 0.0};
+            for (const WeightedMove& m : dist) {
+                const auto k = std::size_t(std::find(legal.begin(), legal.end(), m.move) - legal.begin());
+                const Outlook after = black_outlook(g, targets[k], defender, next);
+                const double weight = m.weight / total;
+                v.e += weight * after.e;
+                v.d += weight * after.d;
+                v.o += weight * after.o;
+            }
+            here[w] = v;
+            if (bound == budget) start[w] = v;
+        }
+        if (budgeted) std::swap(below, layer);
+    }
+
+    ExactEvaluation out;
+    out.defender = defender;
+    out.starts = nw;
+    out.expected_moves.resize(nw);
+    out.draw_probability.resize(nw);
+    if (overrides) overrides->resize(nw);
+    double sum = 0, sum_sq = 0, draws = 0;
+    for (std::uint32_t w = 0; w < nw; ++w) {
+        const Outlook& v = start[w];
+        out.expected_moves[w] = v.e;
+        out.draw_probability[w] = v.d;
+        if (overrides) (*overrides)[w] = v.o;
+        draws += v.d;
+        if (v.d < 1e-9) ++out.mates;
+        sum += v.e;
+        sum_sq += v.e * v.e;
+        out.max_white_moves = std::max(out.max_white_moves, v.e);
+    }
+    out.mean_white_moves = nw ? sum / nw : 0;
+    out.sd_white_moves =
+        nw ? std::sqrt(std::max(0.0, sum_sq / nw - out.mean_white_moves * out.mean_white_moves))
+           : 0;
+    out.draw_probability_mean = nw ? draws / nw : 0;
+    out.sweeps = cert.max_bound();  // one pass per budget
+    out.converged = true;
+    return out;
+}
+
+}  // namespace rookie::krk
