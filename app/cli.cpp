@@ -123,6 +123,15 @@ Command add_tablebase(CLI::App& app, TablebaseOptions& o) {
     return {cmd, [&o] { return run_tablebase(o); }};
 }
 
+void add_shield(CLI::App* cmd, std::optional<std::string>& shield) {
+    cmd->add_option("--shield", shield,
+                    "With --strategy learned: progress (the default: every move brings the "
+                    "hand-made proof's bound down, so no defender can hold it), budget (the same "
+                    "within a budget of moves that falls each move: one number of memory) or "
+                    "none (the bare greedy policy)")
+        ->check(CLI::IsMember(shield_names()));
+}
+
 void add_eval_krk_options(CLI::App* cmd, EvalOptions& o, bool& exact_flag) {
     cmd->add_option("--strategy", o.strategy, strategy_help())
         ->check(CLI::IsMember(strategy_names()))
@@ -142,6 +151,7 @@ void add_eval_krk_options(CLI::App* cmd, EvalOptions& o, bool& exact_flag) {
         ->check(CLI::Range(1, 1000))
         ->capture_default_str();
     cmd->add_option("--pgn", o.pgn, "With --positions: write every game to this PGN file");
+    add_shield(cmd, o.shield);
 }
 
 Command add_eval(CLI::App& app, EvalOptions& o, bool& exact) {
@@ -297,6 +307,7 @@ Command add_play(CLI::App& app, PlayOptions& o) {
         ->capture_default_str();
     cmd->add_option("--policy", o.policy,
                     "With --strategy learned: the policy (default the newest)");
+    add_shield(cmd, o.shield);
     cmd->add_option("--fen", o.fen, "Start position (default: a random one)");
     cmd->add_option("--seed", o.seed, "Seed of random starts and choices")->capture_default_str();
     cmd->add_flag("--ascii", o.ascii, "Draw the board with letters instead of Unicode pieces");

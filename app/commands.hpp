@@ -36,6 +36,7 @@ struct PlayOptions {
     std::string as = "white";
     std::string strategy = "tablebase";
     std::string policy;
+    std::optional<std::string> shield;  // for strategy learned: progress (default), budget, none
     std::string fen;
     std::uint64_t seed = 1;
     bool ascii = false;
@@ -62,6 +63,7 @@ struct EvalOptions {
     int paths = 0;                   // grid, taxi: example episodes to show
     std::string strategy = "tablebase";
     std::string policy;  // for strategy learned: a policy name, empty = the newest KRK policy
+    std::optional<std::string> shield;  // for strategy learned: progress (default), budget, none
     std::string pgn;     // the paper's protocol: write the games to this PGN file
     std::string defender = "random";
     int positions = 0;  // > 0: the paper's protocol; 0: exact over all starts

@@ -49,12 +49,21 @@ struct LossReport {
     std::vector<krk::RStateDifference> differences;  // learned vs best, costliest first
 };
 
+// The shield the learned strategy played under, with what it did.
+struct ShieldReport {
+    ShieldMode mode = ShieldMode::Progress;
+    int bound_max = 0;               // the proof's cap on any game's length
+    double overrides_per_game = 0;   // moves where it set the learned choice aside, per start
+};
+
 struct ExactResult {
     std::string strategy;
     Defender defender = Defender::Random;
     ExactEvaluation e;
     double seconds = 0;
+    std::optional<ShieldReport> shield;
     std::optional<LossReport> losses;
+    std::string policy;  // a learned strategy's stored policy
 };
 
 LossReport losses_of(const EvalOptions& o, StrategyContext& ctx, double mean) {
@@ -122,6 +131,12 @@ void render_json(const ExactResult& r, const PositionGraph& graph) {
               {"sweeps", e.sweeps},
               {"converged", e.converged},
               {"seconds", r.seconds}};
+    if (!r.policy.empty()) j["policy"] = r.policy;
+    j["shield"] = r.shield ? Json(to_string(r.shield->mode)) : Json(nullptr);
+    if (r.shield) {
+        j["shield_bound_max"] = r.shield->bound_max;
+        j["shield_overrides_per_game"] = r.shield->overrides_per_game;
+    }
     if (r.losses) j.update(to_json(*r.losses, graph));
     print_json(j);
 }
@@ -149,25 +164,48 @@ void render_text(const LossReport& l) {
 
 void render_text(const ExactResult& r) {
     const ExactEvaluation& e = r.e;
-    fmt::print("strategy {} against the {} defender, exact over all {} starts\n", r.strategy,
+    std::string played = r.strategy;
+    if (!r.policy.empty())
+        played += fmt::format(" (policy {}, shield {})", r.policy,
+                              r.shield ? to_string(r.shield->mode) : "none");
+    fmt::print("strategy {} against the {} defender, exact over all {} starts\n", played,
                to_string(r.defender), e.starts);
-    fmt::print("  mean white moves   {:.4f}  (sd {:.3f} over starts{})\n", e.mean_white_moves,
-               e.sd_white_moves, e.forced_draw_starts ? ", forced-draw starts left out" : "");
+    fmt::print("  mean white moves   {:.4f}  (sd {:.3f} over {})\n", e.mean_white_moves,
+               e.sd_white_moves,
+               e.forced_draw_starts
+                   ? fmt::format("the {} mated starts: {} forced-draw starts left out",
+                                 e.starts - e.forced_draw_starts, e.forced_draw_starts)
+                   : std::string("starts"));
     fmt::print("  largest expected   {:.3f}\n", e.max_white_moves);
     fmt::print("  draw probability   {:.6f}\n", e.draw_probability_mean);
     fmt::print("  starts mated surely {}\n", e.mates);
     fmt::print("  forced-draw starts {}\n", e.forced_draw_starts);
-    fmt::print("  value iteration    {} sweeps, {} ({:.2f} s)\n", e.sweeps,
-               e.converged ? "converged" : "NOT converged", r.seconds);
+    if (r.shield) {
+        fmt::print("  shield             {}: no game lasts more than {} moves (the hand-made "
+                   "proof's cap)\n",
+                   to_string(r.shield->mode), r.shield->bound_max);
+        fmt::print("  learned choice set aside in {:.3f} moves per game ({:.2f} s, one exact "
+                   "pass)\n",
+                   r.shield->overrides_per_game, r.seconds);
+    } else {
+        fmt::print("  value iteration    {} sweeps, {} ({:.2f} s)\n", e.sweeps,
+                   e.converged ? "converged" : "NOT converged", r.seconds);
+    }
     if (r.losses) render_text(*r.losses);
 }
 
-int exact(const EvalOptions& o, const MovePolicy& policy, StrategyContext& ctx, Defender defender,
-          bool learned) {
+int exact(const EvalOptions& o, StrategyContext& ctx, Defender defender, bool learned) {
     const auto start = Clock::now();
-    ExactResult r{o.strategy, defender, evaluate_exact(ctx.graph(), policy, defender), 0, {}};
+    std::vector<double> overrides;
+    ExactResult r{o.strategy, defender, evaluate_strategy(o.strategy, ctx, defender, &overrides),
+                  0, std::nullopt, std::nullopt};
     r.seconds = seconds_since(start);
-    if (learned && defender == Defender::Random) r.losses = losses_of(o, ctx, r.e.mean_white_moves);
+    if (learned) r.policy = ctx.learned_name();
+    if (shielded(o.strategy, ctx))
+        r.shield = ShieldReport{ctx.shield(), ctx.certificate().max_bound(), mean_of(overrides)};
+    // The loss split is the bare Q-table's: its greedy choices against the best r-space policy.
+    if (learned && defender == Defender::Random && !r.shield)
+        r.losses = losses_of(o, ctx, r.e.mean_white_moves);
     if (o.json)
         render_json(r, ctx.graph());
     else
@@ -241,6 +279,12 @@ int krk_eval(const EvalOptions& o) {
     ctx.set_policy_source(store::database_path(o.db), o.policy);
     const StrategyInfo* info = find_strategy(o.strategy);
     if (!info) return fail(ExitCode::Usage, fmt::format("unknown strategy '{}'", o.strategy));
+    if (o.shield) {
+        if (!info->learned) return fail(ExitCode::Usage, "--shield applies to --strategy learned");
+        const auto mode = parse_shield(*o.shield);
+        if (!mode) return fail(ExitCode::Usage, fmt::format("unknown shield '{}'", *o.shield));
+        ctx.set_shield(*mode);
+    }
     std::optional<MovePolicy> policy;
     try {
         policy = make_strategy(o.strategy, ctx);
@@ -248,7 +292,11 @@ int krk_eval(const EvalOptions& o) {
         return fail(ExitCode::Data, e.what());
     }
     if (o.positions > 0) return protocol(o, *policy, tb, *defender);
-    return exact(o, *policy, ctx, *defender, info->learned);
+    try {
+        return exact(o, ctx, *defender, info->learned);
+    } catch (const std::runtime_error& e) {
+        return fail(ExitCode::Data, e.what());
+    }
 }
 
 // ---- grid and taxi ----

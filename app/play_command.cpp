@@ -24,10 +24,22 @@ int run_play(const PlayOptions& o) {
             return code(ExitCode::Data);
         }
     }
+    std::optional<ShieldMode> shield;
+    if (o.shield) {
+        shield = parse_shield(*o.shield);
+        const StrategyInfo* info = find_strategy(o.strategy);
+        if (!shield || !info || !info->learned) {
+            fmt::print(stderr, "rookie play: {}\n",
+                       shield ? "--shield applies to --strategy learned"
+                              : fmt::format("unknown shield '{}'", *o.shield));
+            return code(ExitCode::Usage);
+        }
+    }
     const auto path = store::database_path(o.db);
     const Tablebase tb = load_tablebase(path, true);
     StrategyContext ctx(tb);
     ctx.set_policy_source(path, o.policy);
+    if (shield) ctx.set_shield(*shield);
     const ConsoleOptions c{.human_white = o.as == "white",
                            .strategy = o.strategy,
                            .policy = o.policy,

@@ -167,6 +167,9 @@ void UciEngine::identify() {
     for (std::string_view s : UciStrategies) strategies += fmt::format(" var {}", s);
     send(strategies);
     send("option name Policy type string default <empty>");
+    std::string shields = "option name Shield type combo default progress";
+    for (const std::string& m : shield_names()) shields += " var " + m;
+    send(shields);
     send("option name Database type string default <empty>");
     send("option name Hash type spin default 16 min 1 max 1024");
     send("option name Threads type spin default 1 min 1 max 64");
@@ -202,6 +205,13 @@ void UciEngine::set_option(std::string_view args) {
                 value));
     } else if (name == "policy") {
         policy_ = value;
+    } else if (name == "shield") {
+        const std::string v = lower(value);
+        if (parse_shield(v))
+            shield_ = v;
+        else
+            send(fmt::format("info string Shield must be progress, budget or none, not '{}'",
+                             value));
     } else if (name == "database") {
         database_ = value;
         tablebase_.reset();
@@ -338,12 +348,13 @@ std::string UciEngine::choose_move() {
 }
 
 StrategyContext& UciEngine::strategy_context(const Tablebase& tb) {
-    const std::string key = strategy_ + "\n" + policy_ + "\n" + database_;
+    const std::string key = strategy_ + "\n" + policy_ + "\n" + shield_ + "\n" + database_;
     if (!context_ || context_key_ != key) {
         context_ = std::make_unique<StrategyContext>(tb);
         context_->set_policy_source(database_.empty() ? store::database_path(std::nullopt)
                                                       : std::filesystem::path(database_),
                                     policy_);
+        context_->set_shield(*parse_shield(shield_));
         context_key_ = key;
     }
     return *context_;
@@ -367,11 +378,20 @@ Move UciEngine::strategy_move(const Tablebase& tb, const Position& p) {
         // The relational view of the choice: the r-state and the r-action it played.
         const krk::Analysis a = krk::analyse(p);
         const krk::RState s = krk::rstate(p, a);
-        const int choice = strategy_ == "learned" && !fallback
-                               ? krk::learned_choice(context.learned(), p, a, s)
-                               : krk::manual_choice(p, a, s);
-        send(fmt::format("info string rstate {} raction {}", krk::describe_rstate(s),
-                         krk::raction_table()[std::size_t(choice)].name));
+        const bool learned = strategy_ == "learned" && !fallback;
+        const bool guarded = learned && shielded(strategy_, context);
+        const int choice = guarded   ? context.learned_game().last().action
+                           : learned ? krk::learned_choice(context.learned(), p, a, s)
+                                     : krk::manual_choice(p, a, s);
+        std::string shield;
+        if (guarded)
+            shield = fmt::format(" shield {} bound {}{}", shield_,
+                                 context.certificate().bound(context.graph().id(p)),
+                                 context.learned_game().last().overridden
+                                     ? " (learned choice set aside)"
+                                     : "");
+        send(fmt::format("info string rstate {} raction {}{}", krk::describe_rstate(s),
+                         krk::raction_table()[std::size_t(choice)].name, shield));
     }
     return move;
 }

@@ -56,6 +56,7 @@ class UciEngine {
     // Options.
     std::string strategy_ = "tablebase";
     std::string policy_;
+    std::string shield_ = "progress";  // how Strategy=learned is kept from looping
     std::string database_;
     bool debug_ = false;
 

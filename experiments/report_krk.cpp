@@ -41,6 +41,7 @@ struct StrategyRow {
     std::string_view strategy;                    // the built-in's name; "learned" for a policy
     const store::StoredPolicy* policy = nullptr;  // a learned row's policy
     std::optional<learn::QTable> q;               // and its Q-table
+    bool shielded = false;                        // a learned row under the progress shield
     ExactEvaluation random, optimal;
     double dtm_optimal_share = 0;
     PlayedGames protocol;
@@ -56,7 +57,7 @@ struct KrkFigures {
 
     [[nodiscard]] const StrategyRow* row_of(const store::StoredPolicy& p) const {
         for (const auto& r : rows)
-            if (r.policy == &p) return &r;
+            if (r.policy == &p && !r.shielded) return &r;
         return nullptr;
     }
     // The optimum against the random king: the expectimax row's mean when the table has it,
@@ -160,12 +161,16 @@ std::array<double, MaxDtm + 1> mean_by_dtm(const ExactEvaluation& e, const std::
     return out;
 }
 
-// Evaluates the row's policy exactly against both defenders and by the paper's protocol.
+// Evaluates the row's policy exactly against both defenders and by the paper's protocol; a
+// shielded row through the shield's own exact evaluation (its policy has no memory).
 void evaluate_row(StrategyRow& r, const MovePolicy& policy, StrategyContext& ctx,
-                  const std::vector<int>& start_dtm, std::uint64_t seed) {
+                  const std::vector<int>& start_dtm, std::uint64_t seed,
+                  const krk::Shield* shield = nullptr) {
     const PositionGraph& graph = ctx.graph();
-    r.random = evaluate_exact(graph, policy, Defender::Random);
-    r.optimal = evaluate_exact(graph, policy, Defender::Optimal);
+    r.random = shield ? krk::evaluate_shielded(*shield, Defender::Random)
+                      : evaluate_exact(graph, policy, Defender::Random);
+    r.optimal = shield ? krk::evaluate_shielded(*shield, Defender::Optimal)
+                       : evaluate_exact(graph, policy, Defender::Optimal);
     r.dtm_optimal_share = dtm_optimal_share(graph, ctx.tablebase(), policy);
     r.protocol = play_protocol(policy, Defender::Random, ctx.tablebase(), 100, 3, seed);
     r.by_dtm = mean_by_dtm(r.random, start_dtm);
@@ -215,7 +220,22 @@ std::vector<StrategyRow> evaluate_strategies(const ReportInput& in, StrategyCont
                       .policy = &p,
                       .q = from_rows(p.q, p.info.q0)};
         evaluate_row(r, krk::learned_policy(*r.q), ctx, start_dtm, in.seed);
+        // The same Q-table as rookie plays it by default: under the progress shield.
+        StrategyRow guarded{.name = r.name + " (shield)",
+                            .source = "the same under the progress shield",
+                            .strategy = "learned",
+                            .policy = &p,
+                            .q = r.q,
+                            .shielded = true};
+        const krk::Shield shield(ctx.tables(), ctx.certificate(),
+                                 krk::learned_choices(*guarded.q, ctx.tables()));
+        krk::ShieldedGame game(shield, krk::ShieldMemory::None);
+        const MovePolicy play = [&game](const Position& pos, MoveDistribution& out) {
+            game.moves(pos, out);
+        };
+        evaluate_row(guarded, play, ctx, start_dtm, in.seed, &shield);
         rows.push_back(std::move(r));
+        rows.push_back(std::move(guarded));
         progress(in, "evaluated " + rows.back().name);
     }
     for (const BuiltIn& b : After) built_in(b);
@@ -230,18 +250,22 @@ void strategies_section(const ReportInput& in, const KrkFigures& fig, ReportOutp
         "Against the random king (black uniform over its legal moves, the paper's opponent) "
         "and against the optimal defender (black maximises this strategy's expected moves, and "
         "draws when it can). *Looping starts*: starts from which the defender can keep the "
-        "game from ever ending in mate; they are left out of that column's mean. *DTM-optimal*: "
+        "game from ever ending in mate; the mean and the largest beside them are over the "
+        "other starts only (*mated starts*), and a dash marks a strategy that every start "
+        "loops. Rows marked *(shield)* play the learned Q-table under the progress shield "
+        "(docs/learner.md), as `rookie eval`, `play` and `uci` do by default: no start "
+        "loops. *DTM-optimal*: "
         "the share of the strategy's move probability, averaged over all starts, on moves the "
         "tablebase rates best. The protocol column plays 100 random starts 3 times each "
         "(seed {}).\n\n",
         in.seed);
     out.md +=
-        "| strategy | vs random king | draw probability | vs optimal defender: mean | largest "
-        "| looping starts | DTM-optimal | protocol 100 x 3 |\n"
+        "| strategy | vs random king | draw probability | vs optimal defender: mean over "
+        "mated starts | largest | looping starts | DTM-optimal | protocol 100 x 3 |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     std::string csv =
-        "strategy,source,mean_white_moves,draw_probability,optimal_defender_mean,optimal_"
-        "defender_max,looping_starts,dtm_optimal_share,protocol_mean,protocol_mates\n";
+        "strategy,source,mean_white_moves,draw_probability,optimal_defender_mean_over_mated,"
+        "optimal_defender_max_over_mated,looping_starts,dtm_optimal_share,protocol_mean,protocol_mates\n";
     for (const auto& r : fig.rows) {
         const bool all_loop = r.optimal.forced_draw_starts == r.optimal.starts;
         out.md += fmt::format(
@@ -458,7 +482,7 @@ const StrategyRow* loss_subject(const KrkFigures& fig) {
     const StrategyRow* best = nullptr;
     for (const auto& r : fig.rows) {
         if (r.strategy == "manual") manual = &r;
-        if (r.policy && r.random.forced_draw_starts == 0 &&
+        if (r.policy && !r.shielded && r.random.forced_draw_starts == 0 &&
             (!best || r.random.mean_white_moves < best->random.mean_white_moves))
             best = &r;
     }

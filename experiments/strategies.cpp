@@ -1,5 +1,7 @@
 #include "experiments/strategies.hpp"
 
+#include <stdexcept>
+
 #include "domains/krk/learned.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/policies.hpp"
@@ -37,11 +39,52 @@ const learn::QTable& StrategyContext::learned() {
     return *learned_;
 }
 
+std::string_view to_string(ShieldMode m) {
+    switch (m) {
+    case ShieldMode::Progress: return "progress";
+    case ShieldMode::Budget: return "budget";
+    case ShieldMode::None: return "none";
+    }
+    return "none";
+}
+
+std::optional<ShieldMode> parse_shield(std::string_view name) {
+    for (ShieldMode m : {ShieldMode::Progress, ShieldMode::Budget, ShieldMode::None})
+        if (to_string(m) == name) return m;
+    return std::nullopt;
+}
+
+const std::vector<std::string>& shield_names() {
+    static const std::vector<std::string> names = {"progress", "budget", "none"};
+    return names;
+}
+
+const krk::Certificate& StrategyContext::certificate() {
+    if (!certificate_) certificate_ = std::make_unique<krk::Certificate>(tables());
+    return *certificate_;
+}
+
+const krk::Shield& StrategyContext::learned_shield() {
+    if (!shield_)
+        shield_ = std::make_unique<krk::Shield>(tables(), certificate(),
+                                                krk::learned_choices(learned(), tables()));
+    return *shield_;
+}
+
+krk::ShieldedGame& StrategyContext::learned_game() {
+    const auto memory =
+        shield_mode_ == ShieldMode::Budget ? krk::ShieldMemory::Budget : krk::ShieldMemory::None;
+    if (!game_) game_ = std::make_unique<krk::ShieldedGame>(learned_shield(), memory);
+    return *game_;
+}
+
 const std::vector<StrategyInfo>& strategies() {
     static const std::vector<StrategyInfo> all = {
         {"random", "a uniformly random legal move"},
         {"manual", "the hand-made strategy: the first applicable r-action with a move"},
-        {"learned", "a stored rQ policy (--policy NAME, default the newest): greedy r-action",
+        {"learned",
+         "a stored rQ policy (--policy NAME, default the newest): greedy r-action, under the "
+         "shield (--shield)",
          true},
         {"tablebase", "a DTM-optimal move, uniformly among ties"},
         {"expectimax", "the move that minimises expected moves against the random king"},
@@ -58,10 +101,34 @@ const StrategyInfo* find_strategy(std::string_view name) {
 std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& ctx) {
     if (name == "random") return random_policy();
     if (name == "manual") return krk::manual_policy();
-    if (name == "learned") return krk::learned_policy(ctx.learned());
+    if (name == "learned" && !shielded(name, ctx)) return krk::learned_policy(ctx.learned());
+    if (name == "learned") {
+        krk::ShieldedGame* game = &ctx.learned_game();
+        return [game](const Position& p, MoveDistribution& out) { game->moves(p, out); };
+    }
     if (name == "tablebase") return tablebase_policy(ctx.tablebase());
     if (name == "expectimax") return ctx.expectimax().policy();
     return std::nullopt;
+}
+
+}  // namespace rookie
+
+namespace rookie {
+
+bool shielded(std::string_view name, const StrategyContext& ctx) {
+    return name == "learned" && ctx.shield() != ShieldMode::None;
+}
+
+ExactEvaluation evaluate_strategy(std::string_view name, StrategyContext& ctx, Defender defender,
+                                  std::vector<double>* overrides) {
+    if (shielded(name, ctx))
+        return krk::evaluate_shielded(ctx.learned_shield(), defender,
+                                      ctx.shield() == ShieldMode::Budget ? krk::ShieldMemory::Budget
+                                                                         : krk::ShieldMemory::None,
+                                      overrides);
+    const auto policy = make_strategy(name, ctx);
+    if (!policy) throw std::invalid_argument("unknown strategy '" + std::string(name) + "'");
+    return evaluate_exact(ctx.graph(), *policy, defender);
 }
 
 }  // namespace rookie

@@ -11,10 +11,21 @@
 #include <vector>
 
 #include "domains/krk/domain.hpp"
+#include "domains/krk/shield.hpp"
 #include "learner/qtable.hpp"
 #include "tablebase/evaluate.hpp"
 
 namespace rookie {
+
+/// How the learned strategy is kept from looping (domains/krk/shield.hpp): `progress` (every
+/// move brings the hand-made proof's bound down; the default), `budget` (the bound may stay
+/// while the game is ahead of it; one number of memory) or `none` (the bare greedy policy,
+/// which a resisting defender can hold to a draw).
+enum class ShieldMode { Progress, Budget, None };
+
+[[nodiscard]] std::string_view to_string(ShieldMode m);
+[[nodiscard]] std::optional<ShieldMode> parse_shield(std::string_view name);
+[[nodiscard]] const std::vector<std::string>& shield_names();
 
 /// What strategies may need, built on first use and shared.
 class StrategyContext {
@@ -28,6 +39,14 @@ class StrategyContext {
     /// The learned Q-table, loaded on first use; throws std::runtime_error if unavailable.
     [[nodiscard]] const learn::QTable& learned();
     [[nodiscard]] const std::string& learned_name() const { return learned_name_; }
+    /// The shield the `learned` strategy plays under (default progress).
+    void set_shield(ShieldMode mode) { shield_mode_ = mode; }
+    [[nodiscard]] ShieldMode shield() const { return shield_mode_; }
+    /// The hand-made strategy's proof, computed on first use (a tenth of a second).
+    [[nodiscard]] const krk::Certificate& certificate();
+    /// The learned policy under the shield, and its game in play (the shield's memory).
+    [[nodiscard]] const krk::Shield& learned_shield();
+    [[nodiscard]] krk::ShieldedGame& learned_game();
     [[nodiscard]] const Tablebase& tablebase() const { return tb_; }
     [[nodiscard]] const PositionGraph& graph();
     [[nodiscard]] const Expectimax& expectimax();
@@ -46,6 +65,10 @@ class StrategyContext {
     std::filesystem::path policy_db_ = "rookie.db";
     std::string policy_name_, learned_name_;
     std::unique_ptr<learn::QTable> learned_;
+    ShieldMode shield_mode_ = ShieldMode::Progress;
+    std::unique_ptr<krk::Certificate> certificate_;
+    std::unique_ptr<krk::Shield> shield_;
+    std::unique_ptr<krk::ShieldedGame> game_;
 };
 
 struct StrategyInfo {
@@ -60,7 +83,18 @@ struct StrategyInfo {
 /// The named strategy; nullptr for a name no strategy has.
 [[nodiscard]] const StrategyInfo* find_strategy(std::string_view name);
 
-/// The policy of a named strategy; nullopt for an unknown name.
+/// The policy of a named strategy for played games; nullopt for an unknown name. The shielded
+/// learned strategy keeps its memory in the context: one game at a time.
 [[nodiscard]] std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& ctx);
+
+/// Whether the named strategy plays under a shield in this context.
+[[nodiscard]] bool shielded(std::string_view name, const StrategyContext& ctx);
+
+/// A named strategy evaluated exactly over all starts: through evaluate_exact, or for the
+/// shielded learned strategy through evaluate_shielded (on the product with its memory), with
+/// the expected moves per start in which the shield set the learned choice aside.
+[[nodiscard]] ExactEvaluation evaluate_strategy(std::string_view name, StrategyContext& ctx,
+                                                Defender defender,
+                                                std::vector<double>* overrides = nullptr);
 
 }  // namespace rookie

@@ -331,10 +331,12 @@ TEST_CASE("rspace optimize stores a policy whose fresh evaluation matches", "[cl
     REQUIRE(at != std::string::npos);
     const double best = std::stod(r.out.substr(at + 24));
     REQUIRE(best < 11.4822);  // one improvement step already beats the hand-made order
-    r = run_command(rookie_binary() + " eval --strategy learned --policy pi --json --quiet" + db);
+    r = run_command(rookie_binary() +
+                    " eval --strategy learned --policy pi --shield none --json --quiet" + db);
     REQUIRE(r.exit_code == 0);
     const auto mean_at = r.out.find("\"mean_white_moves\":");
     REQUIRE(std::stod(r.out.substr(mean_at + 19)) == Approx(best).margin(1e-6));
+    REQUIRE_THAT(r.out, Catch::Contains("\"shield\":null"));
 }
 
 TEST_CASE("play through a pipe: garbage, a judged move, undo, mate, pgn", "[cli]") {

@@ -122,9 +122,10 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     // The strategy table's figures are rookie eval's.
     const std::string csv = read_file(std::filesystem::path(out) / "strategies.csv");
     for (const auto& [row, args] : std::vector<std::pair<std::string, std::string>>{
-             {"\"learned: k\"", "--strategy learned --policy k"},
+             {"\"learned: k\"", "--strategy learned --policy k --shield none"},
+             {"\"learned: k (shield)\"", "--strategy learned --policy k"},
              {"\"manual\"", "--strategy manual"},
-             {"\"learned: q\"\"x, y\"", "--strategy learned --policy 'q\"x, y'"},
+             {"\"learned: q\"\"x, y\"", "--strategy learned --policy 'q\"x, y' --shield none"},
              {"\"tablebase\"", "--strategy tablebase"}}) {
         const auto e = run_command(rookie_binary() + " eval --json --quiet " + args + db);
         REQUIRE(e.exit_code == 0);
@@ -133,6 +134,16 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
         REQUIRE(cells.size() == 10);
         REQUIRE(std::stod(cells[2]) == Approx(json_number(e.out, "mean_white_moves")).margin(1e-6));
         REQUIRE(std::stod(cells[3]) == Approx(json_number(e.out, "draw_probability")).margin(1e-6));
+        // Against the optimal defender: the looping starts, and the mean over the others.
+        const auto o =
+            run_command(rookie_binary() + " eval --json --quiet --defender optimal " + args + db);
+        REQUIRE(o.exit_code == 0);
+        CAPTURE(o.out);
+        REQUIRE(std::stod(cells[6]) == json_number(o.out, "forced_draw_starts"));
+        if (!cells[4].empty())
+            REQUIRE(std::stod(cells[4]) ==
+                    Approx(json_number(o.out, "mean_white_moves")).margin(1e-6));
+        if (row == "\"learned: k (shield)\"") REQUIRE(cells[6] == "0");
     }
     // The grid's figure on 25 x 20 and the taxi's transfer are eval --domain's.
     auto four = [](double v) {

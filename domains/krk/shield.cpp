@@ -84,7 +84,7 @@ Shield::Shield(const KrkTables& tables, const Certificate& certificate, Choices 
         throw std::invalid_argument("a shield needs one choice per start");
 }
 
-void Shield::moves(std::uint32_t w, int budget, MoveDistribution& out, bool* overridden) const {
+ShieldChoice Shield::moves(std::uint32_t w, int budget, MoveDistribution& out) const {
     const PositionGraph& g = tables_.graph();
     const auto moves = g.white_moves(w);
     const auto targets = g.white_targets(w);
@@ -96,42 +96,35 @@ void Shield::moves(std::uint32_t w, int budget, MoveDistribution& out, bool* ove
         return !out.empty();
     };
     out.clear();
-    bool own = false;
     for (std::uint8_t c : choices_[w])
-        if (c != NoChoice && (own = add_within(c))) break;
-    if (overridden) *overridden = !own;
-    if (!own && !add_within(manual_in(tables_, w)))
+        if (c != NoChoice && add_within(c)) return {c, c != choices_[w][0]};
+    const int manual = manual_in(tables_, w);
+    if (!add_within(manual))
         throw std::logic_error("the shield's budget fell below the start's bound");
+    return {manual, true};
 }
 
-MovePolicy Shield::game_policy(ShieldMemory memory) const {
-    struct Game {
-        std::uint32_t last = PositionGraph::NoId;  // the start the last move was chosen in
-        int budget = 0;                           // the budget it was chosen with
-        std::vector<std::uint32_t> targets;       // the black positions its moves lead to
-    };
-    auto game = std::make_shared<Game>();
-    return [this, memory, game](const Position& p, MoveDistribution& out) {
-        const PositionGraph& g = tables_.graph();
-        const std::uint32_t w = g.id(p);
-        bool follows = false;
-        for (std::uint32_t b : game->targets) {
-            const auto next = g.black_targets(b);
-            follows |= std::find(next.begin(), next.end(), w) != next.end();
-        }
-        int budget = certificate_.bound(w);
-        if (memory == ShieldMemory::Budget && game->last != PositionGraph::NoId && follows)
-            budget = std::max(budget, game->budget - 1);
-        moves(w, budget, out);
-        game->last = w;
-        game->budget = budget;
-        game->targets.clear();
-        const auto moves = g.white_moves(w);
-        const auto targets = g.white_targets(w);
-        for (const WeightedMove& m : out)
-            game->targets.push_back(
-                targets[std::size_t(std::find(moves.begin(), moves.end(), m.move) - moves.begin())]);
-    };
+ShieldChoice ShieldedGame::moves(const Position& p, MoveDistribution& out) {
+    const PositionGraph& g = shield_.tables().graph();
+    const std::uint32_t w = g.id(p);
+    bool follows = false;
+    for (std::uint32_t b : targets_) {
+        const auto next = g.black_targets(b);
+        follows |= std::find(next.begin(), next.end(), w) != next.end();
+    }
+    int budget = shield_.certificate().bound(w);
+    if (memory_ == ShieldMemory::Budget && start_ != PositionGraph::NoId && follows)
+        budget = std::max(budget, budget_ - 1);
+    last_ = shield_.moves(w, budget, out);
+    start_ = w;
+    budget_ = budget;
+    targets_.clear();
+    const auto moves = g.white_moves(w);
+    const auto targets = g.white_targets(w);
+    for (const WeightedMove& m : out)
+        targets_.push_back(
+            targets[std::size_t(std::find(moves.begin(), moves.end(), m.move) - moves.begin())]);
+    return last_;
 }
 
 namespace {
@@ -188,8 +181,7 @@ ExactEvaluation evaluate_shielded(const Shield& shield, Defender defender, Shiel
         for (std::uint32_t w = 0; w < nw; ++w) {
             const int bound = cert.bound(w);
             if (budgeted ? bound > budget : bound != budget) continue;
-            bool overridden = false;
-            shield.moves(w, budget, dist, &overridden);
+            const bool overridden = shield.moves(w, budget, dist).overridden;
             const auto legal = g.white_moves(w);
             const auto targets = g.white_targets(w);
             const double total = dist.total_weight();

@@ -7,17 +7,19 @@
 // moves, one that keeps the bound (`Certificate`). It reads the rules and the hand-made strategy
 // only, never the tablebase's distances.
 //
-// The shielded policy carries one number of memory, its budget: the most white moves the game
-// may still take, at the start the start's bound. Each move it plays the policy's own choice
-// (the learned r-action, its moves uniformly) among the moves after which every black reply
-// leaves a position whose bound is within the budget less one; when none is, the hand-made
-// r-action's such moves (there always is one: the proof's). The budget then drops by one. So
-// every game ends in mate within the start's bound, and no defender can make it loop, while
-// the learned choice plays wherever it keeps to the proof's pace on the whole.
+// The shielded policy plays the policy's own choice (the learned r-action, its moves uniformly)
+// among the moves after which every black reply leaves a position whose bound is lower than
+// the current one; when it has none, the policy's next choices the same way; when they have
+// none either, the hand-made r-action's such moves (there always is one: the proof's). The
+// bound falls every move, so every game ends in mate within the start's bound and no defender
+// can make it loop, while the learned choice plays wherever it keeps to the proof's pace.
 //
-// The memory is part of the policy: `evaluate_shielded` evaluates the product of position and
-// budget exactly (the budget falls every move, so the product has no cycles and a single pass
-// from budget 1 up is exact).
+// A variant carries one number of memory, a budget: the most white moves the game may still
+// take, at the start the start's bound, falling by one each move; a move is allowed when every
+// reply leaves a bound within the budget less one. It lets the learned choice mark time where
+// earlier moves gained on the proof. The memory is part of the policy: `evaluate_shielded`
+// evaluates the product of position and budget exactly (the budget falls every move, so the
+// product has no cycles and a single pass from budget 1 up is exact).
 
 #include <array>
 #include <cstdint>
@@ -59,23 +61,24 @@ using Choices = std::vector<std::array<std::uint8_t, 3>>;
 /// Q among the visited pairs offered (any_move never).
 [[nodiscard]] Choices learned_choices(const learn::QTable& q, const KrkTables& tables);
 
-/// How the shield sets its budget: from the game's start, falling by one each move (the
-/// default), or afresh from each position's own bound (no memory: every move must bring the
-/// bound down).
-enum class ShieldMemory { Budget, None };
+/// How the shield sets its budget: afresh from each position's own bound (no memory: every
+/// move must bring the bound down; the default), or from the game's start, falling by one each
+/// move (one number of memory: a move may keep the bound while earlier moves gained on it).
+enum class ShieldMemory { None, Budget };
+
+/// What the shield played: the r-action, and whether it set the policy's first choice aside.
+struct ShieldChoice {
+    int action = 0;
+    bool overridden = false;
+};
 
 class Shield {
   public:
     Shield(const KrkTables& tables, const Certificate& certificate, Choices choices);
 
     /// The moves the shield allows in start w with `budget` white moves left (at least the
-    /// start's bound); `overridden` tells whether the policy's own choice was set aside.
-    void moves(std::uint32_t w, int budget, MoveDistribution& out, bool* overridden = nullptr) const;
-
-    /// A policy for played games: it keeps the budget across the moves of one game (a position
-    /// that does not follow the last one starts a new game, from its bound). Not for
-    /// evaluate_exact, which asks positions in no game order: use evaluate_shielded.
-    [[nodiscard]] MovePolicy game_policy(ShieldMemory memory = ShieldMemory::Budget) const;
+    /// start's bound).
+    ShieldChoice moves(std::uint32_t w, int budget, MoveDistribution& out) const;
 
     [[nodiscard]] const KrkTables& tables() const { return tables_; }
     [[nodiscard]] const Certificate& certificate() const { return certificate_; }
@@ -87,12 +90,32 @@ class Shield {
     Choices choices_;
 };
 
+/// The shield in played games, with its memory: a position that follows the last one (a black
+/// reply to one of the moves allowed there) continues the game with the budget less one; any
+/// other starts a new game from its bound. Not for evaluate_exact, which asks for positions in
+/// no game order: evaluate_shielded evaluates it.
+class ShieldedGame {
+  public:
+    ShieldedGame(const Shield& shield, ShieldMemory memory) : shield_(shield), memory_(memory) {}
+    ShieldChoice moves(const Position& p, MoveDistribution& out);
+    [[nodiscard]] int budget() const { return budget_; }
+    [[nodiscard]] const ShieldChoice& last() const { return last_; }
+
+  private:
+    const Shield& shield_;
+    ShieldMemory memory_;
+    std::uint32_t start_ = PositionGraph::NoId;  // where the last move was chosen
+    int budget_ = 0;                             // the budget it was chosen with
+    std::vector<std::uint32_t> targets_;         // the black positions its moves lead to
+    ShieldChoice last_;
+};
+
 /// The shielded policy, evaluated exactly over all starts (each from its own bound) on the
 /// product of position and budget; ShieldMemory::None evaluates the memoryless variant.
 /// `overrides` (optional) receives, per start, the expected number of moves in which the
 /// shield set the policy's choice aside.
 [[nodiscard]] ExactEvaluation evaluate_shielded(const Shield& shield, Defender defender,
-                                                ShieldMemory memory = ShieldMemory::Budget,
+                                                ShieldMemory memory = ShieldMemory::None,
                                                 std::vector<double>* overrides = nullptr);
 
 }  // namespace rookie::krk
