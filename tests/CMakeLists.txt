@@ -36,6 +36,8 @@ rookie_test(test_relations relations TIMEOUT 900 test_relations.cpp test_raction
 target_link_libraries(test_relations PRIVATE rookie::krk)
 rookie_test(test_learner learner test_learner.cpp)
 target_link_libraries(test_learner PRIVATE rookie::krk rookie::learner)
+rookie_test(test_shield shield test_shield.cpp)
+target_link_libraries(test_shield PRIVATE rookie::krk rookie::learner)
 rookie_test(test_uci uci test_uci.cpp)
 target_link_libraries(test_uci PRIVATE rookie::tablebase)
 target_compile_definitions(test_uci PRIVATE ROOKIE_BINARY_PATH="$<TARGET_FILE:rookie>")

@@ -74,19 +74,21 @@ TEST_CASE("uci: handshake, options and isready", "[uci]") {
     Engine e = rookie_uci();
     e.send("uci");
     e.until("uciok");
-    bool strategy = false, policy = false, database = false, hash = false, threads = false,
-         overhead = false;
+    bool strategy = false, policy = false, shield = false, database = false, hash = false,
+         threads = false, overhead = false;
     for (const auto& l : e.seen) {
         strategy |= l ==
                     "option name Strategy type combo default tablebase var tablebase var manual "
                     "var learned var random";
         policy |= l.rfind("option name Policy type string", 0) == 0;
+        shield |= l == "option name Shield type combo default progress var progress var budget "
+                       "var none";
         database |= l.rfind("option name Database type string", 0) == 0;
         hash |= l.rfind("option name Hash type spin", 0) == 0;
         threads |= l.rfind("option name Threads type spin", 0) == 0;
         overhead |= l.rfind("option name Move Overhead type spin", 0) == 0;
     }
-    REQUIRE((strategy && policy && database && hash && threads && overhead));
+    REQUIRE((strategy && policy && shield && database && hash && threads && overhead));
     REQUIRE(e.seen.front().rfind("id name rookie", 0) == 0);
     e.send("isready");
     e.until("readyok");
@@ -245,9 +247,57 @@ TEST_CASE("uci: the tablebase strategy mates in exactly DTM against rookie's own
     }
 }
 
+namespace {
+
+// The hand-made strategy's worst case against any defender (rookie eval --strategy manual
+// --defender optimal): the shield's proof caps every learned game below it.
+constexpr int ManualWorstCase = 33;
+
+// A policy trained as `rookie train --episodes 5000` does, into a fresh database.
+std::string trained_policy(const rookie::testing::TempDir& dir, const std::string& seed) {
+    const std::string db = (dir / "p.db").string();
+    REQUIRE(run_program({ROOKIE_BINARY_PATH, "train", "--episodes", "5000", "--seed", seed,
+                         "--quiet", "--name", "p", "--db", db})
+                .exit_code == 0);
+    return db;
+}
+
+void play_learned(Engine& e, const std::string& db, const std::string& shield) {
+    e.send("setoption name Strategy value learned");
+    e.send("setoption name Database value " + db);
+    e.send("setoption name Policy value p");
+    e.send("setoption name Shield value " + shield);
+}
+
+}  // namespace
+
+TEST_CASE("uci: the shielded learned strategy mates within the fifty-move rule against rookie's "
+          "own tablebase defence",
+          "[uci]") {
+    rookie::testing::TempDir dir;
+    const std::string db = trained_policy(dir, "5");
+    for (const std::string shield : {"progress", "budget"}) {
+        Engine white = rookie_uci(), black = rookie_uci();
+        play_learned(white, db, shield);
+        for (const Position& start : testing::random_positions(78, 40)) {
+            if (start.side_to_move != Color::White) continue;
+            const std::string fen = to_fen(start);
+            INFO(shield << " " << fen);
+            const int n = play(white, black, fen, "go movetime 10");
+            REQUIRE(n > 0);
+            REQUIRE(n <= ManualWorstCase);
+            REQUIRE(n <= FiftyMoveLimit);
+        }
+        // It says what the shield did, move by move.
+        bool says = false;
+        for (const auto& l : white.seen) says |= l.find(" shield " + shield + " bound ") != l.npos;
+        REQUIRE(says);
+    }
+}
+
 TEST_CASE(
-    "uci: against Stockfish as the defender tablebase mates within DTM, manual within 50, learned "
-    "mates",
+    "uci: against Stockfish as the defender tablebase mates within DTM, manual and the shielded "
+    "learned strategy within the fifty-move rule",
     "[uci][oracle]") {
     if (!stockfish_available())
         testing::skip_test(std::string(StockfishPath) +
@@ -256,15 +306,13 @@ TEST_CASE(
     stockfish.send("uci");
     stockfish.until("uciok");
     rookie::testing::TempDir dir;
-    const std::string db = (dir / "p.db").string();
-    REQUIRE(run_program({ROOKIE_BINARY_PATH, "train", "--episodes", "2000", "--defender", "optimal",
-                         "--quiet", "--name", "sf", "--db", db})
-                .exit_code == 0);
-    for (const std::string strategy : {"tablebase", "manual", "learned"}) {
+    const std::string db = trained_policy(dir, "6");
+    for (const std::string strategy : {"tablebase", "manual", "learned", "learned budget"}) {
         Engine white = rookie_uci();
-        white.send("setoption name Strategy value " + strategy);
-        white.send("setoption name Database value " + db);
-        white.send("setoption name Policy value sf");
+        if (strategy.starts_with("learned"))
+            play_learned(white, db, strategy == "learned" ? "progress" : "budget");
+        else
+            white.send("setoption name Strategy value " + strategy);
         int games = 0;
         for (const Position& start : testing::random_positions(99, 40)) {
             if (start.side_to_move != Color::White) continue;
@@ -273,12 +321,8 @@ TEST_CASE(
             const int n = play(white, stockfish, fen, "go depth 6");
             REQUIRE(n > 0);  // mate within the 60 moves play() allows
             if (strategy == "tablebase") REQUIRE(n <= *solved().probe(start).dtm);
-            if (strategy == "manual") REQUIRE(n <= FiftyMoveLimit);
-            // A learned policy has no guarantee against a strong defender (rookie eval
-            // --defender optimal shows the starts where it can be made to loop): it is only
-            // required to mate here, and the games past the fifty-move limit are reported.
-            if (strategy == "learned" && n > FiftyMoveLimit)
-                WARN("learned needed " << n << " moves from " << fen);
+            if (strategy != "tablebase") REQUIRE(n <= FiftyMoveLimit);
+            if (strategy.starts_with("learned")) REQUIRE(n <= ManualWorstCase);
             ++games;
         }
         REQUIRE(games == 20);

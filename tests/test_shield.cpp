@@ -1,0 +1,180 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "board/movegen.hpp"
+#include "domains/krk/domain.hpp"
+#include "domains/krk/learned.hpp"
+#include "domains/krk/policies.hpp"
+#include "domains/krk/shield.hpp"
+#include "learner/train.hpp"
+#include "tablebase/retrograde.hpp"
+
+using namespace rookie;
+
+namespace {
+
+struct World {
+    Tablebase tb = build_tablebase();
+    PositionGraph graph{tb};
+    krk::KrkTables tables{graph, tb};
+    krk::Certificate certificate{tables};
+};
+
+const World& world() {
+    static const World w;
+    return w;
+}
+
+// A policy as `rookie train --episodes N --seed S` learns it (Q(lambda), 1/n step sizes,
+// against the random king).
+learn::QTable trained(long episodes, std::uint64_t seed) {
+    krk::KrkTableDomain domain(Defender::Random, world().tables);
+    learn::QTable q;
+    learn::LearnerSettings set;
+    set.schedule = learn::AlphaSchedule::Visits;
+    learn::Rng rng(seed);
+    learn::train(domain, q, set, rng, 0, episodes);
+    return q;
+}
+
+// Every start gets the same r-action, whatever it does: the least helpful policy there is.
+krk::Choices everywhere(int action) {
+    return krk::Choices(world().graph.white_count(), {std::uint8_t(action), krk::NoChoice,
+                                                      krk::NoChoice});
+}
+
+}  // namespace
+
+TEST_CASE("the hand-made proof: a bound for every start, consistent, never below the DTM",
+          "[shield]") {
+    const World& w = world();
+    const auto& g = w.graph;
+    int longest = 0;
+    for (std::uint32_t s = 0; s < g.white_count(); ++s) {
+        const int bound = w.certificate.bound(s);
+        REQUIRE(bound >= 1);
+        // No strategy mates faster than perfect play: the tablebase is the independent check.
+        REQUIRE(bound >= *w.tb.probe(g.white_position(s)).dtm);
+        // The fixpoint equation: one of the hand-made r-action's moves realises the bound.
+        const int manual = std::countr_zero(w.tables.applicable(s));
+        int best = krk::Certificate::Unproven;
+        for (std::uint32_t bits = w.tables.moves(s, manual); bits; bits &= bits - 1)
+            best = std::min(best,
+                            w.certificate.after(g.white_targets(s)[std::size_t(std::countr_zero(bits))]));
+        REQUIRE(bound == best + 1);
+        longest = std::max(longest, bound);
+    }
+    for (std::uint32_t b = 0; b < g.black_count(); ++b) {
+        if (g.black_mated(b)) REQUIRE(w.certificate.after(b) == 0);
+        if (g.black_stalemated(b) || g.black_can_take_rook(b))
+            REQUIRE(w.certificate.after(b) == krk::Certificate::Unproven);
+    }
+    REQUIRE(longest == w.certificate.max_bound());
+    // The proof is never longer than the hand-made strategy's own worst case.
+    const auto manual = evaluate_exact(g, krk::manual_policy(), Defender::Optimal);
+    REQUIRE(w.certificate.max_bound() <= manual.max_white_moves + 1e-9);
+}
+
+TEST_CASE("a policy trained 5,000 games under the shield: no looping start, no draw, against "
+          "any defender",
+          "[shield]") {
+    const World& w = world();
+    const learn::QTable q = trained(5000, 11);
+    const auto bare = evaluate_exact(w.graph, krk::learned_policy(q), Defender::Optimal);
+    REQUIRE(bare.forced_draw_starts > 0);  // the problem the shield solves
+    const auto manual_random = evaluate_exact(w.graph, krk::manual_policy(), Defender::Random);
+    const auto manual_optimal = evaluate_exact(w.graph, krk::manual_policy(), Defender::Optimal);
+    const krk::Shield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
+    for (const auto memory : {krk::ShieldMemory::None, krk::ShieldMemory::Budget}) {
+        INFO((memory == krk::ShieldMemory::None ? "progress" : "budget"));
+        const auto optimal = krk::evaluate_shielded(shield, Defender::Optimal, memory);
+        REQUIRE(optimal.starts == w.graph.white_count());
+        REQUIRE(optimal.forced_draw_starts == 0);
+        REQUIRE(optimal.mates == optimal.starts);
+        REQUIRE(optimal.draw_probability_mean == 0.0);
+        REQUIRE(optimal.max_white_moves <= w.certificate.max_bound() + 1e-9);
+        REQUIRE(optimal.mean_white_moves < manual_optimal.mean_white_moves);
+        const auto random = krk::evaluate_shielded(shield, Defender::Random, memory);
+        REQUIRE(random.draw_probability_mean == 0.0);
+        REQUIRE(random.mean_white_moves <= manual_random.mean_white_moves);
+        // Every start's value is within the proof's bound for it.
+        for (std::uint32_t s = 0; s < w.graph.white_count(); ++s)
+            REQUIRE(optimal.expected_moves[s] <= w.certificate.bound(s) + 1e-9);
+    }
+}
+
+TEST_CASE("the shield holds even for a policy that would hang the rook everywhere", "[shield]") {
+    const World& w = world();
+    const krk::Shield shield(w.tables, w.certificate, everywhere(krk::RActionCount - 1));
+    for (const auto memory : {krk::ShieldMemory::None, krk::ShieldMemory::Budget}) {
+        const auto e = krk::evaluate_shielded(shield, Defender::Optimal, memory);
+        REQUIRE(e.forced_draw_starts == 0);
+        REQUIRE(e.draw_probability_mean == 0.0);
+        REQUIRE(e.max_white_moves <= w.certificate.max_bound() + 1e-9);
+    }
+}
+
+TEST_CASE("the memoryless shield evaluated on its own equals the general exact evaluator",
+          "[shield]") {
+    const World& w = world();
+    const learn::QTable q = trained(2000, 12);
+    const krk::Shield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
+    krk::ShieldedGame game(shield, krk::ShieldMemory::None);
+    const MovePolicy policy = [&](const Position& p, MoveDistribution& out) { game.moves(p, out); };
+    for (const Defender d : {Defender::Random, Defender::Optimal}) {
+        const auto general = evaluate_exact(w.graph, policy, d);
+        const auto own = krk::evaluate_shielded(shield, d, krk::ShieldMemory::None);
+        REQUIRE(general.forced_draw_starts == 0);
+        REQUIRE(own.mean_white_moves == Approx(general.mean_white_moves).margin(1e-8));
+        for (std::uint32_t s = 0; s < w.graph.white_count(); s += 97)
+            REQUIRE(own.expected_moves[s] == Approx(general.expected_moves[s]).margin(1e-8));
+    }
+}
+
+TEST_CASE("the budget shield in played games: its memory, within the bound, as evaluated",
+          "[shield]") {
+    const World& w = world();
+    const auto& g = w.graph;
+    const learn::QTable q = trained(2000, 13);
+    const krk::Shield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
+    const auto exact = krk::evaluate_shielded(shield, Defender::Random, krk::ShieldMemory::Budget);
+    learn::Rng rng(5);
+    MoveDistribution dist;
+    for (const std::uint32_t s : {std::uint32_t(0), g.white_count() / 3, g.white_count() - 1}) {
+        const int bound = w.certificate.bound(s);
+        double sum = 0, sum_sq = 0;
+        constexpr int Games = 3000;
+        for (int k = 0; k < Games; ++k) {
+            krk::ShieldedGame game(shield, krk::ShieldMemory::Budget);
+            Position p = g.white_position(s);
+            int moves = 0;
+            for (;;) {
+                game.moves(p, dist);
+                // The budget starts at the bound and falls by one each move, never below the
+                // bound of the position reached.
+                REQUIRE(game.budget() == bound - moves);
+                REQUIRE(w.certificate.bound(g.id(p)) <= game.budget());
+                p = make_move(p, dist.sample(rng));
+                ++moves;
+                const MoveList replies = legal_moves(p);
+                if (replies.empty()) {
+                    REQUIRE(in_check(p));  // mate, never stalemate
+                    break;
+                }
+                p = make_move(p, replies[std::uniform_int_distribution<std::size_t>(
+                                     0, replies.size() - 1)(rng)]);
+                REQUIRE(p.has_rook());
+            }
+            REQUIRE(moves <= bound);
+            sum += moves;
+            sum_sq += double(moves) * moves;
+        }
+        const double mean = sum / Games;
+        const double se = std::sqrt(std::max(1e-12, sum_sq / Games - mean * mean) / Games);
+        INFO("start " << s << ": played " << mean << ", exact " << exact.expected_moves[s]);
+        REQUIRE(std::abs(mean - exact.expected_moves[s]) < 4.5 * se + 1e-9);
+    }
+}
