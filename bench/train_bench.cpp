@@ -4,6 +4,7 @@
 
 #include "bench/median.hpp"
 #include "domains/krk/domain.hpp"
+#include "domains/krk/shield.hpp"
 #include "learner/train.hpp"
 #include "tablebase/retrograde.hpp"
 
@@ -22,7 +23,7 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
 
     learn::LearnerSettings set;
     set.schedule = learn::AlphaSchedule::Visits;
-    std::vector<double> fast, slow;
+    std::vector<double> fast, against_optimal, ratio, slow, proof, shielded;
     for (int r = 0; r < repeat; ++r) {
         constexpr long Games = 50'000;
         krk::KrkTableDomain domain(Defender::Random, tables);
@@ -30,7 +31,27 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
         learn::Rng rng(static_cast<std::uint64_t>(r + 1));
         start = Clock::now();
         static_cast<void>(learn::train(domain, q, set, rng, 0, Games));
-        fast.push_back(double(Games) / seconds(start));
+        const double random_time = seconds(start);
+        fast.push_back(double(Games) / random_time);
+
+        // The same games against the optimal defender (the tablebase's longest resistance,
+        // tabulated like the random king's replies): its games are longer, not its moves.
+        krk::KrkTableDomain resisted(Defender::Optimal, tables);
+        learn::QTable q_optimal;
+        learn::Rng rng_optimal(static_cast<std::uint64_t>(r + 1));
+        start = Clock::now();
+        static_cast<void>(learn::train(resisted, q_optimal, set, rng_optimal, 0, Games));
+        const double optimal_time = seconds(start);
+        against_optimal.push_back(double(Games) / optimal_time);
+        ratio.push_back(optimal_time / random_time);
+
+        start = Clock::now();
+        const krk::Certificate certificate(tables);
+        proof.push_back(seconds(start) * 1e3);
+        const krk::Shield shield(tables, certificate, krk::learned_choices(q, tables));
+        start = Clock::now();
+        static_cast<void>(krk::evaluate_shielded(shield, Defender::Optimal));
+        shielded.push_back(seconds(start) * 1e3);
 
         constexpr long SlowGames = 1'000;
         krk::KrkDomain direct(Defender::Random, tb);
@@ -42,6 +63,11 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
     return {
         {"tabulate r-states and r-actions of all positions", tabulate * 1e3, "ms", ""},
         {"KRK training games per second, tables, one core", median(fast), "/s", ">= 100000 /s"},
+        {"the same against the optimal defender", median(against_optimal), "/s", ">= 100000 /s"},
+        {"training time, optimal defender / random king", median(ratio), "x", "<= about 2"},
+        {"the shield's proof (hand-made bound of every start)", median(proof), "ms", ""},
+        {"exact evaluation under the progress shield, optimal defender", median(shielded), "ms",
+         ""},
         {"KRK training games per second, relations computed each step", median(slow), "/s", ""}};
 }
 
