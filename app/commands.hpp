@@ -64,7 +64,7 @@ struct EvalOptions {
     std::string strategy = "tablebase";
     std::string policy;  // for strategy learned: a policy name, empty = the newest KRK policy
     std::optional<std::string> shield;  // for strategy learned: progress (default), budget, none
-    std::string pgn;     // the paper's protocol: write the games to this PGN file
+    std::string pgn;                    // the paper's protocol: write the games to this PGN file
     std::string defender = "random";
     int positions = 0;  // > 0: the paper's protocol; 0: exact over all starts
     int repeat = 3;

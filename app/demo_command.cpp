@@ -13,8 +13,10 @@
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
+#include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
+#include "domains/krk/shield.hpp"
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/strategies.hpp"
@@ -125,11 +127,34 @@ void build_or_reuse_tablebase(store::Database& db, const std::filesystem::path& 
 struct DemoFigures {
     double optimum = 0, manual = 0, manual_worst_optimal = 0, tablebase = 0, best_rspace = 0;
     std::map<learn::AlphaSchedule, double> krk;  // mean over the runs, by schedule
+    // The 1/n runs bare against the optimal defender, and under the progress shield.
+    double bare_looping = 0, shielded_looping = 0, shielded_random = 0, shielded_optimal = 0,
+           shielded_worst = 0;
     ExperimentResult grid, taxi, flat, augmented;
     double grid_big = 0;               // the first grid policy on 25 x 20
     std::vector<Assessment> transfer;  // each augmented policy on modified
     double modified_optimum = 0;
 };
+
+// The three 1/n runs (demo-visits-s1..3) against the optimal defender: bare, and as rookie
+// plays them, under the progress shield.
+void shield_figures(store::Database& db, StrategyContext& ctx, DemoFigures& f) {
+    for (int i = 1; i <= 3; ++i) {
+        const auto p = store::load_policy(db, fmt::format("demo-visits-s{}", i), "krk");
+        const learn::QTable q = from_rows(p->q, p->info.q0);
+        f.bare_looping +=
+            double(evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Optimal)
+                       .forced_draw_starts) /
+            3;
+        const krk::Shield shield(ctx.tables(), ctx.certificate(),
+                                 krk::learned_choices(q, ctx.tables()));
+        f.shielded_random += krk::evaluate_shielded(shield, Defender::Random).mean_white_moves / 3;
+        const ExactEvaluation o = krk::evaluate_shielded(shield, Defender::Optimal);
+        f.shielded_optimal += o.mean_white_moves / 3;
+        f.shielded_looping += double(o.forced_draw_starts) / 3;
+        f.shielded_worst = std::max(f.shielded_worst, o.max_white_moves);
+    }
+}
 
 void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
                  const Progress& progress) {
@@ -155,6 +180,8 @@ void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
         f.krk[schedule] = mean_of(run_experiment(db, context, x).final_greedy);
         progress(fmt::format("KRK: 3 runs of 5,000 games, alpha {}", learn::to_string(schedule)));
     }
+    shield_figures(db, ctx, f);
+    progress("KRK: the 1/n runs bare against the optimal defender, and under the shield");
     // The best policy this r-space allows, which the report splits the learned policies'
     // losses against.
     const auto best = krk::optimize_rspace(ctx.tables(), Defender::Random);
@@ -216,12 +243,21 @@ void render_krk(const DemoFigures& f) {
     line("  rQ-learning, 5,000 games, alpha 0.1 (the paper's), mean of 3",
          four(f.krk.at(learn::AlphaSchedule::Constant)), "12.07");
     line("  rQ-learning, 5,000 games, alpha 1/n (rookie's), mean of 3", four(visits), "12.07");
+    line("  the same under the shield (as rookie plays it), mean of 3", four(f.shielded_random),
+         "-");
     line("  best r-space policy (policy iteration)", four(f.best_rspace), "-");
     line("  tablebase (DTM-optimal moves)", four(f.tablebase), "-");
     line("  the optimum (expectimax)", four(f.optimum), "-");
     const LossSplit split{f.optimum, f.best_rspace, visits};
     line("  representation loss: best r-space - optimum", four(split.representation()), "-");
     line("  learning loss: rQ (1/n) - best r-space", four(split.learning()), "-");
+    line("KRK, against a defender that resists (exact, the worst for each policy):", "", "");
+    line("  rQ (1/n), bare: starts it can be made to loop, mean of 3",
+         fmt::format("{:.0f}", f.bare_looping), "-");
+    line("  the same under the shield: looping starts / mean / worst case",
+         fmt::format("{:.0f} / {:.2f} / {:.0f}", f.shielded_looping, f.shielded_optimal,
+                     f.shielded_worst),
+         "-");
 }
 
 void render_small(const DemoFigures& f) {

@@ -52,8 +52,8 @@ struct LossReport {
 // The shield the learned strategy played under, with what it did.
 struct ShieldReport {
     ShieldMode mode = ShieldMode::Progress;
-    int bound_max = 0;               // the proof's cap on any game's length
-    double overrides_per_game = 0;   // moves where it set the learned choice aside, per start
+    int bound_max = 0;              // the proof's cap on any game's length
+    double overrides_per_game = 0;  // moves where it set the learned choice aside, per start
 };
 
 struct ExactResult {
@@ -170,23 +170,24 @@ void render_text(const ExactResult& r) {
                               r.shield ? to_string(r.shield->mode) : "none");
     fmt::print("strategy {} against the {} defender, exact over all {} starts\n", played,
                to_string(r.defender), e.starts);
-    fmt::print("  mean white moves   {:.4f}  (sd {:.3f} over {})\n", e.mean_white_moves,
-               e.sd_white_moves,
-               e.forced_draw_starts
-                   ? fmt::format("the {} mated starts: {} forced-draw starts left out",
-                                 e.starts - e.forced_draw_starts, e.forced_draw_starts)
-                   : std::string("starts"));
+    fmt::print(
+        "  mean white moves   {:.4f}  (sd {:.3f} over {})\n", e.mean_white_moves, e.sd_white_moves,
+        e.forced_draw_starts ? fmt::format("the {} mated starts: {} forced-draw starts left out",
+                                           e.starts - e.forced_draw_starts, e.forced_draw_starts)
+                             : std::string("starts"));
     fmt::print("  largest expected   {:.3f}\n", e.max_white_moves);
     fmt::print("  draw probability   {:.6f}\n", e.draw_probability_mean);
     fmt::print("  starts mated surely {}\n", e.mates);
     fmt::print("  forced-draw starts {}\n", e.forced_draw_starts);
     if (r.shield) {
-        fmt::print("  shield             {}: no game lasts more than {} moves (the hand-made "
-                   "proof's cap)\n",
-                   to_string(r.shield->mode), r.shield->bound_max);
-        fmt::print("  learned choice set aside in {:.3f} moves per game ({:.2f} s, one exact "
-                   "pass)\n",
-                   r.shield->overrides_per_game, r.seconds);
+        fmt::print(
+            "  shield             {}: no game lasts more than {} moves (the hand-made "
+            "proof's cap)\n",
+            to_string(r.shield->mode), r.shield->bound_max);
+        fmt::print(
+            "  learned choice set aside in {:.3f} moves per game ({:.2f} s, one exact "
+            "pass)\n",
+            r.shield->overrides_per_game, r.seconds);
     } else {
         fmt::print("  value iteration    {} sweeps, {} ({:.2f} s)\n", e.sweeps,
                    e.converged ? "converged" : "NOT converged", r.seconds);
@@ -197,8 +198,9 @@ void render_text(const ExactResult& r) {
 int exact(const EvalOptions& o, StrategyContext& ctx, Defender defender, bool learned) {
     const auto start = Clock::now();
     std::vector<double> overrides;
-    ExactResult r{o.strategy, defender, evaluate_strategy(o.strategy, ctx, defender, &overrides),
-                  0, std::nullopt, std::nullopt};
+    ExactResult r{
+        o.strategy, defender,     evaluate_strategy(o.strategy, ctx, defender, &overrides),
+        0,          std::nullopt, std::nullopt};
     r.seconds = seconds_since(start);
     if (learned) r.policy = ctx.learned_name();
     if (shielded(o.strategy, ctx))
@@ -274,17 +276,18 @@ int protocol(const EvalOptions& o, const MovePolicy& policy, const Tablebase& tb
 int krk_eval(const EvalOptions& o) {
     const auto defender = parse_defender(o.defender);
     if (!defender) return fail(ExitCode::Usage, fmt::format("unknown defender '{}'", o.defender));
+    const StrategyInfo* info = find_strategy(o.strategy);
+    if (!info) return fail(ExitCode::Usage, fmt::format("unknown strategy '{}'", o.strategy));
+    std::optional<ShieldMode> shield;
+    if (o.shield) {
+        if (!info->learned) return fail(ExitCode::Usage, "--shield applies to --strategy learned");
+        shield = parse_shield(*o.shield);
+        if (!shield) return fail(ExitCode::Usage, fmt::format("unknown shield '{}'", *o.shield));
+    }
     const Tablebase tb = load_tablebase(store::database_path(o.db), o.quiet || o.json);
     StrategyContext ctx(tb);
     ctx.set_policy_source(store::database_path(o.db), o.policy);
-    const StrategyInfo* info = find_strategy(o.strategy);
-    if (!info) return fail(ExitCode::Usage, fmt::format("unknown strategy '{}'", o.strategy));
-    if (o.shield) {
-        if (!info->learned) return fail(ExitCode::Usage, "--shield applies to --strategy learned");
-        const auto mode = parse_shield(*o.shield);
-        if (!mode) return fail(ExitCode::Usage, fmt::format("unknown shield '{}'", *o.shield));
-        ctx.set_shield(*mode);
-    }
+    if (shield) ctx.set_shield(*shield);
     std::optional<MovePolicy> policy;
     try {
         policy = make_strategy(o.strategy, ctx);

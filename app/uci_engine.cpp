@@ -385,11 +385,10 @@ Move UciEngine::strategy_move(const Tablebase& tb, const Position& p) {
                                      : krk::manual_choice(p, a, s);
         std::string shield;
         if (guarded)
-            shield = fmt::format(" shield {} bound {}{}", shield_,
-                                 context.certificate().bound(context.graph().id(p)),
-                                 context.learned_game().last().overridden
-                                     ? " (learned choice set aside)"
-                                     : "");
+            shield = fmt::format(
+                " shield {} bound {}{}", shield_,
+                context.certificate().bound(context.graph().id(p)),
+                context.learned_game().last().overridden ? " (learned choice set aside)" : "");
         send(fmt::format("info string rstate {} raction {}{}", krk::describe_rstate(s),
                          krk::raction_table()[std::size_t(choice)].name, shield));
     }

@@ -253,19 +253,21 @@ void strategies_section(const ReportInput& in, const KrkFigures& fig, ReportOutp
         "game from ever ending in mate; the mean and the largest beside them are over the "
         "other starts only (*mated starts*), and a dash marks a strategy that every start "
         "loops. Rows marked *(shield)* play the learned Q-table under the progress shield "
-        "(docs/learner.md), as `rookie eval`, `play` and `uci` do by default: no start "
-        "loops. *DTM-optimal*: "
+        "(docs/learner.md), as `rookie eval`, `play` and `uci` do by default: each move "
+        "brings the hand-made strategy's proven bound down, so no start loops and no game "
+        "lasts more than {} moves. *DTM-optimal*: "
         "the share of the strategy's move probability, averaged over all starts, on moves the "
         "tablebase rates best. The protocol column plays 100 random starts 3 times each "
         "(seed {}).\n\n",
-        in.seed);
+        fig.ctx.certificate().max_bound(), in.seed);
     out.md +=
         "| strategy | vs random king | draw probability | vs optimal defender: mean over "
         "mated starts | largest | looping starts | DTM-optimal | protocol 100 x 3 |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     std::string csv =
         "strategy,source,mean_white_moves,draw_probability,optimal_defender_mean_over_mated,"
-        "optimal_defender_max_over_mated,looping_starts,dtm_optimal_share,protocol_mean,protocol_mates\n";
+        "optimal_defender_max_over_mated,looping_starts,dtm_optimal_share,protocol_mean,protocol_"
+        "mates\n";
     for (const auto& r : fig.rows) {
         const bool all_loop = r.optimal.forced_draw_starts == r.optimal.starts;
         out.md += fmt::format(

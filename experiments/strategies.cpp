@@ -41,9 +41,12 @@ const learn::QTable& StrategyContext::learned() {
 
 std::string_view to_string(ShieldMode m) {
     switch (m) {
-    case ShieldMode::Progress: return "progress";
-    case ShieldMode::Budget: return "budget";
-    case ShieldMode::None: return "none";
+        case ShieldMode::Progress:
+            return "progress";
+        case ShieldMode::Budget:
+            return "budget";
+        case ShieldMode::None:
+            return "none";
     }
     return "none";
 }

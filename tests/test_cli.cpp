@@ -154,11 +154,21 @@ TEST_CASE("eval plays the paper's protocol", "[cli]") {
 TEST_CASE("eval and tablebase usage errors exit 2", "[cli]") {
     for (const char* args :
          {"eval --strategy nonsense", "eval --defender lazy", "eval --exact --positions 10",
-          "eval --positions 0", "tablebase", "tablebase frobnicate"}) {
+          "eval --positions 0", "tablebase", "tablebase frobnicate",
+          "eval --strategy learned --shield maybe", "play --strategy learned --shield maybe"}) {
         INFO(args);
         const auto r = run_command(rookie_binary() + " " + args);
         REQUIRE(r.exit_code == 2);
         REQUIRE(one_line(r.err));
+    }
+    // A shield is for the learned strategy only, and says so.
+    for (const char* args :
+         {"eval --strategy manual --shield none", "play --strategy tablebase --shield budget"}) {
+        INFO(args);
+        const auto r = run_command(rookie_binary() + " " + args);
+        REQUIRE(r.exit_code == 2);
+        REQUIRE(one_line(r.err));
+        REQUIRE_THAT(r.err, Catch::Contains("--shield applies to --strategy learned"));
     }
 }
 

@@ -42,8 +42,8 @@ learn::QTable trained(long episodes, std::uint64_t seed) {
 
 // Every start gets the same r-action, whatever it does: the least helpful policy there is.
 krk::Choices everywhere(int action) {
-    return krk::Choices(world().graph.white_count(), {std::uint8_t(action), krk::NoChoice,
-                                                      krk::NoChoice});
+    return krk::Choices(world().graph.white_count(),
+                        {std::uint8_t(action), krk::NoChoice, krk::NoChoice});
 }
 
 }  // namespace
@@ -62,8 +62,8 @@ TEST_CASE("the hand-made proof: a bound for every start, consistent, never below
         const int manual = std::countr_zero(w.tables.applicable(s));
         int best = krk::Certificate::Unproven;
         for (std::uint32_t bits = w.tables.moves(s, manual); bits; bits &= bits - 1)
-            best = std::min(best,
-                            w.certificate.after(g.white_targets(s)[std::size_t(std::countr_zero(bits))]));
+            best = std::min(
+                best, w.certificate.after(g.white_targets(s)[std::size_t(std::countr_zero(bits))]));
         REQUIRE(bound == best + 1);
         longest = std::max(longest, bound);
     }
@@ -78,9 +78,10 @@ TEST_CASE("the hand-made proof: a bound for every start, consistent, never below
     REQUIRE(w.certificate.max_bound() <= manual.max_white_moves + 1e-9);
 }
 
-TEST_CASE("a policy trained 5,000 games under the shield: no looping start, no draw, against "
-          "any defender",
-          "[shield]") {
+TEST_CASE(
+    "a policy trained 5,000 games under the shield: no looping start, no draw, against "
+    "any defender",
+    "[shield]") {
     const World& w = world();
     const learn::QTable q = trained(5000, 11);
     const auto bare = evaluate_exact(w.graph, krk::learned_policy(q), Defender::Optimal);

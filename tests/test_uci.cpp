@@ -81,8 +81,9 @@ TEST_CASE("uci: handshake, options and isready", "[uci]") {
                     "option name Strategy type combo default tablebase var tablebase var manual "
                     "var learned var random";
         policy |= l.rfind("option name Policy type string", 0) == 0;
-        shield |= l == "option name Shield type combo default progress var progress var budget "
-                       "var none";
+        shield |= l ==
+                  "option name Shield type combo default progress var progress var budget "
+                  "var none";
         database |= l.rfind("option name Database type string", 0) == 0;
         hash |= l.rfind("option name Hash type spin", 0) == 0;
         threads |= l.rfind("option name Threads type spin", 0) == 0;
@@ -190,6 +191,9 @@ TEST_CASE("uci: bad input gets info string and bestmove 0000, never silence", "[
     REQUIRE_THAT(e.until("info string"), Catch::Contains("unknown command 'frobnicate'"));
     e.send("setoption name Strategy value nonsense");
     REQUIRE_THAT(e.until("info string"), Catch::Contains("Strategy must be"));
+    e.send("setoption name Shield value sometimes");
+    REQUIRE_THAT(e.until("info string"),
+                 Catch::Contains("Shield must be progress, budget or none, not 'sometimes'"));
     e.send("setoption name strategy value MANUAL");  // names and values case-insensitive
     e.send("position fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
     e.send("go");
@@ -271,9 +275,10 @@ void play_learned(Engine& e, const std::string& db, const std::string& shield) {
 
 }  // namespace
 
-TEST_CASE("uci: the shielded learned strategy mates within the fifty-move rule against rookie's "
-          "own tablebase defence",
-          "[uci]") {
+TEST_CASE(
+    "uci: the shielded learned strategy mates within the fifty-move rule against rookie's "
+    "own tablebase defence",
+    "[uci]") {
     rookie::testing::TempDir dir;
     const std::string db = trained_policy(dir, "5");
     for (const std::string shield : {"progress", "budget"}) {

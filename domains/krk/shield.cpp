@@ -13,7 +13,9 @@ namespace {
 
 // The hand-made strategy's r-action in start w: the first applicable one with a move (the
 // tables offer an r-action only where it has one).
-int manual_in(const KrkTables& t, std::uint32_t w) { return std::countr_zero(t.applicable(w)); }
+int manual_in(const KrkTables& t, std::uint32_t w) {
+    return std::countr_zero(t.applicable(w));
+}
 
 }  // namespace
 
@@ -187,7 +189,8 @@ ExactEvaluation evaluate_shielded(const Shield& shield, Defender defender, Shiel
             const double total = dist.total_weight();
             Outlook v{.e = 1, .d = 0, .o = overridden ? 1.0 : 0.0};
             for (const WeightedMove& m : dist) {
-                const auto k = std::size_t(std::find(legal.begin(), legal.end(), m.move) - legal.begin());
+                const auto k =
+                    std::size_t(std::find(legal.begin(), legal.end(), m.move) - legal.begin());
                 const Outlook after = black_outlook(g, targets[k], defender, next);
                 const double weight = m.weight / total;
                 v.e += weight * after.e;
