@@ -24,24 +24,22 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
     learn::LearnerSettings set;
     set.schedule = learn::AlphaSchedule::Visits;
     std::vector<double> fast, against_optimal, ratio, slow, proof, shielded;
-    for (int r = 0; r < repeat; ++r) {
-        constexpr long Games = 50'000;
-        krk::KrkTableDomain domain(Defender::Random, tables);
-        learn::QTable q;
-        learn::Rng rng(static_cast<std::uint64_t>(r + 1));
-        start = Clock::now();
+    // Seconds for `Games` training games against a defender, with the tables, into q.
+    constexpr long Games = 50'000;
+    auto time_training = [&](Defender defender, learn::QTable& q, learn::Rng& rng) {
+        krk::KrkTableDomain domain(defender, tables);
+        const auto begin = Clock::now();
         static_cast<void>(learn::train(domain, q, set, rng, 0, Games));
-        const double random_time = seconds(start);
+        return seconds(begin);
+    };
+    for (int r = 0; r < repeat; ++r) {
+        learn::QTable q, q_optimal;
+        learn::Rng rng(static_cast<std::uint64_t>(r + 1)), rng_optimal(rng);
+        const double random_time = time_training(Defender::Random, q, rng);
         fast.push_back(double(Games) / random_time);
-
         // The same games against the optimal defender (the tablebase's longest resistance,
-        // tabulated like the random king's replies): its games are longer, not its moves.
-        krk::KrkTableDomain resisted(Defender::Optimal, tables);
-        learn::QTable q_optimal;
-        learn::Rng rng_optimal(static_cast<std::uint64_t>(r + 1));
-        start = Clock::now();
-        static_cast<void>(learn::train(resisted, q_optimal, set, rng_optimal, 0, Games));
-        const double optimal_time = seconds(start);
+        // tabulated like the random king's replies, so that a move costs the same).
+        const double optimal_time = time_training(Defender::Optimal, q_optimal, rng_optimal);
         against_optimal.push_back(double(Games) / optimal_time);
         ratio.push_back(optimal_time / random_time);
 
