@@ -445,24 +445,31 @@ TEST_CASE("a read-only database is read, and writers refuse it with exit 3, unto
     fs::permissions(db, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
     const std::string bytes = read_file(db);
     // Root writes to any file whatever its mode: run the commands as nobody then, if we can.
-    std::string as = "";
+    // The build tree may sit in a directory nobody cannot enter (a checkout under mktemp -d is
+    // 0700): then nobody runs a copy of the binary from the open test directory.
+    std::string as = "", rookie = Rookie;
     if (geteuid() == 0) {
         as = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
-        if (run_command(as + "test -x " + rookie_binary() + " -a ! -w " + quoted(db)).exit_code !=
-            0)
+        if (run_command(as + "test -x " + rookie_binary()).exit_code != 0) {
+            const std::string quoted_binary = rookie_binary();  // '/path/to/rookie'
+            fs::copy_file(quoted_binary.substr(1, quoted_binary.size() - 2), dir / "rookie");
+            rookie = "timeout 300 " + quoted(dir / "rookie");
+        }
+        if (run_command(as + "test ! -w " + quoted(db)).exit_code != 0 ||
+            run_command(as + rookie + " --version").exit_code != 0)
             skip_test("running as root, and cannot run rookie as an unprivileged user");
     }
-    auto r = run_command(as + Rookie + " eval --strategy manual --json --db " + quoted(db));
+    auto r = run_command(as + rookie + " eval --strategy manual --json --db " + quoted(db));
     REQUIRE(r.exit_code == 0);
     REQUIRE(r.err.empty());  // the stored tablebase, read
-    r = run_command(as + Rookie + " tablebase probe --db " + quoted(db) +
+    r = run_command(as + rookie + " tablebase probe --db " + quoted(db) +
                     " '8/8/8/8/8/2k5/1R6/K7 w - - 0 1'");
     REQUIRE(r.exit_code == 0);
     for (const char* command :
          {"tablebase build", "train --episodes 10", "rspace optimize --max-iterations 1", "demo"}) {
         INFO(command);
         r = run_command(as + (std::string(command) == "demo" ? "env ROOKIE_DB=" + quoted(db) : "") +
-                        " " + Rookie + " " + command +
+                        " " + rookie + " " + command +
                         (std::string(command) == "demo" ? "" : " --db " + quoted(db)));
         REQUIRE(r.exit_code == 3);
         REQUIRE(one_line(r.err));
