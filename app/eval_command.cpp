@@ -185,7 +185,7 @@ void render_text(const ExactResult& r) {
             "proof's cap)\n",
             to_string(r.shield->mode), r.shield->bound_max);
         fmt::print(
-            "  learned choice set aside in {:.3f} moves per game ({:.2f} s, one exact "
+            "  learned r-action set aside in {:.3f} moves per game ({:.2f} s, one exact "
             "pass)\n",
             r.shield->overrides_per_game, r.seconds);
     } else {

@@ -386,8 +386,10 @@ Move UciEngine::strategy_move(const Tablebase& tb, const Position& p) {
         std::string shield;
         if (guarded)
             shield = fmt::format(
-                " shield {} bound {}{}", shield_,
+                " shield {} bound {}{}{}", shield_,
                 context.certificate().bound(context.graph().id(p)),
+                shield_ == "budget" ? fmt::format(" budget {}", context.learned_game().budget())
+                                    : std::string(),
                 context.learned_game().last().overridden ? " (learned choice set aside)" : "");
         send(fmt::format("info string rstate {} raction {}{}", krk::describe_rstate(s),
                          krk::raction_table()[std::size_t(choice)].name, shield));

@@ -11,7 +11,8 @@
 # xvfb, polyglot and stockfish (apt-get install xboard xvfb polyglot stockfish). Debian's xboard
 # 4.9.1 stays up after a match (it is stopped once the game is saved) and, started many times
 # in a row, now and then dies inside GTK before saving a game: such a game is replayed (at most
-# twice) and counted as an xboard failure, never as a result.
+# twice) and its crashes counted apart; a start that never gets a saved game is reported and
+# makes the exit status 1 (nothing was shown for it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 games=${1:-20}
@@ -73,8 +74,9 @@ while read -r fen; do
         continue
     fi
     # White moves: the number of the last move (the games start with white to move).
-    moves=$(grep -oE '(^|[ ])[0-9]+\. ' <<<"$pgn" | tr -dc '0-9\n' | sort -n | tail -1)
-    if grep -q '{Xboard adjudication: Checkmate} 1-0' <<<"$pgn" && ((moves <= 50)); then
+    moves=$(grep -oE '(^|[ ])[0-9]+\. ' <<<"$pgn" | tr -dc '0-9\n' | sort -n | tail -1 || true)
+    moves=${moves:-0}
+    if grep -q '{Xboard adjudication: Checkmate} 1-0' <<<"$pgn" && ((moves > 0 && moves <= 50)); then
         mates=$((mates + 1))
         total=$((total + moves))
         ((moves > longest)) && longest=$moves

@@ -541,7 +541,7 @@ void krk_report(ReportInput& in, ReportOutput& out) {
     progress(in, "tablebase");
     KrkFigures fig{.ctx = ctx, .rows = evaluate_strategies(in, ctx)};
     for (const auto& r : fig.rows)
-        if (r.policy && r.policy->info.name == BestRandomPolicy)
+        if (r.policy && !r.shielded && r.policy->info.name == BestRandomPolicy)
             fig.best_rspace = r.random.mean_white_moves;
     fig.experiments = group_by_experiment(in.policies);
     strategies_section(in, fig, out);

@@ -224,7 +224,9 @@ int play(Engine& white, Engine& black, const std::string& fen, const std::string
     for (int white_moves = 1; white_moves <= 60; ++white_moves) {
         white.send("position fen " + fen + (moves.empty() ? "" : " moves" + moves));
         white.send("go movetime 10");
-        const std::string w = bestmove_of(white.until("bestmove"));
+        // The first move of a learned strategy tabulates every position (slow under a
+        // sanitizer).
+        const std::string w = bestmove_of(white.until("bestmove", 120s));
         p = make_move(p, parse_uci_move(p, w).value());
         moves += " " + w;
         if (legal_moves(p).empty()) return in_check(p) ? white_moves : -1;

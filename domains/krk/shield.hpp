@@ -39,7 +39,9 @@ class Certificate {
 
     explicit Certificate(const KrkTables& tables);
 
-    /// The most white moves the hand-made strategy needs from start w against any defender.
+    /// The most white moves the hand-made strategy needs from start w against any defender,
+    /// when white takes the best of the hand-made r-action's moves (the uniform choice among
+    /// them may need more: up to 33).
     [[nodiscard]] int bound(std::uint32_t w) const { return bound_[w]; }
     /// After white's move to black position b: 0 if black is mated, Unproven if black can
     /// draw (stalemate, the rook en prise), else the largest bound black can reach.
@@ -66,7 +68,8 @@ using Choices = std::vector<std::array<std::uint8_t, 3>>;
 /// move (one number of memory: a move may keep the bound while earlier moves gained on it).
 enum class ShieldMemory { None, Budget };
 
-/// What the shield played: the r-action, and whether it set the policy's first choice aside.
+/// What the shield played: the r-action, and whether it set the policy's first r-action aside
+/// (keeping only some of that r-action's moves does not count).
 struct ShieldChoice {
     int action = 0;
     bool overridden = false;
@@ -92,8 +95,9 @@ class Shield {
 
 /// The shield in played games, with its memory: a position that follows the last one (a black
 /// reply to one of the moves allowed there) continues the game with the budget less one; any
-/// other starts a new game from its bound. Not for evaluate_exact, which asks for positions in
-/// no game order: evaluate_shielded evaluates it.
+/// other starts a new game from its bound. (A new game whose start happens to follow the last
+/// move of the previous one keeps that budget: it still ends within the proof's largest bound.) Not
+/// for evaluate_exact, which asks for positions in no game order: evaluate_shielded evaluates it.
 class ShieldedGame {
   public:
     ShieldedGame(const Shield& shield, ShieldMemory memory) : shield_(shield), memory_(memory) {}
