@@ -68,9 +68,12 @@ const krk::Certificate& StrategyContext::certificate() {
 }
 
 const krk::Shield& StrategyContext::learned_shield() {
-    if (!shield_)
+    if (!shield_) {
+        // The policy first: a missing one is reported before a second of tabulating.
+        const learn::QTable& q = learned();
         shield_ = std::make_unique<krk::Shield>(tables(), certificate(),
-                                                krk::learned_choices(learned(), tables()));
+                                                krk::learned_choices(q, tables()));
+    }
     return *shield_;
 }
 
