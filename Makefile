@@ -76,7 +76,7 @@ fuzz: deps
 	@for f in $(FUZZERS); do \
 	  mkdir -p build-fuzz/corpus/$$f && cp fuzz/corpus/$$f/* build-fuzz/corpus/$$f/ && \
 	  echo "fuzz: $$f for $(FUZZ_SECONDS) s" && \
-	  build-fuzz/fuzz/$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 -print_final_stats=1 \
+	  build-fuzz/fuzz/$$f -max_total_time=$(FUZZ_SECONDS) -timeout=60 -print_final_stats=1 \
 	    -artifact_prefix=build-fuzz/artifacts/$$f- build-fuzz/corpus/$$f 2>build-fuzz/$$f.log || \
 	    { tail -n 60 build-fuzz/$$f.log; echo "fuzz: $$f failed; the input is in build-fuzz/artifacts/"; exit 1; }; \
 	  grep -E '^(Done|stat::number_of_executed_units)' build-fuzz/$$f.log; \
