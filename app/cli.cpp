@@ -12,7 +12,9 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/version.hpp"
+#include "experiments/registry.hpp"
 #include "experiments/strategies.hpp"
+#include "learner/model_learning.hpp"
 #include "store/database.hpp"
 
 namespace rookie {
@@ -200,13 +202,29 @@ void add_train_settings(CLI::App* cmd, TrainOptions& o) {
                                             return fmt::format("{}", d.train.gamma);
                                         }) + ")")
         ->check(CLI::Range(0.0, 1.0));
-    cmd->add_option("--epsilon", o.epsilon, "Exploration rate")
-        ->check(CLI::Range(0.0, 1.0))
-        ->capture_default_str();
+    cmd->add_option("--epsilon", o.epsilon,
+                    fmt::format("Exploration rate (default: {} with --method model, else 0.1)",
+                                learn::ModelEpsilon))
+        ->check(CLI::Range(0.0, 1.0));
     cmd->add_option("--lambda", o.lambda, "Trace decay of Q(lambda)")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
-    cmd->add_flag("--one-step", o.one_step, "One-step rQ-learning exactly as the paper's Table 1");
+    cmd->add_option("--method", o.method,
+                    "qlambda: Watkins's Q(lambda); q: one-step rQ-learning exactly as the "
+                    "paper's Table 1; model: certainty equivalence over the recorded r-space "
+                    "transitions (default: " +
+                        per_domain([](const DomainSpec& d) {
+                            return std::string(learn::to_string(d.train.method));
+                        }) +
+                        "; the flat baseline's: q)")
+        ->check(CLI::IsMember({"qlambda", "q", "model"}));
+    cmd->add_option("--prior", o.prior,
+                    "The order ties and unvisited r-states follow: handmade (the r-actions' own "
+                    "order, the hand-made strategy's for krk) or shuffled (a random order fixed "
+                    "by the seed)")
+        ->check(CLI::IsMember({"handmade", "shuffled"}))
+        ->capture_default_str();
+    cmd->add_flag("--one-step", o.one_step, "The same as --method q");
     cmd->add_option("--q0", o.q0, "Initial Q of every pair")->capture_default_str();
 }
 
@@ -287,6 +305,46 @@ Command add_report(CLI::App& app, ReportOptions& o) {
         ->capture_default_str();
     cmd->add_flag("--quiet", o.quiet, "No progress on stderr");
     return {cmd, [&o] { return run_report(o); }};
+}
+
+Command add_sweep(CLI::App& app, SweepOptions& o) {
+    auto* cmd = app.add_subcommand(
+        "sweep",
+        "A grid of training runs (methods x priors x --param values x seeds), each an "
+        "independent `rookie train` writing its own database in --db-dir");
+    cmd->add_option("--domain", o.domain, "Learning domain")
+        ->check(CLI::IsMember(domain_names()))
+        ->capture_default_str();
+    cmd->add_option("--method", o.methods,
+                    "Methods, comma-separated or repeated: qlambda, q, model (default: the "
+                    "domain's)")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"qlambda", "q", "model"}));
+    cmd->add_option("--prior", o.priors, "Priors, comma-separated: handmade, shuffled")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"handmade", "shuffled"}))
+        ->capture_default_str();
+    cmd->add_option("--param", o.params,
+                    "A train option's values, NAME=V1,V2,... (repeatable; NAME: epsilon, gamma, "
+                    "lambda, alpha, alpha-min, q0)");
+    cmd->add_option("--seeds", o.seeds, "Seeds: A-B or A,B,C")->capture_default_str();
+    cmd->add_option("--episodes,--games", o.episodes, "Episodes of every run (default: the domain's)")
+        ->check(CLI::Range(1L, 1'000'000'000L));
+    cmd->add_option("--checkpoint-every", o.checkpoint_every,
+                    "Episodes between checkpoints (each one an exact evaluation; default train's)")
+        ->check(CLI::Range(1L, 1'000'000'000L));
+    cmd->add_option("--defender", o.defender, "krk: the defender every run learns against")
+        ->check(CLI::IsMember(defender_names()));
+    cmd->add_option("--size", o.size, "grid: the size every run learns on");
+    cmd->add_option("--variant", o.variant, "taxi: the variant every run learns on");
+    cmd->add_option("--baseline", o.baseline, "grid, taxi: flat")->check(CLI::IsMember({"none", "flat"}));
+    cmd->add_option("--db-dir", o.db_dir, "Directory of the runs' databases (and logs)")
+        ->capture_default_str();
+    cmd->add_option("-j,--jobs", o.jobs, "Runs at a time")->check(CLI::Range(1, 64))->capture_default_str();
+    cmd->add_flag("--print-jobs", o.print_jobs,
+                  "Print one command line per run (for GNU parallel or a Slurm array) and run none");
+    cmd->add_flag("--quiet", o.quiet, "Only failures on stderr");
+    return {cmd, [&o] { return run_sweep(o); }};
 }
 
 Command add_policies(CLI::App& app, PoliciesOptions& o) {
@@ -372,6 +430,7 @@ struct Options {
     std::string baseline = "none";
     ReportOptions report;
     PoliciesOptions policies;
+    SweepOptions sweep;
     PlayOptions play;
     ExplainOptions explain;
     RSpaceOptions rspace;
@@ -390,6 +449,7 @@ std::vector<Command> add_commands(CLI::App& app, Options& o) {
     all.push_back(train);
     all.push_back(add_report(app, o.report));
     all.push_back(add_policies(app, o.policies));
+    all.push_back(add_sweep(app, o.sweep));
     all.push_back({app.add_subcommand("uci", "UCI engine on stdin/stdout (for chess GUIs)"),
                    [] { return run_uci(); }});
     all.push_back(add_play(app, o.play));

@@ -94,10 +94,13 @@ struct TrainOptions {
     std::uint64_t seed = 1;
     std::string name;        // default: default_policy_name; with --runs R: NAME-1 .. NAME-R
     std::string experiment;  // default: the name without its seed or run number
-    double alpha = 0.1, alpha_min = 0.0, epsilon = 0.1, lambda = 0.9, q0 = 0.0;
+    double alpha = 0.1, alpha_min = 0.0, lambda = 0.9, q0 = 0.0;
     std::optional<double> gamma;          // default: the domain's
+    std::optional<double> epsilon;        // default: the method's (ModelEpsilon or 0.1)
     std::optional<std::string> schedule;  // constant | visits; default: the domain's
-    bool one_step = false;
+    std::optional<std::string> method;    // qlambda | q | model; default: the domain's
+    std::string prior = "handmade";       // handmade | shuffled
+    bool one_step = false;                // --method q
     int runs = 1;
     long checkpoint_every = 1000;
     std::optional<long> curve_every;  // default: the domain's
@@ -108,6 +111,22 @@ struct TrainOptions {
     bool quiet = false;
 };
 int run_train(const TrainOptions& options);
+
+struct SweepOptions {
+    std::string domain = "krk";
+    std::vector<std::string> methods;          // default: the domain's
+    std::vector<std::string> priors{"handmade"};
+    std::vector<std::string> params;           // NAME=V1,V2,... (a train option's values)
+    std::string seeds = "1-3";                 // A-B or A,B,C
+    std::optional<long> episodes;              // default: the domain's
+    std::optional<long> checkpoint_every;      // default: train's
+    std::optional<std::string> defender, size, variant, baseline;  // passed to every run
+    std::string db_dir = "runs";
+    int jobs = 1;
+    bool print_jobs = false;
+    bool quiet = false;
+};
+int run_sweep(const SweepOptions& options);
 
 struct PoliciesOptions {
     std::optional<std::string> db;

@@ -103,7 +103,7 @@ DemoExperiment small(std::string name, const EnvironmentOptions& options, Domain
     x.name = std::move(name);
     x.environment = *spec_of(domain).parse_environment(options);
     x.settings.gamma = 0.99;
-    x.settings.traces = !options.flat;
+    x.settings.method = options.flat ? learn::Method::OneStep : learn::Method::QLambda;
     x.runs = runs;
     x.episodes = episodes;
     x.curve_every = x.assess_every = curve_every;
@@ -141,7 +141,7 @@ struct DemoFigures {
 void shield_figures(store::Database& db, StrategyContext& ctx, DemoFigures& f) {
     for (int i = 1; i <= 3; ++i) {
         const auto p = store::load_policy(db, fmt::format("demo-visits-s{}", i), "krk");
-        const learn::QTable q = from_rows(p->q, p->info.q0);
+        const learn::QTable q = from_policy(*p);
         f.bare_looping +=
             double(evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Optimal)
                        .forced_draw_starts) /
@@ -202,7 +202,7 @@ void small_figures(store::Database& db, TaskContext& context, DemoFigures& f,
             .make_task(*spec_of(DomainId::Grid).parse_environment({.size = "25x20"}), context);
     const auto first =
         store::load_policy(db, "demo-grid-1", std::string(spec_of(DomainId::Grid).name));
-    f.grid_big = big->assess(from_rows(first->q, 0)).mean;
+    f.grid_big = big->assess(from_policy(*first)).mean;
     progress("grid: 35 runs of 100 trials on 5 x 5");
     f.taxi = run_experiment(db, context, small("demo-taxi", {}, DomainId::Taxi, 10, 500, 10));
     f.flat = run_experiment(db, context,
@@ -215,7 +215,7 @@ void small_figures(store::Database& db, TaskContext& context, DemoFigures& f,
     for (int i = 1; i <= 10; ++i) {
         const auto p = store::load_policy(db, fmt::format("demo-taxi-augmented-{}", i),
                                           std::string(taxi.name));
-        f.transfer.push_back(modified->assess(from_rows(p->q, 0)));
+        f.transfer.push_back(modified->assess(from_policy(*p)));
     }
     f.modified_optimum = f.transfer.front().optimal.value_or(0);
     progress("taxi: rQ-learning, flat Q-learning and the transfer, 10 runs each");

@@ -420,7 +420,7 @@ int small_eval(const EvalOptions& o, const DomainSpec& spec) {
     } catch (const std::invalid_argument& e) {
         return fail(ExitCode::Usage, e.what());
     }
-    const learn::QTable q = from_rows(stored.q, stored.info.q0);
+    const learn::QTable q = from_policy(stored);
     r.rstates = q.rstates();
     r.pairs = q.pairs();
     const auto start = Clock::now();

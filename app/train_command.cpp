@@ -63,7 +63,8 @@ struct Plan {
     long episodes = 0, curve_every = 0;
 };
 
-learn::LearnerSettings settings_from(const TrainOptions& o, const DomainSpec& spec, bool flat) {
+learn::LearnerSettings settings_from(const TrainOptions& o, const DomainSpec& spec, bool flat,
+                                     std::uint64_t seed) {
     learn::LearnerSettings s;
     s.alpha = o.alpha;
     s.alpha_min = o.alpha_min;
@@ -71,10 +72,15 @@ learn::LearnerSettings settings_from(const TrainOptions& o, const DomainSpec& sp
                  : *o.schedule == "visits" ? learn::AlphaSchedule::Visits
                                            : learn::AlphaSchedule::Constant;
     s.gamma = o.gamma.value_or(spec.train.gamma);
-    s.epsilon = o.epsilon;
+    // The flat baseline is ordinary one-step Q-learning unless a method is asked for.
+    s.method = o.method       ? *learn::parse_method(*o.method)
+               : o.one_step ? learn::Method::OneStep
+               : flat       ? learn::Method::OneStep
+                            : spec.train.method;
+    s.epsilon = o.epsilon.value_or(s.method == learn::Method::Model ? learn::ModelEpsilon : 0.1);
     s.lambda = o.lambda;
-    s.traces = !o.one_step && !flat;  // the flat baseline is ordinary one-step Q-learning
     s.q0 = o.q0;
+    if (o.prior == "shuffled") s.order = shuffled_order(learn::MaxActions, seed);
     return s;
 }
 
@@ -84,6 +90,8 @@ std::optional<Refusal> make_plan(const TrainOptions& o, Plan& plan) {
     if (!plan.spec) return Refusal{fmt::format("unknown domain '{}'", o.domain)};
     const DomainSpec& spec = *plan.spec;
     if (auto misplaced = misplaced_option(spec, o.given)) return Refusal{*misplaced};
+    if (o.one_step && o.method && *o.method != "q")
+        return Refusal{fmt::format("--one-step is --method q; it contradicts --method {}", *o.method)};
     if (o.environment.flat && !spec.flat_baseline)
         return Refusal{
             fmt::format("--baseline flat is for the grid and taxi domains, not {}", spec.name)};
@@ -126,7 +134,11 @@ std::optional<Refusal> resume_run(const TrainOptions& o, const Plan& plan,
     run.who.seed = stored.info.seed;
     run.who.experiment = stored.info.experiment;
     run.settings = settings_of(stored.info);
-    run.q = from_rows(stored.q, run.settings.q0);
+    if (run.settings.method == learn::Method::Model)
+        return Refusal{fmt::format("policy '{}' learned with --method model, whose model is not "
+                                   "stored: train a new policy with more --episodes",
+                                   run.who.name)};
+    run.q = from_policy(stored);
     run.first = stored.info.episodes;
     for (const auto& c : stored.curve) run.curve.push_back(to_point(c));
     return std::nullopt;
@@ -155,8 +167,8 @@ std::optional<Refusal> prepare_runs(const TrainOptions& o, const Plan& plan, sto
             if (auto refused = resume_run(o, plan, *existing, *run)) return refused;
         } else {
             run->environment = plan.environment;
-            run->settings = settings_from(o, *plan.spec, plan.environment.flat);
-            run->q = learn::QTable(run->settings.q0);
+            run->settings = settings_from(o, *plan.spec, plan.environment.flat, run->who.seed);
+            run->q = learn::QTable(run->settings.q0, learn::ActionOrder(run->settings.order));
             run->rng.seed(run->who.seed);
         }
         run->done = run->first;
@@ -483,6 +495,8 @@ Json to_json(const store::PolicyRow& r) {
             {"epsilon", r.epsilon},
             {"lambda", r.lambda},
             {"traces", r.traces},
+            {"method", r.method},
+            {"prior", r.prior.starts_with("shuffled") ? "shuffled" : r.prior},
             {"rspace_hash", r.rspace_hash},
             {"current_rspace", r.rspace_hash == current_rspace_hash(r)},
             {"updated_at", r.updated_at}};
@@ -495,8 +509,9 @@ void render_text(const std::vector<store::PolicyRow>& rows) {
         const auto env = environment_of(r);
         fmt::print("{:<28} {:<6} {:>9} {:<9} {:>6} {:<32} {}{}\n", r.name, r.domain, r.episodes,
                    env ? env->label() : "?", r.seed,
-                   fmt::format("a={} g={} e={} l={}{}", r.alpha, r.gamma, r.epsilon, r.lambda,
-                               r.traces ? "" : " 1-step"),
+                   fmt::format("{} a={} g={} e={} l={}{}", r.method, r.alpha, r.gamma,
+                               r.epsilon, r.lambda,
+                               r.prior.starts_with("shuffled") ? " shuffled" : ""),
                    r.updated_at,
                    r.rspace_hash == current_rspace_hash(r) ? "" : "  (other r-space: refused)");
     }

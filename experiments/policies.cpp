@@ -1,5 +1,8 @@
 #include "experiments/policies.hpp"
 
+#include <algorithm>
+#include <array>
+#include <charconv>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -17,10 +20,57 @@ std::vector<store::QRow> to_rows(const learn::QTable& q) {
     return rows;
 }
 
-learn::QTable from_rows(const std::vector<store::QRow>& rows, double q0) {
-    learn::QTable q(q0);
+learn::QTable from_rows(const std::vector<store::QRow>& rows, double q0,
+                        const learn::ActionOrder& order) {
+    learn::QTable q(q0, order);
     for (const auto& r : rows) q.set(r.rstate, r.raction, {r.q, r.visits});
     return q;
+}
+
+learn::QTable from_policy(const store::StoredPolicy& policy) {
+    const auto order = parse_prior(policy.info.prior);
+    return from_rows(policy.q, policy.info.q0, learn::ActionOrder(order ? *order : std::vector<int>{}));
+}
+
+std::string prior_text(const std::vector<int>& order) {
+    if (order.empty()) return "handmade";
+    std::string out = "shuffled:";
+    for (std::size_t i = 0; i < order.size(); ++i)
+        out += fmt::format("{}{}", i ? "," : "", order[i]);
+    return out;
+}
+
+std::optional<std::vector<int>> parse_prior(std::string_view text) {
+    if (text == "handmade" || text.empty()) return std::vector<int>{};
+    if (!text.starts_with("shuffled:")) return std::nullopt;
+    std::vector<int> out;
+    std::array<bool, learn::MaxActions> seen{};
+    text.remove_prefix(9);
+    while (!text.empty()) {
+        const auto comma = text.find(',');
+        const auto item = text.substr(0, comma);
+        int a = -1;
+        const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), a);
+        if (ec != std::errc{} || end != item.data() + item.size() || a < 0 ||
+            a >= learn::MaxActions || seen[std::size_t(a)])
+            return std::nullopt;
+        seen[std::size_t(a)] = true;
+        out.push_back(a);
+        if (comma == std::string_view::npos) break;
+        text.remove_prefix(comma + 1);
+    }
+    if (out.empty()) return std::nullopt;
+    return out;
+}
+
+std::vector<int> shuffled_order(int actions, std::uint64_t seed) {
+    std::vector<int> out(static_cast<std::size_t>(actions));
+    for (int a = 0; a < actions; ++a) out[std::size_t(a)] = a;
+    // A generator of its own, so that the learner's draws are those of the same seed's run
+    // with the hand-made prior.
+    learn::Rng rng(seed ^ 0x9e3779b97f4a7c15ULL);
+    std::shuffle(out.begin(), out.end(), rng);
+    return out;
 }
 
 store::PolicyRow policy_row(const PolicyIdentity& who, const Environment& env,
@@ -38,7 +88,9 @@ store::PolicyRow policy_row(const PolicyIdentity& who, const Environment& env,
     row.epsilon = set.epsilon;
     row.lambda = set.lambda;
     row.q0 = set.q0;
-    row.traces = set.traces;
+    row.traces = set.method == learn::Method::QLambda;
+    row.method = std::string(learn::to_string(set.method));
+    row.prior = prior_text(set.order);
     row.schedule = std::string(learn::to_string(set.schedule));
     row.seed = who.seed;
     row.episodes = who.episodes;
@@ -55,6 +107,7 @@ store::PolicyRow krk_policy_row(const PolicyIdentity& who, Defender defender,
 store::PolicyRow rspace_policy_row(const PolicyIdentity& who, Defender defender) {
     store::PolicyRow row = krk_policy_row(who, defender, learn::LearnerSettings{});
     row.schedule = std::string(PolicyIterationSchedule);
+    row.method = std::string(PolicyIterationSchedule);
     return row;
 }
 
@@ -71,7 +124,9 @@ learn::LearnerSettings settings_of(const store::PolicyRow& r) {
     s.gamma = r.gamma;
     s.epsilon = r.epsilon;
     s.lambda = r.lambda;
-    s.traces = r.traces;
+    s.method = learn::parse_method(r.method)
+                   .value_or(r.traces ? learn::Method::QLambda : learn::Method::OneStep);
+    s.order = parse_prior(r.prior).value_or(std::vector<int>{});
     s.q0 = r.q0;
     return s;
 }

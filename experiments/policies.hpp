@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,8 +23,18 @@ struct DomainSpec;
 /// Q-values as rows, in key order.
 [[nodiscard]] std::vector<store::QRow> to_rows(const learn::QTable& q);
 
-/// A Q-table from rows.
-[[nodiscard]] learn::QTable from_rows(const std::vector<store::QRow>& rows, double q0);
+/// A Q-table from rows, with the order its ties follow.
+[[nodiscard]] learn::QTable from_rows(const std::vector<store::QRow>& rows, double q0,
+                                      const learn::ActionOrder& order = {});
+/// A stored policy's Q-table, with its initial value and its prior's order.
+[[nodiscard]] learn::QTable from_policy(const store::StoredPolicy& policy);
+
+/// The `prior` column: "handmade" for the ids' own order (empty), else "shuffled:<ids>".
+[[nodiscard]] std::string prior_text(const std::vector<int>& order);
+/// Its inverse; nullopt for text that is neither.
+[[nodiscard]] std::optional<std::vector<int>> parse_prior(std::string_view text);
+/// A uniformly random order of the ids 0..actions-1, fixed by the seed (--prior shuffled).
+[[nodiscard]] std::vector<int> shuffled_order(int actions, std::uint64_t seed);
 
 /// What a policy row says besides its Q-values: who it is and how it learned.
 struct PolicyIdentity {

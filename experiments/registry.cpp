@@ -68,6 +68,7 @@ std::vector<DomainSpec> make_registry() {
                   .curve_every = 500,
                   .gamma = 0.9,
                   .schedule = learn::AlphaSchedule::Visits,
+                  .method = learn::Method::Model,
                   .paper_figure = 9},
         .options = {"--defender"},
         .flat_baseline = false,

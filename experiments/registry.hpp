@@ -41,6 +41,7 @@ struct TrainDefaults {
     long curve_every = 0;  // episodes per learning-curve point
     double gamma = 0;
     learn::AlphaSchedule schedule = learn::AlphaSchedule::Constant;
+    learn::Method method = learn::Method::QLambda;  // the flat baseline's is one-step
     int paper_figure = 0;  // the paper's figure of its learning curve over runs
 };
 

@@ -86,7 +86,7 @@ void experiment_section(const ReportInput& in, const Experiment& e, ReportOutput
     // The first run's policy on 25 x 20, exactly and on six random paths (figure 4).
     const auto large = spec.parse_environment({.size = "25x20"});
     const auto task = spec.make_task(*large, tasks);
-    const learn::QTable q = from_rows(e.runs[0].q, e.runs[0].info.q0);
+    const learn::QTable q = from_policy(e.runs[0]);
     const Assessment a = task->assess(q);
     learn::Rng rng(in.seed);
     const auto paths = task->paths(q, 6, rng);

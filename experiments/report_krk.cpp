@@ -218,7 +218,7 @@ std::vector<StrategyRow> evaluate_strategies(const ReportInput& in, StrategyCont
                       .source = learned_source(p.info),
                       .strategy = "learned",
                       .policy = &p,
-                      .q = from_rows(p.q, p.info.q0)};
+                      .q = from_policy(p)};
         evaluate_row(r, krk::learned_policy(*r.q), ctx, start_dtm, in.seed);
         // The same Q-table as rookie plays it by default: under the progress shield.
         StrategyRow guarded{.name = r.name + " (shield)",

@@ -43,7 +43,7 @@ std::string learner_row(const Experiment& e, const std::string& label, double op
     for (const auto& r : e.runs) {
         near.push_back(settles_within(r.curve, optimum, 0.02));
         exact.push_back(settles_within(r.curve, optimum, 0));
-        const learn::QTable q = from_rows(r.q, r.info.q0);
+        const learn::QTable q = from_policy(r);
         rstates = std::max(rstates, q.rstates());
         pairs = std::max(pairs, q.pairs());
     }
@@ -125,7 +125,7 @@ void transfer(const ReportInput& in, const Experiment& aug, ReportOutput& out) {
     double worst_success = 1;
     Assessment a;
     for (const auto& r : aug.runs) {
-        a = task->assess(from_rows(r.q, r.info.q0));
+        a = task->assess(from_policy(r));
         worst_success = std::min(worst_success, a.success);
         means.push_back(a.mean);
     }
@@ -137,7 +137,7 @@ void transfer(const ReportInput& in, const Experiment& aug, ReportOutput& out) {
         aug.runs.size(), aug.runs[0].info.episodes, a.starts, mean_of(means),
         a.optimal.value_or(std::nan("")), 100 * worst_success);
     learn::Rng rng(in.seed);
-    const auto paths = task->paths(from_rows(aug.runs[0].q, aug.runs[0].info.q0), 2, rng);
+    const auto paths = task->paths(from_policy(aug.runs[0]), 2, rng);
     const auto pic =
         paths_picture("Two paths on the modified taxi with the augmented policy (figure 8)",
                       *taxi::layout_named(env.variant), paths);

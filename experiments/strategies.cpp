@@ -33,7 +33,7 @@ double StrategyContext::optimum() {
 const learn::QTable& StrategyContext::learned() {
     if (!learned_) {
         const auto policy = load_krk_policy(policy_db_, policy_name_);
-        learned_ = std::make_unique<learn::QTable>(from_rows(policy.q, policy.info.q0));
+        learned_ = std::make_unique<learn::QTable>(from_policy(policy));
         learned_name_ = policy.info.name;
     }
     return *learned_;

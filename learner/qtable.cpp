@@ -1,8 +1,43 @@
 #include "learner/qtable.hpp"
 
+#include <algorithm>
 #include <cassert>
 
 namespace rookie::learn {
+
+ActionOrder::ActionOrder(const std::vector<int>& first) {
+    std::array<bool, MaxActions> placed{};
+    int next = 0;
+    for (int a : first) {
+        assert(a >= 0 && a < MaxActions && !placed[std::size_t(a)]);
+        placed[std::size_t(a)] = true;
+        rank_[std::size_t(a)] = std::uint8_t(next++);
+    }
+    for (int a = 0; a < MaxActions; ++a)
+        if (!placed[std::size_t(a)]) rank_[std::size_t(a)] = std::uint8_t(next++);
+}
+
+int ActionOrder::first(ActionMask mask) const {
+    int best = -1;
+    for (ActionMask m = mask; m; m &= m - 1) {
+        const int a = std::countr_zero(m);
+        if (best < 0 || rank(a) < rank(best)) best = a;
+    }
+    return best;
+}
+
+bool ActionOrder::identity() const {
+    for (int a = 0; a < MaxActions; ++a)
+        if (rank(a) != a) return false;
+    return true;
+}
+
+std::vector<int> ActionOrder::sequence(int n) const {
+    std::vector<int> out(static_cast<std::size_t>(n));
+    for (int a = 0; a < n; ++a) out[std::size_t(a)] = a;
+    std::sort(out.begin(), out.end(), [this](int x, int y) { return rank(x) < rank(y); });
+    return out;
+}
 
 QEntry QTable::entry(RStateKey s, int a) const {
     const Row* row = find(s);
@@ -24,12 +59,13 @@ QEntry& QTable::at(RStateKey s, int a) {
 int QTable::greedy(RStateKey s, ActionMask applicable) const {
     if (!applicable) return -1;
     const Row* row = find(s);
-    int best = std::countr_zero(applicable);
+    int best = order_.first(applicable);
     if (!row) return best;
     double best_q = row->e[std::size_t(best)].q;
-    for (ActionMask m = applicable & (applicable - 1); m; m &= m - 1) {
+    for (ActionMask m = applicable; m; m &= m - 1) {
         const int a = std::countr_zero(m);
-        if (row->e[std::size_t(a)].q > best_q) {
+        const double v = row->e[std::size_t(a)].q;
+        if (v > best_q || (v == best_q && order_.rank(a) < order_.rank(best))) {
             best = a;
             best_q = row->e[std::size_t(a)].q;
         }
@@ -44,7 +80,7 @@ int QTable::greedy_known(RStateKey s, ActionMask applicable) const {
     if (row)
         for (ActionMask m = applicable & row->touched; m; m &= m - 1)
             if (row->e[std::size_t(std::countr_zero(m))].visits) known |= m & -m;
-    return known ? greedy(s, known) : std::countr_zero(applicable);
+    return known ? greedy(s, known) : order_.first(applicable);
 }
 
 double QTable::best_value(RStateKey s, ActionMask applicable) const {

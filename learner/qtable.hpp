@@ -24,9 +24,32 @@ struct QEntry {
     bool operator==(const QEntry&) const = default;
 };
 
+/// A priority order over the actions: ties between equal Q-values, and the choice where a
+/// policy knows nothing, go to the action that comes first. The identity order is the
+/// domain's own (for KRK the hand-made strategy's, whose order the r-action ids follow).
+class ActionOrder {
+  public:
+    ActionOrder() {
+        for (int a = 0; a < MaxActions; ++a) rank_[std::size_t(a)] = std::uint8_t(a);
+    }
+    /// `first` lists actions first to last; the actions it leaves out follow in id order.
+    explicit ActionOrder(const std::vector<int>& first);
+    [[nodiscard]] int rank(int a) const { return rank_[std::size_t(a)]; }
+    /// The first action of `mask` in this order (-1 when the mask is empty).
+    [[nodiscard]] int first(ActionMask mask) const;
+    [[nodiscard]] bool identity() const;
+    /// The actions 0..n-1 in order.
+    [[nodiscard]] std::vector<int> sequence(int n) const;
+    bool operator==(const ActionOrder&) const = default;
+
+  private:
+    std::array<std::uint8_t, MaxActions> rank_{};
+};
+
 class QTable {
   public:
-    explicit QTable(double initial = 0) : initial_(initial) {}
+    explicit QTable(double initial = 0, ActionOrder order = {})
+        : initial_(initial), order_(order) {}
 
     /// Q(s, a), the initial value for a pair never touched.
     [[nodiscard]] double value(RStateKey s, int a) const { return entry(s, a).q; }
@@ -36,11 +59,11 @@ class QTable {
     /// Counts a visit of (s, a): the pair's count, and the r-state as visited.
     void visit(RStateKey s, int a) { ++at(s, a).visits; }
 
-    /// The greedy action among the applicable ones: the largest Q, ties to the lowest id
-    /// (so an untouched r-state chooses the domain's first applicable action).
+    /// The greedy action among the applicable ones: the largest Q, ties to the first in the
+    /// table's order (so an untouched r-state chooses the first applicable action).
     [[nodiscard]] int greedy(RStateKey s, ActionMask applicable) const;
     /// The greedy action among the applicable pairs that were ever visited; the lowest
-    /// applicable id when none was (how a learned policy acts where it has no experience:
+    /// applicable action in order when none was (how a learned policy acts where it has no experience:
     /// an untouched pair's initial Q says nothing about it).
     [[nodiscard]] int greedy_known(RStateKey s, ActionMask applicable) const;
     /// The largest Q over the applicable actions (0 when none is applicable).
@@ -52,6 +75,7 @@ class QTable {
     [[nodiscard]] std::size_t pairs() const;
     [[nodiscard]] std::size_t rstates() const { return rows_.size(); }
     [[nodiscard]] double initial() const { return initial_; }
+    [[nodiscard]] const ActionOrder& order() const { return order_; }
 
     /// All touched pairs in key order (deterministic, for storage and comparison).
     [[nodiscard]] std::map<std::pair<RStateKey, int>, QEntry> sorted() const;
@@ -70,6 +94,7 @@ class QTable {
         return it == index_.end() ? nullptr : &rows_[it->second];
     }
     double initial_;
+    ActionOrder order_;
     std::unordered_map<RStateKey, std::uint32_t> index_;
     std::vector<Row> rows_;
 };

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -32,6 +33,11 @@ namespace rookie::learn {
 
 enum class AlphaSchedule { Constant, Visits };
 
+/// How the learner learns from its games (`train --method`): Watkins's Q(lambda); one-step
+/// rQ-learning (the paper's Table 1); or the model-based learner of learner/model_learning.hpp
+/// (certainty equivalence over the recorded r-space transitions).
+enum class Method { QLambda, OneStep, Model };
+
 struct LearnerSettings {
     double alpha = 0.1;
     double alpha_min = 0.0;  // floor of the `visits` schedule
@@ -39,8 +45,11 @@ struct LearnerSettings {
     double gamma = 0.9;
     double epsilon = 0.1;
     double lambda = 0.9;
-    bool traces = true;      // Watkins's Q(lambda); false: one-step rQ-learning (Table 1)
+    Method method = Method::QLambda;
     double q0 = 0.0;         // initial Q of every pair
+    // The prior: the order ties between equal values follow, actions first to last (empty:
+    // the ids' order, for KRK the hand-made strategy's). The Q-table carries it.
+    std::vector<int> order;
     int max_steps = 10'000;  // a safety cap on an episode's length (domains end theirs)
 };
 
@@ -91,7 +100,7 @@ EpisodeResult learn_episode(D& domain, QTable& q, const LearnerSettings& set, Rn
         result.reward += st.reward;
         q.visit(S, A);
         const double old = q.value(S, A);
-        if (!set.traces) {
+        if (set.method != Method::QLambda) {
             const double target =
                 st.done ? st.reward
                         : st.reward + set.gamma * q.best_value(domain.rstate(st.next),
@@ -170,5 +179,8 @@ EpisodeResult play_greedy(D& domain, const QTable& q, Rng& rng, int max_steps = 
 }
 
 [[nodiscard]] std::string_view to_string(AlphaSchedule s);
+/// "qlambda", "q", "model": the names `train --method` takes and the database stores.
+[[nodiscard]] std::string_view to_string(Method m);
+[[nodiscard]] std::optional<Method> parse_method(std::string_view name);
 
 }  // namespace rookie::learn

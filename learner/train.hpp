@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "learner/model_learning.hpp"
 #include "learner/rq_learning.hpp"
 
 namespace rookie::learn {
@@ -43,10 +44,13 @@ struct TrainResult {
     std::vector<CurvePoint> curve;
 };
 
-/// Learns from episode `first` (0, or where a resumed run left off) up to `last`.
-template <Domain D>
-TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, long first, long last,
-                  const TrainHooks& hooks = {}) {
+namespace detail {
+
+// The loop every method shares: `episode()` learns from one game; `publish()` brings q up to
+// date before anything reads it (the model-based learner keeps its values elsewhere).
+template <class Episode, class Publish>
+TrainResult train_loop(long first, long last, const TrainHooks& hooks, Episode episode,
+                       Publish publish) {
     TrainResult out;
     out.episodes_done = first;
     std::vector<EpisodeResult> block;
@@ -57,7 +61,7 @@ TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, lo
             out.stopped = true;
             break;
         }
-        const EpisodeResult r = learn_episode(domain, q, set, rng);
+        const EpisodeResult r = episode();
         out.episodes_done = e + 1;
         block.push_back(r);
         if (hooks.on_episode) hooks.on_episode(out.episodes_done, r);
@@ -80,6 +84,7 @@ TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, lo
             c.success_rate = wins / n;
             // The first curve point at or after each multiple of assess_every.
             if (hooks.assess && hooks.assess_every > 0 && out.episodes_done >= next_assess) {
+                publish();
                 hooks.assess(c);
                 next_assess = (out.episodes_done / hooks.assess_every + 1) * hooks.assess_every;
             }
@@ -88,10 +93,31 @@ TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, lo
             block.clear();
         }
         if (hooks.checkpoint_every > 0 && out.episodes_done % hooks.checkpoint_every == 0 &&
-            hooks.on_checkpoint)
+            hooks.on_checkpoint) {
+            publish();
             hooks.on_checkpoint(out.episodes_done);
+        }
     }
+    publish();
     return out;
+}
+
+}  // namespace detail
+
+/// Learns from episode `first` (0, or where a resumed run left off) up to `last`, by
+/// set.method. The model-based learner starts from an empty model: it cannot resume (its model
+/// is not stored), so `first` must be 0 for it.
+template <Domain D>
+TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, long first, long last,
+                  const TrainHooks& hooks = {}) {
+    if (set.method == Method::Model) {
+        RModel model(domain.action_count(), q.order());
+        return detail::train_loop(
+            first, last, hooks, [&] { return model_episode(domain, model, set, rng); },
+            [&] { model.publish(q, set.gamma); });
+    }
+    return detail::train_loop(
+        first, last, hooks, [&] { return learn_episode(domain, q, set, rng); }, [] {});
 }
 
 }  // namespace rookie::learn

@@ -12,19 +12,26 @@ namespace {
 constexpr const char* Columns =
     "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, q0, traces, "
     "schedule, defender, seed, episodes, rng_state, created_at, updated_at, grid_size, "
-    "taxi_variant, experiment";
+    "taxi_variant, experiment, method, prior";
 
 // A file of schema 2 or 3 keeps the environment in `defender` and has no experiment column; a
 // reader does not migrate, so it reads them through the expressions migration 3 -> 4 applies
 // (store/schema.cpp).
 std::string columns(Database& db) {
-    if (db.query_int("PRAGMA user_version") >= 4) return Columns;
+    const auto version = db.query_int("PRAGMA user_version");
+    if (version >= 5) return Columns;
+    const std::string tail = std::string(", ") + detail::MethodFromV4 + ", " + detail::PriorFromV4;
+    if (version == 4)
+        return "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, "
+               "q0, traces, schedule, defender, seed, episodes, rng_state, created_at, "
+               "updated_at, grid_size, taxi_variant, experiment" +
+               tail;
     return std::string(
                "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, "
                "q0, traces, schedule, ") +
            detail::DefenderFromV3 + ", seed, episodes, rng_state, created_at, updated_at, " +
            detail::GridSizeFromV3 + ", " + detail::TaxiVariantFromV3 + ", " +
-           detail::ExperimentFromV3;
+           detail::ExperimentFromV3 + tail;
 }
 
 PolicyRow read_row(const Statement& s) {
@@ -51,6 +58,8 @@ PolicyRow read_row(const Statement& s) {
     r.grid_size = s.column_text(19);
     r.taxi_variant = s.column_text(20);
     r.experiment = s.column_text(21);
+    r.method = s.column_text(22);
+    r.prior = s.column_text(23);
     return r;
 }
 
@@ -79,13 +88,14 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
     auto upsert = db.prepare(
         "INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, "
         "lambda, q0, traces, schedule, defender, seed, episodes, rng_state, created_at, "
-        "updated_at, grid_size, taxi_variant, experiment) "
+        "updated_at, grid_size, taxi_variant, experiment, method, prior) "
         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?17, "
-        "?18, ?19, ?20) "
+        "?18, ?19, ?20, ?21, ?22) "
         "ON CONFLICT (name) DO UPDATE SET domain = ?2, rspace = ?3, rspace_hash = ?4, alpha = ?5, "
         "alpha_min = ?6, gamma = ?7, epsilon = ?8, lambda = ?9, q0 = ?10, traces = ?11, "
         "schedule = ?12, defender = ?13, seed = ?14, episodes = ?15, rng_state = ?16, "
-        "updated_at = ?17, grid_size = ?18, taxi_variant = ?19, experiment = ?20 RETURNING id");
+        "updated_at = ?17, grid_size = ?18, taxi_variant = ?19, experiment = ?20, method = ?21, "
+        "prior = ?22 RETURNING id");
     upsert.bind(1, std::string_view(info.name))
         .bind(2, std::string_view(info.domain))
         .bind(3, std::string_view(info.rspace))
@@ -105,7 +115,9 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
         .bind(17, std::string_view(info.updated_at))
         .bind(18, std::string_view(info.grid_size))
         .bind(19, std::string_view(info.taxi_variant))
-        .bind(20, std::string_view(info.experiment));
+        .bind(20, std::string_view(info.experiment))
+        .bind(21, std::string_view(info.method))
+        .bind(22, std::string_view(info.prior));
     if (!upsert.step()) throw StoreError(0, "saving policy '" + info.name + "' returned no id");
     info.id = upsert.column_int(0);
     upsert.reset();

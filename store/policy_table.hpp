@@ -24,6 +24,10 @@ struct PolicyRow {
     // grid's size ("5x5"), the taxi's variant ("classic"); empty where the domain has none.
     std::string defender, grid_size, taxi_variant;
     std::string experiment;  // the group of runs it belongs to (the report's unit)
+    // How it learned (schema 5): "qlambda", "q", "model" (train --method) or "policy-iteration";
+    // and its prior, the order ties follow: "handmade" (the r-actions' own order) or
+    // "shuffled:<ids first to last>".
+    std::string method, prior;
     std::uint64_t seed = 0;
     std::int64_t episodes = 0;  // episodes trained so far (the last checkpoint)
     std::string rng_state;      // the generator after `episodes`, to resume bit for bit

@@ -128,6 +128,12 @@ UPDATE policy SET grid_size = {}, taxi_variant = {}, experiment = {};
 UPDATE policy SET defender = {};
 )",
                     GridSizeFromV3, TaxiVariantFromV3, ExperimentFromV3, DefenderFromV3),
+        // 4 -> 5: how a run learned (train --method) and the order its ties follow (--prior).
+        fmt::format(R"(ALTER TABLE policy ADD COLUMN method TEXT NOT NULL DEFAULT '';
+ALTER TABLE policy ADD COLUMN prior TEXT NOT NULL DEFAULT '';
+UPDATE policy SET method = {}, prior = {};
+)",
+                    MethodFromV4, PriorFromV4),
     };
     return all;
 }

@@ -28,4 +28,11 @@ inline constexpr const char* ExperimentFromV3 =
     "THEN substr(name, 1, length(rtrim(name, '0123456789')) - 1) "
     "ELSE name END)";
 
+// Schema 4 had no method and prior columns: every run was Q(lambda) (traces = 1) or one-step
+// rQ-learning, with the r-actions' own order as the prior (or found by policy iteration).
+inline constexpr const char* MethodFromV4 =
+    "(CASE WHEN schedule = 'policy-iteration' THEN 'policy-iteration' "
+    "WHEN traces THEN 'qlambda' ELSE 'q' END)";
+inline constexpr const char* PriorFromV4 = "'handmade'";
+
 }  // namespace rookie::store::detail

@@ -261,7 +261,8 @@ TEST_CASE("train stores a policy that eval, policies and resume use", "[cli]") {
     const auto dbp = dir / "t.db";
     const std::string db = " --db '" + dbp.string() + "'";
     auto r = run_command(rookie_binary() +
-                         " train --episodes 600 --seed 4 --name full --json --quiet" + db);
+                         " train --method qlambda --episodes 600 --seed 4 --name full --json --quiet" +
+                         db);
     REQUIRE(r.exit_code == 0);
     for (const char* key : {"\"episodes\":600", "\"seconds\":", "\"episodes_per_second\":",
                             "\"r_states\":", "\"pairs\":", "\"final_mean_white_moves\":"})
@@ -269,13 +270,28 @@ TEST_CASE("train stores a policy that eval, policies and resume use", "[cli]") {
 
     // Interrupted after 300 episodes (a checkpoint), then resumed: the same Q-table.
     r = run_command(rookie_binary() +
-                    " train --episodes 300 --seed 4 --name split --quiet --checkpoint-every 100" +
+                    " train --method qlambda --episodes 300 --seed 4 --name split --quiet "
+                    "--checkpoint-every 100" +
                     db);
     REQUIRE(r.exit_code == 0);
     r = run_command(rookie_binary() + " train --episodes 600 --name split --resume --quiet" + db);
     REQUIRE(r.exit_code == 0);
     REQUIRE(q_rows(dbp, "full").size() > 1000);
     REQUIRE(q_rows(dbp, "split") == q_rows(dbp, "full"));
+
+    // The model-based default: the same Q-table however often it checkpoints; its model is
+    // not stored, so it does not resume (and says so, leaving the policy as it was).
+    r = run_command(rookie_binary() + " train --episodes 600 --seed 4 --name m1 --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    r = run_command(rookie_binary() +
+                    " train --episodes 600 --seed 4 --name m2 --quiet --checkpoint-every 100" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(q_rows(dbp, "m1").size() > 1000);
+    REQUIRE(q_rows(dbp, "m1") == q_rows(dbp, "m2"));
+    r = run_command(rookie_binary() + " train --episodes 900 --name m1 --resume --quiet" + db);
+    REQUIRE(r.exit_code == 2);
+    REQUIRE_THAT(r.err, Catch::Contains("whose model is not stored"));
+    REQUIRE(q_rows(dbp, "m1") == q_rows(dbp, "m2"));
 
     // Several runs in parallel, with the paper's figure 9 over them.
     r = run_command(rookie_binary() + " train --runs 2 --episodes 1000 --name pair --json --quiet" +

@@ -446,7 +446,7 @@ TEST_CASE("taxi: flat Q-learning over Taxi-v3's 500 states becomes optimal", "[t
     learn::QTable q;
     learn::Rng rng(1);
     learn::LearnerSettings set = small_settings(w.max_steps());
-    set.traces = false;  // ordinary one-step Q-learning
+    set.method = learn::Method::OneStep;  // ordinary one-step Q-learning
     learn::train(flat, q, set, rng, 0, 6000);
     const auto moves = [&](const taxi::State& s) {
         return std::vector<int>{q.greedy_known(w.state_id(s), w.primitive_applicable(s))};

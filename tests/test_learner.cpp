@@ -96,7 +96,7 @@ TEST_CASE("one-step rQ-learning updates as Table 1, by hand", "[learner]") {
     Chain d;
     QTable q;
     LearnerSettings set;
-    set.traces = false;
+    set.method = learn::Method::OneStep;
     set.alpha = 0.1;
     set.gamma = 0.9;
     set.epsilon = 0;
@@ -114,7 +114,7 @@ TEST_CASE("Watkins's Q(lambda) spreads the TD error along the trace, by hand", "
     Chain d;
     QTable q;
     LearnerSettings set;
-    set.traces = true;
+    set.method = learn::Method::QLambda;
     set.alpha = 0.1;
     set.gamma = 0.9;
     set.lambda = 0.9;
@@ -130,7 +130,7 @@ TEST_CASE("the visits schedule uses 1/n", "[learner]") {
     Chain d;
     QTable q;
     LearnerSettings set;
-    set.traces = false;
+    set.method = learn::Method::OneStep;
     set.schedule = AlphaSchedule::Visits;
     set.epsilon = 0;
     Rng rng(1);

@@ -11,7 +11,7 @@ int learned_choice(const learn::QTable& q, const KrkTables& tables, std::uint32_
     const learn::ActionMask any = learn::ActionMask{1} << (RActionCount - 1);
     if (offered & ~any) offered &= ~any;
     const RState s = tables.rstate(w);
-    return q.seen(s) ? q.greedy(s, offered) : std::countr_zero(offered);
+    return q.seen(s) ? q.greedy(s, offered) : q.order().first(offered);
 }
 
 int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a, RState s) {
@@ -28,6 +28,12 @@ int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a,
         if (offered & ~any) offered &= ~any;
         if (offered) return q.greedy(s, offered);
     }
+    if (q.order().identity()) return manual_choice(p, a, s);
+    // Without the hand-made order (a shuffled prior): the first r-action in the table's
+    // order that is applicable and has a move, any_move only when nothing else is.
+    for (int k : q.order().sequence(RActionCount - 1))
+        if (applicable(table[std::size_t(k)], s) && !table[std::size_t(k)].instantiate(p, a).empty())
+            return k;
     return manual_choice(p, a, s);
 }
 

@@ -2,8 +2,9 @@
 // A learned Q-table as a white move policy: the greedy r-action of the position's r-state
 // among those offered (any_move only when nothing else is: it exists so that learning can
 // reach every primitive move, and it is the one r-action that may hang the rook), a uniformly
-// random move among its instantiations; the hand-made strategy's choice in an r-state the
-// table never visited.
+// random move among its instantiations. Ties, and the choice in an r-state the table never
+// visited, go to the first offered r-action in the table's order: the hand-made strategy's
+// choice under the hand-made prior (the identity order), a random order's under `shuffled`.
 
 #include "domains/krk/domain.hpp"
 #include "learner/qtable.hpp"
