@@ -294,7 +294,11 @@ Command add_report(CLI::App& app, ReportOptions& o) {
         "exactly, learning curves, the r-space, grid and taxi)");
     cmd->add_option("--out", o.out, "Directory to write report.md and its files to")
         ->capture_default_str();
-    add_db(cmd, o.db);
+    cmd->add_option("--db", o.dbs,
+                    "Database file; repeat it to merge the runs of several (default: $ROOKIE_DB, "
+                    "else rookie.db)");
+    cmd->add_option("--db-dir", o.db_dir,
+                    "Also merge every *.db file in this directory (rookie sweep's runs)");
     cmd->add_option("--policy", o.policies,
                     "KRK policies to include (repeatable; default every stored one)");
     cmd->add_option("--strategy", o.strategies,
@@ -408,8 +412,17 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
         ->check(CLI::IsMember(defender_names()))
         ->capture_default_str();
     optimize->add_option("--name", o.name, "Policy name (default best-<defender>)");
-    optimize->add_option("--max-iterations", o.max_iterations, "Policy-iteration rounds at most")
+    optimize->add_option("--max-iterations", o.max_iterations,
+                         "Policy-iteration rounds at most, per start")
         ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    optimize->add_option("--from", o.from,
+                         "Also start from this stored KRK policy's r-space choices (repeatable)");
+    optimize->add_option("--random-starts", o.random_starts,
+                         "Also start from N uniformly random r-space policies")
+        ->check(CLI::Range(0, 100))
+        ->capture_default_str();
+    optimize->add_option("--seed", o.seed, "Seed of the first random start (then seed+1, ...)")
         ->capture_default_str();
     add_db(optimize, o.db);
     optimize->add_flag("--json", o.json, "One JSON object on stdout");

@@ -136,7 +136,8 @@ int run_policies(const PoliciesOptions& options);
 
 struct ReportOptions {
     std::string out = "reports/latest";
-    std::optional<std::string> db;
+    std::vector<std::string> dbs;  // --db, repeatable (none: $ROOKIE_DB, else rookie.db)
+    std::optional<std::string> db_dir;  // and every *.db in it
     std::vector<std::string> policies;    // KRK policies to include (default: every one stored)
     std::vector<std::string> strategies;  // built-in strategies (default: all; manual always)
     std::uint64_t seed = 1;               // the paper's protocol and the example paths
@@ -149,6 +150,9 @@ struct RSpaceOptions {
     std::string defender = "random";
     std::string name;  // default best-<defender>
     int max_iterations = 40;
+    std::vector<std::string> from;  // stored policies to start from (the hand-made start always)
+    int random_starts = 0;
+    std::uint64_t seed = 1;
     std::optional<std::string> db;
     bool json = false;
     bool quiet = false;

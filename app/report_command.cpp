@@ -33,32 +33,73 @@ bool wanted(const ReportOptions& o, const Environment& env, const std::string& n
            std::find(o.policies.begin(), o.policies.end(), name) != o.policies.end();
 }
 
-// Every stored policy the report shows, by domain and then by name. A policy over another
-// r-space (or of a domain or environment this rookie does not know) is left out, with a note.
-PoliciesByDomain load_policies(const fs::path& path, const ReportOptions& o) {
+// Every stored policy the report shows, by domain and then by name, from every database. A
+// policy over another r-space (or of a domain or environment this rookie does not know) is
+// left out, with a note. Two databases holding one name cannot be merged: a runtime_error.
+PoliciesByDomain load_policies(const std::vector<fs::path>& paths, const ReportOptions& o) {
     PoliciesByDomain out;
-    auto db = store::open_for_reading(path);
-    if (!db) return out;
+    std::map<std::string, fs::path> where;
     auto leave_out = [&](const std::string& name, std::string_view why) {
         if (!o.quiet) fmt::print(stderr, "rookie report: leaving out '{}': {}\n", name, why);
     };
-    for (const auto& row : store::list_policies(*db)) {
-        if (row.rspace_hash != current_rspace_hash(row)) {
-            leave_out(row.name, "learned over another r-space");
-            continue;
+    for (const fs::path& path : paths) {
+        auto db = store::open_for_reading(path);
+        if (!db) continue;
+        for (const auto& row : store::list_policies(*db)) {
+            if (row.rspace_hash != current_rspace_hash(row)) {
+                leave_out(row.name, "learned over another r-space");
+                continue;
+            }
+            const auto env = environment_of(row);
+            if (!env) {
+                leave_out(row.name, env.error());
+                continue;
+            }
+            if (!wanted(o, *env, row.name)) continue;
+            const std::string key = row.domain + "/" + row.name;
+            if (const auto [it, fresh] = where.try_emplace(key, path); !fresh)
+                throw std::runtime_error(fmt::format(
+                    "policy '{}' is in both '{}' and '{}': rename one to merge them", row.name,
+                    it->second.string(), path.string()));
+            if (auto p = store::load_policy(*db, row.name, row.domain))
+                out[env->domain].push_back(std::move(*p));
         }
-        const auto env = environment_of(row);
-        if (!env) {
-            leave_out(row.name, env.error());
-            continue;
-        }
-        if (!wanted(o, *env, row.name)) continue;
-        if (auto p = store::load_policy(*db, row.name, row.domain))
-            out[env->domain].push_back(std::move(*p));
     }
     for (auto& [domain, policies] : out)
         std::sort(policies.begin(), policies.end(),
                   [](const auto& a, const auto& b) { return a.info.name < b.info.name; });
+    return out;
+}
+
+// The databases to read: each --db in order (the default one when none), then --db-dir's
+// *.db files by name. The first holds (or gets built in memory) the tablebase.
+std::optional<std::vector<fs::path>> database_paths(const ReportOptions& o, std::string& why) {
+    std::vector<fs::path> out;
+    for (const auto& db : o.dbs) out.push_back(store::database_path(db));
+    if (o.db_dir) {
+        std::error_code ec;
+        std::vector<fs::path> found;
+        for (const auto& entry : fs::directory_iterator(*o.db_dir, ec))
+            if (entry.path().extension() == ".db") found.push_back(entry.path());
+        if (ec) {
+            why = fmt::format("cannot read the directory '{}': {}", *o.db_dir, ec.message());
+            return std::nullopt;
+        }
+        if (found.empty()) {
+            why = fmt::format("no .db files in '{}'", *o.db_dir);
+            return std::nullopt;
+        }
+        std::sort(found.begin(), found.end());
+        out.insert(out.end(), found.begin(), found.end());
+    }
+    if (out.empty()) out.push_back(store::database_path(std::nullopt));
+    // Merging, a --db that is not there is a mistake (alone, it is a report without runs).
+    if (out.size() > 1)
+        for (const auto& db : o.dbs)
+            if (!fs::exists(store::database_path(db))) {
+                why = fmt::format("no database '{}' to merge", db);
+                return std::nullopt;
+            }
     return out;
 }
 
@@ -72,13 +113,17 @@ std::optional<std::string> missing_policy(const ReportOptions& o, const Policies
     return std::nullopt;
 }
 
-std::string header(const fs::path& db) {
+std::string header(const std::vector<fs::path>& dbs) {
+    std::string from;
+    for (std::size_t i = 0; i < dbs.size() && i < 3; ++i)
+        from += fmt::format("{}`{}`", i ? ", " : "", dbs[i].filename().string());
+    if (dbs.size() > 3) from += fmt::format(" and {} more databases", dbs.size() - 3);
     return fmt::format(
-        "# rookie report\n\nGenerated by `rookie report` from `{}`. Every KRK figure is exact "
+        "# rookie report\n\nGenerated by `rookie report` from {}. Every KRK figure is exact "
         "over all 175,168 starts (white to move, the positions of the tablebase that are legal "
         "and not yet over) unless marked as the paper's protocol (100 random starts x 3 games). "
         "Plots are SVG; the data of each is in the CSV file beside it.\n\n",
-        db.filename().string());
+        from);
 }
 
 void write(const fs::path& file, const std::string& content) {
@@ -98,21 +143,34 @@ int run_report(const ReportOptions& o) {
         fmt::print(stderr, "rookie report: cannot create the directory '{}'\n", dir.string());
         return code(ExitCode::Data);
     }
-    const auto path = store::database_path(o.db);
+    std::string why;
+    const auto paths = database_paths(o, why);
+    if (!paths) {
+        fmt::print(stderr, "rookie report: {}\n", why);
+        return code(ExitCode::Data);
+    }
+    const fs::path& path = paths->front();
     auto note = [&](std::string_view what) {
         if (!o.quiet)
             fmt::print(
                 stderr, "rookie report: {} ({:.1f} s)\n", what,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     };
-    PoliciesByDomain policies = load_policies(path, o);
+    PoliciesByDomain policies;
+    try {
+        policies = load_policies(*paths, o);
+    } catch (const std::runtime_error& e) {
+        fmt::print(stderr, "rookie report: {}\n", e.what());
+        return code(ExitCode::Data);
+    }
     if (const auto name = missing_policy(o, policies)) {
-        fmt::print(stderr, "rookie report: no {} policy '{}' in '{}'\n",
-                   spec_of(DomainId::Krk).title, *name, path.string());
+        fmt::print(stderr, "rookie report: no {} policy '{}' in '{}'{}\n",
+                   spec_of(DomainId::Krk).title, *name, path.string(),
+                   paths->size() > 1 ? " or the other databases" : "");
         return code(ExitCode::Data);
     }
 
-    ReportOutput out{.md = header(path)};
+    ReportOutput out{.md = header(*paths)};
     TaskContext tasks(path, o.quiet);
     for (const DomainSpec& spec : domains()) {
         ReportInput in{.db = path,

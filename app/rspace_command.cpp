@@ -2,6 +2,7 @@
 // rspace optimize`: the best r-space policy by policy iteration, stored as a policy.
 
 #include <chrono>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -108,11 +109,19 @@ void print_text(const RSpaceReport& r) {
 
 // ---- rspace optimize ----
 
-// A finished policy iteration: the best policy's exact figures, and where it is stored.
+// One start of the policy iteration and where it ended.
+struct StartResult {
+    std::string start;  // "hand-made", "random seed S" or "policy NAME"
+    krk::OptimizeResult result;
+};
+
+// A finished policy iteration from every start: the best policy's exact figures, and where
+// it is stored.
 struct Optimization {
     std::string name;
     Defender defender = Defender::Random;
-    krk::OptimizeResult result;
+    std::vector<StartResult> starts;
+    krk::OptimizeResult result;  // the start that found the best
     ExactEvaluation best;  // the best policy, evaluated afresh
     double seconds = 0;
     std::string database;
@@ -151,11 +160,26 @@ Optimization optimize(const RSpaceOptions& o, Defender defender) {
     const PositionGraph graph(tb);
     const krk::KrkTables tables(graph, tb);
     const bool progress = !o.quiet && !o.json;
+    // The starts: the hand-made strategy, each --from policy, each random one.
+    std::vector<std::pair<std::string, krk::RSpacePolicy>> starts{{"hand-made", {}}};
+    for (const auto& name : o.from)
+        starts.emplace_back("policy " + name,
+                            rspace_policy_of(load_policy(path, name, spec_of(DomainId::Krk))));
+    for (int k = 0; k < o.random_starts; ++k) {
+        const std::uint64_t seed = o.seed + std::uint64_t(k);
+        starts.emplace_back(fmt::format("random seed {}", seed),
+                            krk::random_rspace_policy(tables, seed));
+    }
     const auto start = std::chrono::steady_clock::now();
-    out.result =
-        krk::optimize_rspace(tables, defender, o.max_iterations, [&](const krk::OptimizeStep& s) {
-            if (progress) print_progress(s);
-        });
+    for (const auto& [label, policy] : starts) {
+        if (progress) fmt::print(stderr, "start: {}\n", label);
+        StartResult r{label, krk::optimize_rspace(tables, defender, policy, o.max_iterations,
+                                                  [&](const krk::OptimizeStep& s) {
+                                                      if (progress) print_progress(s);
+                                                  })};
+        if (out.starts.empty() || r.result.best_mean < out.result.best_mean) out.result = r.result;
+        out.starts.push_back(std::move(r));
+    }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const PolicyIdentity who{.name = out.name,
                              .experiment = "",  // default_experiment(name)
@@ -179,6 +203,20 @@ Json to_json(const Optimization& r) {
     j["defender"] = to_string(r.defender);
     j["ending"] = ending_name(r.result.ending);
     j["iterations"] = std::move(steps);
+    Json starts = Json::array();
+    int reached = 0;
+    for (const auto& st : r.starts) {
+        const bool best = std::abs(st.result.best_mean - r.result.best_mean) < 1e-9;
+        reached += best;
+        starts.push_back({{"start", st.start},
+                          {"best_mean_white_moves", finite_or_null(st.result.best_mean)},
+                          {"iterations", st.result.steps.size()},
+                          {"dampings", st.result.dampings},
+                          {"ending", ending_name(st.result.ending)},
+                          {"reached_best", best}});
+    }
+    j["starts"] = std::move(starts);
+    j["starts_reaching_best"] = reached;
     j["best_mean_white_moves"] = finite_or_null(r.best.mean_white_moves);
     j["forced_draw_starts"] = r.best.forced_draw_starts;
     j["r_states"] = r.result.best.size();
@@ -191,8 +229,17 @@ void print_text(const Optimization& r) {
         "best r-space policy against the {} defender: {:.4f} white moves (exact), {} "
         "forced-draw starts\n",
         to_string(r.defender), r.best.mean_white_moves, r.best.forced_draw_starts);
-    fmt::print("  {} iterations, ended by {} ({:.1f} s); stored as policy '{}' in '{}'\n",
-               r.result.steps.size(), ending_name(r.result.ending), r.seconds, r.name, r.database);
+    int reached = 0;
+    for (const auto& st : r.starts) {
+        const bool best = std::abs(st.result.best_mean - r.result.best_mean) < 1e-9;
+        reached += best;
+        fmt::print("  from {}: {:.4f} after {} iterations ({} dampings), ended by {}{}\n", st.start,
+                   st.result.best_mean, st.result.steps.size(), st.result.dampings,
+                   ending_name(st.result.ending), best ? "  <- the best found" : "");
+    }
+    fmt::print("  the best found, by {} of {} starts ({:.1f} s in all); stored as policy '{}' in "
+               "'{}'\n",
+               reached, r.starts.size(), r.seconds, r.name, r.database);
     fmt::print("  play it with: rookie eval --strategy learned --policy {}\n", r.name);
 }
 

@@ -17,6 +17,7 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "bench/child_process.hpp"
+#include "store/rookie_db.hpp"
 
 namespace rookie {
 
@@ -161,6 +162,20 @@ std::vector<Job> jobs_of(const SweepOptions& o, const std::vector<std::string>& 
     return out;
 }
 
+// How far the run in an existing database got: its episodes, or nullopt when the file holds
+// no such policy (or cannot be read).
+std::optional<long> episodes_done(const Job& j, std::string_view domain) {
+    try {
+        auto db = store::open_for_reading(j.db);
+        if (!db) return std::nullopt;
+        const auto p = store::load_policy(*db, j.name, std::string(domain));
+        if (!p) return std::nullopt;
+        return long(p->info.episodes);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
 // The runs, `jobs` at a time; each one's output in its log. Returns the number that failed.
 int run_jobs(const std::vector<Job>& todo, int jobs, bool quiet) {
     struct Running {
@@ -252,18 +267,30 @@ int run_sweep(const SweepOptions& o) {
         fmt::print(stderr, "rookie sweep: cannot create the directory '{}'\n", o.db_dir);
         return code(ExitCode::Data);
     }
+    // A database that is there is never touched: a finished run is skipped, anything else
+    // (an interrupted run, another file) is reported and left for the user to remove.
+    const long wanted = o.episodes.value_or(spec->train.episodes);
     std::vector<Job> todo;
-    for (const Job& j : all)
-        if (fs::exists(j.db)) {
-            if (!o.quiet)
-                fmt::print(stderr, "rookie sweep: {} exists: left as it is\n", j.db.string());
-        } else {
+    std::size_t unfinished = 0;
+    for (const Job& j : all) {
+        if (!fs::exists(j.db)) {
             todo.push_back(j);
+            continue;
         }
+        const auto done = episodes_done(j, spec->name);
+        if (done && *done >= wanted) continue;
+        ++unfinished;
+        fmt::print(stderr, "rookie sweep: {} {}: left as it is (remove it to run it again)\n",
+                   j.db.string(),
+                   done ? fmt::format("holds an unfinished run ({} of {} episodes)", *done, wanted)
+                        : fmt::format("does not hold the run '{}'", j.name));
+    }
     const int failed = run_jobs(todo, o.jobs, o.quiet);
-    fmt::print("{} runs: {} trained, {} already there, {} failed; databases in {}\n", all.size(),
-               todo.size() - std::size_t(failed), all.size() - todo.size(), failed, o.db_dir);
-    return code(failed ? ExitCode::Failure : ExitCode::Success);
+    const std::size_t there = all.size() - todo.size() - unfinished;
+    fmt::print("{} runs: {} trained, {} already done, {} left unfinished, {} failed; databases in "
+               "{}\n",
+               all.size(), todo.size() - std::size_t(failed), there, unfinished, failed, o.db_dir);
+    return code(failed || unfinished ? ExitCode::Failure : ExitCode::Success);
 }
 
 }  // namespace rookie

@@ -1,6 +1,7 @@
 #include "experiments/analysis.hpp"
 
 #include <algorithm>
+#include <random>
 #include <cctype>
 #include <map>
 #include <sstream>
@@ -148,6 +149,40 @@ double mean_of(const std::vector<double>& v) {
     double s = 0;
     for (double x : v) s += x;
     return v.empty() ? 0 : s / double(v.size());
+}
+
+SeedSummary summarize_seeds(const std::vector<double>& values) {
+    SeedSummary out;
+    out.n = values.size();
+    if (values.empty()) return out;
+    out.mean = mean_of(values);
+    out.worst = *std::max_element(values.begin(), values.end());
+    std::vector<double> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    // The interquartile mean: the middle half, the quartiles' shares of the boundary values
+    // weighted in (so that it is defined for any n).
+    const double n = double(sorted.size()), cut = n / 4;
+    double sum = 0, weight = 0;
+    for (std::size_t i = 0; i < sorted.size(); ++i) {
+        const double from = std::max(double(i), cut), to = std::min(double(i + 1), n - cut);
+        if (to > from) {
+            sum += (to - from) * sorted[i];
+            weight += to - from;
+        }
+    }
+    out.iqm = weight > 0 ? sum / weight : out.mean;
+    std::mt19937_64 rng(20211206);
+    std::uniform_int_distribution<std::size_t> pick(0, values.size() - 1);
+    std::vector<double> means(10'000);
+    for (double& m : means) {
+        double s = 0;
+        for (std::size_t k = 0; k < values.size(); ++k) s += values[pick(rng)];
+        m = s / n;
+    }
+    std::sort(means.begin(), means.end());
+    out.lo = means[means.size() * 25 / 1000];
+    out.hi = means[means.size() * 975 / 1000 - 1];
+    return out;
 }
 
 }  // namespace rookie

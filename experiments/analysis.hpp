@@ -100,4 +100,13 @@ struct LossSplit {
 
 [[nodiscard]] double mean_of(const std::vector<double>& v);
 
+/// A mean over seeds with its 95% bootstrap interval (percentile method, 10,000 resamples of
+/// the seeds, a fixed generator so a report is reproducible), the interquartile mean (the
+/// mean of the middle half, Agarwal et al. 2021) and the worst (largest) value.
+struct SeedSummary {
+    double mean = 0, lo = 0, hi = 0, iqm = 0, worst = 0;
+    std::size_t n = 0;
+};
+[[nodiscard]] SeedSummary summarize_seeds(const std::vector<double>& values);
+
 }  // namespace rookie

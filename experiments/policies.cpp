@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <charconv>
 #include <stdexcept>
 
@@ -138,8 +139,13 @@ learn::QTable rspace_policy_table(const krk::RSpacePolicy& policy) {
 }
 
 krk::RSpacePolicy rspace_policy_of(const store::StoredPolicy& policy) {
+    // The largest Q among the pairs tried (visited), ties to the first in the policy's order.
+    const learn::QTable q = from_policy(policy);
+    std::map<krk::RState, learn::ActionMask> tried;
+    for (const auto& row : policy.q)
+        if (row.visits) tried[static_cast<krk::RState>(row.rstate)] |= learn::ActionMask{1} << row.raction;
     krk::RSpacePolicy out;
-    for (const auto& row : policy.q) out[static_cast<krk::RState>(row.rstate)] = row.raction;
+    for (const auto& [s, mask] : tried) out[s] = q.greedy(s, mask);
     return out;
 }
 

@@ -10,7 +10,9 @@
 #include <cassert>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -34,6 +36,8 @@ namespace rookie {
 namespace {
 
 constexpr double PaperManual = 14.646, PaperLearned = 12.07, Optimum = 5.708;
+// Experiments of this many runs or more have only their first in the strategies table.
+constexpr std::size_t ManySeeds = 5;
 
 // One row of the strategies table: a built-in strategy or a stored policy, evaluated.
 struct StrategyRow {
@@ -213,7 +217,14 @@ std::vector<StrategyRow> evaluate_strategies(const ReportInput& in, StrategyCont
         progress(in, "evaluated " + rows.back().name);
     };
     for (const BuiltIn& b : Before) built_in(b);
+    // An experiment of many seeds (a sweep's) is there through its first seed: the methods
+    // section has them all, from their stored checkpoints.
+    std::map<std::string, std::size_t> runs;
+    for (const auto& p : in.policies) ++runs[p.info.experiment];
+    std::map<std::string, bool> shown;
     for (const auto& p : in.policies) {
+        if (runs[p.info.experiment] >= ManySeeds && std::exchange(shown[p.info.experiment], true))
+            continue;
         StrategyRow r{.name = "learned: " + p.info.name,
                       .source = learned_source(p.info),
                       .strategy = "learned",
@@ -411,6 +422,126 @@ void learning_section(const KrkFigures& fig, ReportOutput& out) {
     out.file("learning_curves.csv", csv);
 }
 
+// ---- methods over seeds ----
+
+// An experiment's exact checkpoints over its runs: each episode every run has, its values.
+std::map<long, std::vector<double>> checkpoints(const Experiment& e) {
+    std::map<long, std::vector<double>> at;
+    for (const auto& r : e.runs)
+        for (const auto& c : r.curve)
+            if (c.greedy_mean) at[long(c.episode)].push_back(*c.greedy_mean);
+    std::erase_if(at, [&](const auto& kv) { return kv.second.size() < e.runs.size(); });
+    return at;
+}
+
+std::string method_label(const store::PolicyRow& p) {
+    return fmt::format("{}, {} prior", p.method.empty() ? "qlambda" : p.method,
+                       p.prior.starts_with("shuffled") ? "shuffled" : "hand-made");
+}
+
+// The games a run needed until its greedy policy was at or below `threshold` (its first such
+// checkpoint), or nullopt.
+std::optional<long> games_to(const store::StoredPolicy& run, double threshold) {
+    for (const auto& c : run.curve)
+        if (c.greedy_mean && *c.greedy_mean <= threshold) return long(c.episode);
+    return std::nullopt;
+}
+
+// Every experiment of two or more runs with exact checkpoints, as an RL paper reports them:
+// the mean over seeds with its 95% bootstrap interval at every checkpoint (plot, bands), the
+// interquartile mean and the worst seed at 1k, 2k, 5k and 20k games, and the games each run
+// needed to reach 12.07 (the paper), 10, 9 and 8 white moves.
+void methods_section(const KrkFigures& fig, ReportOutput& out) {
+    std::vector<const Experiment*> shown;
+    for (const auto& e : fig.experiments)
+        if (e.runs.size() >= 2 && !checkpoints(e).empty()) shown.push_back(&e);
+    out.md += "## KRK methods over seeds\n\n";
+    if (shown.empty()) {
+        out.md += "No experiment of two or more runs with exact checkpoints is stored (`rookie "
+                  "sweep` makes them; `rookie report --db-dir DIR` merges their databases).\n\n";
+        return;
+    }
+    out.md += "Each experiment's runs differ only in their seed. Values are the greedy policy's "
+              "exact mean white moves against the random king at the runs' checkpoints: the mean "
+              "over seeds [95% bootstrap interval over seeds], the interquartile mean (IQM) and the "
+              "worst seed. The prior is the order ties and unvisited r-states follow: hand-made "
+              "(the hand-made strategy's) or shuffled (a random order per seed). Every policy also "
+              "falls back on the hand-made strategy's rule that `any_move` is played only when "
+              "nothing else is offered.\n\n";
+    plot::LineChart chart{.title = "KRK: the greedy policy's exact mean over seeds, by method",
+                          .x_label = "games",
+                          .y_label = "white moves against the random king (exact)",
+                          .y_min = 0.0,
+                          .x_min = 0.0};
+    std::string csv = "experiment,method,prior,episode,runs,mean,ci_lo,ci_hi,iqm,worst\n";
+    std::string table = "| experiment | method | runs | 1,000 | 2,000 | 5,000 | 20,000 |\n"
+                        "|---|---|---:|---|---|---|---|\n";
+    std::string reach = "| experiment | 12.07 | 10 | 9 | 8 |\n|---|---|---|---|---|\n";
+    std::size_t k = 0;
+    for (const Experiment* e : shown) {
+        const auto at = checkpoints(*e);
+        const std::string label = method_label(e->runs.front().info);
+        plot::Band band{.x = {}, .lo = {}, .hi = {}, .color = plot::colour(k)};
+        plot::Series mean{.label = fmt::format("{} ({} seeds)", e->name, e->runs.size()),
+                          .x = {}, .y = {}, .color = plot::colour(k), .markers = true};
+        std::map<long, SeedSummary> summary;
+        for (const auto& [episode, values] : at) {
+            const SeedSummary s = summarize_seeds(values);
+            summary[episode] = s;
+            band.x.push_back(double(episode));
+            band.lo.push_back(s.lo);
+            band.hi.push_back(s.hi);
+            mean.x.push_back(double(episode));
+            mean.y.push_back(s.mean);
+            csv += fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n",
+                               csv_text(e->name), csv_text(e->runs.front().info.method),
+                               e->runs.front().info.prior.starts_with("shuffled") ? "shuffled"
+                                                                                  : "handmade",
+                               episode, s.n, s.mean, s.lo, s.hi, s.iqm, s.worst);
+        }
+        chart.bands.push_back(std::move(band));
+        chart.series.push_back(std::move(mean));
+        table += fmt::format("| {} | {} | {} |", e->name, label, e->runs.size());
+        for (const long games : {1000L, 2000L, 5000L, 20000L}) {
+            const auto it = summary.find(games);
+            table += it == summary.end()
+                         ? " - |"
+                         : fmt::format(" {:.3f} [{:.3f}, {:.3f}]; IQM {:.3f}; worst {:.3f} |",
+                                       it->second.mean, it->second.lo, it->second.hi,
+                                       it->second.iqm, it->second.worst);
+        }
+        table += "\n";
+        reach += fmt::format("| {} |", e->name);
+        for (const double threshold : {PaperLearned, 10.0, 9.0, 8.0}) {
+            std::vector<long> games;
+            for (const auto& r : e->runs)
+                if (const auto g = games_to(r, threshold)) games.push_back(*g);
+            std::sort(games.begin(), games.end());
+            if (games.empty()) {
+                reach += fmt::format(" not within {} games |", at.rbegin()->first);
+                continue;
+            }
+            reach += fmt::format(" median {}{} |",
+                                 games.size() * 2 >= e->runs.size()
+                                     ? fmt::format("{}", games[(e->runs.size() - 1) / 2])
+                                     : std::string("not reached"),
+                                 games.size() == e->runs.size()
+                                     ? std::string()
+                                     : fmt::format(" ({} of {} runs)", games.size(), e->runs.size()));
+        }
+        reach += "\n";
+        ++k;
+    }
+    add_references(chart, fig, "paper: 12.07 after 5,000 games");
+    out.svg("methods_over_seeds.svg", plot::render(chart), "methods over seeds, 95% bootstrap bands");
+    out.md += table + "\n";
+    out.md += "Games until the greedy policy is at or below each figure (the first checkpoint "
+              "that is; the median over seeds, a seed that never gets there counted as "
+              "slower than every other):\n\n" +
+              reach + "\n[CSV](methods_over_seeds.csv)\n\n";
+    out.file("methods_over_seeds.csv", csv);
+}
+
 // ---- the r-space ----
 
 std::string_view raction_name(int a) {
@@ -547,6 +678,7 @@ void krk_report(ReportInput& in, ReportOutput& out) {
     strategies_section(in, fig, out);
     by_dtm_section(fig, out);
     learning_section(fig, out);
+    methods_section(fig, out);
     progress(in, "learning curves");
     rspace_section(in, fig, out);
     progress(in, "r-space");

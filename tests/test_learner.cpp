@@ -218,7 +218,7 @@ TEST_CASE("the per-r-state costs of a learned policy add up to its gap to the re
     const Tablebase tb = build_tablebase();
     const PositionGraph graph(tb);
     const krk::KrkTables tables(graph, tb);
-    const auto best = krk::optimize_rspace(tables, Defender::Random, 2);
+    const auto best = krk::optimize_rspace(tables, Defender::Random, {}, 2);
     krk::KrkTableDomain domain(Defender::Random, tables);
     QTable q;
     LearnerSettings set;

@@ -11,10 +11,14 @@
 //   3. scores every r-action A in every r-state S by the d-weighted mean over S's positions of
 //      1 + the expected moves after A's moves (at random) when the policy is followed
 //      afterwards, positions where A has no move counting their fallback;
-//   4. switches each r-state to its best-scoring r-action (keeping the current one on ties).
-// Aggregation makes the problem non-Markovian: the iteration may cycle instead of converging.
-// It stops when no r-state changes, when a policy repeats (a cycle), or after max_iterations,
-// and returns the best policy seen.
+//   4. switches r-states to their best-scoring r-action (keeping the current one on ties),
+//      those that gain most first, at most `budget` of them.
+// Aggregation makes the problem non-Markovian: undamped, the iteration may cycle instead of
+// converging (from the hand-made start it ends in a 2-cycle). The way out is damping: the
+// budget is every r-state at first and halves whenever a step fails to improve on the best
+// policy found or returns to a policy seen before, the next step improving the best one
+// again. It stops when no r-state would change, when even a single switch fails, or after
+// max_iterations, and returns the best policy seen: the best found, not a proven optimum.
 
 #include <cstdint>
 #include <functional>
@@ -39,8 +43,10 @@ struct OptimizeStep {
 
 struct OptimizeResult {
     RSpacePolicy best;
-    double best_mean = 0;
+    double best_mean = 0;  // its mean, loops counted at 1,000 moves (none: the exact mean)
     std::vector<OptimizeStep> steps;
+    int dampings = 0;               // times the budget was halved
+    std::size_t last_switched = 0;  // r-states the last step switched
     enum class Ending { Converged, Cycle, IterationLimit } ending = Ending::Converged;
 };
 
@@ -84,8 +90,12 @@ struct RStateLoss {
 [[nodiscard]] int rspace_choice(const KrkTables& tables, const RSpacePolicy& policy,
                                 std::uint32_t w);
 
+/// Policy iteration from `start` (empty: the hand-made strategy).
 [[nodiscard]] OptimizeResult optimize_rspace(
-    const KrkTables& tables, Defender defender, int max_iterations = 40,
-    const std::function<void(const OptimizeStep&)>& progress = {});
+    const KrkTables& tables, Defender defender, const RSpacePolicy& start = {},
+    int max_iterations = 40, const std::function<void(const OptimizeStep&)>& progress = {});
+
+/// A uniformly random r-action (among those offered, any_move aside) for every r-state.
+[[nodiscard]] RSpacePolicy random_rspace_policy(const KrkTables& tables, std::uint64_t seed);
 
 }  // namespace rookie::krk
