@@ -332,21 +332,30 @@ Command add_sweep(CLI::App& app, SweepOptions& o) {
                     "A train option's values, NAME=V1,V2,... (repeatable; NAME: epsilon, gamma, "
                     "lambda, alpha, alpha-min, q0)");
     cmd->add_option("--seeds", o.seeds, "Seeds: A-B or A,B,C")->capture_default_str();
-    cmd->add_option("--episodes,--games", o.episodes, "Episodes of every run (default: the domain's)")
+    cmd->add_option("--episodes,--games", o.episodes,
+                    "Episodes of every run (default: the domain's)")
         ->check(CLI::Range(1L, 1'000'000'000L));
     cmd->add_option("--checkpoint-every", o.checkpoint_every,
                     "Episodes between checkpoints (each one an exact evaluation; default train's)")
+        ->check(CLI::Range(1L, 1'000'000'000L));
+    cmd->add_option("--curve-every", o.curve_every,
+                    "Episodes per learning-curve point (KRK evaluates at the first point after "
+                    "each checkpoint; default train's)")
         ->check(CLI::Range(1L, 1'000'000'000L));
     cmd->add_option("--defender", o.defender, "krk: the defender every run learns against")
         ->check(CLI::IsMember(defender_names()));
     cmd->add_option("--size", o.size, "grid: the size every run learns on");
     cmd->add_option("--variant", o.variant, "taxi: the variant every run learns on");
-    cmd->add_option("--baseline", o.baseline, "grid, taxi: flat")->check(CLI::IsMember({"none", "flat"}));
+    cmd->add_option("--baseline", o.baseline, "grid, taxi: flat")
+        ->check(CLI::IsMember({"none", "flat"}));
     cmd->add_option("--db-dir", o.db_dir, "Directory of the runs' databases (and logs)")
         ->capture_default_str();
-    cmd->add_option("-j,--jobs", o.jobs, "Runs at a time")->check(CLI::Range(1, 64))->capture_default_str();
-    cmd->add_flag("--print-jobs", o.print_jobs,
-                  "Print one command line per run (for GNU parallel or a Slurm array) and run none");
+    cmd->add_option("-j,--jobs", o.jobs, "Runs at a time")
+        ->check(CLI::Range(1, 64))
+        ->capture_default_str();
+    cmd->add_flag(
+        "--print-jobs", o.print_jobs,
+        "Print one command line per run (for GNU parallel or a Slurm array) and run none");
     cmd->add_flag("--quiet", o.quiet, "Only failures on stderr");
     return {cmd, [&o] { return run_sweep(o); }};
 }
@@ -412,14 +421,16 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
         ->check(CLI::IsMember(defender_names()))
         ->capture_default_str();
     optimize->add_option("--name", o.name, "Policy name (default best-<defender>)");
-    optimize->add_option("--max-iterations", o.max_iterations,
-                         "Policy-iteration rounds at most, per start")
+    optimize
+        ->add_option("--max-iterations", o.max_iterations,
+                     "Policy-iteration rounds at most, per start")
         ->check(CLI::Range(1, 1000))
         ->capture_default_str();
     optimize->add_option("--from", o.from,
                          "Also start from this stored KRK policy's r-space choices (repeatable)");
-    optimize->add_option("--random-starts", o.random_starts,
-                         "Also start from N uniformly random r-space policies")
+    optimize
+        ->add_option("--random-starts", o.random_starts,
+                     "Also start from N uniformly random r-space policies")
         ->check(CLI::Range(0, 100))
         ->capture_default_str();
     optimize->add_option("--seed", o.seed, "Seed of the first random start (then seed+1, ...)")

@@ -114,12 +114,13 @@ int run_train(const TrainOptions& options);
 
 struct SweepOptions {
     std::string domain = "krk";
-    std::vector<std::string> methods;          // default: the domain's
+    std::vector<std::string> methods;  // default: the domain's
     std::vector<std::string> priors{"handmade"};
-    std::vector<std::string> params;           // NAME=V1,V2,... (a train option's values)
-    std::string seeds = "1-3";                 // A-B or A,B,C
-    std::optional<long> episodes;              // default: the domain's
-    std::optional<long> checkpoint_every;      // default: train's
+    std::vector<std::string> params;       // NAME=V1,V2,... (a train option's values)
+    std::string seeds = "1-3";             // A-B or A,B,C
+    std::optional<long> episodes;          // default: the domain's
+    std::optional<long> checkpoint_every;  // default: train's
+    std::optional<long> curve_every;       // default: train's
     std::optional<std::string> defender, size, variant, baseline;  // passed to every run
     std::string db_dir = "runs";
     int jobs = 1;
@@ -136,8 +137,8 @@ int run_policies(const PoliciesOptions& options);
 
 struct ReportOptions {
     std::string out = "reports/latest";
-    std::vector<std::string> dbs;  // --db, repeatable (none: $ROOKIE_DB, else rookie.db)
-    std::optional<std::string> db_dir;  // and every *.db in it
+    std::vector<std::string> dbs;         // --db, repeatable (none: $ROOKIE_DB, else rookie.db)
+    std::optional<std::string> db_dir;    // and every *.db in it
     std::vector<std::string> policies;    // KRK policies to include (default: every one stored)
     std::vector<std::string> strategies;  // built-in strategies (default: all; manual always)
     std::uint64_t seed = 1;               // the paper's protocol and the example paths

@@ -1,9 +1,10 @@
 // `rookie demo`: the paper's experiments end to end. The tablebase built (or reused) in
 // rookie.db; the hand-made, tablebase and expectimax strategies evaluated exactly; three
-// rQ-learning runs of 5,000 games for each step-size schedule and the best r-space policy by
-// policy iteration; the grid (35 runs on 5 x 5, applied to 25 x 20) and the taxi (rQ-learning
-// against flat Q-learning, and the transfer from `augmented` to `modified`); all stored as
-// policies; the report written to reports/demo/; a summary beside the paper's figures.
+// rQ-learning runs of 5,000 games for each step-size schedule, ten of the default model-based
+// learner on the evaluation seeds 101-110, and the best r-space policy by policy iteration; the
+// grid (35 runs on 5 x 5, applied to 25 x 20) and the taxi (rQ-learning against flat Q-learning,
+// and the transfer from `augmented` to `modified`); all stored as policies; the report written to
+// reports/demo/; a summary beside the paper's figures.
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +21,7 @@
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/strategies.hpp"
+#include "learner/model_learning.hpp"
 #include "store/rookie_db.hpp"
 #include "store/tablebase_table.hpp"
 #include "tablebase/retrograde.hpp"
@@ -42,15 +44,16 @@ class Progress {
     Clock::time_point start_ = Clock::now();
 };
 
-// One experiment of the demo: `runs` runs of seeds 1.., stored as NAME-1 .. NAME-runs (KRK:
-// NAME-s1 ..), the greedy policy assessed every `assess_every` episodes.
+// One experiment of the demo: `runs` runs of seeds first_seed.., stored as NAME-<seed> (KRK:
+// NAME-s<seed>), the greedy policy assessed every `assess_every` episodes.
 struct DemoExperiment {
     std::string name;
     Environment environment;
     learn::LearnerSettings settings;
     int runs = 0;
+    std::uint64_t first_seed = 1;  // run i has seed first_seed + i - 1
     long episodes = 0, curve_every = 0, assess_every = 0;
-    std::string run_suffix = "-";  // the name of run i: NAME + suffix + i
+    std::string run_suffix = "-";  // the name of run i: NAME + suffix + seed
 };
 
 struct ExperimentResult {
@@ -65,8 +68,9 @@ ExperimentResult run_experiment(store::Database& db, TaskContext& context,
     const auto task = spec_of(x.environment.domain).make_task(x.environment, context);
     ExperimentResult out;
     for (int i = 1; i <= x.runs; ++i) {
+        const std::uint64_t seed = x.first_seed + std::uint64_t(i - 1);
         learn::QTable q(x.settings.q0);
-        learn::Rng rng{static_cast<std::uint64_t>(i)};
+        learn::Rng rng{seed};
         learn::TrainHooks hooks;
         hooks.curve_every = x.curve_every;
         hooks.assess_every = x.assess_every;
@@ -81,8 +85,8 @@ ExperimentResult run_experiment(store::Database& db, TaskContext& context,
             near->add(c.episode, a.mean);
         };
         const auto result = task->train(q, x.settings, rng, 0, x.episodes, hooks);
-        const PolicyIdentity who{fmt::format("{}{}{}", x.name, x.run_suffix, i), x.name,
-                                 std::uint64_t(i), result.episodes_done};
+        const PolicyIdentity who{fmt::format("{}{}{}", x.name, x.run_suffix, seed), x.name, seed,
+                                 result.episodes_done};
         store::PolicyRow row =
             policy_row(who, x.environment, task->rspace(), task->rspace_hash(), x.settings);
         row.rng_state = rng_state(rng);
@@ -127,6 +131,7 @@ void build_or_reuse_tablebase(store::Database& db, const std::filesystem::path& 
 struct DemoFigures {
     double optimum = 0, manual = 0, manual_worst_optimal = 0, tablebase = 0, best_rspace = 0;
     std::map<learn::AlphaSchedule, double> krk;  // mean over the runs, by schedule
+    SeedSummary model;  // the default method over the evaluation seeds 101-110
     // The 1/n runs bare against the optimal defender, and under the progress shield.
     double bare_looping = 0, shielded_looping = 0, shielded_random = 0, shielded_optimal = 0,
            shielded_worst = 0;
@@ -180,6 +185,20 @@ void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
         f.krk[schedule] = mean_of(run_experiment(db, context, x).final_greedy);
         progress(fmt::format("KRK: 3 runs of 5,000 games, alpha {}", learn::to_string(schedule)));
     }
+    // The default method, model-based learning, over the 10 evaluation seeds (docs/learner.md).
+    const DemoExperiment model{.name = "demo-model",
+                               .environment = {},
+                               .settings = {.schedule = learn::AlphaSchedule::Visits,
+                                            .epsilon = learn::ModelEpsilon,
+                                            .method = learn::Method::Model},
+                               .runs = 10,
+                               .first_seed = 101,
+                               .episodes = 5000,
+                               .curve_every = 500,
+                               .assess_every = 5000,
+                               .run_suffix = "-s"};
+    f.model = summarize_seeds(run_experiment(db, context, model).final_greedy);
+    progress("KRK: 10 runs of 5,000 games, model-based (the default), seeds 101-110");
     shield_figures(db, ctx, f);
     progress("KRK: the 1/n runs bare against the optimal defender, and under the shield");
     // The best policy this r-space allows, which the report splits the learned policies'
@@ -242,7 +261,13 @@ void render_krk(const DemoFigures& f) {
          fmt::format("{:.0f}", f.manual_worst_optimal), "-");
     line("  rQ-learning, 5,000 games, alpha 0.1 (the paper's), mean of 3",
          four(f.krk.at(learn::AlphaSchedule::Constant)), "12.07");
-    line("  rQ-learning, 5,000 games, alpha 1/n (rookie's), mean of 3", four(visits), "12.07");
+    line("  rQ-learning, 5,000 games, alpha 1/n, mean of 3", four(visits), "12.07");
+    line("  model-based (the default), 5,000 games, 10 seeds: mean",
+         fmt::format("{} [{:.3f}, {:.3f}]", fmt::format("{:.3f}", f.model.mean), f.model.lo,
+                     f.model.hi),
+         "12.07");
+    line("  ... interquartile mean / worst seed",
+         fmt::format("{:.3f} / {:.3f}", f.model.iqm, f.model.worst), "-");
     line("  the same under the shield (as rookie plays it), mean of 3", four(f.shielded_random),
          "-");
     line("  best r-space policy (policy iteration)", four(f.best_rspace), "-");
@@ -251,6 +276,7 @@ void render_krk(const DemoFigures& f) {
     const LossSplit split{f.optimum, f.best_rspace, visits};
     line("  representation loss: best r-space - optimum", four(split.representation()), "-");
     line("  learning loss: rQ (1/n) - best r-space", four(split.learning()), "-");
+    line("  learning loss: model-based - best r-space", four(f.model.mean - f.best_rspace), "-");
     line("KRK, against a defender that resists (exact, the worst for each policy):", "", "");
     line("  rQ (1/n), bare: starts it can be made to loop, mean of 3",
          fmt::format("{:.0f}", f.bare_looping), "-");

@@ -150,8 +150,10 @@ void render_text(const LossReport& l) {
             "loss)\n");
         return;
     }
-    fmt::print("  best r-space policy {:.4f} (representation loss {:.4f}, learning loss {:.4f})\n",
-               l.split->rspace_best, l.split->representation(), l.split->learning());
+    fmt::print(
+        "  best r-space policy found {:.4f} (an estimate: representation loss {:.4f}, "
+        "learning loss {:.4f})\n",
+        l.split->rspace_best, l.split->representation(), l.split->learning());
     if (l.differences.empty()) return;
     fmt::print("  where the learned choices cost most ({} r-states differ):\n",
                l.differences.size());

@@ -58,9 +58,9 @@ PoliciesByDomain load_policies(const std::vector<fs::path>& paths, const ReportO
             if (!wanted(o, *env, row.name)) continue;
             const std::string key = row.domain + "/" + row.name;
             if (const auto [it, fresh] = where.try_emplace(key, path); !fresh)
-                throw std::runtime_error(fmt::format(
-                    "policy '{}' is in both '{}' and '{}': rename one to merge them", row.name,
-                    it->second.string(), path.string()));
+                throw std::runtime_error(
+                    fmt::format("policy '{}' is in both '{}' and '{}': rename one to merge them",
+                                row.name, it->second.string(), path.string()));
             if (auto p = store::load_policy(*db, row.name, row.domain))
                 out[env->domain].push_back(std::move(*p));
         }

@@ -122,7 +122,7 @@ struct Optimization {
     Defender defender = Defender::Random;
     std::vector<StartResult> starts;
     krk::OptimizeResult result;  // the start that found the best
-    ExactEvaluation best;  // the best policy, evaluated afresh
+    ExactEvaluation best;        // the best policy, evaluated afresh
     double seconds = 0;
     std::string database;
 };
@@ -237,9 +237,10 @@ void print_text(const Optimization& r) {
                    st.result.best_mean, st.result.steps.size(), st.result.dampings,
                    ending_name(st.result.ending), best ? "  <- the best found" : "");
     }
-    fmt::print("  the best found, by {} of {} starts ({:.1f} s in all); stored as policy '{}' in "
-               "'{}'\n",
-               reached, r.starts.size(), r.seconds, r.name, r.database);
+    fmt::print(
+        "  the best found, by {} of {} starts ({:.1f} s in all); stored as policy '{}' in "
+        "'{}'\n",
+        reached, r.starts.size(), r.seconds, r.name, r.database);
     fmt::print("  play it with: rookie eval --strategy learned --policy {}\n", r.name);
 }
 

@@ -61,7 +61,8 @@ std::optional<std::vector<std::uint64_t>> parse_seeds(std::string_view text, std
     for (const auto& part : split(text, ',')) {
         const auto dash = part.find('-');
         const auto a = number(std::string_view(part).substr(0, dash));
-        const auto b = dash == std::string::npos ? a : number(std::string_view(part).substr(dash + 1));
+        const auto b =
+            dash == std::string::npos ? a : number(std::string_view(part).substr(dash + 1));
         if (!a || !b || *b < *a || *b - *a >= 100'000) {
             why = fmt::format("--seeds '{}': expected A-B or A,B,C (for example 101-110)", text);
             return std::nullopt;
@@ -73,7 +74,7 @@ std::optional<std::vector<std::uint64_t>> parse_seeds(std::string_view text, std
 
 // A --param NAME=V1,V2: the train flag and its values as given, or a reason.
 std::optional<std::pair<std::string, std::vector<std::string>>> parse_param(const std::string& p,
-                                                                           std::string& why) {
+                                                                            std::string& why) {
     const auto eq = p.find('=');
     const std::string name = p.substr(0, eq);
     const Param* known = nullptr;
@@ -100,7 +101,7 @@ std::optional<std::pair<std::string, std::vector<std::string>>> parse_param(cons
 
 std::string quoted(const std::string& s) {
     if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                           "0123456789-_./=:,") == std::string::npos)
+                                          "0123456789-_./=:,") == std::string::npos)
         return s;
     std::string out = "'";
     for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -114,9 +115,10 @@ std::string self_path() {
 }
 
 // Every run of the grid, in order: method, prior, each parameter's values, seed.
-std::vector<Job> jobs_of(const SweepOptions& o, const std::vector<std::string>& methods,
-                         const std::vector<std::pair<std::string, std::vector<std::string>>>& params,
-                         const std::vector<std::uint64_t>& seeds) {
+std::vector<Job> jobs_of(
+    const SweepOptions& o, const std::vector<std::string>& methods,
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& params,
+    const std::vector<std::uint64_t>& seeds) {
     // The parameter combinations: the product of every --param's values.
     std::vector<std::vector<std::pair<std::string, std::string>>> combos{{}};
     for (const auto& [flag, values] : params) {
@@ -136,18 +138,25 @@ std::vector<Job> jobs_of(const SweepOptions& o, const std::vector<std::string>& 
             for (const auto& combo : combos) {
                 std::string experiment = fmt::format("{}-{}-{}", o.domain, method, prior);
                 if (o.baseline == "flat") experiment += "-flat";
-                for (const auto& [flag, v] : combo) experiment += fmt::format("-{}{}", flag.substr(2), v);
+                for (const auto& [flag, v] : combo)
+                    experiment += fmt::format("-{}{}", flag.substr(2), v);
                 for (const std::uint64_t seed : seeds) {
                     Job j;
                     j.experiment = experiment;
                     j.name = fmt::format("{}-s{}", experiment, seed);
                     j.db = fs::path(o.db_dir) / (j.name + ".db");
                     j.log = fs::path(o.db_dir) / (j.name + ".log");
-                    j.argv = {exe, "train", "--db", j.db.string(), "--domain", o.domain,
-                              "--method", method, "--prior", prior, "--seed",
-                              std::to_string(seed), "--name", j.name, "--experiment",
-                              experiment, "--no-progress"};
-                    if (o.episodes) j.argv.insert(j.argv.end(), {"--episodes", std::to_string(*o.episodes)});
+                    j.argv = {exe,           "train",        "--db",
+                              j.db.string(), "--domain",     o.domain,
+                              "--method",    method,         "--prior",
+                              prior,         "--seed",       std::to_string(seed),
+                              "--name",      j.name,         "--experiment",
+                              experiment,    "--no-progress"};
+                    if (o.episodes)
+                        j.argv.insert(j.argv.end(), {"--episodes", std::to_string(*o.episodes)});
+                    if (o.curve_every)
+                        j.argv.insert(j.argv.end(),
+                                      {"--curve-every", std::to_string(*o.curve_every)});
                     if (o.checkpoint_every)
                         j.argv.insert(j.argv.end(),
                                       {"--checkpoint-every", std::to_string(*o.checkpoint_every)});
@@ -191,7 +200,8 @@ int run_jobs(const std::vector<Job>& todo, int jobs, bool quiet) {
         while (!queue.empty() && int(running.size()) < jobs) {
             const Job* j = queue.front();
             queue.pop_front();
-            running.push_back({j, std::make_unique<ChildProcess>(j->argv, ChildOptions{.log = j->log}),
+            running.push_back({j,
+                               std::make_unique<ChildProcess>(j->argv, ChildOptions{.log = j->log}),
                                std::chrono::steady_clock::now()});
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -203,7 +213,8 @@ int run_jobs(const std::vector<Job>& todo, int jobs, bool quiet) {
             const ExitStatus st = it->child->wait_status();
             ++finished;
             const double secs =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - it->started).count();
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - it->started)
+                    .count();
             if (st.code != 0) {
                 ++failed;
                 // A failed run leaves no half-written database to be taken for a result.
@@ -238,19 +249,22 @@ int run_sweep(const SweepOptions& o) {
         if (!parsed) return refuse(why);
         params.push_back(std::move(*parsed));
     }
-    EnvironmentOptions env{.defender = o.defender, .size = o.size, .variant = o.variant,
-                           .flat = o.baseline == "flat"};
+    EnvironmentOptions env{
+        .defender = o.defender, .size = o.size, .variant = o.variant, .flat = o.baseline == "flat"};
     std::vector<std::string> given;
-    for (const auto& [flag, value] : {std::pair{"--defender", o.defender}, std::pair{"--size", o.size},
-                                      std::pair{"--variant", o.variant}, std::pair{"--baseline", o.baseline}})
+    for (const auto& [flag, value] :
+         {std::pair{"--defender", o.defender}, std::pair{"--size", o.size},
+          std::pair{"--variant", o.variant}, std::pair{"--baseline", o.baseline}})
         if (value) given.emplace_back(flag);
     if (auto misplaced = misplaced_option(*spec, given)) return refuse(*misplaced);
     if (env.flat && !spec->flat_baseline)
-        return refuse(fmt::format("--baseline flat is for the grid and taxi domains, not {}", spec->name));
+        return refuse(
+            fmt::format("--baseline flat is for the grid and taxi domains, not {}", spec->name));
     if (const auto parsed = spec->parse_environment(env); !parsed) return refuse(parsed.error());
     const std::vector<std::string> methods =
-        o.methods.empty() ? std::vector<std::string>{std::string(learn::to_string(spec->train.method))}
-                          : o.methods;
+        o.methods.empty()
+            ? std::vector<std::string>{std::string(learn::to_string(spec->train.method))}
+            : o.methods;
 
     const std::vector<Job> all = jobs_of(o, methods, params, *seeds);
     if (o.print_jobs) {
@@ -287,9 +301,10 @@ int run_sweep(const SweepOptions& o) {
     }
     const int failed = run_jobs(todo, o.jobs, o.quiet);
     const std::size_t there = all.size() - todo.size() - unfinished;
-    fmt::print("{} runs: {} trained, {} already done, {} left unfinished, {} failed; databases in "
-               "{}\n",
-               all.size(), todo.size() - std::size_t(failed), there, unfinished, failed, o.db_dir);
+    fmt::print(
+        "{} runs: {} trained, {} already done, {} left unfinished, {} failed; databases in "
+        "{}\n",
+        all.size(), todo.size() - std::size_t(failed), there, unfinished, failed, o.db_dir);
     return code(failed || unfinished ? ExitCode::Failure : ExitCode::Success);
 }
 

@@ -73,7 +73,7 @@ learn::LearnerSettings settings_from(const TrainOptions& o, const DomainSpec& sp
                                            : learn::AlphaSchedule::Constant;
     s.gamma = o.gamma.value_or(spec.train.gamma);
     // The flat baseline is ordinary one-step Q-learning unless a method is asked for.
-    s.method = o.method       ? *learn::parse_method(*o.method)
+    s.method = o.method     ? *learn::parse_method(*o.method)
                : o.one_step ? learn::Method::OneStep
                : flat       ? learn::Method::OneStep
                             : spec.train.method;
@@ -91,7 +91,8 @@ std::optional<Refusal> make_plan(const TrainOptions& o, Plan& plan) {
     const DomainSpec& spec = *plan.spec;
     if (auto misplaced = misplaced_option(spec, o.given)) return Refusal{*misplaced};
     if (o.one_step && o.method && *o.method != "q")
-        return Refusal{fmt::format("--one-step is --method q; it contradicts --method {}", *o.method)};
+        return Refusal{
+            fmt::format("--one-step is --method q; it contradicts --method {}", *o.method)};
     if (o.environment.flat && !spec.flat_baseline)
         return Refusal{
             fmt::format("--baseline flat is for the grid and taxi domains, not {}", spec.name)};
@@ -135,9 +136,10 @@ std::optional<Refusal> resume_run(const TrainOptions& o, const Plan& plan,
     run.who.experiment = stored.info.experiment;
     run.settings = settings_of(stored.info);
     if (run.settings.method == learn::Method::Model)
-        return Refusal{fmt::format("policy '{}' learned with --method model, whose model is not "
-                                   "stored: train a new policy with more --episodes",
-                                   run.who.name)};
+        return Refusal{
+            fmt::format("policy '{}' learned with --method model, whose model is not "
+                        "stored: train a new policy with more --episodes",
+                        run.who.name)};
     run.q = from_policy(stored);
     run.first = stored.info.episodes;
     for (const auto& c : stored.curve) run.curve.push_back(to_point(c));
@@ -509,9 +511,8 @@ void render_text(const std::vector<store::PolicyRow>& rows) {
         const auto env = environment_of(r);
         fmt::print("{:<28} {:<6} {:>9} {:<9} {:>6} {:<32} {}{}\n", r.name, r.domain, r.episodes,
                    env ? env->label() : "?", r.seed,
-                   fmt::format("{} a={} g={} e={} l={}{}", r.method, r.alpha, r.gamma,
-                               r.epsilon, r.lambda,
-                               r.prior.starts_with("shuffled") ? " shuffled" : ""),
+                   fmt::format("{} a={} g={} e={} l={}{}", r.method, r.alpha, r.gamma, r.epsilon,
+                               r.lambda, r.prior.starts_with("shuffled") ? " shuffled" : ""),
                    r.updated_at,
                    r.rspace_hash == current_rspace_hash(r) ? "" : "  (other r-space: refused)");
     }

@@ -1,9 +1,9 @@
 #include "experiments/analysis.hpp"
 
 #include <algorithm>
-#include <random>
 #include <cctype>
 #include <map>
+#include <random>
 #include <sstream>
 
 #include <fmt/format.h>

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <charconv>
+#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -30,7 +30,8 @@ learn::QTable from_rows(const std::vector<store::QRow>& rows, double q0,
 
 learn::QTable from_policy(const store::StoredPolicy& policy) {
     const auto order = parse_prior(policy.info.prior);
-    return from_rows(policy.q, policy.info.q0, learn::ActionOrder(order ? *order : std::vector<int>{}));
+    return from_rows(policy.q, policy.info.q0,
+                     learn::ActionOrder(order ? *order : std::vector<int>{}));
 }
 
 std::string prior_text(const std::vector<int>& order) {
@@ -125,8 +126,8 @@ learn::LearnerSettings settings_of(const store::PolicyRow& r) {
     s.gamma = r.gamma;
     s.epsilon = r.epsilon;
     s.lambda = r.lambda;
-    s.method = learn::parse_method(r.method)
-                   .value_or(r.traces ? learn::Method::QLambda : learn::Method::OneStep);
+    s.method = learn::parse_method(r.method).value_or(r.traces ? learn::Method::QLambda
+                                                               : learn::Method::OneStep);
     s.order = parse_prior(r.prior).value_or(std::vector<int>{});
     s.q0 = r.q0;
     return s;
@@ -143,7 +144,8 @@ krk::RSpacePolicy rspace_policy_of(const store::StoredPolicy& policy) {
     const learn::QTable q = from_policy(policy);
     std::map<krk::RState, learn::ActionMask> tried;
     for (const auto& row : policy.q)
-        if (row.visits) tried[static_cast<krk::RState>(row.rstate)] |= learn::ActionMask{1} << row.raction;
+        if (row.visits)
+            tried[static_cast<krk::RState>(row.rstate)] |= learn::ActionMask{1} << row.raction;
     krk::RSpacePolicy out;
     for (const auto& [s, mask] : tried) out[s] = q.greedy(s, mask);
     return out;

@@ -36,8 +36,9 @@ namespace rookie {
 namespace {
 
 constexpr double PaperManual = 14.646, PaperLearned = 12.07, Optimum = 5.708;
-// Experiments of this many runs or more have only their first in the strategies table.
-constexpr std::size_t ManySeeds = 5;
+// Experiments of this many runs or more have only their first seed in the strategies table
+// (the methods section shows every seed, from their stored checkpoints).
+constexpr std::size_t ManySeeds = 2;
 
 // One row of the strategies table: a built-in strategy or a stored policy, evaluated.
 struct StrategyRow {
@@ -217,8 +218,7 @@ std::vector<StrategyRow> evaluate_strategies(const ReportInput& in, StrategyCont
         progress(in, "evaluated " + rows.back().name);
     };
     for (const BuiltIn& b : Before) built_in(b);
-    // An experiment of many seeds (a sweep's) is there through its first seed: the methods
-    // section has them all, from their stored checkpoints.
+    // An experiment of several seeds is there through its first seed.
     std::map<std::string, std::size_t> runs;
     for (const auto& p : in.policies) ++runs[p.info.experiment];
     std::map<std::string, bool> shown;
@@ -457,25 +457,28 @@ void methods_section(const KrkFigures& fig, ReportOutput& out) {
         if (e.runs.size() >= 2 && !checkpoints(e).empty()) shown.push_back(&e);
     out.md += "## KRK methods over seeds\n\n";
     if (shown.empty()) {
-        out.md += "No experiment of two or more runs with exact checkpoints is stored (`rookie "
-                  "sweep` makes them; `rookie report --db-dir DIR` merges their databases).\n\n";
+        out.md +=
+            "No experiment of two or more runs with exact checkpoints is stored (`rookie "
+            "sweep` makes them; `rookie report --db-dir DIR` merges their databases).\n\n";
         return;
     }
-    out.md += "Each experiment's runs differ only in their seed. Values are the greedy policy's "
-              "exact mean white moves against the random king at the runs' checkpoints: the mean "
-              "over seeds [95% bootstrap interval over seeds], the interquartile mean (IQM) and the "
-              "worst seed. The prior is the order ties and unvisited r-states follow: hand-made "
-              "(the hand-made strategy's) or shuffled (a random order per seed). Every policy also "
-              "falls back on the hand-made strategy's rule that `any_move` is played only when "
-              "nothing else is offered.\n\n";
+    out.md +=
+        "Each experiment's runs differ only in their seed. Values are the greedy policy's "
+        "exact mean white moves against the random king at the runs' checkpoints: the mean "
+        "over seeds [95% bootstrap interval over seeds], the interquartile mean (IQM) and the "
+        "worst seed. The prior is the order ties and unvisited r-states follow: hand-made "
+        "(the hand-made strategy's) or shuffled (a random order per seed). Every policy also "
+        "falls back on the hand-made strategy's rule that `any_move` is played only when "
+        "nothing else is offered.\n\n";
     plot::LineChart chart{.title = "KRK: the greedy policy's exact mean over seeds, by method",
                           .x_label = "games",
                           .y_label = "white moves against the random king (exact)",
                           .y_min = 0.0,
                           .x_min = 0.0};
     std::string csv = "experiment,method,prior,episode,runs,mean,ci_lo,ci_hi,iqm,worst\n";
-    std::string table = "| experiment | method | runs | 1,000 | 2,000 | 5,000 | 20,000 |\n"
-                        "|---|---|---:|---|---|---|---|\n";
+    std::string table =
+        "| experiment | method | runs | 1,000 | 2,000 | 5,000 | 20,000 |\n"
+        "|---|---|---:|---|---|---|---|\n";
     std::string reach = "| experiment | 12.07 | 10 | 9 | 8 |\n|---|---|---|---|---|\n";
     std::size_t k = 0;
     for (const Experiment* e : shown) {
@@ -483,7 +486,10 @@ void methods_section(const KrkFigures& fig, ReportOutput& out) {
         const std::string label = method_label(e->runs.front().info);
         plot::Band band{.x = {}, .lo = {}, .hi = {}, .color = plot::colour(k)};
         plot::Series mean{.label = fmt::format("{} ({} seeds)", e->name, e->runs.size()),
-                          .x = {}, .y = {}, .color = plot::colour(k), .markers = true};
+                          .x = {},
+                          .y = {},
+                          .color = plot::colour(k),
+                          .markers = true};
         std::map<long, SeedSummary> summary;
         for (const auto& [episode, values] : at) {
             const SeedSummary s = summarize_seeds(values);
@@ -493,11 +499,11 @@ void methods_section(const KrkFigures& fig, ReportOutput& out) {
             band.hi.push_back(s.hi);
             mean.x.push_back(double(episode));
             mean.y.push_back(s.mean);
-            csv += fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n",
-                               csv_text(e->name), csv_text(e->runs.front().info.method),
-                               e->runs.front().info.prior.starts_with("shuffled") ? "shuffled"
-                                                                                  : "handmade",
-                               episode, s.n, s.mean, s.lo, s.hi, s.iqm, s.worst);
+            csv += fmt::format(
+                "{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", csv_text(e->name),
+                csv_text(e->runs.front().info.method),
+                e->runs.front().info.prior.starts_with("shuffled") ? "shuffled" : "handmade",
+                episode, s.n, s.mean, s.lo, s.hi, s.iqm, s.worst);
         }
         chart.bands.push_back(std::move(band));
         chart.series.push_back(std::move(mean));
@@ -521,24 +527,27 @@ void methods_section(const KrkFigures& fig, ReportOutput& out) {
                 reach += fmt::format(" not within {} games |", at.rbegin()->first);
                 continue;
             }
-            reach += fmt::format(" median {}{} |",
-                                 games.size() * 2 >= e->runs.size()
-                                     ? fmt::format("{}", games[(e->runs.size() - 1) / 2])
-                                     : std::string("not reached"),
-                                 games.size() == e->runs.size()
-                                     ? std::string()
-                                     : fmt::format(" ({} of {} runs)", games.size(), e->runs.size()));
+            reach +=
+                fmt::format(" median {}{} |",
+                            games.size() * 2 >= e->runs.size()
+                                ? fmt::format("{}", games[(e->runs.size() - 1) / 2])
+                                : std::string("not reached"),
+                            games.size() == e->runs.size()
+                                ? std::string()
+                                : fmt::format(" ({} of {} runs)", games.size(), e->runs.size()));
         }
         reach += "\n";
         ++k;
     }
     add_references(chart, fig, "paper: 12.07 after 5,000 games");
-    out.svg("methods_over_seeds.svg", plot::render(chart), "methods over seeds, 95% bootstrap bands");
+    out.svg("methods_over_seeds.svg", plot::render(chart),
+            "methods over seeds, 95% bootstrap bands");
     out.md += table + "\n";
-    out.md += "Games until the greedy policy is at or below each figure (the first checkpoint "
-              "that is; the median over seeds, a seed that never gets there counted as "
-              "slower than every other):\n\n" +
-              reach + "\n[CSV](methods_over_seeds.csv)\n\n";
+    out.md +=
+        "Games until the greedy policy is at or below each figure (the first checkpoint "
+        "that is; the median over seeds, a seed that never gets there counted as "
+        "slower than every other):\n\n" +
+        reach + "\n[CSV](methods_over_seeds.csv)\n\n";
     out.file("methods_over_seeds.csv", csv);
 }
 
@@ -560,8 +569,9 @@ void loss_split(const ReportInput& in, const KrkFigures& fig, ReportOutput& out)
     LossSplit split{.optimum = fig.optimum(), .rspace_best = *fig.best_rspace};
     out.md += fmt::format(
         "Where each learned policy's distance from the optimum ({:.4f}) comes from: the "
-        "*representation loss* is the best r-space policy ({:.4f}, `{}`) against the optimum, "
-        "the *learning loss* the learned policy against the best r-space policy.\n\n| policy "
+        "*representation loss* is the best r-space policy found ({:.4f}, `{}`, by policy "
+        "iteration: the best found, not a bound, so both losses are estimates) against the "
+        "optimum, the *learning loss* the learned policy against it.\n\n| policy "
         "| exact mean | best r-space | optimum | representation loss | learning loss | "
         "r-states choosing otherwise | the costliest of them |\n"
         "|---|---:|---:|---:|---:|---:|---:|---|\n",

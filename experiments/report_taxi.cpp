@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -52,8 +53,23 @@ std::string learner_row(const Experiment& e, const std::string& label, double op
                        gr.mean.empty() ? "-" : fixed(gr.mean.back()));
 }
 
-// rQ-learning and the flat baseline on the classic taxi (either may be missing).
-void learning_curves(const ReportInput& in, const Experiment* rq, const Experiment* flat,
+// A classic-taxi experiment's name in the learners' table: the learner, and its method where
+// it is not that learner's usual one (rQ-learning: Q(lambda); the flat baseline: one-step).
+std::string learner_label(const Experiment& e) {
+    const auto& info = e.runs.front().info;
+    const bool flat = is_flat(info);
+    const std::string method = info.method.empty() ? (info.traces ? "qlambda" : "q") : info.method;
+    std::string label = flat ? "flat Q-learning" : "rQ-learning";
+    if (method != (flat ? "q" : "qlambda"))
+        label += method == "q"         ? ", one-step"
+                 : method == "qlambda" ? ", Q(lambda)"
+                                       : ", model-based";
+    return label;
+}
+
+// rQ-learning and the flat baseline on the classic taxi, each method stored (any may be
+// missing): compared like for like, one-step and Q(lambda) on both sides.
+void learning_curves(const ReportInput& in, const std::vector<const Experiment*>& learners,
                      ReportOutput& out) {
     TaskContext tasks(in.db, true);
     const double optimum = spec_of(DomainId::Taxi)
@@ -72,16 +88,28 @@ void learning_curves(const ReportInput& in, const Experiment* rq, const Experime
         "| optimal from episode | greedy mean at the end "
         "|\n|---|---:|---:|---:|---|---|---:|\n";
     std::size_t colour = 0;
-    if (rq) out.md += learner_row(*rq, "rQ-learning", optimum, colour++, chart, csv);
-    if (flat) out.md += learner_row(*flat, "flat Q-learning", optimum, colour++, chart, csv);
+    std::map<std::string, int> uses;
+    for (const Experiment* e : learners) ++uses[learner_label(*e)];
+    for (const Experiment* e : learners) {
+        std::string label = learner_label(*e);
+        if (uses[label] > 1) label += " (" + e->name + ")";
+        out.md += learner_row(*e, label, optimum, colour++, chart, csv);
+    }
     out.md += "| the paper's rQ-learning | 50 | 32 | 80 | | | |\n\n";
     chart.references.push_back(
         {.label = fmt::format("optimum {:.2f}", optimum), .y = optimum, .color = "#000000"});
     chart.references.push_back({.label = "within 2%", .y = optimum * 1.02, .color = "#999999"});
     out.svg("taxi_learning.svg", plot::render(chart), "taxi learning curves");
-    if (rq && flat) {  // the first episodes, where rQ-learning does its learning
+    const auto relational = std::find_if(learners.begin(), learners.end(), [](const Experiment* e) {
+        return !is_flat(e->runs.front().info);
+    });
+    const bool both = relational != learners.end() &&
+                      std::any_of(learners.begin(), learners.end(), [](const Experiment* e) {
+                          return is_flat(e->runs.front().info);
+                      });
+    if (both) {  // the first episodes, where rQ-learning does its learning
         chart.title += ", the first episodes";
-        chart.x_max = double(rq->runs[0].info.episodes);
+        chart.x_max = double((*relational)->runs[0].info.episodes);
         out.svg("taxi_learning_start.svg", plot::render(chart),
                 "taxi learning curves, the first episodes");
     }
@@ -153,13 +181,24 @@ void taxi_report(ReportInput& in, ReportOutput& out) {
         return largest_experiment(experiments,
                                   [&](const Environment& env) { return env == wanted; });
     };
-    const Experiment* rq = largest(taxi_environment("classic", false));
-    const Experiment* flat = largest(taxi_environment("classic", true));
+    // Every classic experiment, the relational ones first (the largest of each kind first).
+    std::vector<const Experiment*> classic;
+    for (const bool flat : {false, true}) {
+        std::vector<const Experiment*> kind;
+        for (const auto& e : experiments)
+            if (!e.runs.empty() && environment_of(e.runs[0].info) &&
+                *environment_of(e.runs[0].info) == taxi_environment("classic", flat))
+                kind.push_back(&e);
+        std::stable_sort(kind.begin(), kind.end(), [](const Experiment* a, const Experiment* b) {
+            return a->runs.size() > b->runs.size();
+        });
+        classic.insert(classic.end(), kind.begin(), kind.end());
+    }
     const Experiment* aug = largest(taxi_environment("augmented", false));
-    if (!rq && !flat && !aug) {
+    if (classic.empty() && !aug) {
         out.md += "No taxi policy is stored (`rookie train --domain taxi`).\n\n";
     } else {
-        learning_curves(in, rq, flat, out);
+        learning_curves(in, classic, out);
         if (aug) transfer(in, *aug, out);
     }
     progress(in, "taxi");

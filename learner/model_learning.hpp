@@ -57,7 +57,7 @@ class RModel {
   private:
     struct Pair {
         std::uint32_t n = 0;
-        double reward = 0;  // the sum over the tries
+        double reward = 0;                                          // the sum over the tries
         std::vector<std::pair<std::uint32_t, std::uint32_t>> next;  // (r-state index, count)
     };
     std::uint32_t index(RStateKey s);

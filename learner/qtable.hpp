@@ -63,8 +63,8 @@ class QTable {
     /// table's order (so an untouched r-state chooses the first applicable action).
     [[nodiscard]] int greedy(RStateKey s, ActionMask applicable) const;
     /// The greedy action among the applicable pairs that were ever visited; the lowest
-    /// applicable action in order when none was (how a learned policy acts where it has no experience:
-    /// an untouched pair's initial Q says nothing about it).
+    /// applicable action in order when none was (how a learned policy acts where it has no
+    /// experience: an untouched pair's initial Q says nothing about it).
     [[nodiscard]] int greedy_known(RStateKey s, ActionMask applicable) const;
     /// The largest Q over the applicable actions (0 when none is applicable).
     [[nodiscard]] double best_value(RStateKey s, ActionMask applicable) const;

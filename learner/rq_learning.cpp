@@ -8,9 +8,12 @@ std::string_view to_string(AlphaSchedule s) {
 
 std::string_view to_string(Method m) {
     switch (m) {
-        case Method::QLambda: return "qlambda";
-        case Method::OneStep: return "q";
-        case Method::Model: return "model";
+        case Method::QLambda:
+            return "qlambda";
+        case Method::OneStep:
+            return "q";
+        case Method::Model:
+            return "model";
     }
     return "qlambda";
 }

@@ -46,7 +46,7 @@ struct LearnerSettings {
     double epsilon = 0.1;
     double lambda = 0.9;
     Method method = Method::QLambda;
-    double q0 = 0.0;         // initial Q of every pair
+    double q0 = 0.0;  // initial Q of every pair
     // The prior: the order ties between equal values follow, actions first to last (empty:
     // the ids' order, for KRK the hand-made strategy's). The Q-table carries it.
     std::vector<int> order;

@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "board/pgn.hpp"
 #include "tests/run_command.hpp"
@@ -260,9 +262,9 @@ TEST_CASE("train stores a policy that eval, policies and resume use", "[cli]") {
     rookie::testing::TempDir dir;
     const auto dbp = dir / "t.db";
     const std::string db = " --db '" + dbp.string() + "'";
-    auto r = run_command(rookie_binary() +
-                         " train --method qlambda --episodes 600 --seed 4 --name full --json --quiet" +
-                         db);
+    auto r = run_command(
+        rookie_binary() +
+        " train --method qlambda --episodes 600 --seed 4 --name full --json --quiet" + db);
     REQUIRE(r.exit_code == 0);
     for (const char* key : {"\"episodes\":600", "\"seconds\":", "\"episodes_per_second\":",
                             "\"r_states\":", "\"pairs\":", "\"final_mean_white_moves\":"})
@@ -284,7 +286,7 @@ TEST_CASE("train stores a policy that eval, policies and resume use", "[cli]") {
     r = run_command(rookie_binary() + " train --episodes 600 --seed 4 --name m1 --quiet" + db);
     REQUIRE(r.exit_code == 0);
     r = run_command(rookie_binary() +
-                    " train --episodes 600 --seed 4 --name m2 --quiet --checkpoint-every 100" + db);
+                    " train --episodes 600 --seed 4 --name m2 --quiet --checkpoint-every 300" + db);
     REQUIRE(r.exit_code == 0);
     REQUIRE(q_rows(dbp, "m1").size() > 1000);
     REQUIRE(q_rows(dbp, "m1") == q_rows(dbp, "m2"));
@@ -353,6 +355,8 @@ TEST_CASE("rspace optimize stores a policy whose fresh evaluation matches", "[cl
                          " rspace optimize --max-iterations 2 --name pi --json --quiet" + db);
     REQUIRE(r.exit_code == 0);
     REQUIRE_THAT(r.out, Catch::Contains("\"ending\":\"iteration limit\""));
+    REQUIRE_THAT(r.out, Catch::Contains("\"start\":\"hand-made\""));
+    REQUIRE_THAT(r.out, Catch::Contains("\"reached_best\":true"));
     const auto at = r.out.find("\"best_mean_white_moves\":");
     REQUIRE(at != std::string::npos);
     const double best = std::stod(r.out.substr(at + 24));
@@ -363,6 +367,60 @@ TEST_CASE("rspace optimize stores a policy whose fresh evaluation matches", "[cl
     const auto mean_at = r.out.find("\"mean_white_moves\":");
     REQUIRE(std::stod(r.out.substr(mean_at + 19)) == Approx(best).margin(1e-6));
     REQUIRE_THAT(r.out, Catch::Contains("\"shield\":null"));
+}
+
+TEST_CASE("sweep prints one job per run, runs them, and leaves databases alone", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string runs = (dir / "runs").string();
+    auto r =
+        run_command(rookie_binary() +
+                    " sweep --domain grid --method q,qlambda --prior handmade,shuffled "
+                    "--param epsilon=0.1,0.2 --seeds 3-5 --episodes 20 --print-jobs --db-dir " +
+                    runs);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(std::count(r.out.begin(), r.out.end(), '\n') == 2 * 2 * 2 * 3);
+    REQUIRE_THAT(r.out, Catch::Contains(" train --db " + runs +
+                                        "/grid-qlambda-shuffled-epsilon0.2-s5.db --domain grid "
+                                        "--method qlambda --prior shuffled --seed 5 --name "
+                                        "grid-qlambda-shuffled-epsilon0.2-s5 --experiment "
+                                        "grid-qlambda-shuffled-epsilon0.2"));
+    REQUIRE(!std::filesystem::exists(runs));  // printing runs nothing
+
+    // Bad grids are refused before anything runs.
+    for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+             {"--seeds 5-3", "--seeds '5-3'"},
+             {"--seeds x", "--seeds 'x'"},
+             {"--param tau=1", "NAME one of epsilon"},
+             {"--param epsilon=2", "not a number in [0, 1]"},
+             {"--defender optimal", "--defender applies to --domain krk"},
+             {"--method sarsa", "--method"}}) {
+        r = run_command(rookie_binary() + " sweep --domain grid " + args + " --db-dir " + runs);
+        CAPTURE(args, r.err);
+        REQUIRE(r.exit_code == 2);
+        REQUIRE_THAT(r.err, Catch::Contains(message));
+    }
+    REQUIRE(!std::filesystem::exists(runs));
+
+    // Run locally, two at a time; a second sweep finds them done, and an unfinished or
+    // foreign database is reported and left alone.
+    const std::string grid =
+        " sweep --domain grid --method q --seeds 1-3 --episodes 20 -j 2 "
+        "--quiet --db-dir " +
+        runs;
+    r = run_command(rookie_binary() + grid);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("3 runs: 3 trained, 0 already done"));
+    r = run_command(rookie_binary() + " policies --db " + runs + "/grid-q-handmade-s2.db");
+    REQUIRE_THAT(r.out, Catch::Contains("grid-q-handmade-s2"));
+    {
+        std::ofstream f(dir / "runs" / "grid-q-handmade-s3.db", std::ios::trunc);
+        f << "not a database";
+    }
+    r = run_command(rookie_binary() + grid);
+    REQUIRE(r.exit_code == 1);
+    REQUIRE_THAT(r.out, Catch::Contains("3 runs: 0 trained, 2 already done, 1 left unfinished"));
+    REQUIRE_THAT(r.err, Catch::Contains("grid-q-handmade-s3.db does not hold the run"));
+    REQUIRE(rookie::testing::read_file(dir / "runs" / "grid-q-handmade-s3.db") == "not a database");
 }
 
 TEST_CASE("play through a pipe: garbage, a judged move, undo, mate, pgn", "[cli]") {

@@ -192,3 +192,41 @@ TEST_CASE("the r-spaces keep their version hashes, which stored policies carry",
     taxi.variant = "classic";
     REQUIRE(spec_of(DomainId::Taxi).rspace_hash(taxi) != modified_flat);
 }
+
+TEST_CASE("seeds are summarised by the mean, a bootstrap interval, the IQM and the worst",
+          "[experiments]") {
+    const SeedSummary same = summarize_seeds({3, 3, 3});
+    REQUIRE(same.mean == 3);
+    REQUIRE(same.lo == 3);
+    REQUIRE(same.hi == 3);
+    REQUIRE(same.iqm == 3);
+    const SeedSummary s = summarize_seeds({1, 2, 3, 4, 5, 6, 7, 100});
+    REQUIRE(s.n == 8);
+    REQUIRE(s.mean == Approx(128.0 / 8));
+    REQUIRE(s.worst == 100);
+    REQUIRE(s.iqm == Approx((3 + 4 + 5 + 6) / 4.0));  // the middle half, the outlier left out
+    REQUIRE(s.lo < s.mean);
+    REQUIRE(s.hi > s.mean);
+    REQUIRE(s.lo >= 1);
+    REQUIRE(s.hi <= 100);
+    // Ten seeds of a normal spread: the interval is about the mean +- 1.96 sd / sqrt(10).
+    std::vector<double> v;
+    for (int k = 0; k < 10; ++k) v.push_back(10 + (k - 4.5) * 0.2);
+    const SeedSummary t = summarize_seeds(v);
+    REQUIRE(t.mean == Approx(10));
+    REQUIRE(t.hi - t.lo == Approx(2 * 1.96 * 0.575 / std::sqrt(10.0)).epsilon(0.25));
+    REQUIRE(summarize_seeds({}).n == 0);
+}
+
+TEST_CASE("a prior round-trips through its text, and bad text is refused", "[experiments]") {
+    REQUIRE(prior_text({}) == "handmade");
+    REQUIRE(parse_prior("handmade") == std::vector<int>{});
+    REQUIRE(parse_prior("") == std::vector<int>{});  // a schema-4 row: the r-actions' order
+    const auto order = shuffled_order(27, 101);
+    REQUIRE(order.size() == 27);
+    REQUIRE(order != shuffled_order(27, 102));
+    REQUIRE(order == shuffled_order(27, 101));
+    REQUIRE(parse_prior(prior_text(order)) == order);
+    for (const char* bad : {"shuffled:", "shuffled:1,1", "shuffled:1,x", "shuffled:64", "random"})
+        REQUIRE_FALSE(parse_prior(bad).has_value());
+}

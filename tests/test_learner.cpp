@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <unordered_map>
+
 #include "board/index.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
@@ -240,4 +242,80 @@ TEST_CASE("the per-r-state costs of a learned policy add up to its gap to the re
     REQUIRE(sum == Approx(learned - reference).margin(1e-6));
     REQUIRE(best.steps.size() == 2);
     REQUIRE(best.best_mean == Approx(reference).margin(1e-9));
+
+    // A random start for the optimiser: fixed by its seed, one offered r-action (never
+    // any_move) for every r-state that offers one.
+    const auto r1 = krk::random_rspace_policy(tables, 1);
+    REQUIRE(r1 == krk::random_rspace_policy(tables, 1));
+    REQUIRE(r1 != krk::random_rspace_policy(tables, 2));
+    std::unordered_map<krk::RState, ActionMask> offered;
+    for (std::uint32_t w = 0; w < graph.white_count(); ++w)
+        offered[tables.rstate(w)] |= tables.applicable(w);
+    std::size_t with_choice = 0;
+    for (const auto& [s, mask] : offered)
+        with_choice += (mask & ~(ActionMask{1} << (krk::RActionCount - 1))) != 0;
+    REQUIRE(r1.size() == with_choice);
+    for (const auto& [s, a] : r1) {
+        REQUIRE(a != krk::RActionCount - 1);
+        REQUIRE((offered.at(s) >> a & 1));
+    }
+}
+
+TEST_CASE("the model-based learner's values are the recorded model's, by hand", "[learner]") {
+    Chain d;
+    LearnerSettings set;
+    set.method = Method::Model;
+    set.gamma = 0.9;
+    set.epsilon = 0;
+    QTable q;
+    Rng rng(1);
+    train(d, q, set, rng, 0, 3);
+    // Every episode: (0, 1) -> 1 with reward 0, then (1, 0) ends with reward 2.
+    REQUIRE(q.entry(1, 0).q == Approx(2.0));
+    REQUIRE(q.entry(1, 0).visits == 3);
+    REQUIRE(q.entry(0, 1).q == Approx(0.9 * 2.0));
+    REQUIRE(q.entry(0, 1).visits == 3);
+    REQUIRE(q.pairs() == 2);  // nothing it did not try
+}
+
+TEST_CASE("the model-based learner learns the grid, the same however often it publishes",
+          "[learner]") {
+    MiniGrid g;
+    LearnerSettings set;
+    set.method = Method::Model;
+    set.gamma = 0.9;
+    set.epsilon = 0.5;
+    QTable a, b;
+    Rng ra(7), rb(7);
+    train(g, a, set, ra, 0, 300);
+    TrainHooks hooks;
+    hooks.checkpoint_every = 7;
+    int checkpoints = 0;
+    hooks.on_checkpoint = [&](long) { ++checkpoints; };
+    train(g, b, set, rb, 0, 300, hooks);
+    REQUIRE(checkpoints == 300 / 7);
+    REQUIRE(a == b);
+    REQUIRE(a.greedy(0, 0b11) == 0);  // towards the goal
+    REQUIRE(a.value(0, 0) > a.value(0, 1));
+}
+
+TEST_CASE("an action order decides ties and where nothing is known", "[learner]") {
+    const ActionOrder order(std::vector<int>{2, 0});  // then 1, 3, 4, ...
+    REQUIRE(order.rank(2) == 0);
+    REQUIRE(order.rank(0) == 1);
+    REQUIRE(order.rank(1) == 2);
+    REQUIRE(order.rank(3) == 3);
+    REQUIRE(order.first(0b0111) == 2);
+    REQUIRE(order.first(0b0011) == 0);
+    REQUIRE(order.first(0) == -1);
+    REQUIRE(!order.identity());
+    REQUIRE(ActionOrder().identity());
+    REQUIRE(order.sequence(4) == std::vector<int>{2, 0, 1, 3});
+    QTable q(0.0, order);
+    REQUIRE(q.greedy(9, 0b0111) == 2);  // an r-state never touched
+    q.set(9, 1, {0.5, 1});
+    REQUIRE(q.greedy(9, 0b0111) == 1);
+    q.set(9, 0, {0.5, 1});
+    REQUIRE(q.greedy(9, 0b0011) == 0);  // a tie: 0 comes before 1
+    REQUIRE(QTable().greedy(9, 0b0110) == 1);
 }

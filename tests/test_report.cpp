@@ -86,11 +86,31 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
         INFO(train << ": " << r.err);
         REQUIRE(r.exit_code == 0);
     }
-    const auto r =
-        run_command(rookie_binary() + " report --strategy tablebase --quiet --out " + out + db);
+    // Two seeds of one method from `rookie sweep`, each in its own database, merged in.
+    const auto sweep =
+        run_command(rookie_binary() +
+                    " sweep --method model --seeds 1-2 --episodes 200 "
+                    "--checkpoint-every 100 --curve-every 100 -j 2 --quiet --db-dir " +
+                    (dir / "runs").string());
+    INFO(sweep.err);
+    REQUIRE(sweep.exit_code == 0);
+    const auto r = run_command(rookie_binary() + " report --strategy tablebase --quiet --out " +
+                               out + db + " --db-dir " + (dir / "runs").string());
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     const std::string md = read_file(std::filesystem::path(out) / "report.md");
+    REQUIRE_THAT(md, Catch::Contains("from `r.db`, `krk-model-handmade-s1.db`, "
+                                     "`krk-model-handmade-s2.db`."));
+    // The methods over seeds: the merged runs' checkpoints, with their bootstrap interval.
+    REQUIRE_THAT(md, Catch::Contains("## KRK methods over seeds"));
+    REQUIRE_THAT(md, Catch::Contains("| krk-model-handmade | model, hand-made prior | 2 |"));
+    const std::string methods = read_file(std::filesystem::path(out) / "methods_over_seeds.csv");
+    const auto at200 = csv_row(methods, "\"krk-model-handmade\"");  // the first: episode 100
+    REQUIRE(at200.size() == 10);
+    REQUIRE(at200[3] == "100");
+    REQUIRE(at200[4] == "2");
+    REQUIRE(std::stod(at200[6]) <= std::stod(at200[5]));  // lo <= mean <= hi
+    REQUIRE(std::stod(at200[5]) <= std::stod(at200[7]));
     REQUIRE_THAT(md, Catch::Contains("## The tablebase"));
     REQUIRE_THAT(md, Catch::Contains("differ from the reference in 0 of 34 bins"));
 
@@ -106,7 +126,8 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     REQUIRE(links >= 15);
     for (const char* svg :
          {"tablebase_histogram.svg", "by_dtm.svg", "learning_k.svg", "grid_steps.svg",
-          "grid_paths.svg", "taxi_learning.svg", "taxi_learning_start.svg", "taxi_transfer.svg"})
+          "grid_paths.svg", "taxi_learning.svg", "taxi_learning_start.svg", "taxi_transfer.svg",
+          "methods_over_seeds.svg"})
         REQUIRE(std::filesystem::exists(std::filesystem::path(out) / svg));
 
     // Runs are grouped by their experiment; a name from the database makes a safe file name
@@ -178,4 +199,25 @@ TEST_CASE("report refuses what it cannot do with one line", "[report]") {
     REQUIRE(r.exit_code == 3);
     REQUIRE_THAT(r.err, Catch::Contains("cannot create the directory"));
     REQUIRE(read_file(dir / "file") == "keep");
+    // Merging: a directory without databases, a --db that is not there, one name in two.
+    std::filesystem::create_directory(dir / "empty");
+    r = run_command(rookie_binary() + " report --out " + (dir / "out").string() + " --db-dir " +
+                    (dir / "empty").string());
+    REQUIRE(r.exit_code == 3);
+    REQUIRE_THAT(r.err, Catch::Contains("no .db files in"));
+    for (const char* file : {"a.db", "b.db"}) {
+        const auto t = run_command(rookie_binary() +
+                                   " train --domain grid --episodes 5 --name same --quiet --db " +
+                                   (dir / file).string());
+        REQUIRE(t.exit_code == 0);
+    }
+    r = run_command(rookie_binary() + " report --out " + (dir / "out").string() + " --db " +
+                    (dir / "a.db").string() + " --db " + (dir / "nowhere.db").string());
+    REQUIRE(r.exit_code == 3);
+    REQUIRE_THAT(r.err, Catch::Contains("no database '" + (dir / "nowhere.db").string()));
+    r = run_command(rookie_binary() + " report --out " + (dir / "out").string() + " --db " +
+                    (dir / "a.db").string() + " --db " + (dir / "b.db").string());
+    REQUIRE(r.exit_code == 3);
+    REQUIRE_THAT(r.err, Catch::Contains("policy 'same' is in both"));
+    REQUIRE(!std::filesystem::exists(dir / "out" / "report.md"));
 }

@@ -300,3 +300,36 @@ TEST_CASE("schema 3 to 4 moves each environment to its column and names the expe
     REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
     check(db);
 }
+
+TEST_CASE("schema 4 to 5 names each run's method and prior", "[store]") {
+    TempDir dir;
+    {
+        Database v4(dir / "v4.db", OpenMode::ReadWriteCreate);
+        for (int v = 0; v < 4; ++v) v4.exec(rookie::store::detail::migrations()[std::size_t(v)]);
+        v4.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 4;");
+        const char* rows[][3] = {{"lambda", "1", "visits"},
+                                 {"one-step", "0", "constant"},
+                                 {"best", "1", "policy-iteration"}};
+        for (const auto& [name, traces, schedule] : rows)
+            v4.exec(std::string("INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, "
+                                "alpha_min, gamma, epsilon, lambda, q0, traces, schedule, "
+                                "defender, seed, episodes, rng_state, created_at, updated_at) "
+                                "VALUES ('") +
+                    name + "', 'krk', 'r', 'h', 0.1, 0, 0.9, 0.1, 0.9, 0, " + traces + ", '" +
+                    schedule + "', 'random', 2, 10, '', 't', 't')");
+    }
+    auto check = [](Database& db) {
+        CHECK(load_policy(db, "lambda", "krk")->info.method == "qlambda");
+        CHECK(load_policy(db, "one-step", "krk")->info.method == "q");
+        CHECK(load_policy(db, "best", "krk")->info.method == "policy-iteration");
+        for (const auto& p : list_policies(db)) CHECK(p.prior == "handmade");
+    };
+    {
+        auto reader = open_for_reading(dir / "v4.db");
+        REQUIRE(reader->query_int("PRAGMA user_version") == 4);
+        check(*reader);
+    }
+    auto db = open_for_writing(dir / "v4.db");
+    REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
+    check(db);
+}

@@ -32,7 +32,8 @@ int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a,
     // Without the hand-made order (a shuffled prior): the first r-action in the table's
     // order that is applicable and has a move, any_move only when nothing else is.
     for (int k : q.order().sequence(RActionCount - 1))
-        if (applicable(table[std::size_t(k)], s) && !table[std::size_t(k)].instantiate(p, a).empty())
+        if (applicable(table[std::size_t(k)], s) &&
+            !table[std::size_t(k)].instantiate(p, a).empty())
             return k;
     return manual_choice(p, a, s);
 }

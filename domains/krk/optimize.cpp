@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <map>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 
