@@ -230,7 +230,9 @@ void add_train_settings(CLI::App* cmd, TrainOptions& o) {
 
 Command add_train(CLI::App& app, TrainOptions& o, std::string& baseline) {
     auto* cmd = app.add_subcommand(
-        "train", "Self-play rQ-learning (Watkins's Q(lambda) by default), stored as a policy");
+        "train",
+        "Self-play learning over the r-space (krk: model-based by default; grid, taxi: "
+        "Q(lambda)), stored as a policy");
     cmd->add_option("--domain", o.domain,
                     "Learning domain: krk, grid (the paper's section 4) or taxi (section 4.1)")
         ->check(CLI::IsMember(domain_names()))
