@@ -108,6 +108,15 @@ std::string quoted(const std::string& s) {
     return out + "'";
 }
 
+// The environment options every run is given: flag and value (nullopt: not given).
+std::vector<std::pair<std::string, std::optional<std::string>>> environment_flags(
+    const SweepOptions& o) {
+    return {{"--defender", o.defender},
+            {"--size", o.size},
+            {"--variant", o.variant},
+            {"--baseline", o.baseline}};
+}
+
 std::string self_path() {
     std::error_code ec;
     const auto p = fs::read_symlink("/proc/self/exe", ec);
@@ -146,24 +155,24 @@ std::vector<Job> jobs_of(
                     j.name = fmt::format("{}-s{}", experiment, seed);
                     j.db = fs::path(o.db_dir) / (j.name + ".db");
                     j.log = fs::path(o.db_dir) / (j.name + ".log");
-                    j.argv = {exe,           "train",        "--db",
-                              j.db.string(), "--domain",     o.domain,
-                              "--method",    method,         "--prior",
-                              prior,         "--seed",       std::to_string(seed),
-                              "--name",      j.name,         "--experiment",
-                              experiment,    "--no-progress"};
-                    if (o.episodes)
-                        j.argv.insert(j.argv.end(), {"--episodes", std::to_string(*o.episodes)});
-                    if (o.curve_every)
-                        j.argv.insert(j.argv.end(),
-                                      {"--curve-every", std::to_string(*o.curve_every)});
+                    auto add = [&j](std::string flag, std::string value) {
+                        j.argv.push_back(std::move(flag));
+                        j.argv.push_back(std::move(value));
+                    };
+                    j.argv = {exe, "train", "--no-progress"};
+                    add("--db", j.db.string());
+                    add("--domain", o.domain);
+                    add("--method", method);
+                    add("--prior", prior);
+                    add("--seed", std::to_string(seed));
+                    add("--name", j.name);
+                    add("--experiment", experiment);
+                    if (o.episodes) add("--episodes", std::to_string(*o.episodes));
+                    if (o.curve_every) add("--curve-every", std::to_string(*o.curve_every));
                     if (o.checkpoint_every)
-                        j.argv.insert(j.argv.end(),
-                                      {"--checkpoint-every", std::to_string(*o.checkpoint_every)});
-                    for (const auto& [flag, value] :
-                         {std::pair{"--defender", o.defender}, std::pair{"--size", o.size},
-                          std::pair{"--variant", o.variant}, std::pair{"--baseline", o.baseline}})
-                        if (value) j.argv.insert(j.argv.end(), {flag, *value});
+                        add("--checkpoint-every", std::to_string(*o.checkpoint_every));
+                    for (const auto& [flag, value] : environment_flags(o))
+                        if (value) add(flag, *value);
                     for (const auto& [flag, v] : combo) j.argv.insert(j.argv.end(), {flag, v});
                     out.push_back(std::move(j));
                 }
@@ -252,19 +261,18 @@ int run_sweep(const SweepOptions& o) {
     EnvironmentOptions env{
         .defender = o.defender, .size = o.size, .variant = o.variant, .flat = o.baseline == "flat"};
     std::vector<std::string> given;
-    for (const auto& [flag, value] :
-         {std::pair{"--defender", o.defender}, std::pair{"--size", o.size},
-          std::pair{"--variant", o.variant}, std::pair{"--baseline", o.baseline}})
-        if (value) given.emplace_back(flag);
+    for (const auto& [flag, value] : environment_flags(o))
+        if (value) given.push_back(flag);
     if (auto misplaced = misplaced_option(*spec, given)) return refuse(*misplaced);
     if (env.flat && !spec->flat_baseline)
         return refuse(
             fmt::format("--baseline flat is for the grid and taxi domains, not {}", spec->name));
     if (const auto parsed = spec->parse_environment(env); !parsed) return refuse(parsed.error());
+    // The default method is train's: the domain's, one-step for the flat baseline.
     const std::vector<std::string> methods =
-        o.methods.empty()
-            ? std::vector<std::string>{std::string(learn::to_string(spec->train.method))}
-            : o.methods;
+        !o.methods.empty() ? o.methods
+        : env.flat ? std::vector<std::string>{std::string(learn::to_string(learn::Method::OneStep))}
+                   : std::vector<std::string>{std::string(learn::to_string(spec->train.method))};
 
     const std::vector<Job> all = jobs_of(o, methods, params, *seeds);
     if (o.print_jobs) {

@@ -379,7 +379,7 @@ TEST_CASE("sweep prints one job per run, runs them, and leaves databases alone",
                     runs);
     REQUIRE(r.exit_code == 0);
     REQUIRE(std::count(r.out.begin(), r.out.end(), '\n') == 2 * 2 * 2 * 3);
-    REQUIRE_THAT(r.out, Catch::Contains(" train --db " + runs +
+    REQUIRE_THAT(r.out, Catch::Contains(" train --no-progress --db " + runs +
                                         "/grid-qlambda-shuffled-epsilon0.2-s5.db --domain grid "
                                         "--method qlambda --prior shuffled --seed 5 --name "
                                         "grid-qlambda-shuffled-epsilon0.2-s5 --experiment "
