@@ -1,7 +1,7 @@
 // `rookie demo`: the paper's experiments end to end. The tablebase built (or reused) in
-// rookie.db; the hand-made, tablebase and expectimax strategies evaluated exactly; three
-// rQ-learning runs of 5,000 games for each step-size schedule, ten of the default model-based
-// learner on the evaluation seeds 101-110, and the best r-space policy by policy iteration; the
+// rookie.db; the hand-made, tablebase and expectimax strategies evaluated exactly; ten
+// Q(lambda) runs of 5,000 games for each step-size schedule and ten of the default model-based
+// learner, on the evaluation seeds 101-110, and the best r-space policy by policy iteration; the
 // grid (35 runs on 5 x 5, applied to 25 x 20) and the taxi (rQ-learning against flat Q-learning,
 // and the transfer from `augmented` to `modified`); all stored as policies; the report written to
 // reports/demo/; a summary beside the paper's figures.
@@ -31,6 +31,10 @@ namespace rookie {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The KRK runs use the evaluation seeds of docs/learner.md, 101-110.
+constexpr int EvaluationSeeds = 10;
+constexpr std::uint64_t FirstEvaluationSeed = 101;
 
 // Progress on stderr: what is being done and the time so far.
 class Progress {
@@ -130,35 +134,38 @@ void build_or_reuse_tablebase(store::Database& db, const std::filesystem::path& 
 // Every figure the summary prints.
 struct DemoFigures {
     double optimum = 0, manual = 0, manual_worst_optimal = 0, tablebase = 0, best_rspace = 0;
-    std::map<learn::AlphaSchedule, double> krk;  // mean over the runs, by schedule
+    std::map<learn::AlphaSchedule, SeedSummary> krk;  // Q(lambda) over the seeds, by schedule
     SeedSummary model;  // the default method over the evaluation seeds 101-110
     // The 1/n runs bare against the optimal defender, and under the progress shield.
-    double bare_looping = 0, shielded_looping = 0, shielded_random = 0, shielded_optimal = 0,
-           shielded_worst = 0;
+    double bare_looping = 0, shielded_looping = 0, shielded_optimal = 0, shielded_worst = 0;
+    SeedSummary shielded_random;
     ExperimentResult grid, taxi, flat, augmented;
     double grid_big = 0;               // the first grid policy on 25 x 20
     std::vector<Assessment> transfer;  // each augmented policy on modified
     double modified_optimum = 0;
 };
 
-// The three 1/n runs (demo-visits-s1..3) against the optimal defender: bare, and as rookie
+// The ten 1/n runs (demo-visits-s101..110) against the optimal defender: bare, and as rookie
 // plays them, under the progress shield.
 void shield_figures(store::Database& db, StrategyContext& ctx, DemoFigures& f) {
-    for (int i = 1; i <= 3; ++i) {
-        const auto p = store::load_policy(db, fmt::format("demo-visits-s{}", i), "krk");
+    std::vector<double> random;
+    for (int i = 0; i < EvaluationSeeds; ++i) {
+        const auto p = store::load_policy(
+            db, fmt::format("demo-visits-s{}", FirstEvaluationSeed + std::uint64_t(i)), "krk");
         const learn::QTable q = from_policy(*p);
         f.bare_looping +=
             double(evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Optimal)
                        .forced_draw_starts) /
-            3;
+            EvaluationSeeds;
         const krk::Shield shield(ctx.tables(), ctx.certificate(),
                                  krk::learned_choices(q, ctx.tables()));
-        f.shielded_random += krk::evaluate_shielded(shield, Defender::Random).mean_white_moves / 3;
+        random.push_back(krk::evaluate_shielded(shield, Defender::Random).mean_white_moves);
         const ExactEvaluation o = krk::evaluate_shielded(shield, Defender::Optimal);
-        f.shielded_optimal += o.mean_white_moves / 3;
-        f.shielded_looping += double(o.forced_draw_starts) / 3;
+        f.shielded_optimal += o.mean_white_moves / EvaluationSeeds;
+        f.shielded_looping += double(o.forced_draw_starts) / EvaluationSeeds;
         f.shielded_worst = std::max(f.shielded_worst, o.max_white_moves);
     }
+    f.shielded_random = summarize_seeds(random);
 }
 
 void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
@@ -171,19 +178,21 @@ void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
     f.tablebase = evaluate_exact(ctx.graph(), tablebase_policy(ctx.tablebase()), Defender::Random)
                       .mean_white_moves;
     progress("evaluated the hand-made, tablebase and expectimax strategies");
-    // Three runs of 5,000 games for each step-size schedule, the greedy policy evaluated
-    // exactly at every 1,000 games.
+    // Ten runs of 5,000 games for each step-size schedule on the evaluation seeds 101-110
+    // (docs/learner.md), the greedy policy evaluated exactly at the end.
     for (const auto schedule : {learn::AlphaSchedule::Constant, learn::AlphaSchedule::Visits}) {
         DemoExperiment x;
         x.name = fmt::format("demo-{}", learn::to_string(schedule));
         x.settings.schedule = schedule;
-        x.runs = 3;
+        x.runs = EvaluationSeeds;
+        x.first_seed = FirstEvaluationSeed;
         x.episodes = 5000;
         x.curve_every = 500;
-        x.assess_every = 1000;
+        x.assess_every = 5000;
         x.run_suffix = "-s";
-        f.krk[schedule] = mean_of(run_experiment(db, context, x).final_greedy);
-        progress(fmt::format("KRK: 3 runs of 5,000 games, alpha {}", learn::to_string(schedule)));
+        f.krk[schedule] = summarize_seeds(run_experiment(db, context, x).final_greedy);
+        progress(fmt::format("KRK: 10 runs of 5,000 games, Q(lambda), alpha {}, seeds 101-110",
+                             learn::to_string(schedule)));
     }
     // The default method, model-based learning, over the 10 evaluation seeds (docs/learner.md).
     const DemoExperiment model{.name = "demo-model",
@@ -191,8 +200,8 @@ void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
                                .settings = {.schedule = learn::AlphaSchedule::Visits,
                                             .epsilon = learn::ModelEpsilon,
                                             .method = learn::Method::Model},
-                               .runs = 10,
-                               .first_seed = 101,
+                               .runs = EvaluationSeeds,
+                               .first_seed = FirstEvaluationSeed,
                                .episodes = 5000,
                                .curve_every = 500,
                                .assess_every = 5000,
@@ -252,33 +261,36 @@ std::string four(double x) {
     return fmt::format("{:.4f}", x);
 }
 
+// "9.305 [9.220, 9.405]": a mean over seeds with its 95% bootstrap interval.
+std::string with_ci(const SeedSummary& s) {
+    return fmt::format("{:.3f} [{:.3f}, {:.3f}]", s.mean, s.lo, s.hi);
+}
+
 void render_krk(const DemoFigures& f) {
-    const double visits = f.krk.at(learn::AlphaSchedule::Visits);
+    const double visits = f.krk.at(learn::AlphaSchedule::Visits).mean;
     line("", "rookie", "paper");
-    line("KRK, white moves against the random king:", "", "");
+    line("KRK, white moves against the random king (10 seeds: mean [95% CI]):", "", "");
     line("  hand-made strategy", four(f.manual), "14.646");
     line("  hand-made strategy, worst case against perfect defence",
          fmt::format("{:.0f}", f.manual_worst_optimal), "-");
-    line("  rQ-learning, 5,000 games, alpha 0.1 (the paper's), mean of 3",
-         four(f.krk.at(learn::AlphaSchedule::Constant)), "12.07");
-    line("  rQ-learning, 5,000 games, alpha 1/n, mean of 3", four(visits), "12.07");
-    line("  model-based (the default), 5,000 games, 10 seeds: mean",
-         fmt::format("{} [{:.3f}, {:.3f}]", fmt::format("{:.3f}", f.model.mean), f.model.lo,
-                     f.model.hi),
-         "12.07");
+    line("  model-based (the default), 5,000 games", with_ci(f.model), "12.07");
     line("  ... interquartile mean / worst seed",
          fmt::format("{:.3f} / {:.3f}", f.model.iqm, f.model.worst), "-");
-    line("  the same under the shield (as rookie plays it), mean of 3", four(f.shielded_random),
-         "-");
-    line("  best r-space policy (policy iteration)", four(f.best_rspace), "-");
+    line("  Q(lambda), 5,000 games, alpha 0.1 (the paper's)",
+         with_ci(f.krk.at(learn::AlphaSchedule::Constant)), "12.07");
+    line("  Q(lambda), 5,000 games, alpha 1/n", with_ci(f.krk.at(learn::AlphaSchedule::Visits)),
+         "12.07");
+    line("  the same under the shield (as rookie plays it)", with_ci(f.shielded_random), "-");
+    line("  best r-space policy found (policy iteration)", four(f.best_rspace), "-");
     line("  tablebase (DTM-optimal moves)", four(f.tablebase), "-");
     line("  the optimum (expectimax)", four(f.optimum), "-");
-    const LossSplit split{f.optimum, f.best_rspace, visits};
-    line("  representation loss: best r-space - optimum", four(split.representation()), "-");
-    line("  learning loss: rQ (1/n) - best r-space", four(split.learning()), "-");
-    line("  learning loss: model-based - best r-space", four(f.model.mean - f.best_rspace), "-");
+    const LossSplit split{f.optimum, f.best_rspace, f.model.mean};
+    line("  representation loss: best r-space found - optimum", four(split.representation()), "-");
+    line("  learning loss: model-based - best r-space found", four(split.learning()), "-");
+    line("  learning loss: Q(lambda) (1/n) - best r-space found", four(visits - f.best_rspace),
+         "-");
     line("KRK, against a defender that resists (exact, the worst for each policy):", "", "");
-    line("  rQ (1/n), bare: starts it can be made to loop, mean of 3",
+    line("  Q(lambda) (1/n), bare: starts it can be made to loop, mean of 10",
          fmt::format("{:.0f}", f.bare_looping), "-");
     line("  the same under the shield: looping starts / mean / worst case",
          fmt::format("{:.0f} / {:.2f} / {:.0f}", f.shielded_looping, f.shielded_optimal,
@@ -324,9 +336,11 @@ int run_demo() {
 
     ReportOptions report;
     report.out = "reports/demo";
-    report.policies = {
-        "demo-constant-s1", "demo-constant-s2", "demo-constant-s3",           "demo-visits-s1",
-        "demo-visits-s2",   "demo-visits-s3",   std::string(BestRandomPolicy)};
+    for (const char* experiment : {"demo-constant", "demo-visits", "demo-model"})
+        for (int i = 0; i < EvaluationSeeds; ++i)
+            report.policies.push_back(
+                fmt::format("{}-s{}", experiment, FirstEvaluationSeed + std::uint64_t(i)));
+    report.policies.emplace_back(BestRandomPolicy);
     report.quiet = true;
     if (const int rc = run_report(report); rc != 0) return rc;
     progress("report written to reports/demo/report.md");

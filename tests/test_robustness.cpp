@@ -545,10 +545,10 @@ TEST_CASE("kill -9 during train leaves the last checkpoint, and --resume finishe
           "[robustness]") {
     TempDir dir;
     const fs::path db = dir / "t.db";
-    const auto trainer =
-        background({"train", "--episodes", "1000000000", "--checkpoint-every", "500",
-                    "--curve-every", "500", "--name", "k", "--no-progress", "--db", db.string()},
-                   dir / "log");
+    const auto trainer = background(
+        {"train", "--method", "qlambda", "--episodes", "1000000000", "--checkpoint-every", "500",
+         "--curve-every", "500", "--name", "k", "--no-progress", "--db", db.string()},
+        dir / "log");  // Q(lambda): the model-based default does not resume
     wait_for_checkpoint(*trainer, db, "k", 2000);
     REQUIRE(trainer->stop(SIGKILL).signal == SIGKILL);
 
