@@ -113,6 +113,7 @@ DemoExperiment small(std::string name, const EnvironmentOptions& options, Domain
     x.settings.gamma = 0.99;
     x.settings.method = options.flat ? learn::Method::OneStep : learn::Method::QLambda;
     x.runs = runs;
+    x.first_seed = FirstEvaluationSeed;
     x.episodes = episodes;
     x.curve_every = x.assess_every = curve_every;
     return x;
@@ -228,8 +229,8 @@ void small_figures(store::Database& db, TaskContext& context, DemoFigures& f,
     const auto big =
         spec_of(DomainId::Grid)
             .make_task(*spec_of(DomainId::Grid).parse_environment({.size = "25x20"}), context);
-    const auto first =
-        store::load_policy(db, "demo-grid-1", std::string(spec_of(DomainId::Grid).name));
+    const auto first = store::load_policy(db, fmt::format("demo-grid-{}", FirstEvaluationSeed),
+                                          std::string(spec_of(DomainId::Grid).name));
     f.grid_big = big->assess(from_policy(*first)).mean;
     progress("grid: 35 runs of 100 trials on 5 x 5");
     f.taxi = run_experiment(db, context, small("demo-taxi", {}, DomainId::Taxi, 10, 500, 10));
@@ -240,9 +241,10 @@ void small_figures(store::Database& db, TaskContext& context, DemoFigures& f,
         small("demo-taxi-augmented", {.variant = "augmented"}, DomainId::Taxi, 10, 500, 10));
     const DomainSpec& taxi = spec_of(DomainId::Taxi);
     const auto modified = taxi.make_task(*taxi.parse_environment({.variant = "modified"}), context);
-    for (int i = 1; i <= 10; ++i) {
-        const auto p = store::load_policy(db, fmt::format("demo-taxi-augmented-{}", i),
-                                          std::string(taxi.name));
+    for (int i = 0; i < 10; ++i) {
+        const auto p = store::load_policy(
+            db, fmt::format("demo-taxi-augmented-{}", FirstEvaluationSeed + std::uint64_t(i)),
+            std::string(taxi.name));
         f.transfer.push_back(modified->assess(from_policy(*p)));
     }
     f.modified_optimum = f.transfer.front().optimal.value_or(0);
@@ -352,7 +354,7 @@ int run_demo() {
     fmt::print(
         "\nThe report (Markdown, SVG plots, CSV): reports/demo/report.md. The policies are in "
         "'{}': rookie policies, rookie eval --strategy learned --policy {}, rookie eval "
-        "--domain taxi --policy demo-taxi-augmented-1 --variant modified.\n",
+        "--domain taxi --policy demo-taxi-augmented-101 --variant modified.\n",
         path.string(), BestRandomPolicy);
     return code(ExitCode::Success);
 }
