@@ -256,7 +256,7 @@ std::string settle_text(const std::vector<std::optional<long>>& near) {
 }
 
 void line(std::string_view what, std::string_view rookie, std::string_view paper) {
-    fmt::print("  {:<58} {:>16} {:>10}\n", what, rookie, paper);
+    fmt::print("  {:<58} {:>24} {:>8}\n", what, rookie, paper);
 }
 
 std::string four(double x) {
