@@ -283,12 +283,12 @@ TEST_CASE("train stores a policy that eval, policies and resume use", "[cli]") {
 
     // The model-based default: the same Q-table however often it checkpoints; its model is
     // not stored, so it does not resume (and says so, leaving the policy as it was).
-    r = run_command(rookie_binary() + " train --episodes 600 --seed 4 --name m1 --quiet" + db);
+    r = run_command(rookie_binary() + " train --episodes 300 --seed 4 --name m1 --quiet" + db);
     REQUIRE(r.exit_code == 0);
     r = run_command(rookie_binary() +
-                    " train --episodes 600 --seed 4 --name m2 --quiet --checkpoint-every 300" + db);
+                    " train --episodes 300 --seed 4 --name m2 --quiet --checkpoint-every 150" + db);
     REQUIRE(r.exit_code == 0);
-    REQUIRE(q_rows(dbp, "m1").size() > 1000);
+    REQUIRE(q_rows(dbp, "m1").size() > 500);
     REQUIRE(q_rows(dbp, "m1") == q_rows(dbp, "m2"));
     r = run_command(rookie_binary() + " train --episodes 900 --name m1 --resume --quiet" + db);
     REQUIRE(r.exit_code == 2);

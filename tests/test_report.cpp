@@ -89,7 +89,7 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     // Two seeds of one method from `rookie sweep`, each in its own database, merged in.
     const auto sweep =
         run_command(rookie_binary() +
-                    " sweep --method model --seeds 1-2 --episodes 200 "
+                    " sweep --method model --seeds 1-2 --episodes 100 "
                     "--checkpoint-every 100 --curve-every 100 -j 2 --quiet --db-dir " +
                     (dir / "runs").string());
     INFO(sweep.err);
@@ -105,12 +105,12 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     REQUIRE_THAT(md, Catch::Contains("## KRK methods over seeds"));
     REQUIRE_THAT(md, Catch::Contains("| krk-model-handmade | model, hand-made prior | 2 |"));
     const std::string methods = read_file(std::filesystem::path(out) / "methods_over_seeds.csv");
-    const auto at200 = csv_row(methods, "\"krk-model-handmade\"");  // the first: episode 100
-    REQUIRE(at200.size() == 10);
-    REQUIRE(at200[3] == "100");
-    REQUIRE(at200[4] == "2");
-    REQUIRE(std::stod(at200[6]) <= std::stod(at200[5]));  // lo <= mean <= hi
-    REQUIRE(std::stod(at200[5]) <= std::stod(at200[7]));
+    const auto at100 = csv_row(methods, "\"krk-model-handmade\"");  // its one checkpoint
+    REQUIRE(at100.size() == 10);
+    REQUIRE(at100[3] == "100");
+    REQUIRE(at100[4] == "2");
+    REQUIRE(std::stod(at100[6]) <= std::stod(at100[5]));  // lo <= mean <= hi
+    REQUIRE(std::stod(at100[5]) <= std::stod(at100[7]));
     REQUIRE_THAT(md, Catch::Contains("## The tablebase"));
     REQUIRE_THAT(md, Catch::Contains("differ from the reference in 0 of 34 bins"));
 

@@ -591,10 +591,10 @@ TEST_CASE("uci, eval and policies read a database while train writes checkpoints
     TempDir dir;
     const fs::path db = dir / "c.db";
     REQUIRE(run_command(Rookie + " tablebase build --quiet --db " + quoted(db)).exit_code == 0);
-    const auto trainer =
-        background({"train", "--episodes", "1000000000", "--checkpoint-every", "200",
-                    "--curve-every", "200", "--name", "c", "--no-progress", "--db", db.string()},
-                   dir / "log");
+    const auto trainer = background(
+        {"train", "--method", "qlambda", "--episodes", "1000000000", "--checkpoint-every", "200",
+         "--curve-every", "200", "--name", "c", "--no-progress", "--db", db.string()},
+        dir / "log");
     wait_for_checkpoint(*trainer, db, "c", 200);
 
     // Readers in this process: each read is one checkpoint, and checkpoints only move on.

@@ -259,11 +259,13 @@ namespace {
 // --defender optimal): the shield's proof caps every learned game below it.
 constexpr int ManualWorstCase = 33;
 
-// A policy trained as `rookie train --episodes 5000` does, into a fresh database.
+// The policy `rookie train --episodes 5000` learns, into a fresh database: one checkpoint at
+// the end (the Q-table does not depend on how often it checkpoints, and the evaluations at
+// checkpoints are not needed here).
 std::string trained_policy(const rookie::testing::TempDir& dir, const std::string& seed) {
     const std::string db = (dir / "p.db").string();
     REQUIRE(run_program({ROOKIE_BINARY_PATH, "train", "--episodes", "5000", "--seed", seed,
-                         "--quiet", "--name", "p", "--db", db})
+                         "--checkpoint-every", "5000", "--quiet", "--name", "p", "--db", db})
                 .exit_code == 0);
     return db;
 }
