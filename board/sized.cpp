@@ -1,0 +1,191 @@
+#include "board/sized.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "board/position.hpp"
+
+namespace rookie::sized {
+
+namespace {
+
+constexpr std::array<std::array<int, 2>, 8> KingSteps = {
+    {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}}};
+constexpr std::array<std::array<int, 2>, 4> RookRays = {{{0, -1}, {-1, 0}, {1, 0}, {0, 1}}};
+
+bool on(const Position& p, Square s) {
+    return s != Square::None && on_board(p.size, file_of(s), rank_of(s));
+}
+
+// Squares the black king may step to: on the board, not next to the white king, not attacked
+// by the rook (seen through the black king); the rook's square when it is undefended.
+template <class Visit>
+void black_targets(const Position& p, Visit visit) {
+    const int x = file_of(p.black_king), y = rank_of(p.black_king);
+    for (const auto& [dx, dy] : KingSteps) {
+        if (!on_board(p.size, x + dx, y + dy)) continue;
+        const Square t = make_square(x + dx, y + dy);
+        if (distance(t, p.white_king) <= 1) continue;
+        if (p.has_rook() && t != p.white_rook && rook_attacks_through(p, t)) continue;
+        visit(t);
+    }
+}
+
+template <class Visit>
+void white_king_targets(const Position& p, Visit visit) {
+    const int x = file_of(p.white_king), y = rank_of(p.white_king);
+    for (const auto& [dx, dy] : KingSteps) {
+        if (!on_board(p.size, x + dx, y + dy)) continue;
+        const Square t = make_square(x + dx, y + dy);
+        if (t == p.white_rook || distance(t, p.black_king) <= 1) continue;
+        visit(t);
+    }
+}
+
+template <class Visit>
+void rook_targets(const Position& p, Visit visit) {
+    if (!p.has_rook()) return;
+    const int x = file_of(p.white_rook), y = rank_of(p.white_rook);
+    for (const auto& [dx, dy] : RookRays)
+        for (int tx = x + dx, ty = y + dy; on_board(p.size, tx, ty); tx += dx, ty += dy) {
+            const Square t = make_square(tx, ty);
+            if (t == p.white_king || t == p.black_king) break;
+            visit(t);
+        }
+}
+
+}  // namespace
+
+std::string to_string(Square s) {
+    if (s == Square::None) return "-";
+    return std::string(1, static_cast<char>('a' + file_of(s))) + std::to_string(rank_of(s) + 1);
+}
+
+std::optional<Square> parse_square(std::string_view text, int size) {
+    if (text.size() < 2 || text.size() > 3) return std::nullopt;
+    const int file = text[0] - 'a';
+    if (file < 0 || file >= size) return std::nullopt;
+    if (text[1] < '1' || text[1] > '9') return std::nullopt;  // no leading zero
+    int rank = text[1] - '0';
+    if (text.size() == 3) {
+        if (text[2] < '0' || text[2] > '9') return std::nullopt;
+        rank = 10 * rank + (text[2] - '0');
+    }
+    if (rank > size) return std::nullopt;
+    return make_square(file, rank - 1);
+}
+
+bool rook_attacks_through(const Position& p, Square s) {
+    if (!p.has_rook() || s == p.white_rook) return false;
+    const int rx = file_of(p.white_rook), ry = rank_of(p.white_rook);
+    const int sx = file_of(s), sy = rank_of(s);
+    if (rx != sx && ry != sy) return false;
+    // Blocked when the white king stands strictly between the rook and s on that line.
+    const int kx = file_of(p.white_king), ky = rank_of(p.white_king);
+    if (rx == sx)
+        return !(kx == rx && std::min(ry, sy) < ky && ky < std::max(ry, sy));
+    return !(ky == ry && std::min(rx, sx) < kx && kx < std::max(rx, sx));
+}
+
+bool black_in_check(const Position& p) {
+    return rook_attacks_through(p, p.black_king);
+}
+
+bool in_check(const Position& p) {
+    // The white king can never be in check: black has no piece that gives check.
+    return p.side_to_move == Color::Black && black_in_check(p);
+}
+
+std::optional<std::string_view> legality_error(const Position& p) {
+    if (p.size < MinSize || p.size > MaxSize) return "board size out of range";
+    if (!on(p, p.white_king)) return "white king missing";
+    if (!on(p, p.black_king)) return "black king missing";
+    if (p.has_rook() && !on(p, p.white_rook)) return "rook off the board";
+    if (p.white_king == p.black_king || p.white_rook == p.white_king ||
+        p.white_rook == p.black_king)
+        return "two pieces on one square";
+    if (distance(p.white_king, p.black_king) <= 1) return "kings adjacent";
+    if (p.side_to_move == Color::White && black_in_check(p)) return "side not to move is in check";
+    return std::nullopt;
+}
+
+MoveList legal_moves(const Position& p) {
+    MoveList out;
+    if (p.side_to_move == Color::White) {
+        std::array<Square, 8> kings{};
+        std::size_t k = 0;
+        white_king_targets(p, [&](Square t) { kings[k++] = t; });
+        std::sort(kings.begin(), kings.begin() + static_cast<std::ptrdiff_t>(k));
+        for (std::size_t i = 0; i < k; ++i) out.push_back(Move(p.white_king, kings[i]));
+        std::array<Square, 32> rooks{};
+        std::size_t r = 0;
+        rook_targets(p, [&](Square t) { rooks[r++] = t; });
+        std::sort(rooks.begin(), rooks.begin() + static_cast<std::ptrdiff_t>(r));
+        for (std::size_t i = 0; i < r; ++i) out.push_back(Move(p.white_rook, rooks[i]));
+    } else {
+        // KingSteps runs in square order already.
+        black_targets(p, [&](Square t) { out.push_back(Move(p.black_king, t)); });
+    }
+    return out;
+}
+
+int count_moves(const Position& p) {
+    int n = 0;
+    if (p.side_to_move == Color::White) {
+        white_king_targets(p, [&](Square) { ++n; });
+        rook_targets(p, [&](Square) { ++n; });
+    } else {
+        black_targets(p, [&](Square) { ++n; });
+    }
+    return n;
+}
+
+std::uint64_t perft(const Position& p, int depth) {
+    if (depth <= 0) return 1;
+    if (depth == 1) return static_cast<std::uint64_t>(count_moves(p));
+    std::uint64_t nodes = 0;
+    for (Move m : legal_moves(p)) nodes += perft(make_move(p, m), depth - 1);
+    return nodes;
+}
+
+Position from_8x8(const rookie::Position& p) {
+    return Position{8,
+                    from_8x8(p.white_king),
+                    from_8x8(p.white_rook),
+                    from_8x8(p.black_king),
+                    p.side_to_move,
+                    p.halfmove_clock,
+                    p.fullmove_number};
+}
+
+rookie::Position to_8x8(const Position& p) {
+    assert(p.size == 8);
+    rookie::Position q;
+    q.white_king = to_8x8(p.white_king);
+    q.white_rook = to_8x8(p.white_rook);
+    q.black_king = to_8x8(p.black_king);
+    q.side_to_move = p.side_to_move;
+    q.halfmove_clock = p.halfmove_clock;
+    q.fullmove_number = p.fullmove_number;
+    return q;
+}
+
+Square transform(Symmetry sym, Square s, int size) {
+    if (s == Square::None) return s;
+    const int bits = static_cast<int>(sym);
+    int f = file_of(s), r = rank_of(s);
+    if (bits & 4) std::swap(f, r);
+    if (bits & 1) f = size - 1 - f;
+    if (bits & 2) r = size - 1 - r;
+    return make_square(f, r);
+}
+
+Position transform(Symmetry sym, const Position& p) {
+    Position q = p;
+    q.white_king = transform(sym, p.white_king, p.size);
+    q.white_rook = transform(sym, p.white_rook, p.size);
+    q.black_king = transform(sym, p.black_king, p.size);
+    return q;
+}
+
+}  // namespace rookie::sized

@@ -1,0 +1,219 @@
+#pragma once
+// KRK on an n x n board, 3 <= n <= 16: squares, moves, positions and legal move generation.
+//
+// The 8x8 board keeps its own 64-bit bitboard types (square.hpp .. movegen.hpp): this is the
+// general board the tablebase, the relations and the learner use for every other size, and
+// that tests hold equal to the 8x8 code at n = 8.
+//
+// A square's index is 16 * rank + file for files a.. = 0..n-1 and ranks 1.. = 0..n-1, whatever
+// n is, so file_of and rank_of need no size and a 16 x 16 board fills the 256 indices. Square
+// names run a1 .. p16: files are letters, ranks decimal numbers ("a10", "p16").
+//
+// The rules are those of the 8x8 board (movegen.hpp): the rook never captures, the black king
+// may take an undefended rook, after which the game goes on as K vs K.
+
+#include <array>
+#include <cassert>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "board/position.hpp"
+#include "board/square.hpp"
+
+namespace rookie::sized {
+
+inline constexpr int MinSize = 3;
+inline constexpr int MaxSize = 16;
+inline constexpr int Stride = 16;  // index = Stride * rank + file
+
+enum class Square : std::uint16_t { None = 256 };
+
+using rookie::Color;
+
+[[nodiscard]] constexpr int index(Square s) {
+    return static_cast<int>(s);
+}
+[[nodiscard]] constexpr int file_of(Square s) {
+    return index(s) & (Stride - 1);
+}
+[[nodiscard]] constexpr int rank_of(Square s) {
+    return index(s) / Stride;
+}
+[[nodiscard]] constexpr Square make_square(int file, int rank) {
+    return static_cast<Square>(Stride * rank + file);
+}
+[[nodiscard]] constexpr Square square_at(int i) {
+    return static_cast<Square>(i);
+}
+
+/// Chebyshev (king-move) distance and Manhattan distance.
+[[nodiscard]] constexpr int distance(Square a, Square b) {
+    const int df = file_of(a) > file_of(b) ? file_of(a) - file_of(b) : file_of(b) - file_of(a);
+    const int dr = rank_of(a) > rank_of(b) ? rank_of(a) - rank_of(b) : rank_of(b) - rank_of(a);
+    return df > dr ? df : dr;
+}
+[[nodiscard]] constexpr int manhattan(Square a, Square b) {
+    const int df = file_of(a) > file_of(b) ? file_of(a) - file_of(b) : file_of(b) - file_of(a);
+    const int dr = rank_of(a) > rank_of(b) ? rank_of(a) - rank_of(b) : rank_of(b) - rank_of(a);
+    return df + dr;
+}
+
+/// "a10"; "-" for None.
+[[nodiscard]] std::string to_string(Square s);
+
+/// Parses a file letter and a decimal rank ("a1", "p16", no leading zero) of a square on an
+/// n x n board; nullopt otherwise.
+[[nodiscard]] std::optional<Square> parse_square(std::string_view text, int size);
+
+/// The 8x8 board's square and back (n = 8 only).
+[[nodiscard]] constexpr Square from_8x8(rookie::Square s) {
+    return s == rookie::Square::None ? Square::None
+                                     : make_square(rookie::file_of(s), rookie::rank_of(s));
+}
+[[nodiscard]] constexpr rookie::Square to_8x8(Square s) {
+    return s == Square::None ? rookie::Square::None
+                             : rookie::make_square(file_of(s), rank_of(s));
+}
+
+// ---- Moves -------------------------------------------------------------------------------
+
+/// 16 bits: bits 0-7 the destination's index, bits 8-15 the origin's. The null move is 0.
+class Move {
+  public:
+    constexpr Move() = default;
+    constexpr Move(Square from, Square to)
+        : bits_(static_cast<std::uint16_t>(index(from) << 8 | index(to))) {}
+
+    [[nodiscard]] constexpr Square from() const { return square_at(bits_ >> 8); }
+    [[nodiscard]] constexpr Square to() const { return square_at(bits_ & 255); }
+    [[nodiscard]] constexpr bool is_null() const { return bits_ == 0; }
+    [[nodiscard]] constexpr std::uint16_t raw() const { return bits_; }
+
+    constexpr bool operator==(const Move&) const = default;
+    constexpr auto operator<=>(const Move&) const = default;
+
+  private:
+    std::uint16_t bits_ = 0;
+};
+
+/// White has at most 8 king and 2 (n - 1) = 30 rook moves.
+class MoveList {
+  public:
+    static constexpr std::size_t Capacity = 40;
+
+    constexpr void push_back(Move m) {
+        assert(size_ < Capacity);
+        moves_[size_++] = m;
+    }
+    [[nodiscard]] constexpr std::size_t size() const { return size_; }
+    [[nodiscard]] constexpr bool empty() const { return size_ == 0; }
+    [[nodiscard]] constexpr Move operator[](std::size_t i) const { return moves_[i]; }
+    [[nodiscard]] constexpr const Move* begin() const { return moves_.data(); }
+    [[nodiscard]] constexpr const Move* end() const { return moves_.data() + size_; }
+    [[nodiscard]] constexpr bool contains(Move m) const {
+        for (Move x : *this)
+            if (x == m) return true;
+        return false;
+    }
+
+  private:
+    std::array<Move, Capacity> moves_{};
+    std::size_t size_ = 0;
+};
+
+// ---- Positions ---------------------------------------------------------------------------
+
+struct Position {
+    std::uint8_t size = 8;
+    Square white_king = Square::None;
+    Square white_rook = Square::None;
+    Square black_king = Square::None;
+    Color side_to_move = Color::White;
+    std::uint16_t halfmove_clock = 0;
+    std::uint16_t fullmove_number = 1;
+
+    [[nodiscard]] constexpr bool has_rook() const { return white_rook != Square::None; }
+    constexpr bool operator==(const Position&) const = default;
+};
+
+/// The board size of a position, and its last file and rank (n - 1).
+[[nodiscard]] constexpr int board_size(const Position& p) {
+    return p.size;
+}
+[[nodiscard]] constexpr int last_line(const Position& p) {
+    return p.size - 1;
+}
+/// The square on a file and rank of p's board (a square type for code written for any board).
+[[nodiscard]] constexpr Square square_on(const Position&, int file, int rank) {
+    return make_square(file, rank);
+}
+
+[[nodiscard]] constexpr bool on_board(int size, int file, int rank) {
+    return file >= 0 && file < size && rank >= 0 && rank < size;
+}
+
+/// The rook attacks `s` along its file or rank, with only the white king blocking (the black
+/// king is seen through, as a black king move away along the rook's line is still check).
+[[nodiscard]] bool rook_attacks_through(const Position& p, Square s);
+
+[[nodiscard]] bool black_in_check(const Position& p);
+[[nodiscard]] bool in_check(const Position& p);
+
+/// Why a position is illegal, or nullopt: size in range, pieces on the board on distinct
+/// squares, kings not adjacent, the side not to move not in check.
+[[nodiscard]] std::optional<std::string_view> legality_error(const Position& p);
+[[nodiscard]] inline bool is_legal(const Position& p) {
+    return !legality_error(p).has_value();
+}
+
+/// All legal moves of the side to move: white king moves first, then rook moves, each in
+/// square order (as the 8x8 generator orders them).
+[[nodiscard]] MoveList legal_moves(const Position& p);
+
+/// The number of legal moves of the side to move.
+[[nodiscard]] int count_moves(const Position& p);
+
+/// The position after a legal move (as the 8x8 make_move).
+[[nodiscard]] constexpr Position make_move(const Position& p, Move m) {
+    Position q = p;
+    ++q.halfmove_clock;
+    if (p.side_to_move == Color::White) {
+        if (m.from() == p.white_king)
+            q.white_king = m.to();
+        else
+            q.white_rook = m.to();
+        q.side_to_move = Color::Black;
+    } else {
+        q.black_king = m.to();
+        if (m.to() == p.white_rook) {
+            q.white_rook = Square::None;
+            q.halfmove_clock = 0;
+        }
+        q.side_to_move = Color::White;
+        ++q.fullmove_number;
+    }
+    return q;
+}
+
+[[nodiscard]] inline bool is_checkmate(const Position& p) {
+    return count_moves(p) == 0 && in_check(p);
+}
+[[nodiscard]] inline bool is_stalemate(const Position& p) {
+    return count_moves(p) == 0 && !in_check(p);
+}
+
+/// Leaves of the legal move tree `depth` plies below p, counted as board/perft.hpp does.
+[[nodiscard]] std::uint64_t perft(const Position& p, int depth);
+
+/// The 8x8 position as a position of this board (size 8) and back.
+[[nodiscard]] Position from_8x8(const rookie::Position& p);
+[[nodiscard]] rookie::Position to_8x8(const Position& p);
+
+/// The image under a symmetry of the n x n board (as board/square.hpp's, with n - 1 for 7).
+[[nodiscard]] Square transform(Symmetry sym, Square s, int size);
+[[nodiscard]] Position transform(Symmetry sym, const Position& p);
+
+}  // namespace rookie::sized

@@ -1,0 +1,80 @@
+#pragma once
+// The KRK tablebase of an n x n board, 3 <= n <= 16, built by retrograde analysis.
+//
+// Values are those of the 8x8 tablebase (tablebase.hpp): depths to mate in white moves, with
+// DrawValue and IllegalValue. The table keeps one byte per placement and side to move, in the
+// dense index
+//     ((wk * n^2 + wr) * n^2 + bk),   square = n * rank + file,
+// one array per side to move: 2 n^6 bytes (2 x 16,777,216 on 16 x 16). The 8x8 table keeps its
+// own index and SQLite rows; a sized table is stored as these two arrays, one blob each
+// (store/sized_tablebase_table.hpp).
+//
+// The solver (sized_tablebase.cpp) is the 8x8 one with 256-bit sets in place of bitboards:
+// for each placement of the white pieces, the black king's squares as one set, the black king's
+// steps as shifts of the whole set, each white move as one OR of the position it leads to.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "board/sized.hpp"
+#include "tablebase/tablebase.hpp"
+
+namespace rookie::sized {
+
+class SizedTablebase {
+  public:
+    SizedTablebase() = default;
+    /// Takes the two arrays of a size (n^6 bytes each): white to move, black to move.
+    SizedTablebase(int size, std::vector<std::uint8_t> white, std::vector<std::uint8_t> black);
+
+    [[nodiscard]] int size() const { return size_; }
+    [[nodiscard]] bool empty() const { return white_.empty(); }
+    [[nodiscard]] const std::vector<std::uint8_t>& values(Color side) const {
+        return side == Color::White ? white_ : black_;
+    }
+    /// The dense index of a placement (side to move aside).
+    [[nodiscard]] std::size_t placement_index(const Position& p) const;
+    [[nodiscard]] std::uint8_t value(const Position& p) const;
+
+    /// As Tablebase::probe and Tablebase::best_moves.
+    [[nodiscard]] Probe probe(const Position& p) const;
+    [[nodiscard]] MoveList best_moves(const Position& p) const;
+
+    bool operator==(const SizedTablebase&) const = default;
+
+  private:
+    int size_ = 0;
+    std::vector<std::uint8_t> white_, black_;
+};
+
+/// The position of a dense index on an n x n board.
+[[nodiscard]] Position placement_at(int size, std::size_t index, Color side);
+
+struct SizedTimings {
+    double classify = 0, propagate = 0;
+    int rounds = 0;
+    std::size_t working_bytes = 0;  // the solver's sets and the two value arrays
+};
+
+/// Solves KRK on n x n (MinSize <= n <= MaxSize).
+[[nodiscard]] SizedTablebase build_sized_tablebase(int size, SizedTimings* timings = nullptr);
+
+/// The counts REFERENCE.md and OEIS give for each size.
+struct SizedStats {
+    int size = 0;
+    std::array<long, 2> legal{};  // [white to move, black to move]
+    long mated = 0, stalemated = 0, draws = 0;
+    long white_not_won = 0;  // 0 in a correct table
+    int longest = 0;         // the longest mate, white to move, in white moves (A225552)
+    double mean_white_dtm = 0;
+    std::vector<long> white_histogram;  // [dtm] placements, white to move
+    std::vector<long> black_histogram;  // [dtm] placements, black to move
+    /// Positions of both sides up to the 8 symmetries, by distance to mate in plies (A358339):
+    /// white to move DTM d is 2d - 1 plies, black to move d is 2d. Filled when asked for.
+    std::vector<long> ply_classes;
+};
+
+[[nodiscard]] SizedStats compute_stats(const SizedTablebase& tb, bool classes = true);
+
+}  // namespace rookie::sized
