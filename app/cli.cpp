@@ -113,6 +113,10 @@ Command add_tablebase(CLI::App& app, TablebaseOptions& o) {
         add_db(sub, o.db);
         sub->add_flag("--json", o.json, "JSON on stdout");
         sub->add_flag("--quiet", o.quiet, "No notes on stderr");
+        sub->add_option("--size", o.size,
+                        "The n x n board, 3..16 (8: the 8x8 table, its own storage and view)")
+            ->check(CLI::Range(3, 16))
+            ->capture_default_str();
         sub->callback([sub, &o] { o.action = sub->get_name(); });
     }
     probe->add_option("fen", o.fens, "Positions in FEN (default: read stdin)");

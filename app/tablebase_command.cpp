@@ -308,6 +308,7 @@ int verify(const TablebaseOptions& o) {
 }  // namespace
 
 int run_tablebase(const TablebaseOptions& o) {
+    if (o.size != 8) return run_sized_tablebase(o);
     if (o.action == "build") return build(o);
     if (o.action == "probe") return probe(o);
     if (o.action == "verify") return verify(o);

@@ -42,16 +42,24 @@ void white_king_targets(const Position& p, Visit visit) {
     }
 }
 
+// In square order: the file below the rook, its rank left to right, the file above.
 template <class Visit>
 void rook_targets(const Position& p, Visit visit) {
     if (!p.has_rook()) return;
     const int x = file_of(p.white_rook), y = rank_of(p.white_rook);
-    for (const auto& [dx, dy] : RookRays)
-        for (int tx = x + dx, ty = y + dy; on_board(p.size, tx, ty); tx += dx, ty += dy) {
-            const Square t = make_square(tx, ty);
-            if (t == p.white_king || t == p.black_king) break;
-            visit(t);
-        }
+    auto free = [&](int tx, int ty) {
+        const Square t = make_square(tx, ty);
+        return t != p.white_king && t != p.black_king;
+    };
+    int down = y, left = x, right = x, up = y;  // the farthest squares reached on each ray
+    while (down > 0 && free(x, down - 1)) --down;
+    while (left > 0 && free(left - 1, y)) --left;
+    while (right + 1 < p.size && free(right + 1, y)) ++right;
+    while (up + 1 < p.size && free(x, up + 1)) ++up;
+    for (int ty = down; ty < y; ++ty) visit(make_square(x, ty));
+    for (int tx = left; tx <= right; ++tx)
+        if (tx != x) visit(make_square(tx, y));
+    for (int ty = y + 1; ty <= up; ++ty) visit(make_square(x, ty));
 }
 
 }  // namespace
@@ -82,8 +90,7 @@ bool rook_attacks_through(const Position& p, Square s) {
     if (rx != sx && ry != sy) return false;
     // Blocked when the white king stands strictly between the rook and s on that line.
     const int kx = file_of(p.white_king), ky = rank_of(p.white_king);
-    if (rx == sx)
-        return !(kx == rx && std::min(ry, sy) < ky && ky < std::max(ry, sy));
+    if (rx == sx) return !(kx == rx && std::min(ry, sy) < ky && ky < std::max(ry, sy));
     return !(ky == ry && std::min(rx, sx) < kx && kx < std::max(rx, sx));
 }
 
@@ -112,18 +119,10 @@ std::optional<std::string_view> legality_error(const Position& p) {
 MoveList legal_moves(const Position& p) {
     MoveList out;
     if (p.side_to_move == Color::White) {
-        std::array<Square, 8> kings{};
-        std::size_t k = 0;
-        white_king_targets(p, [&](Square t) { kings[k++] = t; });
-        std::sort(kings.begin(), kings.begin() + static_cast<std::ptrdiff_t>(k));
-        for (std::size_t i = 0; i < k; ++i) out.push_back(Move(p.white_king, kings[i]));
-        std::array<Square, 32> rooks{};
-        std::size_t r = 0;
-        rook_targets(p, [&](Square t) { rooks[r++] = t; });
-        std::sort(rooks.begin(), rooks.begin() + static_cast<std::ptrdiff_t>(r));
-        for (std::size_t i = 0; i < r; ++i) out.push_back(Move(p.white_rook, rooks[i]));
+        // KingSteps and rook_targets run in square order.
+        white_king_targets(p, [&](Square t) { out.push_back(Move(p.white_king, t)); });
+        rook_targets(p, [&](Square t) { out.push_back(Move(p.white_rook, t)); });
     } else {
-        // KingSteps runs in square order already.
         black_targets(p, [&](Square t) { out.push_back(Move(p.black_king, t)); });
     }
     return out;

@@ -74,8 +74,7 @@ using rookie::Color;
                                      : make_square(rookie::file_of(s), rookie::rank_of(s));
 }
 [[nodiscard]] constexpr rookie::Square to_8x8(Square s) {
-    return s == Square::None ? rookie::Square::None
-                             : rookie::make_square(file_of(s), rank_of(s));
+    return s == Square::None ? rookie::Square::None : rookie::make_square(file_of(s), rank_of(s));
 }
 
 // ---- Moves -------------------------------------------------------------------------------

@@ -79,11 +79,13 @@ std::optional<std::string> parse_placement(std::string_view field, int size, Pos
             const Square sq = make_square(file++, rank);
             switch (c) {
                 case 'K':
-                    if (p.white_king != Square::None) return std::string("placement: two white kings");
+                    if (p.white_king != Square::None)
+                        return std::string("placement: two white kings");
                     p.white_king = sq;
                     break;
                 case 'k':
-                    if (p.black_king != Square::None) return std::string("placement: two black kings");
+                    if (p.black_king != Square::None)
+                        return std::string("placement: two black kings");
                     p.black_king = sq;
                     break;
                 case 'R':
@@ -103,8 +105,8 @@ std::optional<std::string> parse_placement(std::string_view field, int size, Pos
             }
         }
         if (file != n)
-            return "placement: " + rank_name + " has " + std::to_string(file) + " files; expected " +
-                   std::to_string(n);
+            return "placement: " + rank_name + " has " + std::to_string(file) +
+                   " files; expected " + std::to_string(n);
     }
     if (p.white_king == Square::None) return std::string("white king missing");
     if (p.black_king == Square::None) return std::string("black king missing");
@@ -164,7 +166,8 @@ Result<Position> parse_fen(std::string_view fen, int size) {
         p.side_to_move = Color::Black;
     else
         return Error{"side to move " + quoted(fields[1]) + " must be 'w' or 'b'"};
-    if (fields[2] != "-") return Error{"castling field " + quoted(fields[2]) + " must be '-' in KRK"};
+    if (fields[2] != "-")
+        return Error{"castling field " + quoted(fields[2]) + " must be '-' in KRK"};
     if (fields[3] != "-")
         return Error{"en passant field " + quoted(fields[3]) + " must be '-' in KRK"};
     if (fields.size() == 6) {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "tablebase/sized_tablebase.hpp"
 #include "tablebase/tablebase.hpp"
 
 namespace rookie {
@@ -13,5 +14,9 @@ namespace rookie {
 /// tablebase) one built in memory, saying so on stderr unless `quiet`. Throws
 /// store::StoreError when the file is refused.
 [[nodiscard]] Tablebase load_tablebase(const std::filesystem::path& path, bool quiet);
+
+/// The same for an n x n board (n != 8): the stored table of that size, or one built in memory.
+[[nodiscard]] sized::SizedTablebase load_sized_tablebase(const std::filesystem::path& path,
+                                                         int size, bool quiet);
 
 }  // namespace rookie

@@ -28,6 +28,7 @@ struct PolicyRow {
     // and its prior, the order ties follow: "handmade" (the r-actions' own order) or
     // "shuffled:<ids first to last>".
     std::string method, prior;
+    int board_size = 8;  // KRK: the n of the n x n board it learned on (schema 6)
     std::uint64_t seed = 0;
     std::int64_t episodes = 0;  // episodes trained so far (the last checkpoint)
     std::string rng_state;      // the generator after `episodes`, to resume bit for bit

@@ -134,6 +134,17 @@ ALTER TABLE policy ADD COLUMN prior TEXT NOT NULL DEFAULT '';
 UPDATE policy SET method = {}, prior = {};
 )",
                     MethodFromV4, PriorFromV4),
+        // 5 -> 6: the tablebases of the other board sizes, and the board a policy learned on.
+        R"(CREATE TABLE sized_tablebase (
+  size          INTEGER PRIMARY KEY CHECK (size BETWEEN 3 AND 16 AND size <> 8),
+  format        TEXT NOT NULL,
+  built_at      TEXT NOT NULL,
+  build_seconds REAL NOT NULL,
+  white         BLOB NOT NULL,
+  black         BLOB NOT NULL
+);
+ALTER TABLE policy ADD COLUMN board_size INTEGER NOT NULL DEFAULT 8;
+)",
     };
     return all;
 }

@@ -60,8 +60,7 @@ struct Set {
     // Bits move to higher indices by k (0 < k < 64), or to lower ones.
     [[nodiscard]] Set up(int k) const {
         Set r;
-        for (std::size_t i = 4; i-- > 0;)
-            r.w[i] = w[i] << k | (i ? w[i - 1] >> (64 - k) : 0);
+        for (std::size_t i = 4; i-- > 0;) r.w[i] = w[i] << k | (i ? w[i - 1] >> (64 - k) : 0);
         return r;
     }
     [[nodiscard]] Set down(int k) const {
@@ -221,7 +220,8 @@ SizedTablebase build_sized_tablebase(int n, SizedTimings* timings) {
 
     std::vector<Set> legal_w(pairs), losable(pairs), safe(pairs), won(pairs), fresh(pairs),
         lost(pairs);
-    std::vector<std::uint8_t> white(pairs * cells, IllegalValue), black(pairs * cells, IllegalValue);
+    std::vector<std::uint8_t> white(pairs * cells, IllegalValue),
+        black(pairs * cells, IllegalValue);
     std::vector<char> changed(pairs, 0);
 
     auto record = [&](std::vector<std::uint8_t>& values, std::size_t pair, const Set& s, int v) {

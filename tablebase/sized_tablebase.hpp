@@ -78,3 +78,13 @@ struct SizedStats {
 [[nodiscard]] SizedStats compute_stats(const SizedTablebase& tb, bool classes = true);
 
 }  // namespace rookie::sized
+
+#include "tablebase/verify.hpp"
+
+namespace rookie::sized {
+
+/// The Bellman conditions of check_consistency (verify.hpp) at every legal position of the
+/// table's size, with the 8 symmetries and the illegal slots.
+[[nodiscard]] VerifyReport check_consistency(const SizedTablebase& tb, std::size_t keep = 10);
+
+}  // namespace rookie::sized

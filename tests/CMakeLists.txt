@@ -27,9 +27,9 @@ endfunction()
 
 rookie_test(test_board board
   test_square.cpp test_attacks.cpp test_movegen.cpp test_fen.cpp test_notation.cpp
-  test_perft.cpp test_index.cpp)
+  test_perft.cpp test_index.cpp test_sized.cpp)
 rookie_test(test_oracles oracle test_stockfish.cpp)
-rookie_test(test_tablebase tablebase test_tablebase.cpp test_evaluate.cpp)
+rookie_test(test_tablebase tablebase test_tablebase.cpp test_evaluate.cpp test_sized_tablebase.cpp)
 target_link_libraries(test_tablebase PRIVATE rookie::tablebase rookie::gaviota)
 target_compile_definitions(test_tablebase PRIVATE ROOKIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rookie_test(test_relations relations TIMEOUT 900 test_relations.cpp test_ractions.cpp)

@@ -3,8 +3,10 @@
 #include "store/policy_table.hpp"
 #include "store/rookie_db.hpp"
 #include "store/schema.hpp"
+#include "store/sized_tablebase_table.hpp"
 #include "store/tablebase_table.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tablebase/sized_tablebase.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace rookie;
@@ -332,4 +334,63 @@ TEST_CASE("schema 4 to 5 names each run's method and prior", "[store]") {
     auto db = open_for_writing(dir / "v4.db");
     REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
     check(db);
+}
+
+TEST_CASE("schema 5 to 6 keeps every policy, learned on 8x8", "[store]") {
+    TempDir dir;
+    {
+        Database v5(dir / "v5.db", OpenMode::ReadWriteCreate);
+        for (int v = 0; v < 5; ++v) v5.exec(rookie::store::detail::migrations()[std::size_t(v)]);
+        v5.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 5;");
+        v5.exec(
+            "INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, "
+            "epsilon, lambda, q0, traces, schedule, defender, seed, episodes, rng_state, "
+            "created_at, updated_at, method, prior) VALUES ('old', 'krk', 'r', 'h', 0.1, 0, 0.9, "
+            "0.1, 0.9, 0, 1, 'visits', 'random', 2, 10, '', 't', 't', 'model', 'handmade')");
+    }
+    {
+        auto reader = open_for_reading(dir / "v5.db");
+        REQUIRE(reader->query_int("PRAGMA user_version") == 5);
+        CHECK(load_policy(*reader, "old", "krk")->info.board_size == 8);
+        CHECK(stored_sizes(*reader).empty());
+    }
+    auto db = open_for_writing(dir / "v5.db");
+    REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
+    const auto old = load_policy(db, "old", "krk");
+    REQUIRE(old);
+    CHECK(old->info.board_size == 8);
+    CHECK(old->info.method == "model");
+    PolicyRow small = old->info;
+    small.name = "small";
+    small.board_size = 5;
+    save_policy(db, small, {}, {});
+    CHECK(load_policy(db, "small", "krk")->info.board_size == 5);
+}
+
+TEST_CASE("a sized tablebase round-trips as two blobs, and a damaged one is refused", "[store]") {
+    TempDir dir;
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(6);
+    {
+        auto db = open_for_writing(dir / "t.db");
+        write_sized_tablebase(db, 6, tb.values(Color::White), tb.values(Color::Black), 0.5);
+        write_sized_tablebase(db, 6, tb.values(Color::White), tb.values(Color::Black), 0.25);
+        REQUIRE(stored_sizes(db) == std::vector<int>{6});
+        REQUIRE_FALSE(read_sized_tablebase(db, 5));
+        REQUIRE_THROWS_AS(
+            write_sized_tablebase(db, 5, tb.values(Color::White), tb.values(Color::Black), 0),
+            StoreError);
+    }
+    auto reader = open_for_reading(dir / "t.db");
+    const auto back = read_sized_tablebase(*reader, 6);
+    REQUIRE(back);
+    CHECK(back->build_seconds == 0.25);
+    CHECK(sized::SizedTablebase(6, back->white, back->black) == tb);
+    reader.reset();
+    {
+        Database raw(dir / "t.db", OpenMode::ReadWrite);
+        raw.exec("UPDATE sized_tablebase SET white = zeroblob(10) WHERE size = 6");
+    }
+    auto damaged = open_for_reading(dir / "t.db");
+    REQUIRE_THROWS_WITH(read_sized_tablebase(*damaged, 6),
+                        Catch::Contains("the 6x6 tablebase is damaged"));
 }
