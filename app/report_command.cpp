@@ -46,7 +46,7 @@ PoliciesByDomain load_policies(const std::vector<fs::path>& paths, const ReportO
         auto db = store::open_for_reading(path);
         if (!db) continue;
         for (const auto& row : store::list_policies(*db)) {
-            if (row.rspace_hash != current_rspace_hash(row)) {
+            if (!current_rspace(row)) {
                 leave_out(row.name, "learned over another r-space");
                 continue;
             }

@@ -119,7 +119,7 @@ std::optional<Refusal> resume_run(const TrainOptions& o, const Plan& plan,
             "--name)",
             run.who.name, env->label(), env->flat ? " (flat)" : "")};
     const std::string hash = current_rspace_hash(stored.info);
-    if (stored.info.rspace_hash != hash)
+    if (!current_rspace(stored.info))
         return Refusal{fmt::format("policy '{}' was learned over another r-space (version {}, "
                                    "this rookie's is {})",
                                    run.who.name, stored.info.rspace_hash, hash),
@@ -500,7 +500,7 @@ Json to_json(const store::PolicyRow& r) {
             {"method", r.method},
             {"prior", r.prior.starts_with("shuffled") ? "shuffled" : r.prior},
             {"rspace_hash", r.rspace_hash},
-            {"current_rspace", r.rspace_hash == current_rspace_hash(r)},
+            {"current_rspace", current_rspace(r)},
             {"updated_at", r.updated_at}};
 }
 
@@ -514,7 +514,7 @@ void render_text(const std::vector<store::PolicyRow>& rows) {
                    fmt::format("{} a={} g={} e={} l={}{}", r.method, r.alpha, r.gamma, r.epsilon,
                                r.lambda, r.prior.starts_with("shuffled") ? " shuffled" : ""),
                    r.updated_at,
-                   r.rspace_hash == current_rspace_hash(r) ? "" : "  (other r-space: refused)");
+                   current_rspace(r) ? "" : "  (other r-space: refused)");
     }
 }
 

@@ -32,6 +32,18 @@ struct Position {
 
 static_assert(std::is_trivially_copyable_v<Position>);
 
+/// The 8x8 board's size, last file and rank, and squares, as board/sized.hpp gives them for
+/// every n: code written for any board (the relations, the r-actions) asks the position.
+[[nodiscard]] constexpr int board_size(const Position&) {
+    return 8;
+}
+[[nodiscard]] constexpr int last_line(const Position&) {
+    return 7;
+}
+[[nodiscard]] constexpr Square square_on(const Position&, int file, int rank) {
+    return make_square(file, rank);
+}
+
 /// True when the black king is attacked by the rook (the white king cannot give check).
 [[nodiscard]] bool black_in_check(const Position& p);
 

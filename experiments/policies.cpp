@@ -170,7 +170,7 @@ store::StoredPolicy load_policy(const std::filesystem::path& path, const std::st
     const auto env = environment_of(policy->info);
     if (!env) throw std::runtime_error(env.error());
     const std::string hash = domain.rspace_hash(*env);
-    if (policy->info.rspace_hash != hash)
+    if (!current_rspace(policy->info))
         throw std::runtime_error(fmt::format(
             "policy '{}' was learned over another r-space (version {}, this rookie's is {}); "
             "retrain it",

@@ -256,4 +256,13 @@ std::string current_rspace_hash(const store::PolicyRow& row) {
     return env ? spec_of(env->domain).rspace_hash(*env) : std::string();
 }
 
+bool current_rspace(const store::PolicyRow& row) {
+    const std::string current = current_rspace_hash(row);
+    if (current.empty()) return false;
+    if (row.rspace_hash == current) return true;
+    const auto& earlier = krk::equivalent_rspace_hashes();
+    return row.domain == "krk" &&
+           std::find(earlier.begin(), earlier.end(), row.rspace_hash) != earlier.end();
+}
+
 }  // namespace rookie

@@ -118,4 +118,8 @@ void set_environment(store::PolicyRow& row, const Environment& environment);
 /// policy); empty when rookie knows no such domain or environment.
 [[nodiscard]] std::string current_rspace_hash(const store::PolicyRow& row);
 
+/// The row was learned over this rookie's r-space: its hash is the current one, or an earlier
+/// text of the same r-space (krk::equivalent_rspace_hashes).
+[[nodiscard]] bool current_rspace(const store::PolicyRow& row);
+
 }  // namespace rookie

@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "relations/relations.hpp"
 
@@ -30,7 +31,18 @@ struct RActionInfo {
     std::string_view moves;    // the moves it stands for, exactly
     RState required = 0;       // relations that must hold
     RState excludes = 0;       // relations that must not hold
+    // The moves it stands for, on the 8x8 board and on the n x n one (the same function).
     MoveList (*instantiate)(const Position& p, const Analysis& a) = nullptr;
+    sized::MoveList (*instantiate_sized)(const sized::Position& p,
+                                         const SizedAnalysis& a) = nullptr;
+
+    [[nodiscard]] MoveList moves_of(const Position& p, const Analysis& a) const {
+        return instantiate(p, a);
+    }
+    [[nodiscard]] sized::MoveList moves_of(const sized::Position& p,
+                                           const SizedAnalysis& a) const {
+        return instantiate_sized(p, a);
+    }
 };
 
 [[nodiscard]] const std::array<RActionInfo, RActionCount>& raction_table();
@@ -51,6 +63,12 @@ struct RActionInfo {
 
 /// The hand-made strategy's r-action (its index, 0..RActionCount - 1): the first applicable one
 /// with at least one move.
-[[nodiscard]] int manual_choice(const Position& p, const Analysis& a, RState s);
+template <class P>
+[[nodiscard]] int manual_choice(const P& p, const BasicAnalysis<P>& a, RState s);
+
+/// Hashes of earlier texts of this same r-space, which stored policies may carry: the
+/// definitions written for 8x8 only, before they were written for any n (same relations and
+/// r-actions, the same at n = 8).
+[[nodiscard]] const std::vector<std::string>& equivalent_rspace_hashes();
 
 }  // namespace rookie::krk

@@ -4,39 +4,58 @@
 // judging each by P and by P', the position after it (black to move). The relations ask
 // whether such moves exist; the r-actions stand for them.
 
+#include <utility>
+
 #include "board/move.hpp"
+#include "board/movegen.hpp"
 #include "board/position.hpp"
+#include "board/sized.hpp"
 
 namespace rookie::krk {
 
+/// The move list type of a position type: rookie::MoveList on 8x8, sized::MoveList on n x n.
+template <class P>
+using MoveListOf = decltype(legal_moves(std::declval<const P&>()));
+
+// Each function is a template over the two position types, instantiated for both in
+// advice.cpp.
+
 /// Moves that checkmate.
-[[nodiscard]] MoveList mating_moves(const Position& p);
+template <class P>
+[[nodiscard]] MoveListOf<P> mating_moves(const P& p);
 
 /// Moves after which the rook is safe, black is not stalemated, and every black reply allows a
 /// mate in one.
-[[nodiscard]] MoveList mate_in_two_moves(const Position& p);
+template <class P>
+[[nodiscard]] MoveListOf<P> mate_in_two_moves(const P& p);
 
 /// Maximal squeeze: rook moves that shrink the room, keep the rook safe and dividing and do not
 /// stalemate; only those reaching the smallest room.
-[[nodiscard]] MoveList squeeze_moves(const Position& p, bool maximal = true);
+template <class P>
+[[nodiscard]] MoveListOf<P> squeeze_moves(const P& p, bool maximal = true);
 
 /// King moves towards the critical square (Manhattan distance shrinks) keeping the rook safe,
 /// dividing or in the L pattern, no stalemate, and not crowding the black king on a small
 /// room at the edge; diagonal moves when there are any, else orthogonal ones.
 /// With `diagonal_first` false: every qualifying move.
-[[nodiscard]] MoveList approach_moves(const Position& p, bool diagonal_first = true);
+template <class P>
+[[nodiscard]] MoveListOf<P> approach_moves(const P& p, bool diagonal_first = true);
 
 /// Waiting king moves that keep the room: the rook safe and dividing, king and rook not moving
 /// apart, no stalemate, the same edge condition; diagonal moves first.
-[[nodiscard]] MoveList keep_room_moves(const Position& p, bool diagonal_first = true);
+template <class P>
+[[nodiscard]] MoveListOf<P> keep_room_moves(const P& p, bool diagonal_first = true);
 
 /// Rook moves to the line next to the white king on the black king's side, safely.
-[[nodiscard]] MoveList rook_home_moves(const Position& p);
+template <class P>
+[[nodiscard]] MoveListOf<P> rook_home_moves(const P& p);
 
 /// Rook moves to an edge line the rook is not on, more than two squares from the black king.
-[[nodiscard]] MoveList rook_safe_moves(const Position& p);
+template <class P>
+[[nodiscard]] MoveListOf<P> rook_safe_moves(const P& p);
 
 /// Shared post-conditions on P' (black to move).
-[[nodiscard]] bool safe_after(const Position& after);  // rook not exposed, no stalemate
+template <class P>
+[[nodiscard]] bool safe_after(const P& after);  // rook not exposed, no stalemate
 
 }  // namespace rookie::krk

@@ -11,13 +11,13 @@ const std::array<RelationInfo, RelationCount>& relation_table() {
     using R = Relation;
     static const std::array<RelationInfo, RelationCount> table = {{
         {R::BkOnEdge, "bk_on_edge", "the black king is on the edge of the board",
-         "bx in {0, 7} or by in {0, 7}"},
+         "bx in {0, L} or by in {0, L}"},
         {R::BkInCorner, "bk_in_corner", "the black king is in a corner",
-         "bx in {0, 7} and by in {0, 7}"},
+         "bx in {0, L} and by in {0, L}"},
         {R::WkOnEdge, "wk_on_edge", "the white king is on the edge of the board",
-         "wx in {0, 7} or wy in {0, 7}"},
+         "wx in {0, L} or wy in {0, L}"},
         {R::KingsSameEdge, "kings_same_edge", "both kings stand on one edge line",
-         "wx = bx in {0, 7} or wy = by in {0, 7}"},
+         "wx = bx in {0, L} or wy = by in {0, L}"},
         {R::KingsOpposition, "kings_opposition", "the kings are in opposition",
          "(wx = bx or wy = by) and d(WK, BK) = 2"},
         {R::KingsKnight, "kings_knight", "the kings are a knight's move apart",
@@ -39,8 +39,8 @@ const std::array<RelationInfo, RelationCount>& relation_table() {
          "kings in opposition with the rook beside the white king (Janičić)",
          "(wy = by, |wx - bx| = 2, rx = wx, |ry - wy| = 1) or files and ranks swapped"},
         {R::RoomLe3, "room_le_3", "the black king's box is tiny",
-         "room <= 3, room = (rx if bx < rx else 7 - rx) + (ry if by < ry else 7 - ry), 15 on the "
-         "rook's line"},
+         "room <= 3, room = (rx if bx < rx else L - rx) + (ry if by < ry else L - ry), 2n - 1 on "
+         "the rook's line"},
         {R::RoomLe6, "room_le_6", "the black king's box is small", "room <= 6"},
         {R::WkNearCs, "wk_near_cs", "the white king is at or next to the critical square",
          "md(WK, cs) <= 1, cs = the square next to WR diagonally on the black king's side"},
@@ -66,8 +66,9 @@ const std::array<RelationInfo, RelationCount>& relation_table() {
     return table;
 }
 
-Analysis analyse(const Position& p) {
-    Analysis a;
+template <class P>
+BasicAnalysis<P> analyse(const P& p) {
+    BasicAnalysis<P> a;
     a.mates = mating_moves(p);
     a.mate_in_two = mate_in_two_moves(p);
     a.squeeze_any = squeeze_moves(p, false);
@@ -81,19 +82,21 @@ Analysis analyse(const Position& p) {
     return a;
 }
 
-RState rstate(const Position& p, const Analysis& a) {
-    const Square wk = p.white_king, wr = p.white_rook, bk = p.black_king;
+template <class P>
+RState rstate(const P& p, const BasicAnalysis<P>& a) {
+    const auto wk = p.white_king, wr = p.white_rook, bk = p.black_king;
     const int dx = std::abs(file_of(wk) - file_of(bk)), dy = std::abs(rank_of(wk) - rank_of(bk));
     const int r = room(p);
     RState s = 0;
     auto set = [&](Relation rel, bool v) {
         if (v) s |= bit(rel);
     };
-    set(Relation::BkOnEdge, on_edge(bk));
+    const int last = last_line(p);
+    set(Relation::BkOnEdge, on_edge(p, bk));
     set(Relation::BkInCorner,
-        (file_of(bk) == 0 || file_of(bk) == 7) && (rank_of(bk) == 0 || rank_of(bk) == 7));
-    set(Relation::WkOnEdge, on_edge(wk));
-    set(Relation::KingsSameEdge, on_common_edge(wk, bk));
+        (file_of(bk) == 0 || file_of(bk) == last) && (rank_of(bk) == 0 || rank_of(bk) == last));
+    set(Relation::WkOnEdge, on_edge(p, wk));
+    set(Relation::KingsSameEdge, on_common_edge(p, wk, bk));
     set(Relation::KingsOpposition, kings_in_opposition(p));
     set(Relation::KingsKnight, (dx == 1 && dy == 2) || (dx == 2 && dy == 1));
     set(Relation::KingsClose, distance(wk, bk) <= 3);
@@ -119,9 +122,10 @@ RState rstate(const Position& p, const Analysis& a) {
     return s;
 }
 
-RState rstate(const Position& p) {
-    return rstate(p, analyse(p));
-}
+template Analysis analyse(const Position&);
+template SizedAnalysis analyse(const sized::Position&);
+template RState rstate(const Position&, const Analysis&);
+template RState rstate(const sized::Position&, const SizedAnalysis&);
 
 std::string describe_rstate(RState s) {
     std::string out;

@@ -14,6 +14,8 @@
 
 #include "board/move.hpp"
 #include "board/position.hpp"
+#include "board/sized.hpp"
+#include "relations/advice.hpp"
 
 namespace rookie::krk {
 
@@ -52,7 +54,7 @@ struct RelationInfo {
     Relation relation;
     std::string_view name;        // snake_case, as explain, reports and docs print it
     std::string_view meaning;     // one line
-    std::string_view definition;  // exact, in the coordinates of geometry.hpp
+    std::string_view definition;  // exact, in the coordinates of geometry.hpp (L = n - 1)
 };
 
 /// The 26 relations in bit order.
@@ -70,16 +72,27 @@ using RState = std::uint32_t;
 
 /// The moves of each kind of advice in one position, computed once and shared by the
 /// relations and the r-actions (see advice.hpp for the conditions).
-struct Analysis {
-    MoveList mates, mate_in_two, squeeze, squeeze_any, approach, approach_any, keep_room,
+template <class P>
+struct BasicAnalysis {
+    MoveListOf<P> mates, mate_in_two, squeeze, squeeze_any, approach, approach_any, keep_room,
         keep_room_any, rook_home, rook_safe;
 };
+using Analysis = BasicAnalysis<Position>;                // 8x8
+using SizedAnalysis = BasicAnalysis<sized::Position>;  // n x n
 
-[[nodiscard]] Analysis analyse(const Position& p);
+// The position functions are templates over the 8x8 Position and sized::Position, both
+// instantiated in relations.cpp; at n = 8 they give the same answers.
+
+template <class P>
+[[nodiscard]] BasicAnalysis<P> analyse(const P& p);
 
 /// The r-state of a legal white-to-move KRK position.
-[[nodiscard]] RState rstate(const Position& p, const Analysis& a);
-[[nodiscard]] RState rstate(const Position& p);
+template <class P>
+[[nodiscard]] RState rstate(const P& p, const BasicAnalysis<P>& a);
+template <class P>
+[[nodiscard]] RState rstate(const P& p) {
+    return rstate(p, analyse(p));
+}
 
 /// "rook_divides room_le_6 can_squeeze ...": the relations that hold, in table order.
 [[nodiscard]] std::string describe_rstate(RState s);

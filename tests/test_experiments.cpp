@@ -163,12 +163,20 @@ TEST_CASE(
         REQUIRE(row.domain == spec.name);
         REQUIRE(*environment_of(row) == env);
         REQUIRE(current_rspace_hash(row) == row.rspace_hash);
+        REQUIRE(current_rspace(row));
+        // An earlier text of the same r-space is current for KRK only; another hash is not.
+        store::PolicyRow earlier = row;
+        earlier.rspace_hash = "ebf6b1904fb2dbd1";
+        REQUIRE(current_rspace(earlier) == (env.domain == DomainId::Krk));
+        earlier.rspace_hash = "feedfacefeedface";
+        REQUIRE_FALSE(current_rspace(earlier));
     }
     store::PolicyRow unknown;
     unknown.name = "u";
     unknown.domain = "chess";
     REQUIRE_THAT(environment_of(unknown).error(), Catch::Contains("'chess'"));
     REQUIRE(current_rspace_hash(unknown).empty());
+    REQUIRE_FALSE(current_rspace(unknown));
 }
 
 TEST_CASE("the r-spaces keep their version hashes, which stored policies carry", "[experiments]") {
