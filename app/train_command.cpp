@@ -513,8 +513,7 @@ void render_text(const std::vector<store::PolicyRow>& rows) {
                    env ? env->label() : "?", r.seed,
                    fmt::format("{} a={} g={} e={} l={}{}", r.method, r.alpha, r.gamma, r.epsilon,
                                r.lambda, r.prior.starts_with("shuffled") ? " shuffled" : ""),
-                   r.updated_at,
-                   current_rspace(r) ? "" : "  (other r-space: refused)");
+                   r.updated_at, current_rspace(r) ? "" : "  (other r-space: refused)");
     }
 }
 

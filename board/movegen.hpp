@@ -79,7 +79,7 @@ namespace rookie {
 
 /// The side to move has no legal move and is in check.
 [[nodiscard]] inline bool is_checkmate(const Position& p) {
-    return count_moves(p) == 0 && in_check(p);
+    return in_check(p) && count_moves(p) == 0;
 }
 
 /// The side to move has no legal move and is not in check.

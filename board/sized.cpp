@@ -83,26 +83,6 @@ std::optional<Square> parse_square(std::string_view text, int size) {
     return make_square(file, rank - 1);
 }
 
-bool rook_attacks_through(const Position& p, Square s) {
-    if (!p.has_rook() || s == p.white_rook) return false;
-    const int rx = file_of(p.white_rook), ry = rank_of(p.white_rook);
-    const int sx = file_of(s), sy = rank_of(s);
-    if (rx != sx && ry != sy) return false;
-    // Blocked when the white king stands strictly between the rook and s on that line.
-    const int kx = file_of(p.white_king), ky = rank_of(p.white_king);
-    if (rx == sx) return !(kx == rx && std::min(ry, sy) < ky && ky < std::max(ry, sy));
-    return !(ky == ry && std::min(rx, sx) < kx && kx < std::max(rx, sx));
-}
-
-bool black_in_check(const Position& p) {
-    return rook_attacks_through(p, p.black_king);
-}
-
-bool in_check(const Position& p) {
-    // The white king can never be in check: black has no piece that gives check.
-    return p.side_to_move == Color::Black && black_in_check(p);
-}
-
 std::optional<std::string_view> legality_error(const Position& p) {
     if (p.size < MinSize || p.size > MaxSize) return "board size out of range";
     if (!on(p, p.white_king)) return "white king missing";

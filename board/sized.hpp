@@ -156,10 +156,24 @@ struct Position {
 
 /// The rook attacks `s` along its file or rank, with only the white king blocking (the black
 /// king is seen through, as a black king move away along the rook's line is still check).
-[[nodiscard]] bool rook_attacks_through(const Position& p, Square s);
+[[nodiscard]] constexpr bool rook_attacks_through(const Position& p, Square s) {
+    if (!p.has_rook() || s == p.white_rook) return false;
+    const int rx = file_of(p.white_rook), ry = rank_of(p.white_rook);
+    const int sx = file_of(s), sy = rank_of(s);
+    const int kx = file_of(p.white_king), ky = rank_of(p.white_king);
+    // Blocked when the white king stands strictly between the rook and s on that line.
+    if (rx == sx) return !(kx == rx && (ry < ky) == (ky < sy) && ky != ry && ky != sy);
+    if (ry == sy) return !(ky == ry && (rx < kx) == (kx < sx) && kx != rx && kx != sx);
+    return false;
+}
 
-[[nodiscard]] bool black_in_check(const Position& p);
-[[nodiscard]] bool in_check(const Position& p);
+[[nodiscard]] constexpr bool black_in_check(const Position& p) {
+    return rook_attacks_through(p, p.black_king);
+}
+/// The white king can never be in check: black has no piece that gives check.
+[[nodiscard]] constexpr bool in_check(const Position& p) {
+    return p.side_to_move == Color::Black && black_in_check(p);
+}
 
 /// Why a position is illegal, or nullopt: size in range, pieces on the board on distinct
 /// squares, kings not adjacent, the side not to move not in check.
@@ -198,7 +212,7 @@ struct Position {
 }
 
 [[nodiscard]] inline bool is_checkmate(const Position& p) {
-    return count_moves(p) == 0 && in_check(p);
+    return in_check(p) && count_moves(p) == 0;
 }
 [[nodiscard]] inline bool is_stalemate(const Position& p) {
     return count_moves(p) == 0 && !in_check(p);

@@ -48,7 +48,7 @@ bool rook_takeable(const P& after) {
 template <class P>
 MoveListOf<P> core_moves(const BasicAnalysis<P>& a) {
     for (const MoveListOf<P>* m : {&a.mates, &a.mate_in_two, &a.squeeze, &a.approach, &a.keep_room,
-                              &a.rook_home, &a.rook_safe})
+                                   &a.rook_home, &a.rook_safe})
         if (!m->empty()) return *m;
     return {};
 }
@@ -102,12 +102,12 @@ MoveListOf<P> keep_room_any(const P&, const BasicAnalysis<P>& a) {
 template <class P>
 MoveListOf<P> rescue_guard(const P& p, const BasicAnalysis<P>& a) {
     return or_core<P>(moves_where(p,
-                               [&](auto m, const P& q) {
-                                   return king_move(p, m) &&
-                                          distance(q.white_king, q.white_rook) == 1 &&
-                                          safe_after(q);
-                               }),
-                   a);
+                                  [&](auto m, const P& q) {
+                                      return king_move(p, m) &&
+                                             distance(q.white_king, q.white_rook) == 1 &&
+                                             safe_after(q);
+                                  }),
+                      a);
 }
 template <class P>
 MoveListOf<P> rescue_far(const P& p, const BasicAnalysis<P>&) {
@@ -118,11 +118,11 @@ MoveListOf<P> rescue_far(const P& p, const BasicAnalysis<P>&) {
 template <class P>
 MoveListOf<P> take_opposition(const P& p, const BasicAnalysis<P>& a) {
     return or_core<P>(moves_where(p,
-                               [&](auto m, const P& q) {
-                                   return king_move(p, m) && kings_in_opposition(q) &&
-                                          safe_after(q);
-                               }),
-                   a);
+                                  [&](auto m, const P& q) {
+                                      return king_move(p, m) && kings_in_opposition(q) &&
+                                             safe_after(q);
+                                  }),
+                      a);
 }
 template <class P>
 MoveListOf<P> king_to_cs(const P& p, const BasicAnalysis<P>&) {
@@ -136,12 +136,12 @@ template <class P>
 MoveListOf<P> approach_bk(const P& p, const BasicAnalysis<P>& a) {
     const int before = distance(p.white_king, p.black_king);
     return or_core<P>(moves_where(p,
-                               [&](auto m, const P& q) {
-                                   return king_move(p, m) &&
-                                          distance(q.white_king, q.black_king) < before &&
-                                          safe_after(q);
-                               }),
-                   a);
+                                  [&](auto m, const P& q) {
+                                      return king_move(p, m) &&
+                                             distance(q.white_king, q.black_king) < before &&
+                                             safe_after(q);
+                                  }),
+                      a);
 }
 template <class P>
 MoveListOf<P> make_l_pattern(const P& p, const BasicAnalysis<P>& a) {
@@ -151,34 +151,32 @@ MoveListOf<P> make_l_pattern(const P& p, const BasicAnalysis<P>& a) {
 template <class P>
 MoveListOf<P> rook_far_side(const P& p, const BasicAnalysis<P>& a) {
     return or_core<P>(moves_where(p,
-                               [&](auto m, const P& q) {
-                                   const bool along = file_of(m.from()) == file_of(m.to()) ||
-                                                      rank_of(m.from()) == rank_of(m.to());
-                                   return rook_move(p, m) && along &&
-                                          distance(q.black_king, q.white_rook) >= 3 &&
-                                          rook_divides(q) && safe_after(q);
-                               }),
-                   a);
+                                  [&](auto m, const P& q) {
+                                      const bool along = file_of(m.from()) == file_of(m.to()) ||
+                                                         rank_of(m.from()) == rank_of(m.to());
+                                      return rook_move(p, m) && along &&
+                                             distance(q.black_king, q.white_rook) >= 3 &&
+                                             rook_divides(q) && safe_after(q);
+                                  }),
+                      a);
 }
 template <class P>
 MoveListOf<P> safe_king_move(const P& p, const BasicAnalysis<P>&) {
-    return moves_where(p,
-                       [&](auto m, const P& q) { return king_move(p, m) && safe_after(q); });
+    return moves_where(p, [&](auto m, const P& q) { return king_move(p, m) && safe_after(q); });
 }
 template <class P>
 MoveListOf<P> opposition_check(const P& p, const BasicAnalysis<P>& a) {
     return or_core<P>(moves_where(p,
-                               [&](auto m, const P& q) {
-                                   return rook_move(p, m) && gives_check(q) &&
-                                          kings_in_opposition(q) && safe_after(q);
-                               }),
-                   a);
+                                  [&](auto m, const P& q) {
+                                      return rook_move(p, m) && gives_check(q) &&
+                                             kings_in_opposition(q) && safe_after(q);
+                                  }),
+                      a);
 }
 template <class P>
 MoveListOf<P> shuffle_king(const P& p, const BasicAnalysis<P>&) {
-    return moves_where(p, [&](auto m, const P& q) {
-        return king_move(p, m) && rook_divides(q) && safe_after(q);
-    });
+    return moves_where(
+        p, [&](auto m, const P& q) { return king_move(p, m) && rook_divides(q) && safe_after(q); });
 }
 template <class P>
 MoveListOf<P> rook_home_any(const P& p, const BasicAnalysis<P>&) {
@@ -191,8 +189,7 @@ MoveListOf<P> rook_home_any(const P& p, const BasicAnalysis<P>&) {
 }
 template <class P>
 MoveListOf<P> safe_rook_move(const P& p, const BasicAnalysis<P>&) {
-    return moves_where(p,
-                       [&](auto m, const P& q) { return rook_move(p, m) && safe_after(q); });
+    return moves_where(p, [&](auto m, const P& q) { return rook_move(p, m) && safe_after(q); });
 }
 template <class P>
 MoveListOf<P> rook_retreat(const P& p, const BasicAnalysis<P>&) {
@@ -218,9 +215,8 @@ MoveListOf<P> safe_move(const P& p, const BasicAnalysis<P>&) {
 }
 template <class P>
 MoveListOf<P> cut_off(const P& p, const BasicAnalysis<P>&) {
-    return moves_where(p, [&](auto m, const P& q) {
-        return rook_move(p, m) && rook_divides(q) && safe_after(q);
-    });
+    return moves_where(
+        p, [&](auto m, const P& q) { return rook_move(p, m) && rook_divides(q) && safe_after(q); });
 }
 template <class P>
 MoveListOf<P> any_move(const P& p, const BasicAnalysis<P>&) {
@@ -233,7 +229,8 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
     static const std::array<RActionInfo, RActionCount> table = {{
         // Janičić's proven strategy, in its order: the hand-made strategy mates from every start
         // against any defence with these seven alone.
-        {"mate", "checkmate now", "moves that checkmate", bit(R::CanMate), 0, mates<Position>, mates<sized::Position>},
+        {"mate", "checkmate now", "moves that checkmate", bit(R::CanMate), 0, mates<Position>,
+         mates<sized::Position>},
         {"mate_in_2", "force mate next move",
          "moves after which the rook is safe, black is not stalemated and every reply allows mate",
          bit(R::CanMateIn2), 0, mate_in_2<Position>, mate_in_2<sized::Position>},
@@ -277,12 +274,14 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
          "king moves after which the rook divides, rook not exposed, no stalemate",
          bit(R::CanKeepRoom), 0, shuffle_king<Position>, shuffle_king<sized::Position>},
         {"safe_king_move", "any king move that keeps the rook and avoids stalemate",
-         "king moves: rook not exposed, no stalemate", bit(R::CanKeepRoom), 0, safe_king_move<Position>, safe_king_move<sized::Position>},
+         "king moves: rook not exposed, no stalemate", bit(R::CanKeepRoom), 0,
+         safe_king_move<Position>, safe_king_move<sized::Position>},
         {"rook_beside_king", "put the rook on a line next to the white king",
          "rook moves to file wx +- 1 or rank wy +- 1, rook not exposed, no stalemate",
          bit(R::CanRookHome), 0, rook_home_any<Position>, rook_home_any<sized::Position>},
         {"safe_rook_move", "any rook move that keeps the rook and avoids stalemate",
-         "rook moves: rook not exposed, no stalemate", bit(R::CanRookHome), 0, safe_rook_move<Position>, safe_rook_move<sized::Position>},
+         "rook moves: rook not exposed, no stalemate", bit(R::CanRookHome), 0,
+         safe_rook_move<Position>, safe_rook_move<sized::Position>},
         {"rook_retreat", "move the rook to a new edge line",
          "rook moves to an edge file or rank it is not on, not where it can be taken, no stalemate",
          bit(R::CanRookSafe), 0, rook_retreat<Position>, rook_retreat<sized::Position>},
@@ -295,7 +294,8 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
         // Rescues and king play, applicable by geometry alone; where their own moves are missing
         // they play the proven steps' move, so that each has a move wherever it applies.
         {"rescue_far", "run the attacked rook far away",
-         "rook moves to d(BK, WR') >= 3, no stalemate", bit(R::RookEnPrise), 0, rescue_far<Position>, rescue_far<sized::Position>},
+         "rook moves to d(BK, WR') >= 3, no stalemate", bit(R::RookEnPrise), 0,
+         rescue_far<Position>, rescue_far<sized::Position>},
         {"rescue_guard", "defend the attacked rook with the king",
          "king moves after which d(WK, WR) = 1, rook not exposed, no stalemate; if none, the "
          "hand-made strategy's moves",
@@ -303,7 +303,8 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
         {"rook_far_side", "slide the attacked-but-defended rook away along its line",
          "rook moves along its line to d(BK, WR') >= 3, still dividing, rook not exposed, no "
          "stalemate; if none, the hand-made strategy's moves",
-         bit(R::RookAttacked) | bit(R::RookDefended), 0, rook_far_side<Position>, rook_far_side<sized::Position>},
+         bit(R::RookAttacked) | bit(R::RookDefended), 0, rook_far_side<Position>,
+         rook_far_side<sized::Position>},
         {"opposition_check", "check along the line of the opposition",
          "rook checks after which the kings are in opposition, rook not exposed, no stalemate; if "
          "none, "
@@ -313,7 +314,8 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
          "king moves after which the kings are in opposition, rook not exposed, no stalemate; if "
          "none, "
          "the hand-made strategy's moves",
-         bit(R::KingsClose), bit(R::KingsOpposition), take_opposition<Position>, take_opposition<sized::Position>},
+         bit(R::KingsClose), bit(R::KingsOpposition), take_opposition<Position>,
+         take_opposition<sized::Position>},
         {"approach_bk", "step towards the black king",
          "king moves: d(WK, BK) shrinks, rook not exposed, no stalemate; if none, the hand-made "
          "strategy's moves",
@@ -322,7 +324,8 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
          "moves after which l_pattern holds, rook not exposed, no stalemate; if none, the "
          "hand-made "
          "strategy's moves",
-         bit(R::RoomLe6), bit(R::LPattern), make_l_pattern<Position>, make_l_pattern<sized::Position>},
+         bit(R::RoomLe6), bit(R::LPattern), make_l_pattern<Position>,
+         make_l_pattern<sized::Position>},
         {"any_move", "any legal move (keeps every primitive move reachable)", "every legal move", 0,
          0, any_move<Position>, any_move<sized::Position>},
     }};

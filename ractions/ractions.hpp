@@ -39,8 +39,7 @@ struct RActionInfo {
     [[nodiscard]] MoveList moves_of(const Position& p, const Analysis& a) const {
         return instantiate(p, a);
     }
-    [[nodiscard]] sized::MoveList moves_of(const sized::Position& p,
-                                           const SizedAnalysis& a) const {
+    [[nodiscard]] sized::MoveList moves_of(const sized::Position& p, const SizedAnalysis& a) const {
         return instantiate_sized(p, a);
     }
 };

@@ -10,24 +10,47 @@ namespace rookie::krk {
 
 namespace {
 
-template <class M>
-bool diagonal(M m) {
-    return file_of(m.from()) != file_of(m.to()) && rank_of(m.from()) != rank_of(m.to());
-}
-
-// Diagonal moves of `all` if there are any, else the others.
-template <class L>
-L diagonal_first(const L& all) {
-    L diag, orth;
-    for (auto m : all) (diagonal(m) ? diag : orth).push_back(m);
-    return diag.empty() ? orth : diag;
-}
-
 // The room is small and the kings stand on one edge: a king move there risks stalemate or
 // handing black the tempo it needs.
 template <class P>
 bool crowded(const P& after) {
     return room(after) <= 3 && on_common_edge(after, after.white_king, after.black_king);
+}
+
+// The rook may move from its square to t: along its file or rank, onto an empty square, with
+// no king in between.
+template <class P, class S>
+bool rook_reaches(const P& p, S t) {
+    const int rx = file_of(p.white_rook), ry = rank_of(p.white_rook);
+    const int tx = file_of(t), ty = rank_of(t);
+    if ((rx != tx && ry != ty) || t == p.white_rook || t == p.white_king || t == p.black_king)
+        return false;
+    auto between = [&](S k) {
+        const int kx = file_of(k), ky = rank_of(k);
+        if (rx == tx) return kx == rx && std::min(ry, ty) < ky && ky < std::max(ry, ty);
+        return ky == ry && std::min(rx, tx) < kx && kx < std::max(rx, tx);
+    };
+    return !between(p.white_king) && !between(p.black_king);
+}
+
+// Some legal move of p checkmates (mating_moves(p) is not empty), found without listing every
+// move. A mate gives check and only the rook checks, so a mating move is a rook move to the
+// black king's file or rank, onto (rx, by) or (bx, ry), or a king move that uncovers the rook
+// (the white king stood between the rook and the black king on their line).
+template <class P>
+bool has_mating_move(const P& p) {
+    const int rx = file_of(p.white_rook), ry = rank_of(p.white_rook);
+    const int bx = file_of(p.black_king), by = rank_of(p.black_king);
+    for (const auto t : {square_on(p, rx, by), square_on(p, bx, ry)})
+        if (rook_reaches(p, t) && is_checkmate(make_move(p, MoveOf<P>(p.white_rook, t))))
+            return true;
+    const int wx = file_of(p.white_king), wy = rank_of(p.white_king);
+    const bool shields = (rx == bx && wx == rx && std::min(ry, by) < wy && wy < std::max(ry, by)) ||
+                         (ry == by && wy == ry && std::min(rx, bx) < wx && wx < std::max(rx, bx));
+    if (!shields) return false;
+    for (auto m : legal_moves(p))
+        if (m.from() == p.white_king && is_checkmate(make_move(p, m))) return true;
+    return false;
 }
 
 }  // namespace
@@ -54,7 +77,7 @@ MoveListOf<P> mate_in_two_moves(const P& p) {
         bool every_reply_mates = true;
         for (auto r : legal_moves(after)) {
             const P next = make_move(after, r);
-            if (!next.has_rook() || mating_moves(next).empty()) {
+            if (!next.has_rook() || !has_mating_move(next)) {
                 every_reply_mates = false;
                 break;
             }
@@ -81,6 +104,16 @@ MoveListOf<P> squeeze_moves(const P& p, bool maximal) {
     if (!maximal) return candidates;
     MoveListOf<P> out;
     for (auto m : candidates)
+        if (room(make_move(p, m)) == best) out.push_back(m);
+    return out;
+}
+
+template <class P>
+MoveListOf<P> maximal_squeeze(const P& p, const MoveListOf<P>& squeeze) {
+    int best = 2 * board_size(p);
+    for (auto m : squeeze) best = std::min(best, room(make_move(p, m)));
+    MoveListOf<P> out;
+    for (auto m : squeeze)
         if (room(make_move(p, m)) == best) out.push_back(m);
     return out;
 }
@@ -151,6 +184,7 @@ template bool safe_after(const Position&);
 template MoveListOf<Position> mating_moves(const Position&);
 template MoveListOf<Position> mate_in_two_moves(const Position&);
 template MoveListOf<Position> squeeze_moves(const Position&, bool);
+template MoveListOf<Position> maximal_squeeze(const Position&, const MoveListOf<Position>&);
 template MoveListOf<Position> approach_moves(const Position&, bool);
 template MoveListOf<Position> keep_room_moves(const Position&, bool);
 template MoveListOf<Position> rook_home_moves(const Position&);
@@ -159,6 +193,8 @@ template bool safe_after(const sized::Position&);
 template MoveListOf<sized::Position> mating_moves(const sized::Position&);
 template MoveListOf<sized::Position> mate_in_two_moves(const sized::Position&);
 template MoveListOf<sized::Position> squeeze_moves(const sized::Position&, bool);
+template MoveListOf<sized::Position> maximal_squeeze(const sized::Position&,
+                                                     const MoveListOf<sized::Position>&);
 template MoveListOf<sized::Position> approach_moves(const sized::Position&, bool);
 template MoveListOf<sized::Position> keep_room_moves(const sized::Position&, bool);
 template MoveListOf<sized::Position> rook_home_moves(const sized::Position&);

@@ -4,6 +4,7 @@
 // judging each by P and by P', the position after it (black to move). The relations ask
 // whether such moves exist; the r-actions stand for them.
 
+#include <type_traits>
 #include <utility>
 
 #include "board/move.hpp"
@@ -16,6 +17,8 @@ namespace rookie::krk {
 /// The move list type of a position type: rookie::MoveList on 8x8, sized::MoveList on n x n.
 template <class P>
 using MoveListOf = decltype(legal_moves(std::declval<const P&>()));
+template <class P>
+using MoveOf = std::remove_cvref_t<decltype(std::declval<MoveListOf<P>>()[0])>;
 
 // Each function is a template over the two position types, instantiated for both in
 // advice.cpp.
@@ -53,6 +56,21 @@ template <class P>
 /// Rook moves to an edge line the rook is not on, more than two squares from the black king.
 template <class P>
 [[nodiscard]] MoveListOf<P> rook_safe_moves(const P& p);
+
+/// The moves of `squeeze` that reach its smallest room (squeeze_moves(p, true) from
+/// squeeze_moves(p, false)); the diagonal moves of a list if there are any, else all of them
+/// (the `diagonal_first` preference of approach_moves and keep_room_moves).
+template <class P>
+[[nodiscard]] MoveListOf<P> maximal_squeeze(const P& p, const MoveListOf<P>& squeeze);
+template <class L>
+[[nodiscard]] L diagonal_first(const L& moves) {
+    L diagonal, other;
+    for (auto m : moves)
+        (file_of(m.from()) != file_of(m.to()) && rank_of(m.from()) != rank_of(m.to()) ? diagonal
+                                                                                      : other)
+            .push_back(m);
+    return diagonal.empty() ? other : diagonal;
+}
 
 /// Shared post-conditions on P' (black to move).
 template <class P>

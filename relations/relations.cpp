@@ -71,12 +71,13 @@ BasicAnalysis<P> analyse(const P& p) {
     BasicAnalysis<P> a;
     a.mates = mating_moves(p);
     a.mate_in_two = mate_in_two_moves(p);
+    // The maximal and diagonal-first lists are filters of the others (advice.hpp).
     a.squeeze_any = squeeze_moves(p, false);
-    a.squeeze = squeeze_moves(p, true);
-    a.approach = approach_moves(p);
+    a.squeeze = maximal_squeeze(p, a.squeeze_any);
     a.approach_any = approach_moves(p, false);
-    a.keep_room = keep_room_moves(p);
+    a.approach = diagonal_first(a.approach_any);
     a.keep_room_any = keep_room_moves(p, false);
+    a.keep_room = diagonal_first(a.keep_room_any);
     a.rook_home = rook_home_moves(p);
     a.rook_safe = rook_safe_moves(p);
     return a;

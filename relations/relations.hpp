@@ -77,7 +77,7 @@ struct BasicAnalysis {
     MoveListOf<P> mates, mate_in_two, squeeze, squeeze_any, approach, approach_any, keep_room,
         keep_room_any, rook_home, rook_safe;
 };
-using Analysis = BasicAnalysis<Position>;                // 8x8
+using Analysis = BasicAnalysis<Position>;              // 8x8
 using SizedAnalysis = BasicAnalysis<sized::Position>;  // n x n
 
 // The position functions are templates over the 8x8 Position and sized::Position, both

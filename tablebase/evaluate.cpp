@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
+#include <thread>
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
+#include "board/sized_notation.hpp"
 
 namespace rookie {
 
@@ -24,30 +27,73 @@ struct Support {
     [[nodiscard]] std::size_t size(std::uint32_t w) const { return begin[w + 1] - begin[w]; }
 };
 
-Support tabulate(const PositionGraph& g, const MovePolicy& policy) {
-    Support s;
-    s.begin.reserve(g.white_count() + 1);
-    s.begin.push_back(0);
-    MoveDistribution dist;
-    for (std::uint32_t w = 0; w < g.white_count(); ++w) {
-        const Position& p = g.white_position(w);
+// The black position a white move of start w leads to, NoId for an illegal move.
+std::uint32_t target_of(const PositionGraph& g, std::uint32_t w, Move m) {
+    const auto moves = g.white_moves(w);
+    const auto it = std::find(moves.begin(), moves.end(), m);
+    if (it == moves.end()) return PositionGraph::NoId;
+    return g.white_targets(w)[static_cast<std::size_t>(it - moves.begin())];
+}
+std::uint32_t target_of(const sized::SizedGraph& g, std::uint32_t w, sized::Move m) {
+    return g.target(w, m);
+}
+
+// The policy's moves of starts [from, to) into s (whose begin already has the first offset).
+template <class Graph, class Distribution, class Policy>
+void tabulate_range(const Graph& g, const Policy& policy, std::uint32_t from, std::uint32_t to,
+                    Support& s) {
+    Distribution dist;
+    for (std::uint32_t w = from; w < to; ++w) {
+        const auto p = g.white_position(w);
         dist.clear();
         policy(p, dist);
         const double total = dist.total_weight();
         if (dist.empty() || !(total > 0))
             throw std::invalid_argument("the policy chose no move in " + to_fen(p));
-        const auto moves = g.white_moves(w);
-        const auto targets = g.white_targets(w);
-        for (const WeightedMove& wm : dist) {
-            const auto it = std::find(moves.begin(), moves.end(), wm.move);
-            if (it == moves.end() || !(wm.weight >= 0))
+        for (const auto& wm : dist) {
+            const std::uint32_t b = target_of(g, w, wm.move);
+            if (b == PositionGraph::NoId || !(wm.weight >= 0))
                 throw std::invalid_argument("the policy chose the illegal move " + to_uci(wm.move) +
                                             " in " + to_fen(p));
             if (wm.weight == 0) continue;
-            s.to.push_back(targets[static_cast<std::size_t>(it - moves.begin())]);
+            s.to.push_back(b);
             s.probability.push_back(wm.weight / total);
         }
         s.begin.push_back(static_cast<std::uint32_t>(s.to.size()));
+    }
+}
+
+// The policy as a sparse matrix, computed by `threads` threads over consecutive blocks of
+// starts (the policy must then be safe to call concurrently: the n x n ones are).
+template <class Graph, class Distribution, class Policy>
+Support tabulate(const Graph& g, const Policy& policy, unsigned threads = 1) {
+    const std::uint32_t n = g.white_count();
+    threads = std::max(1u, std::min(threads, n / 4096 + 1));
+    std::vector<Support> parts(threads);
+    std::vector<std::exception_ptr> errors(threads);
+    auto run = [&](unsigned t) {
+        const auto from = static_cast<std::uint32_t>(std::uint64_t{n} * t / threads);
+        const auto to = static_cast<std::uint32_t>(std::uint64_t{n} * (t + 1) / threads);
+        try {
+            tabulate_range<Graph, Distribution>(g, policy, from, to, parts[t]);
+        } catch (...) {
+            errors[t] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(run, t);
+    run(0);
+    for (auto& th : pool) th.join();
+    for (const auto& e : errors)
+        if (e) std::rethrow_exception(e);
+    Support s;
+    s.begin.reserve(n + 1);
+    s.begin.push_back(0);
+    for (const Support& part : parts) {
+        const auto offset = static_cast<std::uint32_t>(s.to.size());
+        for (std::uint32_t b : part.begin) s.begin.push_back(offset + b);
+        s.to.insert(s.to.end(), part.to.begin(), part.to.end());
+        s.probability.insert(s.probability.end(), part.probability.begin(), part.probability.end());
     }
     return s;
 }
@@ -65,7 +111,8 @@ struct Terminating {
     std::vector<std::uint8_t> white, black;
 };
 
-Terminating terminating(const PositionGraph& g, const Support& s, Defender defender) {
+template <class Graph>
+Terminating terminating(const Graph& g, const Support& s, Defender defender) {
     const bool optimal = defender == Defender::Optimal;
     auto may_end_now = [&](std::uint32_t b) {
         return g.black_mated(b) || g.black_stalemated(b) || g.black_can_take_rook(b);
@@ -116,30 +163,14 @@ Terminating terminating(const PositionGraph& g, const Support& s, Defender defen
     }
 }
 
-}  // namespace
-
-std::string_view to_string(Defender d) {
+std::string_view defender_name(Defender d) {
     return d == Defender::Random ? "random" : "optimal";
 }
 
-double MoveDistribution::total_weight() const {
-    double t = 0;
-    for (const auto& m : *this) t += m.weight;
-    return t;
-}
-
-Move MoveDistribution::sample(std::mt19937_64& rng) const {
-    double r = std::uniform_real_distribution<double>(0, total_weight())(rng);
-    for (const auto& m : *this) {
-        if (r < m.weight) return m.move;
-        r -= m.weight;
-    }
-    return moves_[size_ - 1].move;
-}
-
-ExactEvaluation evaluate_exact(const PositionGraph& g, const MovePolicy& policy,
-                               Defender defender) {
-    const Support s = tabulate(g, policy);
+template <class Graph, class Distribution, class Policy>
+ExactEvaluation evaluate(const Graph& g, const Policy& policy, Defender defender,
+                         unsigned threads = 1) {
+    const Support s = tabulate<Graph, Distribution>(g, policy, threads);
     const Terminating ends = terminating(g, s, defender);
     const bool optimal = defender == Defender::Optimal;
     const std::uint32_t nw = g.white_count(), nb = g.black_count();
@@ -240,6 +271,35 @@ ExactEvaluation evaluate_exact(const PositionGraph& g, const MovePolicy& policy,
     }
     out.draw_probability_mean = draws / nw;
     return out;
+}
+
+}  // namespace
+
+ExactEvaluation evaluate_exact(const PositionGraph& g, const MovePolicy& policy,
+                               Defender defender) {
+    return evaluate<PositionGraph, MoveDistribution>(g, policy, defender);
+}
+
+ExactEvaluation evaluate_exact(const sized::SizedGraph& g, const SizedMovePolicy& policy,
+                               Defender defender) {
+    return evaluate<sized::SizedGraph, SizedMoveDistribution>(
+        g, policy, defender, std::max(1u, std::thread::hardware_concurrency()));
+}
+
+SizedMovePolicy sized_random_policy() {
+    return [](const sized::Position& p, SizedMoveDistribution& out) {
+        for (sized::Move m : legal_moves(p)) out.add(m);
+    };
+}
+
+SizedMovePolicy sized_tablebase_policy(const sized::SizedTablebase& tb) {
+    return [&tb](const sized::Position& p, SizedMoveDistribution& out) {
+        for (sized::Move m : tb.best_moves(p)) out.add(m);
+    };
+}
+
+std::string_view to_string(Defender d) {
+    return defender_name(d);
 }
 
 MovePolicy random_policy() {

@@ -24,6 +24,7 @@
 
 #include "tablebase/graph.hpp"
 #include "tablebase/policy.hpp"
+#include "tablebase/sized_graph.hpp"
 
 namespace rookie {
 
@@ -52,6 +53,13 @@ inline constexpr double Infinite = std::numeric_limits<double>::infinity();
 /// returns an empty distribution or an illegal move.
 [[nodiscard]] ExactEvaluation evaluate_exact(const PositionGraph& graph, const MovePolicy& policy,
                                              Defender defender);
+
+/// The same on the n x n board. The policy is tabulated on every core, so it must be safe to
+/// call from several threads at once (the built-in n x n policies are).
+[[nodiscard]] ExactEvaluation evaluate_exact(const sized::SizedGraph& graph,
+                                             const SizedMovePolicy& policy, Defender defender);
+[[nodiscard]] SizedMovePolicy sized_random_policy();
+[[nodiscard]] SizedMovePolicy sized_tablebase_policy(const sized::SizedTablebase& tb);
 
 // ---- Built-in policies ----------------------------------------------------------------------
 

@@ -14,13 +14,14 @@ int learned_choice(const learn::QTable& q, const KrkTables& tables, std::uint32_
     return q.seen(s) ? q.greedy(s, offered) : q.order().first(offered);
 }
 
-int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a, RState s) {
+template <class P>
+int learned_choice(const learn::QTable& q, const P& p, const BasicAnalysis<P>& a, RState s) {
     const auto& table = raction_table();
     if (q.seen(s)) {
         learn::ActionMask offered = 0;
         for (int k = 0; k < RActionCount; ++k)
             if (applicable(table[std::size_t(k)], s) &&
-                !table[std::size_t(k)].instantiate(p, a).empty())
+                !table[std::size_t(k)].moves_of(p, a).empty())
                 offered |= learn::ActionMask{1} << k;
         // any_move is there for exploration (every primitive move stays reachable); the
         // greedy policy plays it only when nothing else is offered.
@@ -32,10 +33,22 @@ int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a,
     // Without the hand-made order (a shuffled prior): the first r-action in the table's
     // order that is applicable and has a move, any_move only when nothing else is.
     for (int k : q.order().sequence(RActionCount - 1))
-        if (applicable(table[std::size_t(k)], s) &&
-            !table[std::size_t(k)].instantiate(p, a).empty())
+        if (applicable(table[std::size_t(k)], s) && !table[std::size_t(k)].moves_of(p, a).empty())
             return k;
     return manual_choice(p, a, s);
+}
+
+template int learned_choice(const learn::QTable&, const Position&, const Analysis&, RState);
+template int learned_choice(const learn::QTable&, const sized::Position&, const SizedAnalysis&,
+                            RState);
+
+SizedMovePolicy sized_learned_policy(const learn::QTable& q) {
+    return [&q](const sized::Position& p, SizedMoveDistribution& out) {
+        const SizedAnalysis a = analyse(p);
+        const RState s = rstate(p, a);
+        const int choice = learned_choice(q, p, a, s);
+        for (sized::Move m : raction_table()[std::size_t(choice)].moves_of(p, a)) out.add(m);
+    };
 }
 
 MovePolicy learned_policy(const learn::QTable& q) {

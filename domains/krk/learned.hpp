@@ -19,7 +19,12 @@ namespace rookie::krk {
 [[nodiscard]] int learned_choice(const learn::QTable& q, const KrkTables& tables, std::uint32_t w);
 
 /// The r-action the learned policy takes in a position (analysed, with its r-state).
-[[nodiscard]] int learned_choice(const learn::QTable& q, const Position& p, const Analysis& a,
+template <class P>
+[[nodiscard]] int learned_choice(const learn::QTable& q, const P& p, const BasicAnalysis<P>& a,
                                  RState s);
+
+/// The learned policy on the n x n board: the Q-table is over r-states, which mean the same on
+/// every board, so a policy learned on one size plays on any other.
+[[nodiscard]] SizedMovePolicy sized_learned_policy(const learn::QTable& q);
 
 }  // namespace rookie::krk

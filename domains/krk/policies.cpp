@@ -14,6 +14,16 @@ MovePolicy manual_policy() {
     };
 }
 
+SizedMovePolicy sized_manual_policy() {
+    return [](const sized::Position& p, SizedMoveDistribution& out) {
+        const SizedAnalysis a = analyse(p);
+        const RState s = rstate(p, a);
+        const int k = manual_choice(p, a, s);
+        for (sized::Move m : raction_table()[static_cast<std::size_t>(k)].moves_of(p, a))
+            out.add(m);
+    };
+}
+
 RSpaceSurvey survey_rspace() {
     RSpaceSurvey out;
     // (r-state, r-action) -> positions where it is applicable but has no move, and an example.

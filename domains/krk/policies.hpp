@@ -13,6 +13,8 @@ namespace rookie::krk {
 
 /// The hand-made strategy: the first applicable r-action with a move, uniformly among them.
 [[nodiscard]] MovePolicy manual_policy();
+/// The same on the n x n board.
+[[nodiscard]] SizedMovePolicy sized_manual_policy();
 
 /// The r-space over all 175,168 white-to-move positions: which r-states occur, which r-actions
 /// apply in each, and where an applicable r-action has no move (the paper's well-definedness
