@@ -170,7 +170,8 @@ Command add_eval(CLI::App& app, EvalOptions& o, bool& exact) {
         ->check(CLI::IsMember(domain_names()))
         ->capture_default_str();
     cmd->add_option("--size", o.environment.size,
-                    "grid: play on this WxH grid (default the one it learned on)");
+                    "krk: play on the n x n board, N or NxN, 3..16 (default 8), exactly over its "
+                    "starts; grid: play on this WxH grid (default the one it learned on)");
     cmd->add_option("--variant", o.environment.variant,
                     "taxi: play on this variant: classic, augmented or modified (default the "
                     "one it learned on)");
@@ -256,7 +257,9 @@ Command add_train(CLI::App& app, TrainOptions& o, std::string& baseline) {
     cmd->add_option("--defender", o.environment.defender,
                     "krk: black random (the paper, the default) or optimal")
         ->check(CLI::IsMember(defender_names()));
-    cmd->add_option("--size", o.environment.size, "grid: the grid's size WxH (default 5x5)");
+    cmd->add_option("--size", o.environment.size,
+                    "krk: learn on the n x n board, N or NxN, 3..16 (default 8); grid: the "
+                    "grid's size WxH (default 5x5)");
     cmd->add_option("--variant", o.environment.variant,
                     "taxi: classic (Taxi-v3, the default), augmented (a row on top) or "
                     "modified (augmented, two more walls, a fifth rank)");

@@ -15,6 +15,7 @@
 #include "board/pgn.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
+#include "domains/krk/policies.hpp"
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/strategies.hpp"
@@ -275,11 +276,95 @@ int protocol(const EvalOptions& o, const MovePolicy& policy, const Tablebase& tb
     return code(ExitCode::Success);
 }
 
+// ---- KRK on an n x n board (n != 8), exact ----
+
+// The strategies n x n boards have: the learned one bare (the shield's proof is the 8x8
+// table's), no expectimax and no played games.
+int sized_eval(const EvalOptions& o, int n, Defender defender, bool learned) {
+    if (o.positions > 0)
+        return fail(ExitCode::Usage, "--positions (played games) is for the 8x8 board only");
+    if (o.shield && *o.shield != "none")
+        return fail(ExitCode::Usage,
+                    fmt::format("--shield {} needs the 8x8 board's proof; on {}x{} the learned "
+                                "strategy plays bare (--shield none)",
+                                *o.shield, n, n));
+    const auto path = store::database_path(o.db);
+    std::string policy_name;
+    std::unique_ptr<learn::QTable> q;
+    if (learned) {
+        try {
+            const auto policy = load_krk_policy(path, o.policy);
+            q = std::make_unique<learn::QTable>(from_policy(policy));
+            policy_name = policy.info.name;
+        } catch (const std::runtime_error& e) {
+            return fail(ExitCode::Data, e.what());
+        }
+    }
+    const sized::SizedTablebase tb = load_sized_tablebase(path, n, o.quiet || o.json);
+    const auto start = Clock::now();
+    const sized::SizedGraph graph(tb);
+    SizedMovePolicy policy;
+    if (o.strategy == "random")
+        policy = sized_random_policy();
+    else if (o.strategy == "manual")
+        policy = krk::sized_manual_policy();
+    else if (o.strategy == "tablebase")
+        policy = sized_tablebase_policy(tb);
+    else if (learned)
+        policy = krk::sized_learned_policy(*q);
+    else
+        return fail(ExitCode::Usage,
+                    fmt::format("--strategy {} is for the 8x8 board only (on {}x{}: random, "
+                                "manual, learned or tablebase)",
+                                o.strategy, n, n));
+    ExactResult r{o.strategy, defender,     evaluate_exact(graph, policy, defender),
+                  0,          std::nullopt, std::nullopt,
+                  policy_name};
+    r.seconds = seconds_since(start);
+    if (o.json) {
+        Json j = {{"strategy", r.strategy},
+                  {"size", n},
+                  {"defender", to_string(r.defender)},
+                  {"mode", "exact"},
+                  {"starts", r.e.starts},
+                  {"mates", r.e.mates},
+                  {"mean_white_moves", finite_or_null(r.e.mean_white_moves)},
+                  {"sd_white_moves", finite_or_null(r.e.sd_white_moves)},
+                  {"draw_probability", finite_or_null(r.e.draw_probability_mean)},
+                  {"max_white_moves", finite_or_null(r.e.max_white_moves)},
+                  {"forced_draw_starts", r.e.forced_draw_starts},
+                  {"sweeps", r.e.sweeps},
+                  {"converged", r.e.converged},
+                  {"seconds", r.seconds}};
+        if (learned) {
+            j["policy"] = policy_name;
+            j["shield"] = "none";
+        }
+        print_json(j);
+    } else {
+        fmt::print("on the {}x{} board: ", n, n);
+        render_text(r);
+    }
+    if (!r.e.converged) return fail(ExitCode::Failure, "value iteration did not converge");
+    return code(ExitCode::Success);
+}
+
 int krk_eval(const EvalOptions& o) {
     const auto defender = parse_defender(o.defender);
     if (!defender) return fail(ExitCode::Usage, fmt::format("unknown defender '{}'", o.defender));
     const StrategyInfo* info = find_strategy(o.strategy);
     if (!info) return fail(ExitCode::Usage, fmt::format("unknown strategy '{}'", o.strategy));
+    if (o.environment.size) {
+        EnvironmentOptions given;
+        given.size = o.environment.size;
+        const auto env = spec_of(DomainId::Krk).parse_environment(given);
+        if (!env) return fail(ExitCode::Usage, env.error());
+        if (env->board_size != 8) try {
+                return sized_eval(o, env->board_size, *defender, info->learned);
+            } catch (const std::runtime_error& e) {
+                return fail(ExitCode::Data, e.what());
+            }
+    }
     std::optional<ShieldMode> shield;
     if (o.shield) {
         if (!info->learned) return fail(ExitCode::Usage, "--shield applies to --strategy learned");

@@ -127,6 +127,19 @@ std::uint64_t perft(const Position& p, int depth) {
     return nodes;
 }
 
+Position random_position(std::mt19937_64& rng, int size, Color side_to_move) {
+    std::uniform_int_distribution<int> coordinate(0, size - 1);
+    for (;;) {
+        Position p;
+        p.size = static_cast<std::uint8_t>(size);
+        p.white_king = make_square(coordinate(rng), coordinate(rng));
+        p.white_rook = make_square(coordinate(rng), coordinate(rng));
+        p.black_king = make_square(coordinate(rng), coordinate(rng));
+        p.side_to_move = side_to_move;
+        if (is_legal(p)) return p;
+    }
+}
+
 Position from_8x8(const rookie::Position& p) {
     return Position{8,
                     from_8x8(p.white_king),

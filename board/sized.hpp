@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <string>
 #include <string_view>
 
@@ -220,6 +221,10 @@ struct Position {
 
 /// Leaves of the legal move tree `depth` plies below p, counted as board/perft.hpp does.
 [[nodiscard]] std::uint64_t perft(const Position& p, int depth);
+
+/// A uniformly random legal placement on the n x n board with the given side to move (rejection
+/// sampling over the n^6 placements, as board/random_position.hpp on 8x8).
+[[nodiscard]] Position random_position(std::mt19937_64& rng, int size, Color side_to_move);
 
 /// The 8x8 position as a position of this board (size 8) and back.
 [[nodiscard]] Position from_8x8(const rookie::Position& p);

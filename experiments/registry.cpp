@@ -1,6 +1,7 @@
 #include "experiments/registry.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -26,6 +27,20 @@ Result<Environment> parse_krk(const EnvironmentOptions& o) {
         const auto d = parse_defender(*o.defender);
         if (!d) return Error{fmt::format("unknown defender '{}' (random or optimal)", *o.defender)};
         env.defender = *d;
+    }
+    if (o.size) {
+        // "12" or "12x12": the n x n board.
+        const std::string& text = *o.size;
+        const std::size_t x = text.find('x');
+        const std::string n = text.substr(0, x);
+        int size = 0;
+        const auto [end, ec] = std::from_chars(n.data(), n.data() + n.size(), size);
+        const bool square = x == std::string::npos || text.substr(x + 1) == n;
+        if (ec != std::errc{} || end != n.data() + n.size() || !square || n.empty() ||
+            size < sized::MinSize || size > sized::MaxSize)
+            return Error{fmt::format("KRK board size '{}' is not N or NxN with N from {} to {}",
+                                     text, sized::MinSize, sized::MaxSize)};
+        env.board_size = size;
     }
     return env;
 }
@@ -70,11 +85,16 @@ std::vector<DomainSpec> make_registry() {
                   .schedule = learn::AlphaSchedule::Visits,
                   .method = learn::Method::Model,
                   .paper_figure = 9},
-        .options = {"--defender"},
+        .options = {"--defender", "--size"},
         .flat_baseline = false,
         .parse_environment = parse_krk,
-        .make_task = [](const Environment& env,
-                        TaskContext& ctx) { return make_krk_task(env, ctx.krk()); },
+        .make_task =
+            [](const Environment& env, TaskContext& ctx) {
+                return env.board_size == 8
+                           ? make_krk_task(env, ctx.krk())
+                           : make_sized_krk_task(env, ctx.sized_krk(env.board_size).tb,
+                                                 ctx.sized_krk(env.board_size).graph);
+            },
         .rspace_hash = [](const Environment&) { return krk::rspace_hash(); },
         .tables = krk_tables,
         .report_sections = {krk_report},
@@ -133,7 +153,9 @@ std::vector<DomainSpec> make_registry() {
 std::string Environment::label() const {
     switch (domain) {
         case DomainId::Krk:
-            return std::string(to_string(defender));
+            return board_size == 8
+                       ? std::string(to_string(defender))
+                       : fmt::format("{}-{}x{}", to_string(defender), board_size, board_size);
         case DomainId::Grid:
             return fmt::format("{}x{}", width, height);
         case DomainId::Taxi:
@@ -155,6 +177,12 @@ TaskContext::~TaskContext() = default;
 StrategyContext& TaskContext::krk() {
     if (!krk_) krk_ = std::make_unique<Krk>(load_tablebase(db_, quiet_));
     return krk_->ctx;
+}
+
+const TaskContext::Sized& TaskContext::sized_krk(int n) {
+    auto& slot = sized_[n];
+    if (!slot) slot = std::make_unique<Sized>(load_sized_tablebase(db_, n, quiet_));
+    return *slot;
 }
 
 const std::vector<DomainSpec>& domains() {
@@ -217,6 +245,7 @@ Result<Environment> environment_of(const store::PolicyRow& row) {
     switch (spec->id) {
         case DomainId::Krk:
             o.defender = row.defender;
+            if (row.board_size != 8) o.size = std::to_string(row.board_size);
             break;
         case DomainId::Grid:
             o.size = row.grid_size;
@@ -235,7 +264,8 @@ void set_environment(store::PolicyRow& row, const Environment& env) {
     row.defender = row.grid_size = row.taxi_variant = "";
     switch (env.domain) {
         case DomainId::Krk:
-            row.defender = env.label();
+            row.defender = to_string(env.defender);
+            row.board_size = env.board_size;
             break;
         case DomainId::Grid:
             row.grid_size = env.label();

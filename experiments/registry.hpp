@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,12 +53,20 @@ class TaskContext {
     TaskContext(std::filesystem::path db, bool quiet);
     ~TaskContext();
     [[nodiscard]] StrategyContext& krk();
+    /// The n x n tablebase (stored, or built in memory) and its game graph, for n != 8.
+    struct Sized {
+        sized::SizedTablebase tb;
+        sized::SizedGraph graph;
+        explicit Sized(sized::SizedTablebase t) : tb(std::move(t)), graph(tb) {}
+    };
+    [[nodiscard]] const Sized& sized_krk(int n);
 
   private:
     std::filesystem::path db_;
     bool quiet_;
     struct Krk;
     std::unique_ptr<Krk> krk_;
+    std::map<int, std::unique_ptr<Sized>> sized_;
 };
 
 using ReportSection = void (*)(ReportInput&, ReportOutput&);

@@ -112,7 +112,8 @@ MoveListOf<P> rescue_guard(const P& p, const BasicAnalysis<P>& a) {
 template <class P>
 MoveListOf<P> rescue_far(const P& p, const BasicAnalysis<P>&) {
     return moves_where(p, [&](auto m, const P& q) {
-        return rook_move(p, m) && distance(q.black_king, q.white_rook) >= 3 && count_moves(q) > 0;
+        return rook_move(p, m) && distance(q.black_king, q.white_rook) >= far_distance(p) &&
+               count_moves(q) > 0;
     });
 }
 template <class P>
@@ -155,7 +156,8 @@ MoveListOf<P> rook_far_side(const P& p, const BasicAnalysis<P>& a) {
                                       const bool along = file_of(m.from()) == file_of(m.to()) ||
                                                          rank_of(m.from()) == rank_of(m.to());
                                       return rook_move(p, m) && along &&
-                                             distance(q.black_king, q.white_rook) >= 3 &&
+                                             distance(q.black_king, q.white_rook) >=
+                                                 far_distance(p) &&
                                              rook_divides(q) && safe_after(q);
                                   }),
                       a);
@@ -251,7 +253,7 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
          "stalemate",
          bit(R::CanRookHome), 0, rook_home<Position>, rook_home<sized::Position>},
         {"rook_safe", "retreat the rook to a new edge line far from the black king",
-         "rook moves to an edge file or rank it is not on with d(BK, WR') > 2, no stalemate",
+         "rook moves to an edge file or rank it is not on with d(BK, WR') >= F, no stalemate",
          bit(R::CanRookSafe), 0, rook_safe<Position>, rook_safe<sized::Position>},
         // Alternatives for the learner. Each one's moves include those of the advice its
         // precondition guarantees, so it always has a move where it applies.
@@ -294,14 +296,14 @@ const std::array<RActionInfo, RActionCount>& raction_table() {
         // Rescues and king play, applicable by geometry alone; where their own moves are missing
         // they play the proven steps' move, so that each has a move wherever it applies.
         {"rescue_far", "run the attacked rook far away",
-         "rook moves to d(BK, WR') >= 3, no stalemate", bit(R::RookEnPrise), 0,
+         "rook moves to d(BK, WR') >= F, no stalemate", bit(R::RookEnPrise), 0,
          rescue_far<Position>, rescue_far<sized::Position>},
         {"rescue_guard", "defend the attacked rook with the king",
          "king moves after which d(WK, WR) = 1, rook not exposed, no stalemate; if none, the "
          "hand-made strategy's moves",
          bit(R::RookEnPrise), 0, rescue_guard<Position>, rescue_guard<sized::Position>},
         {"rook_far_side", "slide the attacked-but-defended rook away along its line",
-         "rook moves along its line to d(BK, WR') >= 3, still dividing, rook not exposed, no "
+         "rook moves along its line to d(BK, WR') >= F, still dividing, rook not exposed, no "
          "stalemate; if none, the hand-made strategy's moves",
          bit(R::RookAttacked) | bit(R::RookDefended), 0, rook_far_side<Position>,
          rook_far_side<sized::Position>},
@@ -377,7 +379,8 @@ template int manual_choice(const sized::Position&, const SizedAnalysis&, RState)
 
 const std::vector<std::string>& equivalent_rspace_hashes() {
     // The texts of rookie before the relations were written for any n ("bx in {0, 7}", "15 on
-    // the rook's line"): the same r-space.
+    // the rook's line", "d(BK, WR) >= 3"): the same r-space, since on 8x8 L = 7, 2n - 1 = 15
+    // and F = 3.
     static const std::vector<std::string> hashes = {"ebf6b1904fb2dbd1"};
     return hashes;
 }

@@ -173,7 +173,8 @@ MoveListOf<P> rook_safe_moves(const P& p) {
         const int last = last_line(p);
         const bool new_edge =
             ((x == 0 || x == last) && x != rx) || ((y == 0 || y == last) && y != ry);
-        if (new_edge && distance(m.to(), p.black_king) > 2 && count_moves(make_move(p, m)) > 0)
+        if (new_edge && distance(m.to(), p.black_king) >= far_distance(p) &&
+            count_moves(make_move(p, m)) > 0)
             out.push_back(m);
     }
     return out;

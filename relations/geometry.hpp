@@ -22,6 +22,13 @@ constexpr int side_extent(int rook, int king, int last) {
 }
 }  // namespace detail
 
+/// The distance at which the rook is out of the black king's reach for a while: 3, or half the
+/// board on boards smaller than 6 x 6, where no square may be 3 away (min(3, n / 2); 3 on 8x8).
+template <class P>
+[[nodiscard]] int far_distance(const P& p) {
+    return board_size(p) / 2 < 3 ? board_size(p) / 2 : 3;
+}
+
 /// The room's value when the black king shares a line with the rook (not confined): 2n - 1,
 /// one more than any box's half-perimeter (15 on 8x8).
 template <class P>

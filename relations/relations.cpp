@@ -29,7 +29,8 @@ const std::array<RelationInfo, RelationCount>& relation_table() {
          "d(BK, WR) = 1 and d(WK, WR) > 1"},
         {R::RookExposed, "rook_exposed", "the black king is nearer the rook than white's (Bratko)",
          "d(WK, WR) > d(BK, WR) + 1"},
-        {R::RookFar, "rook_far", "the rook is far from the black king", "d(BK, WR) >= 3"},
+        {R::RookFar, "rook_far", "the rook is far from the black king",
+         "d(BK, WR) >= F, F = min(3, n / 2)"},
         {R::RookDivides, "rook_divides", "the rook's file or rank lies between the kings",
          "min(wx, bx) < rx < max(wx, bx) or min(wy, by) < ry < max(wy, by)"},
         {R::BkEdgeConfined, "bk_edge_confined",
@@ -61,7 +62,7 @@ const std::array<RelationInfo, RelationCount>& relation_table() {
         {R::CanRookHome, "can_rook_home", "the rook can go next to the white king, on black's side",
          "some safe rook move to file wx +- 1 or rank wy +- 1 towards the black king"},
         {R::CanRookSafe, "can_rook_safe", "the rook can retreat to a new edge line",
-         "some rook move to an edge file or rank it is not on, d(BK, WR') > 2, no stalemate"},
+         "some rook move to an edge file or rank it is not on, d(BK, WR') >= F, no stalemate"},
     }};
     return table;
 }
@@ -105,7 +106,7 @@ RState rstate(const P& p, const BasicAnalysis<P>& a) {
     set(Relation::RookDefended, distance(wk, wr) == 1);
     set(Relation::RookEnPrise, distance(bk, wr) == 1 && distance(wk, wr) > 1);
     set(Relation::RookExposed, rook_exposed(p));
-    set(Relation::RookFar, distance(bk, wr) >= 3);
+    set(Relation::RookFar, distance(bk, wr) >= far_distance(p));
     set(Relation::RookDivides, rook_divides(p));
     set(Relation::BkEdgeConfined, bk_edge_confined(p));
     set(Relation::LPattern, l_pattern(p));

@@ -99,6 +99,92 @@ TEST_CASE("tablebase build stores the table and prints the reference comparison"
     REQUIRE(r.out.find("399112 positions checked, 0 errors") != std::string::npos);
 }
 
+TEST_CASE("tablebase --size builds, stores, verifies and probes an n x n table", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    auto r = run_command(rookie_binary() + " tablebase build --size 6" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("6x6 KRK tablebase built and stored") != std::string::npos);
+    REQUIRE(r.out.find("MISMATCH") == std::string::npos);
+    REQUIRE(r.out.find("25440       25440  ok (REFERENCE.md)") != std::string::npos);
+    REQUIRE(r.out.find("12          12  ok (OEIS A225552)") != std::string::npos);
+
+    r = run_command(rookie_binary() + " tablebase stats --size 6 --json" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.err.empty());  // read from the database
+    REQUIRE(r.out.find("\"size\":6,\"legal_white\":25440,\"legal_black\":35360") !=
+            std::string::npos);
+    REQUIRE(r.out.find("\"ply_classes\":[14,70,36,231,") != std::string::npos);
+
+    r = run_command(rookie_binary() + " tablebase verify --size 6" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("60800 positions checked, 0 errors") != std::string::npos);
+
+    // Another size is not in the file: built in memory, said on stderr.
+    r = run_command(
+        rookie_binary() + " tablebase probe --size 12 --json" + db +
+        " '12/12/12/12/12/12/12/4k7/12/12/1K10/R11 w - - 0 1' '8/8/8/4k3/8/8/8/R3K3 w - -'");
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(r.err.find("no 12x12 tablebase") != std::string::npos);
+    REQUIRE(r.out.find("\"size\":12,\"stm\":\"w\",\"result\":\"win\",\"dtm\":21,\"best\":[") !=
+            std::string::npos);
+    REQUIRE(r.out.find("\"error\":\"placement: 8 ranks; expected 12 (--size 12)\"") !=
+            std::string::npos);
+
+    r = run_command(rookie_binary() + " tablebase probe --size 16 --quiet" + db +
+                    " 'k15/16/1K14/16/16/16/16/16/16/16/16/16/16/16/16/15R w - - 0 1'");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out == "mate in 1 (Rp16#)\n");
+
+    for (const char* bad : {" tablebase build --size 17", " tablebase stats --size 2",
+                            " tablebase verify --size 6 --gaviota /usr/share/gaviotatb/gtb4"}) {
+        r = run_command(rookie_binary() + bad + db);
+        INFO(bad);
+        REQUIRE(r.exit_code == 2);
+        REQUIRE_FALSE(r.err.empty());
+    }
+}
+
+TEST_CASE("train --size learns on a small board and eval --size plays the policy on another",
+          "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    auto r = run_command(
+        rookie_binary() +
+        " train --size 5 --episodes 1000 --checkpoint-every 1000 --seed 3 --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("krk-random-5x5-s3: 1000 episodes") != std::string::npos);
+    REQUIRE(r.out.find("exact against the random king") != std::string::npos);
+
+    r = run_command(rookie_binary() +
+                    " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("\"size\":6") != std::string::npos);
+    REQUIRE(r.out.find("\"starts\":25440") != std::string::npos);
+    REQUIRE(r.out.find("\"policy\":\"krk-random-5x5-s3\",\"shield\":\"none\"") !=
+            std::string::npos);
+
+    r = run_command(rookie_binary() +
+                    " eval --size 4 --strategy manual --defender optimal --json --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("\"starts\":1312,\"mates\":1312") != std::string::npos);
+    REQUIRE(r.out.find("\"forced_draw_starts\":0") != std::string::npos);
+
+    for (const auto& [bad, message] : std::vector<std::pair<std::string, std::string>>{
+             {" eval --size 6 --strategy expectimax", "for the 8x8 board only"},
+             {" eval --size 6 --positions 10", "for the 8x8 board only"},
+             {" eval --size 6 --strategy learned --shield progress", "needs the 8x8 board's proof"},
+             {" eval --size 20", "is not N or NxN with N from 3 to 16"},
+             {" eval --size 5x6", "is not N or NxN"},
+             {" train --size 0 --episodes 10", "is not N or NxN"}}) {
+        r = run_command(rookie_binary() + bad + db);
+        INFO(bad);
+        REQUIRE(r.exit_code == 2);
+        REQUIRE(r.err.find(message) != std::string::npos);
+    }
+}
+
 TEST_CASE("tablebase probe answers arguments and stdin, text and JSON", "[cli]") {
     auto r = run_command(rookie_binary() +
                          " tablebase probe --db /nonexistent/r.db '8/8/8/8/8/2k5/1R6/K7 w - - 0 1' "

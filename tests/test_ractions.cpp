@@ -86,8 +86,9 @@ TEST_CASE("the r-space survey counts r-states and pairs consistently", "[raction
 TEST_CASE("the KRK r-space keeps its version hash, which stored policies carry", "[ractions]") {
     // A change to a relation's or r-action's definition changes the hash on purpose, and
     // makes rookie refuse the policies learned before it; a refactor must not.
-    REQUIRE(krk::rspace_hash() == "8abcab342c712eef");
-    // The definitions were rewritten for any n (L = n - 1 where they said 7) with the same
-    // meaning on 8x8: policies stored under the 8x8 text stay usable.
+    REQUIRE(krk::rspace_hash() == "8ce540a12caca482");
+    // The definitions were rewritten for any n (L = n - 1 where they said 7, F = min(3, n / 2)
+    // where they said 3) with the same meaning on 8x8: policies stored under the 8x8 text stay
+    // usable.
     REQUIRE(krk::equivalent_rspace_hashes() == std::vector<std::string>{"ebf6b1904fb2dbd1"});
 }

@@ -20,6 +20,56 @@ std::size_t pick_index(std::size_t n, learn::Rng& rng) {
     return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
 }
 
+// The r-actions offered in p: applicable in its r-state and with a move.
+template <class P>
+learn::ActionMask offered(const P& p) {
+    const BasicAnalysis<P> a = analyse(p);
+    const RState st = krk::rstate(p, a);
+    learn::ActionMask mask = 0;
+    const auto& table = raction_table();
+    for (int k = 0; k < RActionCount; ++k)
+        if (krk::applicable(table[std::size_t(k)], st) &&
+            !table[std::size_t(k)].moves_of(p, a).empty())
+            mask |= learn::ActionMask{1} << k;
+    return mask;
+}
+
+// One step from white-to-move p after `moves` white moves: one of the r-action's moves at
+// random, then the defender's reply (`best` gives the longest-resistance replies).
+template <class State, class P, class Best>
+learn::Step<State> play(const P& p, int moves, int action, Defender defender, const Best& best,
+                        learn::Rng& rng) {
+    const BasicAnalysis<P> a = analyse(p);
+    const auto own = raction_table()[std::size_t(action)].moves_of(p, a);
+    // The move as a bit over legal_moves(p), as the table domain draws it.
+    const auto legal = legal_moves(p);
+    std::uint64_t mask = 0;
+    for (std::size_t k = 0; k < legal.size(); ++k)
+        if (own.contains(legal[k])) mask |= std::uint64_t{1} << k;
+    const P after = make_move(p, legal[std::size_t(pick_bit(mask, rng))]);
+    learn::Step<State> out;
+    out.next = {after, moves + 1};
+    const auto replies = legal_moves(after);
+    if (replies.empty()) {
+        out.done = true;
+        out.success = in_check(after);
+        out.reward = out.success ? MateReward : DrawReward;
+        return out;
+    }
+    const auto reply =
+        defender == Defender::Random ? replies[pick_index(replies.size(), rng)] : [&] {
+            const auto longest = best(after);
+            return longest[pick_index(longest.size(), rng)];
+        }();
+    const P next = make_move(after, reply);
+    out.next = {next, moves + 1};
+    if (!next.has_rook() || moves + 1 >= FiftyMoveLimit) {
+        out.done = true;
+        out.reward = DrawReward;
+    }
+    return out;
+}
+
 }  // namespace
 
 KrkState KrkDomain::start(learn::Rng& rng) const {
@@ -27,48 +77,27 @@ KrkState KrkDomain::start(learn::Rng& rng) const {
 }
 
 learn::ActionMask KrkDomain::applicable(const State& s) const {
-    const Analysis a = analyse(s.position);
-    const RState st = krk::rstate(s.position, a);
-    learn::ActionMask mask = 0;
-    const auto& table = raction_table();
-    for (int k = 0; k < RActionCount; ++k)
-        if (krk::applicable(table[std::size_t(k)], st) &&
-            !table[std::size_t(k)].instantiate(s.position, a).empty())
-            mask |= learn::ActionMask{1} << k;
-    return mask;
+    return offered(s.position);
 }
 
 learn::Step<KrkState> KrkDomain::step(const State& s, int action, learn::Rng& rng) const {
-    const Position& p = s.position;
-    const Analysis a = analyse(p);
-    const MoveList own = raction_table()[std::size_t(action)].instantiate(p, a);
-    // The move as a bit over legal_moves(p), as the table domain draws it.
-    const MoveList legal = legal_moves(p);
-    std::uint64_t mask = 0;
-    for (std::size_t k = 0; k < legal.size(); ++k)
-        if (own.contains(legal[k])) mask |= std::uint64_t{1} << k;
-    const Position after = make_move(p, legal[std::size_t(pick_bit(mask, rng))]);
-    learn::Step<KrkState> out;
-    out.next = {after, s.moves + 1};
-    const MoveList replies = legal_moves(after);
-    if (replies.empty()) {
-        out.done = true;
-        out.success = in_check(after);
-        out.reward = out.success ? MateReward : DrawReward;
-        return out;
-    }
-    const Move reply =
-        defender_ == Defender::Random ? replies[pick_index(replies.size(), rng)] : [&] {
-            const MoveList best = tb_.best_moves(after);
-            return best[pick_index(best.size(), rng)];
-        }();
-    const Position next = make_move(after, reply);
-    out.next = {next, s.moves + 1};
-    if (!next.has_rook() || s.moves + 1 >= FiftyMoveLimit) {
-        out.done = true;
-        out.reward = DrawReward;
-    }
-    return out;
+    return play<KrkState>(
+        s.position, s.moves, action, defender_,
+        [&](const Position& p) { return tb_.best_moves(p); }, rng);
+}
+
+SizedKrkState SizedKrkDomain::start(learn::Rng& rng) const {
+    return {sized::random_position(rng, tb_.size(), Color::White), 0};
+}
+
+learn::ActionMask SizedKrkDomain::applicable(const State& s) const {
+    return offered(s.position);
+}
+
+learn::Step<SizedKrkState> SizedKrkDomain::step(const State& s, int action, learn::Rng& rng) const {
+    return play<SizedKrkState>(
+        s.position, s.moves, action, defender_,
+        [&](const sized::Position& p) { return tb_.best_moves(p); }, rng);
 }
 
 KrkTables::KrkTables(const PositionGraph& graph, const Tablebase& tb) : graph_(graph) {

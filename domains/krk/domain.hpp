@@ -108,7 +108,33 @@ class KrkTableDomain {
     const KrkTables& t_;
 };
 
+/// KrkDomain on an n x n board: the same states, r-actions, steps and rewards over
+/// sized::Position, the optimal defender read from the n x n tablebase. Relations and
+/// instantiations are computed as it goes (fast enough for the small boards one learns on).
+struct SizedKrkState {
+    sized::Position position;
+    int moves = 0;
+};
+
+class SizedKrkDomain {
+  public:
+    using State = SizedKrkState;
+    SizedKrkDomain(Defender defender, const sized::SizedTablebase& tb)
+        : defender_(defender), tb_(tb) {}
+
+    [[nodiscard]] int action_count() const { return RActionCount; }
+    [[nodiscard]] State start(learn::Rng& rng) const;
+    [[nodiscard]] learn::RStateKey rstate(const State& s) const { return krk::rstate(s.position); }
+    [[nodiscard]] learn::ActionMask applicable(const State& s) const;
+    [[nodiscard]] learn::Step<State> step(const State& s, int action, learn::Rng& rng) const;
+
+  private:
+    Defender defender_;
+    const sized::SizedTablebase& tb_;
+};
+
 static_assert(learn::Domain<KrkDomain>);
+static_assert(learn::Domain<SizedKrkDomain>);
 static_assert(learn::Domain<KrkTableDomain>);
 
 }  // namespace rookie::krk

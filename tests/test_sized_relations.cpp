@@ -1,0 +1,140 @@
+// The relations, r-actions and the learning domain on n x n boards: equal to the 8x8 code at
+// n = 8 on every position, the hand-made strategy mating from every start on small boards,
+// and the exact evaluator on n x n against the tablebase's own figures.
+
+#include <catch2/catch.hpp>
+
+#include "board/index.hpp"
+#include "board/sized_notation.hpp"
+#include "domains/krk/domain.hpp"
+#include "domains/krk/learned.hpp"
+#include "domains/krk/policies.hpp"
+#include "ractions/ractions.hpp"
+#include "relations/geometry.hpp"
+#include "tablebase/evaluate.hpp"
+#include "tablebase/retrograde.hpp"
+#include "tablebase/sized_reference.hpp"
+
+using namespace rookie;
+using namespace rookie::krk;
+
+TEST_CASE("sized relations: at n = 8 every r-state, offer and move is the 8x8 code's",
+          "[relations][sized]") {
+    const auto& table = raction_table();
+    long compared = 0, differences = 0;
+    std::string first;  // the first position that differs
+    for (std::uint32_t i = 0; i < IndexSize / 2; ++i) {
+        const Position p = position_from_index(i);
+        if (!is_legal(p)) continue;
+        const sized::Position q = sized::from_8x8(p);
+        const Analysis a = analyse(p);
+        const SizedAnalysis b = analyse(q);
+        const RState s = rstate(p, a);
+        bool same = rstate(q, b) == s && manual_choice(q, b, s) == manual_choice(p, a, s);
+        for (const auto& r : table) {
+            const MoveList ours = r.moves_of(p, a);
+            const sized::MoveList theirs = r.moves_of(q, b);
+            same &= ours.size() == theirs.size();
+            for (std::size_t k = 0; same && k < ours.size(); ++k)
+                same &= sized::to_8x8(theirs[k].from()) == ours[k].from() &&
+                        sized::to_8x8(theirs[k].to()) == ours[k].to();
+        }
+        if (!same && differences++ == 0) first = sized::to_fen(q);
+        ++compared;
+    }
+    INFO("first difference: " << first);
+    REQUIRE(differences == 0);
+    REQUIRE(compared == 175'168);
+}
+
+TEST_CASE("sized relations: the board's edges, corners and room follow n", "[relations][sized]") {
+    const auto p =
+        sized::parse_fen("12/12/12/12/12/12/12/4k7/12/12/1K10/R11 w - - 0 1", 12).value();
+    const RState s = rstate(p);
+    CHECK_FALSE(holds(s, Relation::BkOnEdge));
+    CHECK(holds(s, Relation::WkOnEdge) == false);
+    const auto corner = sized::parse_fen("11k/12/12/12/12/12/12/12/12/9K2/12/R11 w - - 0 1", 12);
+    REQUIRE(corner.ok());
+    CHECK(holds(rstate(*corner), Relation::BkInCorner));
+    CHECK(holds(rstate(*corner), Relation::BkOnEdge));
+    // The rook on a1 confines the king on l12 to the whole board less the rook's lines: a
+    // room of 11 + 11, where 8x8's formula with 7 would give 14.
+    CHECK(room(*corner) == 22);
+    CHECK(unconfined_room(*corner) == 23);
+}
+
+TEST_CASE("sized relations: the hand-made strategy mates from every start on 4x4 to 7x7",
+          "[relations][sized]") {
+    for (int n = 4; n <= 7; ++n) {
+        INFO("n = " << n);
+        const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
+        const sized::SizedGraph graph(tb);
+        for (Defender d : {Defender::Random, Defender::Optimal}) {
+            const ExactEvaluation e = evaluate_exact(graph, sized_manual_policy(), d);
+            REQUIRE(e.converged);
+            REQUIRE(e.forced_draw_starts == 0);
+            REQUIRE(e.mates == e.starts);
+            REQUIRE(e.draw_probability_mean < 1e-12);
+        }
+    }
+}
+
+TEST_CASE("sized evaluation: DTM-optimal play against the best defence is the mean DTM",
+          "[evaluate][sized]") {
+    for (const auto& ref : sized::reference::IndependentCounts) {
+        if (ref.size > 8) continue;
+        INFO("n = " << ref.size);
+        const sized::SizedTablebase tb = sized::build_sized_tablebase(ref.size);
+        const sized::SizedGraph graph(tb);
+        REQUIRE(graph.white_count() == std::uint32_t(ref.legal_white));
+        const ExactEvaluation e =
+            evaluate_exact(graph, sized_tablebase_policy(tb), Defender::Optimal);
+        REQUIRE(e.mates == e.starts);
+        REQUIRE(e.mean_white_moves == Approx(ref.mean_white_dtm).margin(5e-5));
+        REQUIRE(e.max_white_moves == Approx(ref.longest));
+    }
+}
+
+TEST_CASE("sized evaluation: at n = 8 the figures are the 8x8 evaluator's", "[evaluate][sized]") {
+    const Tablebase tb8 = build_tablebase();
+    const PositionGraph g8(tb8);
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(8);
+    const sized::SizedGraph g(tb);
+    for (Defender d : {Defender::Random, Defender::Optimal}) {
+        const ExactEvaluation ours = evaluate_exact(g, sized_manual_policy(), d);
+        const ExactEvaluation theirs = evaluate_exact(g8, manual_policy(), d);
+        REQUIRE(ours.mean_white_moves == Approx(theirs.mean_white_moves).epsilon(1e-12));
+        REQUIRE(ours.max_white_moves == Approx(theirs.max_white_moves).epsilon(1e-12));
+        REQUIRE(ours.mates == theirs.mates);
+    }
+    // DTM-optimal play against the random king: docs/reference.md's 6.8948.
+    const ExactEvaluation dtm = evaluate_exact(g, sized_tablebase_policy(tb), Defender::Random);
+    REQUIRE(dtm.mean_white_moves == Approx(6.8948).margin(5e-5));
+}
+
+TEST_CASE("sized domain: episodes on 5x5 play legal moves and end as the rules say",
+          "[learner][sized]") {
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(5);
+    for (Defender d : {Defender::Random, Defender::Optimal}) {
+        SizedKrkDomain domain(d, tb);
+        learn::Rng rng(7);
+        for (int game = 0; game < 200; ++game) {
+            SizedKrkState s = domain.start(rng);
+            REQUIRE(s.position.size == 5);
+            for (;;) {
+                REQUIRE(sized::is_legal(s.position));
+                const learn::ActionMask offered = domain.applicable(s);
+                REQUIRE(offered != 0);
+                int action = 0;
+                while (!((offered >> action) & 1)) ++action;
+                const auto step = domain.step(s, action, rng);
+                if (step.done) {
+                    REQUIRE((step.reward == MateReward) == step.success);
+                    break;
+                }
+                REQUIRE(step.reward == 0);
+                s = step.next;
+            }
+        }
+    }
+}
