@@ -28,10 +28,14 @@ void put(std::string& out, fmt::format_string<Args...> format, Args&&... args) {
 }
 
 constexpr std::string_view KrkIntro =
-    "Coordinates: files x = 0..7, ranks y = 0..7; WK = (wx, wy), WR = (rx, ry), BK = (bx, by); "
-    "P is the position before white's move, P' after it; d is the king-move (Chebyshev) "
-    "distance, md the Manhattan distance. A rook is *exposed* (Bratko) when d(WK, WR) > d(BK, "
-    "WR) + 1 with white to move, d(WK, WR) > d(BK, WR) with black to move.";
+    "The board is n x n, 3 <= n <= 16 (8: the chess board). Coordinates: files x = 0..L, ranks "
+    "y = 0..L with L = n - 1; WK = (wx, wy), WR = (rx, ry), BK = (bx, by); P is the position "
+    "before white's move, P' after it; d is the king-move (Chebyshev) distance, md the "
+    "Manhattan distance. A rook is *exposed* (Bratko) when d(WK, WR) > d(BK, WR) + 1 with white "
+    "to move, d(WK, WR) > d(BK, WR) with black to move. F = min(3, n / 2) is the distance at "
+    "which the rook is far from the black king (3 from 6 x 6 up; 2 on 4 x 4 and 5 x 5, where "
+    "no square may be 3 away). On 8 x 8, L = 7, 2n - 1 = 15 and F = 3; the other thresholds "
+    "(room <= 3, room <= 6, d <= 3, md <= 1) are local geometry and the same on every n.";
 
 // KRK: relations with their exact definitions, r-actions with preconditions and moves, in the
 // hand-made strategy's order (docs/relations.md).

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "domains/grid/grid.hpp"
 #include "domains/taxi/taxi.hpp"
@@ -215,10 +216,11 @@ std::optional<std::string> misplaced_option(const DomainSpec& domain,
     };
     for (const std::string& flag : given) {
         if (flag == "--baseline" || accepts(domain, flag)) continue;
+        std::vector<std::string_view> owners;
         for (const auto& other : domains())
-            if (accepts(other, flag))
-                return fmt::format("{} applies to --domain {}", flag, other.name);
-        return fmt::format("{} applies to no domain", flag);
+            if (accepts(other, flag)) owners.push_back(other.name);
+        if (owners.empty()) return fmt::format("{} applies to no domain", flag);
+        return fmt::format("{} applies to --domain {}", flag, fmt::join(owners, " or "));
     }
     return std::nullopt;
 }

@@ -139,7 +139,25 @@ TEST_CASE(
                  Catch::Contains("keeps a table over every state"));
     REQUIRE_THAT(taxi.parse_environment({.variant = "huge"}).error(), Catch::Contains("huge"));
 
+    // KRK's --size is the board: N or NxN.
+    const Environment twelve = *krk.parse_environment({.size = "12"});
+    REQUIRE(twelve.board_size == 12);
+    REQUIRE(twelve.label() == "random-12x12");
+    REQUIRE(krk.parse_environment({.size = "5x5"})->board_size == 5);
+    REQUIRE(krk.parse_environment({})->board_size == 8);
+    for (const char* bad : {"17", "2", "5x6", "x", "12x", "1e1"})
+        REQUIRE_THAT(krk.parse_environment({.size = bad}).error(),
+                     Catch::Contains("is not N or NxN with N from 3 to 16"));
+    store::PolicyRow on_twelve;
+    on_twelve.name = "p";
+    set_environment(on_twelve, twelve);
+    REQUIRE(on_twelve.defender == "random");
+    REQUIRE(on_twelve.board_size == 12);
+    REQUIRE(*environment_of(on_twelve) == twelve);
+    REQUIRE(default_policy_name(twelve, 4) == "krk-random-12x12-s4");
+
     REQUIRE(misplaced_option(grid, {"--size"}) == std::nullopt);
+    REQUIRE(misplaced_option(taxi, {"--size"}) == "--size applies to --domain krk or grid");
     REQUIRE(misplaced_option(grid, {"--baseline"}) == std::nullopt);
     REQUIRE(misplaced_option(grid, {"--defender"}) == "--defender applies to --domain krk");
     REQUIRE(misplaced_option(krk, {"--variant"}) == "--variant applies to --domain taxi");
