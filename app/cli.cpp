@@ -316,6 +316,10 @@ Command add_report(CLI::App& app, ReportOptions& o) {
         ->check(CLI::IsMember({"random", "manual", "tablebase", "expectimax"}));
     cmd->add_option("--seed", o.seed, "Seed of the protocol games and example paths")
         ->capture_default_str();
+    cmd->add_option("--sizes", o.sizes,
+                    "KRK boards of the board-sizes section, A-B or A,B,C from 3 to 16 (default "
+                    "4-10; the section appears when a policy learned on another board than 8x8 "
+                    "is stored, or with this option)");
     cmd->add_flag("--quiet", o.quiet, "No progress on stderr");
     return {cmd, [&o] { return run_report(o); }};
 }

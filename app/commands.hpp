@@ -144,6 +144,7 @@ struct ReportOptions {
     std::vector<std::string> policies;    // KRK policies to include (default: every one stored)
     std::vector<std::string> strategies;  // built-in strategies (default: all; manual always)
     std::uint64_t seed = 1;               // the paper's protocol and the example paths
+    std::optional<std::string> sizes;     // KRK boards of the sizes section: "A-B" or "A,B,C"
     bool quiet = false;
 };
 int run_report(const ReportOptions& options);

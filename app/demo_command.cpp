@@ -144,6 +144,10 @@ struct DemoFigures {
     double grid_big = 0;               // the first grid policy on 25 x 20
     std::vector<Assessment> transfer;  // each augmented policy on modified
     double modified_optimum = 0;
+    // KRK learned on 6x6 (model-based, 5,000 games, the 10 evaluation seeds): on 6x6 itself,
+    // on 8x8 (all ten, bare), on 12x12 (the first seed), beside the hand-made strategy there.
+    SeedSummary small_on_own, small_on_8;
+    double small_on_12 = 0, manual_12 = 0, small_learning_seconds = 0;
 };
 
 // The ten 1/n runs (demo-visits-s101..110) against the optimal defender: bare, and as rookie
@@ -223,6 +227,46 @@ void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
     progress("KRK: the best r-space policy by policy iteration");
 }
 
+// Learn on 6x6, play on 8x8 and 12x12 with no further learning (docs/learner.md, "Board
+// sizes").
+void board_sizes(store::Database& db, TaskContext& context, DemoFigures& f,
+                 const Progress& progress) {
+    DemoExperiment six{.name = "demo-6x6",
+                       .environment = *spec_of(DomainId::Krk).parse_environment({.size = "6"}),
+                       .settings = {.schedule = learn::AlphaSchedule::Visits,
+                                    .epsilon = learn::ModelEpsilon,
+                                    .method = learn::Method::Model},
+                       .runs = EvaluationSeeds,
+                       .first_seed = FirstEvaluationSeed,
+                       .episodes = 5000,
+                       .curve_every = 500,
+                       .assess_every = 5000,
+                       .run_suffix = "-s"};
+    const auto started = std::chrono::steady_clock::now();
+    f.small_on_own = summarize_seeds(run_experiment(db, context, six).final_greedy);
+    f.small_learning_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    StrategyContext& ctx = context.krk();
+    std::vector<double> on_8;
+    std::optional<learn::QTable> first;
+    for (int i = 0; i < EvaluationSeeds; ++i) {
+        const auto stored = store::load_policy(
+            db, fmt::format("demo-6x6-s{}", FirstEvaluationSeed + std::uint64_t(i)), "krk");
+        const learn::QTable q = from_policy(*stored);
+        on_8.push_back(
+            evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Random).mean_white_moves);
+        if (!first) first = q;
+    }
+    f.small_on_8 = summarize_seeds(on_8);
+    const auto& twelve = context.sized_krk(12);
+    f.small_on_12 =
+        evaluate_exact(twelve.graph, krk::sized_learned_policy(*first), Defender::Random)
+            .mean_white_moves;
+    f.manual_12 =
+        evaluate_exact(twelve.graph, krk::sized_manual_policy(), Defender::Random).mean_white_moves;
+    progress("KRK: learned on 6x6 (10 runs), played on 8x8 and 12x12");
+}
+
 void small_figures(store::Database& db, TaskContext& context, DemoFigures& f,
                    const Progress& progress) {
     f.grid = run_experiment(db, context, small("demo-grid", {}, DomainId::Grid, 35, 100, 1));
@@ -298,6 +342,13 @@ void render_krk(const DemoFigures& f) {
          fmt::format("{:.0f} / {:.2f} / {:.0f}", f.shielded_looping, f.shielded_optimal,
                      f.shielded_worst),
          "-");
+    line(fmt::format("KRK learned on 6x6 (model-based, 5,000 games, {:.1f} s for the 10 runs):",
+                     f.small_learning_seconds),
+         "", "");
+    line("  on 6x6, against the random king", with_ci(f.small_on_own), "-");
+    line("  on 8x8, no further learning (bare)", with_ci(f.small_on_8), "-");
+    line("  on 12x12, no further learning (seed 101) / hand-made there",
+         fmt::format("{:.3f} / {:.3f}", f.small_on_12, f.manual_12), "-");
 }
 
 void render_small(const DemoFigures& f) {
@@ -334,6 +385,7 @@ int run_demo() {
     TaskContext context(path, true);
     DemoFigures f;
     krk_figures(db, context, f, progress);
+    board_sizes(db, context, f, progress);
     small_figures(db, context, f, progress);
 
     ReportOptions report;
@@ -343,6 +395,8 @@ int run_demo() {
             report.policies.push_back(
                 fmt::format("{}-s{}", experiment, FirstEvaluationSeed + std::uint64_t(i)));
     report.policies.emplace_back(BestRandomPolicy);
+    // The board-sizes section: the first 6x6 policy on 4x4 .. 10x10.
+    report.policies.push_back(fmt::format("demo-6x6-s{}", FirstEvaluationSeed));
     report.quiet = true;
     if (const int rc = run_report(report); rc != 0) return rc;
     progress("report written to reports/demo/report.md");

@@ -5,6 +5,7 @@
 // their figures and render them, in registry order. This file writes what they produce.
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -132,10 +133,56 @@ void write(const fs::path& file, const std::string& content) {
     if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", file.string()));
 }
 
+// "4-10" or "4,8,12": board sizes from 3 to 16, or a one-line reason.
+std::optional<std::vector<int>> parse_sizes(const std::string& text, std::string& why) {
+    std::vector<int> out;
+    auto number = [](std::string_view s) -> std::optional<int> {
+        int v = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (ec != std::errc{} || end != s.data() + s.size() || v < 3 || v > 16) return std::nullopt;
+        return v;
+    };
+    const std::size_t dash = text.find('-');
+    if (dash != std::string::npos) {
+        const auto a = number(std::string_view(text).substr(0, dash));
+        const auto b = number(std::string_view(text).substr(dash + 1));
+        if (a && b && *a <= *b)
+            for (int n = *a; n <= *b; ++n) out.push_back(n);
+    } else {
+        for (std::size_t start = 0; start <= text.size();) {
+            const std::size_t comma = std::min(text.find(',', start), text.size());
+            const auto n = number(std::string_view(text).substr(start, comma - start));
+            if (!n) {
+                out.clear();
+                break;
+            }
+            out.push_back(*n);
+            start = comma + 1;
+        }
+    }
+    if (out.empty()) {
+        why = fmt::format("--sizes '{}': expected A-B or A,B,C with sizes from 3 to 16", text);
+        return std::nullopt;
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
 }  // namespace
 
 int run_report(const ReportOptions& o) {
     const auto started = std::chrono::steady_clock::now();
+    std::vector<int> sizes;
+    if (o.sizes) {
+        std::string why;
+        const auto parsed = parse_sizes(*o.sizes, why);
+        if (!parsed) {
+            fmt::print(stderr, "rookie report: {}\n", why);
+            return code(ExitCode::Usage);
+        }
+        sizes = *parsed;
+    }
     const fs::path dir(o.out);
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -177,6 +224,7 @@ int run_report(const ReportOptions& o) {
                        .policies = std::move(policies[spec.id]),
                        .strategies = o.strategies,
                        .seed = o.seed,
+                       .sizes = sizes,
                        .krk = &tasks.krk(),
                        .note = note};
         for (const ReportSection section : spec.report_sections) section(in, out);

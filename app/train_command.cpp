@@ -54,6 +54,11 @@ struct Run {
     std::vector<learn::CurvePoint> curve;
     std::vector<store::CurveRow> unsaved_curve;
     double seconds = 0;
+    // Learning time, the exact evaluations at checkpoints left out: before this session (a
+    // resumed run's stored figure), and this session's start and evaluations.
+    double earlier_learning_seconds = 0;
+    std::chrono::steady_clock::time_point started;
+    double assess_seconds = 0;
 };
 
 // What `train` resolved from its options: the domain, where to learn, how long.
@@ -142,6 +147,7 @@ std::optional<Refusal> resume_run(const TrainOptions& o, const Plan& plan,
                         run.who.name)};
     run.q = from_policy(stored);
     run.first = stored.info.episodes;
+    run.earlier_learning_seconds = stored.info.learning_seconds;
     for (const auto& c : stored.curve) run.curve.push_back(to_point(c));
     return std::nullopt;
 }
@@ -212,6 +218,9 @@ class Trainer {
         store::PolicyRow row =
             policy_row(who, r.environment, task_.rspace(), task_.rspace_hash(), r.settings);
         row.rng_state = rng_state(r.rng);
+        row.learning_seconds = r.earlier_learning_seconds +
+                               std::chrono::duration<double>(Clock::now() - r.started).count() -
+                               r.assess_seconds;
         store::save_policy(db_, row, to_rows(r.q), r.unsaved_curve);
         r.unsaved_curve.clear();
     }
@@ -223,7 +232,9 @@ class Trainer {
         // checkpoints (a KRK evaluation costs about a second).
         hooks.assess_every = task_.cheap_assessment() ? plan_.curve_every : o_.checkpoint_every;
         hooks.assess = [&](learn::CurvePoint& c) {
+            const auto begun = Clock::now();
             const Assessment a = task_.assess(r.q);
+            r.assess_seconds += std::chrono::duration<double>(Clock::now() - begun).count();
             c.greedy_mean = a.mean;
             c.greedy_success = a.success;
         };
@@ -240,6 +251,7 @@ class Trainer {
         hooks.on_checkpoint = [&](long) { checkpoint(r); };
         hooks.should_stop = [&] { return interrupted.load() || stop_all_.load(); };
         const auto start = Clock::now();
+        r.started = start;
         const auto result = task_.train(r.q, r.settings, r.rng, r.first, plan_.episodes, hooks);
         r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
         r.done = result.episodes_done;

@@ -20,6 +20,7 @@ struct ReportInput {
     std::vector<store::StoredPolicy> policies;   // this domain's stored policies, by name
     std::vector<std::string> strategies;         // KRK built-in strategies wanted (empty: all)
     std::uint64_t seed = 1;                      // the paper's protocol and example paths
+    std::vector<int> sizes;                      // KRK boards of the sizes section (empty: 4..10)
     StrategyContext* krk = nullptr;              // the KRK tablebase and its tables (KRK sections)
     std::function<void(std::string_view)> note;  // progress on stderr (may be empty)
 };

@@ -19,6 +19,11 @@ struct ReportOutput;
 /// paper's protocol), expected moves by starting DTM, the learning curves of the stored
 /// policies, and the r-space with the split of each policy's loss.
 void krk_report(ReportInput& in, ReportOutput& out);
+/// KRK on n x n boards: the policies learned on another board than 8x8 played exactly on every
+/// size of the report's --sizes (default 4..10), beside the hand-made strategy, DTM-optimal
+/// play, the optimum and a policy learned on n itself with as many games; a table and a plot.
+/// Absent when no such policy is stored and no sizes were asked for.
+void sizes_report(ReportInput& in, ReportOutput& out);
 /// The grid world: the largest relational experiment's curves and its policy on 25 x 20.
 void grid_report(ReportInput& in, ReportOutput& out);
 /// The taxi: rQ-learning against the flat baseline on the classic taxi, and the transfer of

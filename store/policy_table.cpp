@@ -20,11 +20,11 @@ constexpr const char* ColumnsV5 =
 // (store/schema.cpp).
 std::string columns(Database& db) {
     const auto version = db.query_int("PRAGMA user_version");
-    if (version >= 6) return std::string(ColumnsV5) + ", board_size";
-    // Before schema 6 every policy learned on 8x8.
-    if (version == 5) return std::string(ColumnsV5) + ", 8";
+    if (version >= 6) return std::string(ColumnsV5) + ", board_size, learning_seconds";
+    // Before schema 6 every policy learned on 8x8, and learning times were not kept.
+    if (version == 5) return std::string(ColumnsV5) + ", 8, 0";
     const std::string tail =
-        std::string(", ") + detail::MethodFromV4 + ", " + detail::PriorFromV4 + ", 8";
+        std::string(", ") + detail::MethodFromV4 + ", " + detail::PriorFromV4 + ", 8, 0";
     if (version == 4)
         return "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, "
                "q0, traces, schedule, defender, seed, episodes, rng_state, created_at, "
@@ -65,6 +65,7 @@ PolicyRow read_row(const Statement& s) {
     r.method = s.column_text(22);
     r.prior = s.column_text(23);
     r.board_size = static_cast<int>(s.column_int(24));
+    r.learning_seconds = s.column_double(25);
     return r;
 }
 
@@ -93,14 +94,15 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
     auto upsert = db.prepare(
         "INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, "
         "lambda, q0, traces, schedule, defender, seed, episodes, rng_state, created_at, "
-        "updated_at, grid_size, taxi_variant, experiment, method, prior, board_size) "
+        "updated_at, grid_size, taxi_variant, experiment, method, prior, board_size, "
+        "learning_seconds) "
         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?17, "
-        "?18, ?19, ?20, ?21, ?22, ?23) "
+        "?18, ?19, ?20, ?21, ?22, ?23, ?24) "
         "ON CONFLICT (name) DO UPDATE SET domain = ?2, rspace = ?3, rspace_hash = ?4, alpha = ?5, "
         "alpha_min = ?6, gamma = ?7, epsilon = ?8, lambda = ?9, q0 = ?10, traces = ?11, "
         "schedule = ?12, defender = ?13, seed = ?14, episodes = ?15, rng_state = ?16, "
         "updated_at = ?17, grid_size = ?18, taxi_variant = ?19, experiment = ?20, method = ?21, "
-        "prior = ?22, board_size = ?23 RETURNING id");
+        "prior = ?22, board_size = ?23, learning_seconds = ?24 RETURNING id");
     upsert.bind(1, std::string_view(info.name))
         .bind(2, std::string_view(info.domain))
         .bind(3, std::string_view(info.rspace))
@@ -123,7 +125,8 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
         .bind(20, std::string_view(info.experiment))
         .bind(21, std::string_view(info.method))
         .bind(22, std::string_view(info.prior))
-        .bind(23, std::int64_t{info.board_size});
+        .bind(23, std::int64_t{info.board_size})
+        .bind(24, info.learning_seconds);
     if (!upsert.step()) throw StoreError(0, "saving policy '" + info.name + "' returned no id");
     info.id = upsert.column_int(0);
     upsert.reset();

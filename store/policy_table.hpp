@@ -29,6 +29,9 @@ struct PolicyRow {
     // "shuffled:<ids first to last>".
     std::string method, prior;
     int board_size = 8;  // KRK: the n of the n x n board it learned on (schema 6)
+    // Seconds spent learning, the exact evaluations at checkpoints left out (schema 6; 0 for
+    // older rows and for policies not learned by `train`).
+    double learning_seconds = 0;
     std::uint64_t seed = 0;
     std::int64_t episodes = 0;  // episodes trained so far (the last checkpoint)
     std::string rng_state;      // the generator after `episodes`, to resume bit for bit

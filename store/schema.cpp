@@ -134,7 +134,8 @@ ALTER TABLE policy ADD COLUMN prior TEXT NOT NULL DEFAULT '';
 UPDATE policy SET method = {}, prior = {};
 )",
                     MethodFromV4, PriorFromV4),
-        // 5 -> 6: the tablebases of the other board sizes, and the board a policy learned on.
+        // 5 -> 6: the tablebases of the other board sizes, the board a policy learned on and
+        // how long it took.
         R"(CREATE TABLE sized_tablebase (
   size          INTEGER PRIMARY KEY CHECK (size BETWEEN 3 AND 16 AND size <> 8),
   format        TEXT NOT NULL,
@@ -144,6 +145,7 @@ UPDATE policy SET method = {}, prior = {};
   black         BLOB NOT NULL
 );
 ALTER TABLE policy ADD COLUMN board_size INTEGER NOT NULL DEFAULT 8;
+ALTER TABLE policy ADD COLUMN learning_seconds REAL NOT NULL DEFAULT 0;
 )",
     };
     return all;

@@ -302,6 +302,47 @@ std::string_view to_string(Defender d) {
     return defender_name(d);
 }
 
+std::vector<double> sized_expectimax_values(const sized::SizedGraph& g, int* sweeps) {
+    const std::uint32_t nw = g.white_count(), nb = g.black_count();
+    auto usable = [&](std::uint32_t b) {
+        return !g.black_stalemated(b) && !g.black_can_take_rook(b);
+    };
+    // Each start's usable targets (a draw is infinitely bad: never chosen).
+    std::vector<std::uint64_t> begin{0};
+    std::vector<std::uint32_t> to;
+    begin.reserve(nw + 1);
+    for (std::uint32_t w = 0; w < nw; ++w) {
+        const sized::Position p = g.white_position(w);
+        for (sized::Move m : legal_moves(p)) {
+            const std::uint32_t b = g.id(make_move(p, m));
+            if (usable(b)) to.push_back(b);
+        }
+        begin.push_back(to.size());
+    }
+    std::vector<double> value(nw, 0.0), black(nb, 0.0);
+    int sweep = 1;
+    for (; sweep <= MaxSweeps; ++sweep) {
+        for (std::uint32_t b = 0; b < nb; ++b) {
+            if (g.black_mated(b) || !usable(b)) continue;
+            double sum = 0;
+            for (std::uint32_t w : g.black_targets(b)) sum += value[w];
+            black[b] = sum / g.black_move_count(b);
+        }
+        double change = 0;
+        for (std::uint32_t w = 0; w < nw; ++w) {
+            double best = Infinite;
+            for (std::uint64_t k = begin[w]; k < begin[w + 1]; ++k)
+                best = std::min(best, black[to[k]]);
+            const double v = 1 + best;
+            change = std::max(change, std::abs(v - value[w]));
+            value[w] = v;
+        }
+        if (change < Tolerance) break;
+    }
+    if (sweeps) *sweeps = sweep;
+    return value;
+}
+
 MovePolicy random_policy() {
     return [](const Position& p, MoveDistribution& out) {
         for (Move m : legal_moves(p)) out.add(m);

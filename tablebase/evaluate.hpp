@@ -60,6 +60,11 @@ inline constexpr double Infinite = std::numeric_limits<double>::infinity();
                                              const SizedMovePolicy& policy, Defender defender);
 [[nodiscard]] SizedMovePolicy sized_random_policy();
 [[nodiscard]] SizedMovePolicy sized_tablebase_policy(const sized::SizedTablebase& tb);
+/// Expectimax's values on the n x n board (the optimal expected white moves against the random
+/// king from each start, by graph id), by the value iteration of Expectimax over every white
+/// move (held for the iteration: some 30 per start, 1.7 GB on 16 x 16).
+[[nodiscard]] std::vector<double> sized_expectimax_values(const sized::SizedGraph& graph,
+                                                          int* sweeps = nullptr);
 
 // ---- Built-in policies ----------------------------------------------------------------------
 

@@ -81,7 +81,8 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
           // Grouped with t-1 and t-2 by its experiment column, not by its name.
           "train --domain taxi --episodes 60 --name other --experiment t",
           // Names from the database go into CSV cells and file names.
-          "train --episodes 300 --curve-every 100 --name 'q\"x, y' --experiment '../e\"x'"}) {
+          "train --episodes 300 --curve-every 100 --name 'q\"x, y' --experiment '../e\"x'",
+          "train --size 5 --episodes 300 --checkpoint-every 300 --name small"}) {
         const auto r = run_command(rookie_binary() + " " + train + " --quiet" + db);
         INFO(train << ": " << r.err);
         REQUIRE(r.exit_code == 0);
@@ -95,7 +96,7 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     INFO(sweep.err);
     REQUIRE(sweep.exit_code == 0);
     const auto r = run_command(rookie_binary() + " report --strategy tablebase --quiet --out " +
-                               out + db + " --db-dir " + (dir / "runs").string());
+                               out + db + " --db-dir " + (dir / "runs").string() + " --sizes 4-5");
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     const std::string md = read_file(std::filesystem::path(out) / "report.md");
@@ -114,6 +115,19 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     REQUIRE_THAT(md, Catch::Contains("## The tablebase"));
     REQUIRE_THAT(md, Catch::Contains("differ from the reference in 0 of 34 bins"));
 
+    // The board sizes: the 5x5 policy on 4x4 and 5x5, the hand-made strategy as eval gives it.
+    REQUIRE_THAT(md, Catch::Contains("## KRK board sizes"));
+    REQUIRE_THAT(md, Catch::Contains("- `small`: learned on 5x5 in 300 games"));
+    const std::string sizes = read_file(std::filesystem::path(out) / "board_sizes.csv");
+    const auto on_four = csv_row(sizes, "4");
+    REQUIRE(on_four.size() == 13);
+    REQUIRE(on_four[1] == "1312");
+    const auto manual4 =
+        run_command(rookie_binary() + " eval --size 4 --strategy manual --json --quiet" + db);
+    REQUIRE(std::abs(json_number(manual4.out, "mean_white_moves") - std::stod(on_four[4])) < 1e-6);
+    REQUIRE(on_four[6] == "0");  // the hand-made strategy mates from every start on 4x4
+    REQUIRE(csv_row(sizes, "5").size() == 13);
+
     // Every file the Markdown links exists; every SVG parses.
     int links = 0;
     for (const std::string& target : link_targets(md)) {
@@ -127,7 +141,7 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     for (const char* svg :
          {"tablebase_histogram.svg", "by_dtm.svg", "learning_k.svg", "grid_steps.svg",
           "grid_paths.svg", "taxi_learning.svg", "taxi_learning_start.svg", "taxi_transfer.svg",
-          "methods_over_seeds.svg"})
+          "methods_over_seeds.svg", "board_sizes.svg"})
         REQUIRE(std::filesystem::exists(std::filesystem::path(out) / svg));
 
     // Runs are grouped by their experiment; a name from the database makes a safe file name
@@ -198,6 +212,13 @@ TEST_CASE("report refuses what it cannot do with one line", "[report]") {
     r = run_command(rookie_binary() + " report --out " + (dir / "file").string() + db);
     REQUIRE(r.exit_code == 3);
     REQUIRE_THAT(r.err, Catch::Contains("cannot create the directory"));
+    for (const char* bad : {"2-5", "5-4", "4,x", "17", ""}) {
+        r = run_command(rookie_binary() + " report --sizes '" + bad + "' --out " +
+                        (dir / "out").string() + db);
+        INFO(bad);
+        REQUIRE(r.exit_code == 2);
+        REQUIRE_THAT(r.err, Catch::Contains("expected A-B or A,B,C with sizes from 3 to 16"));
+    }
     REQUIRE(read_file(dir / "file") == "keep");
     // Merging: a directory without databases, a --db that is not there, one name in two.
     std::filesystem::create_directory(dir / "empty");

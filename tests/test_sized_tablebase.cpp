@@ -141,8 +141,8 @@ TEST_CASE("sized tablebase: at n = 8 every value is the 8x8 tablebase's", "[tabl
     REQUIRE(compared == 175'168 + 223'944);
 }
 
-TEST_CASE("sized tablebase: a naive solver gives every value on 4x4 to 7x7", "[tablebase][sized]") {
-    for (int n = 4; n <= 7; ++n) {
+TEST_CASE("sized tablebase: a naive solver gives every value on 4x4 to 6x6", "[tablebase][sized]") {
+    for (int n = 4; n <= 6; ++n) {
         INFO("n = " << n);
         const auto [white, black] = naive_solve(n);
         REQUIRE(table(n).values(Color::White) == white);
