@@ -8,7 +8,9 @@
 #include <stdexcept>
 
 #include "bench/median.hpp"
+#include "domains/krk/policies.hpp"
 #include "store/rookie_db.hpp"
+#include "store/sized_tablebase_table.hpp"
 #include "store/tablebase_table.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/retrograde.hpp"
@@ -26,6 +28,50 @@ double time_ms(F&& f) {
     const auto start = Clock::now();
     f();
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// The 16 x 16 table (one core), stored and loaded; the hand-made strategy evaluated exactly on
+// 12 x 12 (all cores).
+void sized_figures(int repeat, std::vector<BenchFigure>& out) {
+    namespace fs = std::filesystem;
+    std::vector<double> t;
+    sized::SizedTablebase tb;
+    for (int i = 0; i < std::max(repeat, 3); ++i)
+        t.push_back(time_ms([&] { tb = sized::build_sized_tablebase(16); }));
+    out.push_back({"16x16 retrograde build in memory (one core)", median(t), "ms", "<= 1000 ms"});
+    const fs::path dir =
+        fs::temp_directory_path() / ("rookie-bench-" + std::to_string(std::random_device{}()));
+    fs::create_directories(dir);
+    t.clear();
+    for (int i = 0; i < repeat; ++i) {
+        fs::remove(dir / "tb.db");
+        t.push_back(time_ms([&] {
+            auto db = store::open_for_writing(dir / "tb.db");
+            store::write_sized_tablebase(db, 16, tb.values(Color::White), tb.values(Color::Black),
+                                         0);
+        }));
+    }
+    out.push_back(
+        {"16x16 write to a new SQLite file", median(t), "ms", "build + write <= 5000 ms"});
+    t.clear();
+    for (int i = 0; i < repeat; ++i)
+        t.push_back(time_ms([&] {
+            auto db = store::open_for_reading(dir / "tb.db");
+            const auto stored = store::read_sized_tablebase(*db, 16);
+            tb = sized::SizedTablebase(16, stored->white, stored->black);
+        }));
+    out.push_back({"16x16 load from SQLite into memory", median(t), "ms", ""});
+    fs::remove_all(dir);
+
+    const sized::SizedTablebase twelve = sized::build_sized_tablebase(12);
+    const sized::SizedGraph graph(twelve);
+    t.clear();
+    for (int i = 0; i < repeat; ++i)
+        t.push_back(time_ms([&] {
+            static_cast<void>(evaluate_exact(graph, krk::sized_manual_policy(), Defender::Random));
+        }));
+    out.push_back({"12x12 exact evaluation, hand-made strategy vs random king", median(t), "ms",
+                   "16x16 <= 30000 ms"});
 }
 
 }  // namespace
@@ -100,6 +146,7 @@ std::vector<BenchFigure> run_tablebase_bench(int repeat) {
         }));
     out.push_back(
         {"exact evaluation, tablebase policy vs optimal defender", median(t), "ms", "<= 1000 ms"});
+    sized_figures(repeat, out);
     return out;
 }
 
