@@ -409,6 +409,9 @@ Command add_explain(CLI::App& app, ExplainOptions& o) {
         ->check(CLI::IsMember(domain_names()))
         ->capture_default_str();
     cmd->add_flag("--markdown", o.markdown, "With --list: the Markdown of docs/relations.md");
+    cmd->add_option("--size", o.size, "The FEN's n x n board, 3..16 (default 8)")
+        ->check(CLI::Range(3, 16))
+        ->capture_default_str();
     add_db(cmd, o.db);
     cmd->add_flag("--json", o.json, "One JSON object on stdout");
     cmd->add_flag("--quiet", o.quiet, "No notes on stderr");

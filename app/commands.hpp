@@ -80,6 +80,7 @@ int run_eval(const EvalOptions& options);
 struct ExplainOptions {
     std::string domain = "krk";  // krk | grid | taxi (--list only)
     std::string fen;
+    int size = 8;  // KRK: the n x n board of the FEN
     bool list = false;
     bool markdown = false;
     std::optional<std::string> db;

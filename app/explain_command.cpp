@@ -10,6 +10,7 @@
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
+#include "board/sized_notation.hpp"
 #include "experiments/domain_docs.hpp"
 #include "experiments/registry.hpp"
 #include "experiments/tablebase_source.hpp"
@@ -66,6 +67,29 @@ Explanation explain(const OrientedPosition& parsed, const std::string& given_fen
             for (Move m : r.instantiate(p, a))
                 action.moves.push_back(
                     {to_uci(parsed.to_original(m)), to_san(parsed, m), tb.probe(make_move(p, m))});
+        e.ractions.push_back(std::move(action));
+    }
+    return e;
+}
+
+// The same on the n x n board (the rook is white's there, so no colours to flip back).
+Explanation explain(const sized::Position& p, const std::string& given_fen,
+                    const sized::SizedTablebase& tb) {
+    const krk::SizedAnalysis a = krk::analyse(p);
+    Explanation e;
+    e.given_fen = given_fen;
+    e.fen = sized::to_fen(p);
+    e.probe = tb.probe(p);
+    e.rstate = krk::rstate(p, a);
+    e.manual = krk::manual_choice(p, a, e.rstate);
+    for (const auto& r : krk::relation_table())
+        e.relations.push_back({r.name, r.meaning, krk::holds(e.rstate, r.relation)});
+    for (const auto& r : krk::raction_table()) {
+        ExplainedRAction action{r.name, krk::applicable(r, e.rstate), {}};
+        if (action.applicable)
+            for (sized::Move m : r.moves_of(p, a))
+                action.moves.push_back(
+                    {sized::to_uci(m), sized::to_san(p, m), tb.probe(sized::make_move(p, m))});
         e.ractions.push_back(std::move(action));
     }
     return e;
@@ -132,6 +156,27 @@ int run_explain(const ExplainOptions& o) {
                    domain->name);
         return code(ExitCode::Usage);
     }
+    const std::string not_krk =
+        "rookie explain: relations are defined for K+R vs K with the rook's side to move and a "
+        "legal move\n";
+    if (o.size != 8) {
+        const auto p = sized::parse_fen(o.fen, o.size);
+        if (!p) {
+            fmt::print(stderr, "rookie explain: bad FEN: {}\n", p.error());
+            return code(ExitCode::Data);
+        }
+        if (!p->has_rook() || p->side_to_move != Color::White || sized::count_moves(*p) == 0) {
+            fmt::print(stderr, "{}", not_krk);
+            return code(ExitCode::Data);
+        }
+        const auto tb = load_sized_tablebase(store::database_path(o.db), o.size, o.quiet || o.json);
+        const Explanation e = explain(*p, o.fen, tb);
+        if (o.json)
+            print_json(to_json(e));
+        else
+            print_text(e);
+        return code(ExitCode::Success);
+    }
     const auto parsed = parse_fen_oriented(o.fen);
     if (!parsed) {
         fmt::print(stderr, "rookie explain: bad FEN: {}\n", parsed.error());
@@ -139,9 +184,7 @@ int run_explain(const ExplainOptions& o) {
     }
     const Position& p = parsed->position;
     if (!p.has_rook() || p.side_to_move != Color::White || count_moves(p) == 0) {
-        fmt::print(stderr,
-                   "rookie explain: relations are defined for K+R vs K with the rook's side "
-                   "to move and a legal move\n");
+        fmt::print(stderr, "{}", not_krk);
         return code(ExitCode::Data);
     }
     const Tablebase tb = load_tablebase(store::database_path(o.db), o.quiet || o.json);

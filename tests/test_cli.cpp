@@ -165,6 +165,16 @@ TEST_CASE("train --size learns on a small board and eval --size plays the policy
     REQUIRE(r.out.find("\"policy\":\"krk-random-5x5-s3\",\"shield\":\"none\"") !=
             std::string::npos);
 
+    // explain --size: the relations and r-actions of a 12x12 position, with the DTM of each move.
+    r = run_command(rookie_binary() + " explain --size 12 --json --quiet " +
+                    "'12/12/12/12/12/12/12/4k7/12/12/1K10/R11 w - - 0 1'" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("\"dtm\":21") != std::string::npos);
+    REQUIRE(r.out.find("\"manual\":\"") != std::string::npos);
+    r = run_command(rookie_binary() + " explain --size 12 '8/8/8/4k3/8/8/8/R3K3 w - - 0 1'" + db);
+    REQUIRE(r.exit_code == 3);
+    REQUIRE(r.err == "rookie explain: bad FEN: placement: 8 ranks; expected 12 (--size 12)\n");
+
     r = run_command(rookie_binary() +
                     " eval --size 4 --strategy manual --defender optimal --json --quiet" + db);
     REQUIRE(r.exit_code == 0);
