@@ -1,5 +1,7 @@
 #include "board/fen.hpp"
 
+#include "board/text_fields.hpp"
+
 #include <charconv>
 #include <cstdint>
 #include <limits>
@@ -9,6 +11,10 @@ namespace rookie {
 
 namespace {
 
+using detail::parse_counter;
+using detail::quoted;
+using detail::split_fields;
+
 // Pieces as read from the placement field, before deciding which side owns the rook.
 struct Placement {
     Square white_king = Square::None;
@@ -16,22 +22,6 @@ struct Placement {
     Square rook = Square::None;
     Color rook_owner = Color::White;
 };
-
-std::vector<std::string_view> split_fields(std::string_view text) {
-    std::vector<std::string_view> fields;
-    std::size_t i = 0;
-    while (i < text.size()) {
-        while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
-        const std::size_t start = i;
-        while (i < text.size() && text[i] != ' ' && text[i] != '\t') ++i;
-        if (i > start) fields.push_back(text.substr(start, i - start));
-    }
-    return fields;
-}
-
-std::string quoted(std::string_view s) {
-    return "'" + std::string(s) + "'";
-}
 
 Result<Placement> parse_placement(std::string_view field) {
     std::vector<std::string_view> ranks;
@@ -87,20 +77,6 @@ Result<Placement> parse_placement(std::string_view field) {
     if (pl.white_king == Square::None) return Error{"white king missing"};
     if (pl.black_king == Square::None) return Error{"black king missing"};
     return pl;
-}
-
-Result<std::uint16_t> parse_counter(std::string_view field, std::string_view name, int minimum) {
-    unsigned value = 0;
-    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
-    if (ec == std::errc::result_out_of_range ||
-        (ec == std::errc{} && end == field.data() + field.size() &&
-         value > std::numeric_limits<std::uint16_t>::max()))
-        return Error{std::string(name) + " " + quoted(field) + " is out of range"};
-    if (ec != std::errc{} || end != field.data() + field.size() ||
-        static_cast<int>(value) < minimum)
-        return Error{std::string(name) + " " + quoted(field) +
-                     " is not a number >= " + std::to_string(minimum)};
-    return static_cast<std::uint16_t>(value);
 }
 
 // Mirrors the ranks of a square (the colour flip's action on squares).

@@ -40,29 +40,33 @@ class Move {
     return m.is_null() ? m : Move(transform(sym, m.from()), transform(sym, m.to()));
 }
 
-/// Legal moves of one position. White has at most 8 king + 14 rook moves, black at most 8.
-class MoveList {
+/// A fixed-capacity list of moves (of this board's Move or the n x n board's).
+template <class M, std::size_t N>
+class BasicMoveList {
   public:
-    static constexpr std::size_t Capacity = 24;
+    static constexpr std::size_t Capacity = N;
 
-    constexpr void push_back(Move m) {
+    constexpr void push_back(M m) {
         assert(size_ < Capacity);
         moves_[size_++] = m;
     }
     [[nodiscard]] constexpr std::size_t size() const { return size_; }
     [[nodiscard]] constexpr bool empty() const { return size_ == 0; }
-    [[nodiscard]] constexpr Move operator[](std::size_t i) const { return moves_[i]; }
-    [[nodiscard]] constexpr const Move* begin() const { return moves_.data(); }
-    [[nodiscard]] constexpr const Move* end() const { return moves_.data() + size_; }
-    [[nodiscard]] constexpr bool contains(Move m) const {
-        for (Move x : *this)
+    [[nodiscard]] constexpr M operator[](std::size_t i) const { return moves_[i]; }
+    [[nodiscard]] constexpr const M* begin() const { return moves_.data(); }
+    [[nodiscard]] constexpr const M* end() const { return moves_.data() + size_; }
+    [[nodiscard]] constexpr bool contains(M m) const {
+        for (M x : *this)
             if (x == m) return true;
         return false;
     }
 
   private:
-    std::array<Move, Capacity> moves_{};
+    std::array<M, Capacity> moves_{};
     std::size_t size_ = 0;
 };
+
+/// Legal moves of one position. White has at most 8 king + 14 rook moves, black at most 8.
+using MoveList = BasicMoveList<Move, 24>;
 
 }  // namespace rookie

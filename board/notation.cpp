@@ -1,46 +1,12 @@
 #include "board/notation.hpp"
 
 #include "board/movegen.hpp"
+#include "board/text_fields.hpp"
 
 namespace rookie {
 
-namespace {
-
-std::string quoted(std::string_view s) {
-    return "'" + std::string(s) + "'";
-}
-
-// Why `from`-`to` is not a legal move of `p`, for a move already known to be illegal.
-std::string illegal_reason(const Position& p, Square from, Square to) {
-    const bool white = p.side_to_move == Color::White;
-    if (from == p.black_king && white) return "it is white's move";
-    if ((from == p.white_king || from == p.white_rook) && !white) return "it is black's move";
-    if (from != p.white_king && from != p.black_king && from != p.white_rook)
-        return "no piece on " + to_string(from);
-    if (from == to) return "a piece cannot stay on its square";
-    if (from == p.white_rook) {
-        if (file_of(from) != file_of(to) && rank_of(from) != rank_of(to))
-            return "a rook moves along a file or rank";
-        if (to == p.white_king || to == p.black_king) return "the square is occupied";
-        return "the rook's path is blocked";
-    }
-    if (distance(from, to) != 1) return "a king moves one square";
-    if (from == p.white_king) {
-        if (to == p.white_rook) return "the square is occupied by its own rook";
-        return "the king would stand next to the other king";
-    }
-    if (to == p.white_king) return "the square is occupied";
-    if (to == p.white_rook) return "the rook is defended by the white king";
-    return "the king would be in check";
-}
-
-Result<Move> check_legal(const Position& p, Square from, Square to, std::string_view text) {
-    const Move m(from, to);
-    if (legal_moves(p).contains(m)) return m;
-    return Error{"illegal move " + quoted(text) + ": " + illegal_reason(p, from, to)};
-}
-
-}  // namespace
+using detail::check_legal;
+using detail::quoted;
 
 std::string to_uci(Move m) {
     if (m.is_null()) return "0000";

@@ -11,7 +11,6 @@ namespace {
 
 constexpr std::array<std::array<int, 2>, 8> KingSteps = {
     {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}}};
-constexpr std::array<std::array<int, 2>, 4> RookRays = {{{0, -1}, {-1, 0}, {1, 0}, {0, 1}}};
 
 bool on(const Position& p, Square s) {
     return s != Square::None && on_board(p.size, file_of(s), rank_of(s));

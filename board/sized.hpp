@@ -21,6 +21,7 @@
 #include <string>
 #include <string_view>
 
+#include "board/move.hpp"
 #include "board/position.hpp"
 #include "board/square.hpp"
 
@@ -100,29 +101,7 @@ class Move {
 };
 
 /// White has at most 8 king and 2 (n - 1) = 30 rook moves.
-class MoveList {
-  public:
-    static constexpr std::size_t Capacity = 40;
-
-    constexpr void push_back(Move m) {
-        assert(size_ < Capacity);
-        moves_[size_++] = m;
-    }
-    [[nodiscard]] constexpr std::size_t size() const { return size_; }
-    [[nodiscard]] constexpr bool empty() const { return size_ == 0; }
-    [[nodiscard]] constexpr Move operator[](std::size_t i) const { return moves_[i]; }
-    [[nodiscard]] constexpr const Move* begin() const { return moves_.data(); }
-    [[nodiscard]] constexpr const Move* end() const { return moves_.data() + size_; }
-    [[nodiscard]] constexpr bool contains(Move m) const {
-        for (Move x : *this)
-            if (x == m) return true;
-        return false;
-    }
-
-  private:
-    std::array<Move, Capacity> moves_{};
-    std::size_t size_ = 0;
-};
+using MoveList = BasicMoveList<Move, 40>;
 
 // ---- Positions ---------------------------------------------------------------------------
 

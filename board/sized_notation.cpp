@@ -1,5 +1,7 @@
 #include "board/sized_notation.hpp"
 
+#include "board/text_fields.hpp"
+
 #include <charconv>
 #include <limits>
 #include <vector>
@@ -8,9 +10,10 @@ namespace rookie::sized {
 
 namespace {
 
-std::string quoted(std::string_view s) {
-    return "'" + std::string(s) + "'";
-}
+using detail::check_legal;
+using detail::parse_counter;
+using detail::quoted;
+using detail::split_fields;
 
 std::vector<std::string_view> split(std::string_view text, char sep) {
     std::vector<std::string_view> out;
@@ -20,28 +23,6 @@ std::vector<std::string_view> split(std::string_view text, char sep) {
         if (at == std::string_view::npos) return out;
         start = at + 1;
     }
-}
-
-std::vector<std::string_view> split_fields(std::string_view text) {
-    std::vector<std::string_view> fields;
-    std::size_t i = 0;
-    while (i < text.size()) {
-        while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
-        const std::size_t start = i;
-        while (i < text.size() && text[i] != ' ' && text[i] != '\t') ++i;
-        if (i > start) fields.push_back(text.substr(start, i - start));
-    }
-    return fields;
-}
-
-Result<std::uint16_t> parse_counter(std::string_view field, std::string_view name, int minimum) {
-    unsigned value = 0;
-    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
-    if (ec != std::errc{} || end != field.data() + field.size() ||
-        value > std::numeric_limits<std::uint16_t>::max() || static_cast<int>(value) < minimum)
-        return Error{std::string(name) + " " + quoted(field) + " is not a number from " +
-                     std::to_string(minimum) + " to 65535"};
-    return static_cast<std::uint16_t>(value);
 }
 
 // Reads the placement field into p (pieces and size).
@@ -111,35 +92,6 @@ std::optional<std::string> parse_placement(std::string_view field, int size, Pos
     if (p.white_king == Square::None) return std::string("white king missing");
     if (p.black_king == Square::None) return std::string("black king missing");
     return std::nullopt;
-}
-
-std::string illegal_reason(const Position& p, Square from, Square to) {
-    const bool white = p.side_to_move == Color::White;
-    if (from == p.black_king && white) return "it is white's move";
-    if ((from == p.white_king || from == p.white_rook) && !white) return "it is black's move";
-    if (from != p.white_king && from != p.black_king && from != p.white_rook)
-        return "no piece on " + to_string(from);
-    if (from == to) return "a piece cannot stay on its square";
-    if (from == p.white_rook) {
-        if (file_of(from) != file_of(to) && rank_of(from) != rank_of(to))
-            return "a rook moves along a file or rank";
-        if (to == p.white_king || to == p.black_king) return "the square is occupied";
-        return "the rook's path is blocked";
-    }
-    if (distance(from, to) != 1) return "a king moves one square";
-    if (from == p.white_king) {
-        if (to == p.white_rook) return "the square is occupied by its own rook";
-        return "the king would stand next to the other king";
-    }
-    if (to == p.white_king) return "the square is occupied";
-    if (to == p.white_rook) return "the rook is defended by the white king";
-    return "the king would be in check";
-}
-
-Result<Move> check_legal(const Position& p, Square from, Square to, std::string_view text) {
-    const Move m(from, to);
-    if (legal_moves(p).contains(m)) return m;
-    return Error{"illegal move " + quoted(text) + ": " + illegal_reason(p, from, to)};
 }
 
 // The length of the square name at the start of text ("a10b10" -> 3), 0 if none.

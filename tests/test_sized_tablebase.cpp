@@ -92,7 +92,8 @@ std::pair<std::vector<std::uint8_t>, std::vector<std::uint8_t>> naive_solve(int 
 
 TEST_CASE("sized tablebase: the longest mate of every size is OEIS A225552's",
           "[tablebase][sized]") {
-    for (int n = sized::MinSize; n <= sized::MaxSize; ++n) {
+    // n = 16 is built (once) by the counts test below, which holds its longest mate too.
+    for (int n = sized::MinSize; n < sized::MaxSize; ++n) {
         INFO("n = " << n);
         const sized::SizedStats s = sized::compute_stats(table(n), false);
         REQUIRE(s.longest == sized::reference::longest_mate(n).value());
@@ -110,6 +111,7 @@ TEST_CASE("sized tablebase: counts equal REFERENCE.md's independent solver", "[t
         REQUIRE(s.stalemated == ref.stalemated);
         REQUIRE(s.draws == ref.draws);
         REQUIRE(s.longest == ref.longest);
+        REQUIRE(s.longest == sized::reference::longest_mate(ref.size).value());
         REQUIRE(s.white_not_won == 0);
         REQUIRE(s.mean_white_dtm == Approx(ref.mean_white_dtm).margin(5e-5));
     }
