@@ -131,10 +131,10 @@ TEST_CASE("tablebase --size builds, stores, verifies and probes an n x n table",
     REQUIRE(r.out.find("\"error\":\"placement: 8 ranks; expected 12 (--size 12)\"") !=
             std::string::npos);
 
-    r = run_command(rookie_binary() + " tablebase probe --size 16 --quiet" + db +
-                    " 'k15/16/1K14/16/16/16/16/16/16/16/16/16/16/16/16/15R w - - 0 1'");
+    r = run_command(rookie_binary() + " tablebase probe --size 10 --quiet" + db +
+                    " 'k9/10/1K8/10/10/10/10/10/10/9R w - - 0 1'");
     REQUIRE(r.exit_code == 0);
-    REQUIRE(r.out == "mate in 1 (Rp16#)\n");
+    REQUIRE(r.out == "mate in 1 (Rj10#)\n");
 
     for (const char* bad : {" tablebase build --size 17", " tablebase stats --size 2",
                             " tablebase verify --size 6 --gaviota /usr/share/gaviotatb/gtb4"}) {

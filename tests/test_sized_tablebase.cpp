@@ -169,8 +169,8 @@ TEST_CASE("sized tablebase: consistency holds, and a changed value is found",
     REQUIRE(broken.errors > 0);
 }
 
-TEST_CASE("sized tablebase: probes and best moves on 12x12 and 16x16", "[tablebase][sized]") {
-    for (int n : {12, 16}) {
+TEST_CASE("sized tablebase: probes and best moves on 10x10 and 12x12", "[tablebase][sized]") {
+    for (int n : {10, 12}) {
         const SizedTablebase& tb = table(n);
         std::mt19937_64 rng(static_cast<std::uint64_t>(n));
         std::uniform_int_distribution<int> coord(0, n - 1);
