@@ -5,6 +5,13 @@ project(rookie VERSION 0.1.0 DESCRIPTION "KRK endgame engine and relational rein
 # Everything is configured per target; see cmake/ for the warning and sanitizer interfaces.
 option(ROOKIE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(ROOKIE_WERROR "Treat warnings as errors" OFF)
+option(ROOKIE_PYTHON "Build the Python module in python/ (pybind11)" ON)
+if(ROOKIE_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries go into the module too
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, which sees python3-numpy and torch
+  endif()
+endif()
 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
@@ -31,6 +38,9 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)
   add_subdirectory(tests)
+endif()
+if(ROOKIE_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # libFuzzer harnesses (make fuzz): configure with clang, -DROOKIE_FUZZ=ON -DROOKIE_SANITIZE=ON.

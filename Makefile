@@ -1,6 +1,7 @@
 # rookie's two set-up commands are `make demo` and `make test` (see README.md).
 #   make deps    install the missing Debian packages (as root), or print the apt-get command
-#   make build   deps, configure Release into build/, build build/rookie (and only what it needs)
+#   make build   deps, configure Release into build/, build build/rookie and the Python module
+#                (build/python/rookie, for /usr/bin/python3; docs/python.md)
 #   make test    build the tests too, run the whole suite, then again under address+undefined sanitizers,
 #                fuzz each harness for FUZZ_SECONDS, and run the UCI tests under ThreadSanitizer
 #   make fuzz    build the libFuzzer harnesses with clang (build-fuzz/), run each FUZZ_SECONDS
@@ -9,7 +10,7 @@
 
 PACKAGES := cmake g++ make catch2 libfmt-dev libsqlite3-dev sqlite3 libcli11-dev nlohmann-json3-dev \
             stockfish polyglot gaviotatb libgaviotatb-dev clang-format \
-            clang-14 libclang-rt-14-dev
+            clang-14 libclang-rt-14-dev pybind11-dev python3-dev python3-numpy python3-torch
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 SOURCES   = $(shell git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' 2>/dev/null)
 
@@ -34,17 +35,17 @@ deps:
 	fi
 
 configure: deps
-	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DROOKIE_WERROR=ON
+	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DROOKIE_WERROR=ON -DPython_EXECUTABLE=/usr/bin/python3
 
 build: configure
-	cmake --build build -j $(JOBS) --target rookie
+	cmake --build build -j $(JOBS) --target rookie rookie_python
 
 test-release: configure
 	cmake --build build -j $(JOBS)
 	cd build && ctest --output-on-failure -j $(JOBS)
 
 test-asan: deps
-	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROOKIE_SANITIZE=ON -DROOKIE_WERROR=ON
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROOKIE_SANITIZE=ON -DROOKIE_WERROR=ON -DROOKIE_PYTHON=OFF
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
@@ -70,7 +71,8 @@ FUZZERS      := fuzz_fen fuzz_move fuzz_uci fuzz_console fuzz_database
 
 fuzz: deps
 	cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DROOKIE_FUZZ=ON -DROOKIE_SANITIZE=ON -DROOKIE_WERROR=ON -DBUILD_TESTING=OFF
+	  -DROOKIE_FUZZ=ON -DROOKIE_SANITIZE=ON -DROOKIE_WERROR=ON -DBUILD_TESTING=OFF \
+	  -DROOKIE_PYTHON=OFF
 	cmake --build build-fuzz -j $(JOBS) --target rookie_fuzzers
 	@mkdir -p build-fuzz/artifacts
 	@for f in $(FUZZERS); do \
@@ -85,7 +87,7 @@ fuzz: deps
 # The UCI engine's threads under ThreadSanitizer (gcc), the uci.* tests only. Not -Werror:
 # with -fsanitize=thread GCC 12 reports a false -Wnull-dereference inside CLI11's headers.
 test-tsan: deps
-	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROOKIE_TSAN=ON
+	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROOKIE_TSAN=ON -DROOKIE_PYTHON=OFF
 	cmake --build build-tsan -j $(JOBS) --target rookie test_uci
 	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
 	  ctest --output-on-failure -j $(JOBS) -R '^uci\.'

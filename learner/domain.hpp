@@ -24,7 +24,8 @@ struct Step {
     double reward = 0;
     State next{};
     bool done = false;
-    bool success = false;  // the episode reached its goal (mate, delivery, goal square)
+    bool success = false;    // the episode reached its goal (mate, delivery, goal square)
+    bool truncated = false;  // done by a step limit (KRK's fifty-move rule), not by the game
 };
 
 template <class D>

@@ -1,7 +1,7 @@
 # The one place that speaks SQLite; sqlite3.h is included by the .cpp files only.
 find_package(SQLite3 REQUIRED)
 add_library(rookie_store STATIC database.cpp rookie_db.cpp schema.cpp tablebase_table.cpp policy_table.cpp
-  sized_tablebase_table.cpp)
+  sized_tablebase_table.cpp baseline_table.cpp)
 add_library(rookie::store ALIAS rookie_store)
 target_include_directories(rookie_store PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(rookie_store PUBLIC cxx_std_20)

@@ -147,6 +147,29 @@ UPDATE policy SET method = {}, prior = {};
 ALTER TABLE policy ADD COLUMN board_size INTEGER NOT NULL DEFAULT 8;
 ALTER TABLE policy ADD COLUMN learning_seconds REAL NOT NULL DEFAULT 0;
 )",
+        // 6 -> 7: runs of the learners outside the C++ learner (the Python DQN baseline) and
+        // their exact learning curves.
+        R"(CREATE TABLE baseline_run (
+  id         INTEGER PRIMARY KEY,
+  name       TEXT NOT NULL UNIQUE,
+  method     TEXT NOT NULL,
+  domain     TEXT NOT NULL,
+  defender   TEXT NOT NULL,
+  seed       INTEGER NOT NULL,
+  games      INTEGER NOT NULL,
+  seconds    REAL NOT NULL,
+  settings   TEXT NOT NULL,
+  created_at TEXT NOT NULL
+);
+CREATE TABLE baseline_curve (
+  run_id           INTEGER NOT NULL REFERENCES baseline_run (id) ON DELETE CASCADE,
+  games            INTEGER NOT NULL,
+  mean_white_moves REAL,
+  draw_probability REAL NOT NULL,
+  seconds          REAL NOT NULL,
+  PRIMARY KEY (run_id, games)
+) WITHOUT ROWID;
+)",
     };
     return all;
 }

@@ -65,6 +65,7 @@ learn::Step<State> play(const P& p, int moves, int action, Defender defender, co
     out.next = {next, moves + 1};
     if (!next.has_rook() || moves + 1 >= FiftyMoveLimit) {
         out.done = true;
+        out.truncated = next.has_rook();
         out.reward = DrawReward;
     }
     return out;
@@ -142,8 +143,11 @@ KrkTableState KrkTableDomain::start(learn::Rng& rng) const {
 }
 
 learn::Step<KrkTableState> KrkTableDomain::step(const State& s, int action, learn::Rng& rng) const {
+    return play_move(s, pick_bit(t_.moves(s.w, action), rng), rng);
+}
+
+learn::Step<KrkTableState> KrkTableDomain::play_move(const State& s, int k, learn::Rng& rng) const {
     const PositionGraph& g = t_.graph();
-    const int k = pick_bit(t_.moves(s.w, action), rng);
     const std::uint32_t b = g.white_targets(s.w)[std::size_t(k)];
     learn::Step<KrkTableState> out;
     out.next = {s.w, s.moves + 1};
@@ -158,6 +162,7 @@ learn::Step<KrkTableState> KrkTableDomain::step(const State& s, int action, lear
     if (w == PositionGraph::NoId || s.moves + 1 >= FiftyMoveLimit) {
         out.done = true;
         out.reward = DrawReward;
+        out.truncated = w != PositionGraph::NoId;
         if (w != PositionGraph::NoId) out.next.w = w;
         return out;
     }

@@ -102,6 +102,9 @@ class KrkTableDomain {
     [[nodiscard]] learn::RStateKey rstate(const State& s) const { return t_.rstate(s.w); }
     [[nodiscard]] learn::ActionMask applicable(const State& s) const { return t_.applicable(s.w); }
     [[nodiscard]] learn::Step<State> step(const State& s, int action, learn::Rng& rng) const;
+    /// The step after white's k-th legal move (graph().white_moves(s.w)[k]): the board view's
+    /// step, where the move is chosen, not an r-action.
+    [[nodiscard]] learn::Step<State> play_move(const State& s, int k, learn::Rng& rng) const;
 
   private:
     Defender defender_;
