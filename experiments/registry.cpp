@@ -98,7 +98,7 @@ std::vector<DomainSpec> make_registry() {
             },
         .rspace_hash = [](const Environment&) { return krk::rspace_hash(); },
         .tables = krk_tables,
-        .report_sections = {krk_report, sizes_report},
+        .report_sections = {krk_report, sizes_report, baselines_report},
     });
     all.push_back({
         .id = DomainId::Grid,

@@ -24,6 +24,10 @@ void krk_report(ReportInput& in, ReportOutput& out);
 /// play, the optimum and a policy learned on n itself with as many games; a table and a plot.
 /// Absent when no such policy is stored and no sizes were asked for.
 void sizes_report(ReportInput& in, ReportOutput& out);
+/// KRK: the stored baseline runs (the Python DQN) beside rQ-learning's stored 8x8 policies, by
+/// their greedy policies' exact evaluations at checkpoints: a table of the games each needs to
+/// reach 12.07, 10 and 8 white moves, and a plot. Absent when no baseline run is stored.
+void baselines_report(ReportInput& in, ReportOutput& out);
 /// The grid world: the largest relational experiment's curves and its policy on 25 x 20.
 void grid_report(ReportInput& in, ReportOutput& out);
 /// The taxi: rQ-learning against the flat baseline on the classic taxi, and the transfer of

@@ -5,7 +5,7 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(ROOKIE_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/rookie)
-pybind11_add_module(rookie_python module.cpp batch.cpp)
+pybind11_add_module(rookie_python NO_EXTRAS module.cpp batch.cpp)  # no LTO: it doubled the link time
 set_target_properties(rookie_python PROPERTIES OUTPUT_NAME _rookie
                                                LIBRARY_OUTPUT_DIRECTORY ${ROOKIE_PYTHON_DIR})
 target_include_directories(rookie_python PRIVATE ${PROJECT_SOURCE_DIR})
@@ -38,6 +38,6 @@ if(BUILD_TESTING)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     set_tests_properties(python.${t} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROOKIE_BINARY=$<TARGET_FILE:rookie>;PYTHONDONTWRITEBYTECODE=1"
-      LABELS python)
+      LABELS python SKIP_REGULAR_EXPRESSION "skipped=")
   endforeach()
 endif()

@@ -29,13 +29,12 @@ Batch::Batch(int n, int actions, ObsKind kind, std::vector<long> shape, long cou
     size_ = 1;
     for (long d : shape_) size_ *= d;
     const std::size_t cells = std::size_t(n) * std::size_t(size_);
-    if (kind == ObsKind::Discrete) {
-        obs_id.assign(std::size_t(n), 0);
-        final_obs_id.assign(std::size_t(n), 0);
-    } else {
-        obs.assign(cells, 0);
-        final_obs.assign(cells, 0);
-    }
+    // Both kinds of buffer, so that neither pointer is ever null (a Discrete observation's
+    // bytes are unused, as are the ids of the others).
+    obs_id.assign(std::size_t(n), 0);
+    final_obs_id.assign(std::size_t(n), 0);
+    obs.assign(cells, 0);
+    final_obs.assign(cells, 0);
     mask.assign(std::size_t(n) * std::size_t(actions), 0);
     reward.assign(std::size_t(n), 0);
     terminated.assign(std::size_t(n), 0);
@@ -193,8 +192,7 @@ class DomainBatch final : public Batch {
 
     void write(int i, std::uint8_t* bytes, std::int64_t* ids) {
         const auto k = std::size_t(i);
-        view_.observe(domain_, state_[k], bytes ? bytes + k * std::size_t(obs_size()) : nullptr,
-                      ids ? ids + k : nullptr);
+        view_.observe(domain_, state_[k], bytes + k * std::size_t(obs_size()), ids + k);
         view_.offered(domain_, state_[k], mask.data() + k * std::size_t(action_count()),
                       action_count());
     }

@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include "store/baseline_table.hpp"
 #include "store/policy_table.hpp"
 #include "store/rookie_db.hpp"
 #include "store/schema.hpp"
@@ -393,4 +396,31 @@ TEST_CASE("a sized tablebase round-trips as two blobs, and a damaged one is refu
     auto damaged = open_for_reading(dir / "t.db");
     REQUIRE_THROWS_WITH(read_sized_tablebase(*damaged, 6),
                         Catch::Contains("the 6x6 tablebase is damaged"));
+}
+
+TEST_CASE("baseline runs round-trip and a run of the same name is replaced", "[store]") {
+    TempDir dir;
+    auto db = open_for_writing(dir / "b.db");
+    REQUIRE(read_baselines(db).empty());
+    BaselineRun run{.name = "dqn-random-s3",
+                    .method = "dqn",
+                    .defender = "random",
+                    .seed = 3,
+                    .games = 300,
+                    .seconds = 9.5,
+                    .settings = R"({"hidden":128})",
+                    .curve = {{150, 4.5, 0.98, 4.0}, {300, std::nan(""), 1.0, 9.5}}};
+    save_baseline(db, run);
+    run.games = 600;
+    run.curve.push_back({600, 3.1, 0.9, 19.0});
+    save_baseline(db, run);
+    const auto back = read_baselines(db);
+    REQUIRE(back.size() == 1);
+    CHECK(back[0].games == 600);
+    CHECK(back[0].settings == R"({"hidden":128})");
+    REQUIRE(back[0].curve.size() == 3);
+    CHECK(back[0].curve[0].mean_white_moves == 4.5);
+    CHECK(std::isnan(back[0].curve[1].mean_white_moves));  // never mated: NULL, read as NaN
+    CHECK(back[0].curve[2].draw_probability == 0.9);
+    CHECK(db.query_int("SELECT count(*) FROM baseline_curve") == 3);
 }

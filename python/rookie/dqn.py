@@ -79,6 +79,32 @@ def greedy_actions(net, observations, masks, torch, chunk=8192):
     return out
 
 
+def play(net, games, seed, defender, torch=None):
+    """How `games` played games end (random starts from `seed`, the fifty-move rule on) under
+    the greedy policy of `net`, or uniformly random legal moves when net is None: the shares
+    that end in mate, in a draw by the game (stalemate, the rook taken) and by the fifty-move
+    rule."""
+    copies = min(games, 100)
+    vec = envs.make_vec("KRK-v0", num_envs=copies, observation="board", defender=defender)
+    obs, info = vec.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    ended = 0
+    counts = {"mate": 0, "draw": 0, "fifty_move": 0}
+    while ended < games:
+        mask = info["action_mask"]
+        if net is None:
+            actions = np.array([rng.choice(np.flatnonzero(m)) for m in mask])
+        else:
+            actions = greedy_actions(net, obs, mask, torch)
+        obs, reward, terminated, truncated, info = vec.step(actions)
+        take = np.flatnonzero(terminated | truncated)[:games - ended]
+        counts["mate"] += int(info["success"][take].sum())
+        counts["draw"] += int((terminated[take] & ~info["success"][take]).sum())
+        counts["fifty_move"] += int(truncated[take].sum())
+        ended += len(take)
+    return {k: v / games for k, v in counts.items()}
+
+
 def run(args, log=lambda text: None):
     import torch  # Debian's python3-torch
 
@@ -181,6 +207,7 @@ def run(args, log=lambda text: None):
     settings.update({"network": f"192-{args.hidden}-{args.hidden}-128 MLP, ReLU",
                      "observation": "board", "torch": torch.__version__,
                      "torch_threads": torch.get_num_threads(), "updates": updates})
+    run.net = net  # the last network, for callers that play with it (the tests)
     return {"method": "dqn", "name": args.name or f"dqn-{args.defender}-s{args.seed}",
             "defender": args.defender, "seed": args.seed, "games": games,
             "exact_mean_white_moves": last["exact_mean_white_moves"],

@@ -35,8 +35,11 @@ class Exact(unittest.TestCase):
         p = krk.positions()
         self.assertEqual(p["observation"].shape, (175168, 3, 8, 8))
         self.assertEqual(len(p["fen"]), 175168)
-        got = rookie.evaluate_positions(p["action_mask"].astype(np.float64), defender="random")
-        self.assert_same(got, rookie_json("eval", "--strategy", "random"))
+        # Against the optimal defender, which converges in a few dozen sweeps (the random king
+        # takes a thousand).
+        got = rookie.evaluate_positions(p["action_mask"].astype(np.float64), defender="optimal")
+        self.assert_same(got, rookie_json("eval", "--strategy", "random", "--defender", "optimal"))
+        self.assertGreater(got["draw_probability"], 0.99)
 
     def test_positions_agree_with_the_environments(self):
         p = krk.positions()

@@ -1,0 +1,144 @@
+// The report's "Deep-RL baseline" section: the stored baseline runs (python3 -m rookie.dqn)
+// beside rQ-learning's stored KRK policies, by the exact evaluation of each greedy policy at
+// its checkpoints, against the random king on 8x8.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "experiments/report.hpp"
+#include "experiments/report_sections.hpp"
+#include "plot/svg.hpp"
+#include "store/baseline_table.hpp"
+#include "store/rookie_db.hpp"
+
+namespace rookie {
+
+namespace {
+
+// The paper's learned policy, and two closer marks (white moves against the random king).
+constexpr std::array<double, 3> Marks = {12.07, 10.0, 8.0};
+// A checkpoint reaches a mark when its greedy policy needs at most that many moves and draws
+// from no more than this share of the starts.
+constexpr double MaxDraw = 0.001;
+
+struct Point {
+    double games = 0, mean = NAN, draw = NAN;
+};
+
+struct Run {
+    std::string name;
+    double seconds = 0;  // learning time, evaluations left out
+    std::vector<Point> curve;
+};
+
+double first_reaching(const Run& r, double mark) {
+    for (const Point& p : r.curve)
+        if (std::isfinite(p.mean) && p.mean <= mark && p.draw <= MaxDraw) return p.games;
+    return NAN;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+std::string reached(const std::vector<Run>& runs, double mark) {
+    std::vector<double> games;
+    for (const Run& r : runs)
+        if (const double g = first_reaching(r, mark); std::isfinite(g)) games.push_back(g);
+    if (games.empty()) return fmt::format("not reached (0 of {})", runs.size());
+    return fmt::format("{:.0f} ({} of {})", median(games), games.size(), runs.size());
+}
+
+}  // namespace
+
+void baselines_report(ReportInput& in, ReportOutput& out) {
+    std::vector<store::BaselineRun> stored;
+    if (auto db = store::open_for_reading(in.db)) stored = store::read_baselines(*db);
+    std::map<std::string, std::vector<Run>> methods;  // "dqn", ... and "rQ-learning (model)"
+    for (const auto& b : stored) {
+        if (b.domain != "krk" || b.defender != "random") continue;
+        Run r{b.name, b.seconds, {}};
+        for (const auto& p : b.curve)
+            r.curve.push_back({double(p.games), p.mean_white_moves, p.draw_probability});
+        methods[b.method].push_back(std::move(r));
+    }
+    if (methods.empty()) return;  // no baseline stored: no section
+    progress(in, "deep-RL baseline");
+    std::size_t baselines = methods.size();
+    for (const auto& p : in.policies) {
+        const auto& i = p.info;
+        if (i.board_size != 8 || i.defender != "random" || i.method == "policy-iteration" ||
+            i.rspace.starts_with("flat:"))
+            continue;
+        Run r{i.name, i.learning_seconds, {}};
+        for (const auto& c : p.curve)
+            if (c.greedy_mean)
+                r.curve.push_back({double(c.episode), *c.greedy_mean,
+                                   c.greedy_success ? 1 - *c.greedy_success : NAN});
+        if (!r.curve.empty()) methods[fmt::format("rQ-learning ({})", i.method)].push_back(r);
+    }
+
+    out.md += "## Deep-RL baseline\n\n";
+    out.md += fmt::format(
+        "Each learner's greedy policy evaluated exactly over all 175,168 starts against the "
+        "random king at its checkpoints: the stored baseline runs (`python3 -m rookie.dqn`: "
+        "DQN on the board planes, 128 encoded moves) beside the stored rQ-learning policies "
+        "learned on 8x8 against the random king. A mark counts as reached at the first "
+        "checkpoint whose policy needs at most that many white moves and draws from at most "
+        "{:.1f}% of the starts; games are the median over the runs that reached it. Learning "
+        "time leaves the exact evaluations out.\n\n",
+        MaxDraw * 100);
+    out.md +=
+        "| method | runs | games to 12.07 | games to 10 | games to 8 | last checkpoint: "
+        "mean moves | draw probability | learning s per run (median) |\n";
+    out.md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    std::string csv = "method,run,games,exact_mean_white_moves,draw_probability\n";
+    plot::LineChart chart{.title = "Greedy policy, exact, against the random king",
+                          .x_label = "games learned from",
+                          .y_label = "mean white moves (mating starts)",
+                          .y_min = 0.0};
+    std::size_t colour = 0;
+    for (const auto& [method, runs] : methods) {
+        std::vector<double> last_mean, last_draw, seconds;
+        for (const Run& r : runs) {
+            last_mean.push_back(r.curve.empty() ? NAN : r.curve.back().mean);
+            last_draw.push_back(r.curve.empty() ? NAN : r.curve.back().draw);
+            seconds.push_back(r.seconds);
+            plot::Series s{.label = &r == &runs.front() ? method : std::string(),
+                           .color = plot::colour(colour),
+                           .markers = true};
+            for (const Point& p : r.curve) {
+                s.x.push_back(p.games);
+                s.y.push_back(p.mean);
+                csv += fmt::format("{},{},{},{},{}\n", csv_text(method), csv_text(r.name), p.games,
+                                   fixed(p.mean, 6), fixed(p.draw, 6));
+            }
+            chart.series.push_back(std::move(s));
+        }
+        out.md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", method, runs.size(),
+                              reached(runs, Marks[0]), reached(runs, Marks[1]),
+                              reached(runs, Marks[2]), fixed(median(last_mean), 3),
+                              fixed(median(last_draw), 4), fixed(median(seconds), 1));
+        ++colour;
+    }
+    for (double m : Marks) chart.references.push_back({.label = fmt::format("{}", m), .y = m});
+    out.md += fmt::format(
+        "\n{} baseline method(s). The mean is over the starts the policy mates from with "
+        "certainty; a greedy network that shuffles pieces for ever from most starts has a small "
+        "mean over the few it mates and a draw probability near 1, which is why the marks also "
+        "ask for no draws.\n\n",
+        baselines);
+    out.svg(file_name(out, "baselines", "svg"), plot::render(chart),
+            "greedy policies' exact mean moves by games, baselines and rQ-learning");
+    out.file(file_name(out, "baselines", "csv"), csv);
+    out.md += "\n";
+}
+
+}  // namespace rookie
