@@ -300,7 +300,7 @@ Command add_report(CLI::App& app, ReportOptions& o) {
     auto* cmd = app.add_subcommand(
         "report",
         "The comparison report: Markdown with SVG plots and CSV files (tablebase, every strategy "
-        "exactly, learning curves, the r-space, grid and taxi)");
+        "exactly, learning curves, the r-space, the deep-RL baseline, grid and taxi)");
     cmd->add_option("--out", o.out, "Directory to write report.md and its files to")
         ->capture_default_str();
     cmd->add_option("--db", o.dbs,

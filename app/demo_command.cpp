@@ -7,13 +7,18 @@
 // reports/demo/; a summary beside the paper's figures.
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <filesystem>
 #include <map>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
+#include "app/json.hpp"
+#include "bench/child_process.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
@@ -60,8 +65,15 @@ struct DemoExperiment {
     std::string run_suffix = "-";  // the name of run i: NAME + suffix + seed
 };
 
+// The marks the deep-RL comparison counts games to (white moves against the random king), and
+// the largest draw probability a checkpoint may have to count (as the report's section).
+constexpr std::array<double, 3> Marks = {12.07, 10.0, 8.0};
+constexpr double MarkMaxDraw = 0.001;
+
 struct ExperimentResult {
-    std::vector<double> final_greedy;       // per run, the greedy policy's mean at the end
+    std::vector<double> final_greedy;  // per run, the greedy policy's mean at the end
+    // per run, the first assessed episode at which each of Marks is reached
+    std::vector<std::array<std::optional<long>, 3>> reached;
     std::vector<std::optional<long>> near;  // per run, first episode within 2% for good
     std::size_t rstates = 0, pairs = 0;
     double optimum = 0;  // the environment's optimum where the task knows it
@@ -79,10 +91,14 @@ ExperimentResult run_experiment(store::Database& db, TaskContext& context,
         hooks.curve_every = x.curve_every;
         hooks.assess_every = x.assess_every;
         std::optional<SettleTracker> near;
+        std::array<std::optional<long>, 3> reached;
         hooks.assess = [&](learn::CurvePoint& c) {
             const Assessment a = task->assess(q);
             c.greedy_mean = a.mean;
             c.greedy_success = a.success;
+            for (std::size_t k = 0; k < Marks.size(); ++k)
+                if (!reached[k] && a.mean <= Marks[k] && 1 - a.success <= MarkMaxDraw)
+                    reached[k] = c.episode;
             if (!a.optimal) return;
             out.optimum = *a.optimal;
             if (!near) near.emplace(*a.optimal, 0.02);
@@ -97,6 +113,7 @@ ExperimentResult run_experiment(store::Database& db, TaskContext& context,
         store::save_policy(db, row, to_rows(q), to_rows(result.curve));
         out.final_greedy.push_back(result.curve.empty() ? 0 : *result.curve.back().greedy_mean);
         out.near.push_back(near ? near->first() : std::nullopt);
+        out.reached.push_back(reached);
         out.rstates = std::max(out.rstates, q.rstates());
         out.pairs = std::max(out.pairs, q.pairs());
     }
@@ -148,7 +165,88 @@ struct DemoFigures {
     // on 8x8 (all ten, bare), on 12x12 (the first seed), beside the hand-made strategy there.
     SeedSummary small_on_own, small_on_8;
     double small_on_12 = 0, manual_12 = 0, small_learning_seconds = 0;
+    ExperimentResult model_runs;  // the default method's runs, assessed every 500 games
 };
+
+// ---- The deep-RL baseline -----------------------------------------------------------------
+
+constexpr int DqnSeeds = 5;
+constexpr int DqnGames = 1000;
+
+struct DqnRun {
+    std::uint64_t seed = 0;
+    double mean = NAN, draw = NAN, seconds = NAN;
+    long looping = 0;  // forced-draw starts of the last checkpoint
+    std::array<std::optional<long>, 3> reached{};
+};
+
+struct DqnFigures {
+    std::vector<DqnRun> runs;
+    std::string skipped;  // why the baseline did not run, if it did not
+};
+
+// The last non-empty line of a program's output.
+std::string last_line(const std::string& text) {
+    const auto end = text.find_last_not_of("\n");
+    if (end == std::string::npos) return "";
+    const auto start = text.rfind('\n', end);
+    return text.substr(start == std::string::npos ? 0 : start + 1,
+                       end - (start == std::string::npos ? 0 : start + 1) + 1);
+}
+
+// `python3 -m rookie.dqn` for the seeds 101-105, one after the other on one core, from the
+// module beside this binary (build/python), each run stored in the demo's database.
+DqnFigures run_dqn(const std::filesystem::path& db) {
+    DqnFigures f;
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const auto module = exe.parent_path() / "python";
+    if (ec || !std::filesystem::exists(module / "rookie" / "__init__.py")) {
+        f.skipped = fmt::format(
+            "the Python module is not built beside the binary ('{}'; make "
+            "build builds it)",
+            module.string());
+        return f;
+    }
+    const std::string python = "/usr/bin/python3";
+    for (int i = 0; i < DqnSeeds; ++i) {
+        const std::uint64_t seed = FirstEvaluationSeed + std::uint64_t(i);
+        const CommandResult r = run_program(
+            {python, "-m", "rookie.dqn", "--games", std::to_string(DqnGames), "--seed",
+             std::to_string(seed), "--threads", "1", "--db", db.string(), "--name",
+             fmt::format("demo-dqn-s{}", seed), "--json"},
+            {}, NoTimeout, {"PYTHONPATH=" + module.string(), "PYTHONDONTWRITEBYTECODE=1"});
+        const std::string last = last_line(r.out);
+        if (r.exit_code != 0 || !last.starts_with('{')) {
+            f.skipped = fmt::format("python3 -m rookie.dqn --seed {} failed (exit {}): {}", seed,
+                                    r.exit_code, last_line(r.err));
+            return f;
+        }
+        Json j;
+        try {
+            j = Json::parse(last);
+        } catch (const Json::exception& e) {
+            f.skipped =
+                fmt::format("python3 -m rookie.dqn --seed {}: unreadable JSON: {}", seed, e.what());
+            return f;
+        }
+        DqnRun run{.seed = seed};
+        run.mean = j.at("exact_mean_white_moves").is_null()
+                       ? NAN
+                       : j.at("exact_mean_white_moves").get<double>();
+        run.draw = j.at("draw_probability").get<double>();
+        run.seconds = j.at("seconds").get<double>();
+        run.looping = j.at("curve").back().at("forced_draw_starts").get<long>();
+        for (const auto& point : j.at("curve"))
+            for (std::size_t k = 0; k < Marks.size(); ++k)
+                if (!run.reached[k] && !point.at("exact_mean_white_moves").is_null() &&
+                    point.at("exact_mean_white_moves").get<double>() <= Marks[k] &&
+                    point.at("draw_probability").get<double>() <= MarkMaxDraw)
+                    run.reached[k] = point.at("games").get<long>();
+        f.runs.push_back(run);
+    }
+    return f;
+}
 
 // The ten 1/n runs (demo-visits-s101..110) against the optimal defender: bare, and as rookie
 // plays them, under the progress shield.
@@ -200,18 +298,20 @@ void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
                              learn::to_string(schedule)));
     }
     // The default method, model-based learning, over the 10 evaluation seeds (docs/learner.md).
-    const DemoExperiment model{.name = "demo-model",
-                               .environment = {},
-                               .settings = {.schedule = learn::AlphaSchedule::Visits,
-                                            .epsilon = learn::ModelEpsilon,
-                                            .method = learn::Method::Model},
-                               .runs = EvaluationSeeds,
-                               .first_seed = FirstEvaluationSeed,
-                               .episodes = 5000,
-                               .curve_every = 500,
-                               .assess_every = 5000,
-                               .run_suffix = "-s"};
-    f.model = summarize_seeds(run_experiment(db, context, model).final_greedy);
+    // Assessed every 500 games, for the games-to-a-mark figures beside the deep-RL baseline.
+    DemoExperiment model;
+    model.name = "demo-model";
+    model.settings = {.schedule = learn::AlphaSchedule::Visits,
+                      .epsilon = learn::ModelEpsilon,
+                      .method = learn::Method::Model};
+    model.runs = EvaluationSeeds;
+    model.first_seed = FirstEvaluationSeed;
+    model.episodes = 5000;
+    model.curve_every = 500;
+    model.assess_every = 500;
+    model.run_suffix = "-s";
+    f.model_runs = run_experiment(db, context, model);
+    f.model = summarize_seeds(f.model_runs.final_greedy);
     progress("KRK: 10 runs of 5,000 games, model-based (the default), seeds 101-110");
     shield_figures(db, ctx, f);
     progress("KRK: the 1/n runs bare against the optimal defender, and under the shield");
@@ -351,6 +451,56 @@ void render_krk(const DemoFigures& f) {
          fmt::format("{:.3f} / {:.3f}", f.small_on_12, f.manual_12), "-");
 }
 
+// "500 (10 of 10)": the median of the games at which the runs reached a mark, and how many did.
+std::string reached_text(const std::vector<std::optional<long>>& games) {
+    std::vector<double> got;
+    for (const auto& g : games)
+        if (g) got.push_back(double(*g));
+    if (got.empty()) return fmt::format("- (0 of {})", games.size());
+    std::sort(got.begin(), got.end());
+    const std::size_t n = got.size();
+    const double median = n % 2 ? got[n / 2] : (got[n / 2 - 1] + got[n / 2]) / 2;
+    return fmt::format("{:.0f} ({} of {})", median, n, games.size());
+}
+
+std::string marks_text(const std::vector<std::array<std::optional<long>, 3>>& runs) {
+    std::array<std::string, 3> cells;
+    for (std::size_t k = 0; k < Marks.size(); ++k) {
+        std::vector<std::optional<long>> games;
+        for (const auto& r : runs) games.push_back(r[k]);
+        cells[k] = reached_text(games);
+    }
+    return fmt::format("{} / {} / {}", cells[0], cells[1], cells[2]);
+}
+
+void render_dqn(const DemoFigures& f, const DqnFigures& d) {
+    line(fmt::format("KRK deep-RL baseline: DQN on the board, {} games, seeds 101-{}:", DqnGames,
+                     100 + DqnSeeds),
+         "", "");
+    if (!d.skipped.empty()) {
+        line(fmt::format("  not run: {}", d.skipped), "", "");
+        return;
+    }
+    std::vector<double> mean, draw, seconds, looping;
+    std::vector<std::array<std::optional<long>, 3>> reached;
+    for (const auto& r : d.runs) {
+        mean.push_back(r.mean);
+        draw.push_back(r.draw);
+        seconds.push_back(r.seconds);
+        looping.push_back(double(r.looping));
+        reached.push_back(r.reached);
+    }
+    line("  exact mean over mated starts / draw probability / looping starts",
+         fmt::format("{:.2f} / {:.3f} / {:.0f}", mean_of(mean), mean_of(draw), mean_of(looping)),
+         "-");
+    line("  learning time per run (s, mean; exact evaluations left out)",
+         fmt::format("{:.1f}", mean_of(seconds)), "-");
+    line("  DQN: games to reach 12.07 / 10 / 8 moves (median, runs that did)", marks_text(reached),
+         "-");
+    line("  rQ-learning (model-based, 10 seeds, assessed every 500 games): the same",
+         marks_text(f.model_runs.reached), "-");
+}
+
 void render_small(const DemoFigures& f) {
     line("Grid, 35 runs on 5 x 5:", "", "");
     line("  r-states / pairs", fmt::format("{} / {}", f.grid.rstates, f.grid.pairs), "2 / 3");
@@ -384,9 +534,16 @@ int run_demo() {
     build_or_reuse_tablebase(db, path, progress);
     TaskContext context(path, true);
     DemoFigures f;
+    // The deep-RL baseline runs on one core beside the C++ experiments.
+    DqnFigures dqn;
+    std::thread dqn_thread([&] { dqn = run_dqn(path); });
     krk_figures(db, context, f, progress);
     board_sizes(db, context, f, progress);
     small_figures(db, context, f, progress);
+    progress("waiting for the deep-RL baseline (python3 -m rookie.dqn, 5 runs)");
+    dqn_thread.join();
+    progress(dqn.skipped.empty() ? "deep-RL baseline: 5 DQN runs stored"
+                                 : "deep-RL baseline not run: " + dqn.skipped);
 
     ReportOptions report;
     report.out = "reports/demo";
@@ -404,6 +561,7 @@ int run_demo() {
     fmt::print(
         "\nrookie demo: the paper's experiments, exact figures (KRK: all 175,168 starts)\n\n");
     render_krk(f);
+    render_dqn(f, dqn);
     render_small(f);
     fmt::print(
         "\nThe report (Markdown, SVG plots, CSV): reports/demo/report.md. The policies are in "

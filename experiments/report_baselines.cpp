@@ -61,7 +61,8 @@ std::string reached(const std::vector<Run>& runs, double mark) {
 void baselines_report(ReportInput& in, ReportOutput& out) {
     std::vector<store::BaselineRun> stored;
     if (auto db = store::open_for_reading(in.db)) stored = store::read_baselines(*db);
-    std::map<std::string, std::vector<Run>> methods;  // "dqn", ... and "rQ-learning (model)"
+    // "dqn", ..., then each rQ-learning experiment: "rQ-learning demo-model (model)".
+    std::map<std::string, std::vector<Run>> methods;
     for (const auto& b : stored) {
         if (b.domain != "krk" || b.defender != "random") continue;
         Run r{b.name, b.seconds, {}};
@@ -82,7 +83,8 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
             if (c.greedy_mean)
                 r.curve.push_back({double(c.episode), *c.greedy_mean,
                                    c.greedy_success ? 1 - *c.greedy_success : NAN});
-        if (!r.curve.empty()) methods[fmt::format("rQ-learning ({})", i.method)].push_back(r);
+        if (!r.curve.empty())
+            methods[fmt::format("rQ-learning {} ({})", i.experiment, i.method)].push_back(r);
     }
 
     out.md += "## Deep-RL baseline\n\n";

@@ -84,7 +84,7 @@ class RookieEnv(_EnvBase):
     action outside it raises ValueError). The same seed gives the same episode.
     """
 
-    metadata = {"render_modes": ["ansi"]}
+    metadata = {"render_modes": ["ansi"], "render_fps": 4}
 
     def __init__(self, env_id, render_mode=None, **kwargs):
         self.env_id = _strip(env_id)

@@ -15,10 +15,14 @@ except ImportError:  # make deps installs python3-torch; without it this test is
     torch = None
 
 from rookie import dqn
+from support import skip
 
 
-@unittest.skipIf(torch is None, "python3-torch is not installed")
 class Dqn(unittest.TestCase):
+    def setUp(self):
+        if torch is None:
+            skip("python3-torch is not installed (make deps installs it)")
+
     def test_a_short_run_learns_and_is_stored(self):
         with tempfile.TemporaryDirectory() as scratch:
             db = os.path.join(scratch, "t.db")
