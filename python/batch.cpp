@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <functional>
+#include <random>
 
 #include "board/fen.hpp"
 #include "domains/grid/grid.hpp"
@@ -129,6 +130,9 @@ class DomainBatch final : public Batch {
           state_(std::size_t(n)),
           rng_(std::size_t(n)),
           played_(std::size_t(n), 0) {
+        std::random_device entropy;  // until reset(seed=...) reseeds a copy
+        for (auto& rng : rng_)
+            rng.seed((std::uint64_t{entropy()} << 32) ^ std::uint64_t{entropy()});
         for (int i = 0; i < n; ++i) reset(i);
     }
 

@@ -162,7 +162,9 @@ def run(args, log=lambda text: None):
             buf_done[head] = float(done[i])
             head = (head + 1) % n
             stored = min(stored + 1, n)
-        games += int(done.sum())
+        # Games that end in the same step as the last one counted are not counted: `games` is
+        # exactly --games at the end (the unfinished games' moves are learned from all along).
+        games = min(games + int(done.sum()), args.games)
         obs, mask = next_obs, info["action_mask"]
 
         if stored >= max(args.batch, 1000):

@@ -43,6 +43,17 @@ class Api(unittest.TestCase):
                 episodes = {str(episode(a, s, 1)) for s in range(8)}
                 self.assertGreater(len(episodes), 1, "different seeds give different episodes")
 
+    def test_without_a_seed_each_env_draws_its_own(self):
+        a, b = rookie.make("KRK-v0", render_mode="ansi"), rookie.make("KRK-v0", render_mode="ansi")
+        starts = []
+        for env in (a, b):
+            env.reset()
+            starts.append([env.render()] + [env.reset() and env.render() for _ in range(4)])
+        self.assertNotEqual(starts[0], starts[1])
+        vec = rookie.make_vec("KRK-v0", num_envs=4)
+        obs, info = vec.reset()
+        self.assertGreater(len({vec.render(i) for i in range(4)}), 1)
+
     def test_observations_and_actions_inside_their_spaces(self):
         for env_id, kw in CONFIGS:
             with self.subTest(env=env_id, **kw):
