@@ -341,6 +341,7 @@ py::dict eval_dict(const std::string& strategy, const ExactEvaluation& e, double
     d["sweeps"] = e.sweeps;
     d["converged"] = e.converged;
     d["seconds"] = seconds;
+    d["shield"] = py::none();  // the policy plays bare, as given
     return d;
 }
 

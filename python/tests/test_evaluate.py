@@ -30,6 +30,7 @@ class Exact(unittest.TestCase):
                 expected = rookie_json("eval", "--strategy", "manual", "--defender", defender)
                 self.assert_same(got, expected)
                 self.assertEqual(got["defender"], defender)
+                self.assertEqual(set(expected) - set(got), set(), "eval --json's fields")
 
     def test_uniform_weights_are_eval_random(self):
         p = krk.positions()
