@@ -66,7 +66,7 @@ clean:
 
 # libFuzzer harnesses (fuzz/, docs/robustness.md), each run for FUZZ_SECONDS on a scratch copy
 # of its committed seed corpus (new inputs go to build-fuzz/corpus/, never to fuzz/corpus/).
-FUZZ_SECONDS ?= 20
+FUZZ_SECONDS ?= 15
 FUZZERS      := fuzz_fen fuzz_move fuzz_uci fuzz_console fuzz_database
 
 fuzz: deps

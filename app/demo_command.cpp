@@ -3,8 +3,9 @@
 // Q(lambda) runs of 5,000 games for each step-size schedule and ten of the default model-based
 // learner, on the evaluation seeds 101-110, and the best r-space policy by policy iteration; the
 // grid (35 runs on 5 x 5, applied to 25 x 20) and the taxi (rQ-learning against flat Q-learning,
-// and the transfer from `augmented` to `modified`); all stored as policies; the report written to
-// reports/demo/; a summary beside the paper's figures.
+// and the transfer from `augmented` to `modified`); the deep-RL baseline (five DQN runs through
+// the Python module, docs/python.md); all stored; the report written to reports/demo/; a
+// summary beside the paper's figures.
 
 #include <algorithm>
 #include <array>

@@ -18,6 +18,10 @@ function(rookie_test name prefix)
     set(arg_TIMEOUT 300)
   endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  if(ROOKIE_SANITIZE)
+    # The brute-force checks sample their positions under the sanitizers (tests/sanitized.hpp).
+    target_compile_definitions(${name} PRIVATE ROOKIE_SANITIZED=1)
+  endif()
   target_link_libraries(${name} PRIVATE rookie_testing rookie::board rookie::bench
                                         Catch2::Catch2WithMain rookie::warnings)
   # --warn NoTests: a name that matches no test (a ; in it, say) fails instead of passing.
@@ -61,5 +65,6 @@ rookie_test(test_plot plot test_plot.cpp)
 target_link_libraries(test_plot PRIVATE rookie::plot)
 rookie_test(test_report report TIMEOUT 600 test_report.cpp)
 add_dependencies(test_report rookie)
+target_link_libraries(test_report PRIVATE rookie::store)
 rookie_test(test_experiments experiments test_experiments.cpp)
 target_link_libraries(test_experiments PRIVATE rookie::experiments rookie::store)

@@ -9,6 +9,7 @@
 #include "board/movegen.hpp"
 #include "relations/relations.hpp"
 #include "tests/naive_movegen.hpp"
+#include "tests/sanitized.hpp"
 
 using namespace rookie;
 using namespace rookie::krk;
@@ -198,14 +199,17 @@ TEST_CASE("there are 26 relations with distinct snake_case names", "[relations]"
     REQUIRE(names.size() == 26);
 }
 
-TEST_CASE("every relation equals its brute-force reference on all 175,168 positions",
-          "[relations][slow]") {
+TEST_CASE(
+    "every relation equals its brute-force reference on all 175,168 positions (one in "
+    "3 under the sanitizers)",
+    "[relations][slow]") {
     std::array<long, RelationCount> held{};
-    long positions = 0;
+    long positions = 0, checked = 0;
     for (std::uint32_t i = 0; i < IndexSize / 2; ++i) {
         const Position p = position_from_index(i);
         if (!is_legal(p)) continue;
-        ++positions;
+        if (positions++ % testing::SanitizedStride != 0) continue;
+        ++checked;
         const RState s = rstate(p);
         const auto expected = reference(p);
         for (int k = 0; k < RelationCount; ++k) {
@@ -221,7 +225,7 @@ TEST_CASE("every relation equals its brute-force reference on all 175,168 positi
     for (int k = 0; k < RelationCount; ++k) {
         INFO(relation_table()[static_cast<std::size_t>(k)].name);
         CHECK(held[static_cast<std::size_t>(k)] > 0);
-        CHECK(held[static_cast<std::size_t>(k)] < positions);
+        CHECK(held[static_cast<std::size_t>(k)] < checked);
     }
 }
 

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "store/baseline_table.hpp"
+#include "store/rookie_db.hpp"
 #include "tests/run_command.hpp"
 #include "tests/temp_dir.hpp"
 #include "tests/xml_check.hpp"
@@ -95,6 +97,20 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
                     (dir / "runs").string());
     INFO(sweep.err);
     REQUIRE(sweep.exit_code == 0);
+    // A deep-RL baseline run, as python3 -m rookie.dqn stores one: it reaches 12.07 at its
+    // second checkpoint (its first mates from no start), never 10.
+    {
+        auto writer = rookie::store::open_for_writing(dir / "r.db");
+        rookie::store::save_baseline(
+            writer, {.name = "dqn-random-s7",
+                     .method = "dqn",
+                     .defender = "random",
+                     .seed = 7,
+                     .games = 300,
+                     .seconds = 12.5,
+                     .settings = "{}",
+                     .curve = {{150, std::nan(""), 0.99, 6.0}, {300, 11.5, 0.0005, 12.5}}});
+    }
     const auto r = run_command(rookie_binary() + " report --strategy tablebase --quiet --out " +
                                out + db + " --db-dir " + (dir / "runs").string() + " --sizes 4-5");
     INFO(r.err);
@@ -114,6 +130,15 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     REQUIRE(std::stod(at100[5]) <= std::stod(at100[7]));
     REQUIRE_THAT(md, Catch::Contains("## The tablebase"));
     REQUIRE_THAT(md, Catch::Contains("differ from the reference in 0 of 34 bins"));
+
+    // The deep-RL baseline beside the rQ-learning runs on 8x8 against the random king.
+    REQUIRE_THAT(md, Catch::Contains("## Deep-RL baseline"));
+    REQUIRE_THAT(md, Catch::Contains("| dqn | 1 | 300 (1 of 1) | not reached (0 of 1) | not "
+                                     "reached (0 of 1) | 11.500 | 0.0005 | 12.5 |"));
+    REQUIRE_THAT(md, Catch::Contains("| rQ-learning k (model) | 1 |"));
+    const std::string baselines = read_file(std::filesystem::path(out) / "baselines.csv");
+    REQUIRE(csv_row(baselines, "\"dqn\"").size() == 5);
+    REQUIRE_THAT(baselines, Catch::Contains("\"dqn\",\"dqn-random-s7\",300,11.500000,0.000500"));
 
     // The board sizes: the 5x5 policy on 4x4 and 5x5, the hand-made strategy as eval gives it.
     REQUIRE_THAT(md, Catch::Contains("## KRK board sizes"));
@@ -141,7 +166,7 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     for (const char* svg :
          {"tablebase_histogram.svg", "by_dtm.svg", "learning_k.svg", "grid_steps.svg",
           "grid_paths.svg", "taxi_learning.svg", "taxi_learning_start.svg", "taxi_transfer.svg",
-          "methods_over_seeds.svg", "board_sizes.svg"})
+          "methods_over_seeds.svg", "board_sizes.svg", "baselines.svg"})
         REQUIRE(std::filesystem::exists(std::filesystem::path(out) / svg));
 
     // Runs are grouped by their experiment; a name from the database makes a safe file name
