@@ -93,8 +93,11 @@ ExperimentResult run_experiment(store::Database& db, TaskContext& context,
         hooks.assess_every = x.assess_every;
         std::optional<SettleTracker> near;
         std::array<std::optional<long>, 3> reached;
+        double assess_seconds = 0;
         hooks.assess = [&](learn::CurvePoint& c) {
+            const auto assess_start = Clock::now();
             const Assessment a = task->assess(q);
+            assess_seconds += std::chrono::duration<double>(Clock::now() - assess_start).count();
             c.greedy_mean = a.mean;
             c.greedy_success = a.success;
             for (std::size_t k = 0; k < Marks.size(); ++k)
@@ -105,12 +108,16 @@ ExperimentResult run_experiment(store::Database& db, TaskContext& context,
             if (!near) near.emplace(*a.optimal, 0.02);
             near->add(c.episode, a.mean);
         };
+        const auto started = Clock::now();
         const auto result = task->train(q, x.settings, rng, 0, x.episodes, hooks);
+        const double learning_seconds =
+            std::chrono::duration<double>(Clock::now() - started).count() - assess_seconds;
         const PolicyIdentity who{fmt::format("{}{}{}", x.name, x.run_suffix, seed), x.name, seed,
                                  result.episodes_done};
         store::PolicyRow row =
             policy_row(who, x.environment, task->rspace(), task->rspace_hash(), x.settings);
         row.rng_state = rng_state(rng);
+        row.learning_seconds = learning_seconds;
         store::save_policy(db, row, to_rows(q), to_rows(result.curve));
         out.final_greedy.push_back(result.curve.empty() ? 0 : *result.curve.back().greedy_mean);
         out.near.push_back(near ? near->first() : std::nullopt);
@@ -177,7 +184,7 @@ constexpr int DqnGames = 1000;
 struct DqnRun {
     std::uint64_t seed = 0;
     double mean = NAN, draw = NAN, seconds = NAN;
-    long looping = 0;  // forced-draw starts of the last checkpoint
+    long looping = 0, mates = 0;  // forced-draw and mated starts of the last checkpoint
     std::array<std::optional<long>, 3> reached{};
 };
 
@@ -238,6 +245,7 @@ DqnFigures run_dqn(const std::filesystem::path& db) {
         run.draw = j.at("draw_probability").get<double>();
         run.seconds = j.at("seconds").get<double>();
         run.looping = j.at("curve").back().at("forced_draw_starts").get<long>();
+        run.mates = j.at("curve").back().at("mates").get<long>();
         for (const auto& point : j.at("curve"))
             for (std::size_t k = 0; k < Marks.size(); ++k)
                 if (!run.reached[k] && !point.at("exact_mean_white_moves").is_null() &&
@@ -272,6 +280,22 @@ void shield_figures(store::Database& db, StrategyContext& ctx, DemoFigures& f) {
     f.shielded_random = summarize_seeds(random);
 }
 
+// Ten KRK runs of 5,000 games on the evaluation seeds, stored as NAME-s<seed>, a curve point
+// every 500 games and the greedy policy assessed every `assess_every`.
+DemoExperiment krk_experiment(std::string name, const learn::LearnerSettings& settings,
+                              long assess_every) {
+    DemoExperiment x;
+    x.name = std::move(name);
+    x.settings = settings;
+    x.runs = EvaluationSeeds;
+    x.first_seed = FirstEvaluationSeed;
+    x.episodes = 5000;
+    x.curve_every = 500;
+    x.assess_every = assess_every;
+    x.run_suffix = "-s";
+    return x;
+}
+
 void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
                  const Progress& progress) {
     StrategyContext& ctx = context.krk();
@@ -285,32 +309,21 @@ void krk_figures(store::Database& db, TaskContext& context, DemoFigures& f,
     // Ten runs of 5,000 games for each step-size schedule on the evaluation seeds 101-110
     // (docs/learner.md), the greedy policy evaluated exactly at the end.
     for (const auto schedule : {learn::AlphaSchedule::Constant, learn::AlphaSchedule::Visits}) {
-        DemoExperiment x;
-        x.name = fmt::format("demo-{}", learn::to_string(schedule));
-        x.settings.schedule = schedule;
-        x.runs = EvaluationSeeds;
-        x.first_seed = FirstEvaluationSeed;
-        x.episodes = 5000;
-        x.curve_every = 500;
-        x.assess_every = 5000;
-        x.run_suffix = "-s";
+        learn::LearnerSettings settings;
+        settings.schedule = schedule;
+        const DemoExperiment x =
+            krk_experiment(fmt::format("demo-{}", learn::to_string(schedule)), settings, 5000);
         f.krk[schedule] = summarize_seeds(run_experiment(db, context, x).final_greedy);
         progress(fmt::format("KRK: 10 runs of 5,000 games, Q(lambda), alpha {}, seeds 101-110",
                              learn::to_string(schedule)));
     }
     // The default method, model-based learning, over the 10 evaluation seeds (docs/learner.md).
     // Assessed every 500 games, for the games-to-a-mark figures beside the deep-RL baseline.
-    DemoExperiment model;
-    model.name = "demo-model";
-    model.settings = {.schedule = learn::AlphaSchedule::Visits,
-                      .epsilon = learn::ModelEpsilon,
-                      .method = learn::Method::Model};
-    model.runs = EvaluationSeeds;
-    model.first_seed = FirstEvaluationSeed;
-    model.episodes = 5000;
-    model.curve_every = 500;
-    model.assess_every = 500;
-    model.run_suffix = "-s";
+    const DemoExperiment model = krk_experiment("demo-model",
+                                                {.schedule = learn::AlphaSchedule::Visits,
+                                                 .epsilon = learn::ModelEpsilon,
+                                                 .method = learn::Method::Model},
+                                                500);
     f.model_runs = run_experiment(db, context, model);
     f.model = summarize_seeds(f.model_runs.final_greedy);
     progress("KRK: 10 runs of 5,000 games, model-based (the default), seeds 101-110");
@@ -457,11 +470,11 @@ std::string reached_text(const std::vector<std::optional<long>>& games) {
     std::vector<double> got;
     for (const auto& g : games)
         if (g) got.push_back(double(*g));
-    if (got.empty()) return fmt::format("- (0 of {})", games.size());
+    if (got.empty()) return fmt::format("- (0/{})", games.size());
     std::sort(got.begin(), got.end());
     const std::size_t n = got.size();
     const double median = n % 2 ? got[n / 2] : (got[n / 2 - 1] + got[n / 2]) / 2;
-    return fmt::format("{:.0f} ({} of {})", median, n, games.size());
+    return fmt::format("{:.0f} ({}/{})", median, n, games.size());
 }
 
 std::string marks_text(const std::vector<std::array<std::optional<long>, 3>>& runs) {
@@ -482,23 +495,24 @@ void render_dqn(const DemoFigures& f, const DqnFigures& d) {
         line(fmt::format("  not run: {}", d.skipped), "", "");
         return;
     }
-    std::vector<double> mean, draw, seconds, looping;
+    std::vector<double> mean, draw, seconds, looping, mates;
     std::vector<std::array<std::optional<long>, 3>> reached;
     for (const auto& r : d.runs) {
         mean.push_back(r.mean);
         draw.push_back(r.draw);
         seconds.push_back(r.seconds);
         looping.push_back(double(r.looping));
+        mates.push_back(double(r.mates));
         reached.push_back(r.reached);
     }
-    line("  exact mean over mated starts / draw probability / looping starts",
-         fmt::format("{:.2f} / {:.3f} / {:.0f}", mean_of(mean), mean_of(draw), mean_of(looping)),
-         "-");
-    line("  learning time per run (s, mean; exact evaluations left out)",
+    line("  starts mated with certainty / looping starts (mean of 5)",
+         fmt::format("{:.0f} / {:.0f}", mean_of(mates), mean_of(looping)), "-");
+    line("  draw probability / moves over the mated starts (mean of 5)",
+         fmt::format("{:.3f} / {:.2f}", mean_of(draw), mean_of(mean)), "-");
+    line("  learning time per run, s (exact evaluations left out)",
          fmt::format("{:.1f}", mean_of(seconds)), "-");
-    line("  DQN: games to reach 12.07 / 10 / 8 moves (median, runs that did)", marks_text(reached),
-         "-");
-    line("  rQ-learning (model-based, 10 seeds, assessed every 500 games): the same",
+    line("  games to 12.07 / 10 / 8 moves: DQN (median, runs that did)", marks_text(reached), "-");
+    line("  ... model-based rQ-learning (10 seeds, checked every 500)",
          marks_text(f.model_runs.reached), "-");
 }
 

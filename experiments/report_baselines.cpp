@@ -27,6 +27,7 @@ constexpr double MaxDraw = 0.001;
 
 struct Point {
     double games = 0, mean = NAN, draw = NAN;
+    double mates = NAN;  // starts mated with certainty (baselines only: not stored for policies)
 };
 
 struct Run {
@@ -67,12 +68,12 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
         if (b.domain != "krk" || b.defender != "random") continue;
         Run r{b.name, b.seconds, {}};
         for (const auto& p : b.curve)
-            r.curve.push_back({double(p.games), p.mean_white_moves, p.draw_probability});
+            r.curve.push_back(
+                {double(p.games), p.mean_white_moves, p.draw_probability, double(p.mates)});
         methods[b.method].push_back(std::move(r));
     }
     if (methods.empty()) return;  // no baseline stored: no section
     progress(in, "deep-RL baseline");
-    std::size_t baselines = methods.size();
     for (const auto& p : in.policies) {
         const auto& i = p.info;
         if (i.board_size != 8 || i.defender != "random" || i.method == "policy-iteration" ||
@@ -92,53 +93,65 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
         "Each learner's greedy policy evaluated exactly over all 175,168 starts against the "
         "random king at its checkpoints: the stored baseline runs (`python3 -m rookie.dqn`: "
         "DQN on the board planes, 128 encoded moves) beside the stored rQ-learning policies "
-        "learned on 8x8 against the random king. A mark counts as reached at the first "
+        "learned on 8x8 against the random king, all bare. A mark counts as reached at the first "
         "checkpoint whose policy needs at most that many white moves and draws from at most "
-        "{:.1f}% of the starts; games are the median over the runs that reached it. Learning "
-        "time leaves the exact evaluations out.\n\n",
+        "{:.1f}% of the starts; games are the median over the runs that reached it. The mean "
+        "moves are over the starts the policy mates from with certainty, so a policy that mates "
+        "from few starts has a small mean over those few: read it with the starts mated and the "
+        "draw probability. Learning time leaves the exact evaluations out.\n\n",
         MaxDraw * 100);
     out.md +=
-        "| method | runs | games to 12.07 | games to 10 | games to 8 | last checkpoint: "
-        "mean moves | draw probability | learning s per run (median) |\n";
-    out.md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-    std::string csv = "method,run,games,exact_mean_white_moves,draw_probability\n";
-    plot::LineChart chart{.title = "Greedy policy, exact, against the random king",
+        "| method | runs | games to 12.07 | games to 10 | games to 8 | last checkpoint: starts "
+        "mated | mean moves there | draw probability | learning s per run (median) |\n";
+    out.md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    std::string csv = "method,run,games,exact_mean_white_moves,draw_probability,mates\n";
+    plot::LineChart means{.title = "Greedy policies that draw from at most 1% of the starts",
                           .x_label = "games learned from",
-                          .y_label = "mean white moves (mating starts)",
+                          .y_label = "exact mean white moves",
                           .y_min = 0.0};
+    plot::LineChart draws{.title = "Greedy policies, exact, against the random king",
+                          .x_label = "games learned from",
+                          .y_label = "draw probability",
+                          .y_min = 0.0,
+                          .y_max = 1.0};
     std::size_t colour = 0;
     for (const auto& [method, runs] : methods) {
-        std::vector<double> last_mean, last_draw, seconds;
+        std::vector<double> last_mean, last_draw, last_mates, seconds;
         for (const Run& r : runs) {
-            last_mean.push_back(r.curve.empty() ? NAN : r.curve.back().mean);
-            last_draw.push_back(r.curve.empty() ? NAN : r.curve.back().draw);
+            const Point last = r.curve.empty() ? Point{} : r.curve.back();
+            last_mean.push_back(last.mean);
+            last_draw.push_back(last.draw);
+            last_mates.push_back(last.mates);
             seconds.push_back(r.seconds);
-            plot::Series s{.label = &r == &runs.front() ? method : std::string(),
-                           .color = plot::colour(colour),
-                           .markers = true};
+            const std::string label = &r == &runs.front() ? method : std::string();
+            plot::Series m{.label = label, .color = plot::colour(colour), .markers = true};
+            plot::Series d{.label = label, .color = plot::colour(colour), .markers = true};
             for (const Point& p : r.curve) {
-                s.x.push_back(p.games);
-                s.y.push_back(p.mean);
-                csv += fmt::format("{},{},{},{},{}\n", csv_text(method), csv_text(r.name), p.games,
-                                   fixed(p.mean, 6), fixed(p.draw, 6));
+                m.x.push_back(p.games);
+                m.y.push_back(p.draw <= 0.01 ? p.mean : NAN);
+                d.x.push_back(p.games);
+                d.y.push_back(p.draw);
+                csv += fmt::format("{},{},{},{},{},{}\n", csv_text(method), csv_text(r.name),
+                                   p.games, fixed(p.mean, 6), fixed(p.draw, 6), fixed(p.mates, 0));
             }
-            chart.series.push_back(std::move(s));
+            means.series.push_back(std::move(m));
+            draws.series.push_back(std::move(d));
         }
-        out.md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", method, runs.size(),
-                              reached(runs, Marks[0]), reached(runs, Marks[1]),
-                              reached(runs, Marks[2]), fixed(median(last_mean), 3),
-                              fixed(median(last_draw), 4), fixed(median(seconds), 1));
+        out.md +=
+            fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", method, runs.size(),
+                        reached(runs, Marks[0]), reached(runs, Marks[1]), reached(runs, Marks[2]),
+                        fixed(median(last_mates), 0), fixed(median(last_mean), 3),
+                        fixed(median(last_draw), 4), fixed(median(seconds), 1));
         ++colour;
     }
-    for (double m : Marks) chart.references.push_back({.label = fmt::format("{}", m), .y = m});
-    out.md += fmt::format(
-        "\n{} baseline method(s). The mean is over the starts the policy mates from with "
-        "certainty; a greedy network that shuffles pieces for ever from most starts has a small "
-        "mean over the few it mates and a draw probability near 1, which is why the marks also "
-        "ask for no draws.\n\n",
-        baselines);
-    out.svg(file_name(out, "baselines", "svg"), plot::render(chart),
-            "greedy policies' exact mean moves by games, baselines and rQ-learning");
+    for (double m : Marks) means.references.push_back({.label = fmt::format("{}", m), .y = m});
+    out.md +=
+        "\nStarts mated are not stored for the rQ-learning policies (\"-\"); their draw "
+        "probability says how many they fail to mate.\n\n";
+    out.svg(file_name(out, "baselines", "svg"), plot::render(means),
+            "exact mean moves by games of the policies that (nearly) never draw");
+    out.svg(file_name(out, "baselines_draws", "svg"), plot::render(draws),
+            "exact draw probability by games, baselines and rQ-learning");
     out.file(file_name(out, "baselines", "csv"), csv);
     out.md += "\n";
 }

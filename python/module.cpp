@@ -553,6 +553,8 @@ void save_baseline(const std::string& db, const py::dict& run) {
                                  : p["exact_mean_white_moves"].cast<double>();
         q.draw_probability = p["draw_probability"].cast<double>();
         q.seconds = p["seconds"].cast<double>();
+        q.mates = p["mates"].cast<long long>();
+        q.forced_draws = p["forced_draw_starts"].cast<long long>();
         r.curve.push_back(q);
     }
     try {

@@ -31,13 +31,17 @@ void save_baseline(Database& db, const BaselineRun& run) {
     for (const BaselinePoint& p : run.curve) {
         auto insert = db.prepare(
             "INSERT INTO baseline_curve (run_id, games, mean_white_moves, draw_probability, "
-            "seconds) VALUES (?, ?, ?, ?, ?)");
+            "seconds, mates, forced_draws) VALUES (?, ?, ?, ?, ?, ?, ?)");
         insert.bind(1, id).bind(2, std::int64_t{p.games});
         if (std::isfinite(p.mean_white_moves))
             insert.bind(3, p.mean_white_moves);
         else
             insert.bind_null(3);
-        insert.bind(4, p.draw_probability).bind(5, p.seconds).run();
+        insert.bind(4, p.draw_probability)
+            .bind(5, p.seconds)
+            .bind(6, std::int64_t{p.mates})
+            .bind(7, std::int64_t{p.forced_draws})
+            .run();
     }
     tx.commit();
 }
@@ -61,13 +65,14 @@ std::vector<BaselineRun> read_baselines(Database& db) {
         r.settings = runs.column_text(8);
         r.created_at = runs.column_text(9);
         auto points = db.prepare(
-            "SELECT games, mean_white_moves, draw_probability, seconds FROM baseline_curve "
-            "WHERE run_id = ? ORDER BY games");
+            "SELECT games, mean_white_moves, draw_probability, seconds, mates, forced_draws "
+            "FROM baseline_curve WHERE run_id = ? ORDER BY games");
         points.bind(1, id);
         while (points.step())
             r.curve.push_back({points.column_int(0),
                                points.is_null(1) ? std::nan("") : points.column_double(1),
-                               points.column_double(2), points.column_double(3)});
+                               points.column_double(2), points.column_double(3),
+                               points.column_int(4), points.column_int(5)});
         out.push_back(std::move(r));
     }
     return out;

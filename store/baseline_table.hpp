@@ -17,6 +17,8 @@ struct BaselinePoint {
     double mean_white_moves = 0;  // exact, against the run's defender; NaN when it never mates
     double draw_probability = 0;  // exact, mean over the starts
     double seconds = 0;           // learning time up to this point, evaluations left out
+    long long mates = 0;          // starts mated with certainty
+    long long forced_draws = 0;   // starts from which the game may go on for ever
 };
 
 struct BaselineRun {

@@ -166,6 +166,8 @@ CREATE TABLE baseline_curve (
   games            INTEGER NOT NULL,
   mean_white_moves REAL,
   draw_probability REAL NOT NULL,
+  mates            INTEGER NOT NULL,
+  forced_draws     INTEGER NOT NULL,
   seconds          REAL NOT NULL,
   PRIMARY KEY (run_id, games)
 ) WITHOUT ROWID;

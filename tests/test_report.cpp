@@ -101,15 +101,15 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     // second checkpoint (its first mates from no start), never 10.
     {
         auto writer = rookie::store::open_for_writing(dir / "r.db");
-        rookie::store::save_baseline(
-            writer, {.name = "dqn-random-s7",
-                     .method = "dqn",
-                     .defender = "random",
-                     .seed = 7,
-                     .games = 300,
-                     .seconds = 12.5,
-                     .settings = "{}",
-                     .curve = {{150, std::nan(""), 0.99, 6.0}, {300, 11.5, 0.0005, 12.5}}});
+        rookie::store::save_baseline(writer, {.name = "dqn-random-s7",
+                                              .method = "dqn",
+                                              .defender = "random",
+                                              .seed = 7,
+                                              .games = 300,
+                                              .seconds = 12.5,
+                                              .settings = "{}",
+                                              .curve = {{150, std::nan(""), 0.99, 6.0, 0, 175168},
+                                                        {300, 11.5, 0.0005, 12.5, 175000, 0}}});
     }
     const auto r = run_command(rookie_binary() + " report --strategy tablebase --quiet --out " +
                                out + db + " --db-dir " + (dir / "runs").string() + " --sizes 4-5");
@@ -134,11 +134,12 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     // The deep-RL baseline beside the rQ-learning runs on 8x8 against the random king.
     REQUIRE_THAT(md, Catch::Contains("## Deep-RL baseline"));
     REQUIRE_THAT(md, Catch::Contains("| dqn | 1 | 300 (1 of 1) | not reached (0 of 1) | not "
-                                     "reached (0 of 1) | 11.500 | 0.0005 | 12.5 |"));
+                                     "reached (0 of 1) | 175000 | 11.500 | 0.0005 | 12.5 |"));
     REQUIRE_THAT(md, Catch::Contains("| rQ-learning k (model) | 1 |"));
     const std::string baselines = read_file(std::filesystem::path(out) / "baselines.csv");
-    REQUIRE(csv_row(baselines, "\"dqn\"").size() == 5);
-    REQUIRE_THAT(baselines, Catch::Contains("\"dqn\",\"dqn-random-s7\",300,11.500000,0.000500"));
+    REQUIRE(csv_row(baselines, "\"dqn\"").size() == 6);
+    REQUIRE_THAT(baselines,
+                 Catch::Contains("\"dqn\",\"dqn-random-s7\",300,11.500000,0.000500,175000"));
 
     // The board sizes: the 5x5 policy on 4x4 and 5x5, the hand-made strategy as eval gives it.
     REQUIRE_THAT(md, Catch::Contains("## KRK board sizes"));
@@ -166,7 +167,7 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     for (const char* svg :
          {"tablebase_histogram.svg", "by_dtm.svg", "learning_k.svg", "grid_steps.svg",
           "grid_paths.svg", "taxi_learning.svg", "taxi_learning_start.svg", "taxi_transfer.svg",
-          "methods_over_seeds.svg", "board_sizes.svg", "baselines.svg"})
+          "methods_over_seeds.svg", "board_sizes.svg", "baselines.svg", "baselines_draws.svg"})
         REQUIRE(std::filesystem::exists(std::filesystem::path(out) / svg));
 
     // Runs are grouped by their experiment; a name from the database makes a safe file name

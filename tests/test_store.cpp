@@ -402,17 +402,18 @@ TEST_CASE("baseline runs round-trip and a run of the same name is replaced", "[s
     TempDir dir;
     auto db = open_for_writing(dir / "b.db");
     REQUIRE(read_baselines(db).empty());
-    BaselineRun run{.name = "dqn-random-s3",
-                    .method = "dqn",
-                    .defender = "random",
-                    .seed = 3,
-                    .games = 300,
-                    .seconds = 9.5,
-                    .settings = R"({"hidden":128})",
-                    .curve = {{150, 4.5, 0.98, 4.0}, {300, std::nan(""), 1.0, 9.5}}};
+    BaselineRun run{
+        .name = "dqn-random-s3",
+        .method = "dqn",
+        .defender = "random",
+        .seed = 3,
+        .games = 300,
+        .seconds = 9.5,
+        .settings = R"({"hidden":128})",
+        .curve = {{150, 4.5, 0.98, 4.0, 12, 170000}, {300, std::nan(""), 1.0, 9.5, 0, 175168}}};
     save_baseline(db, run);
     run.games = 600;
-    run.curve.push_back({600, 3.1, 0.9, 19.0});
+    run.curve.push_back({600, 3.1, 0.9, 19.0, 40, 1000});
     save_baseline(db, run);
     const auto back = read_baselines(db);
     REQUIRE(back.size() == 1);
@@ -422,5 +423,7 @@ TEST_CASE("baseline runs round-trip and a run of the same name is replaced", "[s
     CHECK(back[0].curve[0].mean_white_moves == 4.5);
     CHECK(std::isnan(back[0].curve[1].mean_white_moves));  // never mated: NULL, read as NaN
     CHECK(back[0].curve[2].draw_probability == 0.9);
+    CHECK(back[0].curve[0].mates == 12);
+    CHECK(back[0].curve[2].forced_draws == 1000);
     CHECK(db.query_int("SELECT count(*) FROM baseline_curve") == 3);
 }

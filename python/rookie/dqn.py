@@ -194,10 +194,11 @@ def run(args, log=lambda text: None):
             e = krk.evaluate_positions(greedy, args.defender)
             evaluating += time.perf_counter() - t
             point = {"games": games, "exact_mean_white_moves": e["mean_white_moves"],
-                     "draw_probability": e["draw_probability"],
+                     "draw_probability": e["draw_probability"], "mates": e["mates"],
                      "forced_draw_starts": e["forced_draw_starts"], "seconds": learning}
             curve.append(point)
-            log(f"games {games}: exact mean {point['exact_mean_white_moves']}, draw probability "
+            log(f"games {games}: mates from {e['mates']} starts, exact mean "
+                f"{point['exact_mean_white_moves']}, draw probability "
                 f"{point['draw_probability']:.4f}, learning {learning:.1f} s, evaluation "
                 f"{time.perf_counter() - t:.1f} s")
             next_checkpoint += 1
