@@ -136,8 +136,8 @@ def run(args, log=lambda text: None):
     curve = []
     learning = 0.0
     evaluating = 0.0
+    start = krk.positions()  # every start, for the exact evaluations (not learning time)
     started = time.perf_counter()
-    start = krk.positions()
 
     while games < args.games:
         epsilon = max(0.05, 1.0 - games / (args.epsilon_games * args.games))
