@@ -13,10 +13,10 @@ target_link_libraries(rookie_python PRIVATE rookie::experiments rookie::krk rook
                                             rookie::taxi rookie::store fmt::fmt rookie::warnings)
 
 # The package's Python files, copied next to the extension whenever they change.
-file(GLOB ROOKIE_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rookie/*.py)
+set(ROOKIE_PYTHON_SOURCES __init__.py spaces.py envs.py krk.py dqn.py bench.py)
 set(copied)
-foreach(src ${ROOKIE_PYTHON_SOURCES})
-  get_filename_component(name ${src} NAME)
+foreach(name ${ROOKIE_PYTHON_SOURCES})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/rookie/${name})
   add_custom_command(OUTPUT ${ROOKIE_PYTHON_DIR}/${name}
                      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${src} ${ROOKIE_PYTHON_DIR}/${name}
                      DEPENDS ${src})
