@@ -20,6 +20,7 @@ find_package(fmt 9 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
+add_subdirectory(base)
 add_subdirectory(board)
 add_subdirectory(tablebase)
 add_subdirectory(store)

@@ -474,14 +474,21 @@ struct Options {
     PlayOptions play;
     ExplainOptions explain;
     RSpaceOptions rspace;
+    DemoOptions demo;
 };
 
 std::vector<Command> add_commands(CLI::App& app, Options& o) {
     std::vector<Command> all;
     all.push_back(add_perft(app, o.perft));
     all.push_back(add_bench(app, o.bench, o.no_stockfish));
-    all.push_back({app.add_subcommand("demo", "The paper's experiments end to end (the main job)"),
-                   [] { return run_demo(); }});
+    {
+        CLI::App* demo =
+            app.add_subcommand("demo", "The paper's experiments end to end (the main job)");
+        demo->add_flag("--deep", o.demo.deep,
+                       "Also the deep-RL baseline: 5 DQN runs of 1,000 games through the Python "
+                       "module (about 3 more minutes)");
+        all.push_back({demo, [&o] { return run_demo(o.demo); }});
+    }
     all.push_back(add_tablebase(app, o.tablebase));
     all.push_back(add_eval(app, o.eval, o.exact));
     Command train = add_train(app, o.train, o.baseline);

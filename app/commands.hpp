@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiments/registry.hpp"
+#include "experiments/training.hpp"
 
 namespace rookie {
 
@@ -28,7 +29,10 @@ struct BenchOptions {
 };
 int run_bench(const BenchOptions& options);
 
-int run_demo();
+struct DemoOptions {
+    bool deep = false;  // --deep: also the deep-RL baseline (5 DQN runs through Python)
+};
+int run_demo(const DemoOptions& options);
 
 int run_uci();
 
@@ -89,26 +93,9 @@ struct ExplainOptions {
 };
 int run_explain(const ExplainOptions& options);
 
-struct TrainOptions {
-    std::string domain = "krk";      // a name of the registry (experiments/registry.hpp)
-    EnvironmentOptions environment;  // --defender, --size, --variant, --baseline flat
-    std::vector<std::string> given;  // the environment options given, as flags
-    std::optional<long> episodes;    // default: the domain's
-    std::uint64_t seed = 1;
-    std::string name;        // default: default_policy_name; with --runs R: NAME-1 .. NAME-R
-    std::string experiment;  // default: the name without its seed or run number
-    double alpha = 0.1, alpha_min = 0.0, lambda = 0.9, q0 = 0.0;
-    std::optional<double> gamma;          // default: the domain's
-    std::optional<double> epsilon;        // default: the method's (ModelEpsilon or 0.1)
-    std::optional<std::string> schedule;  // constant | visits; default: the domain's
-    std::optional<std::string> method;    // qlambda | q | model; default: the domain's
-    std::string prior = "handmade";       // handmade | shuffled
-    bool one_step = false;                // --method q
-    int runs = 1;
-    long checkpoint_every = 1000;
-    std::optional<long> curve_every;  // default: the domain's
+/// train's options: what to learn (experiments/training.hpp), and how to show it.
+struct TrainOptions : TrainingOptions {
     std::optional<std::string> db;
-    bool resume = false;
     bool json = false;
     bool no_progress = false;
     bool quiet = false;

@@ -18,13 +18,16 @@
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
+#include "app/interrupt.hpp"
 #include "app/json.hpp"
-#include "bench/child_process.hpp"
+#include "base/child_process.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
 #include "domains/krk/shield.hpp"
 #include "experiments/analysis.hpp"
+#include "experiments/paper.hpp"
+#include "experiments/training.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/strategies.hpp"
 #include "learner/model_learning.hpp"
@@ -66,64 +69,53 @@ struct DemoExperiment {
     std::string run_suffix = "-";  // the name of run i: NAME + suffix + seed
 };
 
-// The marks the deep-RL comparison counts games to (white moves against the random king), and
-// the largest draw probability a checkpoint may have to count (as the report's section).
-constexpr std::array<double, 3> Marks = {12.07, 10.0, 8.0};
-constexpr double MarkMaxDraw = 0.001;
+using paper::Marks;
+
+// Thrown out of an experiment when the demo is interrupted (its runs stored as far as they got).
+struct Interrupted {};
 
 struct ExperimentResult {
     std::vector<double> final_greedy;  // per run, the greedy policy's mean at the end
-    // per run, the first assessed episode at which each of Marks is reached
-    std::vector<std::array<std::optional<long>, 3>> reached;
+    // per mark, per run: the first assessed episode at which it is reached
+    std::array<std::vector<std::optional<long>>, Marks.size()> reached;
     std::vector<std::optional<long>> near;  // per run, first episode within 2% for good
     std::size_t rstates = 0, pairs = 0;
     double optimum = 0;  // the environment's optimum where the task knows it
 };
 
+// The experiment's runs, side by side through the training service, stored at their end; then
+// its figures from their curves.
 ExperimentResult run_experiment(store::Database& db, TaskContext& context,
                                 const DemoExperiment& x) {
-    const auto task = spec_of(x.environment.domain).make_task(x.environment, context);
-    ExperimentResult out;
+    Training training(spec_of(x.environment.domain), x.episodes, x.curve_every, 0, x.assess_every,
+                      db);
     for (int i = 1; i <= x.runs; ++i) {
-        const std::uint64_t seed = x.first_seed + std::uint64_t(i - 1);
-        learn::QTable q(x.settings.q0);
-        learn::Rng rng{seed};
-        learn::TrainHooks hooks;
-        hooks.curve_every = x.curve_every;
-        hooks.assess_every = x.assess_every;
-        std::optional<SettleTracker> near;
-        std::array<std::optional<long>, 3> reached;
-        double assess_seconds = 0;
-        hooks.assess = [&](learn::CurvePoint& c) {
-            const auto assess_start = Clock::now();
-            const Assessment a = task->assess(q);
-            assess_seconds += std::chrono::duration<double>(Clock::now() - assess_start).count();
-            c.greedy_mean = a.mean;
-            c.greedy_success = a.success;
-            for (std::size_t k = 0; k < Marks.size(); ++k)
-                if (!reached[k] && a.mean <= Marks[k] && 1 - a.success <= MarkMaxDraw)
-                    reached[k] = c.episode;
-            if (!a.optimal) return;
-            out.optimum = *a.optimal;
-            if (!near) near.emplace(*a.optimal, 0.02);
-            near->add(c.episode, a.mean);
-        };
-        const auto started = Clock::now();
-        const auto result = task->train(q, x.settings, rng, 0, x.episodes, hooks);
-        const double learning_seconds =
-            std::chrono::duration<double>(Clock::now() - started).count() - assess_seconds;
-        const PolicyIdentity who{fmt::format("{}{}{}", x.name, x.run_suffix, seed), x.name, seed,
-                                 result.episodes_done};
-        store::PolicyRow row =
-            policy_row(who, x.environment, task->rspace(), task->rspace_hash(), x.settings);
-        row.rng_state = rng_state(rng);
-        row.learning_seconds = learning_seconds;
-        store::save_policy(db, row, to_rows(q), to_rows(result.curve));
-        out.final_greedy.push_back(result.curve.empty() ? 0 : *result.curve.back().greedy_mean);
-        out.near.push_back(near ? near->first() : std::nullopt);
-        out.reached.push_back(reached);
-        out.rstates = std::max(out.rstates, q.rstates());
-        out.pairs = std::max(out.pairs, q.pairs());
+        auto run = std::make_unique<TrainingRun>();
+        run->who = {fmt::format("{}{}{}", x.name, x.run_suffix, x.first_seed + std::uint64_t(i - 1)),
+                    x.name, x.first_seed + std::uint64_t(i - 1), 0};
+        run->environment = x.environment;
+        run->settings = x.settings;
+        run->q = learn::QTable(x.settings.q0, learn::ActionOrder(x.settings.order));
+        run->rng.seed(run->who.seed);
+        static_cast<void>(training.add(std::move(run)));  // one environment: never refused
+    }
+    training.make_task(context);
+    training.run([] { return InterruptGuard::interrupted(); });
+    if (InterruptGuard::interrupted()) throw Interrupted{};
+    ExperimentResult out;
+    // The optimum where it is cheap (grid, taxi), for the runs' settling episodes.
+    const double optimum = training.task().cheap_assessment()
+                               ? training.task().assess(learn::QTable()).optimal.value_or(0)
+                               : 0;
+    out.optimum = optimum;
+    for (const auto& r : training.runs()) {
+        const auto curve = to_rows(r->curve);
+        out.final_greedy.push_back(curve.empty() ? 0 : curve.back().greedy_mean.value_or(0));
+        for (std::size_t k = 0; k < Marks.size(); ++k)
+            out.reached[k].push_back(games_to_mark(curve, Marks[k]));
+        out.near.push_back(optimum > 0 ? settles_within(curve, optimum, 0.02) : std::nullopt);
+        out.rstates = std::max(out.rstates, r->q.rstates());
+        out.pairs = std::max(out.pairs, r->q.pairs());
     }
     return out;
 }
@@ -185,7 +177,7 @@ struct DqnRun {
     std::uint64_t seed = 0;
     double mean = NAN, draw = NAN, seconds = NAN;
     long looping = 0, mates = 0;  // forced-draw and mated starts of the last checkpoint
-    std::array<std::optional<long>, 3> reached{};
+    std::array<std::optional<long>, Marks.size()> reached{};
 };
 
 struct DqnFigures {
@@ -250,7 +242,7 @@ DqnFigures run_dqn(const std::filesystem::path& db) {
             for (std::size_t k = 0; k < Marks.size(); ++k)
                 if (!run.reached[k] && !point.at("exact_mean_white_moves").is_null() &&
                     point.at("exact_mean_white_moves").get<double>() <= Marks[k] &&
-                    point.at("draw_probability").get<double>() <= MarkMaxDraw)
+                    point.at("draw_probability").get<double>() <= paper::MarkMaxDraw)
                     run.reached[k] = point.at("games").get<long>();
         f.runs.push_back(run);
     }
@@ -465,26 +457,18 @@ void render_krk(const DemoFigures& f) {
          fmt::format("{:.3f} / {:.3f}", f.small_on_12, f.manual_12), "-");
 }
 
-// "500 (10 of 10)": the median of the games at which the runs reached a mark, and how many did.
-std::string reached_text(const std::vector<std::optional<long>>& games) {
-    std::vector<double> got;
-    for (const auto& g : games)
-        if (g) got.push_back(double(*g));
-    if (got.empty()) return fmt::format("- (0/{})", games.size());
-    std::sort(got.begin(), got.end());
-    const std::size_t n = got.size();
-    const double median = n % 2 ? got[n / 2] : (got[n / 2 - 1] + got[n / 2]) / 2;
-    return fmt::format("{:.0f} ({}/{})", median, n, games.size());
-}
+using MarkGames = std::array<std::vector<std::optional<long>>, Marks.size()>;
 
-std::string marks_text(const std::vector<std::array<std::optional<long>, 3>>& runs) {
-    std::array<std::string, 3> cells;
-    for (std::size_t k = 0; k < Marks.size(); ++k) {
-        std::vector<std::optional<long>> games;
-        for (const auto& r : runs) games.push_back(r[k]);
-        cells[k] = reached_text(games);
+// "500 / 1500 / - / -": the median games to each mark over the runs (base/statistics.hpp's
+// `reaching`: a run that never got there is the slowest; "-" when half of them never did).
+std::string marks_text(const MarkGames& games) {
+    std::string out;
+    for (const auto& g : games) {
+        const Reaching r = reaching(g);
+        out += fmt::format("{}{}", out.empty() ? "" : " / ",
+                           r.median ? fmt::format("{:.0f}", *r.median) : "-");
     }
-    return fmt::format("{} / {} / {}", cells[0], cells[1], cells[2]);
+    return out;
 }
 
 void render_dqn(const DemoFigures& f, const DqnFigures& d) {
@@ -496,14 +480,14 @@ void render_dqn(const DemoFigures& f, const DqnFigures& d) {
         return;
     }
     std::vector<double> mean, draw, seconds, looping, mates;
-    std::vector<std::array<std::optional<long>, 3>> reached;
+    MarkGames reached;
     for (const auto& r : d.runs) {
         mean.push_back(r.mean);
         draw.push_back(r.draw);
         seconds.push_back(r.seconds);
         looping.push_back(double(r.looping));
         mates.push_back(double(r.mates));
-        reached.push_back(r.reached);
+        for (std::size_t k = 0; k < Marks.size(); ++k) reached[k].push_back(r.reached[k]);
     }
     line("  starts mated with certainty / looping starts (mean of 5)",
          fmt::format("{:.0f} / {:.0f}", mean_of(mates), mean_of(looping)), "-");
@@ -511,7 +495,8 @@ void render_dqn(const DemoFigures& f, const DqnFigures& d) {
          fmt::format("{:.3f} / {:.2f}", mean_of(draw), mean_of(mean)), "-");
     line("  learning time per run, s (exact evaluations left out)",
          fmt::format("{:.1f}", mean_of(seconds)), "-");
-    line("  games to 12.07 / 10 / 8 moves: DQN (median, runs that did)", marks_text(reached), "-");
+    line("  games to 12.07 / 10 / 9 / 8 moves: DQN (median of the runs)", marks_text(reached),
+         "-");
     line("  ... model-based rQ-learning (10 seeds, checked every 500)",
          marks_text(f.model_runs.reached), "-");
 }
@@ -542,23 +527,35 @@ void render_small(const DemoFigures& f) {
 
 }  // namespace
 
-int run_demo() {
+int run_demo(const DemoOptions& o) {
+    const InterruptGuard guard;  // Ctrl-C or SIGTERM: stop, and stop the DQN children with us
     const Progress progress;
     const auto path = store::database_path(std::nullopt);
     auto db = store::open_for_writing(path);
     build_or_reuse_tablebase(db, path, progress);
     TaskContext context(path, true);
     DemoFigures f;
-    // The deep-RL baseline runs on one core beside the C++ experiments.
-    DqnFigures dqn;
-    std::thread dqn_thread([&] { dqn = run_dqn(path); });
-    krk_figures(db, context, f, progress);
-    board_sizes(db, context, f, progress);
-    small_figures(db, context, f, progress);
-    progress("waiting for the deep-RL baseline (python3 -m rookie.dqn, 5 runs)");
-    dqn_thread.join();
-    progress(dqn.skipped.empty() ? "deep-RL baseline: 5 DQN runs stored"
-                                 : "deep-RL baseline not run: " + dqn.skipped);
+    // The deep-RL baseline (--deep) runs on one core beside the C++ experiments.
+    DqnFigures dqn{.runs = {}, .skipped = "not asked for (rookie demo --deep)"};
+    std::thread dqn_thread;
+    if (o.deep) dqn_thread = std::thread([&] { dqn = run_dqn(path); });
+    try {
+        krk_figures(db, context, f, progress);
+        board_sizes(db, context, f, progress);
+        small_figures(db, context, f, progress);
+    } catch (const Interrupted&) {
+        if (dqn_thread.joinable()) dqn_thread.join();  // its child got the signal too
+        fmt::print(stderr, "rookie demo: interrupted; the runs so far are stored in '{}'\n",
+                   path.string());
+        return guard.exit_code();
+    }
+    if (dqn_thread.joinable()) {
+        progress("waiting for the deep-RL baseline (python3 -m rookie.dqn, 5 runs)");
+        dqn_thread.join();
+        progress(dqn.skipped.empty() ? "deep-RL baseline: 5 DQN runs stored"
+                                     : "deep-RL baseline not run: " + dqn.skipped);
+    }
+    if (guard.interrupted()) return guard.exit_code();
 
     ReportOptions report;
     report.out = "reports/demo";

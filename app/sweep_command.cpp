@@ -16,7 +16,8 @@
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
-#include "bench/child_process.hpp"
+#include "app/interrupt.hpp"
+#include "base/child_process.hpp"
 #include "store/rookie_db.hpp"
 
 namespace rookie {
@@ -206,6 +207,8 @@ int run_jobs(const std::vector<Job>& todo, int jobs, bool quiet) {
     std::vector<Running> running;
     int failed = 0, finished = 0;
     while (!queue.empty() || !running.empty()) {
+        // Stopped: the running children got the signal too (app/interrupt.hpp); start no more.
+        if (InterruptGuard::interrupted()) queue.clear();
         while (!queue.empty() && int(running.size()) < jobs) {
             const Job* j = queue.front();
             queue.pop_front();
@@ -307,7 +310,13 @@ int run_sweep(const SweepOptions& o) {
                    done ? fmt::format("holds an unfinished run ({} of {} episodes)", *done, wanted)
                         : fmt::format("does not hold the run '{}'", j.name));
     }
+    const InterruptGuard guard;
     const int failed = run_jobs(todo, o.jobs, o.quiet);
+    if (guard.interrupted()) {
+        fmt::print(stderr, "rookie sweep: interrupted; the runs stopped with a checkpoint in "
+                           "their databases (rookie train --resume --db FILE finishes one)\n");
+        return guard.exit_code();
+    }
     const std::size_t there = all.size() - todo.size() - unfinished;
     fmt::print(
         "{} runs: {} trained, {} already done, {} left unfinished, {} failed; databases in "

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "bench/median.hpp"
+#include "base/statistics.hpp"
 #include "bench/stockfish.hpp"
 #include "board/fen.hpp"
 #include "board/perft.hpp"

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "bench/median.hpp"
+#include "base/statistics.hpp"
 #include "board/index.hpp"
 #include "ractions/ractions.hpp"
 

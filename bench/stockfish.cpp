@@ -5,7 +5,7 @@
 
 #include <unistd.h>
 
-#include "bench/child_process.hpp"
+#include "base/child_process.hpp"
 
 namespace rookie {
 

@@ -7,7 +7,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "bench/median.hpp"
+#include "base/statistics.hpp"
 #include "domains/krk/policies.hpp"
 #include "store/rookie_db.hpp"
 #include "store/sized_tablebase_table.hpp"

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "bench/median.hpp"
+#include "base/statistics.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/shield.hpp"
 #include "learner/train.hpp"

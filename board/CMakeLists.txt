@@ -4,4 +4,4 @@ add_library(rookie_board STATIC
 add_library(rookie::board ALIAS rookie_board)
 target_include_directories(rookie_board PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(rookie_board PUBLIC cxx_std_20)
-target_link_libraries(rookie_board PUBLIC rookie::sanitizers PRIVATE rookie::warnings)
+target_link_libraries(rookie_board PUBLIC rookie::base rookie::sanitizers PRIVATE rookie::warnings)

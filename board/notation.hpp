@@ -9,7 +9,7 @@
 #include "board/fen.hpp"
 #include "board/move.hpp"
 #include "board/position.hpp"
-#include "board/result.hpp"
+#include "base/result.hpp"
 
 namespace rookie {
 

@@ -10,7 +10,7 @@
 
 #include "board/move.hpp"
 #include "board/position.hpp"
-#include "board/result.hpp"
+#include "base/result.hpp"
 
 namespace rookie {
 

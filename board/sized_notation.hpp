@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "board/result.hpp"
+#include "base/result.hpp"
 #include "board/sized.hpp"
 
 namespace rookie::sized {

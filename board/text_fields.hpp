@@ -11,7 +11,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "board/result.hpp"
+#include "base/result.hpp"
 #include "board/square.hpp"
 
 namespace rookie::detail {

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "experiments/paper.hpp"
+
 namespace rookie {
 
 store::CurveRow to_row(const learn::CurvePoint& c) {
@@ -59,19 +61,22 @@ std::optional<long> settles_within(const std::vector<store::CurveRow>& curve, do
     return t.first();
 }
 
+std::optional<long> games_to_mark(const std::vector<store::CurveRow>& curve, double mark) {
+    for (const auto& c : curve)
+        if (c.greedy_mean && c.greedy_success && *c.greedy_mean <= mark &&
+            1 - *c.greedy_success <= paper::MarkMaxDraw)
+            return long(c.episode);
+    return std::nullopt;
+}
+
 SettleSummary summarize(const std::vector<std::optional<long>>& firsts) {
     SettleSummary s;
     s.runs = firsts.size();
-    std::vector<long> v;
+    const Reaching r = reaching(firsts);
+    s.never = r.runs - r.reached;
+    s.median = r.median;
     for (const auto& f : firsts)
-        if (f)
-            v.push_back(*f);
-        else
-            ++s.never;
-    if (v.empty()) return s;
-    std::sort(v.begin(), v.end());
-    s.median = v[v.size() / 2];
-    s.max = v.back();
+        if (f) s.max = std::max(s.max.value_or(*f), *f);
     return s;
 }
 
@@ -80,6 +85,11 @@ std::string to_text(const SettleSummary& s) {
     std::string out = fmt::format("median {}, at most {}", *s.median, *s.max);
     if (s.never) out += fmt::format(" ({} of {} runs never)", s.never, s.runs);
     return out;
+}
+
+std::string to_text(const Reaching& r) {
+    return fmt::format("{} ({} of {} runs)", r.median ? fmt::format("{:.0f}", *r.median) : "not reached",
+                       r.reached, r.runs);
 }
 
 std::string default_experiment(std::string_view name) {
@@ -143,46 +153,6 @@ std::optional<double> final_greedy_mean(const Experiment& e) {
     }
     if (finals.empty()) return std::nullopt;
     return mean_of(finals);
-}
-
-double mean_of(const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0 : s / double(v.size());
-}
-
-SeedSummary summarize_seeds(const std::vector<double>& values) {
-    SeedSummary out;
-    out.n = values.size();
-    if (values.empty()) return out;
-    out.mean = mean_of(values);
-    out.worst = *std::max_element(values.begin(), values.end());
-    std::vector<double> sorted = values;
-    std::sort(sorted.begin(), sorted.end());
-    // The interquartile mean: the middle half, the quartiles' shares of the boundary values
-    // weighted in (so that it is defined for any n).
-    const double n = double(sorted.size()), cut = n / 4;
-    double sum = 0, weight = 0;
-    for (std::size_t i = 0; i < sorted.size(); ++i) {
-        const double from = std::max(double(i), cut), to = std::min(double(i + 1), n - cut);
-        if (to > from) {
-            sum += (to - from) * sorted[i];
-            weight += to - from;
-        }
-    }
-    out.iqm = weight > 0 ? sum / weight : out.mean;
-    std::mt19937_64 rng(20211206);
-    std::uniform_int_distribution<std::size_t> pick(0, values.size() - 1);
-    std::vector<double> means(10'000);
-    for (double& m : means) {
-        double s = 0;
-        for (std::size_t k = 0; k < values.size(); ++k) s += values[pick(rng)];
-        m = s / n;
-    }
-    std::sort(means.begin(), means.end());
-    out.lo = means[means.size() * 25 / 1000];
-    out.hi = means[means.size() * 975 / 1000 - 1];
-    return out;
 }
 
 }  // namespace rookie

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/statistics.hpp"
 #include "learner/rq_learning.hpp"
 #include "learner/train.hpp"
 #include "store/policy_table.hpp"
@@ -40,6 +41,12 @@ inline constexpr std::string_view BestRandomPolicy = "best-random";
 [[nodiscard]] std::optional<long> settles_within(const std::vector<store::CurveRow>& curve,
                                                  double target, double tolerance);
 
+/// The games a run needed to reach `mark`: its first curve point whose greedy policy needs at
+/// most `mark` white moves and draws from at most paper::MarkMaxDraw of the starts; nullopt
+/// when none does.
+[[nodiscard]] std::optional<long> games_to_mark(const std::vector<store::CurveRow>& curve,
+                                                double mark);
+
 /// The same over a run's curve points as they come (used while a run trains).
 class SettleTracker {
   public:
@@ -52,10 +59,12 @@ class SettleTracker {
     std::optional<long> first_;
 };
 
-/// Over the runs of an experiment: the median and the largest settling episode of the runs
-/// that settled, and how many never did.
+/// Over the runs of an experiment: the median settling episode (base/statistics.hpp's
+/// `reaching`: a run that never settled counts as slower than any other), the largest of the
+/// runs that settled, and how many never did.
 struct SettleSummary {
-    std::optional<long> median, max;
+    std::optional<double> median;
+    std::optional<long> max;
     std::size_t never = 0, runs = 0;
 };
 [[nodiscard]] SettleSummary summarize(const std::vector<std::optional<long>>& firsts);
@@ -98,15 +107,10 @@ struct LossSplit {
     [[nodiscard]] double learning() const { return policy - rspace_best; }
 };
 
-[[nodiscard]] double mean_of(const std::vector<double>& v);
+// mean_of, median, summarize_seeds and reaching: base/statistics.hpp.
 
-/// A mean over seeds with its 95% bootstrap interval (percentile method, 10,000 resamples of
-/// the seeds, a fixed generator so a report is reproducible), the interquartile mean (the
-/// mean of the middle half, Agarwal et al. 2021) and the worst (largest) value.
-struct SeedSummary {
-    double mean = 0, lo = 0, hi = 0, iqm = 0, worst = 0;
-    std::size_t n = 0;
-};
-[[nodiscard]] SeedSummary summarize_seeds(const std::vector<double>& values);
+/// "5000 (9 of 10 runs)", "not reached (3 of 10 runs)": games to a mark as every report and
+/// summary prints it.
+[[nodiscard]] std::string to_text(const Reaching& r);
 
 }  // namespace rookie

@@ -20,9 +20,10 @@ class KrkTask final : public Task {
     bool cheap_assessment() const override { return false; }
 
     learn::TrainResult train(learn::QTable& q, const learn::LearnerSettings& set, learn::Rng& rng,
-                             long first, long last, const learn::TrainHooks& hooks) const override {
+                             long first, long last, const learn::TrainHooks& hooks,
+                             std::optional<learn::RModel>* model) const override {
         krk::KrkTableDomain domain(environment().defender, tables_);
-        return learn::train(domain, q, set, rng, first, last, hooks);
+        return learn::train(domain, q, set, rng, first, last, hooks, model);
     }
 
     Assessment assess(const learn::QTable& q) const override {
@@ -53,9 +54,10 @@ class SizedKrkTask final : public Task {
     bool cheap_assessment() const override { return false; }
 
     learn::TrainResult train(learn::QTable& q, const learn::LearnerSettings& set, learn::Rng& rng,
-                             long first, long last, const learn::TrainHooks& hooks) const override {
+                             long first, long last, const learn::TrainHooks& hooks,
+                             std::optional<learn::RModel>* model) const override {
         krk::SizedKrkDomain domain(environment().defender, tb_);
-        return learn::train(domain, q, set, rng, first, last, hooks);
+        return learn::train(domain, q, set, rng, first, last, hooks, model);
     }
 
     Assessment assess(const learn::QTable& q) const override {

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "board/result.hpp"
+#include "base/result.hpp"
 #include "experiments/domain_docs.hpp"
 #include "experiments/environment.hpp"
 #include "experiments/task.hpp"

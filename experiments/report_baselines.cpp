@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "experiments/analysis.hpp"
+#include "experiments/paper.hpp"
 #include "experiments/report.hpp"
 #include "experiments/report_sections.hpp"
 #include "plot/svg.hpp"
@@ -19,11 +21,7 @@ namespace rookie {
 
 namespace {
 
-// The paper's learned policy, and two closer marks (white moves against the random king).
-constexpr std::array<double, 3> Marks = {12.07, 10.0, 8.0};
-// A checkpoint reaches a mark when its greedy policy needs at most that many moves and draws
-// from no more than this share of the starts.
-constexpr double MaxDraw = 0.001;
+using paper::Marks;
 
 struct Point {
     double games = 0, mean = NAN, draw = NAN;
@@ -36,25 +34,16 @@ struct Run {
     std::vector<Point> curve;
 };
 
-double first_reaching(const Run& r, double mark) {
+std::optional<long> first_reaching(const Run& r, double mark) {
     for (const Point& p : r.curve)
-        if (std::isfinite(p.mean) && p.mean <= mark && p.draw <= MaxDraw) return p.games;
-    return NAN;
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return NAN;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+        if (std::isfinite(p.mean) && p.mean <= mark && p.draw <= paper::MarkMaxDraw) return long(p.games);
+    return std::nullopt;
 }
 
 std::string reached(const std::vector<Run>& runs, double mark) {
-    std::vector<double> games;
-    for (const Run& r : runs)
-        if (const double g = first_reaching(r, mark); std::isfinite(g)) games.push_back(g);
-    if (games.empty()) return fmt::format("not reached (0 of {})", runs.size());
-    return fmt::format("{:.0f} ({} of {})", median(games), games.size(), runs.size());
+    std::vector<std::optional<long>> games;
+    for (const Run& r : runs) games.push_back(first_reaching(r, mark));
+    return to_text(reaching(games));
 }
 
 }  // namespace
@@ -95,15 +84,16 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
         "DQN on the board planes, 128 encoded moves) beside the stored rQ-learning policies "
         "learned on 8x8 against the random king, all bare. A mark counts as reached at the first "
         "checkpoint whose policy needs at most that many white moves and draws from at most "
-        "{:.1f}% of the starts; games are the median over the runs that reached it. The mean "
+        "{:.1f}% of the starts; games are the median over the runs, a run that never reached it "
+        "counted as slower than any other (\"not reached\" when half of them never did). The mean "
         "moves are over the starts the policy mates from with certainty, so a policy that mates "
         "from few starts has a small mean over those few: read it with the starts mated and the "
         "draw probability. Learning time leaves the exact evaluations out.\n\n",
-        MaxDraw * 100);
+        paper::MarkMaxDraw * 100);
     out.md +=
-        "| method | runs | games to 12.07 | games to 10 | games to 8 | last checkpoint: starts "
-        "mated | mean moves there | draw probability | learning s per run (median) |\n";
-    out.md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| method | runs | games to 12.07 | games to 10 | games to 9 | games to 8 | last checkpoint: "
+        "starts mated | mean moves there | draw probability | learning s per run (median) |\n";
+    out.md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     std::string csv = "method,run,games,exact_mean_white_moves,draw_probability,mates\n";
     plot::LineChart means{.title = "Greedy policies that draw from at most 1% of the starts",
                           .x_label = "games learned from",
@@ -138,8 +128,9 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
             draws.series.push_back(std::move(d));
         }
         out.md +=
-            fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", method, runs.size(),
+            fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", method, runs.size(),
                         reached(runs, Marks[0]), reached(runs, Marks[1]), reached(runs, Marks[2]),
+                        reached(runs, Marks[3]),
                         fixed(median(last_mates), 0), fixed(median(last_mean), 3),
                         fixed(median(last_draw), 4), fixed(median(seconds), 1));
         ++colour;

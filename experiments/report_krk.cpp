@@ -22,6 +22,7 @@
 #include "domains/krk/policies.hpp"
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
+#include "experiments/paper.hpp"
 #include "experiments/report.hpp"
 #include "experiments/report_sections.hpp"
 #include "experiments/strategies.hpp"
@@ -35,7 +36,6 @@ namespace rookie {
 
 namespace {
 
-constexpr double PaperManual = 14.646, PaperLearned = 12.07, Optimum = 5.708;
 // Experiments of this many runs or more have only their first seed in the strategies table
 // (the methods section shows every seed, from their stored checkpoints).
 constexpr std::size_t ManySeeds = 2;
@@ -295,9 +295,9 @@ void strategies_section(const ReportInput& in, const KrkFigures& fig, ReportOutp
             r.optimal.forced_draw_starts, r.dtm_optimal_share, r.protocol.mean_white_moves,
             r.protocol.mates);
     }
-    out.md += fmt::format("| paper: hand-made strategy | | | | | | | {} |\n", PaperManual);
-    out.md += fmt::format("| paper: rQ-learning, 5,000 games | | | | | | | {} |\n", PaperLearned);
-    out.md += fmt::format("| docs/reference.md: the optimum | {} | 0 | | | | | |\n\n", Optimum);
+    out.md += fmt::format("| paper: hand-made strategy | | | | | | | {} |\n", paper::HandMade);
+    out.md += fmt::format("| paper: rQ-learning, 5,000 games | | | | | | | {} |\n", paper::Learned);
+    out.md += fmt::format("| docs/reference.md: the optimum | {} | 0 | | | | | |\n\n", paper::Optimum);
     out.md += "Sources: ";
     for (const auto& r : fig.rows) out.md += fmt::format("*{}*: {}; ", r.name, r.source);
     out.md += "\n\n[CSV](strategies.csv)\n\n";
@@ -340,13 +340,13 @@ void by_dtm_section(const KrkFigures& fig, ReportOutput& out) {
 
 // The paper's figure, the best r-space policy (where stored) and the optimum.
 void add_references(plot::LineChart& chart, const KrkFigures& fig, std::string paper) {
-    chart.references.push_back({.label = std::move(paper), .y = PaperLearned, .color = "#ff7f0e"});
+    chart.references.push_back({.label = std::move(paper), .y = paper::Learned, .color = "#ff7f0e"});
     if (fig.best_rspace)
         chart.references.push_back(
             {.label = fmt::format("best r-space policy {:.3f}", *fig.best_rspace),
              .y = *fig.best_rspace,
              .color = "#2ca02c"});
-    chart.references.push_back({.label = "optimum 5.708", .y = Optimum, .color = "#000000"});
+    chart.references.push_back({.label = "optimum 5.708", .y = paper::Optimum, .color = "#000000"});
 }
 
 // One experiment's curve over its runs; false when it has none.
@@ -439,14 +439,6 @@ std::string method_label(const store::PolicyRow& p) {
                        p.prior.starts_with("shuffled") ? "shuffled" : "hand-made");
 }
 
-// The games a run needed until its greedy policy was at or below `threshold` (its first such
-// checkpoint), or nullopt.
-std::optional<long> games_to(const store::StoredPolicy& run, double threshold) {
-    for (const auto& c : run.curve)
-        if (c.greedy_mean && *c.greedy_mean <= threshold) return long(c.episode);
-    return std::nullopt;
-}
-
 // Every experiment of two or more runs with exact checkpoints, as an RL paper reports them:
 // the mean over seeds with its 95% bootstrap interval at every checkpoint (plot, bands), the
 // interquartile mean and the worst seed at 1k, 2k, 5k and 20k games, and the games each run
@@ -518,23 +510,10 @@ void methods_section(const KrkFigures& fig, ReportOutput& out) {
         }
         table += "\n";
         reach += fmt::format("| {} |", e->name);
-        for (const double threshold : {PaperLearned, 10.0, 9.0, 8.0}) {
-            std::vector<long> games;
-            for (const auto& r : e->runs)
-                if (const auto g = games_to(r, threshold)) games.push_back(*g);
-            std::sort(games.begin(), games.end());
-            if (games.empty()) {
-                reach += fmt::format(" not within {} games |", at.rbegin()->first);
-                continue;
-            }
-            reach +=
-                fmt::format(" median {}{} |",
-                            games.size() * 2 >= e->runs.size()
-                                ? fmt::format("{}", games[(e->runs.size() - 1) / 2])
-                                : std::string("not reached"),
-                            games.size() == e->runs.size()
-                                ? std::string()
-                                : fmt::format(" ({} of {} runs)", games.size(), e->runs.size()));
+        for (const double mark : paper::Marks) {
+            std::vector<std::optional<long>> games;
+            for (const auto& r : e->runs) games.push_back(games_to_mark(r.curve, mark));
+            reach += " " + to_text(reaching(games)) + " |";
         }
         reach += "\n";
         ++k;
@@ -544,9 +523,9 @@ void methods_section(const KrkFigures& fig, ReportOutput& out) {
             "methods over seeds, 95% bootstrap bands");
     out.md += table + "\n";
     out.md +=
-        "Games until the greedy policy is at or below each figure (the first checkpoint "
-        "that is; the median over seeds, a seed that never gets there counted as "
-        "slower than every other):\n\n" +
+        "Games until the greedy policy is at or below each figure and draws from at most 0.1% "
+        "of the starts (the first checkpoint that is; the median over seeds, a seed that never "
+        "gets there counted as slower than every other):\n\n" +
         reach + "\n[CSV](methods_over_seeds.csv)\n\n";
     out.file("methods_over_seeds.csv", csv);
 }

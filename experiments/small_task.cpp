@@ -70,15 +70,16 @@ class SmallTask final : public Task {
     bool cheap_assessment() const override { return world_.state_count() <= CheapStates; }
 
     learn::TrainResult train(learn::QTable& q, const learn::LearnerSettings& set, learn::Rng& rng,
-                             long first, long last, const learn::TrainHooks& hooks) const override {
+                             long first, long last, const learn::TrainHooks& hooks,
+                             std::optional<learn::RModel>* model) const override {
         learn::LearnerSettings s = set;
         s.max_steps = world_.max_steps();
         World w = world_;
         if constexpr (Flat) {
             learn::FlatView<World> view(w);
-            return learn::train(view, q, s, rng, first, last, hooks);
+            return learn::train(view, q, s, rng, first, last, hooks, model);
         } else {
-            return learn::train(w, q, s, rng, first, last, hooks);
+            return learn::train(w, q, s, rng, first, last, hooks, model);
         }
     }
 

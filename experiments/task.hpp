@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "experiments/environment.hpp"
+#include "learner/model_learning.hpp"
 #include "learner/qtable.hpp"
 #include "learner/rq_learning.hpp"
 #include "learner/train.hpp"
@@ -53,10 +54,12 @@ class Task {
     /// Whether assess() is cheap enough for every learning-curve point (else: checkpoints).
     [[nodiscard]] virtual bool cheap_assessment() const = 0;
 
-    /// Learns from episode `first` (0, or where a resumed run left off) up to `last`.
+    /// Learns from episode `first` (0, or where a resumed run left off) up to `last`; the
+    /// model-based learner learns into `model` (learn::train).
     virtual learn::TrainResult train(learn::QTable& q, const learn::LearnerSettings& set,
                                      learn::Rng& rng, long first, long last,
-                                     const learn::TrainHooks& hooks) const = 0;
+                                     const learn::TrainHooks& hooks,
+                                     std::optional<learn::RModel>* model = nullptr) const = 0;
     /// The greedy policy of `q` (among the pairs it has tried; where it has tried none, the
     /// domain's fallback: the first applicable r-action). Safe to call from several threads.
     [[nodiscard]] virtual Assessment assess(const learn::QTable& q) const = 0;

@@ -1,5 +1,5 @@
 # The generic r-space learner: knows no chess.
-add_library(rookie_learner STATIC qtable.cpp rq_learning.cpp)
+add_library(rookie_learner STATIC qtable.cpp rq_learning.cpp model_learning.cpp)
 add_library(rookie::learner ALIAS rookie_learner)
 target_include_directories(rookie_learner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(rookie_learner PUBLIC cxx_std_20)

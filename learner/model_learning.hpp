@@ -19,7 +19,10 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <random>
+#include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -54,11 +57,26 @@ class RModel {
     [[nodiscard]] std::size_t rstates() const { return keys_.size(); }
     [[nodiscard]] std::size_t transitions() const { return transitions_; }
 
+    /// The whole model (its counts and the values the learner acts on) as bytes, so that a
+    /// run resumed from them goes on exactly as if it had never stopped. The layout is
+    /// docs/schema.md's `policy_model`.
+    [[nodiscard]] std::string to_bytes() const;
+    /// The model that to_bytes() wrote; nullopt when the bytes are not one (truncated, an
+    /// index out of range, trailing bytes).
+    [[nodiscard]] static std::optional<RModel> from_bytes(std::string_view bytes,
+                                                          ActionOrder order);
+    [[nodiscard]] int actions() const { return actions_; }
+    bool operator==(const RModel& o) const {
+        return actions_ == o.actions_ && keys_ == o.keys_ && tried_ == o.tried_ &&
+               pairs_ == o.pairs_ && q_ == o.q_ && v_ == o.v_ && transitions_ == o.transitions_;
+    }
+
   private:
     struct Pair {
         std::uint32_t n = 0;
         double reward = 0;                                          // the sum over the tries
         std::vector<std::pair<std::uint32_t, std::uint32_t>> next;  // (r-state index, count)
+        bool operator==(const Pair&) const = default;
     };
     std::uint32_t index(RStateKey s);
     std::size_t at(std::uint32_t s, int a) const {

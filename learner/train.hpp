@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "learner/model_learning.hpp"
@@ -105,16 +106,24 @@ TrainResult train_loop(long first, long last, const TrainHooks& hooks, Episode e
 }  // namespace detail
 
 /// Learns from episode `first` (0, or where a resumed run left off) up to `last`, by
-/// set.method. The model-based learner starts from an empty model: it cannot resume (its model
-/// is not stored), so `first` must be 0 for it.
+/// set.method. The model-based learner learns into `*model` when given one: an empty one gets
+/// a new model, a full one (the model a resumed run stored) is continued. Without it the
+/// learner keeps a model of its own, which starts empty, so that a run resumed without its
+/// model would not continue the same run. Throws std::invalid_argument for a model of another
+/// number of r-actions than the domain's.
 template <Domain D>
 TrainResult train(D& domain, QTable& q, const LearnerSettings& set, Rng& rng, long first, long last,
-                  const TrainHooks& hooks = {}) {
+                  const TrainHooks& hooks = {}, std::optional<RModel>* model = nullptr) {
     if (set.method == Method::Model) {
-        RModel model(domain.action_count(), q.order());
+        std::optional<RModel> own;
+        if (!model) model = &own;
+        if (!*model) model->emplace(domain.action_count(), q.order());
+        if ((*model)->actions() != domain.action_count())
+            throw std::invalid_argument("the stored model has another number of r-actions");
+        RModel& m = **model;
         return detail::train_loop(
-            first, last, hooks, [&] { return model_episode(domain, model, set, rng); },
-            [&] { model.publish(q, set.gamma); });
+            first, last, hooks, [&] { return model_episode(domain, m, set, rng); },
+            [&] { m.publish(q, set.gamma); });
     }
     return detail::train_loop(
         first, last, hooks, [&] { return learn_episode(domain, q, set, rng); }, [] {});

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <span>
 
 #include "store/schema.hpp"
 
@@ -87,7 +88,8 @@ std::string utc_now() {
 }
 
 std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& q,
-                         const std::vector<CurveRow>& new_curve) {
+                         const std::vector<CurveRow>& new_curve,
+                         const std::optional<std::string>& model) {
     Transaction tx(db);
     info.updated_at = utc_now();
     // One statement creates the row or updates everything but its creation time.
@@ -161,6 +163,14 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
             curve.bind_null(9);
         curve.run();
     }
+    db.prepare("DELETE FROM policy_model WHERE policy_id = ?").bind(1, info.id).run();
+    if (model) {
+        const auto* bytes = reinterpret_cast<const std::uint8_t*>(model->data());
+        db.prepare("INSERT INTO policy_model (policy_id, data) VALUES (?, ?)")
+            .bind(1, info.id)
+            .bind_blob(2, std::span(bytes, model->size()))
+            .run();
+    }
     tx.commit();
     return info.id;
 }
@@ -204,6 +214,15 @@ std::optional<StoredPolicy> load_policy(Database& db, const std::string& name,
         if (!c.is_null(6)) row.greedy_mean = c.column_double(6);
         if (!c.is_null(7)) row.greedy_success = c.column_double(7);
         out.curve.push_back(row);
+    }
+    // Schema 8 stores the model-based learner's model.
+    if (db.query_int("PRAGMA user_version") >= 8) {
+        auto m = db.prepare("SELECT data FROM policy_model WHERE policy_id = ?");
+        m.bind(1, out.info.id);
+        if (m.step()) {
+            const auto blob = m.column_blob(0);
+            out.model.emplace(blob.begin(), blob.end());
+        }
     }
     return out;
 }

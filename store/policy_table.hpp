@@ -58,12 +58,17 @@ struct StoredPolicy {
     PolicyRow info;
     std::vector<QRow> q;
     std::vector<CurveRow> curve;
+    // The model-based learner's model at this checkpoint (schema 8; learn::RModel's bytes),
+    // nullopt for other learners and older rows.
+    std::optional<std::string> model;
 };
 
 /// Writes a checkpoint in one transaction: creates or updates the policy row (by name), replaces
-/// its Q-values and adds the new curve points. Returns the policy id.
+/// its Q-values and its model (removed when `model` is nullopt) and adds the new curve points.
+/// Returns the policy id.
 std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& q,
-                         const std::vector<CurveRow>& new_curve);
+                         const std::vector<CurveRow>& new_curve,
+                         const std::optional<std::string>& model = std::nullopt);
 
 /// The named policy, or (name empty) the newest of the domain; nullopt when there is none.
 [[nodiscard]] std::optional<StoredPolicy> load_policy(Database& db, const std::string& name,

@@ -172,6 +172,12 @@ CREATE TABLE baseline_curve (
   PRIMARY KEY (run_id, games)
 ) WITHOUT ROWID;
 )",
+        // 7 -> 8: the model-based learner's model at a policy's last checkpoint, to resume it.
+        R"(CREATE TABLE policy_model (
+  policy_id INTEGER PRIMARY KEY REFERENCES policy (id) ON DELETE CASCADE,
+  data      BLOB NOT NULL
+);
+)",
     };
     return all;
 }

@@ -1,10 +1,10 @@
 #pragma once
 // Runs a shell command and captures its exit code, stdout and stderr (for end-to-end tests of
-// the real binary), through rookie's one child-process helper (bench/child_process.hpp).
+// the real binary), through rookie's one child-process helper (base/child_process.hpp).
 
 #include <string>
 
-#include "bench/child_process.hpp"
+#include "base/child_process.hpp"
 
 namespace rookie::testing {
 

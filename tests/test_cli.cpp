@@ -377,19 +377,30 @@ TEST_CASE("train stores a policy that eval, policies and resume use", "[cli]") {
     REQUIRE(q_rows(dbp, "full").size() > 1000);
     REQUIRE(q_rows(dbp, "split") == q_rows(dbp, "full"));
 
-    // The model-based default: the same Q-table however often it checkpoints; its model is
-    // not stored, so it does not resume (and says so, leaving the policy as it was).
-    r = run_command(rookie_binary() + " train --episodes 300 --seed 4 --name m1 --quiet" + db);
+    // The model-based default: the same Q-table however often it checkpoints, and resumed
+    // from its stored model, the same as learned in one go.
+    r = run_command(rookie_binary() + " train --episodes 600 --seed 4 --name m1 --quiet" + db);
     REQUIRE(r.exit_code == 0);
     r = run_command(rookie_binary() +
-                    " train --episodes 300 --seed 4 --name m2 --quiet --checkpoint-every 150" + db);
+                    " train --episodes 600 --seed 4 --name m2 --quiet --checkpoint-every 150" + db);
     REQUIRE(r.exit_code == 0);
     REQUIRE(q_rows(dbp, "m1").size() > 500);
     REQUIRE(q_rows(dbp, "m1") == q_rows(dbp, "m2"));
-    r = run_command(rookie_binary() + " train --episodes 900 --name m1 --resume --quiet" + db);
-    REQUIRE(r.exit_code == 2);
-    REQUIRE_THAT(r.err, Catch::Contains("whose model is not stored"));
-    REQUIRE(q_rows(dbp, "m1") == q_rows(dbp, "m2"));
+    r = run_command(rookie_binary() + " train --episodes 300 --seed 4 --name m3 --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(q_rows(dbp, "m3") != q_rows(dbp, "m1"));
+    r = run_command(rookie_binary() + " train --episodes 600 --name m3 --resume --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(q_rows(dbp, "m3") == q_rows(dbp, "m1"));
+    // A model that is not one is refused, and the policy is left as it was.
+    run_command("sqlite3 '" + dbp.string() +
+                "' \"UPDATE policy_model SET data = X'52' WHERE policy_id = (SELECT id FROM policy "
+                "WHERE name = 'm3')\"");
+    r = run_command(rookie_binary() + " train --episodes 900 --name m3 --resume --quiet" + db);
+    REQUIRE(r.exit_code == 3);
+    REQUIRE_THAT(r.err, Catch::Contains("has a damaged model"));
+    REQUIRE(one_line(r.err));
+    REQUIRE(q_rows(dbp, "m3") == q_rows(dbp, "m1"));
 
     // Several runs in parallel, with the paper's figure 9 over them.
     r = run_command(rookie_binary() + " train --runs 2 --episodes 1000 --name pair --json --quiet" +

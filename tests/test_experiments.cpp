@@ -55,6 +55,11 @@ TEST_CASE("the settling summary gives the median, the largest and the runs that 
     REQUIRE(to_text(s) == "median 40, at most 70 (1 of 5 runs never)");
     REQUIRE(to_text(summarize({5})) == "median 5, at most 5");
     REQUIRE(to_text(summarize({std::nullopt, std::nullopt})) == "not reached");
+    // One median in the tree: an even count takes the mean of the middle pair, and a run that
+    // never settled is the slowest, so the median is "not reached" once half of them never did.
+    REQUIRE(summarize({10, 20}).median == 15);
+    REQUIRE(to_text(summarize({10, std::nullopt})) == "not reached");
+    REQUIRE(summarize({10, 30, std::nullopt}).median == 30);
 }
 
 TEST_CASE(

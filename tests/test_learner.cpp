@@ -299,6 +299,33 @@ TEST_CASE("the model-based learner learns the grid, the same however often it pu
     REQUIRE(a.value(0, 0) > a.value(0, 1));
 }
 
+TEST_CASE("the model-based learner resumed from its stored model goes on as if it never stopped",
+          "[learner]") {
+    MiniGrid g;
+    LearnerSettings set;
+    set.method = Method::Model;
+    set.gamma = 0.9;
+    set.epsilon = 0.5;
+    QTable a, b;
+    Rng ra(7), rb(7);
+    train(g, a, set, ra, 0, 300);
+    std::optional<RModel> first;
+    train(g, b, set, rb, 0, 120, {}, &first);
+    REQUIRE(first.has_value());
+    const std::string bytes = first->to_bytes();
+    auto back = RModel::from_bytes(bytes, b.order());
+    REQUIRE(back.has_value());
+    REQUIRE(*back == *first);
+    REQUIRE(back->to_bytes() == bytes);
+    train(g, b, set, rb, 120, 300, {}, &back);
+    REQUIRE(a == b);
+    // Bytes that are not a model: cut short, with a byte more, or with another magic.
+    for (std::size_t n : {std::size_t{0}, std::size_t{3}, bytes.size() / 2, bytes.size() - 1})
+        REQUIRE_FALSE(RModel::from_bytes(bytes.substr(0, n), b.order()).has_value());
+    REQUIRE_FALSE(RModel::from_bytes(bytes + "x", b.order()).has_value());
+    REQUIRE_FALSE(RModel::from_bytes("RMD2" + bytes.substr(4), b.order()).has_value());
+}
+
 TEST_CASE("an action order decides ties and where nothing is known", "[learner]") {
     const ActionOrder order(std::vector<int>{2, 0});  // then 1, 3, 4, ...
     REQUIRE(order.rank(2) == 0);

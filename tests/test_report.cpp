@@ -133,8 +133,9 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
 
     // The deep-RL baseline beside the rQ-learning runs on 8x8 against the random king.
     REQUIRE_THAT(md, Catch::Contains("## Deep-RL baseline"));
-    REQUIRE_THAT(md, Catch::Contains("| dqn | 1 | 300 (1 of 1) | not reached (0 of 1) | not "
-                                     "reached (0 of 1) | 175000 | 11.500 | 0.0005 | 12.5 |"));
+    REQUIRE_THAT(md, Catch::Contains("| dqn | 1 | 300 (1 of 1 runs) | not reached (0 of 1 runs) | "
+                                     "not reached (0 of 1 runs) | not reached (0 of 1 runs) | "
+                                     "175000 | 11.500 | 0.0005 | 12.5 |"));
     REQUIRE_THAT(md, Catch::Contains("| rQ-learning k (model) | 1 |"));
     const std::string baselines = read_file(std::filesystem::path(out) / "baselines.csv");
     REQUIRE(csv_row(baselines, "\"dqn\"").size() == 6);

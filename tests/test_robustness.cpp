@@ -20,7 +20,7 @@
 #include <tuple>
 #include <vector>
 
-#include "bench/child_process.hpp"
+#include "base/child_process.hpp"
 #include "store/policy_table.hpp"
 #include "store/rookie_db.hpp"
 #include "store/tablebase_table.hpp"

@@ -1,6 +1,7 @@
-#include "bench/child_process.hpp"
+#include "base/child_process.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <array>
 #include <cerrno>
 #include <climits>
@@ -87,6 +88,28 @@ std::vector<std::string> merged_environment(const std::vector<std::string>& chan
     return out;
 }
 
+// The children that are running, for signal_children: each as kill() takes it (the pid, or
+// minus it for a child that leads its own process group); 0 marks a free slot. More children
+// than slots at once go untracked.
+constexpr std::size_t MaxTracked = 64;
+std::array<std::atomic<pid_t>, MaxTracked> tracked{};
+
+void track(pid_t target) {
+    for (auto& slot : tracked) {
+        pid_t free = 0;
+        if (slot.compare_exchange_strong(free, target)) return;
+    }
+}
+
+void untrack(pid_t pid) {
+    for (auto& slot : tracked) {
+        pid_t mine = pid;
+        if (slot.compare_exchange_strong(mine, 0)) return;
+        mine = -pid;
+        if (slot.compare_exchange_strong(mine, 0)) return;
+    }
+}
+
 // A null-terminated array of pointers into `strings`, as exec takes them.
 std::vector<char*> c_strings(const std::vector<std::string>& strings) {
     std::vector<char*> out;
@@ -131,13 +154,18 @@ pid_t spawn(const std::vector<std::string>& argv, const std::array<int, 3>& stdi
     posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     if (error != 0) fail("cannot start " + argv[0], error);
+    track(own_group ? -pid : pid);
     return pid;
 }
 
 ExitStatus wait_for(pid_t pid) {
     int status = 0;
     while (waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR) return {};
+        if (errno != EINTR) {
+            untrack(pid);
+            return {};
+        }
+    untrack(pid);
     return decode(status);
 }
 
@@ -150,6 +178,11 @@ int poll_timeout(std::optional<std::chrono::steady_clock::time_point> deadline) 
 }
 
 }  // namespace
+
+void signal_children(int signal) noexcept {
+    for (const auto& slot : tracked)
+        if (const pid_t target = slot.load(); target != 0) kill(target, signal);
+}
 
 CommandResult run_program(const std::vector<std::string>& argv, std::string_view input,
                           std::chrono::milliseconds timeout,
@@ -293,6 +326,7 @@ void ChildProcess::reap(int options) {
     }
     if (done == 0) return;  // WNOHANG: still running
     if (done == pid_) status_ = decode(status);
+    untrack(pid_);
     pid_ = -1;
 }
 

@@ -67,6 +67,11 @@ struct ChildOptions {
     std::vector<std::string> environment{};
 };
 
+/// Sends `signal` to every child started here that has not been reaped yet (to the whole
+/// group of one that leads its own). Async-signal-safe: a signal handler stops the children
+/// with it when this process is stopped (app/interrupt.hpp).
+void signal_children(int signal) noexcept;
+
 class ChildProcess {
   public:
     /// Starts `argv`; without options.log, with its stdin and stdout connected to this process
