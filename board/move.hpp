@@ -1,10 +1,11 @@
 #pragma once
-// Moves and fixed-capacity move lists.
+// Moves and fixed-capacity move lists, for the 8x8 board and (with wider fields) the n x n one.
 //
-// A Move is 16 bits: bits 0-5 the destination square, bits 6-11 the origin square, bits 12-15
-// zero. The moving piece is whatever stands on the origin square (KRK has no promotions,
-// castling or en passant), so nothing else needs encoding. The null move (a1a1, value 0) is
-// written "0000" in UCI.
+// A Move of this board is 16 bits: bits 0-5 the destination square, bits 6-11 the origin
+// square, bits 12-15 zero. The moving piece is whatever stands on the origin square (KRK has no
+// promotions, castling or en passant), so nothing else needs encoding. The null move (a1a1,
+// value 0) is written "0000" in UCI. The n x n board's sized::Move is the same class with 8-bit
+// fields (its squares' indices run to 255).
 
 #include <array>
 #include <cassert>
@@ -15,25 +16,33 @@
 
 namespace rookie {
 
-class Move {
+/// A move as two squares of type S, each `Bits` wide: the origin above the destination.
+template <class S, int Bits>
+class BasicMove {
+    static_assert(2 * Bits <= 16);
+    static constexpr int Mask = (1 << Bits) - 1;
+
   public:
-    constexpr Move() = default;
-    constexpr Move(Square from, Square to)
-        : bits_(static_cast<std::uint16_t>(index(from) << 6 | index(to))) {}
+    constexpr BasicMove() = default;
+    constexpr BasicMove(S from, S to)
+        : bits_(static_cast<std::uint16_t>(static_cast<int>(from) << Bits | static_cast<int>(to))) {
+    }
 
-    [[nodiscard]] static constexpr Move null() { return Move(); }
+    [[nodiscard]] static constexpr BasicMove null() { return BasicMove(); }
 
-    [[nodiscard]] constexpr Square from() const { return square_at(bits_ >> 6 & 63); }
-    [[nodiscard]] constexpr Square to() const { return square_at(bits_ & 63); }
+    [[nodiscard]] constexpr S from() const { return static_cast<S>(bits_ >> Bits & Mask); }
+    [[nodiscard]] constexpr S to() const { return static_cast<S>(bits_ & Mask); }
     [[nodiscard]] constexpr bool is_null() const { return bits_ == 0; }
     [[nodiscard]] constexpr std::uint16_t raw() const { return bits_; }
 
-    constexpr bool operator==(const Move&) const = default;
-    constexpr auto operator<=>(const Move&) const = default;
+    constexpr bool operator==(const BasicMove&) const = default;
+    constexpr auto operator<=>(const BasicMove&) const = default;
 
   private:
     std::uint16_t bits_ = 0;
 };
+
+using Move = BasicMove<Square, 6>;
 
 /// The image of a move under a symmetry of the board.
 [[nodiscard]] constexpr Move transform(Symmetry sym, Move m) {

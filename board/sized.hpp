@@ -51,17 +51,8 @@ using rookie::Color;
     return static_cast<Square>(i);
 }
 
-/// Chebyshev (king-move) distance and Manhattan distance.
-[[nodiscard]] constexpr int distance(Square a, Square b) {
-    const int df = file_of(a) > file_of(b) ? file_of(a) - file_of(b) : file_of(b) - file_of(a);
-    const int dr = rank_of(a) > rank_of(b) ? rank_of(a) - rank_of(b) : rank_of(b) - rank_of(a);
-    return df > dr ? df : dr;
-}
-[[nodiscard]] constexpr int manhattan(Square a, Square b) {
-    const int df = file_of(a) > file_of(b) ? file_of(a) - file_of(b) : file_of(b) - file_of(a);
-    const int dr = rank_of(a) > rank_of(b) ? rank_of(a) - rank_of(b) : rank_of(b) - rank_of(a);
-    return df + dr;
-}
+using rookie::distance;  // board/square.hpp, for every board
+using rookie::manhattan;
 
 /// "a10"; "-" for None.
 [[nodiscard]] std::string to_string(Square s);
@@ -82,23 +73,7 @@ using rookie::Color;
 // ---- Moves -------------------------------------------------------------------------------
 
 /// 16 bits: bits 0-7 the destination's index, bits 8-15 the origin's. The null move is 0.
-class Move {
-  public:
-    constexpr Move() = default;
-    constexpr Move(Square from, Square to)
-        : bits_(static_cast<std::uint16_t>(index(from) << 8 | index(to))) {}
-
-    [[nodiscard]] constexpr Square from() const { return square_at(bits_ >> 8); }
-    [[nodiscard]] constexpr Square to() const { return square_at(bits_ & 255); }
-    [[nodiscard]] constexpr bool is_null() const { return bits_ == 0; }
-    [[nodiscard]] constexpr std::uint16_t raw() const { return bits_; }
-
-    constexpr bool operator==(const Move&) const = default;
-    constexpr auto operator<=>(const Move&) const = default;
-
-  private:
-    std::uint16_t bits_ = 0;
-};
+using Move = BasicMove<Square, 8>;
 
 /// White has at most 8 king and 2 (n - 1) = 30 rook moves.
 using MoveList = BasicMoveList<Move, 40>;

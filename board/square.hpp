@@ -5,10 +5,12 @@
 // so index = 8 * rank + file with files a..h = 0..7 and ranks 1..8 = 0..7.
 
 #include <array>
+#include <concepts>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace rookie {
 
@@ -71,13 +73,23 @@ inline constexpr std::array<Square, SquareCount> AllSquares = [] {
     return all;
 }();
 
-/// Chebyshev (king-move) distance and Manhattan distance between two squares.
-[[nodiscard]] constexpr int distance(Square a, Square b) {
+/// A square of any board: a value with a file and a rank (this board's Square, and
+/// sized::Square of the n x n board), so that the distances below serve both.
+template <class S>
+concept BoardSquare = std::is_enum_v<S> && requires(S s) {
+    { file_of(s) } -> std::same_as<int>;
+    { rank_of(s) } -> std::same_as<int>;
+};
+
+/// Chebyshev (king-move) distance and Manhattan distance between two squares of a board.
+template <BoardSquare S>
+[[nodiscard]] constexpr int distance(S a, S b) {
     const int df = file_of(a) > file_of(b) ? file_of(a) - file_of(b) : file_of(b) - file_of(a);
     const int dr = rank_of(a) > rank_of(b) ? rank_of(a) - rank_of(b) : rank_of(b) - rank_of(a);
     return df > dr ? df : dr;
 }
-[[nodiscard]] constexpr int manhattan(Square a, Square b) {
+template <BoardSquare S>
+[[nodiscard]] constexpr int manhattan(S a, S b) {
     const int df = file_of(a) > file_of(b) ? file_of(a) - file_of(b) : file_of(b) - file_of(a);
     const int dr = rank_of(a) > rank_of(b) ? rank_of(a) - rank_of(b) : rank_of(b) - rank_of(a);
     return df + dr;
