@@ -54,28 +54,7 @@ namespace rookie {
 /// square order.
 [[nodiscard]] MoveList legal_moves(const Position& p);
 
-/// The position after a legal move: pieces moved, a rook taken by the black king removed,
-/// halfmove clock reset on that capture, fullmove number advanced after black's move.
-[[nodiscard]] constexpr Position make_move(const Position& p, Move m) {
-    Position q = p;
-    ++q.halfmove_clock;
-    if (p.side_to_move == Color::White) {
-        if (m.from() == p.white_king)
-            q.white_king = m.to();
-        else
-            q.white_rook = m.to();
-        q.side_to_move = Color::Black;
-    } else {
-        q.black_king = m.to();
-        if (m.to() == p.white_rook) {
-            q.white_rook = Square::None;
-            q.halfmove_clock = 0;
-        }
-        q.side_to_move = Color::White;
-        ++q.fullmove_number;
-    }
-    return q;
-}
+// make_move(p, m), the position after a legal move, is board/position.hpp's (for every board).
 
 /// The side to move has no legal move and is in check.
 [[nodiscard]] inline bool is_checkmate(const Position& p) {

@@ -15,14 +15,7 @@ bool in_check(const Position& p) {
 }
 
 std::optional<std::string_view> legality_error(const Position& p) {
-    if (p.white_king == Square::None) return "white king missing";
-    if (p.black_king == Square::None) return "black king missing";
-    if (p.white_king == p.black_king || p.white_rook == p.white_king ||
-        p.white_rook == p.black_king)
-        return "two pieces on one square";
-    if (distance(p.white_king, p.black_king) <= 1) return "kings are adjacent";
-    if (p.side_to_move == Color::White && black_in_check(p)) return "side not to move is in check";
-    return std::nullopt;
+    return placement_error(p);
 }
 
 Position transform(Symmetry sym, const Position& p) {

@@ -16,29 +16,31 @@ bool on(const Position& p, Square s) {
     return s != Square::None && on_board(p.size, file_of(s), rank_of(s));
 }
 
-// Squares the black king may step to: on the board, not next to the white king, not attacked
-// by the rook (seen through the black king); the rook's square when it is undefended.
+// The squares next to `from` on p's board, in square order, that are not `own` and not next to
+// `other` (the other king).
 template <class Visit>
-void black_targets(const Position& p, Visit visit) {
-    const int x = file_of(p.black_king), y = rank_of(p.black_king);
+void king_steps(const Position& p, Square from, Square own, Square other, Visit visit) {
+    const int x = file_of(from), y = rank_of(from);
     for (const auto& [dx, dy] : KingSteps) {
         if (!on_board(p.size, x + dx, y + dy)) continue;
         const Square t = make_square(x + dx, y + dy);
-        if (distance(t, p.white_king) <= 1) continue;
-        if (p.has_rook() && t != p.white_rook && rook_attacks_through(p, t)) continue;
+        if (t == own || distance(t, other) <= 1) continue;
         visit(t);
     }
 }
 
+// Squares the black king may step to: on the board, not next to the white king, not attacked
+// by the rook (seen through the black king); the rook's square when it is undefended.
+template <class Visit>
+void black_targets(const Position& p, Visit visit) {
+    king_steps(p, p.black_king, Square::None, p.white_king, [&](Square t) {
+        if (!(p.has_rook() && t != p.white_rook && rook_attacks_through(p, t))) visit(t);
+    });
+}
+
 template <class Visit>
 void white_king_targets(const Position& p, Visit visit) {
-    const int x = file_of(p.white_king), y = rank_of(p.white_king);
-    for (const auto& [dx, dy] : KingSteps) {
-        if (!on_board(p.size, x + dx, y + dy)) continue;
-        const Square t = make_square(x + dx, y + dy);
-        if (t == p.white_rook || distance(t, p.black_king) <= 1) continue;
-        visit(t);
-    }
+    king_steps(p, p.white_king, p.white_rook, p.black_king, visit);
 }
 
 // In square order: the file below the rook, its rank left to right, the file above.
@@ -87,12 +89,7 @@ std::optional<std::string_view> legality_error(const Position& p) {
     if (!on(p, p.white_king)) return "white king missing";
     if (!on(p, p.black_king)) return "black king missing";
     if (p.has_rook() && !on(p, p.white_rook)) return "rook off the board";
-    if (p.white_king == p.black_king || p.white_rook == p.white_king ||
-        p.white_rook == p.black_king)
-        return "two pieces on one square";
-    if (distance(p.white_king, p.black_king) <= 1) return "kings adjacent";
-    if (p.side_to_move == Color::White && black_in_check(p)) return "side not to move is in check";
-    return std::nullopt;
+    return placement_error(p);
 }
 
 MoveList legal_moves(const Position& p) {

@@ -130,8 +130,8 @@ struct Position {
     return p.side_to_move == Color::Black && black_in_check(p);
 }
 
-/// Why a position is illegal, or nullopt: size in range, pieces on the board on distinct
-/// squares, kings not adjacent, the side not to move not in check.
+/// Why a position is illegal, or nullopt: size in range, pieces on the board, then as on 8x8
+/// (board/position.hpp's placement_error).
 [[nodiscard]] std::optional<std::string_view> legality_error(const Position& p);
 [[nodiscard]] inline bool is_legal(const Position& p) {
     return !legality_error(p).has_value();
@@ -144,27 +144,7 @@ struct Position {
 /// The number of legal moves of the side to move.
 [[nodiscard]] int count_moves(const Position& p);
 
-/// The position after a legal move (as the 8x8 make_move).
-[[nodiscard]] constexpr Position make_move(const Position& p, Move m) {
-    Position q = p;
-    ++q.halfmove_clock;
-    if (p.side_to_move == Color::White) {
-        if (m.from() == p.white_king)
-            q.white_king = m.to();
-        else
-            q.white_rook = m.to();
-        q.side_to_move = Color::Black;
-    } else {
-        q.black_king = m.to();
-        if (m.to() == p.white_rook) {
-            q.white_rook = Square::None;
-            q.halfmove_clock = 0;
-        }
-        q.side_to_move = Color::White;
-        ++q.fullmove_number;
-    }
-    return q;
-}
+using rookie::make_move;  // board/position.hpp, for every board
 
 [[nodiscard]] inline bool is_checkmate(const Position& p) {
     return in_check(p) && count_moves(p) == 0;

@@ -181,7 +181,7 @@ TEST_CASE("sized: bad FENs are refused with the reason", "[board][sized][fen]") 
     CHECK(error("5/5/2k2/5/r3K w - - 0 1", 5).find("black owns the rook") == 0);
     CHECK(error("5/5/2k2/5/R3Q w - - 0 1", 5) == "not a KRK position: 'Q' on e1");
     CHECK(error("5/5/2k2/5/R3K x - - 0 1", 5) == "side to move 'x' must be 'w' or 'b'");
-    CHECK(error("5/5/5/1k3/R1K2 w - - 0 1", 5) == "kings adjacent");
+    CHECK(error("5/5/5/1k3/R1K2 w - - 0 1", 5) == "kings are adjacent");
     CHECK(error("5/5/k4/5/R1K2 w - - 0 1", 5) == "side not to move is in check");
     CHECK(error("5/5/5/5/R3K w - - 0 1", 5) == "black king missing");
     CHECK(error("") == "empty FEN");
