@@ -1,49 +1,68 @@
+// Move notation on both boards (template tests over the 8x8 Position and sized::Position where
+// they share it), the 8x8 board's UCI, and PGN.
+
 #include <catch2/catch.hpp>
+
+#include <utility>
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
 #include "board/pgn.hpp"
+#include "board/sized.hpp"
+#include "board/sized_notation.hpp"
+#include "tests/boards.hpp"
 #include "tests/random_positions.hpp"
 
 using namespace rookie;
+using testing::Board;
 
-TEST_CASE("UCI and SAN round trip on every legal move", "[board][notation]") {
-    for (const Position& p : testing::random_positions(3, 500)) {
-        for (Move m : legal_moves(p)) {
+TEMPLATE_TEST_CASE("UCI and SAN round trip on every legal move", "[board][notation]", Position,
+                   sized::Position) {
+    for (const TestType& p : Board<TestType>::random(3, 1'400)) {
+        for (auto m : legal_moves(p)) {
             INFO(to_fen(p) << " " << to_uci(m));
-            REQUIRE(parse_uci_move(p, to_uci(m)).value() == m);
-            REQUIRE(parse_san_move(p, to_san(p, m)).value() == m);
             REQUIRE(parse_move(p, to_uci(m)).value() == m);
             REQUIRE(parse_move(p, to_san(p, m)).value() == m);
         }
     }
 }
 
-TEST_CASE("SAN marks checks, mates and the capture of the rook", "[board][notation]") {
-    const Position mate = parse_fen("k7/7R/1K6/8/8/8/8/8 w - - 0 1").value();
-    REQUIRE(to_san(mate, Move(Square::H7, Square::H8)) == "Rh8#");
-    REQUIRE(to_san(mate, Move(Square::H7, Square::A7)) == "Ra7+");
-    REQUIRE(to_san(mate, Move(Square::B6, Square::C6)) == "Kc6");
-    const Position take = parse_fen("8/8/8/8/8/4K3/1k6/R7 b - - 0 1").value();
-    REQUIRE(to_san(take, Move(Square::B2, Square::A1)) == "Kxa1");
-    REQUIRE(parse_san_move(take, "Kxa1").value() == Move(Square::B2, Square::A1));
-    REQUIRE(parse_san_move(take, "Ka1").value() == Move(Square::B2, Square::A1));
-    REQUIRE(parse_san_move(mate, "Rh8").value() == Move(Square::H7, Square::H8));
-    REQUIRE(parse_san_move(mate, "Rh8#!").value() == Move(Square::H7, Square::H8));
-    REQUIRE(to_uci(Move::null()) == "0000");
+TEST_CASE("8x8 UCI and SAN parsers alone round trip", "[board][notation]") {
+    for (const Position& p : testing::random_positions(3, 500)) {
+        for (Move m : legal_moves(p)) {
+            INFO(to_fen(p) << " " << to_uci(m));
+            REQUIRE(parse_uci_move(p, to_uci(m)).value() == m);
+            REQUIRE(parse_san_move(p, to_san(p, m)).value() == m);
+        }
+    }
 }
 
-TEST_CASE("malformed and illegal moves are refused with a reason", "[board][notation]") {
-    const Position white = parse_fen("8/8/8/4k3/8/8/8/R3K3 w - - 0 1").value();
-    const Position black = parse_fen("8/8/8/8/8/2K5/1R6/k7 b - - 0 1").value();
-    const std::vector<std::tuple<const Position*, const char*, const char*>> cases = {
+TEMPLATE_TEST_CASE("SAN marks checks, mates and the capture of the rook", "[board][notation]",
+                   Position, sized::Position) {
+    using M = decltype(legal_moves(std::declval<TestType>())[0]);
+    const TestType mate = Board<TestType>::parse("k7/7R/1K6/8/8/8/8/8 w - - 0 1").value();
+    auto sq = [&](int file, int rank) { return square_on(mate, file, rank); };
+    REQUIRE(to_san(mate, M(sq(7, 6), sq(7, 7))) == "Rh8#");
+    REQUIRE(to_san(mate, M(sq(7, 6), sq(0, 6))) == "Ra7+");
+    REQUIRE(to_san(mate, M(sq(1, 5), sq(2, 5))) == "Kc6");
+    const TestType take = Board<TestType>::parse("8/8/8/8/8/4K3/1k6/R7 b - - 0 1").value();
+    REQUIRE(to_san(take, M(sq(1, 1), sq(0, 0))) == "Kxa1");
+    REQUIRE(parse_move(take, "Kxa1").value() == M(sq(1, 1), sq(0, 0)));
+    REQUIRE(parse_move(take, "Ka1").value() == M(sq(1, 1), sq(0, 0)));
+    REQUIRE(parse_move(mate, "Rh8").value() == M(sq(7, 6), sq(7, 7)));
+    REQUIRE(parse_move(mate, "Rh8#!").value() == M(sq(7, 6), sq(7, 7)));
+    REQUIRE(to_uci(M::null()) == "0000");
+}
+
+// The same moves get the same reasons on both boards. Before SAN was read by one template, the n
+// x n board called "Qd1" and "O-O" neither coordinates nor SAN.
+TEMPLATE_TEST_CASE("illegal moves are refused with a reason", "[board][notation]", Position,
+                   sized::Position) {
+    const TestType white = Board<TestType>::parse("8/8/8/4k3/8/8/8/R3K3 w - - 0 1").value();
+    const TestType black = Board<TestType>::parse("8/8/8/8/8/2K5/1R6/k7 b - - 0 1").value();
+    const std::vector<std::tuple<const TestType*, const char*, const char*>> cases = {
         {&white, "", "empty move"},
-        {&white, "e1", "move 'e1' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
-        {&white, "e1e9", "move 'e1e9': bad square 'e9'"},
-        {&white, "i1e2", "move 'i1e2' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
-        {&white, "e1e2q", "move 'e1e2q': no promotions in KRK"},
-        {&white, "0000", "the null move '0000' is not a legal move"},
         {&white, "e1e3", "illegal move 'e1e3': a king moves one square"},
         {&white, "e1e1", "illegal move 'e1e1': a piece cannot stay on its square"},
         {&white, "a1b2", "illegal move 'a1b2': a rook moves along a file or rank"},
@@ -59,8 +78,7 @@ TEST_CASE("malformed and illegal moves are refused with a reason", "[board][nota
         {&white, "O-O", "illegal move 'O-O': no castling in KRK"},
         {&white, "Kxd2", "illegal move 'Kxd2': nothing to capture on d2"},
         {&white, "Kd7", "illegal move 'Kd7': a king moves one square"},
-        {&white, "Ra9", "move 'Ra9' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
-        {&white, "Kf2xx", "move 'Kf2xx' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
+        {&white, "a1h1", "illegal move 'a1h1': the rook's path is blocked"},
     };
     for (const auto& [p, text, message] : cases) {
         INFO(text);
@@ -69,10 +87,28 @@ TEST_CASE("malformed and illegal moves are refused with a reason", "[board][nota
         REQUIRE(r.error() == message);
     }
     // The white king may not step next to the black king.
-    const Position close = parse_fen("8/8/8/4k3/8/4K3/8/R7 w - - 0 1").value();
+    const TestType close = Board<TestType>::parse("8/8/8/4k3/8/4K3/8/R7 w - - 0 1").value();
     REQUIRE(parse_move(close, "Ke4").error() ==
             "illegal move 'Ke4': the king would stand next to the other king");
-    REQUIRE(parse_move(white, "a1h1").error() == "illegal move 'a1h1': the rook's path is blocked");
+}
+
+TEST_CASE("malformed 8x8 moves are refused with a reason", "[board][notation]") {
+    const Position white = parse_fen("8/8/8/4k3/8/8/8/R3K3 w - - 0 1").value();
+    const std::vector<std::pair<const char*, const char*>> cases = {
+        {"e1", "move 'e1' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
+        {"e1e9", "move 'e1e9': bad square 'e9'"},
+        {"i1e2", "move 'i1e2' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
+        {"e1e2q", "move 'e1e2q': no promotions in KRK"},
+        {"0000", "the null move '0000' is not a legal move"},
+        {"Ra9", "move 'Ra9' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
+        {"Kf2xx", "move 'Kf2xx' is neither UCI (like e1e2) nor SAN (like Kd2 or Ra8+)"},
+    };
+    for (const auto& [text, message] : cases) {
+        INFO(text);
+        const auto r = parse_move(white, text);
+        REQUIRE_FALSE(r.ok());
+        REQUIRE(r.error() == message);
+    }
 }
 
 TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the same game",

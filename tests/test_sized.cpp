@@ -1,5 +1,7 @@
 // The n x n board (board/sized.hpp): equal to the 8x8 bitboard code at n = 8, equal to a
-// definition-based move generator on every size, and its FEN and move notation.
+// definition-based move generator on every size, and what only its FEN and move notation do
+// (sizes, multi-digit ranks and runs). What both boards share is tested over both in
+// test_fen.cpp and test_notation.cpp.
 
 #include <catch2/catch.hpp>
 
@@ -144,15 +146,8 @@ TEST_CASE("sized: the 8 symmetries map legal moves to legal moves", "[board][siz
             }
 }
 
-TEST_CASE("sized: FEN round-trips on every size, with multi-digit runs", "[board][sized][fen]") {
-    for (int n = sized::MinSize; n <= sized::MaxSize; ++n)
-        for (const sized::Position& p : random_sized(n, 900u + unsigned(n), 300)) {
-            const std::string fen = sized::to_fen(p);
-            const auto back = sized::parse_fen(fen, n);
-            INFO(fen);
-            REQUIRE(back.ok());
-            REQUIRE(*back == p);
-        }
+// FEN's round trip on every size is in test_fen.cpp, over both boards.
+TEST_CASE("sized: FEN of a 16 x 16 board, with multi-digit runs", "[board][sized][fen]") {
     const auto p =
         sized::parse_fen("16/16/16/16/16/16/16/16/8k7/16/16/16/16/16/1K14/R15 w - - 3 9");
     REQUIRE(p.ok());
@@ -201,7 +196,8 @@ TEST_CASE("sized: coordinate and SAN moves on large boards", "[board][sized][not
     CHECK(sized::parse_move(*p, "a1a13").error() == "move 'a1a13': no square 'a13' on this board");
     CHECK(sized::parse_move(*p, "a1b2").error() ==
           "illegal move 'a1b2': a rook moves along a file or rank");
-    CHECK(sized::parse_move(*p, "Qd4").error().find("neither coordinates") != std::string::npos);
+    CHECK(sized::parse_move(*p, "Qd4").error() == "illegal move 'Qd4': no Q in KRK, only K and R");
+    CHECK(sized::parse_move(*p, "d4").error().find("neither coordinates") != std::string::npos);
     // A mate on 16 x 16 is written with '#'.
     const auto m =
         sized::parse_fen("k15/16/1K14/16/16/16/16/16/16/16/16/16/16/16/16/15R w - - 0 1");
