@@ -51,17 +51,8 @@ using rookie::Color;
     return static_cast<Square>(i);
 }
 
-/// Chebyshev (king-move) distance and Manhattan distance.
-[[nodiscard]] constexpr int distance(Square a, Square b) {
-    const int df = file_of(a) > file_of(b) ? file_of(a) - file_of(b) : file_of(b) - file_of(a);
-    const int dr = rank_of(a) > rank_of(b) ? rank_of(a) - rank_of(b) : rank_of(b) - rank_of(a);
-    return df > dr ? df : dr;
-}
-[[nodiscard]] constexpr int manhattan(Square a, Square b) {
-    const int df = file_of(a) > file_of(b) ? file_of(a) - file_of(b) : file_of(b) - file_of(a);
-    const int dr = rank_of(a) > rank_of(b) ? rank_of(a) - rank_of(b) : rank_of(b) - rank_of(a);
-    return df + dr;
-}
+using rookie::distance;  // board/square.hpp, for every board
+using rookie::manhattan;
 
 /// "a10"; "-" for None.
 [[nodiscard]] std::string to_string(Square s);
@@ -82,23 +73,7 @@ using rookie::Color;
 // ---- Moves -------------------------------------------------------------------------------
 
 /// 16 bits: bits 0-7 the destination's index, bits 8-15 the origin's. The null move is 0.
-class Move {
-  public:
-    constexpr Move() = default;
-    constexpr Move(Square from, Square to)
-        : bits_(static_cast<std::uint16_t>(index(from) << 8 | index(to))) {}
-
-    [[nodiscard]] constexpr Square from() const { return square_at(bits_ >> 8); }
-    [[nodiscard]] constexpr Square to() const { return square_at(bits_ & 255); }
-    [[nodiscard]] constexpr bool is_null() const { return bits_ == 0; }
-    [[nodiscard]] constexpr std::uint16_t raw() const { return bits_; }
-
-    constexpr bool operator==(const Move&) const = default;
-    constexpr auto operator<=>(const Move&) const = default;
-
-  private:
-    std::uint16_t bits_ = 0;
-};
+using Move = BasicMove<Square, 8>;
 
 /// White has at most 8 king and 2 (n - 1) = 30 rook moves.
 using MoveList = BasicMoveList<Move, 40>;
@@ -155,8 +130,8 @@ struct Position {
     return p.side_to_move == Color::Black && black_in_check(p);
 }
 
-/// Why a position is illegal, or nullopt: size in range, pieces on the board on distinct
-/// squares, kings not adjacent, the side not to move not in check.
+/// Why a position is illegal, or nullopt: size in range, pieces on the board, then as on 8x8
+/// (board/position.hpp's placement_error).
 [[nodiscard]] std::optional<std::string_view> legality_error(const Position& p);
 [[nodiscard]] inline bool is_legal(const Position& p) {
     return !legality_error(p).has_value();
@@ -169,27 +144,7 @@ struct Position {
 /// The number of legal moves of the side to move.
 [[nodiscard]] int count_moves(const Position& p);
 
-/// The position after a legal move (as the 8x8 make_move).
-[[nodiscard]] constexpr Position make_move(const Position& p, Move m) {
-    Position q = p;
-    ++q.halfmove_clock;
-    if (p.side_to_move == Color::White) {
-        if (m.from() == p.white_king)
-            q.white_king = m.to();
-        else
-            q.white_rook = m.to();
-        q.side_to_move = Color::Black;
-    } else {
-        q.black_king = m.to();
-        if (m.to() == p.white_rook) {
-            q.white_rook = Square::None;
-            q.halfmove_clock = 0;
-        }
-        q.side_to_move = Color::White;
-        ++q.fullmove_number;
-    }
-    return q;
-}
+using rookie::make_move;  // board/position.hpp, for every board
 
 [[nodiscard]] inline bool is_checkmate(const Position& p) {
     return in_check(p) && count_moves(p) == 0;
