@@ -11,7 +11,7 @@
 
 #include "board/fen.hpp"
 #include "board/position.hpp"
-#include "board/result.hpp"
+#include "base/result.hpp"
 #include "board/sized.hpp"
 #include "board/sized_notation.hpp"
 #include "tests/random_positions.hpp"
