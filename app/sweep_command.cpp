@@ -227,7 +227,10 @@ int run_jobs(const std::vector<Job>& todo, int jobs, bool quiet) {
             const double secs =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - it->started)
                     .count();
-            if (st.code != 0) {
+            // A run stopped with the sweep checkpointed (train exits 128 + the signal): its
+            // database is kept, for --resume.
+            const bool stopped = InterruptGuard::interrupted() && st.code > 128;
+            if (st.code != 0 && !stopped) {
                 ++failed;
                 // A failed run leaves no half-written database to be taken for a result.
                 std::error_code ec;
@@ -235,7 +238,11 @@ int run_jobs(const std::vector<Job>& todo, int jobs, bool quiet) {
             }
             if (!quiet || st.code != 0)
                 fmt::print(stderr, "rookie sweep: [{}/{}] {} {} ({:.1f} s){}\n", finished,
-                           todo.size(), it->job->name, st.code == 0 ? "done" : "FAILED", secs,
+                           todo.size(), it->job->name,
+                           st.code == 0 ? "done"
+                           : stopped    ? "stopped"
+                                        : "FAILED",
+                           secs,
                            st.code == 0 ? "" : fmt::format("; see {}", it->job->log.string()));
             it = running.erase(it);
         }

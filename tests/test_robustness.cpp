@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -640,4 +641,62 @@ TEST_CASE("uci, eval and policies read a database while train writes checkpoints
     REQUIRE(trainer->stop(SIGINT).code == 130);
     require_consistent(*policy(db, "c"), 200);
     REQUIRE(integrity(db) == "ok");
+}
+
+// The processes whose command line contains `text` (read from /proc), this one left out.
+std::vector<std::string> processes_naming(const std::string& text) {
+    std::vector<std::string> out;
+    std::error_code ec;
+    for (fs::directory_iterator it("/proc", ec), end; !ec && it != end; it.increment(ec)) {
+        const fs::directory_entry& entry = *it;
+        const std::string pid = entry.path().filename().string();
+        if (pid.find_first_not_of("0123456789") != std::string::npos ||
+            pid == std::to_string(getpid()))
+            continue;
+        std::string cmdline = read_file(entry.path() / "cmdline");  // empty if it ended meanwhile
+        std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+        if (cmdline.find(text) != std::string::npos) out.push_back(pid + ": " + cmdline);
+    }
+    return out;
+}
+
+TEST_CASE("a stopped sweep stops its training children, which checkpoint first",
+          "[robustness]") {
+    TempDir dir;
+    const fs::path runs = dir / "runs";
+    const auto sweep = background({"sweep", "--domain", "grid", "--method", "qlambda", "--seeds",
+                                   "1-2", "--episodes", "1000000000", "--checkpoint-every", "100",
+                                   "-j", "2", "--db-dir", runs.string()},
+                                  dir / "log");
+    for (const char* run : {"grid-qlambda-handmade-s1", "grid-qlambda-handmade-s2"})
+        wait_for_checkpoint(*sweep, runs / (std::string(run) + ".db"), run, 100);
+    REQUIRE(sweep->stop(SIGTERM).code == 128 + SIGTERM);
+    // No child of it is left running (no process names the runs' folder), and every database
+    // is whole, with a checkpoint.
+    REQUIRE(processes_naming(runs.string()).empty());
+    for (const char* run : {"grid-qlambda-handmade-s1", "grid-qlambda-handmade-s2"}) {
+        const fs::path db = runs / (std::string(run) + ".db");
+        REQUIRE(integrity(db) == "ok");
+        REQUIRE(policy(db, run)->info.episodes >= 100);
+    }
+    REQUIRE_THAT(read_file(dir / "log"), Catch::Contains("rookie sweep: interrupted"));
+}
+
+TEST_CASE("signal_children stops the children a process started, their groups included",
+          "[robustness]") {
+    rookie::CommandResult result;
+    std::atomic<bool> done{false};
+    std::thread waiting([&] {
+        result = rookie::run_shell("sleep 60 & sleep 60; echo never", {}, 30s);
+        done = true;
+    });
+    // Until the child has started and ended (signalling no child at all is harmless).
+    while (!done) {
+        std::this_thread::sleep_for(100ms);
+        rookie::signal_children(SIGTERM);
+    }
+    waiting.join();
+    REQUIRE_FALSE(result.timed_out);
+    REQUIRE(result.signal == SIGTERM);
+    REQUIRE(result.out.empty());
 }
