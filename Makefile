@@ -6,6 +6,7 @@
 #                fuzz each harness for FUZZ_SECONDS, and run the UCI tests under ThreadSanitizer
 #   make fuzz    build the libFuzzer harnesses with clang (build-fuzz/), run each FUZZ_SECONDS
 #   make demo    build, then run `build/rookie demo`
+#   make demo-deep  the same with the deep-RL baseline (`rookie demo --deep`: five DQN runs)
 #   make format  reformat the sources; make format-check fails on unformatted files
 
 PACKAGES := cmake g++ make catch2 libfmt-dev libsqlite3-dev sqlite3 libcli11-dev nlohmann-json3-dev \
@@ -15,7 +16,7 @@ JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 SOURCES   = $(shell git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' 2>/dev/null)
 
 .PHONY: all deps configure build test test-release test-asan demo format format-check clean \
-        fuzz test-tsan
+        fuzz test-tsan demo-deep
 
 all: build
 
@@ -54,6 +55,9 @@ test: format-check test-release test-asan fuzz test-tsan
 
 demo: build
 	./build/rookie demo
+
+demo-deep: build
+	./build/rookie demo --deep
 
 format:
 	clang-format -i $(SOURCES)
