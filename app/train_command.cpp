@@ -155,6 +155,8 @@ int refuse(const Refusal& r) {
 }  // namespace
 
 int run_train(const TrainOptions& o) {
+    // Bad flags are refused before the database is opened (or created).
+    if (auto refused = check_training(o)) return refuse(*refused);
     const auto path = store::database_path(o.db);
     // Validate the database before the long part: a refused file fails now, untouched.
     store::Database db = store::open_for_writing(path);

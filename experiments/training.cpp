@@ -230,9 +230,12 @@ std::vector<RunResult> Training::results() const {
     return out;
 }
 
-std::optional<Refusal> prepare_training(const TrainingOptions& o, store::Database& db,
-                                        std::unique_ptr<Training>& out) {
-    const DomainSpec* spec = find_domain(o.domain);
+namespace {
+
+// The domain and environment `o` asks for, or why not.
+std::optional<Refusal> resolve(const TrainingOptions& o, const DomainSpec*& spec,
+                               std::optional<Environment>& environment) {
+    spec = find_domain(o.domain);
     if (!spec) return Refusal{fmt::format("unknown domain '{}'", o.domain)};
     if (auto misplaced = misplaced_option(*spec, o.given)) return Refusal{*misplaced};
     if (o.one_step && o.method && *o.method != "q")
@@ -243,6 +246,23 @@ std::optional<Refusal> prepare_training(const TrainingOptions& o, store::Databas
             fmt::format("--baseline flat is for the grid and taxi domains, not {}", spec->name)};
     const auto env = spec->parse_environment(o.environment);
     if (!env) return Refusal{env.error()};
+    environment = *env;
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Refusal> check_training(const TrainingOptions& o) {
+    const DomainSpec* spec = nullptr;
+    std::optional<Environment> env;
+    return resolve(o, spec, env);
+}
+
+std::optional<Refusal> prepare_training(const TrainingOptions& o, store::Database& db,
+                                        std::unique_ptr<Training>& out) {
+    const DomainSpec* spec = nullptr;
+    std::optional<Environment> env;
+    if (auto refused = resolve(o, spec, env)) return refused;
     auto training = std::make_unique<Training>(
         *spec, o.episodes.value_or(spec->train.episodes),
         o.curve_every.value_or(spec->train.curve_every), o.checkpoint_every, o.assess_every, db);

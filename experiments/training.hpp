@@ -152,6 +152,10 @@ class Training {
     std::atomic<bool> stop_all_{false};
 };
 
+/// Whether the domain and environment `o` asks for exist, before any file is opened; the
+/// refusal when not (prepare_training checks the same, and the stored runs).
+[[nodiscard]] std::optional<Refusal> check_training(const TrainingOptions& o);
+
 /// The training `o` asks for, into `out`: the domain, the environment, and every run, new or
 /// resumed from `db`. Refused when a name is taken without resume, or a resumed run learned
 /// elsewhere or over another r-space, or its stored state cannot be resumed. Nothing is
