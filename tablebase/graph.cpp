@@ -1,29 +1,37 @@
 #include "tablebase/graph.hpp"
 
-#include <algorithm>
+#include <array>
 
 #include "board/movegen.hpp"
 
 namespace rookie {
 
 PositionGraph::PositionGraph(const Tablebase& tb) : id_(IndexSize, NoId) {
-    // Number each side's legal positions by increasing value (draws last), index order within.
-    std::vector<std::uint32_t> order[2];
-    for (std::uint32_t i = 0; i < IndexSize; ++i)
-        if (tb.value(i) != IllegalValue) order[i >> 18].push_back(i);
-    for (auto& side : order)
-        std::stable_sort(side.begin(), side.end(), [&](std::uint32_t a, std::uint32_t b) {
-            return tb.value(a) < tb.value(b);
-        });
-    for (std::uint32_t k = 0; k < order[0].size(); ++k) {
-        id_[order[0][k]] = k;
-        white_.push_back(position_from_index(order[0][k]));
-    }
-    for (std::uint32_t k = 0; k < order[1].size(); ++k) {
-        id_[order[1][k]] = k;
-        black_.push_back(position_from_index(order[1][k]));
+    // Number each side's legal positions by increasing value (draws last), index order within:
+    // a counting sort on the one-byte values.
+    for (std::uint32_t side = 0; side < 2; ++side) {
+        const std::uint32_t from = side << 18, to = (side + 1) << 18;
+        std::array<std::uint32_t, 257> start{};
+        for (std::uint32_t i = from; i < to; ++i)
+            if (tb.value(i) != IllegalValue) ++start[tb.value(i) + 1u];
+        for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+        auto& positions = side == 0 ? white_ : black_;
+        positions.resize(start.back());
+        for (std::uint32_t i = from; i < to; ++i) {
+            if (tb.value(i) == IllegalValue) continue;
+            const std::uint32_t k = start[tb.value(i)]++;
+            id_[i] = k;
+            positions[k] = position_from_index(i);
+        }
     }
 
+    // Room for every move up front (MoveList's capacity each: address space, not memory, for
+    // what stays unused), so that the arrays are never copied while they grow.
+    white_move_.reserve(white_.size() * MoveList::Capacity);
+    white_to_.reserve(white_.size() * MoveList::Capacity);
+    black_to_.reserve(black_.size() * 8);
+    black_moves_.reserve(black_.size());
+    black_flags_.reserve(black_.size());
     white_begin_.reserve(white_.size() + 1);
     white_begin_.push_back(0);
     for (const Position& p : white_) {
