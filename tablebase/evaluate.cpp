@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <span>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
@@ -69,13 +71,18 @@ template <class Graph, class Distribution, class Policy>
 Support tabulate(const Graph& g, const Policy& policy, unsigned threads = 1) {
     const std::uint32_t n = g.white_count();
     threads = std::max(1u, std::min(threads, n / 4096 + 1));
+    // Each part's begin holds the ends of its starts' rows (the first part's also the 0 in
+    // front); the parts are then appended to the first, their offsets shifted.
     std::vector<Support> parts(threads);
     std::vector<std::exception_ptr> errors(threads);
     auto run = [&](unsigned t) {
         const auto from = static_cast<std::uint32_t>(std::uint64_t{n} * t / threads);
         const auto to = static_cast<std::uint32_t>(std::uint64_t{n} * (t + 1) / threads);
+        Support& part = parts[t];
+        part.begin.reserve(t == 0 ? n + 1 : to - from);
+        if (t == 0) part.begin.push_back(0);
         try {
-            tabulate_range<Graph, Distribution>(g, policy, from, to, parts[t]);
+            tabulate_range<Graph, Distribution>(g, policy, from, to, part);
         } catch (...) {
             errors[t] = std::current_exception();
         }
@@ -86,82 +93,372 @@ Support tabulate(const Graph& g, const Policy& policy, unsigned threads = 1) {
     for (auto& th : pool) th.join();
     for (const auto& e : errors)
         if (e) std::rethrow_exception(e);
-    Support s;
-    s.begin.reserve(n + 1);
-    s.begin.push_back(0);
-    for (const Support& part : parts) {
+    Support s = std::move(parts[0]);
+    for (unsigned t = 1; t < threads; ++t) {
+        Support& part = parts[t];
         const auto offset = static_cast<std::uint32_t>(s.to.size());
         for (std::uint32_t b : part.begin) s.begin.push_back(offset + b);
         s.to.insert(s.to.end(), part.to.begin(), part.to.end());
         s.probability.insert(s.probability.end(), part.probability.begin(), part.probability.end());
+        part = Support{};
     }
     return s;
 }
 
-// The starts (and black positions) from which the game ends with probability 1 — in mate
-// against the optimal defender, in mate or a draw against the random one. A greatest fixpoint
-// (the safe set X: never leave it) around a least one (Y: make progress towards the end):
-//   white start in Y  <=>  every policy move stays in X and some move reaches Y;
-//   black position in Y  <=>  random: every step stays in X and (it may end now, or some
-//                             step reaches Y); optimal: it is mated, or it cannot draw now
-//                             and every step reaches Y.
-// X starts as everything (without drawing black positions against the optimal defender) and
-// becomes Y until Y stops shrinking.
-struct Terminating {
-    std::vector<std::uint8_t> white, black;
-};
+// The chain the evaluator solves, between starts only: w -> the black positions b its policy
+// may lead to -> the starts b's king steps reach. Black positions are not nodes of their own:
+// each one's value is a function of its successors', computed where a start without a loop
+// reads it, and once a sweep for the black positions a cycle's starts reach. Solving the chain
+// by strongly connected components, sinks first, is exact for the same reason as solving it
+// whole: a component's equations read only its own values and those of components already
+// solved, which are final. Most components of a policy that makes progress are one start
+// without a loop, solved by one evaluation; only a cycle iterates, and only within itself.
+//
+// Per component, as the whole-graph method did over everything:
+//   1. which of its starts end with probability 1 (in mate, against the optimal defender) —
+//      a greatest fixpoint (X: the safe set, never left) around a least one (Y: progress):
+//        start in Y  <=>  every policy move stays in X and some move reaches Y;
+//        black position in Y  <=>  random: every step stays in X and (it may end now, or
+//                                  some step reaches Y); optimal: it is mated, or it cannot
+//                                  draw now and every step reaches Y;
+//      X starts as everything (without drawing black positions against the optimal defender)
+//      and becomes Y until Y stops shrinking. Solved starts outside the component are in X
+//      and Y exactly when they end. A start without a loop ends exactly when every black
+//      position its policy reaches does.
+//   2. Gauss-Seidel value iteration on the expected white moves E (where the game surely ends)
+//      and the probability of mate P (least fixpoint from 0); against the optimal defender P
+//      is 1 on the starts that end, and black maximises E there, elsewhere minimises P. It
+//      stops when the estimated remaining error of every value (the last change times r/(1-r),
+//      r the observed contraction rate) is below ComponentTolerance.
+//
+// The components are found by Pearce's space-efficient variant of Tarjan's algorithm ("A
+// space-efficient algorithm for finding strongly connected components", IPL 2016), without
+// recursion: one word per start (its DFS index, then its low link, then Done), a stack of the
+// starts visited and not yet assigned, and an explicit DFS stack. Tarjan completes components
+// in reverse topological order, so each one is solved the moment it is found.
+
+// The errors of the components a value reads add up along the chain of cyclic components
+// below it; each stops 100 times below the overall tolerance, so that chains of up to 100
+// cyclic components (far more than the policies here have) keep every value within it.
+constexpr double ComponentTolerance = Tolerance / 100;
 
 template <class Graph>
-Terminating terminating(const Graph& g, const Support& s, Defender defender) {
-    const bool optimal = defender == Defender::Optimal;
-    auto may_end_now = [&](std::uint32_t b) {
-        return g.black_mated(b) || g.black_stalemated(b) || g.black_can_take_rook(b);
-    };
-    Terminating x{std::vector<std::uint8_t>(g.white_count(), 1),
-                  std::vector<std::uint8_t>(g.black_count(), 1)};
-    if (optimal)
-        for (std::uint32_t b = 0; b < g.black_count(); ++b)
-            x.black[b] = !g.black_stalemated(b) && !g.black_can_take_rook(b);
+class ComponentSolver {
+  public:
+    ComponentSolver(const Graph& g, const Support& s, Defender defender)
+        : g_(g),
+          s_(s),
+          optimal_(defender == Defender::Optimal),
+          e_(g.white_count(), 0.0),
+          p_(g.white_count(), 0.0),
+          good_(g.white_count(), 0),
+          index_(g.white_count(), 0),
+          black_state_(g.black_count(), 0) {}
 
-    for (;;) {
-        Terminating y{std::vector<std::uint8_t>(g.white_count(), 0),
-                      std::vector<std::uint8_t>(g.black_count(), 0)};
-        for (std::uint32_t b = 0; b < g.black_count(); ++b) {
-            if (!x.black[b]) continue;
-            if (optimal ? g.black_mated(b) : may_end_now(b)) {
-                bool safe = true;
-                for (std::uint32_t w : g.black_targets(b)) safe &= x.white[w] != 0;
-                y.black[b] = safe;
-            }
-        }
-        for (bool changed = true; changed;) {
-            changed = false;
-            for (std::uint32_t w = 0; w < g.white_count(); ++w) {
-                if (y.white[w] || !x.white[w]) continue;
-                bool safe = true, progress = false;
-                for (std::uint32_t k = s.begin[w]; k < s.begin[w + 1]; ++k) {
-                    safe &= x.black[s.to[k]] != 0;
-                    progress |= y.black[s.to[k]] != 0;
-                }
-                if (safe && progress) y.white[w] = changed = true;
-            }
-            for (std::uint32_t b = 0; b < g.black_count(); ++b) {
-                if (y.black[b] || !x.black[b]) continue;
-                const auto next = g.black_targets(b);
-                bool all_safe = true, all_progress = true, some_progress = false;
-                for (std::uint32_t w : next) {
-                    all_safe &= x.white[w] != 0;
-                    all_progress &= y.white[w] != 0;
-                    some_progress |= y.white[w] != 0;
-                }
-                const bool in = optimal ? !next.empty() && all_progress : all_safe && some_progress;
-                if (in) y.black[b] = changed = true;
-            }
-        }
-        if (y.white == x.white && y.black == x.black) return x;
-        x = std::move(y);
+    // Solves every component; the results are moved out by the accessors below.
+    void run() {
+        for (std::uint32_t w = 0; w < g_.white_count(); ++w)
+            if (index_[w] == 0) search(w);
     }
-}
+
+    std::vector<double>& expected_moves() { return e_; }
+    std::vector<double>& mate_probability() { return p_; }
+    [[nodiscard]] bool ends(std::uint32_t w) const { return good_[w] != 0; }
+    [[nodiscard]] int sweeps() const { return sweeps_; }
+    [[nodiscard]] bool converged() const { return converged_; }
+
+  private:
+    static constexpr std::uint32_t Done = 0xFFFFFFFF;      // index_ of a start already solved
+    enum : std::uint8_t { InX = 1, InY = 2, Listed = 4 };  // black_state_ during a component
+
+    // A black position that leaves the chain: against the optimal defender a drawing one ends
+    // the game (its values are constants), so its steps are no dependency.
+    [[nodiscard]] bool drawing(std::uint32_t b) const {
+        return g_.black_stalemated(b) || g_.black_can_take_rook(b);
+    }
+    [[nodiscard]] std::span<const std::uint32_t> steps(std::uint32_t b) const {
+        if (optimal_ && drawing(b)) return {};
+        return g_.black_targets(b);
+    }
+
+    // One DFS frame: start w, at its k-th policy target and that target's j-th king step.
+    struct Frame {
+        std::uint32_t w;
+        std::uint32_t k;
+        std::uint32_t j = 0;
+        bool root = true;
+        bool loop = false;  // w reaches itself in one white move and one black reply
+    };
+
+    // Advances f to its next successor; false when it has none left.
+    bool next_successor(Frame& f, std::uint32_t& out) const {
+        for (; f.k < s_.begin[f.w + 1]; ++f.k, f.j = 0) {
+            const auto next = steps(s_.to[f.k]);
+            if (f.j < next.size()) {
+                out = next[f.j++];
+                return true;
+            }
+        }
+        return false;
+    }
+
+    void search(std::uint32_t root) {
+        std::vector<Frame> dfs;
+        std::uint32_t counter = 1;
+        auto visit = [&](std::uint32_t w) {
+            index_[w] = counter++;
+            dfs.push_back(Frame{w, s_.begin[w]});
+        };
+        visit(root);
+        while (!dfs.empty()) {
+            Frame& f = dfs.back();
+            std::uint32_t v = 0;
+            if (next_successor(f, v)) {
+                if (v == f.w) f.loop = true;
+                if (index_[v] == 0) {
+                    visit(v);  // f is invalidated; its low link is updated on return
+                } else if (index_[v] < index_[f.w]) {
+                    index_[f.w] = index_[v];
+                    f.root = false;
+                }
+                continue;
+            }
+            const Frame done = f;
+            dfs.pop_back();
+            if (done.root) {
+                // The starts pushed since done.w was visited form its component.
+                std::size_t first = open_.size();
+                while (first > 0 && index_[open_[first - 1]] >= index_[done.w]) --first;
+                members_.assign(open_.begin() + std::ptrdiff_t(first), open_.end());
+                open_.resize(first);
+                members_.push_back(done.w);
+                solve(members_.size() == 1 && !done.loop);
+                for (std::uint32_t m : members_) index_[m] = Done;
+            } else {
+                open_.push_back(done.w);
+            }
+            if (!dfs.empty() && index_[done.w] < index_[dfs.back().w]) {
+                index_[dfs.back().w] = index_[done.w];
+                dfs.back().root = false;
+            }
+        }
+    }
+
+    // ---- Values of black positions, read from the starts they lead to ----
+
+    [[nodiscard]] double black_moves(std::uint32_t b) const {
+        if (g_.black_mated(b) || (optimal_ && drawing(b))) return 0;
+        const auto next = g_.black_targets(b);
+        double v = 0;
+        if (optimal_) {
+            for (std::uint32_t w : next) v = std::max(v, e_[w]);
+            return v;
+        }
+        for (std::uint32_t w : next) v += e_[w];
+        const int n = g_.black_move_count(b);
+        return n > 0 ? v / n : 0;
+    }
+    [[nodiscard]] double black_mate(std::uint32_t b) const {
+        if (g_.black_mated(b)) return 1;
+        if (optimal_ && drawing(b)) return 0;
+        const auto next = g_.black_targets(b);
+        if (optimal_) {
+            double v = 1;
+            for (std::uint32_t w : next) v = std::min(v, p_[w]);
+            return v;
+        }
+        double v = 0;
+        for (std::uint32_t w : next) v += p_[w];
+        const int n = g_.black_move_count(b);
+        return n > 0 ? v / n : 0;
+    }
+
+    // Recomputes start w from the values of the black positions it may lead to, `black(b)`
+    // giving {E, P} of b; returns the largest change.
+    template <class BlackValues>
+    double update(std::uint32_t w, BlackValues black) {
+        double ev = 1, pv = 0;
+        for (std::uint32_t k = s_.begin[w]; k < s_.begin[w + 1]; ++k) {
+            const auto [eb, pb] = black(s_.to[k]);
+            ev += s_.probability[k] * eb;
+            pv += s_.probability[k] * pb;
+        }
+        double change = 0;
+        if (good_[w]) {
+            change = std::abs(ev - e_[w]);
+            e_[w] = ev;
+        }
+        if (!(optimal_ && good_[w])) {
+            change = std::max(change, std::abs(pv - p_[w]));
+            p_[w] = pv;
+        }
+        return change;
+    }
+
+    // ---- Which starts end (step 1) ----
+
+    // Whether black position b ends, when every start its steps reach is solved.
+    [[nodiscard]] bool black_ends(std::uint32_t b) const {
+        if (g_.black_mated(b)) return true;
+        if (optimal_ && drawing(b)) return false;
+        const auto next = g_.black_targets(b);
+        if (optimal_ && next.empty()) return false;
+        for (std::uint32_t w : next)
+            if (!good_[w]) return false;
+        return true;
+    }
+
+    // A start's membership of X and Y: its bits while its component is being solved, and
+    // whether it ends once solved.
+    [[nodiscard]] bool in_x(std::uint32_t w) const {
+        return index_[w] == Done ? good_[w] != 0 : x_bit(w);
+    }
+    [[nodiscard]] bool in_y(std::uint32_t w) const {
+        return index_[w] == Done ? good_[w] != 0 : y_bit(w);
+    }
+    [[nodiscard]] bool x_bit(std::uint32_t w) const { return good_[w] & InX; }
+    [[nodiscard]] bool y_bit(std::uint32_t w) const { return good_[w] & InY; }
+
+    // The nested fixpoint of step 1 over members_ and the black positions they reach.
+    void find_ends() {
+        blacks_.clear();
+        for (std::uint32_t w : members_)
+            for (std::uint32_t k = s_.begin[w]; k < s_.begin[w + 1]; ++k) {
+                const std::uint32_t b = s_.to[k];
+                if (black_state_[b] & Listed) continue;
+                black_state_[b] = Listed;
+                blacks_.push_back(b);
+            }
+        std::sort(blacks_.begin(), blacks_.end());
+        for (std::uint32_t w : members_) good_[w] = InX;
+        for (std::uint32_t b : blacks_)
+            black_state_[b] = Listed | ((!optimal_ || !drawing(b)) ? InX : 0);
+        auto may_end_now = [&](std::uint32_t b) {
+            return g_.black_mated(b) || g_.black_stalemated(b) || g_.black_can_take_rook(b);
+        };
+        for (;;) {
+            // Y from nothing, within X.
+            for (std::uint32_t w : members_) good_[w] &= std::uint8_t(~InY);
+            for (std::uint32_t b : blacks_) {
+                black_state_[b] &= std::uint8_t(~InY);
+                if (!(black_state_[b] & InX)) continue;
+                if (optimal_ ? g_.black_mated(b) : may_end_now(b)) {
+                    bool safe = true;
+                    for (std::uint32_t w : g_.black_targets(b)) safe &= in_x(w);
+                    if (safe) black_state_[b] |= InY;
+                }
+            }
+            for (bool changed = true; changed;) {
+                changed = false;
+                for (std::uint32_t w : members_) {
+                    if (y_bit(w) || !x_bit(w)) continue;
+                    bool safe = true, progress = false;
+                    for (std::uint32_t k = s_.begin[w]; k < s_.begin[w + 1]; ++k) {
+                        safe &= (black_state_[s_.to[k]] & InX) != 0;
+                        progress |= (black_state_[s_.to[k]] & InY) != 0;
+                    }
+                    if (safe && progress) {
+                        good_[w] |= InY;
+                        changed = true;
+                    }
+                }
+                for (std::uint32_t b : blacks_) {
+                    if ((black_state_[b] & InY) || !(black_state_[b] & InX)) continue;
+                    const auto next = g_.black_targets(b);
+                    bool all_safe = true, all_progress = true, some_progress = false;
+                    for (std::uint32_t w : next) {
+                        all_safe &= in_x(w);
+                        all_progress &= in_y(w);
+                        some_progress |= in_y(w);
+                    }
+                    if (optimal_ ? !next.empty() && all_progress : all_safe && some_progress) {
+                        black_state_[b] |= InY;
+                        changed = true;
+                    }
+                }
+            }
+            // X := Y; stop when nothing left X.
+            bool same = true;
+            for (std::uint32_t w : members_) {
+                same &= x_bit(w) == y_bit(w);
+                good_[w] = y_bit(w) ? InX : 0;
+            }
+            for (std::uint32_t b : blacks_) {
+                same &= ((black_state_[b] & InX) != 0) == ((black_state_[b] & InY) != 0);
+                black_state_[b] = Listed | ((black_state_[b] & InY) ? InX : 0);
+            }
+            if (same) break;
+        }
+        for (std::uint32_t b : blacks_) black_state_[b] = 0;
+        for (std::uint32_t w : members_) good_[w] = good_[w] ? 1 : 0;
+    }
+
+    // Solves the component members_ (`single`: one start without a loop).
+    void solve(bool single) {
+        if (single) {
+            const std::uint32_t w = members_.front();
+            bool ends = true;
+            for (std::uint32_t k = s_.begin[w]; k < s_.begin[w + 1]; ++k)
+                ends &= black_ends(s_.to[k]);
+            good_[w] = ends;
+            if (optimal_ && ends) p_[w] = 1;
+            update(w, [&](std::uint32_t b) {
+                return std::pair{ends ? black_moves(b) : 0.0, black_mate(b)};
+            });
+            if (!ends) e_[w] = Infinite;
+            sweeps_ = std::max(sweeps_, 1);
+            return;
+        }
+        // A cycle: sweeps as the whole-graph method's, black positions first, then starts,
+        // each in id order (increasing DTM), until the component's values stop moving.
+        std::sort(members_.begin(), members_.end());
+        find_ends();
+        for (std::uint32_t w : members_) {
+            if (!good_[w]) e_[w] = Infinite;
+            if (optimal_ && good_[w]) p_[w] = 1;
+        }
+        if (slot_.empty()) slot_.assign(g_.black_count(), 0);
+        for (std::uint32_t i = 0; i < blacks_.size(); ++i) slot_[blacks_[i]] = i;
+        black_e_.assign(blacks_.size(), 0.0);
+        black_p_.assign(blacks_.size(), 0.0);
+        const auto stored = [&](std::uint32_t b) {
+            return std::pair{black_e_[slot_[b]], black_p_[slot_[b]]};
+        };
+        double previous = 0;
+        for (int sweep = 1; sweep <= MaxSweeps; ++sweep) {
+            for (std::uint32_t i = 0; i < blacks_.size(); ++i) {
+                black_e_[i] = black_moves(blacks_[i]);
+                black_p_[i] = black_mate(blacks_[i]);
+            }
+            double change = 0;
+            for (std::uint32_t w : members_) change = std::max(change, update(w, stored));
+            const double rate = previous > 0 ? std::min(change / previous, 0.999999) : 0.0;
+            previous = change;
+            if (change < ComponentTolerance && change * rate / (1 - rate) < ComponentTolerance) {
+                sweeps_ = std::max(sweeps_, sweep);
+                return;
+            }
+        }
+        sweeps_ = MaxSweeps;
+        converged_ = false;
+    }
+
+    const Graph& g_;
+    const Support& s_;
+    const bool optimal_;
+    std::vector<double> e_, p_;              // per start
+    std::vector<std::uint8_t> good_;         // per start: it ends (InX, InY while solving)
+    std::vector<std::uint32_t> index_;       // per start: DFS index / low link, then Done
+    std::vector<std::uint8_t> black_state_;  // per black position: its bits while solving
+    std::vector<std::uint32_t> open_;        // visited starts not yet in a component
+    std::vector<std::uint32_t> members_;     // the component being solved
+    std::vector<std::uint32_t> blacks_;
+    std::vector<std::uint32_t> slot_;        // per black position: its place in blacks_
+    std::vector<double> black_e_, black_p_;  // the values of blacks_ during a sweep      // the
+                                             // black positions its policy moves reach
+    int sweeps_ = 0;
+    bool converged_ = true;
+};
 
 std::string_view defender_name(Defender d) {
     return d == Defender::Random ? "random" : "optimal";
@@ -170,91 +467,26 @@ std::string_view defender_name(Defender d) {
 template <class Graph, class Distribution, class Policy>
 ExactEvaluation evaluate(const Graph& g, const Policy& policy, Defender defender,
                          unsigned threads = 1) {
+    const std::uint32_t nw = g.white_count();
     const Support s = tabulate<Graph, Distribution>(g, policy, threads);
-    const Terminating ends = terminating(g, s, defender);
-    const bool optimal = defender == Defender::Optimal;
-    const std::uint32_t nw = g.white_count(), nb = g.black_count();
+    ComponentSolver<Graph> solver(g, s, defender);
+    solver.run();
 
-    // Value iteration, Gauss-Seidel in id order (increasing DTM), on two quantities:
-    //   E: expected white moves to the end of the game (only where the game surely ends);
-    //   P: probability that the game ends in mate (least fixpoint from 0).
-    // Against the optimal defender P is exactly 1 on the terminating set, and black there
-    // maximises E; elsewhere black minimises P.
-    std::vector<double> e(nw, 0.0), p(nw, 0.0), eb(nb, 0.0), pb(nb, 0.0);
-    for (std::uint32_t w = 0; w < nw; ++w) {
-        if (!ends.white[w]) e[w] = Infinite;
-        if (optimal && ends.white[w]) p[w] = 1;
-    }
     ExactEvaluation out;
     out.defender = defender;
-    double previous = 0;
-    for (out.sweeps = 1; out.sweeps <= MaxSweeps; ++out.sweeps) {
-        for (std::uint32_t b = 0; b < nb; ++b) {
-            const auto next = g.black_targets(b);
-            if (g.black_mated(b)) {
-                eb[b] = 0;
-                pb[b] = 1;
-                continue;
-            }
-            if (optimal) {
-                if (g.black_stalemated(b) || g.black_can_take_rook(b)) {
-                    eb[b] = 0;
-                    pb[b] = 0;
-                    continue;
-                }
-                double worst = 0, least = 1;
-                for (std::uint32_t w : next) {
-                    worst = std::max(worst, e[w]);
-                    least = std::min(least, p[w]);
-                }
-                eb[b] = worst;
-                pb[b] = least;
-            } else {
-                double esum = 0, psum = 0;
-                for (std::uint32_t w : next) {
-                    esum += e[w];
-                    psum += p[w];
-                }
-                const double n = g.black_move_count(b);
-                eb[b] = n > 0 ? esum / n : 0;
-                pb[b] = n > 0 ? psum / n : 0;
-            }
-        }
-        double change = 0;
-        for (std::uint32_t w = 0; w < nw; ++w) {
-            double ev = 1, pv = 0;
-            for (std::uint32_t k = s.begin[w]; k < s.begin[w + 1]; ++k) {
-                ev += s.probability[k] * eb[s.to[k]];
-                pv += s.probability[k] * pb[s.to[k]];
-            }
-            if (ends.white[w]) {
-                change = std::max(change, std::abs(ev - e[w]));
-                e[w] = ev;
-            }
-            if (!(optimal && ends.white[w])) {
-                change = std::max(change, std::abs(pv - p[w]));
-                p[w] = pv;
-            }
-        }
-        // Stop when the remaining error, estimated from the geometric rate at which the
-        // changes shrink, is below the tolerance (not merely the last change).
-        const double rate = previous > 0 ? std::min(change / previous, 0.999999) : 0.0;
-        previous = change;
-        if (change < Tolerance && change * rate / (1 - rate) < Tolerance) {
-            out.converged = true;
-            break;
-        }
-    }
-
+    out.sweeps = solver.sweeps();
+    out.converged = solver.converged();
     out.starts = nw;
-    out.expected_moves = e;
+    out.expected_moves = std::move(solver.expected_moves());
+    const std::vector<double>& e = out.expected_moves;
+    const std::vector<double>& p = solver.mate_probability();
     out.draw_probability.resize(nw);
     double sum = 0, sum_sq = 0, draws = 0;
     std::size_t finite = 0;
     for (std::uint32_t w = 0; w < nw; ++w) {
         out.draw_probability[w] = std::clamp(1 - p[w], 0.0, 1.0);
         draws += out.draw_probability[w];
-        if (!ends.white[w]) {
+        if (!solver.ends(w)) {
             ++out.forced_draw_starts;
             continue;
         }

@@ -1,10 +1,15 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <utility>
+
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/play.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tablebase/sized_tablebase.hpp"
+#include "tests/plain_evaluation.hpp"
 
 using namespace rookie;
 
@@ -145,4 +150,57 @@ TEST_CASE("the paper's protocol is reproducible and mates with optimal play", "[
     const auto random = play_protocol(random_policy(), Defender::Random, f.tb, 50, 2, 3);
     REQUIRE(random.draw_fraction > 0.5);
     REQUIRE(random.max_white_moves <= FiftyMoveLimit);
+}
+
+TEST_CASE("the evaluation by components equals plain value iteration on 4x4 and 5x5",
+          "[evaluate][sized]") {
+    for (int n : {4, 5}) {
+        const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
+        const sized::SizedGraph g(tb);
+        // Policies with no cycle (DTM-optimal), one cycle through everything (random), and
+        // cycles that are left or not: the DTM-optimal moves or a king step by the rook, half
+        // and half; king steps beside the rook only, which never mate.
+        const SizedMovePolicy half = [&tb](const sized::Position& p, SizedMoveDistribution& out) {
+            for (sized::Move m : tb.best_moves(p)) out.add(m);
+            const double optimal = out.total_weight();
+            SizedMoveDistribution steps;
+            for (sized::Move m : legal_moves(p))
+                if (m.from() == p.white_king && distance(m.to(), p.white_rook) == 1) steps.add(m);
+            for (const auto& m : steps) out.add(m.move, optimal / double(steps.size()));
+        };
+        const SizedMovePolicy shuffle = [](const sized::Position& p, SizedMoveDistribution& out) {
+            for (sized::Move m : legal_moves(p))
+                if (m.from() == p.white_king && distance(m.to(), p.white_rook) == 1) out.add(m);
+            if (out.empty())
+                for (sized::Move m : legal_moves(p)) out.add(m);
+        };
+        const std::pair<const char*, SizedMovePolicy> policies[] = {
+            {"tablebase", sized_tablebase_policy(tb)},
+            {"random", sized_random_policy()},
+            {"half", half},
+            {"shuffle", shuffle}};
+        for (const auto& [name, policy] : policies)
+            for (Defender d : {Defender::Random, Defender::Optimal}) {
+                INFO("n = " << n << ", " << name << " against the " << to_string(d) << " defender");
+                const ExactEvaluation ours = evaluate_exact(g, policy, d);
+                const testing::PlainEvaluation plain = testing::plain_evaluation(g, policy, d);
+                REQUIRE(ours.converged);
+                CHECK(ours.forced_draw_starts == plain.forced_draw_starts);
+                double e_gap = 0, draw_gap = 0;
+                for (std::uint32_t w = 0; w < g.white_count(); ++w) {
+                    REQUIRE(std::isinf(ours.expected_moves[w]) ==
+                            std::isinf(plain.expected_moves[w]));
+                    if (!std::isinf(plain.expected_moves[w]))
+                        e_gap = std::max(
+                            e_gap, std::abs(ours.expected_moves[w] - plain.expected_moves[w]));
+                    draw_gap = std::max(
+                        draw_gap, std::abs(ours.draw_probability[w] - plain.draw_probability[w]));
+                }
+                CHECK(e_gap < 1e-9);
+                CHECK(draw_gap < 1e-9);
+                // The cases do what they are here for: cycles to iterate, draws to find.
+                if (name != std::string("tablebase")) CHECK(ours.sweeps > 1);
+                if (name == std::string("shuffle")) CHECK(ours.forced_draw_starts > 0);
+            }
+    }
 }
