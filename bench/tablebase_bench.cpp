@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include "bench/median.hpp"
 #include "domains/krk/policies.hpp"
@@ -31,7 +32,7 @@ double time_ms(F&& f) {
 }
 
 // The 16 x 16 table (one core), stored and loaded; the hand-made strategy evaluated exactly on
-// 12 x 12 (all cores).
+// 12 x 12 and 16 x 16 (its relations tabulated on all cores).
 void sized_figures(int repeat, std::vector<BenchFigure>& out) {
     namespace fs = std::filesystem;
     std::vector<double> t;
@@ -72,6 +73,14 @@ void sized_figures(int repeat, std::vector<BenchFigure>& out) {
         }));
     out.push_back({"12x12 exact evaluation, hand-made strategy vs random king", median(t), "ms",
                    "16x16 <= 30000 ms"});
+    // Once, whatever the repeat count: a minute or more, most of it the policy's relations
+    // of 14 million starts.
+    const sized::SizedGraph sixteen(tb);
+    out.push_back({"16x16 exact evaluation, hand-made strategy vs optimal defender", time_ms([&] {
+                       static_cast<void>(
+                           evaluate_exact(sixteen, krk::sized_manual_policy(), Defender::Optimal));
+                   }),
+                   "ms", "<= 15000 ms"});
 }
 
 }  // namespace
@@ -146,6 +155,15 @@ std::vector<BenchFigure> run_tablebase_bench(int repeat) {
         }));
     out.push_back(
         {"exact evaluation, tablebase policy vs optimal defender", median(t), "ms", "<= 1000 ms"});
+    for (Defender d : {Defender::Random, Defender::Optimal}) {
+        t.clear();
+        for (int i = 0; i < repeat; ++i)
+            t.push_back(time_ms(
+                [&] { static_cast<void>(evaluate_exact(*graph, krk::manual_policy(), d)); }));
+        out.push_back({"8x8 exact evaluation, hand-made strategy vs " +
+                           std::string(d == Defender::Random ? "random king" : "optimal defender"),
+                       median(t), "ms", "<= 300 ms"});
+    }
     sized_figures(repeat, out);
     return out;
 }
