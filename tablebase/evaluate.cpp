@@ -297,15 +297,38 @@ class ComponentSolver {
 
     // ---- Which starts end (step 1) ----
 
-    // Whether black position b ends, when every start its steps reach is solved.
-    [[nodiscard]] bool black_ends(std::uint32_t b) const {
-        if (g_.black_mated(b)) return true;
-        if (optimal_ && drawing(b)) return false;
+    // The values of black position b and whether it ends, when every start its steps reach
+    // is solved (a solved start ends exactly when its E is finite): one pass over the steps.
+    struct BlackValue {
+        double e = 0, p = 0;
+        bool ends = true;
+    };
+    [[nodiscard]] BlackValue black_value(std::uint32_t b) const {
+        if (g_.black_mated(b)) return {0, 1, true};
+        if (optimal_ && drawing(b)) return {0, 0, false};
         const auto next = g_.black_targets(b);
-        if (optimal_ && next.empty()) return false;
-        for (std::uint32_t w : next)
-            if (!good_[w]) return false;
-        return true;
+        BlackValue v;
+        if (optimal_) {
+            v.p = 1;
+            v.ends = !next.empty();
+            for (std::uint32_t w : next) {
+                v.e = std::max(v.e, e_[w]);
+                v.p = std::min(v.p, p_[w]);
+            }
+            v.ends &= std::isfinite(v.e);
+            return v;
+        }
+        for (std::uint32_t w : next) {
+            v.e += e_[w];
+            v.p += p_[w];
+        }
+        v.ends = std::isfinite(v.e);
+        const int n = g_.black_move_count(b);
+        if (n > 0) {
+            v.e /= n;
+            v.p /= n;
+        }
+        return v;
     }
 
     // A start's membership of X and Y: its bits while its component is being solved, and
@@ -398,14 +421,16 @@ class ComponentSolver {
         if (single) {
             const std::uint32_t w = members_.front();
             bool ends = true;
-            for (std::uint32_t k = s_.begin[w]; k < s_.begin[w + 1]; ++k)
-                ends &= black_ends(s_.to[k]);
+            double ev = 1, pv = 0;
+            for (std::uint32_t k = s_.begin[w]; k < s_.begin[w + 1]; ++k) {
+                const BlackValue v = black_value(s_.to[k]);
+                ends &= v.ends;
+                ev += s_.probability[k] * v.e;
+                pv += s_.probability[k] * v.p;
+            }
             good_[w] = ends;
-            if (optimal_ && ends) p_[w] = 1;
-            update(w, [&](std::uint32_t b) {
-                return std::pair{ends ? black_moves(b) : 0.0, black_mate(b)};
-            });
-            if (!ends) e_[w] = Infinite;
+            e_[w] = ends ? ev : Infinite;
+            p_[w] = optimal_ && ends ? 1 : pv;
             sweeps_ = std::max(sweeps_, 1);
             return;
         }

@@ -22,6 +22,9 @@ SizedGraph::SizedGraph(const SizedTablebase& tb) : tb_(&tb) {
         ids.assign(total, NoId);
         for (std::uint32_t k = 0; k < order.size(); ++k) ids[order[k]] = k;
     }
+    // A king has at most 8 steps: reserving them costs address space, not memory, and spares
+    // the copies of a growing array (black_to_ is 400 MB on 16 x 16).
+    black_to_.reserve(black_.size() * 8);
     black_begin_.reserve(black_.size() + 1);
     black_begin_.push_back(0);
     black_moves_.reserve(black_.size());
