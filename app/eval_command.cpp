@@ -192,7 +192,7 @@ void render_text(const ExactResult& r) {
             "pass)\n",
             r.shield->overrides_per_game, r.seconds);
     } else {
-        fmt::print("  value iteration    {} sweeps, {} ({:.2f} s)\n", e.sweeps,
+        fmt::print("  value iteration    at most {} sweeps a component, {} ({:.2f} s)\n", e.sweeps,
                    e.converged ? "converged" : "NOT converged", r.seconds);
     }
     if (r.losses) render_text(*r.losses);
