@@ -203,7 +203,7 @@ class ComponentSolver {
     }
 
     void search(std::uint32_t root) {
-        std::vector<Frame> dfs;
+        std::vector<Frame>& dfs = dfs_;  // empty between searches; kept for its capacity
         std::uint32_t counter = 1;
         auto visit = [&](std::uint32_t w) {
             index_[w] = counter++;
@@ -475,6 +475,7 @@ class ComponentSolver {
     std::vector<std::uint8_t> good_;         // per start: it ends (InX, InY while solving)
     std::vector<std::uint32_t> index_;       // per start: DFS index / low link, then Done
     std::vector<std::uint8_t> black_state_;  // per black position: its bits while solving
+    std::vector<Frame> dfs_;                 // the DFS stack
     std::vector<std::uint32_t> open_;        // visited starts not yet in a component
     std::vector<std::uint32_t> members_;     // the component being solved
     std::vector<std::uint32_t> blacks_;
