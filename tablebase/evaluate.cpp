@@ -139,7 +139,9 @@ Support tabulate(const Graph& g, const Policy& policy, unsigned threads = 1) {
 
 // The errors of the components a value reads add up along the chain of cyclic components
 // below it; each stops 100 times below the overall tolerance, so that chains of up to 100
-// cyclic components (far more than the policies here have) keep every value within it.
+// cyclic components keep every value within it. (The hand-made and DTM-optimal strategies'
+// chains have no cycle, the random policy's is one component; a learned policy's chain depth
+// is not bounded here, only its effect: a value's error is at most the sum along it.)
 constexpr double ComponentTolerance = Tolerance / 100;
 
 template <class Graph>
