@@ -27,9 +27,9 @@
 #include "domains/krk/shield.hpp"
 #include "experiments/analysis.hpp"
 #include "experiments/paper.hpp"
-#include "experiments/training.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/strategies.hpp"
+#include "experiments/training.hpp"
 #include "learner/model_learning.hpp"
 #include "store/rookie_db.hpp"
 #include "store/tablebase_table.hpp"
@@ -91,8 +91,9 @@ ExperimentResult run_experiment(store::Database& db, TaskContext& context,
                       db);
     for (int i = 1; i <= x.runs; ++i) {
         auto run = std::make_unique<TrainingRun>();
-        run->who = {fmt::format("{}{}{}", x.name, x.run_suffix, x.first_seed + std::uint64_t(i - 1)),
-                    x.name, x.first_seed + std::uint64_t(i - 1), 0};
+        run->who = {
+            fmt::format("{}{}{}", x.name, x.run_suffix, x.first_seed + std::uint64_t(i - 1)),
+            x.name, x.first_seed + std::uint64_t(i - 1), 0};
         run->environment = x.environment;
         run->settings = x.settings;
         run->q = learn::QTable(x.settings.q0, learn::ActionOrder(x.settings.order));
@@ -495,8 +496,7 @@ void render_dqn(const DemoFigures& f, const DqnFigures& d) {
          fmt::format("{:.3f} / {:.2f}", mean_of(draw), mean_of(mean)), "-");
     line("  learning time per run, s (exact evaluations left out)",
          fmt::format("{:.1f}", mean_of(seconds)), "-");
-    line("  games to 12.07 / 10 / 9 / 8 moves: DQN (median of the runs)", marks_text(reached),
-         "-");
+    line("  games to 12.07 / 10 / 9 / 8 moves: DQN (median of the runs)", marks_text(reached), "-");
     line("  ... model-based rQ-learning (10 seeds, checked every 500)",
          marks_text(f.model_runs.reached), "-");
 }

@@ -320,8 +320,9 @@ int run_sweep(const SweepOptions& o) {
     const InterruptGuard guard;
     const int failed = run_jobs(todo, o.jobs, o.quiet);
     if (guard.interrupted()) {
-        fmt::print(stderr, "rookie sweep: interrupted; the runs stopped with a checkpoint in "
-                           "their databases (rookie train --resume --db FILE finishes one)\n");
+        fmt::print(stderr,
+                   "rookie sweep: interrupted; the runs stopped with a checkpoint in "
+                   "their databases (rookie train --resume --db FILE finishes one)\n");
         return guard.exit_code();
     }
     const std::size_t there = all.size() - todo.size() - unfinished;

@@ -46,8 +46,8 @@ class Monitor {
         const std::string line = fmt::format(
             "{} {}/{} episodes  {:.0f}/s  mean {} (last {}) {:.2f}  r-states {}  ETA {:.0f} s",
             bar(p.target ? double(p.done) / double(p.target) : 1.0, 24), p.done + p.first,
-            p.target + p.first, rate, t_.spec().unit, t_.curve_every(), p.recent_mean,
-            p.rstates, rate > 0 ? double(p.target - p.done) / rate : 0);
+            p.target + p.first, rate, t_.spec().unit, t_.curve_every(), p.recent_mean, p.rstates,
+            rate > 0 ? double(p.target - p.done) / rate : 0);
         if (tty_) {
             fmt::print(stderr, "\r{}\x1b[K", line);
             drawn_ = true;
@@ -125,19 +125,20 @@ void render_run(const Training& t, const RunResult& r) {
         fmt::print("  exact against the random king: {:.4f} white moves, draw probability {:.6f}\n",
                    r.greedy.mean, 1 - r.greedy.success);
     else
-        fmt::print("  greedy policy ({} over {} {}): {:.4f} steps, optimum {:.4f}, success {:.4f}\n",
-                   r.greedy.method, r.greedy.starts,
-                   r.greedy.method == "exact" ? "starts" : "episodes", r.greedy.mean,
-                   r.greedy.optimal.value_or(0), r.greedy.success);
+        fmt::print(
+            "  greedy policy ({} over {} {}): {:.4f} steps, optimum {:.4f}, success {:.4f}\n",
+            r.greedy.method, r.greedy.starts, r.greedy.method == "exact" ? "starts" : "episodes",
+            r.greedy.mean, r.greedy.optimal.value_or(0), r.greedy.success);
 }
 
 void render_text(const Training& t, const std::vector<RunResult>& results) {
     for (const auto& r : results) render_run(t, r);
     const CurveAcross c = curve_over_runs(t);
     if (c.x.empty()) return;
-    fmt::print("\n{} per episode over the {} runs (the paper's figure {}):\n  {:>9} {:>8} {:>8} {:>8}\n",
-               t.spec().unit, results.size(), t.spec().train.paper_figure, "episodes", "mean",
-               "min", "max");
+    fmt::print(
+        "\n{} per episode over the {} runs (the paper's figure {}):\n  {:>9} {:>8} {:>8} {:>8}\n",
+        t.spec().unit, results.size(), t.spec().train.paper_figure, "episodes", "mean", "min",
+        "max");
     for (std::size_t i = 0; i < c.x.size(); ++i)
         fmt::print("  {:>9} {:>8.3f} {:>8.3f} {:>8.3f}\n", c.x[i], c.mean[i], c.lo[i], c.hi[i]);
 }
@@ -145,9 +146,12 @@ void render_text(const Training& t, const std::vector<RunResult>& results) {
 int refuse(const Refusal& r) {
     fmt::print(stderr, "rookie train: {}\n", r.message);
     switch (r.kind) {
-        case Refusal::Kind::Usage: return code(ExitCode::Usage);
-        case Refusal::Kind::Data: return code(ExitCode::Data);
-        case Refusal::Kind::Interrupted: break;
+        case Refusal::Kind::Usage:
+            return code(ExitCode::Usage);
+        case Refusal::Kind::Data:
+            return code(ExitCode::Data);
+        case Refusal::Kind::Interrupted:
+            break;
     }
     return InterruptGuard::exit_code();
 }
@@ -179,8 +183,8 @@ int run_train(const TrainOptions& o) {
         fmt::print(stderr, "rookie train: tabulated {} ({}) in {:.1f} s\n", training->spec().title,
                    training->runs()[0]->environment.label(), took);
     if (guard.interrupted())
-        return refuse({"interrupted before training started; nothing changed",
-                       Refusal::Kind::Interrupted});
+        return refuse(
+            {"interrupted before training started; nothing changed", Refusal::Kind::Interrupted});
     {
         Monitor monitor(o, *training);
         training->run([] { return InterruptGuard::interrupted(); }, std::ref(monitor));

@@ -9,9 +9,9 @@
 #include <string>
 #include <string_view>
 
+#include "base/result.hpp"
 #include "board/move.hpp"
 #include "board/position.hpp"
-#include "base/result.hpp"
 
 namespace rookie {
 

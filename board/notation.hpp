@@ -6,10 +6,10 @@
 #include <string>
 #include <string_view>
 
+#include "base/result.hpp"
 #include "board/fen.hpp"
 #include "board/move.hpp"
 #include "board/position.hpp"
-#include "base/result.hpp"
 
 namespace rookie {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "base/result.hpp"
 #include "board/move.hpp"
 #include "board/position.hpp"
-#include "base/result.hpp"
 
 namespace rookie {
 

@@ -88,8 +88,9 @@ std::string to_text(const SettleSummary& s) {
 }
 
 std::string to_text(const Reaching& r) {
-    return fmt::format("{} ({} of {} runs)", r.median ? fmt::format("{:.0f}", *r.median) : "not reached",
-                       r.reached, r.runs);
+    return fmt::format("{} ({} of {} runs)",
+                       r.median ? fmt::format("{:.0f}", *r.median) : "not reached", r.reached,
+                       r.runs);
 }
 
 std::string default_experiment(std::string_view name) {

@@ -36,7 +36,8 @@ struct Run {
 
 std::optional<long> first_reaching(const Run& r, double mark) {
     for (const Point& p : r.curve)
-        if (std::isfinite(p.mean) && p.mean <= mark && p.draw <= paper::MarkMaxDraw) return long(p.games);
+        if (std::isfinite(p.mean) && p.mean <= mark && p.draw <= paper::MarkMaxDraw)
+            return long(p.games);
     return std::nullopt;
 }
 
@@ -91,7 +92,8 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
         "draw probability. Learning time leaves the exact evaluations out.\n\n",
         paper::MarkMaxDraw * 100);
     out.md +=
-        "| method | runs | games to 12.07 | games to 10 | games to 9 | games to 8 | last checkpoint: "
+        "| method | runs | games to 12.07 | games to 10 | games to 9 | games to 8 | last "
+        "checkpoint: "
         "starts mated | mean moves there | draw probability | learning s per run (median) |\n";
     out.md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     std::string csv = "method,run,games,exact_mean_white_moves,draw_probability,mates\n";
@@ -127,12 +129,11 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
             means.series.push_back(std::move(m));
             draws.series.push_back(std::move(d));
         }
-        out.md +=
-            fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", method, runs.size(),
-                        reached(runs, Marks[0]), reached(runs, Marks[1]), reached(runs, Marks[2]),
-                        reached(runs, Marks[3]),
-                        fixed(median(last_mates), 0), fixed(median(last_mean), 3),
-                        fixed(median(last_draw), 4), fixed(median(seconds), 1));
+        out.md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", method,
+                              runs.size(), reached(runs, Marks[0]), reached(runs, Marks[1]),
+                              reached(runs, Marks[2]), reached(runs, Marks[3]),
+                              fixed(median(last_mates), 0), fixed(median(last_mean), 3),
+                              fixed(median(last_draw), 4), fixed(median(seconds), 1));
         ++colour;
     }
     for (double m : Marks) means.references.push_back({.label = fmt::format("{}", m), .y = m});

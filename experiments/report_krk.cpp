@@ -21,8 +21,8 @@
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/analysis.hpp"
-#include "experiments/policies.hpp"
 #include "experiments/paper.hpp"
+#include "experiments/policies.hpp"
 #include "experiments/report.hpp"
 #include "experiments/report_sections.hpp"
 #include "experiments/strategies.hpp"
@@ -297,7 +297,8 @@ void strategies_section(const ReportInput& in, const KrkFigures& fig, ReportOutp
     }
     out.md += fmt::format("| paper: hand-made strategy | | | | | | | {} |\n", paper::HandMade);
     out.md += fmt::format("| paper: rQ-learning, 5,000 games | | | | | | | {} |\n", paper::Learned);
-    out.md += fmt::format("| docs/reference.md: the optimum | {} | 0 | | | | | |\n\n", paper::Optimum);
+    out.md +=
+        fmt::format("| docs/reference.md: the optimum | {} | 0 | | | | | |\n\n", paper::Optimum);
     out.md += "Sources: ";
     for (const auto& r : fig.rows) out.md += fmt::format("*{}*: {}; ", r.name, r.source);
     out.md += "\n\n[CSV](strategies.csv)\n\n";
@@ -340,7 +341,8 @@ void by_dtm_section(const KrkFigures& fig, ReportOutput& out) {
 
 // The paper's figure, the best r-space policy (where stored) and the optimum.
 void add_references(plot::LineChart& chart, const KrkFigures& fig, std::string paper) {
-    chart.references.push_back({.label = std::move(paper), .y = paper::Learned, .color = "#ff7f0e"});
+    chart.references.push_back(
+        {.label = std::move(paper), .y = paper::Learned, .color = "#ff7f0e"});
     if (fig.best_rspace)
         chart.references.push_back(
             {.label = fmt::format("best r-space policy {:.3f}", *fig.best_rspace),

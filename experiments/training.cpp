@@ -67,10 +67,10 @@ std::optional<Refusal> resume_run(const TrainingOptions& o, const DomainSpec& sp
             "--name)",
             run.who.name, env->label(), env->flat ? " (flat)" : "")};
     if (!current_rspace(stored.info))
-        return data(fmt::format("policy '{}' was learned over another r-space (version {}, "
-                                "this rookie's is {})",
-                                run.who.name, stored.info.rspace_hash,
-                                current_rspace_hash(stored.info)));
+        return data(
+            fmt::format("policy '{}' was learned over another r-space (version {}, "
+                        "this rookie's is {})",
+                        run.who.name, stored.info.rspace_hash, current_rspace_hash(stored.info)));
     if (!restore_rng(stored.info.rng_state, run.rng))
         return data(fmt::format("policy '{}' has no generator state to resume from", run.who.name));
     if (!o.experiment.empty() && o.experiment != stored.info.experiment)
@@ -83,13 +83,14 @@ std::optional<Refusal> resume_run(const TrainingOptions& o, const DomainSpec& sp
     run.q = from_policy(stored);
     if (run.settings.method == learn::Method::Model) {
         if (!stored.model)
-            return data(fmt::format("policy '{}' learned with --method model before rookie "
-                                    "stored its model (schema 8): train a new policy",
-                                    run.who.name));
+            return data(
+                fmt::format("policy '{}' learned with --method model before rookie "
+                            "stored its model (schema 8): train a new policy",
+                            run.who.name));
         run.model = learn::RModel::from_bytes(*stored.model, run.q.order());
         if (!run.model)
-            return data(fmt::format("policy '{}' has a damaged model; it cannot be resumed",
-                                    run.who.name));
+            return data(
+                fmt::format("policy '{}' has a damaged model; it cannot be resumed", run.who.name));
     }
     run.first = stored.info.episodes;
     run.earlier_learning_seconds = stored.info.learning_seconds;
@@ -117,9 +118,10 @@ Training::~Training() = default;
 std::optional<Refusal> Training::add(std::unique_ptr<TrainingRun> run) {
     // One task trains every run: resumed runs must have learned in one place.
     if (!runs_.empty() && !(run->environment == runs_[0]->environment))
-        return Refusal{fmt::format("policies '{}' and '{}' learned in different places; "
-                                   "resume them one at a time",
-                                   runs_[0]->who.name, run->who.name)};
+        return Refusal{
+            fmt::format("policies '{}' and '{}' learned in different places; "
+                        "resume them one at a time",
+                        runs_[0]->who.name, run->who.name)};
     run->done = run->first;
     runs_.push_back(std::move(run));
     return std::nullopt;
@@ -147,8 +149,8 @@ void Training::train(TrainingRun& r, const std::function<bool()>& should_stop) {
     hooks.curve_every = curve_every_;
     // The greedy policy's evaluation: at every curve point where it is cheap, else at
     // checkpoints (a KRK evaluation costs about a second).
-    hooks.assess_every = assess_every_.value_or(task_->cheap_assessment() ? curve_every_
-                                                                           : checkpoint_every_);
+    hooks.assess_every =
+        assess_every_.value_or(task_->cheap_assessment() ? curve_every_ : checkpoint_every_);
     hooks.assess = [&](learn::CurvePoint& c) {
         const double begun = thread_seconds();
         const Assessment a = task_->assess(r.q);
@@ -170,8 +172,7 @@ void Training::train(TrainingRun& r, const std::function<bool()>& should_stop) {
     hooks.should_stop = [&] { return stop_all_.load() || (should_stop && should_stop()); };
     r.started = Clock::now();
     r.started_cpu = thread_seconds();
-    const auto result =
-        task_->train(r.q, r.settings, r.rng, r.first, episodes_, hooks, &r.model);
+    const auto result = task_->train(r.q, r.settings, r.rng, r.first, episodes_, hooks, &r.model);
     r.seconds = seconds_since(r.started);
     r.done = result.episodes_done;
     checkpoint(r);
@@ -263,9 +264,9 @@ std::optional<Refusal> prepare_training(const TrainingOptions& o, store::Databas
     const DomainSpec* spec = nullptr;
     std::optional<Environment> env;
     if (auto refused = resolve(o, spec, env)) return refused;
-    auto training = std::make_unique<Training>(
-        *spec, o.episodes.value_or(spec->train.episodes),
-        o.curve_every.value_or(spec->train.curve_every), o.checkpoint_every, o.assess_every, db);
+    auto training = std::make_unique<Training>(*spec, o.episodes.value_or(spec->train.episodes),
+                                               o.curve_every.value_or(spec->train.curve_every),
+                                               o.checkpoint_every, o.assess_every, db);
     const std::string base = !o.name.empty() ? o.name : default_policy_name(*env, o.seed);
     for (int i = 0; i < o.runs; ++i) {
         auto run = std::make_unique<TrainingRun>();

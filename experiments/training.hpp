@@ -160,8 +160,7 @@ class Training {
 /// resumed from `db`. Refused when a name is taken without resume, or a resumed run learned
 /// elsewhere or over another r-space, or its stored state cannot be resumed. Nothing is
 /// written.
-[[nodiscard]] std::optional<Refusal> prepare_training(const TrainingOptions& o,
-                                                      store::Database& db,
+[[nodiscard]] std::optional<Refusal> prepare_training(const TrainingOptions& o, store::Database& db,
                                                       std::unique_ptr<Training>& out);
 
 }  // namespace rookie

@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
+#include "base/result.hpp"
 #include "board/fen.hpp"
 #include "board/position.hpp"
-#include "base/result.hpp"
 #include "board/sized.hpp"
 #include "board/sized_notation.hpp"
 #include "tests/random_positions.hpp"

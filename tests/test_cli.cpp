@@ -454,12 +454,12 @@ TEST_CASE("SIGINT during train writes a checkpoint and exits 130", "[cli]") {
                                   "' \"SELECT episodes > 0 FROM policy WHERE name = 'long'\"");
     REQUIRE(rows.out == "1\n");
     // The default learner stored its model with the checkpoint, so --resume continues it.
-    const auto episodes = run_command(
-        "sqlite3 '" + dbp.string() + "' \"SELECT episodes FROM policy WHERE name = 'long'\"");
+    const auto episodes = run_command("sqlite3 '" + dbp.string() +
+                                      "' \"SELECT episodes FROM policy WHERE name = 'long'\"");
     const long stopped = std::stol(episodes.out);
-    const auto r2 = run_command(rookie_binary() + " train --resume --name long --quiet --json " +
-                                "--episodes " + std::to_string(stopped + 200) + " --db '" +
-                                dbp.string() + "'");
+    const auto r2 =
+        run_command(rookie_binary() + " train --resume --name long --quiet --json " +
+                    "--episodes " + std::to_string(stopped + 200) + " --db '" + dbp.string() + "'");
     REQUIRE(r2.exit_code == 0);
     REQUIRE_THAT(r2.out, Catch::Contains("\"episodes\":" + std::to_string(stopped + 200) + ","));
 }

@@ -660,14 +660,13 @@ std::vector<std::string> processes_naming(const std::string& text) {
     return out;
 }
 
-TEST_CASE("a stopped sweep stops its training children, which checkpoint first",
-          "[robustness]") {
+TEST_CASE("a stopped sweep stops its training children, which checkpoint first", "[robustness]") {
     TempDir dir;
     const fs::path runs = dir / "runs";
-    const auto sweep = background({"sweep", "--domain", "grid", "--method", "qlambda", "--seeds",
-                                   "1-2", "--episodes", "1000000000", "--checkpoint-every", "100",
-                                   "-j", "2", "--db-dir", runs.string()},
-                                  dir / "log");
+    const auto sweep = background(
+        {"sweep", "--domain", "grid", "--method", "qlambda", "--seeds", "1-2", "--episodes",
+         "1000000000", "--checkpoint-every", "100", "-j", "2", "--db-dir", runs.string()},
+        dir / "log");
     for (const char* run : {"grid-qlambda-handmade-s1", "grid-qlambda-handmade-s2"})
         wait_for_checkpoint(*sweep, runs / (std::string(run) + ".db"), run, 100);
     REQUIRE(sweep->stop(SIGTERM).code == 128 + SIGTERM);
