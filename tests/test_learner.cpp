@@ -278,13 +278,19 @@ TEST_CASE("the model-based learner's values are the recorded model's, by hand", 
     REQUIRE(q.pairs() == 2);  // nothing it did not try
 }
 
-TEST_CASE("the model-based learner learns the grid, the same however often it publishes",
-          "[learner]") {
-    MiniGrid g;
+// The model-based learner as the grid tests run it.
+LearnerSettings model_settings() {
     LearnerSettings set;
     set.method = Method::Model;
     set.gamma = 0.9;
     set.epsilon = 0.5;
+    return set;
+}
+
+TEST_CASE("the model-based learner learns the grid, the same however often it publishes",
+          "[learner]") {
+    MiniGrid g;
+    const LearnerSettings set = model_settings();
     QTable a, b;
     Rng ra(7), rb(7);
     train(g, a, set, ra, 0, 300);
@@ -302,10 +308,7 @@ TEST_CASE("the model-based learner learns the grid, the same however often it pu
 TEST_CASE("the model-based learner resumed from its stored model goes on as if it never stopped",
           "[learner]") {
     MiniGrid g;
-    LearnerSettings set;
-    set.method = Method::Model;
-    set.gamma = 0.9;
-    set.epsilon = 0.5;
+    const LearnerSettings set = model_settings();
     QTable a, b;
     Rng ra(7), rb(7);
     train(g, a, set, ra, 0, 300);
