@@ -258,10 +258,10 @@ void shield_figures(store::Database& db, StrategyContext& ctx, DemoFigures& f) {
         const auto p = store::load_policy(
             db, fmt::format("demo-visits-s{}", FirstEvaluationSeed + std::uint64_t(i)), "krk");
         const learn::QTable q = from_policy(*p);
-        f.bare_looping +=
-            double(evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Optimal)
-                       .forced_draw_starts) /
-            EvaluationSeeds;
+        f.bare_looping += double(evaluate_exact(ctx.graph(), krk::learned_policy(q, ctx.tables()),
+                                                Defender::Optimal)
+                                     .forced_draw_starts) /
+                          EvaluationSeeds;
         const krk::Shield shield(ctx.tables(), ctx.certificate(),
                                  krk::learned_choices(q, ctx.tables()));
         random.push_back(krk::evaluate_shielded(shield, Defender::Random).mean_white_moves);
@@ -361,7 +361,8 @@ void board_sizes(store::Database& db, TaskContext& context, DemoFigures& f,
             db, fmt::format("demo-6x6-s{}", FirstEvaluationSeed + std::uint64_t(i)), "krk");
         const learn::QTable q = from_policy(*stored);
         on_8.push_back(
-            evaluate_exact(ctx.graph(), krk::learned_policy(q), Defender::Random).mean_white_moves);
+            evaluate_exact(ctx.graph(), krk::learned_policy(q, ctx.tables()), Defender::Random)
+                .mean_white_moves);
         if (!first) first = q;
     }
     f.small_on_8 = summarize_seeds(on_8);

@@ -27,7 +27,8 @@ class KrkTask final : public Task {
     }
 
     Assessment assess(const learn::QTable& q) const override {
-        const ExactEvaluation e = evaluate_exact(graph_, krk::learned_policy(q), Defender::Random);
+        const ExactEvaluation e =
+            evaluate_exact(graph_, krk::learned_policy(q, tables_), Defender::Random);
         return {.mean = e.mean_white_moves,
                 .success = 1 - e.draw_probability_mean,
                 .optimal = std::nullopt,

@@ -230,7 +230,7 @@ std::vector<StrategyRow> evaluate_strategies(const ReportInput& in, StrategyCont
                       .strategy = "learned",
                       .policy = &p,
                       .q = from_policy(p)};
-        evaluate_row(r, krk::learned_policy(*r.q), ctx, start_dtm, in.seed);
+        evaluate_row(r, krk::learned_policy(*r.q, ctx.tables()), ctx, start_dtm, in.seed);
         // The same Q-table as rookie plays it by default: under the progress shield.
         StrategyRow guarded{.name = r.name + " (shield)",
                             .source = "the same under the progress shield",

@@ -107,7 +107,8 @@ const StrategyInfo* find_strategy(std::string_view name) {
 std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& ctx) {
     if (name == "random") return random_policy();
     if (name == "manual") return krk::manual_policy();
-    if (name == "learned" && !shielded(name, ctx)) return krk::learned_policy(ctx.learned());
+    if (name == "learned" && !shielded(name, ctx))
+        return krk::learned_policy(ctx.learned(), ctx.tables());
     if (name == "learned") {
         krk::ShieldedGame* game = &ctx.learned_game();
         return [game](const Position& p, MoveDistribution& out) { game->moves(p, out); };

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <unordered_map>
 
 #include "board/index.hpp"
@@ -285,6 +286,40 @@ LearnerSettings model_settings() {
     set.gamma = 0.9;
     set.epsilon = 0.5;
     return set;
+}
+
+TEST_CASE("the learned policy read from the tables plays the same moves in every start",
+          "[learner]") {
+    const Tablebase tb = build_tablebase();
+    const PositionGraph graph(tb);
+    const krk::KrkTables tables(graph, tb);
+    krk::KrkTableDomain domain(Defender::Random, tables);
+    // A few hundred games leave many r-states unvisited, so both fallbacks are exercised: the
+    // hand-made order, and a shuffled one.
+    for (const bool shuffled : {false, true}) {
+        LearnerSettings set = model_settings();
+        if (shuffled) set.order = {5, 3, 11, 0, 7};
+        QTable q(0, ActionOrder(set.order));
+        Rng rng(9);
+        train(domain, q, set, rng, 0, 300);
+        const MovePolicy analysed = krk::learned_policy(q), tabled = krk::learned_policy(q, tables);
+        MoveDistribution a, b;
+        std::size_t differ = 0;
+        for (std::uint32_t w = 0; w < graph.white_count(); ++w) {
+            a.clear();
+            b.clear();
+            analysed(graph.white_position(w), a);
+            tabled(graph.white_position(w), b);
+            std::vector<Move> ma, mb;
+            for (const auto& m : a) ma.push_back(m.move);
+            for (const auto& m : b) mb.push_back(m.move);
+            std::sort(ma.begin(), ma.end());
+            std::sort(mb.begin(), mb.end());
+            differ += ma != mb || ma.empty();
+        }
+        CAPTURE(shuffled);
+        REQUIRE(differ == 0);
+    }
 }
 
 TEST_CASE("the model-based learner learns the grid, the same however often it publishes",

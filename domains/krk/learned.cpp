@@ -51,6 +51,16 @@ SizedMovePolicy sized_learned_policy(const learn::QTable& q) {
     };
 }
 
+MovePolicy learned_policy(const learn::QTable& q, const KrkTables& tables) {
+    return [&q, &tables](const Position& p, MoveDistribution& out) {
+        const std::uint32_t w = tables.graph().id(p);
+        const auto moves = tables.graph().white_moves(w);
+        for (std::uint32_t bits = tables.moves(w, learned_choice(q, tables, w)); bits;
+             bits &= bits - 1)
+            out.add(moves[std::size_t(std::countr_zero(bits))]);
+    };
+}
+
 MovePolicy learned_policy(const learn::QTable& q) {
     return [&q](const Position& p, MoveDistribution& out) {
         const Analysis a = analyse(p);

@@ -15,6 +15,11 @@ namespace rookie::krk {
 
 [[nodiscard]] MovePolicy learned_policy(const learn::QTable& q);
 
+/// The same policy read from the tables, computing no relation (about 10 times faster to
+/// tabulate over every start): the same moves as learned_policy(q) in every start
+/// (tests/test_learner.cpp). For positions of tables.graph() only.
+[[nodiscard]] MovePolicy learned_policy(const learn::QTable& q, const KrkTables& tables);
+
 /// The r-action the learned policy takes in start w, read from the tables (the same choice).
 [[nodiscard]] int learned_choice(const learn::QTable& q, const KrkTables& tables, std::uint32_t w);
 
