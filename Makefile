@@ -8,6 +8,7 @@
 #   make demo    build, then run `build/rookie demo`
 #   make demo-deep  the same with the deep-RL baseline (`rookie demo --deep`: five DQN runs)
 #   make format  reformat the sources; make format-check fails on unformatted files
+#   make cli-docs  write docs/cli.md's last section anew: every command's --help, verbatim
 
 PACKAGES := cmake g++ make catch2 libfmt-dev libsqlite3-dev sqlite3 libcli11-dev nlohmann-json3-dev \
             stockfish polyglot gaviotatb libgaviotatb-dev clang-format \
@@ -16,7 +17,7 @@ JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 SOURCES   = $(shell git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' 2>/dev/null)
 
 .PHONY: all deps configure build test test-release test-asan demo format format-check clean \
-        fuzz test-tsan demo-deep
+        fuzz test-tsan demo-deep cli-docs
 
 all: build
 
@@ -58,6 +59,20 @@ demo: build
 
 demo-deep: build
 	./build/rookie demo --deep
+
+# docs/cli.md ends with every command's and subcommand's --help (tests/test_cli.cpp holds them
+# equal to the binary's): this drops that section and writes it again from build/rookie.
+SUBCOMMANDS = sed -n '/^Subcommands:/,$$p' | awk 'NR > 1 && NF { print $$1 }'
+cli-docs: build
+	@sed -i "/^## Every command's --help$$/,\$$d" docs/cli.md
+	@{ echo "## Every command's --help"; echo; \
+	  for c in "" $$(./build/rookie --help | $(SUBCOMMANDS)); do \
+	    for s in "" $$(if [ -n "$$c" ]; then ./build/rookie $$c --help | $(SUBCOMMANDS); fi); do \
+	      cmd=$$(echo rookie $$c $$s); \
+	      echo "<!-- $$cmd --help -->"; echo '```text'; ./build/$$cmd --help; echo '```'; echo; \
+	    done; \
+	  done; } >> docs/cli.md
+	@echo "cli-docs: docs/cli.md's --help section written"
 
 format:
 	clang-format -i $(SOURCES)

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "board/pgn.hpp"
 #include "tests/run_command.hpp"
@@ -18,7 +21,50 @@ bool one_line(const std::string& s) {
     return !s.empty() && s.back() == '\n' && s.find('\n') == s.size() - 1;
 }
 
+// The subcommands a --help text lists (the first word of each line under "Subcommands:").
+std::vector<std::string> subcommands(const std::string& help) {
+    std::vector<std::string> out;
+    const auto at = help.find("\nSubcommands:\n");
+    if (at == std::string::npos) return out;
+    std::istringstream lines(help.substr(at + 14));
+    for (std::string line; std::getline(lines, line);)
+        if (std::istringstream words(line); words >> line) out.push_back(line);
+    return out;
+}
+
 }  // namespace
+
+TEST_CASE("docs/cli.md holds every command's --help as the binary prints it", "[cli]") {
+    const std::string doc =
+        rookie::testing::read_file(std::filesystem::path(ROOKIE_SOURCE_DIR) / "docs/cli.md");
+    // Every command and subcommand, found through the binary's own help.
+    std::vector<std::string> commands{""};
+    for (const auto& c : subcommands(run_command(rookie_binary() + " --help").out)) {
+        commands.push_back(c);
+        for (const auto& s : subcommands(run_command(rookie_binary() + " " + c + " --help").out))
+            commands.push_back(c + " " + s);
+    }
+    REQUIRE(commands.size() > 15);
+    std::size_t blocks = 0;
+    for (std::size_t at = doc.find("<!-- rookie"); at != std::string::npos;
+         at = doc.find("<!-- rookie", at + 1))
+        ++blocks;
+    REQUIRE(blocks == commands.size());  // no block for a command that is gone
+    for (const auto& c : commands) {
+        const std::string cmd = c.empty() ? "rookie" : "rookie " + c;
+        CAPTURE(cmd);
+        const auto r = run_command(rookie_binary() + (c.empty() ? "" : " " + c) + " --help");
+        REQUIRE(r.exit_code == 0);
+        const std::string marker = "<!-- " + cmd + " --help -->\n```text\n";
+        const auto at = doc.find(marker);
+        INFO("make cli-docs writes docs/cli.md's --help section anew");
+        REQUIRE(at != std::string::npos);
+        const auto from = at + marker.size();
+        const auto to = doc.find("\n```\n", from);
+        REQUIRE(to != std::string::npos);
+        REQUIRE(doc.substr(from, to + 1 - from) == r.out);
+    }
+}
 
 TEST_CASE("help on the program and every subcommand exits 0", "[cli]") {
     for (const char* args : {"--help", "perft --help", "bench --help", "demo --help"}) {
