@@ -1,5 +1,5 @@
 #pragma once
-// The exit codes of every rookie command (README.md, "Command reference").
+// The exit codes of every rookie command (docs/cli.md).
 
 namespace rookie {
 
