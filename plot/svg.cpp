@@ -99,19 +99,34 @@ std::string axes(const Frame& f, std::string_view x_label, std::string_view y_la
     return out;
 }
 
-std::string legend(const std::vector<std::pair<std::string, std::string>>& entries) {
+// The legend under the chart, below the x axis's label, in rows of two keys, so that it never
+// covers the data; `height` becomes the canvas's height with it.
+std::string legend(const std::vector<std::pair<std::string, std::string>>& entries,
+                   double& height) {
+    constexpr int PerRow = 2;
+    constexpr double Column = (Width - Left - Right) / PerRow;
     std::string out;
-    double y = Top + 14;
+    int k = 0;
     for (const auto& [label, style] : entries) {
         if (label.empty()) continue;
+        const double x = Left + Column * (k % PerRow), y = Height + 4 + 16.0 * (k / PerRow);
         out += fmt::format(
             "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" {}/>\n<text x=\"{}\" "
             "y=\"{}\">{}</text>\n",
-            number(Width - Right - 250), number(y), number(Width - Right - 226), number(y), style,
-            number(Width - Right - 220), number(y + 4), escape(label));
-        y += 16;
+            number(x), number(y), number(x + 24), number(y), style, number(x + 30), number(y + 4),
+            escape(label));
+        ++k;
     }
+    height = Height + (k > 0 ? 16.0 * ((k + PerRow - 1) / PerRow) + 4 : 0);
     return out;
+}
+
+// A chart's document: the header for its height (with the legend), the body, the legend.
+std::string document(std::string_view title, const std::string& body,
+                     const std::vector<std::pair<std::string, std::string>>& keys) {
+    double height = Height;
+    const std::string key = legend(keys, height);
+    return header(Width, height, title) + body + key + "</svg>\n";
 }
 
 }  // namespace
@@ -187,7 +202,7 @@ std::string render(const LineChart& c) {
     auto clampy = [&](double v) { return std::clamp(v, f.y.lo, f.y.hi); };
     auto inside = [&](double x) { return x >= f.x.lo - 1e-9 && x <= f.x.hi + 1e-9; };
 
-    std::string out = header(Width, Height, c.title) + axes(f, c.x_label, c.y_label, true);
+    std::string out = axes(f, c.x_label, c.y_label, true);
     std::vector<std::pair<std::string, std::string>> keys;
     for (const auto& b : c.bands) {
         std::string points;
@@ -221,11 +236,13 @@ std::string render(const LineChart& c) {
             if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && inside(s.x[i]))
                 points += fmt::format("{},{} ", number(f.sx(s.x[i])), number(f.sy(clampy(s.y[i]))));
         if (!points.empty()) points.pop_back();
-        if (s.line && !points.empty())
+        // A series of one point (a method with one checkpoint) is a marker, not a curve.
+        const bool single = std::count(points.begin(), points.end(), ' ') == 0 && !points.empty();
+        if (s.line && !points.empty() && !single)
             out += fmt::format(
                 "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\"{}/>\n",
                 points, s.color, s.dashed ? " stroke-dasharray=\"4 3\"" : "");
-        if (s.markers)
+        if (s.markers || single)
             for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
                 if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && inside(s.x[i]))
                     out += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"3\" fill=\"{}\"/>\n",
@@ -234,8 +251,7 @@ std::string render(const LineChart& c) {
             {s.label, fmt::format("stroke=\"{}\" stroke-width=\"{}\"{}", s.color, s.line ? 2 : 6,
                                   s.dashed ? " stroke-dasharray=\"4 3\"" : "")});
     }
-    out += legend(keys);
-    return out + "</svg>\n";
+    return document(c.title, out, keys);
 }
 
 std::string render(const BarChart& c) {
@@ -247,7 +263,7 @@ std::string render(const BarChart& c) {
     f.y.hi *= 1.05;
     f.x.lo = 0;
     f.x.hi = double(std::max<std::size_t>(1, c.categories.size()));
-    std::string out = header(Width, Height, c.title) + axes(f, c.x_label, c.y_label, false);
+    std::string out = axes(f, c.x_label, c.y_label, false);
     const double slot = (Width - Left - Right) / f.x.hi;
     const double bar = slot * 0.8 / double(std::max<std::size_t>(1, c.groups.size()));
     std::vector<std::pair<std::string, std::string>> keys;
@@ -268,8 +284,7 @@ std::string render(const BarChart& c) {
         out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
                            number(Left + slot * (double(i) + 0.5)), number(Height - Bottom + 16),
                            escape(c.categories[i]));
-    out += legend(keys);
-    return out + "</svg>\n";
+    return document(c.title, out, keys);
 }
 
 std::string render(const GridPicture& p) {

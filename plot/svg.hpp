@@ -4,8 +4,9 @@
 // returns a standalone SVG document that any browser or code host shows; no external renderer.
 //
 // Layout: a fixed 720 x 400 canvas (grids scale with their size), the plot area inside
-// margins, "nice" ticks (1, 2 or 5 times a power of ten) on both axes, the legend at the top
-// right of the plot area. Non-finite values are left out of a series rather than drawn.
+// margins, "nice" ticks (1, 2 or 5 times a power of ten) on both axes, the legend under the
+// chart (two keys a row; the canvas grows by 16 a row), where it cannot cover the data. Non-finite
+// values are left out of a series rather than drawn.
 
 #include <array>
 #include <optional>

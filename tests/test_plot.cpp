@@ -72,9 +72,25 @@ TEST_CASE("a line chart draws each series, band and reference line", "[plot]") {
     REQUIRE(count(svg, "stroke-dasharray=\"6 4\"") == 2);  // the reference and its legend key
     REQUIRE(svg.find("nan") == std::string::npos);
     REQUIRE(svg.find("inf") == std::string::npos);
+    // The legend lies under the chart, never on the plot area (which ends at y = 345), and the
+    // canvas is as tall as it needs: two rows of keys.
+    for (const char* label : {">band<", ">a<", ">b<", ">optimum<"}) {
+        CAPTURE(label);
+        const auto at = svg.find(label);
+        REQUIRE(at != std::string::npos);
+        const auto y = svg.rfind(" y=\"", at);
+        REQUIRE(std::stod(svg.substr(y + 4)) > 400);
+    }
+    REQUIRE(svg.find("height=\"436\"") != std::string::npos);
     // Points beyond x_max are left out.
     c.x_max = 2;
     REQUIRE(count(render(c), "<circle") == 1);
+    // A series of one point is drawn as a marker, not as a curve.
+    LineChart one{.title = "one checkpoint"};
+    one.series.push_back({.label = "once", .x = {5000}, .y = {9.3}});
+    const std::string dot = render(one);
+    REQUIRE(count(dot, "<polyline") == 0);
+    REQUIRE(count(dot, "<circle") == 1);
 }
 
 TEST_CASE("empty or degenerate data still gives a well-formed chart", "[plot]") {
