@@ -17,6 +17,7 @@
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/analysis.hpp"
+#include "experiments/evaluation_json.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/strategies.hpp"
 #include "experiments/tablebase_source.hpp"
@@ -119,19 +120,8 @@ Json to_json(const LossReport& l, const PositionGraph& graph) {
 
 void render_json(const ExactResult& r, const PositionGraph& graph) {
     const ExactEvaluation& e = r.e;
-    Json j = {{"strategy", r.strategy},
-              {"defender", to_string(r.defender)},
-              {"mode", "exact"},
-              {"starts", e.starts},
-              {"mates", e.mates},
-              {"mean_white_moves", finite_or_null(e.mean_white_moves)},
-              {"sd_white_moves", finite_or_null(e.sd_white_moves)},
-              {"draw_probability", finite_or_null(e.draw_probability_mean)},
-              {"max_white_moves", finite_or_null(e.max_white_moves)},
-              {"forced_draw_starts", e.forced_draw_starts},
-              {"sweeps", e.sweeps},
-              {"converged", e.converged},
-              {"seconds", r.seconds}};
+    Json j = evaluation_json(r.strategy, e, r.seconds);
+    j["defender"] = to_string(r.defender);
     if (!r.policy.empty()) j["policy"] = r.policy;
     j["shield"] = r.shield ? Json(to_string(r.shield->mode)) : Json(nullptr);
     if (r.shield) {
@@ -322,20 +312,8 @@ int sized_eval(const EvalOptions& o, int n, Defender defender, bool learned) {
                   policy_name};
     r.seconds = seconds_since(start);
     if (o.json) {
-        Json j = {{"strategy", r.strategy},
-                  {"size", n},
-                  {"defender", to_string(r.defender)},
-                  {"mode", "exact"},
-                  {"starts", r.e.starts},
-                  {"mates", r.e.mates},
-                  {"mean_white_moves", finite_or_null(r.e.mean_white_moves)},
-                  {"sd_white_moves", finite_or_null(r.e.sd_white_moves)},
-                  {"draw_probability", finite_or_null(r.e.draw_probability_mean)},
-                  {"max_white_moves", finite_or_null(r.e.max_white_moves)},
-                  {"forced_draw_starts", r.e.forced_draw_starts},
-                  {"sweeps", r.e.sweeps},
-                  {"converged", r.e.converged},
-                  {"seconds", r.seconds}};
+        Json j = evaluation_json(r.strategy, r.e, r.seconds);
+        j["size"] = n;
         if (learned) {
             j["policy"] = policy_name;
             j["shield"] = "none";

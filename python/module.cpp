@@ -20,6 +20,7 @@
 #include "board/sized_notation.hpp"
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
+#include "experiments/evaluation_json.hpp"
 #include "experiments/registry.hpp"
 #include "experiments/tablebase_source.hpp"
 #include "python/batch.hpp"
@@ -323,26 +324,12 @@ std::optional<Defender> defender_of(const std::string& name) {
     return parse_defender(name);
 }
 
+// eval --json's form (experiments/evaluation_json.hpp) as a dict; the policy plays bare, as
+// given, so its shield is None.
 py::dict eval_dict(const std::string& strategy, const ExactEvaluation& e, double seconds) {
-    auto finite = [](double x) {
-        return std::isfinite(x) ? py::object(py::float_(x)) : py::none();
-    };
-    py::dict d;
-    d["strategy"] = strategy;
-    d["defender"] = std::string(to_string(e.defender));
-    d["mode"] = "exact";
-    d["starts"] = e.starts;
-    d["mates"] = e.mates;
-    d["mean_white_moves"] = finite(e.mean_white_moves);
-    d["sd_white_moves"] = finite(e.sd_white_moves);
-    d["draw_probability"] = finite(e.draw_probability_mean);
-    d["max_white_moves"] = finite(e.max_white_moves);
-    d["forced_draw_starts"] = e.forced_draw_starts;
-    d["sweeps"] = e.sweeps;
-    d["converged"] = e.converged;
-    d["seconds"] = seconds;
-    d["shield"] = py::none();  // the policy plays bare, as given
-    return d;
+    auto j = evaluation_json(strategy, e, seconds);
+    j["shield"] = nullptr;
+    return py::module_::import("json").attr("loads")(j.dump()).cast<py::dict>();
 }
 
 Defender require_defender(const std::string& name) {
