@@ -13,6 +13,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
+#include "app/fen_input.hpp"
 #include "app/json.hpp"
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
@@ -248,19 +249,9 @@ bool probe_one(const Tablebase& tb, const std::string& fen, std::string_view whe
 
 int probe(const TablebaseOptions& o) {
     const Tablebase tb = load_tablebase(store::database_path(o.db), o.quiet);
-    bool all_good = true;
-    if (!o.fens.empty()) {
-        for (std::size_t i = 0; i < o.fens.size(); ++i)
-            all_good &= probe_one(tb, o.fens[i], fmt::format("argument {}", i + 1), o.json);
-    } else {
-        std::string line;
-        for (long n = 1; std::getline(std::cin, line); ++n) {
-            if (!line.empty() && line.back() == '\r') line.pop_back();
-            if (line.find_first_not_of(" \t") == std::string::npos) continue;
-            all_good &= probe_one(tb, line, fmt::format("line {}", n), o.json);
-            std::fflush(stdout);
-        }
-    }
+    const bool all_good = for_each_fen(o.fens, [&](const std::string& fen, std::string_view where) {
+        return probe_one(tb, fen, where, o.json);
+    });
     return all_good ? code(ExitCode::Success) : code(ExitCode::Data);
 }
 
