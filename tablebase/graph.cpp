@@ -29,9 +29,7 @@ PositionGraph::PositionGraph(const Tablebase& tb) : id_(IndexSize, NoId) {
     // what stays unused), so that the arrays are never copied while they grow.
     white_move_.reserve(white_.size() * MoveList::Capacity);
     white_to_.reserve(white_.size() * MoveList::Capacity);
-    black_to_.reserve(black_.size() * 8);
-    black_moves_.reserve(black_.size());
-    black_flags_.reserve(black_.size());
+    reserve_black(black_.size());
     white_begin_.reserve(white_.size() + 1);
     white_begin_.push_back(0);
     for (const Position& p : white_) {
@@ -42,22 +40,7 @@ PositionGraph::PositionGraph(const Tablebase& tb) : id_(IndexSize, NoId) {
         white_begin_.push_back(static_cast<std::uint32_t>(white_to_.size()));
     }
 
-    black_begin_.reserve(black_.size() + 1);
-    black_begin_.push_back(0);
-    for (const Position& p : black_) {
-        const MoveList moves = legal_moves(p);
-        std::uint8_t flags = 0;
-        for (Move m : moves) {
-            if (m.to() == p.white_rook)
-                flags |= CanTake;
-            else
-                black_to_.push_back(id(make_move(p, m)));
-        }
-        if (moves.empty()) flags |= in_check(p) ? Mated : Stalemated;
-        black_moves_.push_back(static_cast<std::uint8_t>(moves.size()));
-        black_flags_.push_back(flags);
-        black_begin_.push_back(static_cast<std::uint32_t>(black_to_.size()));
-    }
+    for (const Position& p : black_) add_black(p, [this](const Position& q) { return id(q); });
 }
 
 }  // namespace rookie

@@ -13,11 +13,12 @@
 
 #include "board/move.hpp"
 #include "board/position.hpp"
+#include "tablebase/black_side.hpp"
 #include "tablebase/tablebase.hpp"
 
 namespace rookie {
 
-class PositionGraph {
+class PositionGraph : public BlackSide {
   public:
     static constexpr std::uint32_t NoId = 0xFFFFFFFF;
 
@@ -43,29 +44,11 @@ class PositionGraph {
     [[nodiscard]] std::uint32_t white_edge_begin(std::uint32_t w) const { return white_begin_[w]; }
     [[nodiscard]] std::uint32_t white_edge_count() const { return white_begin_.back(); }
 
-    /// The white-to-move positions black's king steps lead to (rook captures excluded).
-    [[nodiscard]] std::span<const std::uint32_t> black_targets(std::uint32_t b) const {
-        return {black_to_.data() + black_begin_[b], black_begin_[b + 1] - black_begin_[b]};
-    }
-    /// Black's legal moves in b, the capture of the rook included.
-    [[nodiscard]] int black_move_count(std::uint32_t b) const { return black_moves_[b]; }
-    [[nodiscard]] bool black_can_take_rook(std::uint32_t b) const {
-        return black_flags_[b] & CanTake;
-    }
-    [[nodiscard]] bool black_mated(std::uint32_t b) const { return black_flags_[b] & Mated; }
-    [[nodiscard]] bool black_stalemated(std::uint32_t b) const {
-        return black_flags_[b] & Stalemated;
-    }
-
   private:
-    enum : std::uint8_t { Mated = 1, Stalemated = 2, CanTake = 4 };
-
     std::vector<Position> white_, black_;
     std::vector<std::uint32_t> id_;  // by board index
     std::vector<std::uint32_t> white_begin_, white_to_;
     std::vector<Move> white_move_;
-    std::vector<std::uint32_t> black_begin_, black_to_;
-    std::vector<std::uint8_t> black_moves_, black_flags_;
 };
 
 }  // namespace rookie

@@ -22,28 +22,9 @@ SizedGraph::SizedGraph(const SizedTablebase& tb) : tb_(&tb) {
         ids.assign(total, NoId);
         for (std::uint32_t k = 0; k < order.size(); ++k) ids[order[k]] = k;
     }
-    // A king has at most 8 steps: reserving them costs address space, not memory, and spares
-    // the copies of a growing array (black_to_ is 400 MB on 16 x 16).
-    black_to_.reserve(black_.size() * 8);
-    black_begin_.reserve(black_.size() + 1);
-    black_begin_.push_back(0);
-    black_moves_.reserve(black_.size());
-    black_flags_.reserve(black_.size());
-    for (std::uint32_t b = 0; b < black_.size(); ++b) {
-        const Position p = black_position(b);
-        const MoveList moves = legal_moves(p);
-        std::uint8_t flags = 0;
-        for (Move m : moves) {
-            if (m.to() == p.white_rook)
-                flags |= CanTake;
-            else
-                black_to_.push_back(id(make_move(p, m)));
-        }
-        if (moves.empty()) flags |= in_check(p) ? Mated : Stalemated;
-        black_moves_.push_back(static_cast<std::uint8_t>(moves.size()));
-        black_flags_.push_back(flags);
-        black_begin_.push_back(static_cast<std::uint32_t>(black_to_.size()));
-    }
+    reserve_black(black_.size());
+    for (std::uint32_t b = 0; b < black_.size(); ++b)
+        add_black(black_position(b), [this](const Position& q) { return id(q); });
 }
 
 Position SizedGraph::white_position(std::uint32_t w) const {

@@ -9,11 +9,12 @@
 #include <vector>
 
 #include "board/sized.hpp"
+#include "tablebase/black_side.hpp"
 #include "tablebase/sized_tablebase.hpp"
 
 namespace rookie::sized {
 
-class SizedGraph {
+class SizedGraph : public BlackSide {
   public:
     static constexpr std::uint32_t NoId = 0xFFFFFFFF;
     explicit SizedGraph(const SizedTablebase& tb);
@@ -28,25 +29,11 @@ class SizedGraph {
     [[nodiscard]] std::uint32_t id(const Position& p) const;
     /// The black position a legal white move of start w leads to; NoId for an illegal move.
     [[nodiscard]] std::uint32_t target(std::uint32_t w, Move m) const;
-    [[nodiscard]] std::span<const std::uint32_t> black_targets(std::uint32_t b) const {
-        return {black_to_.data() + black_begin_[b], black_begin_[b + 1] - black_begin_[b]};
-    }
-    [[nodiscard]] int black_move_count(std::uint32_t b) const { return black_moves_[b]; }
-    [[nodiscard]] bool black_can_take_rook(std::uint32_t b) const {
-        return black_flags_[b] & CanTake;
-    }
-    [[nodiscard]] bool black_mated(std::uint32_t b) const { return black_flags_[b] & Mated; }
-    [[nodiscard]] bool black_stalemated(std::uint32_t b) const {
-        return black_flags_[b] & Stalemated;
-    }
 
   private:
-    enum : std::uint8_t { Mated = 1, Stalemated = 2, CanTake = 4 };
     const SizedTablebase* tb_;
     std::vector<std::uint32_t> white_, black_;        // id -> placement index
     std::vector<std::uint32_t> white_id_, black_id_;  // placement index -> id
-    std::vector<std::uint32_t> black_begin_, black_to_;
-    std::vector<std::uint8_t> black_moves_, black_flags_;
 };
 
 }  // namespace rookie::sized
