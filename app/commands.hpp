@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiments/registry.hpp"
+#include "experiments/report.hpp"
 #include "experiments/training.hpp"
 
 namespace rookie {
@@ -125,14 +126,8 @@ struct PoliciesOptions {
 };
 int run_policies(const PoliciesOptions& options);
 
-struct ReportOptions {
-    std::string out = "reports/latest";
-    std::vector<std::string> dbs;         // --db, repeatable (none: $ROOKIE_DB, else rookie.db)
-    std::optional<std::string> db_dir;    // and every *.db in it
-    std::vector<std::string> policies;    // KRK policies to include (default: every one stored)
-    std::vector<std::string> strategies;  // built-in strategies (default: all; manual always)
-    std::uint64_t seed = 1;               // the paper's protocol and the example paths
-    std::optional<std::string> sizes;     // KRK boards of the sizes section: "A-B" or "A,B,C"
+/// report's options: what to report (experiments/report.hpp), and whether to say progress.
+struct ReportOptions : ReportRequest {
     bool quiet = false;
 };
 int run_report(const ReportOptions& options);

@@ -1,6 +1,6 @@
-# The ground floor every layer may use: the result type of parsers, statistics (one median,
-# one interval), and child processes.
-add_library(rookie_base STATIC child_process.cpp statistics.cpp)
+# The ground floor every layer may use: the result type of parsers, lists of numbers as flags
+# give them, statistics (one median, one interval), and child processes.
+add_library(rookie_base STATIC child_process.cpp number_list.cpp statistics.cpp)
 add_library(rookie::base ALIAS rookie_base)
 target_include_directories(rookie_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(rookie_base PUBLIC cxx_std_20)

@@ -1,9 +1,9 @@
 # Experiments: the registry of learning domains (krk, grid, taxi), their trainers and
 # evaluators, stored policies, the KRK strategies by name, and the analysis every command and
 # the report share. Between the domains, learner, tablebase and store below and app/ above.
-add_library(rookie_experiments STATIC analysis.cpp registry.cpp krk_task.cpp small_task.cpp training.cpp
+add_library(rookie_experiments STATIC analysis.cpp registry.cpp krk_task.cpp small_task.cpp training.cpp training_json.cpp
   evaluation_json.cpp
-  policies.cpp strategies.cpp tablebase_source.cpp domain_docs.cpp report.cpp report_krk.cpp report_sizes.cpp report_baselines.cpp
+  policies.cpp strategies.cpp tablebase_source.cpp domain_docs.cpp report.cpp report_writer.cpp report_krk.cpp report_sizes.cpp report_baselines.cpp
   report_grid.cpp report_taxi.cpp)
 add_library(rookie::experiments ALIAS rookie_experiments)
 target_include_directories(rookie_experiments PUBLIC ${PROJECT_SOURCE_DIR})

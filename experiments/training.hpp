@@ -25,6 +25,7 @@
 
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
+#include "experiments/refusal.hpp"
 #include "experiments/registry.hpp"
 #include "learner/model_learning.hpp"
 #include "store/database.hpp"
@@ -52,13 +53,6 @@ struct TrainingOptions {
     std::optional<long> curve_every;   // default: the domain's
     std::optional<long> assess_every;  // default: every curve point where cheap, else checkpoints
     bool resume = false;
-};
-
-/// Why a request was refused before anything was written.
-struct Refusal {
-    enum class Kind { Usage, Data, Interrupted };
-    std::string message;
-    Kind kind = Kind::Usage;
 };
 
 /// One training run's state. The progress fields may be read while it learns.
@@ -135,6 +129,9 @@ class Training {
              const std::function<void(const TrainingProgress&)>& on_progress = {});
     /// Each run's figures, with its greedy policy assessed by the task.
     [[nodiscard]] std::vector<RunResult> results() const;
+    /// With several runs, the paper's figures 3, 6 and 9: per block of episodes, the mean over
+    /// the runs of the steps per episode, and the smallest and largest run (empty for one run).
+    [[nodiscard]] CurveAcross curve_across() const;
 
   private:
     void train(TrainingRun& r, const std::function<bool()>& should_stop);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "base/number_list.hpp"
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/registry.hpp"
@@ -260,4 +261,19 @@ TEST_CASE("a prior round-trips through its text, and bad text is refused", "[exp
     REQUIRE(parse_prior(prior_text(order)) == order);
     for (const char* bad : {"shuffled:", "shuffled:1,1", "shuffled:1,x", "shuffled:64", "random"})
         REQUIRE_FALSE(parse_prior(bad).has_value());
+}
+
+TEST_CASE("lists of numbers are ranges, lists or both, within their bounds", "[experiments]") {
+    using V = std::vector<std::uint64_t>;
+    REQUIRE(parse_number_list("101-104", 0, 1000) == V{101, 102, 103, 104});
+    REQUIRE(parse_number_list("4,8,12", 3, 16) == V{4, 8, 12});
+    REQUIRE(parse_number_list("1-3,7", 0, 10) == V{1, 2, 3, 7});
+    REQUIRE(parse_number_list("5-5", 0, 10) == V{5});
+    for (const char* bad : {"", ",", "3,", "-3", "3-", "4-2", "a", "3-x", "1.5", "17", "2", "4,17",
+                            " 4", "4 ", "1-3-5"})
+        REQUIRE_FALSE(parse_number_list(bad, 3, 16));
+    REQUIRE(parse_number_list("0-99999", 0, 1'000'000)->size() == 100'000);
+    REQUIRE_FALSE(parse_number_list("0-100000", 0, 1'000'000));  // more than 100,000 numbers
+    REQUIRE_FALSE(parse_number_list("0-60000,0-60000", 0, 1'000'000));
+    REQUIRE_FALSE(parse_number_list("99999999999999999999", 0, ~std::uint64_t{0}));
 }

@@ -1,0 +1,23 @@
+#include "app/refuse.hpp"
+
+#include <fmt/format.h>
+
+#include "app/exit_code.hpp"
+#include "app/interrupt.hpp"
+
+namespace rookie {
+
+int refuse(std::string_view command, const Refusal& r) {
+    fmt::print(stderr, "rookie {}: {}\n", command, r.message);
+    switch (r.kind) {
+        case Refusal::Kind::Usage:
+            return code(ExitCode::Usage);
+        case Refusal::Kind::Data:
+            return code(ExitCode::Data);
+        case Refusal::Kind::Interrupted:
+            break;
+    }
+    return InterruptGuard::exit_code();
+}
+
+}  // namespace rookie

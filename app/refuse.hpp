@@ -1,0 +1,13 @@
+#pragma once
+// Where every command prints a service's refusal: one line on stderr, "rookie COMMAND: why",
+// and the exit code of its kind (usage 2, data 3, interrupted 128 + the signal).
+
+#include <string_view>
+
+#include "experiments/refusal.hpp"
+
+namespace rookie {
+
+[[nodiscard]] int refuse(std::string_view command, const Refusal& r);
+
+}  // namespace rookie
