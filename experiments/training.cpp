@@ -30,12 +30,10 @@ learn::LearnerSettings settings_from(const TrainingOptions& o, const DomainSpec&
     learn::LearnerSettings s;
     s.alpha = o.alpha;
     s.alpha_min = o.alpha_min;
-    s.schedule = !o.schedule               ? spec.train.schedule
-                 : *o.schedule == "visits" ? learn::AlphaSchedule::Visits
-                                           : learn::AlphaSchedule::Constant;
+    s.schedule = o.schedule ? learn::parse_schedule(*o.schedule).value() : spec.train.schedule;
     s.gamma = o.gamma.value_or(spec.train.gamma);
     // The flat baseline is ordinary one-step Q-learning unless a method is asked for.
-    s.method = o.method     ? *learn::parse_method(*o.method)
+    s.method = o.method     ? learn::parse_method(*o.method).value()
                : o.one_step ? learn::Method::OneStep
                : flat       ? learn::Method::OneStep
                             : spec.train.method;
@@ -218,6 +216,13 @@ void Training::run(const std::function<bool()>& should_stop,
     if (failure_) std::rethrow_exception(failure_);
 }
 
+CurveAcross Training::curve_across() const {
+    if (runs_.size() < 2) return {};
+    Experiment all;
+    for (const auto& r : runs_) all.runs.push_back({{}, {}, to_rows(r->curve), {}});
+    return across(all, CurveValue::Exploring);
+}
+
 std::vector<RunResult> Training::results() const {
     std::vector<RunResult> out;
     for (const auto& r : runs_) {
@@ -239,6 +244,14 @@ std::optional<Refusal> resolve(const TrainingOptions& o, const DomainSpec*& spec
     spec = find_domain(o.domain);
     if (!spec) return Refusal{fmt::format("unknown domain '{}'", o.domain)};
     if (auto misplaced = misplaced_option(*spec, o.given)) return Refusal{*misplaced};
+    if (o.method && !learn::parse_method(*o.method))
+        return Refusal{fmt::format("unknown method '{}' (qlambda, q or model)", *o.method)};
+    if (o.schedule && !learn::parse_schedule(*o.schedule))
+        return Refusal{
+            fmt::format("unknown alpha schedule '{}' (constant or visits)", *o.schedule)};
+    if (const auto priors = prior_names();
+        std::find(priors.begin(), priors.end(), o.prior) == priors.end())
+        return Refusal{fmt::format("unknown prior '{}' (handmade or shuffled)", o.prior)};
     if (o.one_step && o.method && *o.method != "q")
         return Refusal{
             fmt::format("--one-step is --method q; it contradicts --method {}", *o.method)};
