@@ -20,31 +20,6 @@ namespace rookie {
 
 namespace {
 
-// perft on the reference positions, rookie's timings beside Stockfish's where it ran.
-struct PerftBench {
-    int depth = 0, repeat = 0;
-    std::vector<PerftBenchRow> rows;
-    PerftTiming rookie, stockfish;  // totals; stockfish.seconds = 0 when it did not run
-    bool mismatch = false;          // a node count differs from Stockfish's
-};
-
-PerftBench bench_perft(const BenchOptions& options) {
-    PerftBench b;
-    b.depth = options.perft_depth;
-    b.repeat = options.repeat;
-    b.rows = run_perft_bench(options.perft_depth, options.repeat, options.stockfish);
-    for (const auto& row : b.rows) {
-        b.rookie.nodes += row.rookie.nodes;
-        b.rookie.seconds += row.rookie.seconds;
-        if (const auto& sf = row.stockfish) {
-            b.stockfish.nodes += sf->nodes;
-            b.stockfish.seconds += sf->seconds;
-            b.mismatch |= sf->nodes != row.rookie.nodes;
-        }
-    }
-    return b;
-}
-
 double rate(const PerftTiming& t) {
     return double(t.nodes) / t.seconds;
 }
@@ -129,7 +104,8 @@ int bench(const BenchOptions& options, Json& json) {
     if (wanted("perft")) {
         if (!options.json && options.stockfish && !stockfish_available())
             fmt::print(stderr, "rookie bench: {} not found; timing rookie alone\n", StockfishPath);
-        const PerftBench b = bench_perft(options);
+        const PerftBench b =
+            run_perft_bench(options.perft_depth, options.repeat, options.stockfish);
         if (options.json)
             json["perft"] = to_json(b);
         else

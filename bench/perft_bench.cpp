@@ -10,7 +10,9 @@
 
 namespace rookie {
 
-std::vector<PerftBenchRow> run_perft_bench(int depth, int repeat, bool with_stockfish) {
+namespace {
+
+std::vector<PerftBenchRow> time_positions(int depth, int repeat, bool with_stockfish) {
     std::vector<std::string> fens(PerftBenchPositions.begin(), PerftBenchPositions.end());
     std::vector<PerftBenchRow> rows;
     for (const auto& fen : fens) {
@@ -38,6 +40,22 @@ std::vector<PerftBenchRow> run_perft_bench(int depth, int repeat, bool with_stoc
         for (std::size_t k = 0; k < fens.size(); ++k) rows[k].stockfish->seconds = median(times[k]);
     }
     return rows;
+}
+
+}  // namespace
+
+PerftBench run_perft_bench(int depth, int repeat, bool with_stockfish) {
+    PerftBench b{depth, repeat, time_positions(depth, repeat, with_stockfish), {}, {}, false};
+    for (const auto& row : b.rows) {
+        b.rookie.nodes += row.rookie.nodes;
+        b.rookie.seconds += row.rookie.seconds;
+        if (const auto& sf = row.stockfish) {
+            b.stockfish.nodes += sf->nodes;
+            b.stockfish.seconds += sf->seconds;
+            b.mismatch |= sf->nodes != row.rookie.nodes;
+        }
+    }
+    return b;
 }
 
 }  // namespace rookie

@@ -29,9 +29,16 @@ struct PerftBenchRow {
     std::optional<PerftTiming> stockfish;  // absent when Stockfish is not installed or not asked
 };
 
+/// perft on the reference positions, rookie's timings beside Stockfish's where it ran.
+struct PerftBench {
+    int depth = 0, repeat = 0;
+    std::vector<PerftBenchRow> rows;
+    PerftTiming rookie, stockfish;  // totals; stockfish.seconds = 0 when it did not run
+    bool mismatch = false;          // a node count differs from Stockfish's
+};
+
 /// Times perft(depth) on each position `repeat` times with rookie and, if `with_stockfish`,
 /// as many times with Stockfish's `go perft`, keeping the median time of each.
-[[nodiscard]] std::vector<PerftBenchRow> run_perft_bench(int depth, int repeat,
-                                                         bool with_stockfish);
+[[nodiscard]] PerftBench run_perft_bench(int depth, int repeat, bool with_stockfish);
 
 }  // namespace rookie
