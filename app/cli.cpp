@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/version.hpp"
+#include "experiments/policies.hpp"
 #include "experiments/registry.hpp"
 #include "experiments/strategies.hpp"
 #include "learner/model_learning.hpp"
@@ -199,7 +200,7 @@ void add_train_settings(CLI::App* cmd, TrainOptions& o) {
     cmd->add_option("--alpha-schedule", o.schedule,
                     "visits: max(alpha-min, 1/n) with n the pair's visits (krk's default); "
                     "constant: --alpha throughout (the paper; grid's and taxi's default)")
-        ->check(CLI::IsMember({"constant", "visits"}));
+        ->check(CLI::IsMember(learn::schedule_names()));
     cmd->add_option("--alpha-min", o.alpha_min, "Floor of the visits schedule")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
@@ -222,12 +223,12 @@ void add_train_settings(CLI::App* cmd, TrainOptions& o) {
                             return std::string(learn::to_string(d.train.method));
                         }) +
                         "; the flat baseline's: q)")
-        ->check(CLI::IsMember({"qlambda", "q", "model"}));
+        ->check(CLI::IsMember(learn::method_names()));
     cmd->add_option("--prior", o.prior,
                     "The order ties and unvisited r-states follow: handmade (the r-actions' own "
                     "order, the hand-made strategy's for krk) or shuffled (a random order fixed "
                     "by the seed)")
-        ->check(CLI::IsMember({"handmade", "shuffled"}))
+        ->check(CLI::IsMember(prior_names()))
         ->capture_default_str();
     cmd->add_flag("--one-step", o.one_step, "The same as --method q");
     cmd->add_option("--q0", o.q0, "Initial Q of every pair")->capture_default_str();
@@ -336,10 +337,10 @@ Command add_sweep(CLI::App& app, SweepOptions& o) {
                     "Methods, comma-separated or repeated: qlambda, q, model (default: the "
                     "domain's)")
         ->delimiter(',')
-        ->check(CLI::IsMember({"qlambda", "q", "model"}));
+        ->check(CLI::IsMember(learn::method_names()));
     cmd->add_option("--prior", o.priors, "Priors, comma-separated: handmade, shuffled")
         ->delimiter(',')
-        ->check(CLI::IsMember({"handmade", "shuffled"}))
+        ->check(CLI::IsMember(prior_names()))
         ->capture_default_str();
     cmd->add_option("--param", o.params,
                     "A train option's values, NAME=V1,V2,... (repeatable; NAME: epsilon, gamma, "

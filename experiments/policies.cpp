@@ -121,8 +121,7 @@ learn::LearnerSettings settings_of(const store::PolicyRow& r) {
     learn::LearnerSettings s;
     s.alpha = r.alpha;
     s.alpha_min = r.alpha_min;
-    s.schedule =
-        r.schedule == "visits" ? learn::AlphaSchedule::Visits : learn::AlphaSchedule::Constant;
+    s.schedule = learn::parse_schedule(r.schedule).value_or(learn::AlphaSchedule::Constant);
     s.gamma = r.gamma;
     s.epsilon = r.epsilon;
     s.lambda = r.lambda;

@@ -33,6 +33,10 @@ struct DomainSpec;
 [[nodiscard]] std::string prior_text(const std::vector<int>& order);
 /// Its inverse; nullopt for text that is neither.
 [[nodiscard]] std::optional<std::vector<int>> parse_prior(std::string_view text);
+/// The priors `train --prior` takes: "handmade" (the r-actions' own order) and "shuffled".
+[[nodiscard]] inline std::vector<std::string> prior_names() {
+    return {"handmade", "shuffled"};
+}
 /// A uniformly random order of the ids 0..actions-1, fixed by the seed (--prior shuffled).
 [[nodiscard]] std::vector<int> shuffled_order(int actions, std::uint64_t seed);
 

@@ -71,9 +71,8 @@ Result<Environment> parse_taxi(const EnvironmentOptions& o) {
     return env;
 }
 
-std::vector<DomainSpec> make_registry() {
-    std::vector<DomainSpec> all;
-    all.push_back({
+DomainSpec krk_spec() {
+    return {
         .id = DomainId::Krk,
         .name = "krk",
         .title = "KRK",
@@ -99,8 +98,11 @@ std::vector<DomainSpec> make_registry() {
         .rspace_hash = [](const Environment&) { return krk::rspace_hash(); },
         .tables = krk_tables,
         .report_sections = {krk_report, sizes_report, baselines_report},
-    });
-    all.push_back({
+    };
+}
+
+DomainSpec grid_spec() {
+    return {
         .id = DomainId::Grid,
         .name = "grid",
         .title = "grid",
@@ -122,8 +124,11 @@ std::vector<DomainSpec> make_registry() {
             },
         .tables = grid_tables,
         .report_sections = {grid_report},
-    });
-    all.push_back({
+    };
+}
+
+DomainSpec taxi_spec() {
+    return {
         .id = DomainId::Taxi,
         .name = "taxi",
         .title = "taxi",
@@ -145,8 +150,11 @@ std::vector<DomainSpec> make_registry() {
             },
         .tables = taxi_tables,
         .report_sections = {taxi_report},
-    });
-    return all;
+    };
+}
+
+std::vector<DomainSpec> make_registry() {
+    return {krk_spec(), grid_spec(), taxi_spec()};
 }
 
 }  // namespace

@@ -47,13 +47,13 @@ std::string reached(const std::vector<Run>& runs, double mark) {
     return to_text(reaching(games));
 }
 
-}  // namespace
+using Methods = std::map<std::string, std::vector<Run>>;
 
-void baselines_report(ReportInput& in, ReportOutput& out) {
+// "dqn", ..., then each rQ-learning experiment: "rQ-learning demo-model (model)".
+Methods compute_methods(const ReportInput& in) {
     std::vector<store::BaselineRun> stored;
     if (auto db = store::open_for_reading(in.db)) stored = store::read_baselines(*db);
-    // "dqn", ..., then each rQ-learning experiment: "rQ-learning demo-model (model)".
-    std::map<std::string, std::vector<Run>> methods;
+    Methods methods;
     for (const auto& b : stored) {
         if (b.domain != "krk" || b.defender != "random") continue;
         Run r{b.name, b.seconds, {}};
@@ -62,8 +62,7 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
                 {double(p.games), p.mean_white_moves, p.draw_probability, double(p.mates)});
         methods[b.method].push_back(std::move(r));
     }
-    if (methods.empty()) return;  // no baseline stored: no section
-    progress(in, "deep-RL baseline");
+    if (methods.empty()) return methods;  // no baseline stored: no section
     for (const auto& p : in.policies) {
         const auto& i = p.info;
         if (i.board_size != 8 || i.defender != "random" || i.method == "policy-iteration" ||
@@ -77,7 +76,10 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
         if (!r.curve.empty())
             methods[fmt::format("rQ-learning {} ({})", i.experiment, i.method)].push_back(r);
     }
+    return methods;
+}
 
+void render_intro(ReportOutput& out) {
     out.md += "## Deep-RL baseline\n\n";
     out.md += fmt::format(
         "Each learner's greedy policy evaluated exactly over all 175,168 starts against the "
@@ -96,7 +98,26 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
         "checkpoint: "
         "starts mated | mean moves there | draw probability | learning s per run (median) |\n";
     out.md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    std::string csv = "method,run,games,exact_mean_white_moves,draw_probability,mates\n";
+}
+
+// A method's row of the table, from the last checkpoint of each run.
+std::string table_row(const std::string& method, const std::vector<Run>& runs) {
+    std::vector<double> last_mean, last_draw, last_mates, seconds;
+    for (const Run& r : runs) {
+        const Point last = r.curve.empty() ? Point{} : r.curve.back();
+        last_mean.push_back(last.mean);
+        last_draw.push_back(last.draw);
+        last_mates.push_back(last.mates);
+        seconds.push_back(r.seconds);
+    }
+    return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", method, runs.size(),
+                       reached(runs, Marks[0]), reached(runs, Marks[1]), reached(runs, Marks[2]),
+                       reached(runs, Marks[3]), fixed(median(last_mates), 0),
+                       fixed(median(last_mean), 3), fixed(median(last_draw), 4),
+                       fixed(median(seconds), 1));
+}
+
+struct Charts {
     plot::LineChart means{.title = "Greedy policies that draw from at most 1% of the starts",
                           .x_label = "games learned from",
                           .y_label = "exact mean white moves",
@@ -106,45 +127,52 @@ void baselines_report(ReportInput& in, ReportOutput& out) {
                           .y_label = "draw probability",
                           .y_min = 0.0,
                           .y_max = 1.0};
+    std::string csv = "method,run,games,exact_mean_white_moves,draw_probability,mates\n";
+};
+
+// A method's runs into both charts (the first run labelled) and the CSV.
+void add_curves(const std::string& method, const std::vector<Run>& runs, std::size_t colour,
+                Charts& c) {
+    for (const Run& r : runs) {
+        const std::string label = &r == &runs.front() ? method : std::string();
+        plot::Series m{.label = label, .color = plot::colour(colour), .markers = true};
+        plot::Series d{.label = label, .color = plot::colour(colour), .markers = true};
+        for (const Point& p : r.curve) {
+            m.x.push_back(p.games);
+            m.y.push_back(p.draw <= 0.01 ? p.mean : NAN);
+            d.x.push_back(p.games);
+            d.y.push_back(p.draw);
+            c.csv += fmt::format("{},{},{},{},{},{}\n", csv_text(method), csv_text(r.name), p.games,
+                                 fixed(p.mean, 6), fixed(p.draw, 6), fixed(p.mates, 0));
+        }
+        c.means.series.push_back(std::move(m));
+        c.draws.series.push_back(std::move(d));
+    }
+}
+
+}  // namespace
+
+void baselines_report(ReportInput& in, ReportOutput& out) {
+    const Methods methods = compute_methods(in);
+    if (methods.empty()) return;
+    progress(in, "deep-RL baseline");
+    render_intro(out);
+    Charts charts;
     std::size_t colour = 0;
     for (const auto& [method, runs] : methods) {
-        std::vector<double> last_mean, last_draw, last_mates, seconds;
-        for (const Run& r : runs) {
-            const Point last = r.curve.empty() ? Point{} : r.curve.back();
-            last_mean.push_back(last.mean);
-            last_draw.push_back(last.draw);
-            last_mates.push_back(last.mates);
-            seconds.push_back(r.seconds);
-            const std::string label = &r == &runs.front() ? method : std::string();
-            plot::Series m{.label = label, .color = plot::colour(colour), .markers = true};
-            plot::Series d{.label = label, .color = plot::colour(colour), .markers = true};
-            for (const Point& p : r.curve) {
-                m.x.push_back(p.games);
-                m.y.push_back(p.draw <= 0.01 ? p.mean : NAN);
-                d.x.push_back(p.games);
-                d.y.push_back(p.draw);
-                csv += fmt::format("{},{},{},{},{},{}\n", csv_text(method), csv_text(r.name),
-                                   p.games, fixed(p.mean, 6), fixed(p.draw, 6), fixed(p.mates, 0));
-            }
-            means.series.push_back(std::move(m));
-            draws.series.push_back(std::move(d));
-        }
-        out.md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", method,
-                              runs.size(), reached(runs, Marks[0]), reached(runs, Marks[1]),
-                              reached(runs, Marks[2]), reached(runs, Marks[3]),
-                              fixed(median(last_mates), 0), fixed(median(last_mean), 3),
-                              fixed(median(last_draw), 4), fixed(median(seconds), 1));
-        ++colour;
+        out.md += table_row(method, runs);
+        add_curves(method, runs, colour++, charts);
     }
-    for (double m : Marks) means.references.push_back({.label = fmt::format("{}", m), .y = m});
+    for (double m : Marks)
+        charts.means.references.push_back({.label = fmt::format("{}", m), .y = m});
     out.md +=
         "\nStarts mated are not stored for the rQ-learning policies (\"-\"); their draw "
         "probability says how many they fail to mate.\n\n";
-    out.svg(file_name(out, "baselines", "svg"), plot::render(means),
+    out.svg(file_name(out, "baselines", "svg"), plot::render(charts.means),
             "exact mean moves by games of the policies that (nearly) never draw");
-    out.svg(file_name(out, "baselines_draws", "svg"), plot::render(draws),
+    out.svg(file_name(out, "baselines_draws", "svg"), plot::render(charts.draws),
             "exact draw probability by games, baselines and rQ-learning");
-    out.file(file_name(out, "baselines", "csv"), csv);
+    out.file(file_name(out, "baselines", "csv"), charts.csv);
     out.md += "\n";
 }
 

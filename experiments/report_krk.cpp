@@ -441,6 +441,74 @@ std::string method_label(const store::PolicyRow& p) {
                        p.prior.starts_with("shuffled") ? "shuffled" : "hand-made");
 }
 
+// The methods table's row: the summary over seeds at 1k, 2k, 5k and 20k games.
+std::string summary_row(const Experiment& e, const std::map<long, SeedSummary>& summary) {
+    std::string row =
+        fmt::format("| {} | {} | {} |", e.name, method_label(e.runs.front().info), e.runs.size());
+    for (const long games : {1000L, 2000L, 5000L, 20000L}) {
+        const auto it = summary.find(games);
+        row += it == summary.end()
+                   ? " - |"
+                   : fmt::format(" {:.3f} [{:.3f}, {:.3f}]; IQM {:.3f}; worst {:.3f} |",
+                                 it->second.mean, it->second.lo, it->second.hi, it->second.iqm,
+                                 it->second.worst);
+    }
+    return row + "\n";
+}
+
+// The games-to-mark table's row: the paper's marks, the median over seeds.
+std::string reach_row(const Experiment& e) {
+    std::string row = fmt::format("| {} |", e.name);
+    for (const double mark : paper::Marks) {
+        std::vector<std::optional<long>> games;
+        for (const auto& r : e.runs) games.push_back(games_to_mark(r.curve, mark));
+        row += " " + to_text(reaching(games)) + " |";
+    }
+    return row + "\n";
+}
+
+struct MethodsOut {
+    plot::LineChart chart{.title = "KRK: the greedy policy's exact mean over seeds, by method",
+                          .x_label = "games",
+                          .y_label = "white moves against the random king (exact)",
+                          .y_min = 0.0,
+                          .x_min = 0.0};
+    std::string csv = "experiment,method,prior,episode,runs,mean,ci_lo,ci_hi,iqm,worst\n";
+    std::string table =
+        "| experiment | method | runs | 1,000 | 2,000 | 5,000 | 20,000 |\n"
+        "|---|---|---:|---|---|---|---|\n";
+    std::string reach = "| experiment | 12.07 | 10 | 9 | 8 |\n|---|---|---|---|---|\n";
+};
+
+// One experiment: its mean over seeds with the 95% interval as a band, and its rows.
+void add_method(const Experiment& e, std::size_t colour, MethodsOut& m) {
+    plot::Band band{.x = {}, .lo = {}, .hi = {}, .color = plot::colour(colour)};
+    plot::Series mean{.label = fmt::format("{} ({} seeds)", e.name, e.runs.size()),
+                      .x = {},
+                      .y = {},
+                      .color = plot::colour(colour),
+                      .markers = true};
+    const auto& info = e.runs.front().info;
+    std::map<long, SeedSummary> summary;
+    for (const auto& [episode, values] : checkpoints(e)) {
+        const SeedSummary s = summarize_seeds(values);
+        summary[episode] = s;
+        band.x.push_back(double(episode));
+        band.lo.push_back(s.lo);
+        band.hi.push_back(s.hi);
+        mean.x.push_back(double(episode));
+        mean.y.push_back(s.mean);
+        m.csv += fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n",
+                             csv_text(e.name), csv_text(info.method),
+                             info.prior.starts_with("shuffled") ? "shuffled" : "handmade", episode,
+                             s.n, s.mean, s.lo, s.hi, s.iqm, s.worst);
+    }
+    m.chart.bands.push_back(std::move(band));
+    m.chart.series.push_back(std::move(mean));
+    m.table += summary_row(e, summary);
+    m.reach += reach_row(e);
+}
+
 // Every experiment of two or more runs with exact checkpoints, as an RL paper reports them:
 // the mean over seeds with its 95% bootstrap interval at every checkpoint (plot, bands), the
 // interquartile mean and the worst seed at 1k, 2k, 5k and 20k games, and the games each run
@@ -464,72 +532,18 @@ void methods_section(const KrkFigures& fig, ReportOutput& out) {
         "(the hand-made strategy's) or shuffled (a random order per seed). Every policy also "
         "falls back on the hand-made strategy's rule that `any_move` is played only when "
         "nothing else is offered.\n\n";
-    plot::LineChart chart{.title = "KRK: the greedy policy's exact mean over seeds, by method",
-                          .x_label = "games",
-                          .y_label = "white moves against the random king (exact)",
-                          .y_min = 0.0,
-                          .x_min = 0.0};
-    std::string csv = "experiment,method,prior,episode,runs,mean,ci_lo,ci_hi,iqm,worst\n";
-    std::string table =
-        "| experiment | method | runs | 1,000 | 2,000 | 5,000 | 20,000 |\n"
-        "|---|---|---:|---|---|---|---|\n";
-    std::string reach = "| experiment | 12.07 | 10 | 9 | 8 |\n|---|---|---|---|---|\n";
-    std::size_t k = 0;
-    for (const Experiment* e : shown) {
-        const auto at = checkpoints(*e);
-        const std::string label = method_label(e->runs.front().info);
-        plot::Band band{.x = {}, .lo = {}, .hi = {}, .color = plot::colour(k)};
-        plot::Series mean{.label = fmt::format("{} ({} seeds)", e->name, e->runs.size()),
-                          .x = {},
-                          .y = {},
-                          .color = plot::colour(k),
-                          .markers = true};
-        std::map<long, SeedSummary> summary;
-        for (const auto& [episode, values] : at) {
-            const SeedSummary s = summarize_seeds(values);
-            summary[episode] = s;
-            band.x.push_back(double(episode));
-            band.lo.push_back(s.lo);
-            band.hi.push_back(s.hi);
-            mean.x.push_back(double(episode));
-            mean.y.push_back(s.mean);
-            csv += fmt::format(
-                "{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", csv_text(e->name),
-                csv_text(e->runs.front().info.method),
-                e->runs.front().info.prior.starts_with("shuffled") ? "shuffled" : "handmade",
-                episode, s.n, s.mean, s.lo, s.hi, s.iqm, s.worst);
-        }
-        chart.bands.push_back(std::move(band));
-        chart.series.push_back(std::move(mean));
-        table += fmt::format("| {} | {} | {} |", e->name, label, e->runs.size());
-        for (const long games : {1000L, 2000L, 5000L, 20000L}) {
-            const auto it = summary.find(games);
-            table += it == summary.end()
-                         ? " - |"
-                         : fmt::format(" {:.3f} [{:.3f}, {:.3f}]; IQM {:.3f}; worst {:.3f} |",
-                                       it->second.mean, it->second.lo, it->second.hi,
-                                       it->second.iqm, it->second.worst);
-        }
-        table += "\n";
-        reach += fmt::format("| {} |", e->name);
-        for (const double mark : paper::Marks) {
-            std::vector<std::optional<long>> games;
-            for (const auto& r : e->runs) games.push_back(games_to_mark(r.curve, mark));
-            reach += " " + to_text(reaching(games)) + " |";
-        }
-        reach += "\n";
-        ++k;
-    }
-    add_references(chart, fig, "paper: 12.07 after 5,000 games");
-    out.svg("methods_over_seeds.svg", plot::render(chart),
+    MethodsOut m;
+    for (std::size_t k = 0; k < shown.size(); ++k) add_method(*shown[k], k, m);
+    add_references(m.chart, fig, "paper: 12.07 after 5,000 games");
+    out.svg("methods_over_seeds.svg", plot::render(m.chart),
             "methods over seeds, 95% bootstrap bands");
-    out.md += table + "\n";
+    out.md += m.table + "\n";
     out.md +=
         "Games until the greedy policy is at or below each figure and draws from at most 0.1% "
         "of the starts (the first checkpoint that is; the median over seeds, a seed that never "
         "gets there counted as slower than every other):\n\n" +
-        reach + "\n[CSV](methods_over_seeds.csv)\n\n";
-    out.file("methods_over_seeds.csv", csv);
+        m.reach + "\n[CSV](methods_over_seeds.csv)\n\n";
+    out.file("methods_over_seeds.csv", m.csv);
 }
 
 // ---- the r-space ----

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -63,18 +64,56 @@ const store::StoredPolicy* native_policy(const std::vector<store::StoredPolicy>&
     return nullptr;
 }
 
-}  // namespace
-
-void sizes_report(ReportInput& in, ReportOutput& out) {
+// The section's figures: the transferred policies and one row per board size.
+struct SizesSection {
     std::vector<Learned> moved;
+    std::vector<SizeRow> rows;
+};
+
+SizeRow size_row(int n, const std::vector<Learned>& moved,
+                 const std::vector<store::StoredPolicy>& all) {
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
+    const sized::SizedGraph g(tb);
+    SizeRow row{.n = n, .starts = g.white_count()};
+    const auto values = sized_expectimax_values(g);
+    double sum = 0;
+    for (double v : values) sum += v;
+    row.optimum = values.empty() ? NAN : sum / double(values.size());
+    row.tablebase =
+        evaluate_exact(g, sized_tablebase_policy(tb), Defender::Random).mean_white_moves;
+    row.manual = play(g, krk::sized_manual_policy());
+    for (const auto& m : moved) {
+        row.transferred.push_back(play(g, krk::sized_learned_policy(m.q)));
+        const store::StoredPolicy* native = native_policy(all, n, *m.policy);
+        row.native.push_back(native ? native->info.name : "");
+        if (native) {
+            const learn::QTable q = from_policy(*native);
+            row.native_played.push_back(play(g, krk::sized_learned_policy(q)));
+        } else {
+            row.native_played.push_back({});
+        }
+    }
+    return row;
+}
+
+// Nothing when no policy learned off 8x8 is stored and no sizes were asked for.
+std::optional<SizesSection> compute_sizes(ReportInput& in) {
+    SizesSection section;
     for (const auto& p : in.policies)
-        if (p.info.board_size != 8 && moved.size() < MaxTransferred)
-            moved.push_back({&p, from_policy(p)});
-    if (moved.empty() && in.sizes.empty()) return;
+        if (p.info.board_size != 8 && section.moved.size() < MaxTransferred)
+            section.moved.push_back({&p, from_policy(p)});
+    if (section.moved.empty() && in.sizes.empty()) return std::nullopt;
     std::vector<int> sizes = in.sizes;
     if (sizes.empty())
         for (int n = 4; n <= 10; ++n) sizes.push_back(n);
+    for (int n : sizes) {
+        section.rows.push_back(size_row(n, section.moved, in.policies));
+        progress(in, fmt::format("board {}x{}", n, n));
+    }
+    return section;
+}
 
+void render_intro(const SizesSection& s, ReportOutput& out) {
     out.md += "## KRK board sizes\n\n";
     out.md += fmt::format(
         "Each policy plays on every n x n board of {}..{}, exactly over all starts, with no "
@@ -83,106 +122,82 @@ void sizes_report(ReportInput& in, ReportOutput& out) {
         "policies play bare (the progress shield's proof is the 8x8 table's): a mean where they "
         "mate from every start, else the number of starts from which that defender holds a "
         "draw (forced).\n\n",
-        sizes.front(), sizes.back());
-    for (const auto& m : moved)
+        s.rows.front().n, s.rows.back().n);
+    for (const auto& m : s.moved)
         out.md += fmt::format(
             "- `{}`: learned on {}x{} in {} games ({}, seed {}), {:.2f} s of "
             "learning\n",
             m.policy->info.name, m.policy->info.board_size, m.policy->info.board_size,
             m.policy->info.episodes, m.policy->info.method, m.policy->info.seed,
             m.policy->info.learning_seconds);
-    if (!moved.empty()) out.md += "\n";
+    if (!s.moved.empty()) out.md += "\n";
+}
 
-    std::vector<SizeRow> rows;
-    for (int n : sizes) {
-        const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
-        const sized::SizedGraph g(tb);
-        SizeRow row{.n = n, .starts = g.white_count()};
-        const auto values = sized_expectimax_values(g);
-        double sum = 0;
-        for (double v : values) sum += v;
-        row.optimum = values.empty() ? NAN : sum / double(values.size());
-        row.tablebase =
-            evaluate_exact(g, sized_tablebase_policy(tb), Defender::Random).mean_white_moves;
-        row.manual = play(g, krk::sized_manual_policy());
-        for (const auto& m : moved) {
-            row.transferred.push_back(play(g, krk::sized_learned_policy(m.q)));
-            const store::StoredPolicy* native = native_policy(in.policies, n, *m.policy);
-            row.native.push_back(native ? native->info.name : "");
-            if (native) {
-                const learn::QTable q = from_policy(*native);
-                row.native_played.push_back(play(g, krk::sized_learned_policy(q)));
-            } else {
-                row.native_played.push_back({});
-            }
-        }
-        rows.push_back(std::move(row));
-        progress(in, fmt::format("board {}x{}", n, n));
+std::string forced_or_mean(std::size_t forced, double mean) {
+    return forced ? fmt::format("{} forced", forced) : cell(mean);
+}
+
+// One board's row of the Markdown table and of the CSV.
+void render_row(const SizeRow& r, std::string& md, std::string& csv) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |", r.n, r.starts, cell(r.optimum),
+                      cell(r.tablebase), cell(r.manual.random),
+                      forced_or_mean(r.manual.optimal_forced_draws, r.manual.optimal));
+    csv +=
+        fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{}", r.n, r.starts, r.optimum, r.tablebase,
+                    r.manual.random, r.manual.optimal, r.manual.optimal_forced_draws);
+    for (std::size_t k = 0; k < r.transferred.size(); ++k) {
+        const Played& t = r.transferred[k];
+        const double native = r.native_played[k].random;
+        md += fmt::format(" {}{} | {} | {} |", cell(t.random),
+                          t.random_draw >= 5e-5 ? fmt::format(", draws {:.4f}", t.random_draw) : "",
+                          forced_or_mean(t.optimal_forced_draws, t.optimal),
+                          r.native[k].empty() ? "-" : cell(native) + " (`" + r.native[k] + "`)");
+        csv += fmt::format(",{:.6f},{:.6f},{:.6f},{},{},{}", t.random, t.random_draw, t.optimal,
+                           t.optimal_forced_draws, csv_text(r.native[k]),
+                           std::isfinite(native) ? fmt::format("{:.6f}", native) : "");
     }
+    md += "\n";
+    csv += "\n";
+}
 
-    // The table and its CSV.
+void render_table(const SizesSection& s, ReportOutput& out) {
     std::string head =
         "| n | starts | optimum | tablebase | hand-made | hand-made, optimal defender |";
     std::string rule = "|---:|---:|---:|---:|---:|---:|";
-    for (const auto& m : moved) {
+    std::string csv = "n,starts,optimum,tablebase,manual_random,manual_optimal,manual_forced";
+    for (const auto& m : s.moved) {
         head += fmt::format(" `{}` | `{}`, optimal defender | learned on n, same games |",
                             m.policy->info.name, m.policy->info.name);
         rule += "---:|---:|---:|";
-    }
-    out.md += head + "\n" + rule + "\n";
-    std::string csv = "n,starts,optimum,tablebase,manual_random,manual_optimal,manual_forced";
-    for (const auto& m : moved)
         csv +=
             fmt::format(",{0}_random,{0}_draw,{0}_optimal,{0}_forced,native_policy,native_random",
                         m.policy->info.name);
-    csv += "\n";
-    for (const auto& r : rows) {
-        std::string line = fmt::format("| {} | {} | {} | {} | {} | {} |", r.n, r.starts,
-                                       cell(r.optimum), cell(r.tablebase), cell(r.manual.random),
-                                       r.manual.optimal_forced_draws
-                                           ? fmt::format("{} forced", r.manual.optimal_forced_draws)
-                                           : cell(r.manual.optimal));
-        csv += fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{}", r.n, r.starts, r.optimum,
-                           r.tablebase, r.manual.random, r.manual.optimal,
-                           r.manual.optimal_forced_draws);
-        for (std::size_t k = 0; k < moved.size(); ++k) {
-            const Played& t = r.transferred[k];
-            line += fmt::format(
-                " {}{} | {} | {} |", cell(t.random),
-                t.random_draw >= 5e-5 ? fmt::format(", draws {:.4f}", t.random_draw) : "",
-                t.optimal_forced_draws ? fmt::format("{} forced", t.optimal_forced_draws)
-                                       : cell(t.optimal),
-                r.native[k].empty() ? "-"
-                                    : cell(r.native_played[k].random) + " (`" + r.native[k] + "`)");
-            csv += fmt::format(",{:.6f},{:.6f},{:.6f},{},{},{}", t.random, t.random_draw, t.optimal,
-                               t.optimal_forced_draws, csv_text(r.native[k]),
-                               std::isfinite(r.native_played[k].random)
-                                   ? fmt::format("{:.6f}", r.native_played[k].random)
-                                   : "");
-        }
-        out.md += line + "\n";
-        csv += "\n";
     }
+    out.md += head + "\n" + rule + "\n";
+    csv += "\n";
+    for (const auto& r : s.rows) render_row(r, out.md, csv);
     out.md += "\n[CSV](board_sizes.csv)\n\n";
     out.file("board_sizes.csv", csv);
+}
 
-    // The plot: mean white moves against n, the random king.
+// Mean white moves against n, the random king.
+void render_plot(const SizesSection& s, ReportOutput& out) {
     plot::LineChart chart{.title = "KRK on n x n: mean white moves against the random king (exact)",
                           .x_label = "board size n",
                           .y_label = "white moves (exact mean over all starts)",
                           .y_min = 0.0};
     auto series = [&](std::string label, auto value, std::size_t colour, bool dashed = false) {
-        plot::Series s{.label = std::move(label),
-                       .color = plot::colour(colour),
-                       .dashed = dashed,
-                       .markers = true};
-        for (const auto& r : rows) {
+        plot::Series line{.label = std::move(label),
+                          .color = plot::colour(colour),
+                          .dashed = dashed,
+                          .markers = true};
+        for (const auto& r : s.rows) {
             const double v = value(r);
             if (!std::isfinite(v)) continue;
-            s.x.push_back(r.n);
-            s.y.push_back(v);
+            line.x.push_back(r.n);
+            line.y.push_back(v);
         }
-        if (!s.x.empty()) chart.series.push_back(std::move(s));
+        if (!line.x.empty()) chart.series.push_back(std::move(line));
     };
     series(
         "expectimax optimum", [](const SizeRow& r) { return r.optimum; }, 0, true);
@@ -190,16 +205,26 @@ void sizes_report(ReportInput& in, ReportOutput& out) {
         "tablebase (DTM-optimal)", [](const SizeRow& r) { return r.tablebase; }, 1, true);
     series(
         "hand-made", [](const SizeRow& r) { return r.manual.random; }, 2);
-    for (std::size_t k = 0; k < moved.size(); ++k) {
+    for (std::size_t k = 0; k < s.moved.size(); ++k) {
+        const auto& info = s.moved[k].policy->info;
         series(
-            fmt::format("{} (learned on {}x{})", moved[k].policy->info.name,
-                        moved[k].policy->info.board_size, moved[k].policy->info.board_size),
+            fmt::format("{} (learned on {}x{})", info.name, info.board_size, info.board_size),
             [k](const SizeRow& r) { return r.transferred[k].random; }, 3 + 2 * k);
         series(
-            fmt::format("learned on n, {} games", moved[k].policy->info.episodes),
+            fmt::format("learned on n, {} games", info.episodes),
             [k](const SizeRow& r) { return r.native_played[k].random; }, 4 + 2 * k);
     }
     out.svg("board_sizes.svg", plot::render(chart), "mean white moves against the board size");
+}
+
+}  // namespace
+
+void sizes_report(ReportInput& in, ReportOutput& out) {
+    const auto section = compute_sizes(in);
+    if (!section) return;
+    render_intro(*section, out);
+    render_table(*section, out);
+    render_plot(*section, out);
 }
 
 }  // namespace rookie

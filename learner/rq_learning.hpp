@@ -178,9 +178,14 @@ EpisodeResult play_greedy(D& domain, const QTable& q, Rng& rng, int max_steps = 
     return result;
 }
 
+/// "constant", "visits": the names `train --alpha-schedule` takes and the database stores.
 [[nodiscard]] std::string_view to_string(AlphaSchedule s);
+[[nodiscard]] std::optional<AlphaSchedule> parse_schedule(std::string_view name);
 /// "qlambda", "q", "model": the names `train --method` takes and the database stores.
 [[nodiscard]] std::string_view to_string(Method m);
 [[nodiscard]] std::optional<Method> parse_method(std::string_view name);
+/// Every method's and every schedule's name, in the enums' order (the command line's choices).
+[[nodiscard]] std::vector<std::string> method_names();
+[[nodiscard]] std::vector<std::string> schedule_names();
 
 }  // namespace rookie::learn
