@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
 
 #include "domains/grid/grid.hpp"
 #include "domains/taxi/taxi.hpp"
@@ -77,6 +78,7 @@ DomainSpec krk_spec() {
         .name = "krk",
         .title = "KRK",
         .description = "King+Rook vs King (the paper's section 5)",
+        .gym_id = "KRK-v0",
         .train_command = "rookie train",
         .unit = "white moves",
         .train = {.episodes = 5000,
@@ -85,7 +87,11 @@ DomainSpec krk_spec() {
                   .schedule = learn::AlphaSchedule::Visits,
                   .method = learn::Method::Model,
                   .paper_figure = 9},
-        .options = {"--defender", "--size"},
+        .parameters = {{"defender",
+                        "random",
+                        "black's play: random (the paper) or optimal (the longest resistance)",
+                        {"random", "optimal"}},
+                       {"size", "8", "n of the n x n board, 3..16", {}}},
         .flat_baseline = false,
         .parse_environment = parse_krk,
         .make_task =
@@ -107,6 +113,7 @@ DomainSpec grid_spec() {
         .name = "grid",
         .title = "grid",
         .description = "the grid world (the paper's section 4)",
+        .gym_id = "Grid-v0",
         .train_command = "rookie train --domain grid",
         .unit = "steps",
         .train = {.episodes = 100,
@@ -114,7 +121,7 @@ DomainSpec grid_spec() {
                   .gamma = 0.99,
                   .schedule = learn::AlphaSchedule::Constant,
                   .paper_figure = 3},
-        .options = {"--size"},
+        .parameters = {{"size", "5x5", "the grid's width and height, WxH", {}}},
         .flat_baseline = true,
         .parse_environment = parse_grid,
         .make_task = [](const Environment& env, TaskContext&) { return make_grid_task(env); },
@@ -133,6 +140,7 @@ DomainSpec taxi_spec() {
         .name = "taxi",
         .title = "taxi",
         .description = "the taxi (the paper's section 4.1, Gymnasium's Taxi-v3)",
+        .gym_id = "Taxi-v0",
         .train_command = "rookie train --domain taxi",
         .unit = "steps",
         .train = {.episodes = 500,
@@ -140,7 +148,11 @@ DomainSpec taxi_spec() {
                   .gamma = 0.99,
                   .schedule = learn::AlphaSchedule::Constant,
                   .paper_figure = 6},
-        .options = {"--variant"},
+        .parameters = {{"variant",
+                        "classic",
+                        "classic (Taxi-v3), augmented (a row on top) or modified (augmented, "
+                        "two more walls, a fifth rank)",
+                        {"classic", "augmented", "modified"}}},
         .flat_baseline = true,
         .parse_environment = parse_taxi,
         .make_task = [](const Environment& env, TaskContext&) { return make_taxi_task(env); },
@@ -220,7 +232,8 @@ const DomainSpec& spec_of(DomainId id) {
 std::optional<std::string> misplaced_option(const DomainSpec& domain,
                                             const std::vector<std::string>& given) {
     auto accepts = [](const DomainSpec& d, std::string_view flag) {
-        return std::find(d.options.begin(), d.options.end(), flag) != d.options.end();
+        return std::any_of(d.parameters.begin(), d.parameters.end(),
+                           [&](const Parameter& p) { return flag == fmt::format("--{}", p.name); });
     };
     for (const std::string& flag : given) {
         if (flag == "--baseline" || accepts(domain, flag)) continue;
@@ -243,6 +256,51 @@ std::vector<std::string> defender_names() {
     return {std::string(to_string(Defender::Random)), std::string(to_string(Defender::Optimal))};
 }
 
+std::vector<std::pair<std::string, std::string>> parameters_of(const Environment& env) {
+    switch (env.domain) {
+        case DomainId::Krk:
+            return {{"defender", std::string(to_string(env.defender))},
+                    {"size", std::to_string(env.board_size)}};
+        case DomainId::Grid:
+            return {{"size", env.label()}};
+        case DomainId::Taxi:
+            return {{"variant", env.label()}};
+    }
+    return {};
+}
+
+Result<Environment> environment_from(
+    const DomainSpec& domain, const std::vector<std::pair<std::string, std::string>>& options,
+    bool flat) {
+    EnvironmentOptions o;
+    o.flat = flat;
+    for (const auto& [name, value] : options) {
+        const auto& all = domain.parameters;
+        if (std::none_of(all.begin(), all.end(),
+                         [&](const Parameter& p) { return p.name == name; }))
+            return Error{fmt::format("the {} domain has no option '{}'", domain.name, name)};
+        (name == "defender" ? o.defender : name == "size" ? o.size : o.variant) = value;
+    }
+    return domain.parse_environment(o);
+}
+
+namespace {
+
+// The stored environment column: a JSON object of strings.
+std::optional<std::vector<std::pair<std::string, std::string>>> stored_options(
+    const std::string& text) {
+    const auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (!j.is_object()) return std::nullopt;
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [key, value] : j.items()) {
+        if (!value.is_string()) return std::nullopt;
+        out.emplace_back(key, value.get<std::string>());
+    }
+    return out;
+}
+
+}  // namespace
+
 Result<Environment> environment_of(const store::PolicyRow& row) {
     const DomainSpec* spec = find_domain(row.domain);
     if (!spec)
@@ -250,40 +308,22 @@ Result<Environment> environment_of(const store::PolicyRow& row) {
             fmt::format("policy '{}' is of domain '{}', which this rookie does "
                         "not know (krk, grid or taxi)",
                         row.name, row.domain)};
-    EnvironmentOptions o;
-    o.flat = is_flat(row);
-    switch (spec->id) {
-        case DomainId::Krk:
-            o.defender = row.defender;
-            if (row.board_size != 8) o.size = std::to_string(row.board_size);
-            break;
-        case DomainId::Grid:
-            o.size = row.grid_size;
-            break;
-        case DomainId::Taxi:
-            o.variant = row.taxi_variant;
-            break;
-    }
-    auto env = spec->parse_environment(o);
+    const auto options = stored_options(row.environment);
+    if (!options)
+        return Error{
+            fmt::format("policy '{}': its environment '{}' is not a JSON object of "
+                        "strings",
+                        row.name, row.environment)};
+    auto env = environment_from(*spec, *options, is_flat(row));
     if (!env) return Error{fmt::format("policy '{}': {}", row.name, env.error())};
     return env;
 }
 
 void set_environment(store::PolicyRow& row, const Environment& env) {
     row.domain = std::string(spec_of(env.domain).name);
-    row.defender = row.grid_size = row.taxi_variant = "";
-    switch (env.domain) {
-        case DomainId::Krk:
-            row.defender = to_string(env.defender);
-            row.board_size = env.board_size;
-            break;
-        case DomainId::Grid:
-            row.grid_size = env.label();
-            break;
-        case DomainId::Taxi:
-            row.taxi_variant = env.label();
-            break;
-    }
+    nlohmann::ordered_json j = nlohmann::ordered_json::object();
+    for (const auto& [name, value] : parameters_of(env)) j[name] = value;
+    row.environment = j.dump();
 }
 
 std::string default_policy_name(const Environment& env, std::uint64_t seed) {

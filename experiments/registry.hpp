@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "base/result.hpp"
@@ -27,6 +28,16 @@ namespace rookie {
 class StrategyContext;
 struct ReportInput;
 struct ReportOutput;
+
+/// One environment option of a domain, as data (OpenSpiel's GameParameters, Gymnasium's
+/// kwargs): its name is the key of the stored environment (schema 9), the flag --NAME and the
+/// Python keyword; the Python package reads these specs (rookie._rookie.domains()).
+struct Parameter {
+    std::string_view name;                  // "defender", "size", "variant"
+    std::string_view default_value;         // as text: "random", "8", "5x5", "classic"
+    std::string_view help;                  // one line
+    std::vector<std::string_view> choices;  // empty: any text the domain's parser takes
+};
 
 /// Environment options as given on the command line; nullopt: the domain's default.
 struct EnvironmentOptions {
@@ -76,11 +87,12 @@ struct DomainSpec {
     std::string_view name;           // as on the command line and in the database: "krk"
     std::string_view title;          // in messages: "KRK", "grid", "taxi"
     std::string_view description;    // one line, for help texts
+    std::string_view gym_id;         // its Python environment's Gymnasium id: "KRK-v0"
     std::string_view train_command;  // how to learn a policy of it, for messages
     std::string_view unit;           // what an episode's length is counted in
     TrainDefaults train;
-    /// The environment options this domain accepts, as command-line flags ("--defender").
-    std::vector<std::string_view> options;
+    /// The environment options this domain accepts, in order (the flag of each is --NAME).
+    std::vector<Parameter> parameters;
     bool flat_baseline = false;  // whether --baseline flat applies
     /// The environment from the options (defaults where absent), or a one-line reason.
     std::function<Result<Environment>(const EnvironmentOptions&)> parse_environment;
@@ -113,10 +125,20 @@ struct DomainSpec {
 [[nodiscard]] std::optional<Defender> parse_defender(std::string_view name);
 [[nodiscard]] std::vector<std::string> defender_names();
 
-/// The environment a stored policy learned in, from its columns; a one-line reason when this
-/// rookie knows no such domain or environment.
+/// An environment's options by name, in its domain's order, as text ({"defender": "random",
+/// "size": "8"}); the flat view is not among them (the r-space says it).
+[[nodiscard]] std::vector<std::pair<std::string, std::string>> parameters_of(
+    const Environment& environment);
+/// The environment of `domain` with these options (its defaults for the others), or a
+/// one-line reason: an option the domain does not have, or a value it refuses.
+[[nodiscard]] Result<Environment> environment_from(
+    const DomainSpec& domain, const std::vector<std::pair<std::string, std::string>>& options,
+    bool flat = false);
+
+/// The environment a stored policy learned in, from its environment column; a one-line reason
+/// when this rookie knows no such domain or environment.
 [[nodiscard]] Result<Environment> environment_of(const store::PolicyRow& row);
-/// Writes the environment's columns (and the domain) into a policy row.
+/// Writes the environment (and the domain) into a policy row.
 void set_environment(store::PolicyRow& row, const Environment& environment);
 
 /// The default name of a run: krk-<defender>-s<seed>, grid-<size>[-flat]-s<seed>,

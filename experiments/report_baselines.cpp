@@ -11,6 +11,7 @@
 
 #include "experiments/analysis.hpp"
 #include "experiments/paper.hpp"
+#include "experiments/registry.hpp"
 #include "experiments/report.hpp"
 #include "experiments/report_sections.hpp"
 #include "plot/svg.hpp"
@@ -65,8 +66,9 @@ Methods compute_methods(const ReportInput& in) {
     if (methods.empty()) return methods;  // no baseline stored: no section
     for (const auto& p : in.policies) {
         const auto& i = p.info;
-        if (i.board_size != 8 || i.defender != "random" || i.method == "policy-iteration" ||
-            i.rspace.starts_with("flat:"))
+        const auto env = environment_of(i);
+        if (!env || env->board_size != 8 || env->defender != Defender::Random ||
+            i.method == "policy-iteration" || i.rspace.starts_with("flat:"))
             continue;
         Run r{i.name, i.learning_seconds, {}};
         for (const auto& c : p.curve)

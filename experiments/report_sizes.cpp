@@ -11,6 +11,7 @@
 #include "domains/krk/learned.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/policies.hpp"
+#include "experiments/registry.hpp"
 #include "experiments/report.hpp"
 #include "experiments/report_sections.hpp"
 #include "plot/svg.hpp"
@@ -54,11 +55,17 @@ std::string cell(double v, int digits = 3) {
     return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-";
 }
 
+// The n of the board a KRK policy learned on.
+int board_of(const store::StoredPolicy& p) {
+    const auto env = environment_of(p.info);
+    return env ? env->board_size : 8;
+}
+
 // A policy learned on board n with the same number of games and method as `like`.
 const store::StoredPolicy* native_policy(const std::vector<store::StoredPolicy>& all, int n,
                                          const store::StoredPolicy& like) {
     for (const auto& p : all)
-        if (p.info.board_size == n && p.info.episodes == like.info.episodes &&
+        if (board_of(p) == n && p.info.episodes == like.info.episodes &&
             p.info.method == like.info.method && &p != &like)
             return &p;
     return nullptr;
@@ -100,7 +107,7 @@ SizeRow size_row(int n, const std::vector<Learned>& moved,
 std::optional<SizesSection> compute_sizes(ReportInput& in) {
     SizesSection section;
     for (const auto& p : in.policies)
-        if (p.info.board_size != 8 && section.moved.size() < MaxTransferred)
+        if (board_of(p) != 8 && section.moved.size() < MaxTransferred)
             section.moved.push_back({&p, from_policy(p)});
     if (section.moved.empty() && in.sizes.empty()) return std::nullopt;
     std::vector<int> sizes = in.sizes;
@@ -127,9 +134,8 @@ void render_intro(const SizesSection& s, ReportOutput& out) {
         out.md += fmt::format(
             "- `{}`: learned on {}x{} in {} games ({}, seed {}), {:.2f} s of "
             "learning\n",
-            m.policy->info.name, m.policy->info.board_size, m.policy->info.board_size,
-            m.policy->info.episodes, m.policy->info.method, m.policy->info.seed,
-            m.policy->info.learning_seconds);
+            m.policy->info.name, board_of(*m.policy), board_of(*m.policy), m.policy->info.episodes,
+            m.policy->info.method, m.policy->info.seed, m.policy->info.learning_seconds);
     if (!s.moved.empty()) out.md += "\n";
 }
 
@@ -207,8 +213,9 @@ void render_plot(const SizesSection& s, ReportOutput& out) {
         "hand-made", [](const SizeRow& r) { return r.manual.random; }, 2);
     for (std::size_t k = 0; k < s.moved.size(); ++k) {
         const auto& info = s.moved[k].policy->info;
+        const int n = board_of(*s.moved[k].policy);
         series(
-            fmt::format("{} (learned on {}x{})", info.name, info.board_size, info.board_size),
+            fmt::format("{} (learned on {}x{})", info.name, n, n),
             [k](const SizeRow& r) { return r.transferred[k].random; }, 3 + 2 * k);
         series(
             fmt::format("learned on n, {} games", info.episodes),

@@ -552,6 +552,32 @@ void save_baseline(const std::string& db, const py::dict& run) {
     }
 }
 
+// Every domain of the registry with its environment options as data (experiments/registry.hpp):
+// envs.py builds its environments' keyword arguments, defaults and choices from these.
+py::list domains() {
+    py::list out;
+    for (const DomainSpec& d : rookie::domains()) {
+        py::list parameters;
+        for (const Parameter& p : d.parameters) {
+            py::list choices;
+            for (const auto c : p.choices) choices.append(std::string(c));
+            py::dict e;
+            e["name"] = std::string(p.name);
+            e["default"] = std::string(p.default_value);
+            e["help"] = std::string(p.help);
+            e["choices"] = choices;
+            parameters.append(e);
+        }
+        py::dict e;
+        e["name"] = std::string(d.name);
+        e["gym_id"] = std::string(d.gym_id);
+        e["description"] = std::string(d.description);
+        e["parameters"] = parameters;
+        out.append(e);
+    }
+    return out;
+}
+
 }  // namespace rookie::py_module
 
 PYBIND11_MODULE(_rookie, m) {
@@ -566,6 +592,7 @@ PYBIND11_MODULE(_rookie, m) {
     m.def("evaluate_rspace", &evaluate_rspace, py::arg("actions"), py::arg("defender"));
     m.def("evaluate_positions", &evaluate_positions, py::arg("moves"), py::arg("defender"));
     m.def("positions", &positions);
+    m.def("domains", &domains);
     m.def("relation_names", &relation_names);
     m.def("raction_names", &raction_names);
     m.def("preconditions", &preconditions, py::arg("rstate"));

@@ -10,33 +10,30 @@ namespace rookie::store {
 
 namespace {
 
-// The columns of schema 5; schema 6 adds board_size.
-constexpr const char* ColumnsV5 =
+// The columns every schema from 2 has, then those that came later.
+constexpr const char* CommonColumns =
     "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, q0, traces, "
-    "schedule, defender, seed, episodes, rng_state, created_at, updated_at, grid_size, "
-    "taxi_variant, experiment, method, prior";
+    "schedule, seed, episodes, rng_state, created_at, updated_at";
 
-// A file of schema 2 or 3 keeps the environment in `defender` and has no experiment column; a
-// reader does not migrate, so it reads them through the expressions migration 3 -> 4 applies
-// (store/schema.cpp).
+// A reader does not migrate: it reads an older file's rows through the expressions that the
+// migrations since apply (store/schema.hpp). Schema 4 added experiment, 5 method and prior, 6
+// board_size and learning_seconds, 9 put the environment in one column.
 std::string columns(Database& db) {
+    using namespace detail;
     const auto version = db.query_int("PRAGMA user_version");
-    if (version >= 6) return std::string(ColumnsV5) + ", board_size, learning_seconds";
+    const std::string head = std::string(CommonColumns) + ", ";
+    if (version >= 9) return head + "experiment, method, prior, environment, learning_seconds";
+    if (version >= 6)
+        return head + "experiment, method, prior, " +
+               environment_from("defender", "grid_size", "taxi_variant", "board_size") +
+               ", learning_seconds";
     // Before schema 6 every policy learned on 8x8, and learning times were not kept.
-    if (version == 5) return std::string(ColumnsV5) + ", 8, 0";
-    const std::string tail =
-        std::string(", ") + detail::MethodFromV4 + ", " + detail::PriorFromV4 + ", 8, 0";
-    if (version == 4)
-        return "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, "
-               "q0, traces, schedule, defender, seed, episodes, rng_state, created_at, "
-               "updated_at, grid_size, taxi_variant, experiment" +
-               tail;
-    return std::string(
-               "id, name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, lambda, "
-               "q0, traces, schedule, ") +
-           detail::DefenderFromV3 + ", seed, episodes, rng_state, created_at, updated_at, " +
-           detail::GridSizeFromV3 + ", " + detail::TaxiVariantFromV3 + ", " +
-           detail::ExperimentFromV3 + tail;
+    const std::string old_environment =
+        version >= 4 ? environment_from("defender", "grid_size", "taxi_variant", "8")
+                     : environment_from(DefenderFromV3, GridSizeFromV3, TaxiVariantFromV3, "8");
+    if (version == 5) return head + "experiment, method, prior, " + old_environment + ", 0";
+    return head + (version == 4 ? "experiment" : ExperimentFromV3) + ", " + MethodFromV4 + ", " +
+           PriorFromV4 + ", " + old_environment + ", 0";
 }
 
 PolicyRow read_row(const Statement& s) {
@@ -54,19 +51,16 @@ PolicyRow read_row(const Statement& s) {
     r.q0 = s.column_double(10);
     r.traces = s.column_int(11) != 0;
     r.schedule = s.column_text(12);
-    r.defender = s.column_text(13);
-    r.seed = static_cast<std::uint64_t>(s.column_int(14));
-    r.episodes = s.column_int(15);
-    r.rng_state = s.column_text(16);
-    r.created_at = s.column_text(17);
-    r.updated_at = s.column_text(18);
-    r.grid_size = s.column_text(19);
-    r.taxi_variant = s.column_text(20);
-    r.experiment = s.column_text(21);
-    r.method = s.column_text(22);
-    r.prior = s.column_text(23);
-    r.board_size = static_cast<int>(s.column_int(24));
-    r.learning_seconds = s.column_double(25);
+    r.seed = static_cast<std::uint64_t>(s.column_int(13));
+    r.episodes = s.column_int(14);
+    r.rng_state = s.column_text(15);
+    r.created_at = s.column_text(16);
+    r.updated_at = s.column_text(17);
+    r.experiment = s.column_text(18);
+    r.method = s.column_text(19);
+    r.prior = s.column_text(20);
+    r.environment = s.column_text(21);
+    r.learning_seconds = s.column_double(22);
     return r;
 }
 
@@ -95,16 +89,15 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
     // One statement creates the row or updates everything but its creation time.
     auto upsert = db.prepare(
         "INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, epsilon, "
-        "lambda, q0, traces, schedule, defender, seed, episodes, rng_state, created_at, "
-        "updated_at, grid_size, taxi_variant, experiment, method, prior, board_size, "
-        "learning_seconds) "
-        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?17, "
-        "?18, ?19, ?20, ?21, ?22, ?23, ?24) "
+        "lambda, q0, traces, schedule, seed, episodes, rng_state, created_at, updated_at, "
+        "experiment, method, prior, environment, learning_seconds) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?16, "
+        "?17, ?18, ?19, ?20, ?21) "
         "ON CONFLICT (name) DO UPDATE SET domain = ?2, rspace = ?3, rspace_hash = ?4, alpha = ?5, "
         "alpha_min = ?6, gamma = ?7, epsilon = ?8, lambda = ?9, q0 = ?10, traces = ?11, "
-        "schedule = ?12, defender = ?13, seed = ?14, episodes = ?15, rng_state = ?16, "
-        "updated_at = ?17, grid_size = ?18, taxi_variant = ?19, experiment = ?20, method = ?21, "
-        "prior = ?22, board_size = ?23, learning_seconds = ?24 RETURNING id");
+        "schedule = ?12, seed = ?13, episodes = ?14, rng_state = ?15, updated_at = ?16, "
+        "experiment = ?17, method = ?18, prior = ?19, environment = ?20, learning_seconds = ?21 "
+        "RETURNING id");
     upsert.bind(1, std::string_view(info.name))
         .bind(2, std::string_view(info.domain))
         .bind(3, std::string_view(info.rspace))
@@ -117,18 +110,15 @@ std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& 
         .bind(10, info.q0)
         .bind(11, std::int64_t{info.traces})
         .bind(12, std::string_view(info.schedule))
-        .bind(13, std::string_view(info.defender))
-        .bind(14, static_cast<std::int64_t>(info.seed))
-        .bind(15, info.episodes)
-        .bind(16, std::string_view(info.rng_state))
-        .bind(17, std::string_view(info.updated_at))
-        .bind(18, std::string_view(info.grid_size))
-        .bind(19, std::string_view(info.taxi_variant))
-        .bind(20, std::string_view(info.experiment))
-        .bind(21, std::string_view(info.method))
-        .bind(22, std::string_view(info.prior))
-        .bind(23, std::int64_t{info.board_size})
-        .bind(24, info.learning_seconds);
+        .bind(13, static_cast<std::int64_t>(info.seed))
+        .bind(14, info.episodes)
+        .bind(15, std::string_view(info.rng_state))
+        .bind(16, std::string_view(info.updated_at))
+        .bind(17, std::string_view(info.experiment))
+        .bind(18, std::string_view(info.method))
+        .bind(19, std::string_view(info.prior))
+        .bind(20, std::string_view(info.environment))
+        .bind(21, info.learning_seconds);
     if (!upsert.step()) throw StoreError(0, "saving policy '" + info.name + "' returned no id");
     info.id = upsert.column_int(0);
     upsert.reset();

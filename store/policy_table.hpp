@@ -20,15 +20,14 @@ struct PolicyRow {
     double alpha = 0, alpha_min = 0, gamma = 0, epsilon = 0, lambda = 0, q0 = 0;
     bool traces = true;
     std::string schedule;  // "constant" | "visits"
-    // Where it learned, one column each (schema 4): KRK's defender ("random", "optimal"), the
-    // grid's size ("5x5"), the taxi's variant ("classic"); empty where the domain has none.
-    std::string defender, grid_size, taxi_variant;
+    // Where it learned (schema 9): the domain's environment options, a JSON object of strings
+    // ({"defender": "random", "size": "8"}); the registry (experiments/) reads and writes it.
+    std::string environment = "{}";
     std::string experiment;  // the group of runs it belongs to (the report's unit)
     // How it learned (schema 5): "qlambda", "q", "model" (train --method) or "policy-iteration";
     // and its prior, the order ties follow: "handmade" (the r-actions' own order) or
     // "shuffled:<ids first to last>".
     std::string method, prior;
-    int board_size = 8;  // KRK: the n of the n x n board it learned on (schema 6)
     // Seconds spent learning, the exact evaluations at checkpoints left out (schema 6; 0 for
     // older rows and for policies not learned by `train`).
     double learning_seconds = 0;

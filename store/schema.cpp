@@ -57,6 +57,15 @@ FROM placed;
 
 }  // namespace
 
+std::string environment_from(std::string_view defender, std::string_view grid_size,
+                             std::string_view taxi_variant, std::string_view board_size) {
+    return fmt::format(
+        "(CASE domain WHEN 'krk' THEN json_object('defender', {}, 'size', CAST({} AS TEXT)) "
+        "WHEN 'grid' THEN json_object('size', {}) WHEN 'taxi' THEN json_object('variant', {}) "
+        "ELSE '{{}}' END)",
+        defender, board_size, grid_size, taxi_variant);
+}
+
 const std::vector<std::string>& migrations() {
     static const std::vector<std::string> all = {
         // 0 -> 1: metadata, the tablebase and its public view.
@@ -178,6 +187,15 @@ CREATE TABLE baseline_curve (
   data      BLOB NOT NULL
 );
 )",
+        // 8 -> 9: the environment in one column, the domain's options as data.
+        fmt::format(R"(ALTER TABLE policy ADD COLUMN environment TEXT NOT NULL DEFAULT '{{}}';
+UPDATE policy SET environment = {};
+ALTER TABLE policy DROP COLUMN defender;
+ALTER TABLE policy DROP COLUMN grid_size;
+ALTER TABLE policy DROP COLUMN taxi_variant;
+ALTER TABLE policy DROP COLUMN board_size;
+)",
+                    environment_from("defender", "grid_size", "taxi_variant", "board_size")),
     };
     return all;
 }

@@ -2,6 +2,7 @@
 // The SQL of each schema version (internal to store/).
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rookie::store::detail {
@@ -34,5 +35,14 @@ inline constexpr const char* MethodFromV4 =
     "(CASE WHEN schedule = 'policy-iteration' THEN 'policy-iteration' "
     "WHEN traces THEN 'qlambda' ELSE 'q' END)";
 inline constexpr const char* PriorFromV4 = "'handmade'";
+
+// Schema 9 keeps a policy's environment in one column, a JSON object of the domain's options
+// as strings ({"defender": "random", "size": "8"}, {"size": "5x5"}, {"variant": "classic"}),
+// where schemas 4 to 8 had a column per option. This expression over the old columns (or the
+// expressions above, and 8 where there was no board_size) gives it: migration 8 -> 9 applies it
+// and readers of older files select it.
+[[nodiscard]] std::string environment_from(std::string_view defender, std::string_view grid_size,
+                                           std::string_view taxi_variant,
+                                           std::string_view board_size);
 
 }  // namespace rookie::store::detail

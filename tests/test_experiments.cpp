@@ -157,8 +157,7 @@ TEST_CASE(
     store::PolicyRow on_twelve;
     on_twelve.name = "p";
     set_environment(on_twelve, twelve);
-    REQUIRE(on_twelve.defender == "random");
-    REQUIRE(on_twelve.board_size == 12);
+    REQUIRE(on_twelve.environment == R"({"defender":"random","size":"12"})");
     REQUIRE(*environment_of(on_twelve) == twelve);
     REQUIRE(default_policy_name(twelve, 4) == "krk-random-12x12-s4");
 

@@ -400,13 +400,14 @@ TEST_CASE("readers read the policies of an older schema without migrating the fi
                 .exit_code == 0);
     {
         // Back to schema 2, as every rookie before the greedy-evaluation columns wrote it:
-        // without them, and without schema 4's environment and experiment columns.
+        // without them, without schema 4's experiment column, and with the environment in
+        // `defender` rather than schema 9's one column.
         store::Database d(db, store::OpenMode::ReadWrite);
         d.exec(
             "ALTER TABLE policy_curve DROP COLUMN greedy_mean; ALTER TABLE policy_curve DROP "
-            "COLUMN greedy_success; ALTER TABLE policy DROP COLUMN grid_size; ALTER TABLE "
-            "policy DROP COLUMN taxi_variant; ALTER TABLE policy DROP COLUMN experiment; "
-            "PRAGMA user_version = 2; PRAGMA wal_checkpoint(TRUNCATE); "
+            "COLUMN greedy_success; ALTER TABLE policy ADD COLUMN defender TEXT NOT NULL "
+            "DEFAULT 'random'; ALTER TABLE policy DROP COLUMN environment; ALTER TABLE policy "
+            "DROP COLUMN experiment; PRAGMA user_version = 2; PRAGMA wal_checkpoint(TRUNCATE); "
             "PRAGMA journal_mode = DELETE;");
     }
     std::string bytes = read_file(db);

@@ -222,7 +222,7 @@ TEST_CASE("a policy round-trips through the database", "[store]") {
     row.epsilon = 0.1;
     row.lambda = 0.9;
     row.schedule = "visits";
-    row.defender = "random";
+    row.environment = R"({"defender":"random","size":"8"})";
     row.seed = 7;
     row.episodes = 500;
     row.rng_state = "1 2 3";
@@ -270,26 +270,25 @@ void write_v3_policies(const std::filesystem::path& path) {
                 env + "', 2, 10, '', 't', 't')");
 }
 
-TEST_CASE("schema 3 to 4 moves each environment to its column and names the experiment",
+TEST_CASE("schema 3 to 4 (then 9) moves each environment to its column and names the experiment",
           "[store]") {
     TempDir dir;
     write_v3_policies(dir / "v3.db");
     struct Want {
-        const char *name, *defender, *grid, *taxi, *experiment;
+        const char *name, *environment, *experiment;
     };
-    const Want want[] = {{"demo-visits-s2", "optimal", "", "", "demo-visits"},
-                         {"demo-grid-7", "", "7x3", "", "demo-grid"},
-                         {"taxi-augmented-flat-s1", "", "", "augmented", "taxi-augmented-flat"},
-                         {"best-random", "random", "", "", "best-random"},
-                         {"12", "", "", "modified", "12"}};
+    const Want want[] = {
+        {"demo-visits-s2", R"({"defender":"optimal","size":"8"})", "demo-visits"},
+        {"demo-grid-7", R"({"size":"7x3"})", "demo-grid"},
+        {"taxi-augmented-flat-s1", R"({"variant":"augmented"})", "taxi-augmented-flat"},
+        {"best-random", R"({"defender":"random","size":"8"})", "best-random"},
+        {"12", R"({"variant":"modified"})", "12"}};
     auto check = [&](Database& db) {
         for (const Want& w : want) {
             INFO(w.name);
             const auto p = load_policy(db, w.name, "");
             REQUIRE(p.has_value());
-            CHECK(p->info.defender == w.defender);
-            CHECK(p->info.grid_size == w.grid);
-            CHECK(p->info.taxi_variant == w.taxi);
+            CHECK(p->info.environment == w.environment);
             CHECK(p->info.experiment == w.experiment);
         }
         CHECK(list_policies(db).size() == std::size(want));
@@ -354,20 +353,59 @@ TEST_CASE("schema 5 to 6 keeps every policy, learned on 8x8", "[store]") {
     {
         auto reader = open_for_reading(dir / "v5.db");
         REQUIRE(reader->query_int("PRAGMA user_version") == 5);
-        CHECK(load_policy(*reader, "old", "krk")->info.board_size == 8);
+        CHECK(load_policy(*reader, "old", "krk")->info.environment ==
+              R"({"defender":"random","size":"8"})");
         CHECK(stored_sizes(*reader).empty());
     }
     auto db = open_for_writing(dir / "v5.db");
     REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
     const auto old = load_policy(db, "old", "krk");
     REQUIRE(old);
-    CHECK(old->info.board_size == 8);
+    CHECK(old->info.environment == R"({"defender":"random","size":"8"})");
     CHECK(old->info.method == "model");
     PolicyRow small = old->info;
     small.name = "small";
-    small.board_size = 5;
+    small.environment = R"({"defender":"random","size":"5"})";
     save_policy(db, small, {}, {});
-    CHECK(load_policy(db, "small", "krk")->info.board_size == 5);
+    CHECK(load_policy(db, "small", "krk")->info.environment == small.environment);
+}
+
+TEST_CASE("schema 8 to 9 puts each policy's environment options in one column", "[store]") {
+    TempDir dir;
+    {
+        Database v8(dir / "v8.db", OpenMode::ReadWriteCreate);
+        for (int v = 0; v < 8; ++v) v8.exec(rookie::store::detail::migrations()[std::size_t(v)]);
+        v8.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 8;");
+        const char* rows[][5] = {{"k", "krk", "optimal", "", "12"},
+                                 {"g", "grid", "", "7x3", "8"},
+                                 {"t", "taxi", "", "", "8"}};
+        for (const auto& [name, domain, defender, grid, size] : rows)
+            v8.exec(std::string("INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, "
+                                "alpha_min, gamma, epsilon, lambda, q0, traces, schedule, "
+                                "defender, seed, episodes, rng_state, created_at, updated_at, "
+                                "grid_size, taxi_variant, board_size) VALUES ('") +
+                    name + "', '" + domain +
+                    "', 'r', 'h', 0.1, 0, 0.9, 0.1, 0.9, 0, 1, 'visits', '" + defender +
+                    "', 2, 10, '', 't', 't', '" + grid + "', '" +
+                    (std::string_view(domain) == "taxi" ? "modified" : "") + "', " + size + ")");
+    }
+    auto check = [](Database& db) {
+        CHECK(load_policy(db, "k", "")->info.environment ==
+              R"({"defender":"optimal","size":"12"})");
+        CHECK(load_policy(db, "g", "")->info.environment == R"({"size":"7x3"})");
+        CHECK(load_policy(db, "t", "")->info.environment == R"({"variant":"modified"})");
+    };
+    {
+        auto reader = open_for_reading(dir / "v8.db");
+        REQUIRE(reader->query_int("PRAGMA user_version") == 8);
+        check(*reader);
+    }
+    auto db = open_for_writing(dir / "v8.db");
+    REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
+    check(db);
+    // The option columns are gone: one column holds them all.
+    REQUIRE(db.query_int("SELECT count(*) FROM pragma_table_info('policy') WHERE name IN "
+                         "('defender', 'grid_size', 'taxi_variant', 'board_size')") == 0);
 }
 
 TEST_CASE("a sized tablebase round-trips as two blobs, and a damaged one is refused", "[store]") {

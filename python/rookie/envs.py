@@ -17,7 +17,16 @@ if spaces.HAVE_GYMNASIUM:  # pragma: no cover - depends on the machine
 else:
     _EnvBase = object
 
-IDS = ("KRK-v0", "Grid-v0", "Taxi-v0")
+# The domains of rookie's registry (experiments/registry.hpp) by their Gymnasium ids, with
+# their environment options as data: names, defaults and choices come from C++.
+_DOMAINS = {d["gym_id"]: d for d in _rookie.domains()}
+IDS = tuple(_DOMAINS)
+
+# What each environment adds to its domain's options: the view it observes, the first the
+# default (KRK: the relational view or the board planes; grid and taxi: the primitive state or
+# the relational one).
+_OBSERVATIONS = {"KRK-v0": ("relational", "board"), "Grid-v0": ("primitive", "relational"),
+                 "Taxi-v0": ("primitive", "relational")}
 
 
 def _choice(name, value, allowed):
@@ -26,39 +35,60 @@ def _choice(name, value, allowed):
     return value
 
 
+def _python_value(env_id, name, text):
+    """A default from C++'s text as the Python option takes it: KRK's size 8, the grid's (5, 5)."""
+    if name == "size":
+        return int(text) if env_id == "KRK-v0" else tuple(int(v) for v in text.split("x"))
+    return text
+
+
+def defaults(env_id):
+    """The options of an environment id and their defaults, as ``make`` takes them."""
+    env_id = _strip(env_id)
+    if env_id not in _DOMAINS:
+        raise ValueError(f"unknown environment {env_id!r}: expected one of {', '.join(IDS)} "
+                         "(or with the prefix 'rookie/')")
+    options = {"observation": _OBSERVATIONS[env_id][0]}
+    for p in _DOMAINS[env_id]["parameters"]:
+        options[p["name"]] = _python_value(env_id, p["name"], p["default"])
+    return options
+
+
+def _check(env_id, options):
+    """Each option's value within its choices (C++'s registry, and the views above)."""
+    _choice("observation", options["observation"], _OBSERVATIONS[env_id])
+    for p in _DOMAINS[env_id]["parameters"]:
+        if p["choices"]:
+            _choice(p["name"], options[p["name"]], tuple(p["choices"]))
+    if env_id == "KRK-v0" and options["size"] != 8:
+        raise ValueError(f"size={options['size']!r}: KRK-v0 plays on the 8x8 board only so far "
+                         "(the n x n boards are the command line's: rookie train --size N)")
+    if env_id == "Grid-v0":
+        size = options["size"]
+        if (not isinstance(size, (tuple, list)) or len(size) != 2
+                or not all(isinstance(v, (int, np.integer)) for v in size)):
+            raise ValueError(f"size={size!r}: expected (width, height), two integers")
+
+
 def _batch(env_id, num_envs, kwargs):
     """The C++ batch for an id and its options, and the options as understood."""
     kwargs = dict(kwargs)
     kwargs.pop("render_mode", None)
-    if env_id == "KRK-v0":
-        options = {"observation": "relational", "defender": "random"}
-    elif env_id == "Grid-v0":
-        options = {"size": (5, 5), "observation": "primitive"}
-    elif env_id == "Taxi-v0":
-        options = {"variant": "classic", "observation": "primitive"}
-    else:
-        raise ValueError(f"unknown environment {env_id!r}: expected one of {', '.join(IDS)} "
-                         "(or with the prefix 'rookie/')")
+    options = defaults(env_id)
     for key in kwargs:
         if key not in options:
             raise TypeError(f"{env_id}: unexpected option {key!r} (options: "
                             f"{', '.join(options)}, render_mode)")
     options.update(kwargs)
+    _check(env_id, options)
+    relational = options["observation"] == "relational"
     if env_id == "KRK-v0":
-        _choice("observation", options["observation"], ("relational", "board"))
-        _choice("defender", options["defender"], ("random", "optimal"))
         batch = _rookie.make_krk(num_envs, options["observation"], options["defender"])
+    elif env_id == "Grid-v0":
+        size = options["size"]
+        batch = _rookie.make_grid(num_envs, int(size[0]), int(size[1]), relational)
     else:
-        _choice("observation", options["observation"], ("primitive", "relational"))
-        relational = options["observation"] == "relational"
-        if env_id == "Grid-v0":
-            size = options["size"]
-            if (not isinstance(size, (tuple, list)) or len(size) != 2
-                    or not all(isinstance(v, (int, np.integer)) for v in size)):
-                raise ValueError(f"size={size!r}: expected (width, height), two integers")
-            batch = _rookie.make_grid(num_envs, int(size[0]), int(size[1]), relational)
-        else:
-            batch = _rookie.make_taxi(num_envs, str(options["variant"]), relational)
+        batch = _rookie.make_taxi(num_envs, str(options["variant"]), relational)
     return batch, options
 
 

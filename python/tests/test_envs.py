@@ -135,10 +135,19 @@ class Api(unittest.TestCase):
             rookie.make("KRK-v0", colour="white")
         with self.assertRaisesRegex(ValueError, "observation='pixels'"):
             rookie.make("KRK-v0", observation="pixels")
-        with self.assertRaisesRegex(ValueError, "unknown taxi variant 'huge'"):
+        with self.assertRaisesRegex(ValueError, "variant='huge': expected one of 'classic'"):
             rookie.make("Taxi-v0", variant="huge")
         with self.assertRaisesRegex(ValueError, "size="):
             rookie.make("Grid-v0", size=(0, 5))
+        with self.assertRaisesRegex(ValueError, "size=6: KRK-v0 plays on the 8x8 board only"):
+            rookie.make("KRK-v0", size=6)
+        # The options and their defaults are the C++ registry's (experiments/registry.hpp).
+        self.assertEqual(rookie.envs.defaults("KRK-v0"),
+                         {"observation": "relational", "defender": "random", "size": 8})
+        self.assertEqual(rookie.envs.defaults("rookie/Grid-v0"),
+                         {"observation": "primitive", "size": (5, 5)})
+        self.assertEqual(rookie.envs.defaults("Taxi-v0"),
+                         {"observation": "primitive", "variant": "classic"})
         env = rookie.make("rookie/KRK-v0")
         with self.assertRaisesRegex(RuntimeError, "call reset"):
             env.step(0)
