@@ -14,6 +14,10 @@ namespace rookie {
 
 class BlackSide {
   public:
+    /// Black-to-move positions, by id 0..black_count()-1.
+    [[nodiscard]] std::uint32_t black_count() const {
+        return static_cast<std::uint32_t>(black_moves_.size());
+    }
     /// The white-to-move positions black's king steps lead to (rook captures excluded).
     [[nodiscard]] std::span<const std::uint32_t> black_targets(std::uint32_t b) const {
         return {black_to_.data() + black_begin_[b], black_begin_[b + 1] - black_begin_[b]};

@@ -25,7 +25,6 @@ class PositionGraph : public BlackSide {
     explicit PositionGraph(const Tablebase& tb);
 
     [[nodiscard]] std::uint32_t white_count() const { return std::uint32_t(white_.size()); }
-    [[nodiscard]] std::uint32_t black_count() const { return std::uint32_t(black_.size()); }
 
     [[nodiscard]] const Position& white_position(std::uint32_t w) const { return white_[w]; }
     [[nodiscard]] const Position& black_position(std::uint32_t b) const { return black_[b]; }

@@ -22,7 +22,6 @@ class SizedGraph : public BlackSide {
     [[nodiscard]] int size() const { return tb_->size(); }
     [[nodiscard]] const SizedTablebase& tablebase() const { return *tb_; }
     [[nodiscard]] std::uint32_t white_count() const { return std::uint32_t(white_.size()); }
-    [[nodiscard]] std::uint32_t black_count() const { return std::uint32_t(black_.size()); }
     [[nodiscard]] Position white_position(std::uint32_t w) const;
     [[nodiscard]] Position black_position(std::uint32_t b) const;
     /// The id of a legal position with the rook on the board.

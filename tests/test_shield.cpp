@@ -11,6 +11,8 @@
 #include "domains/krk/shield.hpp"
 #include "learner/train.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tablebase/sized_graph.hpp"
+#include "tablebase/sized_tablebase.hpp"
 
 using namespace rookie;
 
@@ -175,5 +177,49 @@ TEST_CASE("the budget shield in played games: its memory, within the bound, as e
         const double se = std::sqrt(std::max(1e-12, sum_sq / Games - mean * mean) / Games);
         INFO("start " << s << ": played " << mean << ", exact " << exact.expected_moves[s]);
         REQUIRE(std::abs(mean - exact.expected_moves[s]) < 4.5 * se + 1e-9);
+    }
+}
+
+namespace {
+
+struct SizedWorld {
+    sized::SizedTablebase tb;
+    sized::SizedGraph graph{tb};
+    krk::SizedShield shield{graph};
+    explicit SizedWorld(int n) : tb(sized::build_sized_tablebase(n)) {}
+};
+
+}  // namespace
+
+TEST_CASE("the hand-made proof on the n x n graph is the 8x8 one at n = 8", "[shield]") {
+    const SizedWorld eight(8);
+    const krk::Certificate& c = eight.shield.certificate();
+    REQUIRE(eight.graph.white_count() == world().graph.white_count());
+    REQUIRE(c.max_bound() == world().certificate.max_bound());
+    REQUIRE(c.mean_bound() == world().certificate.mean_bound());
+}
+
+TEST_CASE("a policy learned on 8x8 under the n x n shield: no looping start, no draw", "[shield]") {
+    const learn::QTable q = trained(5000, 11);
+    for (const int n : {5, 7}) {
+        INFO(n << "x" << n);
+        const SizedWorld w(n);
+        const krk::Certificate& c = w.shield.certificate();
+        const auto bare = evaluate_exact(w.graph, krk::sized_learned_policy(q), Defender::Optimal);
+        REQUIRE(bare.forced_draw_starts > 0);  // the problem the shield solves on this board
+        const SizedMovePolicy shielded = w.shield.policy(q);
+        for (const Defender d : {Defender::Optimal, Defender::Random}) {
+            const auto e = evaluate_exact(w.graph, shielded, d);
+            REQUIRE(e.forced_draw_starts == 0);
+            REQUIRE(e.mates == e.starts);
+            // Exact up to value iteration's tolerance (the chain against the random king loops).
+            REQUIRE(e.draw_probability_mean < 1e-9);
+            REQUIRE(e.max_white_moves <= c.max_bound() + 1e-6);
+            for (std::uint32_t s = 0; s < w.graph.white_count(); s += 13)
+                REQUIRE(e.expected_moves[s] <= c.bound(s) + 1e-6);
+        }
+        // The proof's bounds are never below perfect play's distances (the tablebase checks it).
+        for (std::uint32_t s = 0; s < w.graph.white_count(); s += 7)
+            REQUIRE(c.bound(s) >= *w.tb.probe(w.graph.white_position(s)).dtm);
     }
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "domains/krk/learned.hpp"
+#include "ractions/ractions.hpp"
 
 namespace rookie::krk {
 
@@ -39,28 +40,47 @@ Choices learned_choices(const learn::QTable& q, const KrkTables& tables) {
     return out;
 }
 
+namespace {
+
+ManualTargets manual_targets(const KrkTables& tables) {
+    const PositionGraph& g = tables.graph();
+    ManualTargets out;
+    out.begin.reserve(std::size_t(g.white_count()) + 1);
+    for (std::uint32_t w = 0; w < g.white_count(); ++w) {
+        const auto targets = g.white_targets(w);
+        for (std::uint32_t bits = tables.moves(w, manual_in(tables, w)); bits; bits &= bits - 1)
+            out.to.push_back(targets[std::size_t(std::countr_zero(bits))]);
+        out.begin.push_back(std::uint32_t(out.to.size()));
+    }
+    return out;
+}
+
+}  // namespace
+
+Certificate::Certificate(const KrkTables& tables)
+    : Certificate(tables.graph(), manual_targets(tables)) {}
+
 // A least fixpoint, by sweeps from "unproven" everywhere: after n sweeps every start from which
 // white forces mate in at most n moves (with the hand-made r-action's moves, against any
 // defender) has its exact bound, and a start never reached stays unproven.
-Certificate::Certificate(const KrkTables& tables) {
-    const PositionGraph& g = tables.graph();
-    bound_.assign(g.white_count(), Unproven);
+Certificate::Certificate(const BlackSide& g, const ManualTargets& manual) {
+    const std::size_t nw = manual.begin.size() - 1;
+    bound_.assign(nw, Unproven);
     after_.assign(g.black_count(), Unproven);
-    for (std::uint32_t b = 0; b < g.black_count(); ++b)
+    for (std::uint32_t b = 0; b < after_.size(); ++b)
         if (g.black_mated(b)) after_[b] = 0;
     for (bool changed = true; changed;) {
         changed = false;
-        for (std::uint32_t w = 0; w < g.white_count(); ++w) {
-            const auto targets = g.white_targets(w);
+        for (std::size_t w = 0; w < nw; ++w) {
             int best = Unproven;
-            for (std::uint32_t bits = tables.moves(w, manual_in(tables, w)); bits; bits &= bits - 1)
-                best = std::min(best, after_[targets[std::size_t(std::countr_zero(bits))]]);
+            for (std::uint32_t k = manual.begin[w]; k < manual.begin[w + 1]; ++k)
+                best = std::min(best, after_[manual.to[k]]);
             if (best != Unproven && best + 1 < bound_[w]) {
                 bound_[w] = best + 1;
                 changed = true;
             }
         }
-        for (std::uint32_t b = 0; b < g.black_count(); ++b) {
+        for (std::uint32_t b = 0; b < after_.size(); ++b) {
             if (g.black_mated(b) || g.black_stalemated(b) || g.black_can_take_rook(b)) continue;
             int worst = 0;
             for (std::uint32_t w : g.black_targets(b)) worst = std::max(worst, bound_[w]);
@@ -78,6 +98,64 @@ Certificate::Certificate(const KrkTables& tables) {
         sum += v;
     }
     mean_bound_ = bound_.empty() ? 0 : double(sum) / double(bound_.size());
+}
+
+namespace {
+
+// Every start of the n x n graph analysed once: the black positions its hand-made r-action's
+// moves lead to.
+ManualTargets manual_targets(const sized::SizedGraph& g) {
+    ManualTargets out;
+    out.begin.reserve(std::size_t(g.white_count()) + 1);
+    const auto& table = raction_table();
+    for (std::uint32_t w = 0; w < g.white_count(); ++w) {
+        const sized::Position p = g.white_position(w);
+        const SizedAnalysis a = analyse(p);
+        const int manual = manual_choice(p, a, rstate(p, a));
+        for (sized::Move m : table[std::size_t(manual)].moves_of(p, a))
+            out.to.push_back(g.target(w, m));
+        out.begin.push_back(std::uint32_t(out.to.size()));
+    }
+    return out;
+}
+
+// The r-actions the shield tries in p, best first: the learned choice, then the next two by Q
+// among the visited pairs offered (any_move never), then the hand-made one (learned_choices).
+std::array<int, 4> sized_choices(const learn::QTable& q, const sized::Position& p,
+                                 const SizedAnalysis& a, RState s) {
+    std::array<int, 4> out{NoChoice, NoChoice, NoChoice, manual_choice(p, a, s)};
+    out[0] = learned_choice(q, p, a, s);
+    const auto& table = raction_table();
+    learn::ActionMask rest = 0;
+    for (int k = 0; k + 1 < RActionCount; ++k)
+        if (k != out[0] && applicable(table[std::size_t(k)], s) && q.entry(s, k).visits &&
+            !table[std::size_t(k)].moves_of(p, a).empty())
+            rest |= learn::ActionMask{1} << k;
+    for (std::size_t rank = 1; rank < 3 && rest; ++rank) {
+        out[rank] = q.greedy(s, rest);
+        rest &= ~(learn::ActionMask{1} << out[rank]);
+    }
+    return out;
+}
+
+}  // namespace
+
+SizedShield::SizedShield(const sized::SizedGraph& graph)
+    : graph_(graph), certificate_(graph, manual_targets(graph)) {}
+
+SizedMovePolicy SizedShield::policy(const learn::QTable& q) const {
+    return [this, &q](const sized::Position& p, SizedMoveDistribution& out) {
+        const std::uint32_t w = graph_.id(p);
+        const int budget = certificate_.bound(w);
+        const SizedAnalysis a = analyse(p);
+        for (const int c : sized_choices(q, p, a, rstate(p, a))) {
+            if (c == NoChoice) continue;
+            for (sized::Move m : raction_table()[std::size_t(c)].moves_of(p, a))
+                if (certificate_.after(graph_.target(w, m)) < budget) out.add(m);
+            if (!out.empty()) return;
+        }
+        throw std::logic_error("the hand-made r-action has no move within the start's bound");
+    };
 }
 
 Shield::Shield(const KrkTables& tables, const Certificate& certificate, Choices choices)

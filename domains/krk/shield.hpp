@@ -29,15 +29,26 @@
 
 #include "domains/krk/domain.hpp"
 #include "learner/qtable.hpp"
+#include "tablebase/black_side.hpp"
 #include "tablebase/evaluate.hpp"
+#include "tablebase/sized_graph.hpp"
 
 namespace rookie::krk {
+
+/// For each white start (by graph id), the black positions the hand-made r-action's moves lead
+/// to: what the certificate is computed from, on any board.
+struct ManualTargets {
+    std::vector<std::uint32_t> begin{0}, to;  // start w's targets: to[begin[w] .. begin[w + 1])
+};
 
 class Certificate {
   public:
     static constexpr int Unproven = std::numeric_limits<int>::max();
 
+    /// On the 8x8 board, from the tables.
     explicit Certificate(const KrkTables& tables);
+    /// On any board: black's side of its game graph and the hand-made r-action's targets.
+    Certificate(const BlackSide& graph, const ManualTargets& manual);
 
     /// The most white moves the hand-made strategy needs from start w against any defender,
     /// when white takes the best of the hand-made r-action's moves (the uniform choice among
@@ -112,6 +123,25 @@ class ShieldedGame {
     int budget_ = 0;                             // the budget it was chosen with
     std::vector<std::uint32_t> targets_;         // the black positions its moves lead to
     ShieldChoice last_;
+};
+
+/// The progress shield on an n x n board, without tables (14 million starts on 16 x 16): the
+/// hand-made proof computed on the n x n graph (every start analysed once for the hand-made
+/// r-action's moves), and the shielded policy of a Q-table as a move policy that analyses each
+/// position it is asked about, as Shield::moves does from the tables with no memory (the
+/// budget is each position's own bound). A stationary policy: evaluate_exact evaluates it.
+class SizedShield {
+  public:
+    explicit SizedShield(const sized::SizedGraph& graph);
+    [[nodiscard]] const Certificate& certificate() const { return certificate_; }
+    /// The shielded learned policy of q (which must outlive it): its greedy choice, then its
+    /// next two r-actions by Q among the visited pairs, then the hand-made r-action, each kept
+    /// to the moves after which every reply lowers the bound.
+    [[nodiscard]] SizedMovePolicy policy(const learn::QTable& q) const;
+
+  private:
+    const sized::SizedGraph& graph_;
+    Certificate certificate_;
 };
 
 /// The shielded policy, evaluated exactly over all starts (each from its own bound) on the
