@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/evaluation.hpp"
 #include "experiments/registry.hpp"
 #include "experiments/training.hpp"
 
@@ -61,20 +62,8 @@ struct TablebaseOptions {
 int run_tablebase(const TablebaseOptions& options);
 int run_sized_tablebase(const TablebaseOptions& options);  // size != 8
 
-struct EvalOptions {
-    std::string domain = "krk";  // a name of the registry
-    // grid, taxi: where to play (default: where the policy learned); --size, --variant
-    EnvironmentOptions environment;
-    std::vector<std::string> given;  // the environment options given, as flags
-    int paths = 0;                   // grid, taxi: example episodes to show
-    std::string strategy = "tablebase";
-    std::string policy;  // for strategy learned: a policy name, empty = the newest KRK policy
-    std::optional<std::string> shield;  // for strategy learned: progress (default), budget, none
-    std::string pgn;                    // the paper's protocol: write the games to this PGN file
-    std::string defender = "random";
-    int positions = 0;  // > 0: the paper's protocol; 0: exact over all starts
-    int repeat = 3;
-    std::uint64_t seed = 1;
+/// eval's options: what to evaluate (experiments/evaluation.hpp), and how to show it.
+struct EvalOptions : EvaluationOptions {
     std::optional<std::string> db;
     bool json = false;
     bool quiet = false;

@@ -1,0 +1,263 @@
+#include "experiments/evaluation.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "board/fen.hpp"
+#include "board/pgn.hpp"
+#include "domains/krk/learned.hpp"
+#include "domains/krk/policies.hpp"
+#include "experiments/policies.hpp"
+#include "experiments/tablebase_source.hpp"
+
+namespace rookie {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+Refusal usage(std::string message) {
+    return {std::move(message), Refusal::Kind::Usage};
+}
+
+Refusal data(std::string message) {
+    return {std::move(message), Refusal::Kind::Data};
+}
+
+// ---- KRK, exact ----
+
+LossReport losses_of(const std::filesystem::path& db, StrategyContext& ctx, double mean) {
+    LossReport l{ctx.learned_name(), ctx.optimum(), std::nullopt, {}, {}};
+    store::StoredPolicy stored;
+    try {
+        stored = load_krk_policy(db, std::string(BestRandomPolicy));
+    } catch (const std::runtime_error&) {  // no best r-space policy stored: no split
+        return l;
+    }
+    const krk::RSpacePolicy best = rspace_policy_of(stored);
+    const krk::KrkTables& tables = ctx.tables();
+    const double best_mean =
+        evaluate_exact(ctx.graph(), krk::rspace_move_policy(tables, best), Defender::Random)
+            .mean_white_moves;
+    l.split = LossSplit{l.optimum, best_mean, mean};
+    const learn::QTable& q = ctx.learned();
+    l.differences = krk::compare_to_reference(
+        tables, [&](std::uint32_t w) { return krk::learned_choice(q, tables, w); }, best,
+        Defender::Random);
+    // The graph stays behind with the context: each example start leaves as a FEN.
+    for (const auto& d : l.differences)
+        l.examples.push_back(to_fen(ctx.graph().white_position(d.example)));
+    return l;
+}
+
+KrkExactResult exact(const EvaluationOptions& o, const std::filesystem::path& db,
+                     StrategyContext& ctx, Defender defender, bool learned) {
+    const auto start = Clock::now();
+    std::vector<double> overrides;
+    KrkExactResult r{o.strategy, defender, evaluate_strategy(o.strategy, ctx, defender, &overrides),
+                     0,          {},       {},
+                     {}};
+    r.seconds = seconds_since(start);
+    if (learned) r.policy = ctx.learned_name();
+    if (shielded(o.strategy, ctx))
+        r.shield = ShieldReport{ctx.shield(), ctx.certificate().max_bound(), mean_of(overrides)};
+    // The loss split is the bare Q-table's: its greedy choices against the best r-space policy.
+    if (learned && defender == Defender::Random && !r.shield)
+        r.losses = losses_of(db, ctx, r.e.mean_white_moves);
+    return r;
+}
+
+// ---- KRK, the paper's protocol ----
+
+bool write_pgn(const EvaluationOptions& o, const PlayedGames& g, Defender defender) {
+    std::ofstream file(o.pgn);
+    for (std::size_t i = 0; i < g.games && file; ++i) {
+        PgnGame game;
+        game.event = "rookie eval";
+        game.round = std::to_string(i + 1);
+        game.white = "rookie " + o.strategy;
+        game.black = std::string(to_string(defender)) + " defender";
+        game.result = g.mated[i] ? "1-0" : "1/2-1/2";
+        game.start = g.starts[i];
+        game.moves = g.moves[i];
+        file << to_pgn(game) << "\n";
+    }
+    return static_cast<bool>(file);
+}
+
+Evaluation protocol(const EvaluationOptions& o, const MovePolicy& policy, const Tablebase& tb,
+                    Defender defender) {
+    KrkProtocolResult r{o.strategy, defender, o.positions, o.repeat, o.seed, {}};
+    r.games = play_protocol(policy, defender, tb, o.positions, o.repeat, o.seed, !o.pgn.empty());
+    if (!o.pgn.empty() && !write_pgn(o, r.games, defender))
+        return data(fmt::format("cannot write '{}'", o.pgn));
+    return r;
+}
+
+// ---- KRK on an n x n board (n != 8), exact ----
+
+// The n x n policy of a strategy, `q` the learned one's table; none for a strategy that is
+// the 8x8 board's only.
+std::optional<SizedMovePolicy> sized_strategy(const std::string& strategy,
+                                              const sized::SizedTablebase& tb,
+                                              const learn::QTable* q) {
+    if (strategy == "random") return sized_random_policy();
+    if (strategy == "manual") return krk::sized_manual_policy();
+    if (strategy == "tablebase") return sized_tablebase_policy(tb);
+    if (q) return krk::sized_learned_policy(*q);
+    return std::nullopt;
+}
+
+// The strategies n x n boards have: the learned one bare (the shield's proof is the 8x8
+// table's), no expectimax and no played games.
+Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet,
+                      int n, Defender defender, bool learned) {
+    if (o.positions > 0) return usage("--positions (played games) is for the 8x8 board only");
+    if (o.shield && *o.shield != "none")
+        return usage(
+            fmt::format("--shield {} needs the 8x8 board's proof; on {}x{} the learned "
+                        "strategy plays bare (--shield none)",
+                        *o.shield, n, n));
+    std::string policy_name;
+    std::unique_ptr<learn::QTable> q;
+    if (learned) {
+        try {
+            const auto policy = load_krk_policy(db, o.policy);
+            q = std::make_unique<learn::QTable>(from_policy(policy));
+            policy_name = policy.info.name;
+        } catch (const std::runtime_error& e) {
+            return data(e.what());
+        }
+    }
+    const sized::SizedTablebase tb = load_sized_tablebase(db, n, quiet);
+    const auto start = Clock::now();
+    const sized::SizedGraph graph(tb);
+    const auto policy = sized_strategy(o.strategy, tb, q.get());
+    if (!policy)
+        return usage(
+            fmt::format("--strategy {} is for the 8x8 board only (on {}x{}: random, "
+                        "manual, learned or tablebase)",
+                        o.strategy, n, n));
+    KrkExactResult r{o.strategy,  defender, evaluate_exact(graph, *policy, defender), 0, {}, {},
+                     policy_name, n};
+    r.seconds = seconds_since(start);
+    return r;
+}
+
+// The board size asked for (8 unless --size says otherwise), or why it is refused.
+Result<int> board_size(const EvaluationOptions& o) {
+    if (!o.environment.size) return 8;
+    EnvironmentOptions given;
+    given.size = o.environment.size;
+    const auto env = spec_of(DomainId::Krk).parse_environment(given);
+    if (!env) return Error{env.error()};
+    return env->board_size;
+}
+
+Evaluation krk_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet) {
+    const auto defender = parse_defender(o.defender);
+    if (!defender) return usage(fmt::format("unknown defender '{}'", o.defender));
+    const StrategyInfo* info = find_strategy(o.strategy);
+    if (!info) return usage(fmt::format("unknown strategy '{}'", o.strategy));
+    const auto size = board_size(o);
+    if (!size) return usage(size.error());
+    if (*size != 8) try {
+            return sized_eval(o, db, quiet, *size, *defender, info->learned);
+        } catch (const std::runtime_error& e) {
+            return data(e.what());
+        }
+    std::optional<ShieldMode> shield;
+    if (o.shield) {
+        if (!info->learned) return usage("--shield applies to --strategy learned");
+        shield = parse_shield(*o.shield);
+        if (!shield) return usage(fmt::format("unknown shield '{}'", *o.shield));
+    }
+    const Tablebase tb = load_tablebase(db, quiet);
+    StrategyContext ctx(tb);
+    ctx.set_policy_source(db, o.policy);
+    if (shield) ctx.set_shield(*shield);
+    std::optional<MovePolicy> policy;
+    try {
+        policy = make_strategy(o.strategy, ctx);
+    } catch (const std::runtime_error& e) {
+        return data(e.what());
+    }
+    if (o.positions > 0) return protocol(o, *policy, tb, *defender);
+    try {
+        return exact(o, db, ctx, *defender, info->learned);
+    } catch (const std::runtime_error& e) {
+        return data(e.what());
+    }
+}
+
+// ---- grid and taxi ----
+
+// Where to play: as learned, unless the options name another size or variant.
+Result<Environment> played_on(const EvaluationOptions& o, const DomainSpec& spec,
+                              const Environment& learned) {
+    if (o.given.empty()) return learned;
+    EnvironmentOptions options = o.environment;
+    options.flat = learned.flat;
+    return spec.parse_environment(options);
+}
+
+// A grid or taxi policy: its greedy steps where it learned, or on another size or variant
+// (no further learning: the relational policy transfers, a flat one cannot).
+Evaluation small_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet,
+                      const DomainSpec& spec) {
+    if (o.positions > 0)
+        return usage(
+            fmt::format("--positions is the KRK protocol; {} is evaluated exactly", spec.name));
+    GreedyResult r{&spec, {}, {}, {}, 0, 0, {}, 0, {}};
+    store::StoredPolicy stored;
+    try {
+        stored = load_policy(db, o.policy, spec);
+    } catch (const std::runtime_error& e) {
+        return data(e.what());
+    }
+    r.policy = stored.info;
+    r.learned_on = *environment_of(stored.info);  // load_policy checked it
+    const auto env = played_on(o, spec, r.learned_on);
+    if (!env) return usage(env.error());
+    r.played_on = *env;
+    if (r.learned_on.flat && !(r.played_on == r.learned_on))
+        return usage(fmt::format("policy '{}' is flat: its states exist only in {} {}, not in {}",
+                                 r.policy.name, spec.name, r.learned_on.label(),
+                                 r.played_on.label()));
+    TaskContext context(db, quiet);
+    std::unique_ptr<Task> task;
+    try {
+        task = spec.make_task(r.played_on, context);
+    } catch (const std::invalid_argument& e) {
+        return usage(e.what());
+    }
+    const learn::QTable q = from_policy(stored);
+    r.rstates = q.rstates();
+    r.pairs = q.pairs();
+    const auto start = Clock::now();
+    r.a = task->assess(q);
+    r.seconds = seconds_since(start);
+    learn::Rng rng(o.seed);
+    r.paths = task->paths(q, o.paths, rng);
+    return r;
+}
+
+}  // namespace
+
+Evaluation evaluate(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet) {
+    const DomainSpec* spec = find_domain(o.domain);
+    if (!spec) return usage(fmt::format("unknown domain '{}'", o.domain));
+    if (auto misplaced = misplaced_option(*spec, o.given)) return usage(*misplaced);
+    if (spec->id == DomainId::Krk) return krk_eval(o, db, quiet);
+    return small_eval(o, db, quiet, *spec);
+}
+
+}  // namespace rookie
