@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
+#include "app/refuse.hpp"
 #include "experiments/evaluation.hpp"
 #include "experiments/evaluation_json.hpp"
 #include "experiments/evaluation_text.hpp"
@@ -23,11 +24,6 @@ int fail(ExitCode exit, std::string_view message) {
     return code(exit);
 }
 
-int refuse(const Refusal& r) {
-    // An evaluation is refused for bad flags (usage) or bad data, never interrupted.
-    return fail(r.kind == Refusal::Kind::Data ? ExitCode::Data : ExitCode::Usage, r.message);
-}
-
 template <class R>
 void render(const EvalOptions& o, const R& r) {
     if (o.json)
@@ -40,7 +36,7 @@ void render(const EvalOptions& o, const R& r) {
 
 int run_eval(const EvalOptions& o) {
     const Evaluation e = evaluate(o, store::database_path(o.db), o.quiet || o.json);
-    if (const auto* refusal = std::get_if<Refusal>(&e)) return refuse(*refusal);
+    if (const auto* refusal = std::get_if<Refusal>(&e)) return refuse("eval", *refusal);
     if (const auto* exact = std::get_if<KrkExactResult>(&e)) {
         render(o, *exact);
         if (!exact->e.converged) return fail(ExitCode::Failure, "value iteration did not converge");

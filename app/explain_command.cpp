@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
+#include "app/refuse.hpp"
 #include "experiments/explain.hpp"
 #include "experiments/registry.hpp"
 #include "store/rookie_db.hpp"
@@ -61,9 +62,7 @@ int run_explain(const ExplainOptions& o) {
                     fmt::format("--domain {} lists its tables: add --list", domain->name));
     const Explained x =
         explain_position(o.fen, o.size, store::database_path(o.db), o.quiet || o.json);
-    // Every refusal of the service is of the input data: the FEN, or the position it gives.
-    if (const auto* refusal = std::get_if<Refusal>(&x))
-        return fail(ExitCode::Data, refusal->message);
+    if (const auto* refusal = std::get_if<Refusal>(&x)) return refuse("explain", *refusal);
     const auto& e = std::get<Explanation>(x);
     if (o.json)
         print_json(explanation_json(e));

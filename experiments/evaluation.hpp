@@ -21,9 +21,9 @@
 
 #include "domains/krk/optimize.hpp"
 #include "experiments/analysis.hpp"
+#include "experiments/refusal.hpp"
 #include "experiments/registry.hpp"
 #include "experiments/strategies.hpp"
-#include "experiments/training.hpp"
 #include "store/policy_table.hpp"
 #include "tablebase/play.hpp"
 
@@ -59,8 +59,10 @@ struct LossReport {
 /// The shield the learned strategy played under, with what it did.
 struct ShieldReport {
     ShieldMode mode = ShieldMode::Progress;
-    int bound_max = 0;              // the proof's cap on any game's length
-    double overrides_per_game = 0;  // moves where it set the learned choice aside, per start
+    int bound_max = 0;  // the proof's cap on any game's length
+    // Moves where it set the learned choice aside, per start (8x8 only: measured by the
+    // shield's own exact pass).
+    std::optional<double> overrides_per_game;
 };
 
 /// A KRK strategy exactly over all starts of the 8x8 board or of an n x n one.

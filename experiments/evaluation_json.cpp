@@ -49,13 +49,15 @@ Json to_json(const LossReport& l) {
     return j;
 }
 
-// On an n x n board the learned strategy plays bare, and there is no loss split.
+// On an n x n board the learned strategy plays under the progress shield or bare, and there
+// is no loss split.
 Json sized_json(const KrkExactResult& r) {
     Json j = evaluation_json(r.strategy, r.e, r.seconds);
     j["size"] = r.size;
     if (!r.policy.empty()) {
         j["policy"] = r.policy;
-        j["shield"] = "none";
+        j["shield"] = r.shield ? to_string(r.shield->mode) : "none";
+        if (r.shield) j["shield_bound_max"] = r.shield->bound_max;
     }
     return j;
 }
@@ -102,7 +104,8 @@ Json evaluation_json(const KrkExactResult& r) {
     j["shield"] = r.shield ? Json(to_string(r.shield->mode)) : Json(nullptr);
     if (r.shield) {
         j["shield_bound_max"] = r.shield->bound_max;
-        j["shield_overrides_per_game"] = r.shield->overrides_per_game;
+        j["shield_overrides_per_game"] =
+            r.shield->overrides_per_game ? Json(*r.shield->overrides_per_game) : Json(nullptr);
     }
     if (r.losses) j.update(to_json(*r.losses));
     return j;

@@ -83,15 +83,16 @@ std::string evaluation_text(const KrkExactResult& r) {
     fmt::format_to(to, "strategy {} against the {} defender, exact over all {} starts\n", played(r),
                    to_string(r.defender), e.starts);
     append_figures(out, e);
-    if (r.shield) {
+    if (r.shield)
         fmt::format_to(to,
                        "  shield             {}: no game lasts more than {} moves (the hand-made "
                        "proof's cap)\n",
                        to_string(r.shield->mode), r.shield->bound_max);
+    if (r.shield && r.shield->overrides_per_game) {
         fmt::format_to(to,
                        "  learned r-action set aside in {:.3f} moves per game ({:.2f} s, one "
                        "exact pass)\n",
-                       r.shield->overrides_per_game, r.seconds);
+                       *r.shield->overrides_per_game, r.seconds);
     } else {
         fmt::format_to(to, "  value iteration    at most {} sweeps a component, {} ({:.2f} s)\n",
                        e.sweeps, e.converged ? "converged" : "NOT converged", r.seconds);

@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/training.hpp"
+#include "experiments/refusal.hpp"
 #include "relations/relations.hpp"
 #include "tablebase/tablebase.hpp"
 

@@ -644,6 +644,31 @@ Expectimax::Expectimax(const PositionGraph& g)
     }
 }
 
+SizedMovePolicy sized_expectimax_policy(const sized::SizedGraph& g,
+                                        const std::vector<double>& values) {
+    // Black's value after white's move: 0 when mated, else the mean over its replies (the
+    // capture of the rook, a draw, is never chosen: infinite).
+    auto black_value = [&g, &values](std::uint32_t b) {
+        if (g.black_mated(b)) return 0.0;
+        if (g.black_stalemated(b) || g.black_can_take_rook(b)) return Infinite;
+        double sum = 0;
+        for (std::uint32_t w : g.black_targets(b)) sum += values[w];
+        return sum / g.black_move_count(b);
+    };
+    return [&g, black_value](const sized::Position& p, SizedMoveDistribution& out) {
+        const std::uint32_t w = g.id(p);
+        const auto moves = legal_moves(p);
+        std::array<double, sized::MoveList::Capacity> after{};
+        double best = Infinite;
+        for (std::size_t k = 0; k < moves.size(); ++k) {
+            after[k] = black_value(g.target(w, moves[k]));
+            best = std::min(best, after[k]);
+        }
+        for (std::size_t k = 0; k < moves.size(); ++k)
+            if (after[k] <= best + 1e-9) out.add(moves[k]);
+    };
+}
+
 MovePolicy Expectimax::policy() const {
     return [this](const Position& p, MoveDistribution& out) {
         const PositionGraph& g = *graph_;

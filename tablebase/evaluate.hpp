@@ -65,6 +65,11 @@ inline constexpr double Infinite = std::numeric_limits<double>::infinity();
 /// move (held for the iteration: some 30 per start, 1.7 GB on 16 x 16).
 [[nodiscard]] std::vector<double> sized_expectimax_values(const sized::SizedGraph& graph,
                                                           int* sweeps = nullptr);
+/// Expectimax's policy on the n x n board from those values: uniform over the moves whose
+/// expected white moves to the end are the least (never a move that allows a draw). `graph`
+/// and `values` must outlive it.
+[[nodiscard]] SizedMovePolicy sized_expectimax_policy(const sized::SizedGraph& graph,
+                                                      const std::vector<double>& values);
 
 // ---- Built-in policies ----------------------------------------------------------------------
 
