@@ -2,7 +2,7 @@
 find_package(Threads REQUIRED)
 add_library(rookie_app STATIC
   cli.cpp json.cpp version.cpp perft_command.cpp bench_command.cpp demo_command.cpp
-  tablebase_command.cpp sized_tablebase_command.cpp eval_command.cpp explain_command.cpp rspace_command.cpp train_command.cpp
+  tablebase_command.cpp eval_command.cpp explain_command.cpp rspace_command.cpp train_command.cpp
   report_command.cpp sweep_command.cpp interrupt.cpp fen_input.cpp uci_engine.cpp uci_command.cpp console.cpp play_command.cpp)
 add_library(rookie::app ALIAS rookie_app)
 target_include_directories(rookie_app PUBLIC ${PROJECT_SOURCE_DIR})

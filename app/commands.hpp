@@ -59,7 +59,6 @@ struct TablebaseOptions {
     int size = 8;  // n of the n x n board; 8 is the 8x8 table and its own storage
 };
 int run_tablebase(const TablebaseOptions& options);
-int run_sized_tablebase(const TablebaseOptions& options);  // size != 8
 
 struct EvalOptions {
     std::string domain = "krk";  // a name of the registry

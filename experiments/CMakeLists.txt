@@ -3,6 +3,7 @@
 # the report share. Between the domains, learner, tablebase and store below and app/ above.
 add_library(rookie_experiments STATIC analysis.cpp registry.cpp krk_task.cpp small_task.cpp training.cpp
   evaluation_json.cpp
+  probe.cpp probe_json.cpp probe_text.cpp
   policies.cpp strategies.cpp tablebase_source.cpp domain_docs.cpp report.cpp report_krk.cpp report_sizes.cpp report_baselines.cpp
   report_grid.cpp report_taxi.cpp)
 add_library(rookie::experiments ALIAS rookie_experiments)
@@ -10,4 +11,4 @@ target_include_directories(rookie_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rookie_experiments PUBLIC rookie::board rookie::tablebase rookie::store
                                                 rookie::krk rookie::grid rookie::taxi
                                                 rookie::learner rookie::plot fmt::fmt nlohmann_json::nlohmann_json
-                                         PRIVATE rookie::warnings)
+                                         PRIVATE rookie::gaviota rookie::warnings)
