@@ -3,7 +3,7 @@
 # the report share. Between the domains, learner, tablebase and store below and app/ above.
 add_library(rookie_experiments STATIC analysis.cpp registry.cpp krk_task.cpp small_task.cpp training.cpp
   evaluation_json.cpp
-  probe.cpp probe_json.cpp probe_text.cpp
+  probe.cpp probe_json.cpp probe_text.cpp rspace.cpp
   policies.cpp strategies.cpp tablebase_source.cpp domain_docs.cpp report.cpp report_krk.cpp report_sizes.cpp report_baselines.cpp
   report_grid.cpp report_taxi.cpp)
 add_library(rookie::experiments ALIAS rookie_experiments)

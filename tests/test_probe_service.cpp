@@ -1,6 +1,7 @@
-// The tablebase service (experiments/probe.hpp), called as a server or the Python module would
-// call it: one probe answer with every legal move valued, its JSON and text forms, builds
-// stored and read back, verifications and their refusals.
+// The tablebase and r-space services (experiments/probe.hpp, experiments/rspace.hpp), called
+// as a server or the Python module would call them: one probe answer with every legal move
+// valued, its JSON and text forms, builds stored and read back, verifications and their
+// refusals, the r-space survey and a short optimisation.
 
 #include <catch2/catch.hpp>
 
@@ -8,9 +9,12 @@
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
+#include "experiments/policies.hpp"
 #include "experiments/probe.hpp"
 #include "experiments/probe_json.hpp"
 #include "experiments/probe_text.hpp"
+#include "experiments/registry.hpp"
+#include "experiments/rspace.hpp"
 #include "experiments/tablebase_source.hpp"
 #include "tablebase/reference.hpp"
 #include "tests/temp_dir.hpp"
@@ -141,4 +145,50 @@ TEST_CASE("a verification checks the conditions and the references asked for", "
     REQUIRE(refused);
     CHECK(refused->kind == Refusal::Kind::Usage);
     CHECK(refused->message == "--gaviota checks the 8x8 table only (--size 8)");
+}
+
+TEST_CASE("the r-space survey counts r-states and groups violations", "[rspace]") {
+    const RSpaceReport r = survey_rspace_report();
+    CHECK(r.survey.positions == 175168);
+    CHECK(r.survey.rstates.size() > 0);
+    long violating = 0;
+    for (const auto& g : r.by_raction) violating += g.positions;
+    CHECK(violating == r.violating_positions);
+    const auto j = rspace_json(r);
+    CHECK(j["rstates"] == r.survey.rstates.size());
+    CHECK(j["violations"].size() == r.survey.violations.size());
+}
+
+TEST_CASE("an r-space optimisation refuses an unknown defender before opening the database",
+          "[rspace]") {
+    testing::TempDir dir;
+    RSpaceOptimization out;
+    const auto refusal =
+        optimize_rspace_policy({.database = dir / "x.db", .defender = "nobody"}, {}, out);
+    REQUIRE(refusal);
+    CHECK(refusal->kind == Refusal::Kind::Usage);
+    CHECK(refusal->message == "unknown defender 'nobody'");
+    CHECK_FALSE(std::filesystem::exists(dir / "x.db"));
+}
+
+TEST_CASE("an r-space optimisation stores the best policy it found", "[rspace]") {
+    testing::TempDir dir;
+    const auto path = dir / "x.db";
+    int starts = 0, steps = 0;
+    const RSpaceProgress progress{[&](const std::string&) { ++starts; },
+                                  [&](const krk::OptimizeStep&) { ++steps; }};
+    RSpaceOptimization out;
+    REQUIRE_FALSE(optimize_rspace_policy({.database = path, .max_iterations = 1, .quiet = true},
+                                         progress, out));
+    CHECK(starts == 1);
+    CHECK(steps == 1);
+    CHECK(out.name == "best-random");
+    CHECK(out.starts.size() == 1);
+    CHECK(out.starts_reaching_best() == 1);
+    CHECK(out.best.mean_white_moves > 0);
+    const store::StoredPolicy stored = load_policy(path, "best-random", spec_of(DomainId::Krk));
+    CHECK(rspace_policy_of(stored) == out.result.best);
+    const auto j = optimization_json(out);
+    CHECK(j["starts_reaching_best"] == 1);
+    CHECK(j["ending"] == std::string(ending_name(out.result.ending)));
 }

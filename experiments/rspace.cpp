@@ -1,0 +1,183 @@
+#include "experiments/rspace.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "board/fen.hpp"
+#include "board/index.hpp"
+#include "domains/krk/domain.hpp"
+#include "experiments/policies.hpp"
+#include "experiments/registry.hpp"
+#include "experiments/tablebase_source.hpp"
+#include "ractions/ractions.hpp"
+#include "store/policy_table.hpp"
+#include "store/rookie_db.hpp"
+
+namespace rookie {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json finite_or_null(double x) {
+    return std::isfinite(x) ? Json(x) : Json(nullptr);
+}
+
+// The starts of the policy iteration: the hand-made strategy, each stored policy named, each
+// random one.
+std::vector<std::pair<std::string, krk::RSpacePolicy>> starts_of(const RSpaceOptimizeOptions& o,
+                                                                 const krk::KrkTables& tables) {
+    std::vector<std::pair<std::string, krk::RSpacePolicy>> starts{{"hand-made", {}}};
+    for (const auto& name : o.from)
+        starts.emplace_back("policy " + name, rspace_policy_of(load_policy(
+                                                  o.database, name, spec_of(DomainId::Krk))));
+    for (int k = 0; k < o.random_starts; ++k) {
+        const std::uint64_t seed = o.seed + std::uint64_t(k);
+        starts.emplace_back(fmt::format("random seed {}", seed),
+                            krk::random_rspace_policy(tables, seed));
+    }
+    return starts;
+}
+
+// The policy iteration from each start; the best start's result kept in out.result.
+void iterate_from_each(const std::vector<std::pair<std::string, krk::RSpacePolicy>>& starts,
+                       int max_iterations, const krk::KrkTables& tables,
+                       const RSpaceProgress& progress, RSpaceOptimization& out) {
+    const auto on_step = [&](const krk::OptimizeStep& s) {
+        if (progress.on_step) progress.on_step(s);
+    };
+    for (const auto& [label, policy] : starts) {
+        if (progress.on_start) progress.on_start(label);
+        RSpaceStart r{label,
+                      krk::optimize_rspace(tables, out.defender, policy, max_iterations, on_step)};
+        if (out.starts.empty() || r.result.best_mean < out.result.best_mean) out.result = r.result;
+        out.starts.push_back(std::move(r));
+    }
+}
+
+}  // namespace
+
+std::string_view raction_name(int k) {
+    return krk::raction_table()[static_cast<std::size_t>(k)].name;
+}
+
+RSpaceReport survey_rspace_report() {
+    RSpaceReport r{krk::survey_rspace(), 0, {}};
+    for (const auto& v : r.survey.violations) r.violating_positions += v.positions;
+    for (int k = 0; k < krk::RActionCount; ++k) {
+        ViolationGroup g{k, 0, 0, 0};
+        for (const auto& v : r.survey.violations)
+            if (v.raction == k) {
+                if (!g.rstates) g.example = v.example;
+                ++g.rstates;
+                g.positions += v.positions;
+            }
+        if (g.rstates) r.by_raction.push_back(g);
+    }
+    return r;
+}
+
+Json rspace_json(const RSpaceReport& r) {
+    const auto& sv = r.survey;
+    Json violations = Json::array();
+    for (const auto& v : sv.violations)
+        violations.push_back({{"rstate", v.rstate},
+                              {"relations", krk::describe_rstate(v.rstate)},
+                              {"raction", raction_name(v.raction)},
+                              {"positions", v.positions},
+                              {"of", v.of},
+                              {"example", to_fen(position_from_index(v.example))}});
+    Json j;
+    j["positions"] = sv.positions;
+    j["relations"] = krk::RelationCount;
+    j["ractions"] = krk::RActionCount;
+    j["rstates"] = sv.rstates.size();
+    j["mean_applicable_ractions"] = sv.mean_applicable;
+    j["pairs"] = sv.pairs;
+    j["violation_pairs"] = sv.violations.size();
+    j["violating_positions"] = r.violating_positions;
+    j["violations"] = std::move(violations);
+    return j;
+}
+
+bool RSpaceOptimization::reached_best(const RSpaceStart& s) const {
+    return std::abs(s.result.best_mean - result.best_mean) < 1e-9;
+}
+
+int RSpaceOptimization::starts_reaching_best() const {
+    int reached = 0;
+    for (const auto& s : starts) reached += reached_best(s);
+    return reached;
+}
+
+std::optional<Refusal> optimize_rspace_policy(const RSpaceOptimizeOptions& o,
+                                              const RSpaceProgress& progress,
+                                              RSpaceOptimization& out) {
+    const auto defender = parse_defender(o.defender);
+    if (!defender) return Refusal{fmt::format("unknown defender '{}'", o.defender)};
+    auto db = store::open_for_writing(o.database);  // refused files fail before the long part
+    out.name = o.name.empty() ? "best-" + std::string(to_string(*defender)) : o.name;
+    out.defender = *defender;
+    out.database = o.database.string();
+    const Tablebase tb = load_tablebase(o.database, o.quiet);
+    const PositionGraph graph(tb);
+    const krk::KrkTables tables(graph, tb);
+    const auto starts = starts_of(o, tables);  // stored policies read before the clock starts
+    const auto start = std::chrono::steady_clock::now();
+    iterate_from_each(starts, o.max_iterations, tables, progress, out);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const PolicyIdentity who{.name = out.name,
+                             .experiment = "",  // default_experiment(name)
+                             .seed = 0,
+                             .episodes = static_cast<std::int64_t>(out.result.steps.size())};
+    const store::PolicyRow row = rspace_policy_row(who, *defender);
+    store::save_policy(db, row, to_rows(rspace_policy_table(out.result.best)), {});
+    out.best = evaluate_exact(graph, krk::rspace_move_policy(tables, out.result.best), *defender);
+    return std::nullopt;
+}
+
+std::string_view ending_name(krk::OptimizeResult::Ending e) {
+    switch (e) {
+        case krk::OptimizeResult::Ending::Converged:
+            return "converged";
+        case krk::OptimizeResult::Ending::Cycle:
+            return "cycle";
+        case krk::OptimizeResult::Ending::IterationLimit:
+            return "iteration limit";
+    }
+    return "";
+}
+
+Json optimization_json(const RSpaceOptimization& r) {
+    Json steps = Json::array();
+    for (const auto& s : r.result.steps)
+        steps.push_back({{"iteration", s.iteration},
+                         {"mean_white_moves", finite_or_null(s.mean_white_moves)},
+                         {"forced_draw_starts", s.forced_draw_starts},
+                         {"changed", s.changed}});
+    Json starts = Json::array();
+    for (const auto& st : r.starts)
+        starts.push_back({{"start", st.start},
+                          {"best_mean_white_moves", finite_or_null(st.result.best_mean)},
+                          {"iterations", st.result.steps.size()},
+                          {"dampings", st.result.dampings},
+                          {"ending", ending_name(st.result.ending)},
+                          {"reached_best", r.reached_best(st)}});
+    Json j;
+    j["name"] = r.name;
+    j["defender"] = to_string(r.defender);
+    j["ending"] = ending_name(r.result.ending);
+    j["iterations"] = std::move(steps);
+    j["starts"] = std::move(starts);
+    j["starts_reaching_best"] = r.starts_reaching_best();
+    j["best_mean_white_moves"] = finite_or_null(r.best.mean_white_moves);
+    j["forced_draw_starts"] = r.best.forced_draw_starts;
+    j["r_states"] = r.result.best.size();
+    j["seconds"] = r.seconds;
+    return j;
+}
+
+}  // namespace rookie

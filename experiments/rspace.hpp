@@ -1,0 +1,110 @@
+#pragma once
+// The r-space service: the KRK r-space surveyed over every white-to-move position (how many
+// r-states, which r-actions apply, where one is not well defined), and the best r-space policy
+// found by policy iteration from several starts, stored as a policy. `rookie rspace` and
+// `rookie rspace optimize` parse, call one of these and render the result; the JSON forms are
+// here for every caller.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "domains/krk/optimize.hpp"
+#include "domains/krk/policies.hpp"
+#include "experiments/training.hpp"  // Refusal
+#include "tablebase/evaluate.hpp"
+
+namespace rookie {
+
+/// The name of the k-th r-action (ractions/ractions.hpp's order).
+[[nodiscard]] std::string_view raction_name(int k);
+
+// ---- the survey ----
+
+/// The violations of one r-action: the r-states where it applies but some position has no move.
+struct ViolationGroup {
+    int raction = 0;
+    long rstates = 0, positions = 0;
+    std::uint32_t example = 0;  // board index of a position of its first r-state
+};
+
+/// The survey, and its violations counted over positions and grouped by r-action.
+struct RSpaceReport {
+    krk::RSpaceSurvey survey;
+    long violating_positions = 0;
+    std::vector<ViolationGroup> by_raction;  // r-actions with violations, in the hand-made order
+};
+
+/// Surveys every white-to-move position (a few seconds).
+[[nodiscard]] RSpaceReport survey_rspace_report();
+
+/// {"positions", "relations", "ractions", "rstates", "mean_applicable_ractions", "pairs",
+/// "violation_pairs", "violating_positions", "violations": [{"rstate", "relations", "raction",
+/// "positions", "of", "example"}]}.
+[[nodiscard]] nlohmann::ordered_json rspace_json(const RSpaceReport& r);
+
+// ---- the optimisation ----
+
+/// What `rookie rspace optimize` asks: the starts, the defender, where to store the best.
+struct RSpaceOptimizeOptions {
+    std::filesystem::path database;
+    std::string defender = "random";
+    std::string name;  // default best-<defender>
+    int max_iterations = 40;
+    std::vector<std::string> from;  // stored policies to start from (the hand-made start always)
+    int random_starts = 0;
+    std::uint64_t seed = 1;  // the first random start's; the next ones count up
+    bool quiet = false;      // no word on stderr of a tablebase built in memory
+};
+
+/// One start of the policy iteration and where it ended.
+struct RSpaceStart {
+    std::string start;  // "hand-made", "random seed S" or "policy NAME"
+    krk::OptimizeResult result;
+};
+
+/// A finished policy iteration from every start: the best policy's exact figures, and where
+/// it is stored.
+struct RSpaceOptimization {
+    std::string name;
+    Defender defender = Defender::Random;
+    std::vector<RSpaceStart> starts;
+    krk::OptimizeResult result;  // the start that found the best
+    ExactEvaluation best;        // the best policy, evaluated afresh
+    double seconds = 0;
+    std::string database;
+
+    /// Whether a start ended at the best mean found.
+    [[nodiscard]] bool reached_best(const RSpaceStart& s) const;
+    /// How many starts did.
+    [[nodiscard]] int starts_reaching_best() const;
+};
+
+/// Called as the policy iteration goes: each start as it begins, each iteration as it ends.
+struct RSpaceProgress {
+    std::function<void(const std::string& start)> on_start;
+    std::function<void(const krk::OptimizeStep&)> on_step;
+};
+
+/// Runs the policy iteration from every start and stores the best policy as a Q-table: Q = 1
+/// for the chosen r-action of each r-state, which the learned strategy plays greedily (falling
+/// back to the hand-made choice as the optimiser did). Refused (Usage) for an unknown
+/// defender; throws store::StoreError when the database is refused (before the long part).
+[[nodiscard]] std::optional<Refusal> optimize_rspace_policy(const RSpaceOptimizeOptions& o,
+                                                            const RSpaceProgress& progress,
+                                                            RSpaceOptimization& out);
+
+/// "converged", "cycle" or "iteration limit".
+[[nodiscard]] std::string_view ending_name(krk::OptimizeResult::Ending e);
+
+/// {"name", "defender", "ending", "iterations": [...], "starts": [...], "starts_reaching_best",
+/// "best_mean_white_moves", "forced_draw_starts", "r_states", "seconds"}.
+[[nodiscard]] nlohmann::ordered_json optimization_json(const RSpaceOptimization& r);
+
+}  // namespace rookie
