@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
+#include "app/refuse.hpp"
 #include "board/fen.hpp"
 #include "board/index.hpp"
 #include "experiments/rspace.hpp"
@@ -81,10 +82,8 @@ int optimize(const RSpaceOptions& o) {
                                         .quiet = o.quiet || o.json};
     RSpaceOptimization r;
     const RSpaceProgress progress = o.quiet || o.json ? RSpaceProgress{} : progress_on_stderr();
-    if (const auto refusal = optimize_rspace_policy(request, progress, r)) {
-        fmt::print(stderr, "rookie rspace optimize: {}\n", refusal->message);
-        return code(ExitCode::Usage);
-    }
+    if (const auto refusal = optimize_rspace_policy(request, progress, r))
+        return refuse("rspace optimize", *refusal);
     if (o.json)
         print_json(optimization_json(r));
     else

@@ -10,6 +10,7 @@
 #include "app/exit_code.hpp"
 #include "app/fen_input.hpp"
 #include "app/json.hpp"
+#include "app/refuse.hpp"
 #include "experiments/probe.hpp"
 #include "experiments/probe_json.hpp"
 #include "experiments/probe_text.hpp"
@@ -21,11 +22,6 @@ namespace rookie {
 namespace {
 
 constexpr int Success = code(ExitCode::Success);
-
-int refuse(std::string_view action, const Refusal& r) {
-    fmt::print(stderr, "rookie tablebase {}: {}\n", action, r.message);
-    return code(r.kind == Refusal::Kind::Usage ? ExitCode::Usage : ExitCode::Data);
-}
 
 // JSON: the build's figures. Text: the phases and the figures beside their references, failing
 // when any differs.
@@ -92,14 +88,15 @@ int verify_table(const TablebaseOptions& o) {
     const VerifyRequest request{o.krkopt, o.gaviota};
     if (o.size != 8) {
         // The references are of the 8x8 table: refused before the table is loaded.
-        if (const auto refusal = check_sized_verify(request)) return refuse("verify", *refusal);
+        if (const auto refusal = check_sized_verify(request))
+            return refuse("tablebase verify", *refusal);
         const SizedVerification v = verify(load_sized_tablebase(path, o.size, o.quiet));
         print_verification(v);
         return v.passed() ? Success : code(ExitCode::Verification);
     }
     const TablebaseVerification v = verify(load_tablebase(path, o.quiet), request);
     print_verification(v);
-    if (v.refusal) return refuse("verify", *v.refusal);
+    if (v.refusal) return refuse("tablebase verify", *v.refusal);
     return v.passed() ? Success : code(ExitCode::Verification);
 }
 

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/training.hpp"  // Refusal
+#include "experiments/refusal.hpp"  // Refusal
 #include "tablebase/gaviota.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tablebase/sized_tablebase.hpp"

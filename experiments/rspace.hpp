@@ -17,7 +17,7 @@
 
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
-#include "experiments/training.hpp"  // Refusal
+#include "experiments/refusal.hpp"  // Refusal
 #include "tablebase/evaluate.hpp"
 
 namespace rookie {
