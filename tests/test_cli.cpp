@@ -208,8 +208,31 @@ TEST_CASE("train --size learns on a small board and eval --size plays the policy
     REQUIRE(r.exit_code == 0);
     REQUIRE(r.out.find("\"size\":6") != std::string::npos);
     REQUIRE(r.out.find("\"starts\":25440") != std::string::npos);
+    // Under the progress shield by default, its proof computed on the 6x6 graph.
+    REQUIRE(r.out.find("\"policy\":\"krk-random-5x5-s3\",\"shield\":\"progress\"") !=
+            std::string::npos);
+    r = run_command(rookie_binary() +
+                    " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --defender "
+                    "optimal --json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("\"starts\":25440,\"mates\":25440") != std::string::npos);
+    REQUIRE(r.out.find("\"draw_probability\":0.0,") != std::string::npos);
+    REQUIRE(r.out.find("\"forced_draw_starts\":0") != std::string::npos);
+    r = run_command(rookie_binary() +
+                    " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --shield none "
+                    "--json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
     REQUIRE(r.out.find("\"policy\":\"krk-random-5x5-s3\",\"shield\":\"none\"") !=
             std::string::npos);
+    // Expectimax on n x n: it mates from every start, in fewer moves than the hand-made strategy.
+    r = run_command(rookie_binary() + " eval --size 5 --strategy expectimax --json --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    const double expectimax = std::stod(r.out.substr(r.out.find("\"mean_white_moves\":") + 19));
+    REQUIRE(r.out.find("\"starts\":7040,\"mates\":7040") != std::string::npos);
+    r = run_command(rookie_binary() + " eval --size 5 --strategy manual --json --quiet" + db);
+    REQUIRE(expectimax < std::stod(r.out.substr(r.out.find("\"mean_white_moves\":") + 19)));
 
     // explain --size: the relations and r-actions of a 12x12 position, with the DTM of each move.
     r = run_command(rookie_binary() + " explain --size 12 --json --quiet " +
@@ -228,9 +251,9 @@ TEST_CASE("train --size learns on a small board and eval --size plays the policy
     REQUIRE(r.out.find("\"forced_draw_starts\":0") != std::string::npos);
 
     for (const auto& [bad, message] : std::vector<std::pair<std::string, std::string>>{
-             {" eval --size 6 --strategy expectimax", "for the 8x8 board only"},
              {" eval --size 6 --positions 10", "for the 8x8 board only"},
-             {" eval --size 6 --strategy learned --shield progress", "needs the 8x8 board's proof"},
+             {" eval --size 6 --strategy learned --shield budget", "on the 8x8 board only so far"},
+             {" eval --size 6 --strategy manual --shield none", "applies to --strategy learned"},
              {" eval --size 20", "is not N or NxN with N from 3 to 16"},
              {" eval --size 5x6", "is not N or NxN"},
              {" train --size 0 --episodes 10", "is not N or NxN"}}) {

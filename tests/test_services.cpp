@@ -60,14 +60,14 @@ TEST_CASE("evaluate refuses bad requests before it computes anything", "[service
     o.domain = "chess";
     REQUIRE(refused(o).message == "unknown domain 'chess'");
     REQUIRE_THAT(refused(krk_on("20", "manual")).message, Catch::Contains("is not N or NxN"));
-    o = krk_on("6", "expectimax");
-    REQUIRE_THAT(refused(o).message, Catch::Contains("is for the 8x8 board only"));
     o = krk_on("6", "manual");
     o.positions = 10;
     REQUIRE(refused(o).message == "--positions (played games) is for the 8x8 board only");
     o = krk_on("6", "learned");
-    o.shield = "progress";
-    REQUIRE_THAT(refused(o).message, Catch::Contains("needs the 8x8 board's proof"));
+    o.shield = "budget";
+    REQUIRE_THAT(refused(o).message, Catch::Contains("on the 8x8 board only so far"));
+    o.shield = "fortress";
+    REQUIRE(refused(o).message == "unknown shield 'fortress'");
     // No KRK policy stored: the data is refused, not the flags.
     o = krk_on("5", "learned");
     REQUIRE(refused(o).kind == Refusal::Kind::Data);
