@@ -72,3 +72,8 @@ rookie_test(test_services services test_services.cpp)
 target_link_libraries(test_services PRIVATE rookie::experiments rookie::store)
 rookie_test(test_probe_service probe_service test_probe_service.cpp)
 target_link_libraries(test_probe_service PRIVATE rookie::experiments rookie::store)
+
+# The command layer's shape (issue 26): no function in app/ or experiments/ over 60 lines, no
+# app/*_command.cpp over 150 lines, app/ at most 3,000 lines. The script says what is over.
+add_test(NAME code.shape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/code_shape.py
+                                 ${PROJECT_SOURCE_DIR} --check)
