@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiments/registry.hpp"
+#include "experiments/sweep.hpp"
 #include "experiments/training.hpp"
 
 namespace rookie {
@@ -102,18 +103,8 @@ struct TrainOptions : TrainingOptions {
 };
 int run_train(const TrainOptions& options);
 
-struct SweepOptions {
-    std::string domain = "krk";
-    std::vector<std::string> methods;  // default: the domain's
-    std::vector<std::string> priors{"handmade"};
-    std::vector<std::string> params;       // NAME=V1,V2,... (a train option's values)
-    std::string seeds = "1-3";             // A-B or A,B,C
-    std::optional<long> episodes;          // default: the domain's
-    std::optional<long> checkpoint_every;  // default: train's
-    std::optional<long> curve_every;       // default: train's
-    std::optional<std::string> defender, size, variant, baseline;  // passed to every run
-    std::string db_dir = "runs";
-    int jobs = 1;
+/// sweep's options: the grid and where it goes (experiments/sweep.hpp), and how to show it.
+struct SweepOptions : SweepRequest {
     bool print_jobs = false;
     bool quiet = false;
 };
