@@ -4,7 +4,7 @@
 add_library(rookie_experiments STATIC analysis.cpp registry.cpp krk_task.cpp small_task.cpp training.cpp
   evaluation_json.cpp
   policies.cpp strategies.cpp tablebase_source.cpp domain_docs.cpp report.cpp report_krk.cpp report_sizes.cpp report_baselines.cpp
-  report_grid.cpp report_taxi.cpp sweep.cpp)
+  report_grid.cpp report_taxi.cpp sweep.cpp demo.cpp demo_summary.cpp dqn_baseline.cpp)
 add_library(rookie::experiments ALIAS rookie_experiments)
 target_include_directories(rookie_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rookie_experiments PUBLIC rookie::board rookie::tablebase rookie::store

@@ -1,0 +1,89 @@
+#pragma once
+// The demo service: the paper's experiments end to end, stored in one database, and their
+// figures as one summary. The tablebase built (or reused); the hand-made, tablebase and
+// expectimax strategies evaluated exactly; ten Q(lambda) runs of 5,000 games for each step-size
+// schedule and ten of the default model-based learner, on the evaluation seeds 101-110
+// (docs/learner.md), through the training service; the 1/n runs bare and under the progress
+// shield; the best r-space policy by policy iteration; KRK learned on 6x6 and played on 8x8 and
+// 12x12; the grid (35 runs on 5 x 5, applied to 25 x 20) and the taxi (rQ-learning against flat
+// Q-learning, and the transfer from `augmented` to `modified`); with `deep`, the deep-RL
+// baseline (experiments/dqn_baseline.hpp) on a thread beside them. `rookie demo` calls it,
+// writes the report of demo_report_policies, and prints render_demo_summary.
+
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "base/statistics.hpp"
+#include "experiments/dqn_baseline.hpp"
+#include "experiments/paper.hpp"
+#include "experiments/task.hpp"
+#include "experiments/training.hpp"
+#include "learner/rq_learning.hpp"
+
+namespace rookie {
+
+/// Where `rookie demo` writes its report (Markdown, SVG plots, CSV).
+inline constexpr std::string_view DemoReportDir = "reports/demo";
+
+/// What a caller asks of the demo.
+struct DemoRequest {
+    std::filesystem::path db;           // where every run is stored (and the tablebase)
+    bool deep = false;                  // also the deep-RL baseline (5 DQN runs, Python)
+    std::function<bool()> should_stop;  // polled between episodes, and after each experiment
+    std::function<void(std::string_view)> note;  // progress: what has just been done
+};
+
+/// Per mark (paper::Marks), per run: the first assessed episode at which it is reached.
+using MarkGames = std::array<std::vector<std::optional<long>>, paper::Marks.size()>;
+
+/// An experiment's figures from its runs' curves.
+struct ExperimentFigures {
+    std::vector<double> final_greedy;       // per run, the greedy policy's mean at the end
+    MarkGames reached;                      // KRK: games to each mark
+    std::vector<std::optional<long>> near;  // per run, first episode within 2% for good
+    std::size_t rstates = 0, pairs = 0;
+    double optimum = 0;  // the environment's optimum where the task knows it
+};
+
+/// Every figure the demo's summary prints.
+struct DemoSummary {
+    std::filesystem::path db;
+    double optimum = 0, manual = 0, manual_worst_optimal = 0, tablebase = 0, best_rspace = 0;
+    std::map<learn::AlphaSchedule, SeedSummary> krk;  // Q(lambda) over the seeds, by schedule
+    SeedSummary model;  // the default method over the evaluation seeds 101-110
+    // The 1/n runs bare against the optimal defender, and under the progress shield.
+    double bare_looping = 0, shielded_looping = 0, shielded_optimal = 0, shielded_worst = 0;
+    SeedSummary shielded_random;
+    ExperimentFigures grid, taxi, flat, augmented;
+    double grid_big = 0;               // the first grid policy on 25 x 20
+    std::vector<Assessment> transfer;  // each augmented policy on modified
+    double modified_optimum = 0;
+    // KRK learned on 6x6 (model-based, 5,000 games, the 10 evaluation seeds): on 6x6 itself,
+    // on 8x8 (all ten, bare), on 12x12 (the first seed), beside the hand-made strategy there.
+    SeedSummary small_on_own, small_on_8;
+    double small_on_12 = 0, manual_12 = 0, small_learning_seconds = 0;
+    ExperimentFigures model_runs;  // the default method's runs, assessed every 500 games
+    DqnFigures dqn;                // the deep-RL baseline
+};
+
+/// Runs the demo's experiments into `out`, each run stored in request.db as it ends. Refused
+/// (Refusal::Kind::Interrupted) when should_stop says so: the runs so far are stored, and the
+/// message says where (empty when the stop came after the last experiment). Database errors
+/// throw, as the store's do.
+[[nodiscard]] std::optional<Refusal> run_demo_experiments(const DemoRequest& request,
+                                                          DemoSummary& out);
+
+/// The KRK policies the demo's report compares: the three experiments' runs, the best r-space
+/// policy, and the first 6x6 policy (the board-sizes section).
+[[nodiscard]] std::vector<std::string> demo_report_policies();
+
+/// The summary beside the paper's figures, as `rookie demo` prints it on stdout.
+[[nodiscard]] std::string render_demo_summary(const DemoSummary& s);
+
+}  // namespace rookie
