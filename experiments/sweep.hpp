@@ -29,7 +29,7 @@
 
 namespace rookie {
 
-/// What a caller asks of the sweep (`rookie sweep`'s options but how to show it).
+/// What a caller asks of the sweep: `rookie sweep`'s options, less how it shows the runs.
 struct SweepRequest {
     std::string domain = "krk";
     std::vector<std::string> methods;  // default: the domain's
