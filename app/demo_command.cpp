@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/interrupt.hpp"
+#include "app/refuse.hpp"
 #include "experiments/demo.hpp"
 #include "store/rookie_db.hpp"
 
@@ -46,11 +47,10 @@ int run_demo(const DemoOptions& o) {
         if (!refused->message.empty()) fmt::print(stderr, "rookie demo: {}\n", refused->message);
         return guard.exit_code();
     }
-    ReportOptions report;
+    ReportRequest report;
     report.out = std::string(DemoReportDir);
     report.policies = demo_report_policies();
-    report.quiet = true;
-    if (const int rc = run_report(report); rc != 0) return rc;
+    if (const auto refused = write_report(report)) return refuse("demo", *refused);
     progress(fmt::format("report written to {}/report.md", DemoReportDir));
     fmt::print("{}", render_demo_summary(summary));
     return code(ExitCode::Success);

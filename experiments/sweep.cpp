@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "base/number_list.hpp"
 #include "base/result.hpp"
 #include "store/rookie_db.hpp"
 
@@ -40,26 +41,13 @@ std::vector<std::string> split(std::string_view text, char sep) {
     }
 }
 
-std::optional<std::uint64_t> number(std::string_view s) {
-    if (s.empty() || s.size() > 18 || s.find_first_not_of("0123456789") != std::string_view::npos)
-        return std::nullopt;
-    return std::stoull(std::string(s));
-}
-
-// "101-110" or "1,5,9": the seeds, or a one-line reason.
+// "101-110" or "1,5,9": the seeds (at most 18 digits each, 100,000 in all), or a reason.
 Result<std::vector<std::uint64_t>> parse_seeds(std::string_view text) {
-    std::vector<std::uint64_t> out;
-    for (const auto& part : split(text, ',')) {
-        const auto dash = part.find('-');
-        const auto a = number(std::string_view(part).substr(0, dash));
-        const auto b =
-            dash == std::string::npos ? a : number(std::string_view(part).substr(dash + 1));
-        if (!a || !b || *b < *a || *b - *a >= 100'000)
-            return Error{
-                fmt::format("--seeds '{}': expected A-B or A,B,C (for example 101-110)", text)};
-        for (std::uint64_t s = *a; s <= *b; ++s) out.push_back(s);
-    }
-    return out;
+    auto seeds = parse_number_list(text, 0, 999'999'999'999'999'999);
+    if (!seeds)
+        return Error{
+            fmt::format("--seeds '{}': expected A-B or A,B,C (for example 101-110)", text)};
+    return std::move(*seeds);
 }
 
 // A --param NAME=V1,V2: the train flag and its values as given, or a reason.

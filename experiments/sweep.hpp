@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "base/child_process.hpp"
+#include "experiments/refusal.hpp"
 #include "experiments/registry.hpp"
 #include "experiments/training.hpp"
 
