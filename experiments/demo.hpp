@@ -33,10 +33,12 @@ inline constexpr std::string_view DemoReportDir = "reports/demo";
 
 /// What a caller asks of the demo.
 struct DemoRequest {
-    std::filesystem::path db;           // where every run is stored (and the tablebase)
-    bool deep = false;                  // also the deep-RL baseline (5 DQN runs, Python)
-    std::function<bool()> should_stop;  // polled between episodes, and after each experiment
-    std::function<void(std::string_view)> note;  // progress: what has just been done
+    std::filesystem::path db;  // where every run is stored (and the tablebase)
+    bool deep = false;         // also the deep-RL baseline (5 DQN runs, Python)
+    // Polled between episodes and after each experiment (default: never stop).
+    std::function<bool()> should_stop = [] { return false; };
+    // Progress: what has just been done (default: said nowhere).
+    std::function<void(std::string_view)> note = [](std::string_view) {};
 };
 
 /// Per mark (paper::Marks), per run: the first assessed episode at which it is reached.

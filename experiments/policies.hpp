@@ -12,8 +12,8 @@
 
 #include "domains/krk/optimize.hpp"
 #include "experiments/environment.hpp"
-#include "learner/qtable.hpp"
 #include "learner/rq_learning.hpp"
+#include "rl/qtable.hpp"
 #include "store/policy_table.hpp"
 
 namespace rookie {

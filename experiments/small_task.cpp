@@ -12,8 +12,8 @@
 #include "domains/grid/grid.hpp"
 #include "domains/taxi/taxi.hpp"
 #include "learner/chain.hpp"
-#include "learner/fingerprint.hpp"
 #include "learner/flat.hpp"
+#include "rl/fingerprint.hpp"
 
 namespace rookie {
 

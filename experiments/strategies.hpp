@@ -12,7 +12,7 @@
 
 #include "domains/krk/domain.hpp"
 #include "domains/krk/shield.hpp"
-#include "learner/qtable.hpp"
+#include "rl/qtable.hpp"
 #include "tablebase/evaluate.hpp"
 
 namespace rookie {

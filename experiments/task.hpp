@@ -12,9 +12,9 @@
 
 #include "experiments/environment.hpp"
 #include "learner/model_learning.hpp"
-#include "learner/qtable.hpp"
 #include "learner/rq_learning.hpp"
 #include "learner/train.hpp"
+#include "rl/qtable.hpp"
 
 namespace rookie {
 
@@ -46,7 +46,7 @@ class Task {
     virtual ~Task() = default;
 
     [[nodiscard]] const Environment& environment() const { return environment_; }
-    /// The r-space's names (or "flat: ..."), and its version hash (learner/fingerprint.hpp).
+    /// The r-space's names (or "flat: ..."), and its version hash (rl/fingerprint.hpp).
     /// The relational hash does not depend on the environment (a policy transfers); the flat
     /// one does (its states do not).
     [[nodiscard]] virtual std::string rspace() const = 0;

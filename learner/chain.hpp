@@ -22,7 +22,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "learner/domain.hpp"
+#include "rl/domain.hpp"
 
 namespace rookie::learn {
 

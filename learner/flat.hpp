@@ -5,7 +5,7 @@
 // and a primitive step) is wrapped by FlatView, which models Domain with r-state = primitive
 // state and r-action = primitive action; rQ-learning on the view is ordinary Q-learning.
 
-#include "learner/domain.hpp"
+#include "rl/domain.hpp"
 
 namespace rookie::learn {
 

@@ -27,9 +27,9 @@
 #include <utility>
 #include <vector>
 
-#include "learner/domain.hpp"
-#include "learner/qtable.hpp"
 #include "learner/rq_learning.hpp"
+#include "rl/domain.hpp"
+#include "rl/qtable.hpp"
 
 namespace rookie::learn {
 

@@ -26,8 +26,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "learner/domain.hpp"
-#include "learner/qtable.hpp"
+#include "rl/domain.hpp"
+#include "rl/qtable.hpp"
 
 namespace rookie::learn {
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "learner/domain.hpp"
+#include "rl/domain.hpp"
 
 namespace rookie::python {
 

@@ -4,9 +4,9 @@
 #include <vector>
 
 #include "board/movegen.hpp"
-#include "learner/fingerprint.hpp"
 #include "relations/advice.hpp"
 #include "relations/geometry.hpp"
+#include "rl/fingerprint.hpp"
 
 namespace rookie::krk {
 

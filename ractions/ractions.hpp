@@ -55,7 +55,7 @@ struct RActionInfo {
 
 /// The relation and r-action names, in order ("relations: ...; ractions: ..."), and a version
 /// hash of everything that defines them (names, definitions, preconditions, move conditions),
-/// learn::rspace_names and learn::fingerprint (learner/fingerprint.hpp) as for every domain. A
+/// learn::rspace_names and learn::fingerprint (rl/fingerprint.hpp) as for every domain. A
 /// policy learned over another r-space has another hash and is refused.
 [[nodiscard]] std::string rspace_names();
 [[nodiscard]] std::string rspace_hash();

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "learner/fingerprint.hpp"
+#include "rl/fingerprint.hpp"
 
 namespace rookie::grid {
 

@@ -29,7 +29,7 @@
 #include <string_view>
 #include <vector>
 
-#include "learner/domain.hpp"
+#include "rl/domain.hpp"
 
 namespace rookie::grid {
 

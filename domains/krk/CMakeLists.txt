@@ -2,5 +2,5 @@
 # move policies and a learning domain.
 add_library(rookie_krk STATIC policies.cpp domain.cpp learned.cpp optimize.cpp shield.cpp)
 add_library(rookie::krk ALIAS rookie_krk)
-target_link_libraries(rookie_krk PUBLIC rookie::ractions rookie::tablebase rookie::learner
+target_link_libraries(rookie_krk PUBLIC rookie::ractions rookie::tablebase rookie::rl
                                  PRIVATE rookie::warnings)

@@ -1,5 +1,5 @@
 #pragma once
-// KRK as a learning domain (learner/domain.hpp's Domain concept).
+// KRK as a learning domain (rl/domain.hpp's Domain concept).
 //
 //   State      a legal white-to-move KRK position (the learner always moves white) and the
 //              number of white moves played in the episode.
@@ -26,8 +26,8 @@
 #include <vector>
 
 #include "board/rules.hpp"
-#include "learner/domain.hpp"
 #include "ractions/ractions.hpp"
+#include "rl/domain.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/graph.hpp"
 

@@ -7,8 +7,8 @@
 // choice under the hand-made prior (the identity order), a random order's under `shuffled`.
 
 #include "domains/krk/domain.hpp"
-#include "learner/qtable.hpp"
 #include "relations/relations.hpp"
+#include "rl/qtable.hpp"
 #include "tablebase/policy.hpp"
 
 namespace rookie::krk {

@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "domains/krk/domain.hpp"
-#include "learner/qtable.hpp"
+#include "rl/qtable.hpp"
 #include "tablebase/black_side.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/sized_graph.hpp"

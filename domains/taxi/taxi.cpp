@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "learner/fingerprint.hpp"
+#include "rl/fingerprint.hpp"
 
 namespace rookie::taxi {
 

@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "learner/domain.hpp"
+#include "rl/domain.hpp"
 
 namespace rookie::learn {
 

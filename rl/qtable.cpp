@@ -1,4 +1,4 @@
-#include "learner/qtable.hpp"
+#include "rl/qtable.hpp"
 
 #include <algorithm>
 #include <cassert>
