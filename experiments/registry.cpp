@@ -276,8 +276,9 @@ Result<Environment> environment_from(
     o.flat = flat;
     for (const auto& [name, value] : options) {
         const auto& all = domain.parameters;
-        if (std::none_of(all.begin(), all.end(),
-                         [&](const Parameter& p) { return p.name == name; }))
+        // (clang 14 cannot capture a structured binding: the lambda takes a copy's reference)
+        const std::string& key = name;
+        if (std::none_of(all.begin(), all.end(), [&](const Parameter& p) { return p.name == key; }))
             return Error{fmt::format("the {} domain has no option '{}'", domain.name, name)};
         (name == "defender" ? o.defender : name == "size" ? o.size : o.variant) = value;
     }

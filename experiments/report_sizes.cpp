@@ -126,7 +126,8 @@ void render_intro(const SizesSection& s, ReportOutput& out) {
         "Each policy plays on every n x n board of {}..{}, exactly over all starts, with no "
         "further learning: the r-states mean the same on every board (docs/relations.md). "
         "Mean white moves against the random king; against the optimal defender the learned "
-        "policies play bare (the progress shield's proof is the 8x8 table's): a mean where they "
+        "policies play bare (`rookie eval --size N` plays them under the n x n shield): a mean "
+        "where they "
         "mate from every start, else the number of starts from which that defender holds a "
         "draw (forced).\n\n",
         s.rows.front().n, s.rows.back().n);

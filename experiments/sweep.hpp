@@ -74,7 +74,8 @@ struct UnfinishedJob {
     std::optional<long> episodes;  // the run's episodes, or nullopt: the file holds no such run
 };
 
-/// What the directory holds before the sweep runs.
+/// What the directory holds before the sweep runs; it points into the plan's jobs, so the plan
+/// must outlive it.
 struct SweepSurvey {
     std::vector<const SweepJob*> todo;  // no database yet
     std::size_t finished = 0;           // a database with the run done: skipped

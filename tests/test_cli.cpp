@@ -226,6 +226,18 @@ TEST_CASE("train --size learns on a small board and eval --size plays the policy
     REQUIRE(r.exit_code == 0);
     REQUIRE(r.out.find("\"policy\":\"krk-random-5x5-s3\",\"shield\":\"none\"") !=
             std::string::npos);
+    // Even on 3x3, where the hand-made strategy's uniform choice lets the optimal defender draw
+    // from 8 of the 108 starts, its proof holds every start, and so does the shield.
+    r = run_command(rookie_binary() +
+                    " eval --size 3 --strategy manual --defender optimal --json --quiet" + db);
+    REQUIRE(r.out.find("\"forced_draw_starts\":8") != std::string::npos);
+    r = run_command(rookie_binary() +
+                    " eval --size 3 --strategy learned --policy krk-random-5x5-s3 --defender "
+                    "optimal --json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("\"starts\":108,\"mates\":108") != std::string::npos);
+    REQUIRE(r.out.find("\"shield\":\"progress\"") != std::string::npos);
     // Expectimax on n x n: it mates from every start, in fewer moves than the hand-made strategy.
     r = run_command(rookie_binary() + " eval --size 5 --strategy expectimax --json --quiet" + db);
     REQUIRE(r.exit_code == 0);
