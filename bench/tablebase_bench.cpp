@@ -69,7 +69,8 @@ void sized_figures(int repeat, std::vector<BenchFigure>& out) {
     t.clear();
     for (int i = 0; i < repeat; ++i)
         t.push_back(time_ms([&] {
-            static_cast<void>(evaluate_exact(graph, krk::sized_manual_policy(), Defender::Random));
+            static_cast<void>(evaluate_exact(graph, krk::sized_manual_policy(), Defender::Random,
+                                             PolicySymmetry::Symmetric));
         }));
     out.push_back({"12x12 exact evaluation, hand-made strategy vs random king", median(t), "ms",
                    "16x16 <= 30000 ms"});
@@ -77,8 +78,9 @@ void sized_figures(int repeat, std::vector<BenchFigure>& out) {
     // of 14 million starts.
     const sized::SizedGraph sixteen(tb);
     out.push_back({"16x16 exact evaluation, hand-made strategy vs optimal defender", time_ms([&] {
-                       static_cast<void>(
-                           evaluate_exact(sixteen, krk::sized_manual_policy(), Defender::Optimal));
+                       static_cast<void>(evaluate_exact(sixteen, krk::sized_manual_policy(),
+                                                        Defender::Optimal,
+                                                        PolicySymmetry::Symmetric));
                    }),
                    "ms", "<= 15000 ms"});
 }
@@ -158,8 +160,10 @@ std::vector<BenchFigure> run_tablebase_bench(int repeat) {
     for (Defender d : {Defender::Random, Defender::Optimal}) {
         t.clear();
         for (int i = 0; i < repeat; ++i)
-            t.push_back(time_ms(
-                [&] { static_cast<void>(evaluate_exact(*graph, krk::manual_policy(), d)); }));
+            t.push_back(time_ms([&] {
+                static_cast<void>(
+                    evaluate_exact(*graph, krk::manual_policy(), d, PolicySymmetry::Symmetric));
+            }));
         out.push_back({"8x8 exact evaluation, hand-made strategy vs " +
                            std::string(d == Defender::Random ? "random king" : "optimal defender"),
                        median(t), "ms", "<= 300 ms"});

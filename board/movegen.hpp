@@ -50,6 +50,12 @@ namespace rookie {
     return popcount(black_king_targets(p));
 }
 
+/// The side to move has a legal move (count_moves(p) > 0).
+[[nodiscard]] constexpr bool has_legal_move(const Position& p) {
+    if (p.side_to_move == Color::White) return (white_king_targets(p) | rook_targets(p)) != 0;
+    return black_king_targets(p) != 0;
+}
+
 /// All legal moves of the side to move: white king moves first, then rook moves, each in
 /// square order.
 [[nodiscard]] MoveList legal_moves(const Position& p);
@@ -58,12 +64,12 @@ namespace rookie {
 
 /// The side to move has no legal move and is in check.
 [[nodiscard]] inline bool is_checkmate(const Position& p) {
-    return in_check(p) && count_moves(p) == 0;
+    return in_check(p) && !has_legal_move(p);
 }
 
 /// The side to move has no legal move and is not in check.
 [[nodiscard]] inline bool is_stalemate(const Position& p) {
-    return count_moves(p) == 0 && !in_check(p);
+    return !has_legal_move(p) && !in_check(p);
 }
 
 }  // namespace rookie

@@ -17,30 +17,35 @@ bool on(const Position& p, Square s) {
 }
 
 // The squares next to `from` on p's board, in square order, that are not `own` and not next to
-// `other` (the other king).
+// `other` (the other king), while visit(square) returns true; false when it stopped early.
 template <class Visit>
-void king_steps(const Position& p, Square from, Square own, Square other, Visit visit) {
+bool king_steps(const Position& p, Square from, Square own, Square other, Visit visit) {
     const int x = file_of(from), y = rank_of(from);
     for (const auto& [dx, dy] : KingSteps) {
         if (!on_board(p.size, x + dx, y + dy)) continue;
         const Square t = make_square(x + dx, y + dy);
         if (t == own || distance(t, other) <= 1) continue;
-        visit(t);
+        if (!visit(t)) return false;
     }
+    return true;
 }
 
 // Squares the black king may step to: on the board, not next to the white king, not attacked
-// by the rook (seen through the black king); the rook's square when it is undefended.
+// by the rook (seen through the black king); the rook's square when it is undefended. As
+// king_steps, while visit returns true.
 template <class Visit>
-void black_targets(const Position& p, Visit visit) {
-    king_steps(p, p.black_king, Square::None, p.white_king, [&](Square t) {
-        if (!(p.has_rook() && t != p.white_rook && rook_attacks_through(p, t))) visit(t);
+bool black_targets(const Position& p, Visit visit) {
+    return king_steps(p, p.black_king, Square::None, p.white_king, [&](Square t) {
+        return (p.has_rook() && t != p.white_rook && rook_attacks_through(p, t)) || visit(t);
     });
 }
 
 template <class Visit>
 void white_king_targets(const Position& p, Visit visit) {
-    king_steps(p, p.white_king, p.white_rook, p.black_king, visit);
+    king_steps(p, p.white_king, p.white_rook, p.black_king, [&](Square t) {
+        visit(t);
+        return true;
+    });
 }
 
 // In square order: the file below the rook, its rank left to right, the file above.
@@ -99,7 +104,10 @@ MoveList legal_moves(const Position& p) {
         white_king_targets(p, [&](Square t) { out.push_back(Move(p.white_king, t)); });
         rook_targets(p, [&](Square t) { out.push_back(Move(p.white_rook, t)); });
     } else {
-        black_targets(p, [&](Square t) { out.push_back(Move(p.black_king, t)); });
+        black_targets(p, [&](Square t) {
+            out.push_back(Move(p.black_king, t));
+            return true;
+        });
     }
     return out;
 }
@@ -110,9 +118,14 @@ int count_moves(const Position& p) {
         white_king_targets(p, [&](Square) { ++n; });
         rook_targets(p, [&](Square) { ++n; });
     } else {
-        black_targets(p, [&](Square) { ++n; });
+        black_targets(p, [&](Square) { return ++n > 0; });
     }
     return n;
+}
+
+bool has_legal_move(const Position& p) {
+    if (p.side_to_move == Color::White) return count_moves(p) > 0;
+    return !black_targets(p, [](Square) { return false; });
 }
 
 std::uint64_t perft(const Position& p, int depth) {
@@ -155,24 +168,6 @@ rookie::Position to_8x8(const Position& p) {
     q.side_to_move = p.side_to_move;
     q.halfmove_clock = p.halfmove_clock;
     q.fullmove_number = p.fullmove_number;
-    return q;
-}
-
-Square transform(Symmetry sym, Square s, int size) {
-    if (s == Square::None) return s;
-    const int bits = static_cast<int>(sym);
-    int f = file_of(s), r = rank_of(s);
-    if (bits & 4) std::swap(f, r);
-    if (bits & 1) f = size - 1 - f;
-    if (bits & 2) r = size - 1 - r;
-    return make_square(f, r);
-}
-
-Position transform(Symmetry sym, const Position& p) {
-    Position q = p;
-    q.white_king = transform(sym, p.white_king, p.size);
-    q.white_rook = transform(sym, p.white_rook, p.size);
-    q.black_king = transform(sym, p.black_king, p.size);
     return q;
 }
 

@@ -20,6 +20,7 @@
 #include <random>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "board/move.hpp"
 #include "board/position.hpp"
@@ -144,13 +145,16 @@ struct Position {
 /// The number of legal moves of the side to move.
 [[nodiscard]] int count_moves(const Position& p);
 
+/// The side to move has a legal move (count_moves(p) > 0), found without counting them all.
+[[nodiscard]] bool has_legal_move(const Position& p);
+
 using rookie::make_move;  // board/position.hpp, for every board
 
 [[nodiscard]] inline bool is_checkmate(const Position& p) {
-    return in_check(p) && count_moves(p) == 0;
+    return in_check(p) && !has_legal_move(p);
 }
 [[nodiscard]] inline bool is_stalemate(const Position& p) {
-    return count_moves(p) == 0 && !in_check(p);
+    return !has_legal_move(p) && !in_check(p);
 }
 
 /// Leaves of the legal move tree `depth` plies below p, counted as board/perft.hpp does.
@@ -165,7 +169,21 @@ using rookie::make_move;  // board/position.hpp, for every board
 [[nodiscard]] rookie::Position to_8x8(const Position& p);
 
 /// The image under a symmetry of the n x n board (as board/square.hpp's, with n - 1 for 7).
-[[nodiscard]] Square transform(Symmetry sym, Square s, int size);
-[[nodiscard]] Position transform(Symmetry sym, const Position& p);
+[[nodiscard]] constexpr Square transform(Symmetry sym, Square s, int size) {
+    if (s == Square::None) return s;
+    const int bits = static_cast<int>(sym);
+    int f = file_of(s), r = rank_of(s);
+    if (bits & 4) std::swap(f, r);
+    if (bits & 1) f = size - 1 - f;
+    if (bits & 2) r = size - 1 - r;
+    return make_square(f, r);
+}
+[[nodiscard]] constexpr Position transform(Symmetry sym, const Position& p) {
+    Position q = p;
+    q.white_king = transform(sym, p.white_king, p.size);
+    q.white_rook = transform(sym, p.white_rook, p.size);
+    q.black_king = transform(sym, p.black_king, p.size);
+    return q;
+}
 
 }  // namespace rookie::sized

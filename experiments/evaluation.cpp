@@ -163,7 +163,10 @@ Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& d
     if (learned && *shield == ShieldMode::Progress)
         world.shield = std::make_unique<krk::SizedShield>(graph);
     const SizedMovePolicy policy = sized_strategy(o.strategy, world, q.get());
-    KrkExactResult r{o.strategy,  defender, evaluate_exact(graph, policy, defender), 0, {}, {},
+    const auto symmetry =
+        find_strategy(o.strategy)->symmetric ? PolicySymmetry::Symmetric : PolicySymmetry::None;
+    KrkExactResult r{o.strategy,  defender, evaluate_exact(graph, policy, defender, symmetry),
+                     0,           {},       {},
                      policy_name, n};
     if (world.shield)
         r.shield = ShieldReport{ShieldMode::Progress, world.shield->certificate().max_bound(),

@@ -86,13 +86,14 @@ krk::ShieldedGame& StrategyContext::learned_game() {
 
 const std::vector<StrategyInfo>& strategies() {
     static const std::vector<StrategyInfo> all = {
-        {"random", "a uniformly random legal move"},
-        {"manual", "the hand-made strategy: the first applicable r-action with a move"},
+        {"random", "a uniformly random legal move", false, true},
+        {"manual", "the hand-made strategy: the first applicable r-action with a move", false,
+         true},
         {"learned",
          "a stored rQ policy (--policy NAME, default the newest): greedy r-action, under the "
          "shield (--shield)",
          true},
-        {"tablebase", "a DTM-optimal move, uniformly among ties"},
+        {"tablebase", "a DTM-optimal move, uniformly among ties", false, true},
         {"expectimax", "the move that minimises expected moves against the random king"},
     };
     return all;
@@ -135,7 +136,9 @@ ExactEvaluation evaluate_strategy(std::string_view name, StrategyContext& ctx, D
                                       overrides);
     const auto policy = make_strategy(name, ctx);
     if (!policy) throw std::invalid_argument("unknown strategy '" + std::string(name) + "'");
-    return evaluate_exact(ctx.graph(), *policy, defender);
+    const StrategyInfo* info = find_strategy(name);
+    return evaluate_exact(ctx.graph(), *policy, defender,
+                          info->symmetric ? PolicySymmetry::Symmetric : PolicySymmetry::None);
 }
 
 }  // namespace rookie

@@ -75,6 +75,11 @@ struct StrategyInfo {
     std::string_view name;
     std::string_view description;
     bool learned = false;  // plays a stored policy
+    // Commutes with the board's symmetries, so the exact evaluator asks it at one start of
+    // each class (tablebase/evaluate.hpp). Expectimax's ties come from floating-point values,
+    // which symmetric starts need not share to the last bit; a learned policy under the shield
+    // has a memory.
+    bool symmetric = false;
 };
 
 /// Every strategy, in the order help texts list them.

@@ -113,7 +113,7 @@ template <class P>
 MoveListOf<P> rescue_far(const P& p, const BasicAnalysis<P>&) {
     return moves_where(p, [&](auto m, const P& q) {
         return rook_move(p, m) && distance(q.black_king, q.white_rook) >= far_distance(p) &&
-               count_moves(q) > 0;
+               has_legal_move(q);
     });
 }
 template <class P>
@@ -201,7 +201,7 @@ MoveListOf<P> rook_retreat(const P& p, const BasicAnalysis<P>&) {
         const int last = last_line(p);
         const bool new_edge =
             ((x == 0 || x == last) && x != rx) || ((y == 0 || y == last) && y != ry);
-        return rook_move(p, m) && new_edge && !rook_takeable(q) && count_moves(q) > 0;
+        return rook_move(p, m) && new_edge && !rook_takeable(q) && has_legal_move(q);
     });
 }
 // The rook checks and the black king cannot take it (mates included).

@@ -72,6 +72,20 @@ template <class L>
     return diagonal.empty() ? other : diagonal;
 }
 
+/// The moves of each kind of advice in one position, computed once and shared by the
+/// relations and the r-actions (the conditions are above).
+template <class P>
+struct BasicAnalysis {
+    MoveListOf<P> mates, mate_in_two, squeeze, squeeze_any, approach, approach_any, keep_room,
+        keep_room_any, rook_home, rook_safe;
+};
+using Analysis = BasicAnalysis<Position>;              // 8x8
+using SizedAnalysis = BasicAnalysis<sized::Position>;  // n x n
+
+/// Every kind of advice of p at once, each move and its position judged once.
+template <class P>
+[[nodiscard]] BasicAnalysis<P> analyse(const P& p);
+
 /// Shared post-conditions on P' (black to move).
 template <class P>
 [[nodiscard]] bool safe_after(const P& after);  // rook not exposed, no stalemate

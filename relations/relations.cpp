@@ -68,23 +68,6 @@ const std::array<RelationInfo, RelationCount>& relation_table() {
 }
 
 template <class P>
-BasicAnalysis<P> analyse(const P& p) {
-    BasicAnalysis<P> a;
-    a.mates = mating_moves(p);
-    a.mate_in_two = mate_in_two_moves(p);
-    // The maximal and diagonal-first lists are filters of the others (advice.hpp).
-    a.squeeze_any = squeeze_moves(p, false);
-    a.squeeze = maximal_squeeze(p, a.squeeze_any);
-    a.approach_any = approach_moves(p, false);
-    a.approach = diagonal_first(a.approach_any);
-    a.keep_room_any = keep_room_moves(p, false);
-    a.keep_room = diagonal_first(a.keep_room_any);
-    a.rook_home = rook_home_moves(p);
-    a.rook_safe = rook_safe_moves(p);
-    return a;
-}
-
-template <class P>
 RState rstate(const P& p, const BasicAnalysis<P>& a) {
     const auto wk = p.white_king, wr = p.white_rook, bk = p.black_king;
     const int dx = std::abs(file_of(wk) - file_of(bk)), dy = std::abs(rank_of(wk) - rank_of(bk));
@@ -124,8 +107,6 @@ RState rstate(const P& p, const BasicAnalysis<P>& a) {
     return s;
 }
 
-template Analysis analyse(const Position&);
-template SizedAnalysis analyse(const sized::Position&);
 template RState rstate(const Position&, const Analysis&);
 template RState rstate(const sized::Position&, const SizedAnalysis&);
 

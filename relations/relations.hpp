@@ -70,21 +70,7 @@ using RState = std::uint32_t;
     return RState{1} << static_cast<int>(r);
 }
 
-/// The moves of each kind of advice in one position, computed once and shared by the
-/// relations and the r-actions (see advice.hpp for the conditions).
-template <class P>
-struct BasicAnalysis {
-    MoveListOf<P> mates, mate_in_two, squeeze, squeeze_any, approach, approach_any, keep_room,
-        keep_room_any, rook_home, rook_safe;
-};
-using Analysis = BasicAnalysis<Position>;              // 8x8
-using SizedAnalysis = BasicAnalysis<sized::Position>;  // n x n
-
-// The position functions are templates over the 8x8 Position and sized::Position, both
-// instantiated in relations.cpp; at n = 8 they give the same answers.
-
-template <class P>
-[[nodiscard]] BasicAnalysis<P> analyse(const P& p);
+// The moves of each kind of advice, BasicAnalysis and analyse(p), are advice.hpp's.
 
 /// The r-state of a legal white-to-move KRK position.
 template <class P>

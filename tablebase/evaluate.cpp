@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "board/fen.hpp"
+#include "board/index.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
 #include "board/sized_notation.hpp"
@@ -40,36 +41,20 @@ std::uint32_t target_of(const sized::SizedGraph& g, std::uint32_t w, sized::Move
     return g.target(w, m);
 }
 
-// The policy's moves of starts [from, to) into s (whose begin already has the first offset).
-template <class Graph, class Distribution, class Policy>
-void tabulate_range(const Graph& g, const Policy& policy, std::uint32_t from, std::uint32_t to,
-                    Support& s) {
-    Distribution dist;
+// The rows of starts [from, to) into s (whose begin already has the first offset): row(w, s)
+// appends start w's black positions and probabilities.
+template <class Row>
+void tabulate_range(std::uint32_t from, std::uint32_t to, const Row& row, Support& s) {
     for (std::uint32_t w = from; w < to; ++w) {
-        const auto p = g.white_position(w);
-        dist.clear();
-        policy(p, dist);
-        const double total = dist.total_weight();
-        if (dist.empty() || !(total > 0))
-            throw std::invalid_argument("the policy chose no move in " + to_fen(p));
-        for (const auto& wm : dist) {
-            const std::uint32_t b = target_of(g, w, wm.move);
-            if (b == PositionGraph::NoId || !(wm.weight >= 0))
-                throw std::invalid_argument("the policy chose the illegal move " + to_uci(wm.move) +
-                                            " in " + to_fen(p));
-            if (wm.weight == 0) continue;
-            s.to.push_back(b);
-            s.probability.push_back(wm.weight / total);
-        }
+        row(w, s);
         s.begin.push_back(static_cast<std::uint32_t>(s.to.size()));
     }
 }
 
-// The policy as a sparse matrix, computed by `threads` threads over consecutive blocks of
-// starts (the policy must then be safe to call concurrently: the n x n ones are).
-template <class Graph, class Distribution, class Policy>
-Support tabulate(const Graph& g, const Policy& policy, unsigned threads = 1) {
-    const std::uint32_t n = g.white_count();
+// The sparse matrix of n starts' rows, computed by `threads` threads over consecutive blocks of
+// starts (row must then be safe to call concurrently).
+template <class Row>
+Support tabulate_rows(std::uint32_t n, unsigned threads, const Row& row) {
     threads = std::max(1u, std::min(threads, n / 4096 + 1));
     // Each part's begin holds the ends of its starts' rows (the first part's also the 0 in
     // front); the parts are then appended to the first, their offsets shifted.
@@ -82,7 +67,7 @@ Support tabulate(const Graph& g, const Policy& policy, unsigned threads = 1) {
         part.begin.reserve(t == 0 ? n + 1 : to - from);
         if (t == 0) part.begin.push_back(0);
         try {
-            tabulate_range<Graph, Distribution>(g, policy, from, to, part);
+            tabulate_range(from, to, row, part);
         } catch (...) {
             errors[t] = std::current_exception();
         }
@@ -103,6 +88,88 @@ Support tabulate(const Graph& g, const Policy& policy, unsigned threads = 1) {
         part = Support{};
     }
     return s;
+}
+
+// The policy's row of start w: the black positions its moves lead to, with their probabilities.
+template <class Graph, class Distribution, class Policy>
+void policy_row(const Graph& g, const Policy& policy, std::uint32_t w, Support& s) {
+    thread_local Distribution dist;
+    const auto p = g.white_position(w);
+    dist.clear();
+    policy(p, dist);
+    const double total = dist.total_weight();
+    if (dist.empty() || !(total > 0))
+        throw std::invalid_argument("the policy chose no move in " + to_fen(p));
+    for (const auto& wm : dist) {
+        const std::uint32_t b = target_of(g, w, wm.move);
+        if (b == PositionGraph::NoId || !(wm.weight >= 0))
+            throw std::invalid_argument("the policy chose the illegal move " + to_uci(wm.move) +
+                                        " in " + to_fen(p));
+        if (wm.weight == 0) continue;
+        s.to.push_back(b);
+        s.probability.push_back(wm.weight / total);
+    }
+}
+
+// A position's place in its graph's board index, by which the representative of its class
+// under the 8 symmetries is chosen.
+std::size_t board_key(const PositionGraph&, const Position& p) {
+    return position_index(p);
+}
+std::size_t board_key(const sized::SizedGraph&, const sized::Position& p) {
+    // The order of SizedTablebase::placement_index, computed here where it can be inlined.
+    const auto n = static_cast<std::size_t>(p.size);
+    auto dense = [&](sized::Square s) {
+        return static_cast<std::size_t>(rank_of(s)) * n + static_cast<std::size_t>(file_of(s));
+    };
+    return (dense(p.white_king) * n * n + dense(p.white_rook)) * n * n + dense(p.black_king);
+}
+
+// The symmetry that takes p to the representative of its class: the image with the least key
+// (the identity on ties, so that a representative is its own).
+template <class Graph, class P>
+Symmetry to_representative(const Graph& g, const P& p) {
+    Symmetry best = Symmetry::Identity;
+    std::size_t least = board_key(g, p);
+    for (Symmetry sym : AllSymmetries) {
+        const std::size_t key = board_key(g, transform(sym, p));
+        if (key < least) {
+            least = key;
+            best = sym;
+        }
+    }
+    return best;
+}
+
+// The policy as a sparse matrix, its rows computed on `threads` threads (the policy must then
+// be safe to call concurrently: the n x n ones are). A symmetric policy is asked only at each
+// class's representative: the other starts' rows are its row's images, since the image of a
+// move's black position under a symmetry is the position the image move leads to.
+template <class Graph, class Distribution, class Policy>
+Support tabulate(const Graph& g, const Policy& policy, unsigned threads, PolicySymmetry symmetry) {
+    const std::uint32_t n = g.white_count();
+    if (symmetry == PolicySymmetry::None)
+        return tabulate_rows(n, threads, [&](std::uint32_t w, Support& s) {
+            policy_row<Graph, Distribution>(g, policy, w, s);
+        });
+    std::vector<Symmetry> to_rep(n);  // per start, written by the thread of its block
+    const Support rep = tabulate_rows(n, threads, [&](std::uint32_t w, Support& s) {
+        const auto p = g.white_position(w);
+        to_rep[w] = to_representative(g, p);
+        if (to_rep[w] == Symmetry::Identity) policy_row<Graph, Distribution>(g, policy, w, s);
+    });
+    return tabulate_rows(n, threads, [&](std::uint32_t w, Support& s) {
+        const Symmetry sym = to_rep[w];
+        const std::uint32_t r =
+            sym == Symmetry::Identity ? w : g.id(transform(sym, g.white_position(w)));
+        const Symmetry back = inverse(sym);
+        for (std::uint32_t k = rep.begin[r]; k < rep.begin[r + 1]; ++k) {
+            s.to.push_back(sym == Symmetry::Identity
+                               ? rep.to[k]
+                               : g.id(transform(back, g.black_position(rep.to[k]))));
+            s.probability.push_back(rep.probability[k]);
+        }
+    });
 }
 
 // The chain the evaluator solves, between starts only: w -> the black positions b its policy
@@ -494,9 +561,9 @@ std::string_view defender_name(Defender d) {
 
 template <class Graph, class Distribution, class Policy>
 ExactEvaluation evaluate(const Graph& g, const Policy& policy, Defender defender,
-                         unsigned threads = 1) {
+                         PolicySymmetry symmetry, unsigned threads = 1) {
     const std::uint32_t nw = g.white_count();
-    const Support s = tabulate<Graph, Distribution>(g, policy, threads);
+    const Support s = tabulate<Graph, Distribution>(g, policy, threads, symmetry);
     ComponentSolver<Graph> solver(g, s, defender);
     solver.run();
 
@@ -535,15 +602,15 @@ ExactEvaluation evaluate(const Graph& g, const Policy& policy, Defender defender
 
 }  // namespace
 
-ExactEvaluation evaluate_exact(const PositionGraph& g, const MovePolicy& policy,
-                               Defender defender) {
-    return evaluate<PositionGraph, MoveDistribution>(g, policy, defender);
+ExactEvaluation evaluate_exact(const PositionGraph& g, const MovePolicy& policy, Defender defender,
+                               PolicySymmetry symmetry) {
+    return evaluate<PositionGraph, MoveDistribution>(g, policy, defender, symmetry);
 }
 
 ExactEvaluation evaluate_exact(const sized::SizedGraph& g, const SizedMovePolicy& policy,
-                               Defender defender) {
+                               Defender defender, PolicySymmetry symmetry) {
     return evaluate<sized::SizedGraph, SizedMoveDistribution>(
-        g, policy, defender, std::max(1u, std::thread::hardware_concurrency()));
+        g, policy, defender, symmetry, std::max(1u, std::thread::hardware_concurrency()));
 }
 
 SizedMovePolicy sized_random_policy() {

@@ -49,15 +49,24 @@ struct ExactEvaluation {
 
 inline constexpr double Infinite = std::numeric_limits<double>::infinity();
 
+/// Whether a policy commutes with the 8 board symmetries: `Symmetric` when its moves in the
+/// image of a position are the images of its moves there, with the same weights (the hand-made
+/// strategy's, whose relations and r-actions are invariant; the tablebase's; the random one's).
+/// The evaluator then asks it at one start of each class and maps the answer to the others;
+/// a policy that is not symmetric would be evaluated wrongly, so `None` is the default.
+enum class PolicySymmetry { None, Symmetric };
+
 /// Evaluates `policy` exactly against `defender`. Throws std::invalid_argument if the policy
 /// returns an empty distribution or an illegal move.
 [[nodiscard]] ExactEvaluation evaluate_exact(const PositionGraph& graph, const MovePolicy& policy,
-                                             Defender defender);
+                                             Defender defender,
+                                             PolicySymmetry symmetry = PolicySymmetry::None);
 
 /// The same on the n x n board. The policy is tabulated on every core, so it must be safe to
 /// call from several threads at once (the built-in n x n policies are).
 [[nodiscard]] ExactEvaluation evaluate_exact(const sized::SizedGraph& graph,
-                                             const SizedMovePolicy& policy, Defender defender);
+                                             const SizedMovePolicy& policy, Defender defender,
+                                             PolicySymmetry symmetry = PolicySymmetry::None);
 [[nodiscard]] SizedMovePolicy sized_random_policy();
 [[nodiscard]] SizedMovePolicy sized_tablebase_policy(const sized::SizedTablebase& tb);
 /// Expectimax's values on the n x n board (the optimal expected white moves against the random

@@ -4,6 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <map>
+#include <utility>
+
 #include "board/index.hpp"
 #include "board/sized_notation.hpp"
 #include "domains/krk/domain.hpp"
@@ -13,7 +17,9 @@
 #include "relations/geometry.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tablebase/sized_graph.hpp"
 #include "tablebase/sized_reference.hpp"
+#include "tablebase/sized_tablebase.hpp"
 
 using namespace rookie;
 using namespace rookie::krk;
@@ -136,5 +142,91 @@ TEST_CASE("sized domain: episodes on 5x5 play legal moves and end as the rules s
                 s = step.next;
             }
         }
+    }
+}
+
+namespace {
+
+// The policy's distribution at p as a map from move to weight.
+std::map<std::uint16_t, double> distribution(const SizedMovePolicy& policy,
+                                             const sized::Position& p) {
+    SizedMoveDistribution d;
+    policy(p, d);
+    std::map<std::uint16_t, double> out;
+    for (const auto& wm : d) out[wm.move.raw()] += wm.weight;
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("sized evaluation: the hand-made strategy commutes with the 8 symmetries",
+          "[evaluate][sized]") {
+    // What PolicySymmetry::Symmetric assumes of it: its moves at the image of a start are the
+    // images of its moves there, with the same weights. Every start of 6x6, a sample of 9x9.
+    const SizedMovePolicy manual = sized_manual_policy();
+    for (int n : {6, 9}) {
+        const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
+        const sized::SizedGraph g(tb);
+        long compared = 0, differences = 0;
+        for (std::uint32_t w = 0; w < g.white_count(); w += n == 6 ? 1 : 97) {
+            const sized::Position p = g.white_position(w);
+            SizedMoveDistribution here;
+            manual(p, here);
+            for (Symmetry sym : AllSymmetries) {
+                std::map<std::uint16_t, double> mapped;
+                for (const auto& wm : here)
+                    mapped[sized::Move(sized::transform(sym, wm.move.from(), n),
+                                       sized::transform(sym, wm.move.to(), n))
+                               .raw()] += wm.weight;
+                ++compared;
+                if (distribution(manual, transform(sym, p)) != mapped) {
+                    if (differences++ == 0) UNSCOPED_INFO("first: " << sized::to_fen(p));
+                }
+            }
+        }
+        INFO(n << "x" << n << ": " << compared << " images compared");
+        CHECK(compared > 30'000);
+        CHECK(differences == 0);
+    }
+}
+
+TEST_CASE("sized evaluation: asking a symmetric policy once per class changes no value",
+          "[evaluate][sized]") {
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(6);
+    const sized::SizedGraph g(tb);
+    const std::pair<const char*, SizedMovePolicy> policies[] = {
+        {"manual", sized_manual_policy()},
+        {"tablebase", sized_tablebase_policy(tb)},
+        {"random", sized_random_policy()}};
+    for (const auto& [name, policy] : policies)
+        for (Defender d : {Defender::Random, Defender::Optimal}) {
+            INFO(name << " against the " << to_string(d) << " defender");
+            const ExactEvaluation every = evaluate_exact(g, policy, d);
+            const ExactEvaluation once = evaluate_exact(g, policy, d, PolicySymmetry::Symmetric);
+            REQUIRE(once.forced_draw_starts == every.forced_draw_starts);
+            double gap = 0;
+            for (std::uint32_t w = 0; w < g.white_count(); ++w) {
+                REQUIRE(std::isinf(once.expected_moves[w]) == std::isinf(every.expected_moves[w]));
+                if (!std::isinf(every.expected_moves[w]))
+                    gap = std::max(gap, std::abs(once.expected_moves[w] - every.expected_moves[w]));
+                gap = std::max(gap, std::abs(once.draw_probability[w] - every.draw_probability[w]));
+            }
+            CHECK(gap < 1e-9);
+        }
+}
+
+TEST_CASE("evaluation: the 8x8 hand-made strategy asked once per class gives the same values",
+          "[evaluate]") {
+    const Tablebase tb = build_tablebase();
+    const PositionGraph g(tb);
+    for (Defender d : {Defender::Random, Defender::Optimal}) {
+        const ExactEvaluation every = evaluate_exact(g, manual_policy(), d);
+        const ExactEvaluation once =
+            evaluate_exact(g, manual_policy(), d, PolicySymmetry::Symmetric);
+        REQUIRE(once.mates == every.mates);
+        double gap = 0;
+        for (std::uint32_t w = 0; w < g.white_count(); ++w)
+            gap = std::max(gap, std::abs(once.expected_moves[w] - every.expected_moves[w]));
+        CHECK(gap < 1e-9);
     }
 }
