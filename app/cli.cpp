@@ -131,11 +131,12 @@ Command add_tablebase(CLI::App& app, TablebaseOptions& o) {
 }
 
 void add_shield(CLI::App* cmd, std::optional<std::string>& shield) {
-    cmd->add_option("--shield", shield,
-                    "With --strategy learned: progress (the default: every move brings the "
-                    "hand-made proof's bound down, so no defender can hold it), budget (the same "
-                    "within a budget of moves that falls each move: one number of memory) or "
-                    "none (the bare greedy policy)")
+    cmd->add_option(
+           "--shield", shield,
+           "With --strategy learned: progress (the default: every move brings the "
+           "hand-made proof's bound down, so no defender can hold it), budget (8x8 only: "
+           "the same within a budget of moves that falls each move; one number of memory) or "
+           "none (the bare greedy policy)")
         ->check(CLI::IsMember(shield_names()));
 }
 
@@ -393,6 +394,10 @@ Command add_play(CLI::App& app, PlayOptions& o) {
     cmd->add_option("--policy", o.policy,
                     "With --strategy learned: the policy (default the newest)");
     add_shield(cmd, o.shield);
+    cmd->add_option("--size", o.size,
+                    "The n x n board, 3..16 (default: the --fen's board, else 8); a FEN given "
+                    "with it must be of that size")
+        ->check(CLI::Range(3, 16));
     cmd->add_option("--fen", o.fen, "Start position (default: a random one)");
     cmd->add_option("--seed", o.seed, "Seed of random starts and choices")->capture_default_str();
     cmd->add_flag("--ascii", o.ascii, "Draw the board with letters instead of Unicode pieces");

@@ -47,6 +47,7 @@ struct PlayOptions {
     std::string fen;
     std::uint64_t seed = 1;
     bool ascii = false;
+    std::optional<int> size;  // the n x n board, 3..16; unset: the --fen's size, else 8
     std::optional<std::string> db;
 };
 int run_play(const PlayOptions& options);

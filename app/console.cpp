@@ -1,18 +1,20 @@
 #include "app/console.hpp"
 
 #include <iostream>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "board/fen.hpp"
-#include "board/index.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
+#include "board/pgn.hpp"
 #include "board/random_position.hpp"
 #include "board/rules.hpp"
-#include "domains/krk/learned.hpp"
+#include "board/sized_notation.hpp"
 #include "experiments/strategies.hpp"
 #include "ractions/ractions.hpp"
+#include "tablebase/sized_tablebase.hpp"
 
 namespace rookie {
 
@@ -25,45 +27,61 @@ std::string trim(const std::string& s) {
     return s.substr(a, b - a + 1);
 }
 
+template <class P>
+inline constexpr bool IsSized = std::is_same_v<P, sized::Position>;
+
+// What differs between the boards: a random start, the FEN reader, a white move distribution.
+template <class P>
+P random_start(std::mt19937_64& rng, int size) {
+    if constexpr (IsSized<P>)
+        return sized::random_position(rng, size, Color::White);
+    else
+        return random_position(rng, Color::White);
+}
+
+template <class P>
+Result<P> read_fen(const std::string& fen, int size) {
+    if constexpr (IsSized<P>)
+        return sized::parse_fen(fen, size);
+    else
+        return parse_fen(fen);
+}
+
+template <class P>
+using DistributionOf = std::conditional_t<IsSized<P>, SizedMoveDistribution, MoveDistribution>;
+
 }  // namespace
 
-Console::Console(const ConsoleOptions& options, const Tablebase& tb, StrategyContext& ctx,
-                 std::ostream& out)
+template <class P>
+Console<P>::Console(const ConsoleOptions& options, const Tablebase& tb, Context& ctx,
+                    std::ostream& out)
     : o_(options), tb_(tb), ctx_(ctx), out_(out), rng_(options.seed) {}
 
-bool Console::human_to_move() const {
+template <class P>
+bool Console<P>::human_to_move() const {
     return (history_.back().side_to_move == Color::White) == o_.human_white;
 }
 
-std::string Console::game_over() const {
-    const Position p = history_.back();
+template <class P>
+std::string Console<P>::game_over() const {
+    const P p = history_.back();
     if (!p.has_rook()) return "draw: the rook is lost (K vs K)";
     if (is_checkmate(p)) return p.side_to_move == Color::Black ? "white mates" : "black mates";
     if (is_stalemate(p)) return "draw: stalemate";
     if (p.halfmove_clock >= FiftyMovePlies) return "draw: the fifty-move rule";
     int repeats = 0;
-    for (const Position& q : history_)
+    for (const P& q : history_)
         repeats += q.side_to_move == p.side_to_move && q.white_king == p.white_king &&
                    q.white_rook == p.white_rook && q.black_king == p.black_king;
     if (repeats >= 3) return "draw: threefold repetition";
     return "";
 }
 
-void Console::show() {
-    const Position p = history_.back();
-    const std::string fen = to_fen(p);
-    // The board from the FEN placement, rank 8 at the top.
-    std::vector<std::string> rows(8);
-    std::size_t i = 0;
-    for (int r = 0; r < 8; ++r) {
-        for (; i < fen.size() && fen[i] != '/' && fen[i] != ' '; ++i) {
-            if (fen[i] >= '1' && fen[i] <= '8')
-                rows[std::size_t(r)] += std::string(std::size_t(fen[i] - '0'), '.');
-            else
-                rows[std::size_t(r)] += fen[i];
-        }
-        ++i;
-    }
+// The board, the last rank at the top, rank numbers right-aligned (" 9" under "10").
+template <class P>
+void Console<P>::draw_board(const P& p) {
+    const int n = board_size(p);
+    const int width = n >= 10 ? 2 : 1;
     auto glyph = [&](char c) -> std::string {
         if (o_.ascii) return std::string(1, c);
         switch (c) {
@@ -78,12 +96,27 @@ void Console::show() {
         }
     };
     out_ << "\n";
-    for (int r = 0; r < 8; ++r) {
-        out_ << (8 - r) << " ";
-        for (char c : rows[std::size_t(r)]) out_ << " " << glyph(c);
+    for (int r = n - 1; r >= 0; --r) {
+        out_ << fmt::format("{:>{}} ", r + 1, width);
+        for (int f = 0; f < n; ++f) {
+            const auto s = square_on(p, f, r);
+            const char c = s == p.white_king   ? 'K'
+                           : s == p.white_rook ? 'R'
+                           : s == p.black_king ? 'k'
+                                               : '.';
+            out_ << " " << glyph(c);
+        }
         out_ << "\n";
     }
-    out_ << "   a b c d e f g h\n";
+    out_ << std::string(std::size_t(width) + 1, ' ');
+    for (int f = 0; f < n; ++f) out_ << " " << char('a' + f);
+    out_ << "\n";
+}
+
+template <class P>
+void Console<P>::show() {
+    const P p = history_.back();
+    draw_board(p);
     const std::string over = game_over();
     if (!over.empty()) {
         out_ << "game over: " << over << "\n";
@@ -94,12 +127,13 @@ void Console::show() {
          << "\n";
 }
 
-void Console::new_game(const std::string& arg) {
-    Position start;
+template <class P>
+void Console<P>::new_game(const std::string& arg) {
+    P start;
     if (arg.empty() || arg == "random") {
-        start = random_position(rng_, Color::White);
+        start = random_start<P>(rng_, o_.size);
     } else {
-        const auto parsed = parse_fen(arg);
+        const auto parsed = read_fen<P>(arg, o_.size);
         if (!parsed) {
             out_ << "bad FEN: " << parsed.error() << "\n";
             return;
@@ -117,37 +151,44 @@ void Console::new_game(const std::string& arg) {
     engine_moves();
 }
 
-void Console::play(Move m) {
+template <class P>
+void Console<P>::play(Move m) {
     moves_.push_back(m);
     history_.push_back(make_move(history_.back(), m));
 }
 
-void Console::engine_moves() {
+template <class P>
+typename Console<P>::Move Console<P>::engine_move(const P& p) {
+    if (p.side_to_move == Color::Black) {
+        const auto best = tb_.best_moves(p);  // perfect defence
+        return best[std::uniform_int_distribution<std::size_t>(0, best.size() - 1)(rng_)];
+    }
+    DistributionOf<P> dist;
+    try {
+        (*make_strategy(o_.strategy, ctx_))(p, dist);
+    } catch (const std::exception& e) {
+        out_ << e.what() << "; playing the manual strategy\n";
+        o_.strategy = "manual";
+        dist.clear();
+        (*make_strategy("manual", ctx_))(p, dist);
+    }
+    return dist.sample(rng_);
+}
+
+template <class P>
+void Console<P>::engine_moves() {
     while (game_over().empty() && !human_to_move()) {
-        const Position p = history_.back();
-        Move m;
-        if (p.side_to_move == Color::Black) {
-            const MoveList best = tb_.best_moves(p);  // perfect defence
-            m = best[std::uniform_int_distribution<std::size_t>(0, best.size() - 1)(rng_)];
-        } else {
-            MoveDistribution dist;
-            try {
-                (*make_strategy(o_.strategy, ctx_))(p, dist);
-            } catch (const std::exception& e) {
-                out_ << e.what() << "; playing the manual strategy\n";
-                o_.strategy = "manual";
-                (*make_strategy("manual", ctx_))(p, dist);
-            }
-            m = dist.sample(rng_);
-        }
+        const P p = history_.back();
+        const Move m = engine_move(p);
         out_ << "rookie plays " << to_san(p, m) << "\n";
         play(m);
         show();
     }
 }
 
-void Console::print_pgn() {
-    PgnGame g;
+template <class P>
+void Console<P>::print_pgn() {
+    BasicPgnGame<P, Move> g;
     g.event = "rookie play";
     g.white = o_.human_white ? "human" : "rookie " + o_.strategy;
     g.black = o_.human_white ? "rookie tablebase defence" : "human";
@@ -158,7 +199,8 @@ void Console::print_pgn() {
     out_ << to_pgn(g);
 }
 
-bool Console::command(const std::string& raw) {
+template <class P>
+bool Console<P>::command(const std::string& raw) {
     const std::string line = trim(raw);
     if (line.empty()) return true;
     const std::string word = line.substr(0, line.find(' '));
@@ -184,7 +226,8 @@ bool Console::command(const std::string& raw) {
     return true;
 }
 
-void Console::undo() {
+template <class P>
+void Console<P>::undo() {
     // Take back to the human's previous turn.
     std::size_t plies = 0;
     while (history_.size() > 1 && (plies == 0 || !human_to_move())) {
@@ -200,8 +243,9 @@ void Console::undo() {
     engine_moves();  // back at the start with rookie to move: it moves again
 }
 
-void Console::hint() {
-    const Position p = history_.back();
+template <class P>
+void Console<P>::hint() {
+    const P p = history_.back();
     if (!game_over().empty()) {
         out_ << "the game is over\n";
         return;
@@ -212,23 +256,25 @@ void Console::hint() {
          << "\n";
 }
 
-void Console::explain() {
-    const Position p = history_.back();
+template <class P>
+void Console<P>::explain() {
+    const P p = history_.back();
     if (p.side_to_move != Color::White || !game_over().empty()) {
         out_ << "explain needs white to move\n";
         return;
     }
-    const krk::Analysis a = krk::analyse(p);
+    const auto a = krk::analyse(p);
     const krk::RState s = krk::rstate(p, a);
     const auto& manual = krk::raction_table()[std::size_t(krk::manual_choice(p, a, s))];
     out_ << "r-state: " << krk::describe_rstate(s) << "\n";
     out_ << "the hand-made strategy plays " << manual.name << ":";
-    for (Move m : manual.instantiate(p, a)) out_ << " " << to_san(p, m);
+    for (Move m : manual.moves_of(p, a)) out_ << " " << to_san(p, m);
     out_ << "\n";
 }
 
-void Console::human_move(const std::string& line) {
-    const Position p = history_.back();
+template <class P>
+void Console<P>::human_move(const std::string& line) {
+    const P p = history_.back();
     if (!game_over().empty()) {
         out_ << "the game is over (" << game_over() << "); try new, undo or pgn\n";
         return;
@@ -249,7 +295,8 @@ void Console::human_move(const std::string& line) {
     engine_moves();
 }
 
-void Console::judge(const Position& p, Move move, int dtm_before) {
+template <class P>
+void Console<P>::judge(const P& p, Move move, int dtm_before) {
     const Probe now = tb_.probe(history_.back());
     const std::string san = to_san(p, move);
     if (now.outcome == Outcome::Draw)
@@ -261,7 +308,8 @@ void Console::judge(const Position& p, Move move, int dtm_before) {
              << *now.dtm + 1 << " instead of " << dtm_before << "\n";
 }
 
-void Console::run(std::istream& in) {
+template <class P>
+void Console<P>::run(std::istream& in) {
     new_game(o_.fen);
     if (history_.empty()) return;  // a bad --fen was reported
     std::string line;
@@ -273,5 +321,8 @@ void Console::run(std::istream& in) {
     }
     out_ << "\n";
 }
+
+template class Console<Position>;
+template class Console<sized::Position>;
 
 }  // namespace rookie

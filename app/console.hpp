@@ -1,20 +1,31 @@
 #pragma once
-// Console play (`rookie play`): a human against the engine, in a terminal or through a pipe.
+// Console play (`rookie play`): a human against the engine, in a terminal or through a pipe, on
+// the 8x8 board or an n x n one (3 <= n <= 16).
+//
+// One console, a template over the board (Console<Position> with the 8x8 tablebase and
+// strategies, Console<sized::Position> with the n x n ones), instantiated for both in
+// console.cpp. Every command works on every board: moves in SAN or coordinates, hint (the
+// tablebase's best moves), explain (the r-state and the hand-made strategy's r-action), the
+// judge of the human's move, new [FEN|random], undo, fen, pgn (board/pgn.hpp: an n x n game
+// carries a Variant tag before its FEN).
 
 #include <iosfwd>
-#include <map>
-#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "board/pgn.hpp"
+#include "board/move.hpp"
 #include "board/position.hpp"
+#include "board/sized.hpp"
 
 namespace rookie {
 
 class Tablebase;
 class StrategyContext;
+class SizedStrategyContext;
+namespace sized {
+class SizedTablebase;
+}
 
 struct ConsoleOptions {
     bool human_white = true;  // --as white: attack against perfect defence; black: defend
@@ -24,12 +35,33 @@ struct ConsoleOptions {
     std::string fen;  // the start position; empty: random
     std::uint64_t seed = 1;
     bool ascii = false;
+    int size = 8;  // the board's n (Console<Position> plays 8 only)
 };
 
+/// What the console plays with on a board: its tablebase, strategies and moves.
+template <class P>
+struct ConsoleBoard;
+template <>
+struct ConsoleBoard<Position> {
+    using Tablebase = rookie::Tablebase;
+    using Context = StrategyContext;
+    using Move = rookie::Move;
+};
+template <>
+struct ConsoleBoard<sized::Position> {
+    using Tablebase = sized::SizedTablebase;
+    using Context = SizedStrategyContext;
+    using Move = sized::Move;
+};
+
+template <class P>
 class Console {
   public:
-    Console(const ConsoleOptions& options, const Tablebase& tb, StrategyContext& ctx,
-            std::ostream& out);
+    using Tablebase = typename ConsoleBoard<P>::Tablebase;
+    using Context = typename ConsoleBoard<P>::Context;
+    using Move = typename ConsoleBoard<P>::Move;
+
+    Console(const ConsoleOptions& options, const Tablebase& tb, Context& ctx, std::ostream& out);
     /// Reads commands and moves until `quit` or the end of input.
     void run(std::istream& in);
 
@@ -39,10 +71,12 @@ class Console {
     void hint();
     void explain();
     void human_move(const std::string& line);
-    void judge(const Position& p, Move move, int dtm_before);  // says how good the move was
+    void judge(const P& p, Move move, int dtm_before);  // says how good the move was
     void new_game(const std::string& arg);
     void show();
+    void draw_board(const P& p);
     void engine_moves();
+    Move engine_move(const P& p);  // white's by the strategy, black's a perfect defence
     void play(Move m);
     std::string game_over() const;  // the reason, or empty
     bool human_to_move() const;
@@ -50,12 +84,15 @@ class Console {
 
     ConsoleOptions o_;
     const Tablebase& tb_;
-    StrategyContext& ctx_;
+    Context& ctx_;
     std::ostream& out_;
     std::mt19937_64 rng_;
-    Position start_;
-    std::vector<Position> history_;  // positions after each move, the start first
+    P start_;
+    std::vector<P> history_;  // positions after each move, the start first
     std::vector<Move> moves_;
 };
+
+extern template class Console<Position>;
+extern template class Console<sized::Position>;
 
 }  // namespace rookie

@@ -1,5 +1,8 @@
-// `rookie play`: a human against the engine in the console (app/console.hpp).
+// `rookie play`: a human against the engine in the console (app/console.hpp), on the 8x8 board
+// or an n x n one (--size N, 3..16). Without --size, a --fen gives the board by its number of
+// ranks; with it, the FEN must be of that size.
 
+#include <algorithm>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -8,48 +11,105 @@
 #include "app/console.hpp"
 #include "app/exit_code.hpp"
 #include "board/fen.hpp"
+#include "board/sized_notation.hpp"
 #include "experiments/strategies.hpp"
 #include "experiments/tablebase_source.hpp"
 #include "store/rookie_db.hpp"
 
 namespace rookie {
 
-int run_play(const PlayOptions& o) {
-    if (!o.fen.empty()) {
+namespace {
+
+int fail(ExitCode exit, std::string_view message) {
+    fmt::print(stderr, "rookie play: {}\n", message);
+    return code(exit);
+}
+
+// The number of ranks of a FEN's placement (its '/' plus one).
+int fen_ranks(const std::string& fen) {
+    const std::string placement = fen.substr(0, fen.find(' '));
+    return 1 + static_cast<int>(std::count(placement.begin(), placement.end(), '/'));
+}
+
+// The board: --size, else the FEN's when it names one of 3..16, else 8 (whose parser then says
+// what is wrong with the FEN).
+int board_of(const PlayOptions& o) {
+    if (o.size) return *o.size;
+    const int ranks = o.fen.empty() ? 8 : fen_ranks(o.fen);
+    return ranks >= sized::MinSize && ranks <= sized::MaxSize ? ranks : 8;
+}
+
+// Why the --fen cannot start a game on the n x n board, or empty. A FEN of another board named
+// with --size 8 is told so as the n x n parser tells it for every other size.
+std::string fen_error(const PlayOptions& o, int n) {
+    if (o.fen.empty()) return "";
+    const int ranks = fen_ranks(o.fen);
+    if (n == 8 && o.size && ranks != 8 && ranks >= sized::MinSize && ranks <= sized::MaxSize)
+        return fmt::format("placement: {} ranks; expected 8 (--size 8)", ranks);
+    bool rook = false;
+    if (n == 8) {
         const auto parsed = parse_fen(o.fen);
-        if (!parsed || !parsed->has_rook()) {
-            fmt::print(
-                stderr, "rookie play: bad FEN: {}\n",
-                parsed ? "the console plays K+R vs K with white owning the rook" : parsed.error());
-            return code(ExitCode::Data);
-        }
+        if (!parsed) return parsed.error();
+        rook = parsed->has_rook();
+    } else {
+        const auto parsed = sized::parse_fen(o.fen, n);
+        if (!parsed) return parsed.error();
+        rook = parsed->has_rook();
     }
-    std::optional<ShieldMode> shield;
-    if (o.shield) {
-        shield = parse_shield(*o.shield);
-        const StrategyInfo* info = find_strategy(o.strategy);
-        if (!shield || !info || !info->learned) {
-            fmt::print(stderr, "rookie play: {}\n",
-                       shield ? "--shield applies to --strategy learned"
-                              : fmt::format("unknown shield '{}'", *o.shield));
-            return code(ExitCode::Usage);
-        }
-    }
-    const auto path = store::database_path(o.db);
-    const Tablebase tb = load_tablebase(path, true);
-    StrategyContext ctx(tb);
-    ctx.set_policy_source(path, o.policy);
-    if (shield) ctx.set_shield(*shield);
+    return rook ? "" : "the console plays K+R vs K with white owning the rook";
+}
+
+// The learned strategy's shield (none given: the context's default), or why it is refused: on
+// n x n, budget is not available (experiments/strategies.hpp's sized_shield says why).
+Result<std::optional<ShieldMode>> shield_of(const PlayOptions& o, int n) {
+    if (!o.shield) return std::optional<ShieldMode>{};
+    const auto mode = parse_shield(*o.shield);
+    if (!mode) return Error{fmt::format("unknown shield '{}'", *o.shield)};
+    const StrategyInfo* info = find_strategy(o.strategy);
+    if (!info || !info->learned) return Error{"--shield applies to --strategy learned"};
+    if (n != 8)
+        if (const auto on_board = sized_shield(o.shield, n); !on_board)
+            return Error{on_board.error()};
+    return std::optional<ShieldMode>{*mode};
+}
+
+template <class P, class Tablebase, class Context>
+int run_console(const PlayOptions& o, const std::string& db, int n, const Tablebase& tb,
+                Context& ctx) {
     const ConsoleOptions c{.human_white = o.as == "white",
                            .strategy = o.strategy,
                            .policy = o.policy,
-                           .database = path.string(),
+                           .database = db,
                            .fen = o.fen,
                            .seed = o.seed,
-                           .ascii = o.ascii};
-    Console console(c, tb, ctx, std::cout);
+                           .ascii = o.ascii,
+                           .size = n};
+    Console<P> console(c, tb, ctx, std::cout);
     console.run(std::cin);
     return code(ExitCode::Success);
+}
+
+}  // namespace
+
+int run_play(const PlayOptions& o) {
+    const int n = board_of(o);
+    if (const std::string why = fen_error(o, n); !why.empty())
+        return fail(ExitCode::Data, "bad FEN: " + why);
+    const auto shield = shield_of(o, n);
+    if (!shield) return fail(ExitCode::Usage, shield.error());
+    const auto path = store::database_path(o.db);
+    if (n == 8) {
+        const Tablebase tb = load_tablebase(path, true);
+        StrategyContext ctx(tb);
+        ctx.set_policy_source(path, o.policy);
+        if (*shield) ctx.set_shield(**shield);
+        return run_console<Position>(o, path.string(), n, tb, ctx);
+    }
+    const sized::SizedTablebase tb = load_sized_tablebase(path, n, false);
+    SizedStrategyContext ctx(tb);
+    ctx.set_policy_source(path, o.policy);
+    if (*shield) ctx.set_shield(**shield);
+    return run_console<sized::Position>(o, path.string(), n, tb, ctx);
 }
 
 }  // namespace rookie

@@ -7,6 +7,7 @@
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
+#include "board/sized_notation.hpp"
 
 namespace rookie {
 
@@ -30,15 +31,43 @@ std::string tag(const std::string& name, const std::string& value) {
     return "[" + name + " \"" + escaped + "\"]\n";
 }
 
-}  // namespace
+// What differs between the boards: the Variant tag, the FEN and SAN readers.
+std::string variant_of(const Position&) {
+    return "";
+}
+std::string variant_of(const sized::Position& p) {
+    return pgn_variant(p.size);
+}
+// A Variant tag read back must name the FEN's board; on 8x8 any is let through.
+bool variant_fits(const Position&, const std::string&) {
+    return true;
+}
+bool variant_fits(const sized::Position& p, const std::string& variant) {
+    return p.size == 8 || variant.empty() || variant == pgn_variant(p.size);
+}
+Result<Position> read_fen(std::string_view fen, const Position*) {
+    return parse_fen(fen);
+}
+Result<sized::Position> read_fen(std::string_view fen, const sized::Position*) {
+    return sized::parse_fen(fen);
+}
+Result<Move> read_san(const Position& p, std::string_view san) {
+    return parse_san_move(p, san);
+}
+Result<sized::Move> read_san(const sized::Position& p, std::string_view san) {
+    return sized::parse_move(p, san);
+}
 
-std::string to_pgn(const PgnGame& g) {
+template <class P, class M>
+std::string write(const BasicPgnGame<P, M>& g) {
+    const std::string variant = variant_of(g.start);
     std::string out = tag("Event", g.event) + tag("Site", g.site) +
                       tag("Date", g.date.empty() ? today() : g.date) + tag("Round", g.round) +
                       tag("White", g.white) + tag("Black", g.black) + tag("Result", g.result) +
-                      tag("SetUp", "1") + tag("FEN", to_fen(g.start)) + "\n";
+                      (variant.empty() ? "" : tag("Variant", variant)) + tag("SetUp", "1") +
+                      tag("FEN", to_fen(g.start)) + "\n";
     std::vector<std::string> tokens;
-    Position p = g.start;
+    P p = g.start;
     for (std::size_t i = 0; i < g.moves.size(); ++i) {
         if (p.side_to_move == Color::White)
             tokens.push_back(std::to_string(p.fullmove_number) + ".");
@@ -59,10 +88,11 @@ std::string to_pgn(const PgnGame& g) {
     return out + line + "\n";
 }
 
-Result<PgnGame> parse_pgn(const std::string& text) {
-    PgnGame g;
+template <class P, class M>
+Result<BasicPgnGame<P, M>> read(const std::string& text) {
+    BasicPgnGame<P, M> g;
     std::istringstream in(text);
-    std::string line, movetext;
+    std::string line, movetext, variant;
     bool have_fen = false;
     while (std::getline(in, line)) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -86,8 +116,9 @@ Result<PgnGame> parse_pgn(const std::string& text) {
             if (name == "White") g.white = value;
             if (name == "Black") g.black = value;
             if (name == "Result") g.result = value;
+            if (name == "Variant") variant = value;
             if (name == "FEN") {
-                const auto start = parse_fen(value);
+                const auto start = read_fen(value, &g.start);
                 if (!start) return Error{"FEN tag: " + start.error()};
                 g.start = *start;
                 have_fen = true;
@@ -97,17 +128,41 @@ Result<PgnGame> parse_pgn(const std::string& text) {
         movetext += line + " ";
     }
     if (!have_fen) return Error{"no FEN tag"};
-    Position p = g.start;
+    if (!variant_fits(g.start, variant))
+        return Error{"Variant tag '" + variant + "' is not the FEN's board"};
+    P p = g.start;
     std::istringstream tokens(movetext);
     for (std::string t; tokens >> t;) {
         if (t == "1-0" || t == "0-1" || t == "1/2-1/2" || t == "*") break;
         if (t.back() == '.') continue;  // a move number: "12." or "12..."
-        const auto move = parse_san_move(p, t);
+        const auto move = read_san(p, t);
         if (!move) return Error{move.error()};
         g.moves.push_back(*move);
         p = make_move(p, *move);
     }
     return g;
+}
+
+}  // namespace
+
+std::string pgn_variant(int size) {
+    if (size == 8) return "";
+    const std::string n = std::to_string(size);
+    return n + "x" + n + "+0_fairy";
+}
+
+std::string to_pgn(const PgnGame& game) {
+    return write(game);
+}
+std::string to_pgn(const SizedPgnGame& game) {
+    return write(game);
+}
+
+Result<PgnGame> parse_pgn(const std::string& text) {
+    return read<Position, Move>(text);
+}
+Result<SizedPgnGame> parse_sized_pgn(const std::string& text) {
+    return read<sized::Position, sized::Move>(text);
 }
 
 }  // namespace rookie

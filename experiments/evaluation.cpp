@@ -104,70 +104,37 @@ Evaluation protocol(const EvaluationOptions& o, const MovePolicy& policy, const 
 
 // ---- KRK on an n x n board (n != 8), exact ----
 
-// What an n x n evaluation holds on to while it runs: the policies refer to it.
-struct SizedWorld {
-    const sized::SizedGraph& graph;
-    const sized::SizedTablebase& tb;
-    std::vector<double> expectimax;            // expectimax's values, when it plays
-    std::unique_ptr<krk::SizedShield> shield;  // the learned strategy's, unless bare
-};
-
-// The n x n policy of a strategy, `q` the learned one's table.
-SizedMovePolicy sized_strategy(const std::string& strategy, SizedWorld& w, const learn::QTable* q) {
-    if (strategy == "random") return sized_random_policy();
-    if (strategy == "manual") return krk::sized_manual_policy();
-    if (strategy == "tablebase") return sized_tablebase_policy(w.tb);
-    if (strategy == "expectimax") {
-        w.expectimax = sized_expectimax_values(w.graph);
-        return sized_expectimax_policy(w.graph, w.expectimax);
-    }
-    if (!w.shield) return krk::sized_learned_policy(*q);
-    return w.shield->policy(*q);
-}
-
-// The learned strategy's shield on n x n: progress (the default; the hand-made proof computed
-// on the n x n graph) or none; the budget's memory is evaluated on 8x8 only so far.
-Result<ShieldMode> sized_shield(const EvaluationOptions& o, int n) {
-    const auto mode = o.shield ? parse_shield(*o.shield) : ShieldMode::Progress;
-    if (!mode) return Error{fmt::format("unknown shield '{}'", *o.shield)};
-    if (*mode == ShieldMode::Budget)
-        return Error{fmt::format(
-            "--shield budget is evaluated on the 8x8 board only so far; on {}x{}: progress (the "
-            "default) or none",
-            n, n)};
-    return *mode;
-}
-
 // Every strategy on n x n, exactly over all starts; no played games.
 Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet,
                       int n, Defender defender, bool learned) {
     if (o.positions > 0) return usage("--positions (played games) is for the 8x8 board only");
     if (o.shield && !learned) return usage("--shield applies to --strategy learned");
-    const auto shield = sized_shield(o, n);
+    const auto shield = sized_shield(o.shield, n);
     if (!shield) return usage(shield.error());
-    std::string policy_name;
-    std::unique_ptr<learn::QTable> q;
-    if (learned) {
-        try {
-            const auto policy = load_krk_policy(db, o.policy);
-            q = std::make_unique<learn::QTable>(from_policy(policy));
-            policy_name = policy.info.name;
+    // The policy before the tablebase: a missing one is reported before a table is built.
+    if (learned) try {
+            (void)load_krk_policy(db, o.policy);
         } catch (const std::runtime_error& e) {
             return data(e.what());
         }
-    }
     const sized::SizedTablebase tb = load_sized_tablebase(db, n, quiet);
+    SizedStrategyContext ctx(tb);
+    ctx.set_policy_source(db, o.policy);
+    ctx.set_shield(*shield);
+    if (learned) (void)ctx.learned();
     const auto start = Clock::now();
-    const sized::SizedGraph graph(tb);
-    SizedWorld world{graph, tb, {}, nullptr};
+    const SizedMovePolicy policy = *make_strategy(o.strategy, ctx);
+    KrkExactResult r{o.strategy,
+                     defender,
+                     evaluate_exact(ctx.graph(), policy, defender),
+                     0,
+                     {},
+                     {},
+                     learned ? ctx.learned_name() : "",
+                     n};
     if (learned && *shield == ShieldMode::Progress)
-        world.shield = std::make_unique<krk::SizedShield>(graph);
-    const SizedMovePolicy policy = sized_strategy(o.strategy, world, q.get());
-    KrkExactResult r{o.strategy,  defender, evaluate_exact(graph, policy, defender), 0, {}, {},
-                     policy_name, n};
-    if (world.shield)
-        r.shield = ShieldReport{ShieldMode::Progress, world.shield->certificate().max_bound(),
-                                std::nullopt};
+        r.shield = ShieldReport{ShieldMode::Progress,
+                                ctx.learned_shield().certificate().max_bound(), std::nullopt};
     r.seconds = seconds_since(start);
     return r;
 }

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "domains/krk/learned.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/policies.hpp"
@@ -136,6 +138,62 @@ ExactEvaluation evaluate_strategy(std::string_view name, StrategyContext& ctx, D
     const auto policy = make_strategy(name, ctx);
     if (!policy) throw std::invalid_argument("unknown strategy '" + std::string(name) + "'");
     return evaluate_exact(ctx.graph(), *policy, defender);
+}
+
+}  // namespace rookie
+
+// ---- n x n ----
+
+namespace rookie {
+
+Result<ShieldMode> sized_shield(const std::optional<std::string>& name, int size) {
+    const auto mode = name ? parse_shield(*name) : ShieldMode::Progress;
+    if (!mode) return Error{fmt::format("unknown shield '{}'", *name)};
+    if (*mode == ShieldMode::Budget)
+        return Error{fmt::format(
+            "--shield budget is played on the 8x8 board only so far; on {}x{}: progress (the "
+            "default) or none",
+            size, size)};
+    return *mode;
+}
+
+const learn::QTable& SizedStrategyContext::learned() {
+    if (!learned_) {
+        const auto policy = load_krk_policy(policy_db_, policy_name_);
+        learned_ = std::make_unique<learn::QTable>(from_policy(policy));
+        learned_name_ = policy.info.name;
+    }
+    return *learned_;
+}
+
+const sized::SizedGraph& SizedStrategyContext::graph() {
+    if (!graph_) graph_ = std::make_unique<sized::SizedGraph>(tb_);
+    return *graph_;
+}
+
+const krk::SizedShield& SizedStrategyContext::learned_shield() {
+    if (!shield_) shield_ = std::make_unique<krk::SizedShield>(graph());
+    return *shield_;
+}
+
+const std::vector<double>& SizedStrategyContext::expectimax() {
+    if (!expectimax_)
+        expectimax_ = std::make_unique<std::vector<double>>(sized_expectimax_values(graph()));
+    return *expectimax_;
+}
+
+std::optional<SizedMovePolicy> make_strategy(std::string_view name, SizedStrategyContext& ctx) {
+    if (name == "random") return sized_random_policy();
+    if (name == "manual") return krk::sized_manual_policy();
+    if (name == "tablebase") return sized_tablebase_policy(ctx.tablebase());
+    if (name == "expectimax") return sized_expectimax_policy(ctx.graph(), ctx.expectimax());
+    if (name == "learned") {
+        // The policy first: a missing one is reported before the shield's proof is computed.
+        const learn::QTable& q = ctx.learned();
+        if (ctx.shield() == ShieldMode::None) return krk::sized_learned_policy(q);
+        return ctx.learned_shield().policy(q);
+    }
+    return std::nullopt;
 }
 
 }  // namespace rookie

@@ -1,7 +1,7 @@
 #pragma once
-// The white strategies that `eval` (and later `play` and `uci`) know by name. Each makes a
-// MovePolicy for the exact evaluator and for played games; adding a strategy means adding a
-// row here, never changing the evaluator.
+// The white strategies that `eval` and `play` (and later `uci`) know by name. Each makes a
+// MovePolicy (SizedMovePolicy on an n x n board) for the exact evaluator and for played games;
+// adding a strategy means adding a row here, never changing the evaluator.
 
 #include <filesystem>
 #include <memory>
@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/result.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/shield.hpp"
 #include "rl/qtable.hpp"
@@ -89,6 +90,50 @@ struct StrategyInfo {
 
 /// Whether the named strategy plays under a shield in this context.
 [[nodiscard]] bool shielded(std::string_view name, const StrategyContext& ctx);
+
+/// The learned strategy's shield on an n x n board (n != 8), from its name (nullopt: the
+/// default, progress): progress (the hand-made proof computed on the n x n graph) or none; the
+/// budget's memory is for the 8x8 board only so far, and refused with the reason.
+[[nodiscard]] Result<ShieldMode> sized_shield(const std::optional<std::string>& name, int size);
+
+/// What strategies may need on an n x n board (n != 8), built on first use and shared: the n x n
+/// counterpart of StrategyContext, for `eval --size` and `play --size`.
+class SizedStrategyContext {
+  public:
+    explicit SizedStrategyContext(const sized::SizedTablebase& tb) : tb_(tb) {}
+    /// Where the `learned` strategy finds its policy: a database and a name (empty: newest).
+    void set_policy_source(std::filesystem::path db, std::string name) {
+        policy_db_ = std::move(db);
+        policy_name_ = std::move(name);
+    }
+    /// The learned Q-table, loaded on first use; throws std::runtime_error if unavailable.
+    [[nodiscard]] const learn::QTable& learned();
+    [[nodiscard]] const std::string& learned_name() const { return learned_name_; }
+    /// The shield the `learned` strategy plays under: progress (the default) or none.
+    void set_shield(ShieldMode mode) { shield_mode_ = mode; }
+    [[nodiscard]] ShieldMode shield() const { return shield_mode_; }
+    [[nodiscard]] const sized::SizedTablebase& tablebase() const { return tb_; }
+    [[nodiscard]] const sized::SizedGraph& graph();
+    /// The progress shield: the hand-made proof on the n x n graph, computed on first use.
+    [[nodiscard]] const krk::SizedShield& learned_shield();
+    /// Expectimax's values (sized_expectimax_values), computed on first use.
+    [[nodiscard]] const std::vector<double>& expectimax();
+
+  private:
+    const sized::SizedTablebase& tb_;
+    std::unique_ptr<sized::SizedGraph> graph_;
+    std::unique_ptr<krk::SizedShield> shield_;
+    std::unique_ptr<std::vector<double>> expectimax_;
+    std::filesystem::path policy_db_ = "rookie.db";
+    std::string policy_name_, learned_name_;
+    std::unique_ptr<learn::QTable> learned_;
+    ShieldMode shield_mode_ = ShieldMode::Progress;
+};
+
+/// The n x n policy of a named strategy, for exact evaluation and played games alike (the n x n
+/// shield has no memory); nullopt for an unknown name.
+[[nodiscard]] std::optional<SizedMovePolicy> make_strategy(std::string_view name,
+                                                           SizedStrategyContext& ctx);
 
 /// A named strategy evaluated exactly over all starts: through evaluate_exact, or for the
 /// shielded learned strategy through evaluate_shielded (on the product with its memory), with

@@ -6,9 +6,12 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "board/pgn.hpp"
+#include "board/sized.hpp"
+#include "board/sized_notation.hpp"
 #include "tests/run_command.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -646,6 +649,142 @@ TEST_CASE("play defends as black against the engine and refuses a bad FEN", "[cl
     r = run_command(rookie_binary() + " play --fen 'nonsense'", "");
     REQUIRE(r.exit_code == 3);
     REQUIRE(one_line(r.err));
+}
+
+namespace {
+
+// Every king move of the n x n board in coordinates, one a line: a human who types them all plays
+// the first that is legal (each other one refused with a line saying why), whatever the position.
+std::string every_king_move(int n) {
+    auto name = [](int f, int r) { return std::string(1, char('a' + f)) + std::to_string(r + 1); };
+    std::string out;
+    for (int f = 0; f < n; ++f)
+        for (int r = 0; r < n; ++r)
+            for (int df = -1; df <= 1; ++df)
+                for (int dr = -1; dr <= 1; ++dr)
+                    if ((df || dr) && f + df >= 0 && f + df < n && r + dr >= 0 && r + dr < n)
+                        out += name(f, r) + name(f + df, r + dr) + "\n";
+    return out;
+}
+
+// The tablebase's answer for a position of the n x n board: "mate in 7 (Kd2 Rb5)".
+std::string probe(const std::string& fen, int n, const std::string& db) {
+    const auto r = run_command(rookie_binary() + " tablebase probe --quiet --size " +
+                               std::to_string(n) + db + " '" + fen + "'");
+    REQUIRE(r.exit_code == 0);
+    return r.out.substr(0, r.out.size() - 1);
+}
+
+// The game `pgn` printed: from its Event tag to the line that ends the movetext.
+std::string pgn_in(const std::string& out) {
+    const auto at = out.rfind("[Event ");
+    REQUIRE(at != std::string::npos);
+    const auto movetext = out.find("\n\n", at);
+    return out.substr(at, out.find("\nwhite> ", movetext) - at + 1);
+}
+
+// The engine plays --strategy tablebase as white on n x n against a human who tries every king
+// move in turn: it mates within the start's DTM, and the PGN printed replays to that mate.
+void engine_mates_on(int n, const std::string& fen_option, const std::string& db) {
+    std::string input;
+    for (int i = 0; i < 40; ++i) input += every_king_move(n);
+    const auto r =
+        run_command(rookie_binary() + " play --size " + std::to_string(n) +
+                        " --as black --strategy tablebase --ascii --seed 4" + fen_option + db,
+                    input + "pgn\nquit\n");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("game over: white mates"));
+    REQUIRE_THAT(r.out, Catch::Contains("black> illegal move '"));  // a refused try: one line
+    const auto game = rookie::parse_sized_pgn(pgn_in(r.out));
+    REQUIRE(game.ok());
+    REQUIRE(game->start.size == n);
+    REQUIRE(game->result == "1-0");
+    REQUIRE_THAT(r.out, Catch::Contains("[Variant \"" + std::to_string(n) + "x" +
+                                        std::to_string(n) + "+0_fairy\"]"));
+    // Each white move DTM-optimal: the tablebase's mate in d before it, mate in d - 1 after.
+    rookie::sized::Position p = game->start;
+    std::string fens;
+    int white_moves = 0;
+    for (auto m : game->moves) {
+        const bool white = p.side_to_move == rookie::Color::White;
+        if (white) fens += rookie::sized::to_fen(p) + "\n";
+        p = rookie::sized::make_move(p, m);
+        if (white) fens += rookie::sized::to_fen(p) + "\n";
+        white_moves += white;
+    }
+    REQUIRE(rookie::sized::is_checkmate(p));
+    REQUIRE(white_moves >= 1);
+    const auto probed = run_command(
+        rookie_binary() + " tablebase probe --quiet --size " + std::to_string(n) + db, fens);
+    REQUIRE(probed.exit_code == 0);
+    std::istringstream lines(probed.out);
+    auto dtm = [](const std::string& line) {
+        return line == "checkmated" ? 0 : std::stoi(line.substr(line.find("mate in ") + 8));
+    };
+    for (std::string before, after; std::getline(lines, before) && std::getline(lines, after);) {
+        INFO(before << " -> " << after);
+        REQUIRE(dtm(after) == dtm(before) - 1);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("play --size 10 and 5: the engine's tablebase strategy mates a scripted defender",
+          "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    engine_mates_on(10, " --fen '10/10/10/10/4k5/10/10/10/1K8/R9 w - - 0 1'", db);
+    engine_mates_on(5, "", db);  // a random start of the 5x5 board
+}
+
+TEST_CASE("play --size 10: hint, a refused move, a judged one, explain, undo, new, the board",
+          "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    const std::string fen = "10/10/10/10/4k5/10/10/10/1K8/R9 w - - 0 1";
+    const std::string best = probe(fen, 10, db);  // "mate in N (m1 m2 ...)"
+    const auto open = best.find('(');
+    const std::string moves = best.substr(open + 1, best.size() - open - 2);
+    const std::string first = moves.substr(0, moves.find(' '));
+    // No --size: the FEN's ten ranks give the board.
+    const auto r = run_command(rookie_binary() + " play --ascii --fen '" + fen + "'" + db,
+                               "hint\nKz11\nRa11\n" + first + "\nundo\nexplain\nfen\nnew\nquit\n");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("white> DTM-optimal: " + moves + "\n"));
+    REQUIRE_THAT(r.out, Catch::Contains("white> move 'Kz11' is neither coordinates"));
+    REQUIRE_THAT(r.out, Catch::Contains("white> move 'Ra11' is neither coordinates"));
+    REQUIRE_THAT(r.out, Catch::Contains(first + " is optimal\n"));
+    REQUIRE_THAT(r.out, Catch::Contains("rookie plays K"));
+    REQUIRE_THAT(r.out, Catch::Contains("white> r-state: "));
+    REQUIRE_THAT(r.out, Catch::Contains("the hand-made strategy plays "));
+    REQUIRE_THAT(r.out, Catch::Contains("white> " + fen + "\n"));  // undo went back to the start
+    REQUIRE_THAT(r.out, Catch::Contains("white to move; " + best.substr(0, open - 1)));
+    // Ten ranks, the numbers right-aligned, ten files.
+    REQUIRE_THAT(r.out, Catch::Contains("\n10  . . . . . . . . . .\n 9  . . . . . . . . . .\n"));
+    REQUIRE_THAT(r.out, Catch::Contains("\n 1  R . . . . . . . . .\n    a b c d e f g h i j\n"));
+}
+
+TEST_CASE("play --size: bad sizes, FENs of another board and 8x8-only shields refused", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    for (const auto& [args, exit, message] : std::vector<std::tuple<std::string, int, std::string>>{
+             {"--size 2", 2, "--size: Value 2 not in range 3 to 16"},
+             {"--size 17", 2, "--size: Value 17 not in range 3 to 16"},
+             {"--size 8 --fen '10/10/10/10/4k5/10/10/10/1K8/R9 w - - 0 1'", 3,
+              "rookie play: bad FEN: placement: 10 ranks; expected 8 (--size 8)\n"},
+             {"--size 12 --fen 'k7/8/1K6/8/8/8/8/7R w - - 0 1'", 3,
+              "rookie play: bad FEN: placement: 8 ranks; expected 12 (--size 12)\n"},
+             {"--fen '5/5/2k2/5/K4 w - - 0 1'", 3,
+              "rookie play: bad FEN: the console plays K+R vs K with white owning the rook\n"},
+             {"--size 6 --strategy learned --shield budget", 2, "on the 8x8 board only so far"},
+             {"--size 6 --strategy manual --shield none", 2, "applies to --strategy learned"}}) {
+        INFO(args);
+        const auto r = run_command(rookie_binary() + " play " + args + db, "quit\n");
+        REQUIRE(r.exit_code == exit);
+        REQUIRE(one_line(r.err));
+        REQUIRE_THAT(r.err, Catch::Contains(message));
+        REQUIRE(r.out.empty());
+    }
 }
 
 TEST_CASE("eval writes the protocol's games as PGN that replays", "[cli]") {

@@ -160,3 +160,44 @@ TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the s
     }
     REQUIRE_FALSE(parse_pgn("[Event \"x\"]\n\n1. e4 *\n").ok());
 }
+
+TEST_CASE("PGN on n x n: a Variant tag before the FEN, read back to the same game",
+          "[board][pgn]") {
+    for (int n : {3, 5, 10, 16}) {
+        INFO(n);
+        std::mt19937_64 rng{static_cast<std::uint64_t>(n)};
+        SizedPgnGame g;
+        g.result = "*";
+        g.start = sized::random_position(rng, n, Color::White);
+        sized::Position p = g.start;
+        for (int ply = 0; ply < 40; ++ply) {
+            const sized::MoveList moves = sized::legal_moves(p);
+            if (moves.empty() || !p.has_rook()) break;
+            const sized::Move m =
+                moves[std::uniform_int_distribution<std::size_t>(0, moves.size() - 1)(rng)];
+            g.moves.push_back(m);
+            p = sized::make_move(p, m);
+        }
+        const std::string text = to_pgn(g);
+        INFO(text);
+        const std::string variant = std::to_string(n) + "x" + std::to_string(n) + "+0_fairy";
+        REQUIRE_THAT(
+            text, Catch::Contains("[Result \"*\"]\n[Variant \"" + variant +
+                                  "\"]\n[SetUp \"1\"]\n[FEN \"" + sized::to_fen(g.start) + "\"]"));
+        const auto back = parse_sized_pgn(text);
+        REQUIRE(back.ok());
+        REQUIRE(back->start == g.start);
+        REQUIRE(back->moves == g.moves);
+        // A Variant tag that names another board is refused.
+        std::string other = text;
+        other.replace(other.find(variant), variant.size(), "9x9+0_fairy");
+        REQUIRE_FALSE(parse_sized_pgn(other).ok());
+    }
+    // On 8x8 the n x n board writes the 8x8 PGN, which the 8x8 reader reads.
+    SizedPgnGame g;
+    g.start = sized::from_8x8(*parse_fen("8/8/8/4k3/8/8/8/R3K3 w - - 0 1"));
+    g.moves = {*sized::parse_move(g.start, "Ra5+")};
+    const std::string text = to_pgn(g);
+    REQUIRE(text.find("[Variant") == std::string::npos);
+    REQUIRE(parse_pgn(text).ok());
+}
