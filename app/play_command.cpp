@@ -105,7 +105,14 @@ int run_play(const PlayOptions& o) {
         if (*shield) ctx.set_shield(**shield);
         return run_console<Position>(o, path.string(), n, tb, ctx);
     }
-    const sized::SizedTablebase tb = load_sized_tablebase(path, n, false);
+    const sized::SizedTablebase tb = load_sized_tablebase(path, n, true);
+    if (o.strategy == "learned" && o.as == "black" &&
+        shield->value_or(ShieldMode::Progress) != ShieldMode::None)
+        fmt::print(stderr,
+                   "rookie play: the progress shield's proof is computed over every start of "
+                   "{}x{} before rookie's first move (seconds on 10x10, minutes on 16x16; "
+                   "--shield none starts at once)\n",
+                   n, n);
     SizedStrategyContext ctx(tb);
     ctx.set_policy_source(path, o.policy);
     if (*shield) ctx.set_shield(**shield);

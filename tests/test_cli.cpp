@@ -683,17 +683,21 @@ std::string pgn_in(const std::string& out) {
     return out.substr(at, out.find("\nwhite> ", movetext) - at + 1);
 }
 
-// The engine plays --strategy tablebase as white on n x n against a human who tries every king
-// move in turn: it mates within the start's DTM, and the PGN printed replays to that mate.
-void engine_mates_on(int n, const std::string& fen_option, const std::string& db) {
+// The engine plays `strategy` as white on n x n against a human who tries every king move in
+// turn: it mates, the PGN printed replays to that mate, and (the tablebase strategy) each of its
+// moves is DTM-optimal.
+void engine_mates_on(int n, const std::string& options, const std::string& db,
+                     const std::string& strategy = "tablebase") {
     std::string input;
-    for (int i = 0; i < 40; ++i) input += every_king_move(n);
+    for (int i = 0; i < 60; ++i) input += every_king_move(n);
     const auto r =
         run_command(rookie_binary() + " play --size " + std::to_string(n) +
-                        " --as black --strategy tablebase --ascii --seed 4" + fen_option + db,
+                        " --as black --ascii --seed 4 --strategy " + strategy + options + db,
                     input + "pgn\nquit\n");
     REQUIRE(r.exit_code == 0);
     REQUIRE_THAT(r.out, Catch::Contains("game over: white mates"));
+    REQUIRE_THAT(r.out, !Catch::Contains("playing the manual strategy"));  // no fallback
+    REQUIRE_THAT(r.out, Catch::Contains("[White \"rookie " + strategy + "\"]"));
     REQUIRE_THAT(r.out, Catch::Contains("black> illegal move '"));  // a refused try: one line
     const auto game = rookie::parse_sized_pgn(pgn_in(r.out));
     REQUIRE(game.ok());
@@ -714,6 +718,7 @@ void engine_mates_on(int n, const std::string& fen_option, const std::string& db
     }
     REQUIRE(rookie::sized::is_checkmate(p));
     REQUIRE(white_moves >= 1);
+    if (strategy != "tablebase") return;
     const auto probed = run_command(
         rookie_binary() + " tablebase probe --quiet --size " + std::to_string(n) + db, fens);
     REQUIRE(probed.exit_code == 0);
@@ -735,6 +740,11 @@ TEST_CASE("play --size 10 and 5: the engine's tablebase strategy mates a scripte
     const std::string db = " --db '" + (dir / "r.db").string() + "'";
     engine_mates_on(10, " --fen '10/10/10/10/4k5/10/10/10/1K8/R9 w - - 0 1'", db);
     engine_mates_on(5, "", db);  // a random start of the 5x5 board
+    // A policy learned on 5x5 plays 6x6 under the progress shield, its proof computed there.
+    const auto trained =
+        run_command(rookie_binary() + " train --size 5 --episodes 1000 --seed 3 --quiet" + db);
+    REQUIRE(trained.exit_code == 0);
+    engine_mates_on(6, " --policy krk-random-5x5-s3", db, "learned");
 }
 
 TEST_CASE("play --size 10: hint, a refused move, a judged one, explain, undo, new, the board",
