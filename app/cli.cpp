@@ -431,13 +431,21 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     auto* cmd = app.add_subcommand(
         "rspace", "Size of the r-space over all positions and where well-definedness fails");
     cmd->add_flag("--json", o.json, "One JSON object on stdout");
+    const auto add_size = [&o](CLI::App* on) {
+        on->add_option("--size", o.size, "The n x n board, 3..16 (8: the 8x8 board's tables)")
+            ->check(CLI::Range(3, 16))
+            ->capture_default_str();
+    };
+    add_size(cmd);
     auto* optimize = cmd->add_subcommand(
         "optimize",
         "The best r-space policy by policy iteration over the exact model, stored as a policy");
     optimize->add_option("--defender", o.defender, "Optimise against random or optimal")
         ->check(CLI::IsMember(defender_names()))
         ->capture_default_str();
+    add_size(optimize);
     optimize->add_option("--name", o.name, "Policy name (default best-<defender>)");
+    optimize->add_flag("--force", o.force, "Replace a stored policy of that name");
     optimize
         ->add_option("--max-iterations", o.max_iterations,
                      "Policy-iteration rounds at most, per start")

@@ -113,6 +113,7 @@ int run_report(const ReportOptions& options);
 
 struct RSpaceOptions {
     bool optimize = false;  // rspace optimize: policy iteration for the best r-space policy
+    int size = 8;           // the n x n board, 3..16
     std::string defender = "random";
     std::string name;  // default best-<defender>
     int max_iterations = 40;
@@ -122,6 +123,7 @@ struct RSpaceOptions {
     std::optional<std::string> db;
     bool json = false;
     bool quiet = false;
+    bool force = false;  // replace a stored policy of that name
 };
 int run_rspace(const RSpaceOptions& options);
 

@@ -8,8 +8,6 @@
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
 #include "app/refuse.hpp"
-#include "board/fen.hpp"
-#include "board/index.hpp"
 #include "experiments/rspace.hpp"
 #include "ractions/ractions.hpp"
 #include "store/rookie_db.hpp"
@@ -20,12 +18,15 @@ namespace {
 
 void print_text(const RSpaceReport& r) {
     const auto& sv = r.survey;
-    fmt::print("r-space of the {} relations and {} r-actions over {} white-to-move positions\n\n",
-               krk::RelationCount, krk::RActionCount, sv.positions);
-    fmt::print("  {:<42} {:>8} {:>8}\n", "", "rookie", "paper");
-    fmt::print("  {:<42} {:>8} {:>8}\n", "r-states", sv.rstates.size(), "1318");
+    const bool paper = sv.size == 8;  // the paper's figures are the 8x8 board's
+    fmt::print(
+        "r-space of the {} relations and {} r-actions over {} white-to-move positions of the "
+        "{}x{} board\n\n",
+        krk::RelationCount, krk::RActionCount, sv.positions, sv.size, sv.size);
+    fmt::print("  {:<42} {:>8} {:>8}\n", "", "rookie", paper ? "paper" : "");
+    fmt::print("  {:<42} {:>8} {:>8}\n", "r-states", sv.rstates.size(), paper ? "1318" : "");
     fmt::print("  {:<42} {:>8.2f} {:>8}\n", "applicable r-actions per r-state", sv.mean_applicable,
-               "2.67");
+               paper ? "2.67" : "");
     fmt::print("  {:<42} {:>8} {:>8}\n", "r-state/r-action pairs", sv.pairs, "-");
     fmt::print("  {:<42} {:>8} {:>8}\n", "pairs violating well-definedness", sv.violations.size(),
                "-");
@@ -38,7 +39,7 @@ void print_text(const RSpaceReport& r) {
         "move\n");
     for (const auto& g : r.by_raction)
         fmt::print("  {:<18} {:>4} r-states, {:>6} positions, e.g. {}\n", raction_name(g.raction),
-                   g.rstates, g.positions, to_fen(position_from_index(g.example)));
+                   g.rstates, g.positions, g.example);
     if (r.by_raction.empty()) fmt::print("  none\n");
 }
 
@@ -57,9 +58,9 @@ RSpaceProgress progress_on_stderr() {
 
 void print_text(const RSpaceOptimization& r) {
     fmt::print(
-        "best r-space policy against the {} defender: {:.4f} white moves (exact), {} "
-        "forced-draw starts\n",
-        to_string(r.defender), r.best.mean_white_moves, r.best.forced_draw_starts);
+        "best r-space policy on the {}x{} board against the {} defender: {:.4f} white moves "
+        "(exact), {} forced-draw starts\n",
+        r.size, r.size, to_string(r.defender), r.best.mean_white_moves, r.best.forced_draw_starts);
     for (const auto& st : r.starts)
         fmt::print("  from {}: {:.4f} after {} iterations ({} dampings), ended by {}{}\n", st.start,
                    st.result.best_mean, st.result.steps.size(), st.result.dampings,
@@ -68,18 +69,21 @@ void print_text(const RSpaceOptimization& r) {
         "  the best found, by {} of {} starts ({:.1f} s in all); stored as policy '{}' in "
         "'{}'\n",
         r.starts_reaching_best(), r.starts.size(), r.seconds, r.name, r.database);
-    fmt::print("  play it with: rookie eval --strategy learned --policy {}\n", r.name);
+    fmt::print("  play it with: rookie eval{} --strategy learned --policy {}\n",
+               r.size == 8 ? "" : fmt::format(" --size {}", r.size), r.name);
 }
 
 int optimize(const RSpaceOptions& o) {
     const RSpaceOptimizeOptions request{.database = store::database_path(o.db),
+                                        .size = o.size,
                                         .defender = o.defender,
                                         .name = o.name,
                                         .max_iterations = o.max_iterations,
                                         .from = o.from,
                                         .random_starts = o.random_starts,
                                         .seed = o.seed,
-                                        .quiet = o.quiet || o.json};
+                                        .quiet = o.quiet || o.json,
+                                        .force = o.force};
     RSpaceOptimization r;
     const RSpaceProgress progress = o.quiet || o.json ? RSpaceProgress{} : progress_on_stderr();
     if (const auto refusal = optimize_rspace_policy(request, progress, r))
@@ -95,7 +99,8 @@ int optimize(const RSpaceOptions& o) {
 
 int run_rspace(const RSpaceOptions& o) {
     if (o.optimize) return optimize(o);
-    const RSpaceReport r = survey_rspace_report();
+    RSpaceReport r;
+    if (const auto refusal = survey_rspace_report(o.size, r)) return refuse("rspace", *refusal);
     if (o.json)
         print_json(rspace_json(r));
     else

@@ -106,8 +106,12 @@ store::PolicyRow krk_policy_row(const PolicyIdentity& who, Defender defender,
     return policy_row(who, env, krk::rspace_names(), krk::rspace_hash(), set);
 }
 
-store::PolicyRow rspace_policy_row(const PolicyIdentity& who, Defender defender) {
-    store::PolicyRow row = krk_policy_row(who, defender, learn::LearnerSettings{});
+store::PolicyRow rspace_policy_row(const PolicyIdentity& who, Defender defender, int board_size) {
+    Environment env;
+    env.defender = defender;
+    env.board_size = board_size;
+    store::PolicyRow row =
+        policy_row(who, env, krk::rspace_names(), krk::rspace_hash(), learn::LearnerSettings{});
     row.schedule = std::string(PolicyIterationSchedule);
     row.method = std::string(PolicyIterationSchedule);
     return row;

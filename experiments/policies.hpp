@@ -61,9 +61,10 @@ struct PolicyIdentity {
 /// not learned.
 inline constexpr std::string_view PolicyIterationSchedule = "policy-iteration";
 
-/// The row of an r-space policy found by policy iteration over `who.episodes` rounds; its
-/// Q-table is rspace_policy_table's.
-[[nodiscard]] store::PolicyRow rspace_policy_row(const PolicyIdentity& who, Defender defender);
+/// The row of an r-space policy found by policy iteration over `who.episodes` rounds on the
+/// n x n board of `board_size` (its environment's size); its Q-table is rspace_policy_table's.
+[[nodiscard]] store::PolicyRow rspace_policy_row(const PolicyIdentity& who, Defender defender,
+                                                 int board_size = 8);
 
 /// Was the stored policy learned by the flat baseline (primitive states and actions)?
 [[nodiscard]] bool is_flat(const store::PolicyRow& row);

@@ -6,8 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "board/fen.hpp"
-#include "board/index.hpp"
 #include "domains/krk/domain.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/registry.hpp"
@@ -28,8 +26,9 @@ Json finite_or_null(double x) {
 
 // The starts of the policy iteration: the hand-made strategy, each stored policy named, each
 // random one.
+template <class Tables>
 std::vector<std::pair<std::string, krk::RSpacePolicy>> starts_of(const RSpaceOptimizeOptions& o,
-                                                                 const krk::KrkTables& tables) {
+                                                                 const Tables& tables) {
     std::vector<std::pair<std::string, krk::RSpacePolicy>> starts{{"hand-made", {}}};
     for (const auto& name : o.from)
         starts.emplace_back("policy " + name, rspace_policy_of(load_policy(
@@ -43,9 +42,10 @@ std::vector<std::pair<std::string, krk::RSpacePolicy>> starts_of(const RSpaceOpt
 }
 
 // The policy iteration from each start; the best start's result kept in out.result.
+template <class Tables>
 void iterate_from_each(const std::vector<std::pair<std::string, krk::RSpacePolicy>>& starts,
-                       int max_iterations, const krk::KrkTables& tables,
-                       const RSpaceProgress& progress, RSpaceOptimization& out) {
+                       int max_iterations, const Tables& tables, const RSpaceProgress& progress,
+                       RSpaceOptimization& out) {
     const auto on_step = [&](const krk::OptimizeStep& s) {
         if (progress.on_step) progress.on_step(s);
     };
@@ -58,6 +58,31 @@ void iterate_from_each(const std::vector<std::pair<std::string, krk::RSpacePolic
     }
 }
 
+// The policy iteration from every start on one board's tables, the best stored with the
+// board's size in its environment, and evaluated afresh.
+template <class Graph, class Tables>
+void optimize_on(const Graph& graph, const Tables& tables, const RSpaceOptimizeOptions& o,
+                 const RSpaceProgress& progress, store::Database& db, RSpaceOptimization& out) {
+    const auto starts = starts_of(o, tables);  // stored policies read before the clock starts
+    const auto start = std::chrono::steady_clock::now();
+    iterate_from_each(starts, o.max_iterations, tables, progress, out);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const PolicyIdentity who{.name = out.name,
+                             .experiment = "",  // default_experiment(name)
+                             .seed = 0,
+                             .episodes = static_cast<std::int64_t>(out.result.steps.size())};
+    const store::PolicyRow row = rspace_policy_row(who, out.defender, out.size);
+    store::save_policy(db, row, to_rows(rspace_policy_table(out.result.best)), {});
+    out.best =
+        evaluate_exact(graph, krk::rspace_move_policy(tables, out.result.best), out.defender);
+}
+
+std::optional<Refusal> check_size(int size) {
+    if (size >= MinRSpaceSize && size <= MaxRSpaceSize) return std::nullopt;
+    return Refusal{
+        fmt::format("board size {} is out of range: {}..{}", size, MinRSpaceSize, MaxRSpaceSize)};
+}
+
 }  // namespace
 
 std::string_view raction_name(int k) {
@@ -65,19 +90,26 @@ std::string_view raction_name(int k) {
 }
 
 RSpaceReport survey_rspace_report() {
-    RSpaceReport r{krk::survey_rspace(), 0, {}};
+    RSpaceReport r;
+    (void)survey_rspace_report(8, r);
+    return r;
+}
+
+std::optional<Refusal> survey_rspace_report(int size, RSpaceReport& r) {
+    if (auto refused = check_size(size)) return refused;
+    r = {size == 8 ? krk::survey_rspace() : krk::survey_rspace(size), 0, {}};
     for (const auto& v : r.survey.violations) r.violating_positions += v.positions;
     for (int k = 0; k < krk::RActionCount; ++k) {
-        ViolationGroup g{k, 0, 0, 0};
+        ViolationGroup g{k, 0, 0, {}};
         for (const auto& v : r.survey.violations)
             if (v.raction == k) {
-                if (!g.rstates) g.example = v.example;
+                if (!g.rstates) g.example = v.example_fen;
                 ++g.rstates;
                 g.positions += v.positions;
             }
         if (g.rstates) r.by_raction.push_back(g);
     }
-    return r;
+    return std::nullopt;
 }
 
 Json rspace_json(const RSpaceReport& r) {
@@ -89,8 +121,9 @@ Json rspace_json(const RSpaceReport& r) {
                               {"raction", raction_name(v.raction)},
                               {"positions", v.positions},
                               {"of", v.of},
-                              {"example", to_fen(position_from_index(v.example))}});
+                              {"example", v.example_fen}});
     Json j;
+    j["size"] = sv.size;
     j["positions"] = sv.positions;
     j["relations"] = krk::RelationCount;
     j["ractions"] = krk::RActionCount;
@@ -118,24 +151,24 @@ std::optional<Refusal> optimize_rspace_policy(const RSpaceOptimizeOptions& o,
                                               RSpaceOptimization& out) {
     const auto defender = parse_defender(o.defender);
     if (!defender) return Refusal{fmt::format("unknown defender '{}'", o.defender)};
+    if (auto refused = check_size(o.size)) return refused;
     auto db = store::open_for_writing(o.database);  // refused files fail before the long part
     out.name = o.name.empty() ? "best-" + std::string(to_string(*defender)) : o.name;
+    if (!o.force && store::load_policy(db, out.name, std::string(spec_of(DomainId::Krk).name)))
+        return Refusal{fmt::format(
+            "policy '{}' exists; use --force to replace it or another --name", out.name)};
+    out.size = o.size;
     out.defender = *defender;
     out.database = o.database.string();
-    const Tablebase tb = load_tablebase(o.database, o.quiet);
-    const PositionGraph graph(tb);
-    const krk::KrkTables tables(graph, tb);
-    const auto starts = starts_of(o, tables);  // stored policies read before the clock starts
-    const auto start = std::chrono::steady_clock::now();
-    iterate_from_each(starts, o.max_iterations, tables, progress, out);
-    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const PolicyIdentity who{.name = out.name,
-                             .experiment = "",  // default_experiment(name)
-                             .seed = 0,
-                             .episodes = static_cast<std::int64_t>(out.result.steps.size())};
-    const store::PolicyRow row = rspace_policy_row(who, *defender);
-    store::save_policy(db, row, to_rows(rspace_policy_table(out.result.best)), {});
-    out.best = evaluate_exact(graph, krk::rspace_move_policy(tables, out.result.best), *defender);
+    if (o.size == 8) {  // the 8x8 board's own tables: its figures exactly
+        const Tablebase tb = load_tablebase(o.database, o.quiet);
+        const PositionGraph graph(tb);
+        optimize_on(graph, krk::KrkTables(graph, tb), o, progress, db, out);
+    } else {
+        const sized::SizedTablebase tb = load_sized_tablebase(o.database, o.size, o.quiet);
+        const sized::SizedGraph graph(tb);
+        optimize_on(graph, krk::SizedKrkTables(graph, tb), o, progress, db, out);
+    }
     return std::nullopt;
 }
 
@@ -168,6 +201,7 @@ Json optimization_json(const RSpaceOptimization& r) {
                           {"reached_best", r.reached_best(st)}});
     Json j;
     j["name"] = r.name;
+    j["size"] = r.size;
     j["defender"] = to_string(r.defender);
     j["ending"] = ending_name(r.result.ending);
     j["iterations"] = std::move(steps);

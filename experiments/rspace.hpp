@@ -1,7 +1,9 @@
 #pragma once
-// The r-space service: the KRK r-space surveyed over every white-to-move position (how many
-// r-states, which r-actions apply, where one is not well defined), and the best r-space policy
-// found by policy iteration from several starts, stored as a policy. `rookie rspace` and
+// The r-space service: the KRK r-space surveyed over every white-to-move position of a board
+// (how many r-states, which r-actions apply, where one is not well defined), and the best
+// r-space policy found by policy iteration from several starts, stored as a policy, on the 8x8
+// board (its bitboard tables) or any n x n one (3 <= n <= 16; the same algorithm over the n x n
+// tables). `rookie rspace` and
 // `rookie rspace optimize` parse, call one of these and render the result; the JSON forms are
 // here for every caller.
 
@@ -31,7 +33,7 @@ namespace rookie {
 struct ViolationGroup {
     int raction = 0;
     long rstates = 0, positions = 0;
-    std::uint32_t example = 0;  // board index of a position of its first r-state
+    std::string example;  // the FEN of a position of its first r-state
 };
 
 /// The survey, and its violations counted over positions and grouped by r-action.
@@ -41,10 +43,16 @@ struct RSpaceReport {
     std::vector<ViolationGroup> by_raction;  // r-actions with violations, in the hand-made order
 };
 
-/// Surveys every white-to-move position (a few seconds).
+/// The board sizes the r-space service takes.
+inline constexpr int MinRSpaceSize = 3, MaxRSpaceSize = 16;
+
+/// Surveys every white-to-move position of the n x n board (a few seconds on 8x8, where the
+/// 8x8 board's own positions are surveyed). Refused (Usage) for a size out of range.
+[[nodiscard]] std::optional<Refusal> survey_rspace_report(int size, RSpaceReport& out);
+/// The 8x8 board's.
 [[nodiscard]] RSpaceReport survey_rspace_report();
 
-/// {"positions", "relations", "ractions", "rstates", "mean_applicable_ractions", "pairs",
+/// {"size", "positions", "relations", "ractions", "rstates", "mean_applicable_ractions", "pairs",
 /// "violation_pairs", "violating_positions", "violations": [{"rstate", "relations", "raction",
 /// "positions", "of", "example"}]}.
 [[nodiscard]] nlohmann::ordered_json rspace_json(const RSpaceReport& r);
@@ -54,6 +62,7 @@ struct RSpaceReport {
 /// What `rookie rspace optimize` asks: the starts, the defender, where to store the best.
 struct RSpaceOptimizeOptions {
     std::filesystem::path database;
+    int size = 8;  // the n x n board (8: the 8x8 board's tables)
     std::string defender = "random";
     std::string name;  // default best-<defender>
     int max_iterations = 40;
@@ -61,6 +70,7 @@ struct RSpaceOptimizeOptions {
     int random_starts = 0;
     std::uint64_t seed = 1;  // the first random start's; the next ones count up
     bool quiet = false;      // no word on stderr of a tablebase built in memory
+    bool force = false;      // replace a stored policy of that name
 };
 
 /// One start of the policy iteration and where it ended.
@@ -73,6 +83,7 @@ struct RSpaceStart {
 /// it is stored.
 struct RSpaceOptimization {
     std::string name;
+    int size = 8;
     Defender defender = Defender::Random;
     std::vector<RSpaceStart> starts;
     krk::OptimizeResult result;  // the start that found the best
@@ -94,8 +105,10 @@ struct RSpaceProgress {
 
 /// Runs the policy iteration from every start and stores the best policy as a Q-table: Q = 1
 /// for the chosen r-action of each r-state, which the learned strategy plays greedily (falling
-/// back to the hand-made choice as the optimiser did). Refused (Usage) for an unknown
-/// defender; throws store::StoreError when the database is refused (before the long part).
+/// back to the hand-made choice as the optimiser did), its environment saying the board size.
+/// Refused (Usage) for an unknown defender or a size out of range, before the database is
+/// opened, and for a name already stored unless `force`; throws store::StoreError when the
+/// database is refused (before the long part).
 [[nodiscard]] std::optional<Refusal> optimize_rspace_policy(const RSpaceOptimizeOptions& o,
                                                             const RSpaceProgress& progress,
                                                             RSpaceOptimization& out);
@@ -103,8 +116,8 @@ struct RSpaceProgress {
 /// "converged", "cycle" or "iteration limit".
 [[nodiscard]] std::string_view ending_name(krk::OptimizeResult::Ending e);
 
-/// {"name", "defender", "ending", "iterations": [...], "starts": [...], "starts_reaching_best",
-/// "best_mean_white_moves", "forced_draw_starts", "r_states", "seconds"}.
+/// {"name", "size", "defender", "ending", "iterations": [...], "starts": [...],
+/// "starts_reaching_best", "best_mean_white_moves", "forced_draw_starts", "r_states", "seconds"}.
 [[nodiscard]] nlohmann::ordered_json optimization_json(const RSpaceOptimization& r);
 
 }  // namespace rookie

@@ -566,6 +566,41 @@ TEST_CASE("rspace optimize stores a policy whose fresh evaluation matches", "[cl
     REQUIRE_THAT(r.out, Catch::Contains("\"shield\":null"));
 }
 
+TEST_CASE("rspace and rspace optimize take --size N", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "o.db").string() + "'";
+    auto r = run_command(rookie_binary() + " rspace --size 5 --json");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"size\":5,\"positions\":7040,"));
+    r = run_command(rookie_binary() + " rspace optimize --size 5 --name p5 --json --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    const auto at = r.out.find("\"best_mean_white_moves\":");
+    REQUIRE(at != std::string::npos);
+    const double best = std::stod(r.out.substr(at + 24));
+    // Stored with its board size: eval --size 5 plays it to the same figure.
+    r = run_command(rookie_binary() +
+                    " eval --size 5 --strategy learned --policy p5 --shield none --json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    const auto mean_at = r.out.find("\"mean_white_moves\":");
+    REQUIRE(std::stod(r.out.substr(mean_at + 19)) == Approx(best).margin(1e-6));
+    // The name is taken: refused, in one line, unless --force.
+    r = run_command(rookie_binary() + " rspace optimize --size 5 --name p5 --quiet" + db);
+    REQUIRE(r.exit_code == 2);
+    REQUIRE(r.err ==
+            "rookie rspace optimize: policy 'p5' exists; use --force to replace it or "
+            "another --name\n");
+    r = run_command(rookie_binary() + " rspace optimize --size 5 --name p5 --force --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    for (const std::string bad : {" rspace --size 2", " rspace optimize --size 17" + db}) {
+        r = run_command(rookie_binary() + bad);
+        INFO(bad);
+        REQUIRE(r.exit_code == 2);
+        REQUIRE(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        REQUIRE_THAT(r.err, Catch::Contains("--size"));
+    }
+}
+
 TEST_CASE("sweep prints one job per run, runs them, and leaves databases alone", "[cli]") {
     rookie::testing::TempDir dir;
     const std::string runs = (dir / "runs").string();

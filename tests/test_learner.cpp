@@ -1,9 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <unordered_map>
 
 #include "board/index.hpp"
+#include "board/notation.hpp"
+#include "board/sized_notation.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
@@ -383,4 +386,45 @@ TEST_CASE("an action order decides ties and where nothing is known", "[learner]"
     q.set(9, 0, {0.5, 1});
     REQUIRE(q.greedy(9, 0b0011) == 0);  // a tie: 0 comes before 1
     REQUIRE(QTable().greedy(9, 0b0110) == 1);
+}
+
+TEST_CASE("the n x n r-space tables and optimiser at n = 8 are the 8x8 ones", "[learner]") {
+    const Tablebase tb = build_tablebase();
+    const PositionGraph graph(tb);
+    const krk::KrkTables tables(graph, tb);
+    const sized::SizedTablebase tb8 = sized::build_sized_tablebase(8);
+    const sized::SizedGraph graph8(tb8);
+    const krk::SizedKrkTables tables8(graph8, tb8);
+    REQUIRE(graph8.white_count() == graph.white_count());
+    // Start by start (the two graphs number them otherwise): the same r-state, the same offered
+    // r-actions, each with the same moves (any_move's where nothing else is offered).
+    const ActionMask any = ActionMask{1} << (krk::RActionCount - 1);
+    long differ = 0;
+    for (std::uint32_t w8 = 0; w8 < graph8.white_count(); ++w8) {
+        const std::uint32_t w = graph.id(sized::to_8x8(graph8.white_position(w8)));
+        differ += tables8.rstate(w8) != tables.rstate(w);
+        differ += tables8.applicable(w8) != tables.applicable(w);
+        for (int a = 0; a < krk::RActionCount; ++a) {
+            if (a == krk::RActionCount - 1 && (tables.applicable(w) & ~any)) continue;
+            std::vector<std::string> mine, theirs;
+            for (std::uint64_t m = tables8.moves(w8, a); m; m &= m - 1)
+                mine.push_back(
+                    sized::to_uci(tables8.white_moves(w8)[std::size_t(std::countr_zero(m))]));
+            for (std::uint32_t m = tables.moves(w, a); m; m &= m - 1)
+                theirs.push_back(to_uci(graph.white_moves(w)[std::size_t(std::countr_zero(m))]));
+            differ += mine != theirs;
+        }
+    }
+    REQUIRE(differ == 0);
+    // Two rounds of policy iteration from the hand-made start: the same policies and means.
+    const auto eight = krk::optimize_rspace(tables, Defender::Random, {}, 2);
+    const auto sized8 = krk::optimize_rspace(tables8, Defender::Random, {}, 2);
+    REQUIRE(sized8.steps.size() == eight.steps.size());
+    for (std::size_t i = 0; i < eight.steps.size(); ++i) {
+        CHECK(sized8.steps[i].mean_white_moves ==
+              Approx(eight.steps[i].mean_white_moves).margin(1e-9));
+        CHECK(sized8.steps[i].changed == eight.steps[i].changed);
+    }
+    CHECK(sized8.best == eight.best);
+    CHECK(sized8.best_mean == Approx(eight.best_mean).margin(1e-9));
 }

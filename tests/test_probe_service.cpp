@@ -9,6 +9,9 @@
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
+#include "board/sized_notation.hpp"
+#include "domains/krk/learned.hpp"
+#include "domains/krk/policies.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/probe.hpp"
 #include "experiments/probe_json.hpp"
@@ -191,4 +194,84 @@ TEST_CASE("an r-space optimisation stores the best policy it found", "[rspace]")
     const auto j = optimization_json(out);
     CHECK(j["starts_reaching_best"] == 1);
     CHECK(j["ending"] == std::string(ending_name(out.result.ending)));
+}
+
+TEST_CASE("an r-space optimisation on 5x5 stores a policy whose evaluation holds", "[rspace]") {
+    testing::TempDir dir;
+    const auto path = dir / "x.db";
+    RSpaceOptimization out;
+    const RSpaceOptimizeOptions request{
+        .database = path, .size = 5, .defender = "optimal", .random_starts = 1, .quiet = true};
+    REQUIRE_FALSE(optimize_rspace_policy(request, {}, out));
+    CHECK(out.name == "best-optimal");
+    CHECK(out.size == 5);
+    CHECK(out.starts.size() == 2);
+    CHECK(out.best.starts == 7040);
+    CHECK(out.best.forced_draw_starts == 0);
+    CHECK(out.best.mean_white_moves == Approx(out.result.best_mean).margin(1e-9));
+    // Stored with its board: the learned strategy plays it on 5x5, computing its relations
+    // as it goes (no r-space tables), to the same exact figures.
+    const store::StoredPolicy stored = load_policy(path, "best-optimal", spec_of(DomainId::Krk));
+    const auto env = environment_of(stored.info);
+    REQUIRE(env);
+    CHECK(env.value().board_size == 5);
+    CHECK(env.value().defender == Defender::Optimal);
+    CHECK(rspace_policy_of(stored) == out.result.best);
+    const learn::QTable q = from_policy(stored);
+    const sized::SizedGraph graph(table5());
+    const ExactEvaluation e =
+        evaluate_exact(graph, krk::sized_learned_policy(q), Defender::Optimal);
+    CHECK(e.forced_draw_starts == out.best.forced_draw_starts);
+    CHECK(e.mean_white_moves == Approx(out.best.mean_white_moves).margin(1e-9));
+    // Below the hand-made strategy's on the same board.
+    CHECK(e.mean_white_moves <
+          evaluate_exact(graph, krk::sized_manual_policy(), Defender::Optimal).mean_white_moves);
+    CHECK(optimization_json(out)["size"] == 5);
+
+    // A second run under the same name is refused, the policy kept; --force replaces it.
+    RSpaceOptimization again;
+    const auto refused = optimize_rspace_policy(
+        {.database = path, .size = 5, .defender = "optimal", .max_iterations = 1, .quiet = true},
+        {}, again);
+    REQUIRE(refused);
+    CHECK(refused->message ==
+          "policy 'best-optimal' exists; use --force to replace it or another --name");
+    CHECK(load_policy(path, "best-optimal", spec_of(DomainId::Krk)).info.episodes ==
+          stored.info.episodes);
+    REQUIRE_FALSE(optimize_rspace_policy({.database = path,
+                                          .size = 5,
+                                          .defender = "optimal",
+                                          .max_iterations = 1,
+                                          .quiet = true,
+                                          .force = true},
+                                         {}, again));
+    CHECK(load_policy(path, "best-optimal", spec_of(DomainId::Krk)).info.episodes == 1);
+}
+
+TEST_CASE("the r-space service refuses a board size out of range", "[rspace]") {
+    testing::TempDir dir;
+    RSpaceReport report;
+    const auto survey = survey_rspace_report(17, report);
+    REQUIRE(survey);
+    CHECK(survey->message == "board size 17 is out of range: 3..16");
+    RSpaceOptimization out;
+    const auto refusal = optimize_rspace_policy({.database = dir / "x.db", .size = 2}, {}, out);
+    REQUIRE(refusal);
+    CHECK(refusal->kind == Refusal::Kind::Usage);
+    CHECK(refusal->message == "board size 2 is out of range: 3..16");
+    CHECK_FALSE(std::filesystem::exists(dir / "x.db"));
+}
+
+TEST_CASE("the r-space survey of an n x n board names its examples in its FEN", "[rspace]") {
+    RSpaceReport r;
+    REQUIRE_FALSE(survey_rspace_report(3, r));
+    CHECK(r.survey.positions == 108);
+    REQUIRE_FALSE(r.by_raction.empty());
+    long violating = 0;
+    for (const auto& g : r.by_raction) {
+        violating += g.positions;
+        CHECK(sized::parse_fen(g.example, 3));
+    }
+    CHECK(violating == r.violating_positions);
+    CHECK(rspace_json(r)["size"] == 3);
 }

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <set>
+#include <tuple>
 
 #include "board/index.hpp"
 #include "board/movegen.hpp"
@@ -10,6 +12,7 @@
 #include "tablebase/evaluate.hpp"
 #include "tablebase/play.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tablebase/sized_tablebase.hpp"
 
 using namespace rookie;
 using namespace rookie::krk;
@@ -91,4 +94,67 @@ TEST_CASE("the KRK r-space keeps its version hash, which stored policies carry",
     // where they said 3) with the same meaning on 8x8: policies stored under the 8x8 text stay
     // usable.
     REQUIRE(krk::equivalent_rspace_hashes() == std::vector<std::string>{"ebf6b1904fb2dbd1"});
+}
+
+TEST_CASE("the n x n r-space survey agrees with a direct count on 3x3 and 5x5", "[ractions]") {
+    const int n = GENERATE(3, 5);  // 3x3 has violations (24 positions), 5x5 none
+    const RSpaceSurvey s = survey_rspace(n);
+    REQUIRE(s.size == n);
+    // The positions, r-states and violations counted directly over every placement of the
+    // three pieces, and the legal positions against the tablebase's count.
+    long positions = 0;
+    std::map<RState, long> rstates;
+    std::map<std::pair<RState, int>, long> empty;
+    for (int wk = 0; wk < n * n; ++wk)
+        for (int wr = 0; wr < n * n; ++wr)
+            for (int bk = 0; bk < n * n; ++bk) {
+                sized::Position p;
+                p.size = std::uint8_t(n);
+                p.white_king = sized::make_square(wk % n, wk / n);
+                p.white_rook = sized::make_square(wr % n, wr / n);
+                p.black_king = sized::make_square(bk % n, bk / n);
+                if (!sized::is_legal(p)) continue;
+                ++positions;
+                const SizedAnalysis a = analyse(p);
+                const RState st = rstate(p, a);
+                ++rstates[st];
+                for (int k = 0; k < RActionCount; ++k) {
+                    const auto& r = raction_table()[static_cast<std::size_t>(k)];
+                    if (applicable(r, st) && r.moves_of(p, a).empty()) ++empty[{st, k}];
+                }
+            }
+    const auto stats = sized::compute_stats(sized::build_sized_tablebase(n), false);
+    CHECK(positions == stats.legal[0]);
+    CHECK(s.positions == positions);
+    CHECK(s.rstates == rstates);
+    long pairs = 0;
+    for (const auto& [st, count] : rstates)
+        for (const auto& r : raction_table()) pairs += applicable(r, st);
+    CHECK(s.pairs == pairs);
+    REQUIRE(s.violations.size() == empty.size());
+    long violating = 0;
+    for (const auto& v : s.violations) {
+        CHECK(v.positions == empty.at({v.rstate, v.raction}));
+        CHECK(v.of == rstates.at(v.rstate));
+        violating += v.positions;
+    }
+    CHECK(violating == (n == 3 ? 24 : 0));
+    long fired = 0;
+    for (long k : s.manual_use) fired += k;
+    CHECK(fired == positions);
+}
+
+TEST_CASE("the n x n r-space survey at n = 8 is the 8x8 survey", "[ractions]") {
+    const RSpaceSurvey eight = survey_rspace(), sized8 = survey_rspace(8);
+    CHECK(sized8.positions == eight.positions);
+    CHECK(sized8.rstates == eight.rstates);
+    CHECK(sized8.pairs == eight.pairs);
+    CHECK(sized8.mean_applicable == eight.mean_applicable);
+    CHECK(sized8.manual_use == eight.manual_use);
+    REQUIRE(sized8.violations.size() == eight.violations.size());
+    for (std::size_t i = 0; i < eight.violations.size(); ++i) {
+        const auto &a = eight.violations[i], &b = sized8.violations[i];
+        CHECK(std::tie(a.rstate, a.raction, a.positions, a.of) ==
+              std::tie(b.rstate, b.raction, b.positions, b.of));
+    }
 }

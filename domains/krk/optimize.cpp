@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <span>
 
 namespace rookie::krk {
 
@@ -14,9 +15,27 @@ namespace {
 
 constexpr int AnyMove = RActionCount - 1;
 constexpr double LoopCost = 1000;  // expected moves used for a start that may never end
+constexpr std::uint32_t NoId = PositionGraph::NoId;  // a reply that takes the rook
+static_assert(NoId == sized::SizedGraph::NoId);
+
+// The same algorithm on either board: the tables differ only in where a start's moves and
+// their targets are kept (the 8x8 graph holds them; the n x n tables do).
+std::span<const std::uint32_t> white_targets(const KrkTables& t, std::uint32_t w) {
+    return t.graph().white_targets(w);
+}
+std::span<const Move> white_moves(const KrkTables& t, std::uint32_t w) {
+    return t.graph().white_moves(w);
+}
+std::span<const std::uint32_t> white_targets(const SizedKrkTables& t, std::uint32_t w) {
+    return t.white_targets(w);
+}
+std::span<const sized::Move> white_moves(const SizedKrkTables& t, std::uint32_t w) {
+    return t.white_moves(w);
+}
 
 // The r-action the policy plays in position w.
-int choice(const KrkTables& t, const RSpacePolicy& policy, std::uint32_t w) {
+template <class Tables>
+int choice(const Tables& t, const RSpacePolicy& policy, std::uint32_t w) {
     learn::ActionMask offered = t.applicable(w);
     const learn::ActionMask any = learn::ActionMask{1} << AnyMove;
     if (offered & ~any) offered &= ~any;
@@ -26,15 +45,15 @@ int choice(const KrkTables& t, const RSpacePolicy& policy, std::uint32_t w) {
 }
 
 // Expected white moves still to come after white's move, from each black position.
-std::vector<double> black_values(const KrkTables& t, const std::vector<double>& e,
-                                 Defender defender) {
-    const PositionGraph& g = t.graph();
+template <class Tables>
+std::vector<double> black_values(const Tables& t, const std::vector<double>& e, Defender defender) {
+    const auto& g = t.graph();
     std::vector<double> eb(g.black_count(), 0.0);
     for (std::uint32_t b = 0; b < g.black_count(); ++b) {
         if (g.black_mated(b) || g.black_stalemated(b)) continue;
         double sum = 0, worst = 0;
         for (std::uint32_t w2 : t.replies(b)) {
-            const double v = w2 == PositionGraph::NoId ? LoopCost : e[w2];
+            const double v = w2 == NoId ? LoopCost : e[w2];
             sum += v;
             worst = std::max(worst, v);
         }
@@ -44,12 +63,13 @@ std::vector<double> black_values(const KrkTables& t, const std::vector<double>& 
 }
 
 // 1 + the expected moves after r-action a's moves (at random) from start w.
-double q_value(const KrkTables& t, const std::vector<double>& eb, std::uint32_t w, int a) {
-    const PositionGraph& g = t.graph();
-    const auto targets = g.white_targets(w);
+template <class Tables>
+double q_value(const Tables& t, const std::vector<double>& eb, std::uint32_t w, int a) {
+    const auto& g = t.graph();
+    const auto targets = white_targets(t, w);
     double sum = 0;
     int n = 0;
-    for (std::uint32_t bits = t.moves(w, a); bits; bits &= bits - 1, ++n) {
+    for (std::uint64_t bits = t.moves(w, a); bits; bits &= bits - 1, ++n) {
         const std::uint32_t b = targets[std::size_t(std::countr_zero(bits))];
         sum += g.black_stalemated(b) ? LoopCost : eb[b];
     }
@@ -57,24 +77,25 @@ double q_value(const KrkTables& t, const std::vector<double>& eb, std::uint32_t 
 }
 
 // Expected visits of each start from a uniformly random start: d = mu + P^T d.
-std::vector<double> occupancy(const KrkTables& t, const std::function<int(std::uint32_t)>& choose,
+template <class Tables>
+std::vector<double> occupancy(const Tables& t, const std::function<int(std::uint32_t)>& choose,
                               Defender defender) {
-    const PositionGraph& g = t.graph();
+    const auto& g = t.graph();
     const std::uint32_t nw = g.white_count();
     std::vector<double> d(nw, 1.0 / nw), next(nw);
     for (int sweep = 0; sweep < 300; ++sweep) {
         std::fill(next.begin(), next.end(), 1.0 / nw);
         for (std::uint32_t w = 0; w < nw; ++w) {
-            const auto targets = g.white_targets(w);
-            const std::uint32_t bits = t.moves(w, choose(w));
+            const auto targets = white_targets(t, w);
+            const std::uint64_t bits = t.moves(w, choose(w));
             const double share = d[w] / std::popcount(bits);
-            for (std::uint32_t m = bits; m; m &= m - 1) {
+            for (std::uint64_t m = bits; m; m &= m - 1) {
                 const std::uint32_t b = targets[std::size_t(std::countr_zero(m))];
                 const auto replies =
                     defender == Defender::Random ? t.replies(b) : t.best_replies(b);
                 if (g.black_mated(b) || g.black_stalemated(b) || replies.empty()) continue;
                 for (std::uint32_t w2 : replies)
-                    if (w2 != PositionGraph::NoId) next[w2] += share / double(replies.size());
+                    if (w2 != NoId) next[w2] += share / double(replies.size());
             }
         }
         double change = 0;
@@ -86,7 +107,8 @@ std::vector<double> occupancy(const KrkTables& t, const std::function<int(std::u
 }
 
 // The exact expected moves of a policy, loops capped at LoopCost.
-std::vector<double> values_of(const KrkTables& t, const RSpacePolicy& policy, Defender defender,
+template <class Tables>
+std::vector<double> values_of(const Tables& t, const RSpacePolicy& policy, Defender defender,
                               ExactEvaluation* evaluation = nullptr) {
     const auto eval = evaluate_exact(t.graph(), rspace_move_policy(t, policy), defender);
     std::vector<double> e(eval.expected_moves.size());
@@ -96,19 +118,32 @@ std::vector<double> values_of(const KrkTables& t, const RSpacePolicy& policy, De
     return e;
 }
 
+// The move policy of an r-space policy on either board: the chosen r-action's moves, read from
+// the tables, uniformly.
+template <class Tables, class P, class Distribution>
+void add_rspace_moves(const Tables& t, const RSpacePolicy& policy, const P& p, Distribution& out) {
+    const std::uint32_t w = t.graph().id(p);
+    const auto moves = white_moves(t, w);
+    for (std::uint64_t bits = t.moves(w, choice(t, policy, w)); bits; bits &= bits - 1)
+        out.add(moves[std::size_t(std::countr_zero(bits))]);
+}
+
 }  // namespace
 
 MovePolicy rspace_move_policy(const KrkTables& tables, const RSpacePolicy& policy) {
     return [&tables, policy](const Position& p, MoveDistribution& out) {
-        const std::uint32_t w = tables.graph().id(p);
-        const auto moves = tables.graph().white_moves(w);
-        for (std::uint32_t bits = tables.moves(w, choice(tables, policy, w)); bits;
-             bits &= bits - 1)
-            out.add(moves[std::size_t(std::countr_zero(bits))]);
+        add_rspace_moves(tables, policy, p, out);
     };
 }
 
-RSpacePolicy random_rspace_policy(const KrkTables& t, std::uint64_t seed) {
+SizedMovePolicy rspace_move_policy(const SizedKrkTables& tables, const RSpacePolicy& policy) {
+    return [&tables, policy](const sized::Position& p, SizedMoveDistribution& out) {
+        add_rspace_moves(tables, policy, p, out);
+    };
+}
+
+template <class Tables>
+RSpacePolicy random_rspace_policy(const Tables& t, std::uint64_t seed) {
     std::map<RState, learn::ActionMask> candidates;  // ordered: the same policy for a seed
     for (std::uint32_t w = 0; w < t.graph().white_count(); ++w)
         candidates[t.rstate(w)] |= t.applicable(w) & ~(learn::ActionMask{1} << AnyMove);
@@ -134,7 +169,8 @@ struct Switch {
     int to;
 };
 
-std::vector<Switch> switches_of(const KrkTables& t, const RSpacePolicy& base,
+template <class Tables>
+std::vector<Switch> switches_of(const Tables& t, const RSpacePolicy& base,
                                 const std::vector<double>& e, Defender defender) {
     const std::uint32_t nw = t.graph().white_count();
     const std::vector<double> eb = black_values(t, e, defender);
@@ -183,7 +219,8 @@ std::vector<Switch> switches_of(const KrkTables& t, const RSpacePolicy& base,
 
 }  // namespace
 
-OptimizeResult optimize_rspace(const KrkTables& t, Defender defender, const RSpacePolicy& start,
+template <class Tables>
+OptimizeResult optimize_rspace(const Tables& t, Defender defender, const RSpacePolicy& start,
                                int max_iterations,
                                const std::function<void(const OptimizeStep&)>& progress) {
     OptimizeResult out;
@@ -259,7 +296,8 @@ OptimizeResult optimize_rspace(const KrkTables& t, Defender defender, const RSpa
     return out;
 }
 
-std::vector<RStateDifference> compare_to_reference(const KrkTables& t,
+template <class Tables>
+std::vector<RStateDifference> compare_to_reference(const Tables& t,
                                                    const std::function<int(std::uint32_t)>& choose,
                                                    const RSpacePolicy& reference,
                                                    Defender defender) {
@@ -290,11 +328,13 @@ std::vector<RStateDifference> compare_to_reference(const KrkTables& t,
     return out;
 }
 
-int rspace_choice(const KrkTables& tables, const RSpacePolicy& policy, std::uint32_t w) {
+template <class Tables>
+int rspace_choice(const Tables& tables, const RSpacePolicy& policy, std::uint32_t w) {
     return choice(tables, policy, w);
 }
 
-std::vector<RStateLoss> losses_to_optimum(const KrkTables& t,
+template <class Tables>
+std::vector<RStateLoss> losses_to_optimum(const Tables& t,
                                           const std::function<int(std::uint32_t)>& choose,
                                           const std::vector<double>& optimum) {
     const std::uint32_t nw = t.graph().white_count();
@@ -323,5 +363,25 @@ std::vector<RStateLoss> losses_to_optimum(const KrkTables& t,
     std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.cost > b.cost; });
     return out;
 }
+
+// The explicit instantiations: both boards' tables.
+template RSpacePolicy random_rspace_policy(const KrkTables&, std::uint64_t);
+template OptimizeResult optimize_rspace(const KrkTables&, Defender, const RSpacePolicy&, int,
+                                        const std::function<void(const OptimizeStep&)>&);
+template std::vector<RStateDifference> compare_to_reference(
+    const KrkTables&, const std::function<int(std::uint32_t)>&, const RSpacePolicy&, Defender);
+template int rspace_choice(const KrkTables&, const RSpacePolicy&, std::uint32_t);
+template std::vector<RStateLoss> losses_to_optimum(const KrkTables&,
+                                                   const std::function<int(std::uint32_t)>&,
+                                                   const std::vector<double>&);
+template RSpacePolicy random_rspace_policy(const SizedKrkTables&, std::uint64_t);
+template OptimizeResult optimize_rspace(const SizedKrkTables&, Defender, const RSpacePolicy&, int,
+                                        const std::function<void(const OptimizeStep&)>&);
+template std::vector<RStateDifference> compare_to_reference(
+    const SizedKrkTables&, const std::function<int(std::uint32_t)>&, const RSpacePolicy&, Defender);
+template int rspace_choice(const SizedKrkTables&, const RSpacePolicy&, std::uint32_t);
+template std::vector<RStateLoss> losses_to_optimum(const SizedKrkTables&,
+                                                   const std::function<int(std::uint32_t)>&,
+                                                   const std::vector<double>&);
 
 }  // namespace rookie::krk

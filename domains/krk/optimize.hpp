@@ -19,6 +19,10 @@
 // policy found or returns to a policy seen before, the next step improving the best one
 // again. It stops when no r-state would change, when even a single switch fails, or after
 // max_iterations, and returns the best policy seen: the best found, not a proven optimum.
+//
+// One algorithm on every board: each function below that takes `Tables` is instantiated for
+// KrkTables (8x8, domain.hpp) and SizedKrkTables (n x n, sized_tables.hpp), which offer the same
+// per-start r-states, offered r-actions and move bits, and per-black-position replies.
 
 #include <cstdint>
 #include <functional>
@@ -26,13 +30,16 @@
 #include <vector>
 
 #include "domains/krk/domain.hpp"
+#include "domains/krk/sized_tables.hpp"
 
 namespace rookie::krk {
 
 using RSpacePolicy = std::unordered_map<RState, int>;  // r-state -> r-action; absent: manual
 
-/// The move policy of an r-space policy, read from the tables.
+/// The move policy of an r-space policy, read from the tables (which must outlive it).
 [[nodiscard]] MovePolicy rspace_move_policy(const KrkTables& tables, const RSpacePolicy& policy);
+[[nodiscard]] SizedMovePolicy rspace_move_policy(const SizedKrkTables& tables,
+                                                 const RSpacePolicy& policy);
 
 struct OptimizeStep {
     int iteration = 0;
@@ -65,8 +72,9 @@ struct RStateDifference {
     std::uint32_t example = 0;  // graph id of the most visited position where they differ
 };
 
+template <class Tables>
 [[nodiscard]] std::vector<RStateDifference> compare_to_reference(
-    const KrkTables& tables, const std::function<int(std::uint32_t w)>& choice,
+    const Tables& tables, const std::function<int(std::uint32_t w)>& choice,
     const RSpacePolicy& reference, Defender defender);
 
 /// Where a policy loses against the optimum, per r-state: the share of the policy's visits
@@ -82,20 +90,23 @@ struct RStateLoss {
     int raction = 0;            // the policy's r-action there
 };
 
+template <class Tables>
 [[nodiscard]] std::vector<RStateLoss> losses_to_optimum(
-    const KrkTables& tables, const std::function<int(std::uint32_t w)>& choice,
+    const Tables& tables, const std::function<int(std::uint32_t w)>& choice,
     const std::vector<double>& optimum);
 
 /// The r-action an r-space policy plays at start w (the hand-made choice where it names none).
-[[nodiscard]] int rspace_choice(const KrkTables& tables, const RSpacePolicy& policy,
-                                std::uint32_t w);
+template <class Tables>
+[[nodiscard]] int rspace_choice(const Tables& tables, const RSpacePolicy& policy, std::uint32_t w);
 
 /// Policy iteration from `start` (empty: the hand-made strategy).
+template <class Tables>
 [[nodiscard]] OptimizeResult optimize_rspace(
-    const KrkTables& tables, Defender defender, const RSpacePolicy& start = {},
+    const Tables& tables, Defender defender, const RSpacePolicy& start = {},
     int max_iterations = 40, const std::function<void(const OptimizeStep&)>& progress = {});
 
 /// A uniformly random r-action (among those offered, any_move aside) for every r-state.
-[[nodiscard]] RSpacePolicy random_rspace_policy(const KrkTables& tables, std::uint64_t seed);
+template <class Tables>
+[[nodiscard]] RSpacePolicy random_rspace_policy(const Tables& tables, std::uint64_t seed);
 
 }  // namespace rookie::krk
