@@ -592,7 +592,8 @@ TEST_CASE("rspace and rspace optimize take --size N", "[cli]") {
             "another --name\n");
     r = run_command(rookie_binary() + " rspace optimize --size 5 --name p5 --force --quiet" + db);
     REQUIRE(r.exit_code == 0);
-    for (const std::string bad : {" rspace --size 2", " rspace optimize --size 17" + db}) {
+    for (const std::string& bad :
+         {std::string(" rspace --size 2"), " rspace optimize --size 17" + db}) {
         r = run_command(rookie_binary() + bad);
         INFO(bad);
         REQUIRE(r.exit_code == 2);
