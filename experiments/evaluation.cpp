@@ -125,7 +125,7 @@ Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& d
     const auto start = Clock::now();
     const SizedMovePolicy policy = *make_strategy(o.strategy, ctx);
     const auto symmetry =
-        find_strategy(o.strategy)->symmetric ? PolicySymmetry::Symmetric : PolicySymmetry::None;
+        policy_symmetry(*find_strategy(o.strategy), learned && *shield != ShieldMode::None);
     KrkExactResult r{o.strategy,
                      defender,
                      evaluate_exact(ctx.graph(), policy, defender, symmetry),

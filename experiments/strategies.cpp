@@ -138,9 +138,13 @@ ExactEvaluation evaluate_strategy(std::string_view name, StrategyContext& ctx, D
                                       overrides);
     const auto policy = make_strategy(name, ctx);
     if (!policy) throw std::invalid_argument("unknown strategy '" + std::string(name) + "'");
-    const StrategyInfo* info = find_strategy(name);
     return evaluate_exact(ctx.graph(), *policy, defender,
-                          info->symmetric ? PolicySymmetry::Symmetric : PolicySymmetry::None);
+                          policy_symmetry(*find_strategy(name), false));
+}
+
+PolicySymmetry policy_symmetry(const StrategyInfo& strategy, bool shielded) {
+    const bool symmetric = strategy.symmetric || (strategy.learned && !shielded);
+    return symmetric ? PolicySymmetry::Symmetric : PolicySymmetry::None;
 }
 
 }  // namespace rookie

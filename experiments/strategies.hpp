@@ -78,10 +78,15 @@ struct StrategyInfo {
     bool learned = false;  // plays a stored policy
     // Commutes with the board's symmetries, so the exact evaluator asks it at one start of
     // each class (tablebase/evaluate.hpp). Expectimax's ties come from floating-point values,
-    // which symmetric starts need not share to the last bit; a learned policy under the shield
-    // has a memory.
+    // which symmetric starts need not share to the last bit. The learned strategy is symmetric
+    // bare (its choice is a function of the r-state and the offered r-actions), not under the
+    // shield: see policy_symmetry.
     bool symmetric = false;
 };
+
+/// How the exact evaluator may ask a strategy: once per symmetry class when it is symmetric
+/// (`shielded`: the learned strategy plays under a shield).
+[[nodiscard]] PolicySymmetry policy_symmetry(const StrategyInfo& strategy, bool shielded);
 
 /// Every strategy, in the order help texts list them.
 [[nodiscard]] const std::vector<StrategyInfo>& strategies();

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 #include <utility>
 
 #include "board/index.hpp"
@@ -192,10 +193,20 @@ TEST_CASE("sized evaluation: the hand-made strategy commutes with the 8 symmetri
 
 TEST_CASE("sized evaluation: asking a symmetric policy once per class changes no value",
           "[evaluate][sized]") {
-    const sized::SizedTablebase tb = sized::build_sized_tablebase(6);
+    // On 5x5, where a random learned policy's cycles are small enough to solve in a second.
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(5);
     const sized::SizedGraph g(tb);
+    // A learned policy: random Q-values on the r-states of half the starts (the others
+    // unvisited, so the hand-made order decides there), played bare.
+    learn::QTable q;
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> value(-1, 1);
+    for (std::uint32_t w = 0; w < g.white_count(); w += 2)
+        for (int a = 0; a < RActionCount; ++a)
+            q.set(rstate(g.white_position(w)), a, {value(rng), 1});
     const std::pair<const char*, SizedMovePolicy> policies[] = {
         {"manual", sized_manual_policy()},
+        {"learned, bare", sized_learned_policy(q)},
         {"tablebase", sized_tablebase_policy(tb)},
         {"random", sized_random_policy()}};
     for (const auto& [name, policy] : policies)
@@ -220,6 +231,7 @@ TEST_CASE("evaluation: the 8x8 hand-made strategy asked once per class gives the
     const Tablebase tb = build_tablebase();
     const PositionGraph g(tb);
     for (Defender d : {Defender::Random, Defender::Optimal}) {
+        INFO("against the " << to_string(d) << " defender");
         const ExactEvaluation every = evaluate_exact(g, manual_policy(), d);
         const ExactEvaluation once =
             evaluate_exact(g, manual_policy(), d, PolicySymmetry::Symmetric);
