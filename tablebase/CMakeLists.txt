@@ -1,5 +1,5 @@
 add_library(rookie_tablebase STATIC tablebase.cpp retrograde.cpp graph.cpp evaluate.cpp play.cpp verify.cpp
-  sized_tablebase.cpp sized_verify.cpp sized_graph.cpp)
+  sized_tablebase.cpp sized_graph.cpp)
 add_library(rookie::tablebase ALIAS rookie_tablebase)
 find_package(Threads REQUIRED)
 target_link_libraries(rookie_tablebase PUBLIC rookie::board PRIVATE Threads::Threads rookie::warnings)

@@ -9,9 +9,11 @@
 // own index and SQLite rows; a sized table is stored as these two arrays, one blob each
 // (store/sized_tablebase_table.hpp).
 //
-// The solver (sized_tablebase.cpp) is the 8x8 one with 256-bit sets in place of bitboards:
-// for each placement of the white pieces, the black king's squares as one set, the black king's
-// steps as shifts of the whole set, each white move as one OR of the position it leads to.
+// The solver is the 8x8 one (retrograde.hpp: one algorithm over the square-set type) with
+// 256-bit sets in place of bitboards: for each placement of the white pieces, the black king's
+// squares as one set, the black king's steps as shifts of the whole set, each white move as one
+// OR of the position it leads to. Probe and best moves (tablebase.cpp) and the consistency
+// check (verify.cpp) are also the 8x8 table's, written once for both.
 
 #include <array>
 #include <cstdint>

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cassert>
+#include <type_traits>
 
 #include "board/movegen.hpp"
+#include "tablebase/sized_tablebase.hpp"
 
 namespace rookie {
 
@@ -11,35 +13,57 @@ Tablebase::Tablebase(std::vector<std::uint8_t> values) : values_(std::move(value
     assert(values_.size() == IndexSize);
 }
 
-Probe Tablebase::probe(const Position& p) const {
+namespace {
+
+// One probe and one choice of best moves for every board: all they read of a table is
+// value(position), and legal_moves and make_move are the position's own (found by
+// argument-dependent lookup).
+template <class Table, class P>
+Probe probe_table(const Table& tb, const P& p) {
     if (!p.has_rook()) return {Outcome::Draw, std::nullopt};
-    const std::uint8_t v = values_[position_index(p)];
+    const std::uint8_t v = tb.value(p);
     assert(v != IllegalValue);
     if (v == DrawValue) return {Outcome::Draw, std::nullopt};
     if (v == 0 && p.side_to_move == Color::Black) return {Outcome::Mated, 0};
     return {Outcome::Win, v};
 }
 
-MoveList Tablebase::best_moves(const Position& p) const {
-    const MoveList all = legal_moves(p);
+template <class Table, class P>
+auto best_moves_in(const Table& tb, const P& p) {
+    const auto all = legal_moves(p);
     if (!p.has_rook()) return all;
-    const std::uint8_t v = values_[position_index(p)];
-    MoveList best;
+    const std::uint8_t v = tb.value(p);
+    std::remove_const_t<decltype(all)> best;
     if (p.side_to_move == Color::White) {
         // A won position has a move to a black loss one shorter; none is shorter.
-        for (Move m : all)
-            if (values_[position_index(make_move(p, m))] + 1 == v) best.push_back(m);
+        for (auto m : all)
+            if (tb.value(make_move(p, m)) + 1 == v) best.push_back(m);
         return best;
     }
     // Black: take the rook if it can; otherwise resist as long as possible.
-    for (Move m : all)
+    for (auto m : all)
         if (m.to() == p.white_rook) best.push_back(m);
     if (!best.empty()) return best;
     int longest = -1;
-    for (Move m : all) longest = std::max<int>(longest, values_[position_index(make_move(p, m))]);
-    for (Move m : all)
-        if (values_[position_index(make_move(p, m))] == longest) best.push_back(m);
+    for (auto m : all) longest = std::max<int>(longest, tb.value(make_move(p, m)));
+    for (auto m : all)
+        if (tb.value(make_move(p, m)) == longest) best.push_back(m);
     return best;
+}
+
+}  // namespace
+
+Probe Tablebase::probe(const Position& p) const {
+    return probe_table(*this, p);
+}
+MoveList Tablebase::best_moves(const Position& p) const {
+    return best_moves_in(*this, p);
+}
+Probe sized::SizedTablebase::probe(const sized::Position& p) const {
+    return probe_table(*this, p);
+}
+sized::MoveList sized::SizedTablebase::best_moves(const sized::Position& p) const {
+    return best_moves_in(*this, p);
 }
 
 std::string describe(const Probe& probe) {

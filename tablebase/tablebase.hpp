@@ -45,6 +45,8 @@ class Tablebase {
 
     /// The raw value of a slot: a DTM, DrawValue or IllegalValue.
     [[nodiscard]] std::uint8_t value(std::uint32_t index) const { return values_[index]; }
+    /// The raw value of a position with its rook.
+    [[nodiscard]] std::uint8_t value(const Position& p) const { return values_[position_index(p)]; }
     [[nodiscard]] std::span<const std::uint8_t> values() const { return values_; }
     [[nodiscard]] bool empty() const { return values_.empty(); }
 
@@ -53,7 +55,8 @@ class Tablebase {
 
     /// White to move: the moves that keep the DTM optimal (mate soonest). Black to move: the
     /// longest resistance: take the rook when possible, else the replies that maximise the DTM.
-    /// K vs K: every legal move. Empty when the side to move has no move.
+    /// K vs K: every legal move. Empty when the side to move has no move. (tablebase.cpp:
+    /// probe and best_moves are written once for this table and sized::SizedTablebase.)
     [[nodiscard]] MoveList best_moves(const Position& p) const;
 
     bool operator==(const Tablebase&) const = default;

@@ -6,6 +6,8 @@
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
+#include "board/sized_notation.hpp"
+#include "tablebase/sized_tablebase.hpp"
 
 namespace rookie {
 
@@ -16,68 +18,90 @@ void error(VerifyReport& r, std::size_t keep, const std::string& what) {
     if (r.first.size() < keep) r.first.push_back(what);
 }
 
-}  // namespace
+// Every slot of a table, legal or not: f(its position, its stored value, its index).
+template <class F>
+void for_each_slot(const Tablebase& tb, F&& f) {
+    for (std::uint32_t i = 0; i < IndexSize; ++i) f(position_from_index(i), tb.value(i), i);
+}
+template <class F>
+void for_each_slot(const sized::SizedTablebase& tb, F&& f) {
+    const auto cells = static_cast<std::size_t>(tb.size() * tb.size());
+    for (Color side : {Color::White, Color::Black})
+        for (std::size_t i = 0; i < cells * cells * cells; ++i)
+            f(sized::placement_at(tb.size(), i, side), tb.values(side)[i], i);
+}
 
-VerifyReport check_consistency(const Tablebase& tb, std::size_t keep) {
+// White to move, mate in v: some move reaches a black loss in v - 1, none a shorter one.
+template <class Table, class P>
+void check_white(const Table& tb, const P& p, std::uint8_t v, VerifyReport& r, std::size_t keep) {
+    if (v == DrawValue || v == 0) return error(r, keep, to_fen(p) + ": white to move is not won");
+    int best = 1000;
+    for (auto m : legal_moves(p)) {
+        const std::uint8_t after = tb.value(make_move(p, m));
+        if (after != DrawValue) best = std::min<int>(best, after);
+    }
+    if (best + 1 != v)
+        error(r, keep,
+              to_fen(p) + ": mate in " + std::to_string(v) + " but the best move reaches " +
+                  (best == 1000 ? std::string("no loss") : "a loss in " + std::to_string(best)));
+}
+
+// Black to move: mated (0) or stalemated (a draw) with no move, a draw when it can take the
+// rook, else lost in the largest value over its replies.
+template <class Table, class P>
+void check_black(const Table& tb, const P& p, std::uint8_t v, VerifyReport& r, std::size_t keep) {
+    const auto moves = legal_moves(p);
+    if (moves.empty()) {
+        if (v != (in_check(p) ? 0 : DrawValue))
+            error(r, keep, to_fen(p) + ": mate/stalemate value is wrong");
+        return;
+    }
+    if (std::any_of(moves.begin(), moves.end(), [&](auto m) { return m.to() == p.white_rook; })) {
+        if (v != DrawValue)
+            error(r, keep, to_fen(p) + ": black can take the rook but it is not a draw");
+        return;
+    }
+    int worst = -1;
+    for (auto m : moves) worst = std::max<int>(worst, tb.value(make_move(p, m)));
+    if (v != worst)
+        error(r, keep,
+              to_fen(p) + ": value " + std::to_string(v) + " but the longest reply gives " +
+                  std::to_string(worst));
+}
+
+// The Bellman conditions, the symmetries and the illegal slots of any board's table.
+template <class Table>
+VerifyReport check_table(const Table& tb, std::size_t keep) {
     VerifyReport r;
-    for (std::uint32_t i = 0; i < IndexSize; ++i) {
-        const Position p = position_from_index(i);
-        const std::uint8_t v = tb.value(i);
+    for_each_slot(tb, [&](const auto& p, std::uint8_t v, std::size_t i) {
         if (!is_legal(p)) {
             if (v != IllegalValue)
                 error(r, keep, "illegal placement has a value: index " + std::to_string(i));
-            continue;
+            return;
         }
         ++r.checked;
-        const std::string fen = to_fen(p);
-        if (v == IllegalValue) {
-            error(r, keep, fen + ": legal position marked illegal");
-            continue;
-        }
+        if (v == IllegalValue) return error(r, keep, to_fen(p) + ": legal position marked illegal");
         for (Symmetry sym : AllSymmetries)
-            if (tb.value(position_index(transform(sym, p))) != v)
+            if (tb.value(transform(sym, p)) != v)
                 error(r, keep,
-                      fen + ": value differs from its image under symmetry " +
+                      to_fen(p) + ": value differs from its image under symmetry " +
                           std::to_string(static_cast<int>(sym)));
-        const MoveList moves = legal_moves(p);
-        if (p.side_to_move == Color::White) {
-            if (v == DrawValue || v == 0) {
-                error(r, keep, fen + ": white to move is not won");
-                continue;
-            }
-            int best = 1000;
-            for (Move m : moves) {
-                const std::uint8_t after = tb.value(position_index(make_move(p, m)));
-                if (after != DrawValue) best = std::min<int>(best, after);
-            }
-            if (best + 1 != v)
-                error(r, keep,
-                      fen + ": mate in " + std::to_string(v) + " but the best move reaches " +
-                          (best == 1000 ? std::string("no loss")
-                                        : "a loss in " + std::to_string(best)));
-            continue;
-        }
-        const bool can_take =
-            std::any_of(moves.begin(), moves.end(), [&](Move m) { return m.to() == p.white_rook; });
-        if (moves.empty()) {
-            const std::uint8_t expected = in_check(p) ? 0 : DrawValue;
-            if (v != expected) error(r, keep, fen + ": mate/stalemate value is wrong");
-            continue;
-        }
-        if (can_take) {
-            if (v != DrawValue)
-                error(r, keep, fen + ": black can take the rook but it is not a draw");
-            continue;
-        }
-        int worst = -1;
-        for (Move m : moves)
-            worst = std::max<int>(worst, tb.value(position_index(make_move(p, m))));
-        if (v != worst)
-            error(r, keep,
-                  fen + ": value " + std::to_string(v) + " but the longest reply gives " +
-                      std::to_string(worst));
-    }
+        if (p.side_to_move == Color::White)
+            check_white(tb, p, v, r, keep);
+        else
+            check_black(tb, p, v, r, keep);
+    });
     return r;
+}
+
+}  // namespace
+
+VerifyReport check_consistency(const Tablebase& tb, std::size_t keep) {
+    return check_table(tb, keep);
+}
+
+VerifyReport sized::check_consistency(const SizedTablebase& tb, std::size_t keep) {
+    return check_table(tb, keep);
 }
 
 VerifyReport check_krkopt(const Tablebase& tb, std::istream& rows, std::size_t keep) {
