@@ -1,15 +1,14 @@
 // The n x n tablebase (tablebase/sized_tablebase.hpp) against the published sequences, the
-// independent counts of REFERENCE.md, the 8x8 tablebase, and a naive solver.
+// independent counts of REFERENCE.md, the 8x8 tablebase, and a naive solver. The consistency
+// check and the best moves are tested on both boards at once in test_tablebase.cpp.
 
 #include <catch2/catch.hpp>
-
-#include <map>
-#include <random>
 
 #include "board/sized_notation.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tablebase/sized_reference.hpp"
 #include "tablebase/sized_tablebase.hpp"
+#include "tests/tablebases.hpp"
 
 using namespace rookie;
 using sized::SizedTablebase;
@@ -18,10 +17,7 @@ namespace {
 
 // Every size's table, built once for all the tests of this file.
 const SizedTablebase& table(int n) {
-    static std::map<int, SizedTablebase> built;
-    auto it = built.find(n);
-    if (it == built.end()) it = built.emplace(n, sized::build_sized_tablebase(n)).first;
-    return it->second;
+    return testing::Tables<SizedTablebase>::solved(n);
 }
 
 // A solver written the plain way: values over explicit positions, one move at a time, level by
@@ -149,52 +145,5 @@ TEST_CASE("sized tablebase: a naive solver gives every value on 4x4 to 6x6", "[t
         const auto [white, black] = naive_solve(n);
         REQUIRE(table(n).values(Color::White) == white);
         REQUIRE(table(n).values(Color::Black) == black);
-    }
-}
-
-TEST_CASE("sized tablebase: consistency holds, and a changed value is found",
-          "[tablebase][sized]") {
-    for (int n : {3, 5, 9}) {
-        const VerifyReport r = sized::check_consistency(table(n));
-        INFO("n = " << n << ": " << (r.first.empty() ? "" : r.first.front()));
-        REQUIRE(r.errors == 0);
-        REQUIRE(r.checked > 0);
-    }
-    auto white = table(6).values(Color::White);
-    const auto black = table(6).values(Color::Black);
-    const auto p = sized::parse_fen("6/6/2k3/6/6/R3K1 w - - 0 1", 6).value();
-    const SizedTablebase shape(6, white, black);
-    white[shape.placement_index(p)] += 1;
-    const VerifyReport broken = sized::check_consistency(SizedTablebase(6, white, black));
-    REQUIRE(broken.errors > 0);
-}
-
-TEST_CASE("sized tablebase: probes and best moves on 10x10 and 12x12", "[tablebase][sized]") {
-    for (int n : {10, 12}) {
-        const SizedTablebase& tb = table(n);
-        std::mt19937_64 rng(static_cast<std::uint64_t>(n));
-        std::uniform_int_distribution<int> coord(0, n - 1);
-        for (int k = 0; k < 300;) {
-            sized::Position p;
-            p.size = static_cast<std::uint8_t>(n);
-            p.white_king = sized::make_square(coord(rng), coord(rng));
-            p.white_rook = sized::make_square(coord(rng), coord(rng));
-            p.black_king = sized::make_square(coord(rng), coord(rng));
-            if (!sized::is_legal(p)) continue;
-            ++k;
-            const Probe probe = tb.probe(p);
-            REQUIRE(probe.outcome == Outcome::Win);
-            // Following best moves for both sides mates in exactly the probed number of moves.
-            sized::Position q = p;
-            int white_moves = 0;
-            while (!sized::is_checkmate(q)) {
-                const sized::MoveList best = tb.best_moves(q);
-                REQUIRE_FALSE(best.empty());
-                white_moves += q.side_to_move == Color::White;
-                q = sized::make_move(q, best[0]);
-                REQUIRE(q.has_rook());
-            }
-            REQUIRE(white_moves == *probe.dtm);
-        }
     }
 }

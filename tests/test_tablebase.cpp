@@ -5,18 +5,19 @@
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
+#include "board/sized_notation.hpp"
 #include "tablebase/gaviota.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tablebase/verify.hpp"
 #include "tests/skip.hpp"
+#include "tests/tablebases.hpp"
 
 using namespace rookie;
 
 namespace {
 
 const Tablebase& solved() {
-    static const Tablebase tb = build_tablebase();
-    return tb;
+    return testing::Tables<Tablebase>::solved(8);
 }
 
 }  // namespace
@@ -56,13 +57,26 @@ TEST_CASE("the tablebase satisfies the Bellman conditions and its symmetries", "
     for (const auto& e : r.first) FAIL(e);
 }
 
-TEST_CASE("the consistency check catches a wrong value", "[tablebase]") {
-    std::vector<std::uint8_t> values(solved().values().begin(), solved().values().end());
-    const Position p = parse_fen("8/8/8/8/8/2k5/1R6/K7 w - - 0 1").value();
-    values[position_index(p)] = 15;  // is 16
-    const VerifyReport r = check_consistency(Tablebase(std::move(values)));
-    // The position itself and its 7 symmetric images disagree.
-    REQUIRE(r.errors >= 1);
+TEMPLATE_TEST_CASE("the consistency check holds, and finds a value changed by one", "[tablebase]",
+                   Tablebase, sized::SizedTablebase) {
+    using T = testing::Tables<TestType>;
+    for (int n : T::CheckedSizes) {
+        const VerifyReport r = check_consistency(T::solved(n));
+        INFO("n = " << n << ": " << (r.first.empty() ? "" : r.first.front()));
+        REQUIRE(r.errors == 0);
+        REQUIRE(r.checked > 0);
+    }
+    const int n = T::CheckedSizes.back();
+    const TestType& tb = T::solved(n);
+    const auto p = T::random(n, 1, 1).front();  // white to move: a mate in v >= 1
+    const std::uint8_t v = tb.value(p);
+    REQUIRE(p.side_to_move == Color::White);
+    for (int changed : {v - 1, v + 1}) {
+        INFO(to_fen(p) << ": " << int(v) << " changed to " << changed);
+        // The position itself (and its symmetric images, which now differ) disagree.
+        const auto broken = T::with_value(tb, p, static_cast<std::uint8_t>(changed));
+        REQUIRE(check_consistency(broken).errors >= 1);
+    }
 }
 
 TEST_CASE("every legal position agrees with the Gaviota tables", "[tablebase][oracle]") {
@@ -104,18 +118,39 @@ TEST_CASE("probes and best moves", "[tablebase]") {
     REQUIRE(tb.best_moves(take).size() == 1);
     REQUIRE(tb.best_moves(take)[0] == Move(Square::B2, Square::A1));
     REQUIRE(tb.probe(parse_fen("8/8/8/4k3/8/8/8/4K3 w - - 0 1").value()).outcome == Outcome::Draw);
+}
 
-    // Over many positions: white's best moves lose exactly one move of DTM, black's keep it.
-    for (std::uint32_t i = 0; i < IndexSize; i += 97) {
-        const Position p = position_from_index(i);
-        if (!is_legal(p) || tb.value(i) == DrawValue || count_moves(p) == 0) continue;
-        for (Move m : tb.best_moves(p)) {
-            const std::uint8_t after = tb.value(position_index(make_move(p, m)));
-            if (p.side_to_move == Color::White)
-                REQUIRE(after + 1 == tb.value(i));
-            else
-                REQUIRE(after == tb.value(i));
+TEMPLATE_TEST_CASE("best moves keep the depth to mate and mate in exactly the probed moves",
+                   "[tablebase]", Tablebase, sized::SizedTablebase) {
+    using T = testing::Tables<TestType>;
+    for (int n : T::PlayedSizes) {
+        const TestType& tb = T::solved(n);
+        long lines = 0;
+        for (const auto& p : T::random(n, static_cast<std::uint64_t>(n), 2000)) {
+            INFO(to_fen(p));
+            const Probe probe = tb.probe(p);
+            if (p.side_to_move == Color::White) REQUIRE(probe.outcome == Outcome::Win);
+            if (probe.outcome == Outcome::Draw) continue;
+            // White's best moves lose exactly one move of DTM, black's keep it.
+            const std::uint8_t v = tb.value(p);
+            for (auto m : tb.best_moves(p)) {
+                const std::uint8_t after = tb.value(make_move(p, m));
+                REQUIRE(int(after) == (p.side_to_move == Color::White ? v - 1 : v));
+            }
+            // Following best moves for both sides mates in exactly the probed number of moves.
+            auto q = p;
+            int white_moves = 0;
+            while (!is_checkmate(q)) {
+                const auto best = tb.best_moves(q);
+                REQUIRE_FALSE(best.empty());
+                white_moves += q.side_to_move == Color::White;
+                q = make_move(q, best[0]);
+                REQUIRE(q.has_rook());
+            }
+            REQUIRE(white_moves == *probe.dtm);
+            ++lines;
         }
+        REQUIRE(lines > 1000);
     }
 }
 
