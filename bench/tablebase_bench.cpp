@@ -31,42 +31,74 @@ double time_ms(F&& f) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// The 16 x 16 table (one core), stored and loaded; the hand-made strategy evaluated exactly on
-// 12 x 12 and 16 x 16 (its relations tabulated on all cores).
-void sized_figures(int repeat, std::vector<BenchFigure>& out) {
+// What one board's build, store and load figures are called, their targets, and how many runs
+// each takes (the median is kept).
+struct TableFigures {
+    std::string build, build_target;
+    std::string write, write_target;
+    std::string load, load_target;
+    int builds = 1, writes = 1, loads = 1;
+};
+
+// Times `build()` (the table in memory), `write(db)` (stored in a new SQLite file) and
+// `load(db)` (read back), the same way on every board.
+template <class Build, class Write, class Load>
+void time_table(const TableFigures& f, Build build, Write write, Load load,
+                std::vector<BenchFigure>& out) {
     namespace fs = std::filesystem;
     std::vector<double> t;
-    sized::SizedTablebase tb;
-    for (int i = 0; i < std::max(repeat, 3); ++i)
-        t.push_back(time_ms([&] { tb = sized::build_sized_tablebase(16); }));
-    out.push_back({"16x16 retrograde build in memory (one core)", median(t), "ms", "<= 1000 ms"});
+    for (int i = 0; i < f.builds; ++i) t.push_back(time_ms(build));
+    out.push_back({f.build, median(t), "ms", f.build_target});
     const fs::path dir =
         fs::temp_directory_path() / ("rookie-bench-" + std::to_string(std::random_device{}()));
     fs::create_directories(dir);
     t.clear();
-    for (int i = 0; i < repeat; ++i) {
+    for (int i = 0; i < f.writes; ++i) {
         fs::remove(dir / "tb.db");
         t.push_back(time_ms([&] {
             auto db = store::open_for_writing(dir / "tb.db");
-            store::write_sized_tablebase(db, 16, tb.values(Color::White), tb.values(Color::Black),
-                                         0);
+            write(db);
         }));
     }
-    out.push_back(
-        {"16x16 write to a new SQLite file", median(t), "ms", "build + write <= 5000 ms"});
+    out.push_back({f.write, median(t), "ms", f.write_target});
     t.clear();
-    for (int i = 0; i < repeat; ++i)
+    for (int i = 0; i < f.loads; ++i)
         t.push_back(time_ms([&] {
             auto db = store::open_for_reading(dir / "tb.db");
-            const auto stored = store::read_sized_tablebase(*db, 16);
-            tb = sized::SizedTablebase(16, stored->white, stored->black);
+            load(*db);
         }));
-    out.push_back({"16x16 load from SQLite into memory", median(t), "ms", ""});
+    out.push_back({f.load, median(t), "ms", f.load_target});
     fs::remove_all(dir);
+}
+
+// The 16 x 16 table (one core), stored and loaded; the hand-made strategy evaluated exactly on
+// 12 x 12 and 16 x 16 (its relations tabulated on all cores).
+void sized_figures(int repeat, std::vector<BenchFigure>& out) {
+    std::vector<double> t;
+    sized::SizedTablebase tb;
+    const TableFigures figures{"16x16 retrograde build in memory (one core)",
+                               "<= 1000 ms",
+                               "16x16 write to a new SQLite file",
+                               "build + write <= 5000 ms",
+                               "16x16 load from SQLite into memory",
+                               "",
+                               std::max(repeat, 3),
+                               repeat,
+                               repeat};
+    time_table(
+        figures, [&] { tb = sized::build_sized_tablebase(16); },
+        [&](auto& db) {
+            store::write_sized_tablebase(db, 16, tb.values(Color::White), tb.values(Color::Black),
+                                         0);
+        },
+        [&](auto& db) {
+            const auto stored = store::read_sized_tablebase(db, 16);
+            tb = sized::SizedTablebase(16, stored->white, stored->black);
+        },
+        out);
 
     const sized::SizedTablebase twelve = sized::build_sized_tablebase(12);
     const sized::SizedGraph graph(twelve);
-    t.clear();
     for (int i = 0; i < repeat; ++i)
         t.push_back(time_ms([&] {
             static_cast<void>(evaluate_exact(graph, krk::sized_manual_policy(), Defender::Random,
@@ -88,37 +120,22 @@ void sized_figures(int repeat, std::vector<BenchFigure>& out) {
 }  // namespace
 
 std::vector<BenchFigure> run_tablebase_bench(int repeat) {
-    namespace fs = std::filesystem;
     std::vector<BenchFigure> out;
     std::vector<double> t;
-    Tablebase tb;
-
-    for (int i = 0; i < std::max(repeat, 5); ++i)
-        t.push_back(time_ms([&] { tb = build_tablebase(); }));
-    out.push_back({"retrograde build in memory", median(t), "ms", "<= 10 ms"});
-
-    const fs::path dir =
-        fs::temp_directory_path() / ("rookie-bench-" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir);
-    t.clear();
-    for (int i = 0; i < repeat; ++i) {
-        fs::remove(dir / "tb.db");
-        t.push_back(time_ms([&] {
-            auto db = store::open_for_writing(dir / "tb.db");
-            store::write_tablebase(db, tb.values(), 0);
-        }));
-    }
-    out.push_back({"write to a new SQLite file", median(t), "ms", "<= 500 ms"});
-
-    t.clear();
-    Tablebase loaded;
-    for (int i = 0; i < std::max(repeat, 5); ++i)
-        t.push_back(time_ms([&] {
-            auto db = store::open_for_reading(dir / "tb.db");
-            loaded = Tablebase(store::read_tablebase(*db)->values);
-        }));
-    out.push_back({"load from SQLite into memory", median(t), "ms", "<= 50 ms"});
-    fs::remove_all(dir);
+    Tablebase tb, loaded;
+    const TableFigures figures{"retrograde build in memory",
+                               "<= 10 ms",
+                               "write to a new SQLite file",
+                               "<= 500 ms",
+                               "load from SQLite into memory",
+                               "<= 50 ms",
+                               std::max(repeat, 5),
+                               repeat,
+                               std::max(repeat, 5)};
+    time_table(
+        figures, [&] { tb = build_tablebase(); },
+        [&](auto& db) { store::write_tablebase(db, tb.values(), 0); },
+        [&](auto& db) { loaded = Tablebase(store::read_tablebase(db)->values); }, out);
 
     // Probes of random legal positions, the index computed each time.
     std::vector<Position> positions;
@@ -143,30 +160,25 @@ std::vector<BenchFigure> run_tablebase_bench(int repeat) {
     for (int i = 0; i < repeat; ++i)
         t.push_back(time_ms([&] { graph = std::make_unique<PositionGraph>(tb); }));
     out.push_back({"position graph (once per process)", median(t), "ms", ""});
-    t.clear();
-    for (int i = 0; i < repeat; ++i)
-        t.push_back(time_ms([&] {
-            static_cast<void>(evaluate_exact(*graph, tablebase_policy(tb), Defender::Random));
-        }));
-    out.push_back(
-        {"exact evaluation, tablebase policy vs random king", median(t), "ms", "<= 1000 ms"});
-    t.clear();
-    for (int i = 0; i < repeat; ++i)
-        t.push_back(time_ms([&] {
-            static_cast<void>(evaluate_exact(*graph, tablebase_policy(tb), Defender::Optimal));
-        }));
-    out.push_back(
-        {"exact evaluation, tablebase policy vs optimal defender", median(t), "ms", "<= 1000 ms"});
     for (Defender d : {Defender::Random, Defender::Optimal}) {
+        const std::string defender = d == Defender::Random ? "random king" : "optimal defender";
+        t.clear();
+        for (int i = 0; i < repeat; ++i)
+            t.push_back(time_ms(
+                [&] { static_cast<void>(evaluate_exact(*graph, tablebase_policy(tb), d)); }));
+        out.push_back(
+            {"exact evaluation, tablebase policy vs " + defender, median(t), "ms", "<= 1000 ms"});
+    }
+    for (Defender d : {Defender::Random, Defender::Optimal}) {
+        const std::string defender = d == Defender::Random ? "random king" : "optimal defender";
         t.clear();
         for (int i = 0; i < repeat; ++i)
             t.push_back(time_ms([&] {
                 static_cast<void>(
                     evaluate_exact(*graph, krk::manual_policy(), d, PolicySymmetry::Symmetric));
             }));
-        out.push_back({"8x8 exact evaluation, hand-made strategy vs " +
-                           std::string(d == Defender::Random ? "random king" : "optimal defender"),
-                       median(t), "ms", "<= 300 ms"});
+        out.push_back({"8x8 exact evaluation, hand-made strategy vs " + defender, median(t), "ms",
+                       "<= 300 ms"});
     }
     sized_figures(repeat, out);
     return out;

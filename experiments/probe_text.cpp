@@ -126,9 +126,9 @@ int print_build(const TablebaseBuild& b) {
     const RetrogradeTimings& t = b.timings;
     fmt::print("KRK tablebase built and stored in '{}'\n\n", b.database);
     fmt::print("  phase                      time\n");
-    fmt::print("  classify (mates, draws) {:>8.2f} ms\n", t.classify * 1e3);
+    fmt::print("  classify (mates)        {:>8.2f} ms\n", t.classify * 1e3);
     fmt::print("  propagate ({} rounds)    {:>8.2f} ms\n", t.iterations, t.propagate * 1e3);
-    fmt::print("  finish                  {:>8.2f} ms\n", t.finish * 1e3);
+    fmt::print("  finish (draws)          {:>8.2f} ms\n", t.finish * 1e3);
     fmt::print("  store (one transaction) {:>8.2f} ms\n\n", b.store_ms);
     return print_stats(b.stats);
 }
