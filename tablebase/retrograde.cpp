@@ -57,12 +57,14 @@ class Geometry {
     static constexpr int S = Stride<Set>;
 
     struct Cell {
-        Set bit;                                // the square
-        Set near;                               // the king's neighbours on the board
-        std::uint8_t steps = 0;                 // king steps: step[0 .. steps), dense indices
-        std::array<std::uint8_t, 8> step{};     //
-        std::array<std::uint8_t, 5> ray_end{};  // rook rays: ray[ray_end[d] .. ray_end[d+1]),
-        std::array<std::uint8_t, std::size_t{2} * (S - 1)> ray{};  // nearest square first
+        Set bit;   // the square
+        Set near;  // the king's neighbours on the board
+        // The king's steps, step[0 .. steps), and the rook's 4 rays, ray[ray_end[d] ..
+        // ray_end[d + 1]) nearest square first, as dense indices.
+        std::uint8_t steps = 0;
+        std::array<std::uint8_t, 8> step{};
+        std::array<std::uint8_t, 5> ray_end{};
+        std::array<std::uint8_t, std::size_t{2} * (S - 1)> ray{};
     };
 
     explicit Geometry(int size) : n(size), cells(static_cast<std::size_t>(size * size)) {

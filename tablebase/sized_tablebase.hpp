@@ -53,6 +53,7 @@ class SizedTablebase {
 /// The position of a dense index on an n x n board.
 [[nodiscard]] Position placement_at(int size, std::size_t index, Color side);
 
+/// As RetrogradeTimings, propagate including the finish (the draws marked after the rounds).
 struct SizedTimings {
     double classify = 0, propagate = 0;
     int rounds = 0;
