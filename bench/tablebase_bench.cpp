@@ -72,7 +72,7 @@ void time_table(const TableFigures& f, Build build, Write write, Load load,
 }
 
 // The 16 x 16 table (one core), stored and loaded; the hand-made strategy evaluated exactly on
-// 12 x 12 and 16 x 16 (its relations tabulated on all cores).
+// 12 x 12 (every core) and 16 x 16 (one core, as issue 25's target is set).
 void sized_figures(int repeat, std::vector<BenchFigure>& out) {
     std::vector<double> t;
     sized::SizedTablebase tb;
@@ -104,17 +104,17 @@ void sized_figures(int repeat, std::vector<BenchFigure>& out) {
             static_cast<void>(evaluate_exact(graph, krk::sized_manual_policy(), Defender::Random,
                                              PolicySymmetry::Symmetric));
         }));
-    out.push_back({"12x12 exact evaluation, hand-made strategy vs random king", median(t), "ms",
-                   "16x16 <= 30000 ms"});
-    // Once, whatever the repeat count: a minute or more, most of it the policy's relations
-    // of 14 million starts.
+    out.push_back({"12x12 exact evaluation, hand-made strategy vs random king (every core)",
+                   median(t), "ms", ""});
+    // Once, whatever the repeat count: some ten seconds, most of it the graph's components and
+    // the relations of the 1.8 million starts that represent the 14 million.
     const sized::SizedGraph sixteen(tb);
-    out.push_back({"16x16 exact evaluation, hand-made strategy vs optimal defender", time_ms([&] {
-                       static_cast<void>(evaluate_exact(sixteen, krk::sized_manual_policy(),
-                                                        Defender::Optimal,
-                                                        PolicySymmetry::Symmetric));
-                   }),
-                   "ms", "<= 15000 ms"});
+    out.push_back(
+        {"16x16 exact evaluation, hand-made strategy vs optimal defender (one core)", time_ms([&] {
+             static_cast<void>(evaluate_exact(sixteen, krk::sized_manual_policy(),
+                                              Defender::Optimal, PolicySymmetry::Symmetric, 1));
+         }),
+         "ms", "<= 15000 ms (goal 5000)"});
 }
 
 }  // namespace

@@ -608,9 +608,10 @@ ExactEvaluation evaluate_exact(const PositionGraph& g, const MovePolicy& policy,
 }
 
 ExactEvaluation evaluate_exact(const sized::SizedGraph& g, const SizedMovePolicy& policy,
-                               Defender defender, PolicySymmetry symmetry) {
-    return evaluate<sized::SizedGraph, SizedMoveDistribution>(
-        g, policy, defender, symmetry, std::max(1u, std::thread::hardware_concurrency()));
+                               Defender defender, PolicySymmetry symmetry, unsigned threads) {
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    return evaluate<sized::SizedGraph, SizedMoveDistribution>(g, policy, defender, symmetry,
+                                                              threads);
 }
 
 SizedMovePolicy sized_random_policy() {

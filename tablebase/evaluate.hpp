@@ -62,11 +62,13 @@ enum class PolicySymmetry { None, Symmetric };
                                              Defender defender,
                                              PolicySymmetry symmetry = PolicySymmetry::None);
 
-/// The same on the n x n board. The policy is tabulated on every core, so it must be safe to
-/// call from several threads at once (the built-in n x n policies are).
+/// The same on the n x n board. The policy is tabulated on `threads` threads (0: one per
+/// core), so it must be safe to call from several threads at once (the built-in n x n
+/// policies are).
 [[nodiscard]] ExactEvaluation evaluate_exact(const sized::SizedGraph& graph,
                                              const SizedMovePolicy& policy, Defender defender,
-                                             PolicySymmetry symmetry = PolicySymmetry::None);
+                                             PolicySymmetry symmetry = PolicySymmetry::None,
+                                             unsigned threads = 0);
 [[nodiscard]] SizedMovePolicy sized_random_policy();
 [[nodiscard]] SizedMovePolicy sized_tablebase_policy(const sized::SizedTablebase& tb);
 /// Expectimax's values on the n x n board (the optimal expected white moves against the random
