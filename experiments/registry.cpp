@@ -1,8 +1,10 @@
 #include "experiments/registry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -21,6 +23,12 @@
 namespace rookie {
 
 namespace {
+
+// The choices of KRK's size option: every n x n board, sized::MinSize..sized::MaxSize (the parser
+// below also takes "NxN").
+constexpr std::array<std::string_view, 14> KrkSizes{"3",  "4",  "5",  "6",  "7",  "8",  "9",
+                                                    "10", "11", "12", "13", "14", "15", "16"};
+static_assert(KrkSizes.size() == sized::MaxSize - sized::MinSize + 1 && KrkSizes[0] == "3");
 
 Result<Environment> parse_krk(const EnvironmentOptions& o) {
     Environment env;
@@ -87,11 +95,12 @@ DomainSpec krk_spec() {
                   .schedule = learn::AlphaSchedule::Visits,
                   .method = learn::Method::Model,
                   .paper_figure = 9},
-        .parameters = {{"defender",
-                        "random",
-                        "black's play: random (the paper) or optimal (the longest resistance)",
-                        {"random", "optimal"}},
-                       {"size", "8", "n of the n x n board, 3..16", {}}},
+        .parameters =
+            {{"defender",
+              "random",
+              "black's play: random (the paper) or optimal (the longest resistance)",
+              {"random", "optimal"}},
+             {"size", "8", "n of the n x n board, 3..16", {KrkSizes.begin(), KrkSizes.end()}}},
         .flat_baseline = false,
         .parse_environment = parse_krk,
         .make_task =

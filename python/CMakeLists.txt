@@ -5,7 +5,7 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(ROOKIE_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/rookie)
-pybind11_add_module(rookie_python NO_EXTRAS module.cpp batch.cpp)  # no LTO: it doubled the link time
+pybind11_add_module(rookie_python NO_EXTRAS module.cpp batch.cpp krk_batch.cpp)  # no LTO: it doubled the link time
 set_target_properties(rookie_python PROPERTIES OUTPUT_NAME _rookie
                                                LIBRARY_OUTPUT_DIRECTORY ${ROOKIE_PYTHON_DIR})
 target_include_directories(rookie_python PRIVATE ${PROJECT_SOURCE_DIR})

@@ -21,7 +21,7 @@
 namespace rookie::python {
 
 /// How an observation is laid out: relation bits (0/1 bytes), one integer state id, or piece
-/// planes (0/1 bytes, planes x 8 x 8).
+/// planes (0/1 bytes, planes x n x n).
 enum class ObsKind { Bits, Discrete, Planes };
 
 class Batch {
@@ -42,6 +42,10 @@ class Batch {
     virtual void seed(int i, std::uint64_t seed) = 0;
     /// Starts a new episode in copy i from its generator.
     virtual void reset(int i) = 0;
+    /// Starts a new episode in copy i from a start given as text (KRK: a FEN of the board's
+    /// size, white to move, the rook on the board). Throws std::invalid_argument, naming what
+    /// is wrong, for a bad start or an environment that takes none; nothing changes then.
+    virtual void reset_to(int i, const std::string& start) = 0;
     /// One step of every copy; actions[i] is copy i's. Throws std::invalid_argument, naming the
     /// copy and the action, when one is out of range or masked, before any copy moves.
     virtual void step(const std::int64_t* actions, bool autoreset) = 0;
@@ -72,11 +76,17 @@ class Batch {
 };
 
 struct KrkOptions {
-    bool board = false;  // observation "board" (planes, 128 move actions), else "relational"
+    bool board = false;  // observation "board" (planes, 2 n^2 move actions), else "relational"
     bool optimal_defender = false;
+    int size = 8;  // the n x n board, sized::MinSize..sized::MaxSize
+    /// false: the 8x8 board played through the n x n code (the tests' oracle at n = 8).
+    bool tables = true;
 };
 
-/// KRK-v0 on the 8x8 board (the shared KRK tables are built on first use, about a second).
+/// KRK-v0 on the n x n board. On 8x8 the shared KRK tables (krk_context.hpp) are built on first
+/// use, about a second; on n x n the board's tablebase (under a second on 16 x 16), and the
+/// relations are computed as the episode goes. Throws std::invalid_argument for a size out of
+/// range.
 [[nodiscard]] std::unique_ptr<Batch> make_krk(int n, KrkOptions options);
 /// Grid-v0: primitive (state ids, the 4 moves) or relational (2 relation bits, 2 r-actions).
 [[nodiscard]] std::unique_ptr<Batch> make_grid(int n, int width, int height, bool relational);

@@ -117,6 +117,17 @@ void bind_batch(py::module_& m) {
             },
             py::arg("i"))
         .def(
+            "reset_to",
+            [](Batch& b, int i, const std::string& start) {
+                check_index(b, i);
+                try {
+                    b.reset_to(i, start);
+                } catch (const std::invalid_argument& e) {
+                    throw py::value_error(e.what());
+                }
+            },
+            py::arg("i"), py::arg("start"))
+        .def(
             "step",
             [](Batch& b, py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> a,
                bool autoreset) {
@@ -155,16 +166,25 @@ void bind_batch(py::module_& m) {
 
     m.def(
         "make_krk",
-        [](int n, const std::string& observation, const std::string& defender) {
+        [](int n, const std::string& observation, const std::string& defender, int size,
+           bool tables) {
             if (observation != "relational" && observation != "board")
                 throw py::value_error(
                     fmt::format("observation='{}': expected 'relational' or 'board'", observation));
             if (defender != "random" && defender != "optimal")
                 throw py::value_error(
                     fmt::format("defender='{}': expected 'random' or 'optimal'", defender));
-            return python::make_krk(n, {observation == "board", defender == "optimal"});
+            try {
+                return python::make_krk(
+                    n, {observation == "board", defender == "optimal", size, tables});
+            } catch (const std::invalid_argument& e) {
+                throw py::value_error(e.what());
+            }
         },
-        py::arg("num_envs"), py::arg("observation"), py::arg("defender"));
+        py::arg("num_envs"), py::arg("observation"), py::arg("defender"), py::arg("size") = 8,
+        py::arg("tables") = true,
+        "KRK-v0's batch on the n x n board; tables=False plays 8x8 through the n x n code (the "
+        "tests' oracle)");
     m.def(
         "make_grid",
         [](int n, int w, int h, bool relational) {
@@ -501,23 +521,39 @@ py::list preconditions(std::uint64_t key) {
     return out;
 }
 
-int move_action(const std::string& fen, const std::string& move) {
-    const auto p = parse_fen(fen);
+// Calls f with the position of a FEN on any board: the 8x8 parser for eight ranks (as the
+// module always read them), the n x n one otherwise.
+template <class F>
+auto with_position(const std::string& fen, F&& f) {
+    const std::string placement = fen.substr(0, fen.find(' '));
+    if (std::count(placement.begin(), placement.end(), '/') == 7) {
+        const auto p = parse_fen(fen);
+        if (!p) throw py::value_error(fmt::format("bad FEN '{}': {}", fen, p.error()));
+        return f(*p);
+    }
+    const auto p = sized::parse_fen(fen);
     if (!p) throw py::value_error(fmt::format("bad FEN '{}': {}", fen, p.error()));
-    if (p->side_to_move != Color::White || !p->has_rook())
-        throw py::value_error("the board encoding is for white to move with the rook on the board");
-    const auto m = parse_move(*p, move);
-    if (!m) throw py::value_error(fmt::format("move '{}': {}", move, m.error()));
-    return python::encode_move(*p, *m);
+    return f(*p);
+}
+
+int move_action(const std::string& fen, const std::string& move) {
+    return with_position(fen, [&](const auto& p) {
+        if (p.side_to_move != Color::White || !p.has_rook())
+            throw py::value_error(
+                "the board encoding is for white to move with the rook on the board");
+        const auto m = parse_move(p, move);
+        if (!m) throw py::value_error(fmt::format("move '{}': {}", move, m.error()));
+        return python::encode_move(p, *m);
+    });
 }
 
 std::string action_move(const std::string& fen, int action) {
-    const auto p = parse_fen(fen);
-    if (!p) throw py::value_error(fmt::format("bad FEN '{}': {}", fen, p.error()));
-    for (Move m : legal_moves(*p))
-        if (p->side_to_move == Color::White && python::encode_move(*p, m) == action)
-            return to_uci(m);
-    throw py::value_error(fmt::format("action {} is not a legal move in '{}'", action, fen));
+    return with_position(fen, [&](const auto& p) {
+        for (const auto m : legal_moves(p))
+            if (p.side_to_move == Color::White && python::encode_move(p, m) == action)
+                return to_uci(m);
+        throw py::value_error(fmt::format("action {} is not a legal move in '{}'", action, fen));
+    });
 }
 
 // ---- The store: baseline runs for the report --------------------------------------------------
