@@ -30,7 +30,9 @@ _OBSERVATIONS = {"KRK-v0": ("relational", "board"), "Grid-v0": ("primitive", "re
 
 
 def _choice(name, value, allowed):
-    if value not in allowed:
+    # Numeric choices (KRK's board sizes) take integers only: not 12.0, "12" or True.
+    integer = isinstance(value, (int, np.integer)) and not isinstance(value, bool)
+    if value not in allowed or (all(isinstance(a, int) for a in allowed) and not integer):
         raise ValueError(f"{name}={value!r}: expected one of {', '.join(map(repr, allowed))}")
     return value
 
@@ -59,10 +61,8 @@ def _check(env_id, options):
     _choice("observation", options["observation"], _OBSERVATIONS[env_id])
     for p in _DOMAINS[env_id]["parameters"]:
         if p["choices"]:
-            _choice(p["name"], options[p["name"]], tuple(p["choices"]))
-    if env_id == "KRK-v0" and options["size"] != 8:
-        raise ValueError(f"size={options['size']!r}: KRK-v0 plays on the 8x8 board only so far "
-                         "(the n x n boards are the command line's: rookie train --size N)")
+            _choice(p["name"], options[p["name"]],
+                    tuple(_python_value(env_id, p["name"], c) for c in p["choices"]))
     if env_id == "Grid-v0":
         size = options["size"]
         if (not isinstance(size, (tuple, list)) or len(size) != 2
@@ -83,7 +83,9 @@ def _batch(env_id, num_envs, kwargs):
     _check(env_id, options)
     relational = options["observation"] == "relational"
     if env_id == "KRK-v0":
-        batch = _rookie.make_krk(num_envs, options["observation"], options["defender"])
+        options["size"] = int(options["size"])
+        batch = _rookie.make_krk(num_envs, options["observation"], options["defender"],
+                                 options["size"])
     elif env_id == "Grid-v0":
         size = options["size"]
         batch = _rookie.make_grid(num_envs, int(size[0]), int(size[1]), relational)
@@ -100,6 +102,18 @@ def _spaces_of(batch):
     else:
         obs = spaces.box(0, 1, tuple(batch.obs_shape), np.uint8)
     return obs, spaces.discrete(batch.action_count)
+
+
+def _start_option(env_id, options):
+    """The FEN of ``reset(options={"fen": ...})`` (KRK only), or None."""
+    options = dict(options or {})
+    fen = options.pop("fen", None) if env_id == "KRK-v0" else None
+    if options:
+        taken = "only 'fen' is taken" if env_id == "KRK-v0" else "none are taken"
+        raise ValueError(f"reset: unknown options {sorted(options)} ({taken})")
+    if fen is not None and not isinstance(fen, str):
+        raise ValueError(f"reset: fen={fen!r}: expected a FEN string")
+    return fen
 
 
 def _strip(env_id):
@@ -137,15 +151,19 @@ class RookieEnv(_EnvBase):
         return info
 
     def reset(self, *, seed=None, options=None):
+        """Starts an episode: a random start, or for KRK ``options={"fen": fen}``, that position
+        (a FEN of the board's size, white to move with the rook; ValueError otherwise)."""
         if spaces.HAVE_GYMNASIUM:
             super().reset(seed=seed)
-        if options:
-            raise ValueError(f"reset: unknown options {sorted(options)} (none are taken)")
+        fen = _start_option(self.env_id, options)
+        if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
+            raise ValueError(f"seed={seed!r}: expected a non-negative integer")
+        if fen is not None:
+            self._batch.reset_to(0, fen)  # first: a bad FEN changes nothing
         if seed is not None:
-            if not isinstance(seed, (int, np.integer)) or seed < 0:
-                raise ValueError(f"seed={seed!r}: expected a non-negative integer")
             self._batch.seed(0, int(seed))
-        self._batch.reset(0)
+        if fen is None:
+            self._batch.reset(0)
         self._over = False
         return self._observation(), self._info()
 

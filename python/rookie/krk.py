@@ -1,8 +1,10 @@
-"""KRK on the 8x8 board from Python: every white-to-move start with its observations, the
-relational vocabulary, and exact evaluation of a policy over all 175,168 starts.
+"""KRK from Python: the relational vocabulary and the board view's move encoding on every
+board; on the 8x8 board, every white-to-move start with its observations and exact evaluation
+of a policy over all 175,168 starts.
 
-The board view's move encoding: action = 64 * piece + to, piece 0 the white king and 1 the
-rook, ``to`` the target square (a1 = 0, b1 = 1, ..., h8 = 63).
+The board view's move encoding on the n x n board (3 <= n <= 16): action = n^2 * piece + to,
+piece 0 the white king and 1 the rook, ``to`` the target square n * rank + file (a1 = 0,
+b1 = 1, ...), 2 n^2 actions. On 8x8 that is 64 * piece + to, h8 = 63, 128 actions.
 """
 
 import numpy as np
@@ -11,7 +13,12 @@ from . import _rookie
 
 RELATIONS = tuple(_rookie.relation_names())
 RACTIONS = tuple(_rookie.raction_names())
-BOARD_ACTIONS = 128
+BOARD_ACTIONS = 128  # the 8x8 board's: board_actions(8)
+
+
+def board_actions(size=8):
+    """The number of board-view actions on the n x n board: 2 n^2."""
+    return 2 * int(size) ** 2
 _positions = None
 
 
@@ -66,10 +73,11 @@ def evaluate_positions(moves, defender="random"):
 
 
 def move_action(fen, move):
-    """The board view's action of a move (UCI or SAN) in a white-to-move position."""
+    """The board view's action of a move (UCI or SAN) in a white-to-move position of any board
+    (the FEN's ranks give n)."""
     return _rookie.move_action(fen, move)
 
 
 def action_move(fen, action):
-    """The UCI move of a board-view action in a white-to-move position."""
+    """The UCI move of a board-view action in a white-to-move position of any board."""
     return _rookie.action_move(fen, int(action))

@@ -1,17 +1,81 @@
-"""Gymnasium API conformance of KRK-v0, Grid-v0 and Taxi-v0, single and batched."""
+"""Gymnasium API conformance of KRK-v0, Grid-v0 and Taxi-v0, single and batched; KRK-v0 on
+the n x n boards against the tablebase, the command line and the 8x8 code."""
 
+import collections
+import hashlib
+import re
 import unittest
 
 import numpy as np
 
 import rookie
-from rookie import krk
+from rookie import _rookie, krk
 from support import rookie_json
 
 CONFIGS = [("KRK-v0", {"observation": "relational"}),
            ("KRK-v0", {"observation": "board", "defender": "optimal"}),
+           ("KRK-v0", {"size": 5}), ("KRK-v0", {"size": 12, "observation": "board"}),
+           ("KRK-v0", {"size": 12, "defender": "optimal"}),
            ("Grid-v0", {"size": (4, 3)}), ("Grid-v0", {"observation": "relational"}),
            ("Taxi-v0", {}), ("Taxi-v0", {"variant": "modified", "observation": "relational"})]
+
+
+# ---- KRK positions in Python, from the FEN alone (for the n x n checks) ---------------------
+
+FILES = "abcdefghijklmnop"
+
+
+def pieces_of(fen):
+    """(n, {square: piece}, side to move) of a FEN; squares named as in UCI ("a10")."""
+    placement, side = fen.split()[:2]
+    ranks = placement.split("/")
+    pieces = {}
+    for i, row in enumerate(ranks):
+        f = 0
+        for token in re.findall(r"\d+|\D", row):
+            if token.isdigit():
+                f += int(token)
+            else:
+                pieces[f"{FILES[f]}{len(ranks) - i}"] = token
+                f += 1
+    return len(ranks), pieces, side
+
+
+def fen_from(n, pieces, side):
+    rows = []
+    for rank in range(n, 0, -1):
+        row, empty = "", 0
+        for f in range(n):
+            piece = pieces.get(f"{FILES[f]}{rank}")
+            if piece:
+                row += (str(empty) if empty else "") + piece
+                empty = 0
+            else:
+                empty += 1
+        rows.append(row + (str(empty) if empty else ""))
+    return "/".join(rows) + f" {side} - - 0 1"
+
+
+def after(fen, uci):
+    """The FEN after a move; what stands on the target is taken."""
+    n, pieces, side = pieces_of(fen)
+    origin, target = re.fullmatch(r"([a-p]\d+)([a-p]\d+)", uci).groups()
+    pieces[target] = pieces.pop(origin)
+    return fen_from(n, pieces, "b" if side == "w" else "w")
+
+
+def placement(fen):
+    """A FEN's board and side to move, without the clocks."""
+    return " ".join(fen.split()[:2])
+
+
+def planes_of(fen):
+    """The board view's observation of a FEN: planes K, R, k; [plane, rank, file]."""
+    n, pieces, _ = pieces_of(fen)
+    out = np.zeros((3, n, n), dtype=np.uint8)
+    for square, piece in pieces.items():
+        out["KRk".index(piece), int(square[1:]) - 1, FILES.index(square[0])] = 1
+    return out
 
 
 def first_legal(info):
@@ -22,6 +86,20 @@ def episode(env, seed, rng_seed, limit=400):
     """One episode with random offered actions: every (obs, reward, terminated, truncated)."""
     rng = np.random.default_rng(rng_seed)
     obs, info = env.reset(seed=seed)
+    out = [(np.array(obs).tolist(), None, False, False)]
+    for _ in range(limit):
+        a = int(rng.choice(np.flatnonzero(info["action_mask"])))
+        obs, reward, terminated, truncated, info = env.step(a)
+        out.append((np.array(obs).tolist(), reward, terminated, truncated))
+        if terminated or truncated:
+            break
+    return out
+
+
+def episode_from(env, fen, seed, rng_seed, limit=400):
+    """episode() from a FEN start."""
+    rng = np.random.default_rng(rng_seed)
+    obs, info = env.reset(seed=seed, options={"fen": fen})
     out = [(np.array(obs).tolist(), None, False, False)]
     for _ in range(limit):
         a = int(rng.choice(np.flatnonzero(info["action_mask"])))
@@ -72,9 +150,10 @@ class Api(unittest.TestCase):
                         self.assertIsInstance(reward, float)
                         done = terminated or truncated
                 if env_id == "KRK-v0":
-                    self.assertEqual(env.action_space.n, 27 if kw["observation"] == "relational"
-                                     else 128)
-                    shape = (26,) if kw["observation"] == "relational" else (3, 8, 8)
+                    n = kw.get("size", 8)
+                    relational = kw.get("observation", "relational") == "relational"
+                    self.assertEqual(env.action_space.n, 27 if relational else 2 * n * n)
+                    shape = (26,) if relational else (3, n, n)
                     self.assertEqual(env.observation_space.shape, shape)
         self.assertEqual(rookie.make("Taxi-v0").observation_space.n, 500)  # Taxi-v3's ids
 
@@ -139,8 +218,6 @@ class Api(unittest.TestCase):
             rookie.make("Taxi-v0", variant="huge")
         with self.assertRaisesRegex(ValueError, "size="):
             rookie.make("Grid-v0", size=(0, 5))
-        with self.assertRaisesRegex(ValueError, "size=6: KRK-v0 plays on the 8x8 board only"):
-            rookie.make("KRK-v0", size=6)
         # The options and their defaults are the C++ registry's (experiments/registry.hpp).
         self.assertEqual(rookie.envs.defaults("KRK-v0"),
                          {"observation": "relational", "defender": "random", "size": 8})
@@ -196,6 +273,244 @@ class Vector(unittest.TestCase):
             vec.step(actions[:2])
         with self.assertRaisesRegex(ValueError, "num_envs=0"):
             rookie.make_vec("Grid-v0", num_envs=0)
+
+
+def digest(kw, seeds=range(5)):
+    """A digest of seeded 8x8 episodes with random offered actions: starts, actions, rewards,
+    endings, r-states, observations."""
+    h = hashlib.sha256()
+    env = rookie.make("KRK-v0", render_mode="ansi", **kw)
+    for seed in seeds:
+        obs, info = env.reset(seed=seed)
+        rng = np.random.default_rng(seed)
+        h.update(env.render().encode())
+        while True:
+            a = int(rng.choice(np.flatnonzero(info["action_mask"])))
+            obs, r, term, trunc, info = env.step(a)
+            h.update(f"{a} {r} {term} {trunc} {info.get('rstate')} {env.render()}".encode())
+            h.update(np.asarray(obs).tobytes())
+            if term or trunc:
+                break
+    return h.hexdigest()[:16]
+
+
+def batch_episode(batch, fen, seed):
+    """One episode of a C++ batch of one from a FEN, random offered actions: every step."""
+    batch.reset_to(0, fen)
+    batch.seed(0, seed)
+    rng = np.random.default_rng(seed)
+    out = []
+    while True:
+        a = int(rng.choice(np.flatnonzero(batch.action_mask()[0])))
+        batch.step(np.array([a], dtype=np.int64), False)
+        out.append((a, float(batch.reward()[0]), bool(batch.terminated()[0]),
+                    bool(batch.truncated()[0]), placement(batch.render(0)),
+                    batch.observation()[0].tolist(), batch.action_mask()[0].tolist(),
+                    int(batch.keys()[0])))
+        if out[-1][2] or out[-1][3]:
+            return out
+
+
+class Boards(unittest.TestCase):
+    """KRK-v0 with size=n: sized spaces, the rules, the masks, and n = 8 unchanged."""
+
+    def test_every_size_choice_makes_its_board(self):
+        sizes = [p for p in rookie.envs._DOMAINS["KRK-v0"]["parameters"] if p["name"] == "size"]
+        self.assertEqual(sizes[0]["choices"], [str(n) for n in range(3, 17)])  # the registry's
+        for n in range(3, 17):
+            with self.subTest(n=n):
+                board = rookie.make("KRK-v0", size=n, observation="board", render_mode="ansi")
+                self.assertEqual(board.observation_space.shape, (3, n, n))
+                self.assertEqual(board.action_space.n, 2 * n * n)
+                self.assertEqual(krk.board_actions(n), 2 * n * n)
+                obs, info = board.reset(seed=n)
+                fen = board.render()
+                self.assertEqual(pieces_of(fen)[0], n)
+                np.testing.assert_array_equal(obs, planes_of(fen))
+                self.assertEqual(info["action_mask"].shape, (2 * n * n,))
+                relational = rookie.make("KRK-v0", size=n)
+                self.assertEqual(relational.observation_space.shape, (26,))
+                self.assertEqual(relational.action_space.n, 27)
+                self.assertEqual(relational.options["size"], n)
+
+    def play_by_the_rules(self, n, observation, seeds):
+        """Episodes with random offered actions against the random defender, each step held to
+        the rules through the tablebase's move lists. Returns how the episodes ended."""
+        env = rookie.make("KRK-v0", size=n, observation=observation, render_mode="ansi")
+        tb = rookie.Tablebase(size=n)
+        ended = collections.Counter()
+        for seed in seeds:
+            obs, info = env.reset(seed=seed)
+            rng = np.random.default_rng(seed)
+            for move in range(1, 51):
+                fen = env.render()
+                if observation == "board":
+                    np.testing.assert_array_equal(obs, planes_of(fen))
+                a = int(rng.choice(np.flatnonzero(info["action_mask"])))
+                moves = tb.probe(fen)["moves"]
+                # The move played: the action's in the board view; one of the legal ones else.
+                if observation == "board":
+                    moves = [m for m in moves if m["uci"] == krk.action_move(fen, a)]
+                    self.assertEqual(len(moves), 1)
+                replies = {}
+                for m in moves:
+                    if not (m["checkmate"] or m["stalemate"]):
+                        for r in tb.probe(after(fen, m["uci"]))["moves"]:
+                            replies[placement(after(after(fen, m["uci"]), r["uci"]))] = r
+                next_obs, reward, terminated, truncated, info = env.step(a)
+                where = f"n={n} seed={seed} move {move}: {fen}"
+                if terminated:  # mate, stalemate or the rook taken; the position moved from
+                    np.testing.assert_array_equal(next_obs, obs)
+                    self.assertFalse(truncated)
+                    if info["success"]:
+                        self.assertEqual(reward, 1.0)
+                        self.assertTrue(any(m["checkmate"] for m in moves), where)
+                        ended["mate"] += 1
+                    else:
+                        self.assertEqual(reward, -1.0)
+                        self.assertTrue(any(m["stalemate"] for m in moves)
+                                        or any(r["insufficient_material"]
+                                               for r in replies.values()), where)
+                        ended["draw"] += 1
+                    break
+                self.assertFalse(info["success"])
+                self.assertIn(placement(env.render()), replies, where)
+                self.assertFalse(replies[placement(env.render())]["insufficient_material"])
+                if observation == "board":
+                    self.assertFalse(moves[0]["checkmate"] or moves[0]["stalemate"], where)
+                self.assertEqual(truncated, move == 50, where)
+                self.assertEqual(reward, -1.0 if move == 50 else 0.0, where)
+                self.assertEqual(info["steps"], move)
+                obs = next_obs
+            else:
+                ended["fifty moves"] += 1
+        return ended
+
+    def test_episodes_end_as_the_rules_say(self):
+        ended = collections.Counter()
+        for n, seeds in ((5, range(10)), (12, range(2))):
+            for observation in ("board", "relational"):
+                with self.subTest(n=n, observation=observation):
+                    ended += self.play_by_the_rules(n, observation, seeds)
+        self.assertEqual(set(ended), {"mate", "draw", "fifty moves"}, ended)
+
+    def test_the_tablebase_s_moves_mate_in_its_dtm(self):
+        # White plays a best move; the optimal defender holds out exactly the DTM, the random
+        # one at most that long.
+        for n in (3, 5, 12):
+            tb = rookie.Tablebase(size=n)
+            for defender in ("optimal", "random"):
+                env = rookie.make("KRK-v0", size=n, observation="board", defender=defender,
+                                  render_mode="ansi")
+                for seed in range(3):
+                    with self.subTest(n=n, defender=defender, seed=seed):
+                        obs, info = env.reset(seed=seed)
+                        answer = tb.probe(env.render())
+                        if answer["category"] != "win":
+                            continue  # a drawn start (the rook en prise)
+                        moves = (answer["dtm"] + 1) // 2
+                        for step in range(1, moves + 1):
+                            best = tb.probe(env.render())["moves"][0]["uci"]
+                            obs, reward, terminated, truncated, info = env.step(
+                                krk.move_action(env.render(), best))
+                            if terminated:
+                                break
+                        self.assertEqual((reward, terminated, info["success"]), (1.0, True, True))
+                        if defender == "optimal":
+                            self.assertEqual(info["steps"], moves)
+
+    def test_masks_are_the_legal_moves_and_the_offered_ractions(self):
+        for n in (5, 12):
+            board = rookie.make("KRK-v0", size=n, observation="board", render_mode="ansi")
+            relational = rookie.make("KRK-v0", size=n, render_mode="ansi")
+            tb = rookie.Tablebase(size=n)
+            for seed in range(2):
+                with self.subTest(n=n, seed=seed):
+                    obs, info = board.reset(seed=seed)
+                    fen = board.render()
+                    legal = sorted(krk.move_action(fen, m["uci"]) for m in tb.probe(fen)["moves"])
+                    self.assertEqual(np.flatnonzero(info["action_mask"]).tolist(), legal, fen)
+                    for a in legal:
+                        self.assertEqual(krk.move_action(fen, krk.action_move(fen, a)), a)
+                        self.assertLess(a, 2 * n * n)
+                    obs, info = relational.reset(seed=seed)
+                    fen = relational.render()
+                    explained = rookie_json("explain", "--size", str(n), "--quiet", fen)
+                    self.assertEqual(info["rstate"], explained["rstate"], fen)
+                    self.assertEqual(info["rstate"], krk.rstate_key(obs))
+                    offered = [r["applicable"] and len(r["moves"]) > 0
+                               for r in explained["ractions"]]
+                    self.assertEqual(info["action_mask"].tolist(), offered, fen)
+        # The encoding: n^2 * piece + n * rank + file.
+        self.assertEqual(krk.move_action("K4/5/2k2/5/1R3 w - - 0 1", "b1b4"), 25 + 5 * 3 + 1)
+        self.assertEqual(krk.move_action("K4/5/2k2/5/1R3 w - - 0 1", "a5a4"), 5 * 3)
+        fen12 = "K11/12/12/12/12/12/12/12/12/2k9/12/1R10 w - - 0 1"
+        self.assertEqual(krk.action_move(fen12, 144 + 12 * 9 + 1), "b1b10")
+
+    def test_the_n_x_n_code_at_8_plays_the_8x8_episodes(self):
+        # The same start, the same seed: the n x n domain at n = 8 gives the 8x8 tables'
+        # episodes, step by step (observations, masks, rewards, endings, r-states).
+        starts = rookie.make("KRK-v0", render_mode="ansi")
+        for observation in ("relational", "board"):
+            for defender in ("random", "optimal"):
+                tables = _rookie.make_krk(1, observation, defender, 8, True)
+                general = _rookie.make_krk(1, observation, defender, 8, False)
+                for seed in range(10):
+                    starts.reset(seed=100 + seed)
+                    fen = starts.render()
+                    with self.subTest(observation=observation, defender=defender, fen=fen):
+                        self.assertEqual(batch_episode(tables, fen, seed),
+                                         batch_episode(general, fen, seed))
+
+    def test_the_8x8_episodes_are_unchanged(self):
+        # Digests of seeded episodes taken before the n x n boards came to Python (main 95f15d6).
+        for kw, expected in (({}, "4c046a9340ba988b"), ({"defender": "optimal"}, "a6ee0e82bd2f9911"),
+                             ({"observation": "board"}, "993adc1a062da460"),
+                             ({"observation": "board", "defender": "optimal"}, "ffb0d0151e5c76e6")):
+            with self.subTest(**kw):
+                self.assertEqual(digest(kw), expected)
+        self.assertEqual(krk.move_action("8/8/8/8/8/2k5/1R6/K7 w - - 0 1", "b2b8"), 64 + 57)
+
+    def test_a_start_from_a_fen(self):
+        env = rookie.make("KRK-v0", size=12, observation="board", render_mode="ansi")
+        fen = "K11/12/12/12/12/12/12/12/12/2k9/12/1R10 w - - 0 1"
+        obs, info = env.reset(seed=3, options={"fen": fen})
+        self.assertEqual(env.render(), fen)
+        np.testing.assert_array_equal(obs, planes_of(fen))
+        self.assertEqual(info["steps"], 0)
+        first = episode_from(env, fen, 3, 1)
+        self.assertEqual(first[0][0], planes_of(fen).tolist())
+        self.assertEqual(first, episode_from(env, fen, 3, 1))  # the same seed, the same episode
+        self.assertNotEqual(first, episode_from(env, fen, 4, 1))
+        eight = rookie.make("KRK-v0", render_mode="ansi")
+        eight.reset(options={"fen": "8/8/8/8/8/2k5/1R6/K7 w - - 0 1"})
+        self.assertEqual(eight.render(), "8/8/8/8/8/2k5/1R6/K7 w - - 0 1")
+
+    def test_bad_sizes_and_starts(self):
+        for size in (2, 17, "12", 12.0, True):
+            with self.subTest(size=size):
+                with self.assertRaisesRegex(ValueError, r"size=.*expected one of 3, 4, 5"):
+                    rookie.make("KRK-v0", size=size)
+        with self.assertRaisesRegex(ValueError, "size=17: expected 3 to 16"):
+            _rookie.make_krk(1, "board", "random", 17)
+        env = rookie.make("KRK-v0", size=12, render_mode="ansi")
+        env.reset(seed=1)
+        before = env.render()
+        for fen, why in (("8/8/8/8/8/2k5/1R6/K7 w - - 0 1", "8 ranks; expected 12"),
+                         ("K11/12/12/12/12/12/12/12/12/2k9/12/1R10 b - - 0 1", "white to move"),
+                         ("K11/12/12/12/12/12/12/12/12/2k9/12/12 w - - 0 1", "white rook"),
+                         ("nonsense", "fen 'nonsense'")):
+            with self.subTest(fen=fen):
+                with self.assertRaisesRegex(ValueError, why):
+                    env.reset(options={"fen": fen})
+                self.assertEqual(env.render(), before)  # nothing changed
+        with self.assertRaisesRegex(ValueError, "expected a FEN string"):
+            env.reset(options={"fen": 12})
+        with self.assertRaisesRegex(ValueError, r"unknown options \['start'\] \(only 'fen'"):
+            env.reset(options={"start": "x"})
+        with self.assertRaisesRegex(ValueError, r"unknown options \['fen'\] \(none are taken\)"):
+            rookie.make("Grid-v0").reset(options={"fen": "x"})
+        env.step(first_legal(env._info()))  # the episode goes on
 
 
 if __name__ == "__main__":

@@ -144,20 +144,25 @@ class Shape(unittest.TestCase):
 
 
 class Agreement(unittest.TestCase):
-    def test_against_the_command_line_on_random_positions(self):
-        rng = np.random.default_rng(2026)
-        tb = rookie.Tablebase()
+    def agree_with_the_command_line(self, n, count, seed):
+        """probe on `count` random legal n x n positions equals `rookie tablebase probe --size n
+        --json`: the value, and the set of best moves."""
+        rng = np.random.default_rng(seed)
+        tb = rookie.Tablebase(size=n)
         fens = []
-        while len(fens) < 300:
-            wk, wr, bk = (tuple(rng.integers(0, 8, 2)) for _ in range(3))
-            fen = fen_of(8, wk, wr, bk, "wb"[int(rng.integers(2))])
+        while len(fens) < count:
+            wk, wr, bk = (tuple(rng.integers(0, n, 2)) for _ in range(3))
+            fen = fen_of(n, wk, wr, bk, "wb"[int(rng.integers(2))])
             try:
                 tb.probe(fen)
             except ValueError:
                 continue  # illegal placement
             fens.append(fen)
-        answers = rookie_json("tablebase", "probe", stdin="\n".join(fens) + "\n")
+        answers = rookie_json("tablebase", "probe", "--size", str(n), "--quiet",
+                              stdin="\n".join(fens) + "\n")
+        self.assertEqual(len(answers), count)
         for fen, cli in zip(fens, answers):
+            self.assertEqual(cli["fen"], fen)
             got = tb.probe(fen)
             white = fen.split()[1] == "w"
             if cli["result"] == "draw":
@@ -177,6 +182,14 @@ class Agreement(unittest.TestCase):
                 self.assertEqual(got["dtm"], 1 - got["moves"][0]["dtm"], fen)
             if got["category"] == "loss" and not got["checkmate"]:
                 self.assertEqual(got["dtm"], -got["moves"][0]["dtm"] - 1, fen)
+
+    def test_against_the_command_line_on_random_positions(self):
+        self.agree_with_the_command_line(8, 300, 2026)
+
+    def test_against_the_command_line_on_n_x_n_boards(self):
+        for n in (3, 5, 12, 16):
+            with self.subTest(n=n):
+                self.agree_with_the_command_line(n, 40, 2026 + n)
 
     def test_every_position_against_an_independent_solver(self):
         for n in (4, 5):
