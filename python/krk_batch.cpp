@@ -154,8 +154,12 @@ struct BoardView {
 
 // A start on the n x n board: a legal FEN of that size, white to move, the rook on the board.
 sized::Position parse_start(const std::string& fen, int size) {
-    const auto p = sized::parse_fen(fen, size);
+    const auto p = sized::parse_fen(fen);
     if (!p) throw std::invalid_argument(fmt::format("fen '{}': {}", fen, p.error()));
+    if (board_size(*p) != size)
+        throw std::invalid_argument(
+            fmt::format("fen '{}': the board is {}x{}; this environment plays on {}x{} (size={})",
+                        fen, board_size(*p), board_size(*p), size, size, size));
     if (p->side_to_move != Color::White)
         throw std::invalid_argument(
             fmt::format("fen '{}': a start has white to move (the learner plays white)", fen));

@@ -1,6 +1,6 @@
 """Environment throughput: steps a second of make_vec(id, num_envs=N), stepped from Python.
 
-    /usr/bin/python3 -m rookie.bench [--seconds S] [--repeats R] [--json]
+    /usr/bin/python3 -m rookie.bench [--seconds S] [--repeats R] [--krk-sizes 8,12] [--json]
 
 Each measurement steps every copy with its first offered action (a numpy argmax over the
 action mask, counted in the time) for about S seconds and reports the median over R repeats,
@@ -38,17 +38,26 @@ def main(argv=None):
     p.add_argument("--seconds", type=float, default=1.0, help="time per measurement")
     p.add_argument("--repeats", type=int, default=5, help="measurements per case (median)")
     p.add_argument("--sizes", default="1,64,1024", help="batch sizes, comma-separated")
+    p.add_argument("--krk-sizes", default="8", help="KRK-v0's boards (n x n), comma-separated")
     p.add_argument("--json", action="store_true", help="one JSON document")
     args = p.parse_args(argv)
     if args.seconds <= 0 or args.repeats < 1:
         raise SystemExit("rookie.bench: --seconds must be positive and --repeats at least 1")
     try:
         sizes = [int(s) for s in args.sizes.split(",")]
+        boards = [int(s) for s in args.krk_sizes.split(",")]
     except ValueError:
-        raise SystemExit(f"rookie.bench: --sizes '{args.sizes}' is not a list of integers")
+        raise SystemExit(f"rookie.bench: --sizes '{args.sizes}' and --krk-sizes "
+                         f"'{args.krk_sizes}' must be lists of integers")
+    cases = [(env_id, {**kwargs, "size": b} if b not in (None, 8) else kwargs)
+             for env_id, kwargs in CASES for b in (boards if env_id == "KRK-v0" else [None])]
     rows = []
-    envs.make_vec("KRK-v0")  # the shared KRK tables, built once, outside the timings
-    for env_id, kwargs in CASES:
+    for b in boards:  # the shared KRK tables and each board's tablebase, outside the timings
+        try:
+            envs.make_vec("KRK-v0", size=b)
+        except ValueError as e:
+            raise SystemExit(f"rookie.bench: --krk-sizes: {e}")
+    for env_id, kwargs in cases:
         for n in sizes:
             runs = [measure(env_id, kwargs, n, args.seconds) for _ in range(args.repeats)]
             rows.append({"env": env_id, **kwargs, "num_envs": n,
@@ -56,7 +65,7 @@ def main(argv=None):
                          "min": min(runs), "max": max(runs)})
             if not args.json:
                 label = env_id + "".join(f" {k}={v}" for k, v in kwargs.items())
-                print(f"{label:32} num_envs={n:5}  {statistics.median(runs):12,.0f} steps/s "
+                print(f"{label:40} num_envs={n:5}  {statistics.median(runs):12,.0f} steps/s "
                       f"(median of {args.repeats}; {min(runs):,.0f}..{max(runs):,.0f})",
                       flush=True)
     if args.json:

@@ -496,7 +496,10 @@ class Boards(unittest.TestCase):
         env = rookie.make("KRK-v0", size=12, render_mode="ansi")
         env.reset(seed=1)
         before = env.render()
-        for fen, why in (("8/8/8/8/8/2k5/1R6/K7 w - - 0 1", "8 ranks; expected 12"),
+        for fen, why in (("8/8/8/8/8/2k5/1R6/K7 w - - 0 1",
+                          r"the board is 8x8; this environment plays on 12x12 \(size=12\)"),
+                         ("K4/5/2k2/5/1R3 w - - 0 1", "the board is 5x5"),
+                         ("K11/12/12/12/12/12/12/12/12/2k9/12/1R9 w - - 0 1", "fen 'K11"),
                          ("K11/12/12/12/12/12/12/12/12/2k9/12/1R10 b - - 0 1", "white to move"),
                          ("K11/12/12/12/12/12/12/12/12/2k9/12/12 w - - 0 1", "white rook"),
                          ("nonsense", "fen 'nonsense'")):
