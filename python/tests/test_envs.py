@@ -315,8 +315,10 @@ class Boards(unittest.TestCase):
     """KRK-v0 with size=n: sized spaces, the rules, the masks, and n = 8 unchanged."""
 
     def test_every_size_choice_makes_its_board(self):
-        sizes = [p for p in rookie.envs._DOMAINS["KRK-v0"]["parameters"] if p["name"] == "size"]
+        krk_spec = next(d for d in _rookie.domains() if d["gym_id"] == "KRK-v0")
+        sizes = [p for p in krk_spec["parameters"] if p["name"] == "size"]
         self.assertEqual(sizes[0]["choices"], [str(n) for n in range(3, 17)])  # the registry's
+        self.assertEqual(sizes[0]["default"], "8")
         for n in range(3, 17):
             with self.subTest(n=n):
                 board = rookie.make("KRK-v0", size=n, observation="board", render_mode="ansi")
