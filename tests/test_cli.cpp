@@ -35,6 +35,32 @@ std::vector<std::string> subcommands(const std::string& help) {
     return out;
 }
 
+// What `tablebase build`, `stats --json` and `verify` print on one board.
+struct TablebaseWants {
+    std::vector<std::string> build, stats;
+    std::string verify;
+};
+
+// The three commands on one board (`size`: "" for 8x8, or " --size N") and database (`db`:
+// " --db FILE"): each exits 0 and prints what `wants` lists; the build shows no mismatch with
+// the references, and stats reads the stored table (nothing on stderr).
+void require_build_stats_verify(const std::string& size, const std::string& db,
+                                const TablebaseWants& wants) {
+    auto r = run_command(rookie_binary() + " tablebase build" + size + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("MISMATCH") == std::string::npos);
+    for (const auto& want : wants.build) REQUIRE(r.out.find(want) != std::string::npos);
+
+    r = run_command(rookie_binary() + " tablebase stats" + size + " --json" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.err.empty());  // read from the database, not rebuilt
+    for (const auto& want : wants.stats) REQUIRE(r.out.find(want) != std::string::npos);
+
+    r = run_command(rookie_binary() + " tablebase verify" + size + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find(wants.verify) != std::string::npos);
+}
+
 }  // namespace
 
 TEST_CASE("docs/cli.md holds every command's --help as the binary prints it", "[cli]") {
@@ -131,46 +157,25 @@ TEST_CASE("bench perft runs at a small depth and agrees with Stockfish", "[cli]"
 
 TEST_CASE("tablebase build stores the table and prints the reference comparison", "[cli]") {
     rookie::testing::TempDir dir;
-    const std::string db = "'" + (dir / "r.db").string() + "'";
-    auto r = run_command(rookie_binary() + " tablebase build --db " + db);
-    REQUIRE(r.exit_code == 0);
-    REQUIRE(r.out.find("MISMATCH") == std::string::npos);
-    REQUIRE(r.out.find("propagate (17 rounds)") != std::string::npos);
-    REQUIRE(r.out.find("175168      175168  ok") != std::string::npos);
-
-    r = run_command(rookie_binary() + " tablebase stats --json --db " + db);
-    REQUIRE(r.exit_code == 0);
-    REQUIRE(r.out.find("\"legal_black\":223944") != std::string::npos);
-    REQUIRE(r.err.empty());  // read from the database, not rebuilt
-
-    r = run_command(rookie_binary() + " tablebase verify --db " + db);
-    REQUIRE(r.exit_code == 0);
-    REQUIRE(r.out.find("399112 positions checked, 0 errors") != std::string::npos);
+    require_build_stats_verify("", " --db '" + (dir / "r.db").string() + "'",
+                               {.build = {"propagate (17 rounds)", "175168      175168  ok"},
+                                .stats = {"\"legal_black\":223944"},
+                                .verify = "399112 positions checked, 0 errors"});
 }
 
 TEST_CASE("tablebase --size builds, stores, verifies and probes an n x n table", "[cli]") {
     rookie::testing::TempDir dir;
     const std::string db = " --db '" + (dir / "r.db").string() + "'";
-    auto r = run_command(rookie_binary() + " tablebase build --size 6" + db);
-    REQUIRE(r.exit_code == 0);
-    REQUIRE(r.out.find("6x6 KRK tablebase built and stored") != std::string::npos);
-    REQUIRE(r.out.find("MISMATCH") == std::string::npos);
-    REQUIRE(r.out.find("25440       25440  ok (REFERENCE.md)") != std::string::npos);
-    REQUIRE(r.out.find("12          12  ok (OEIS A225552)") != std::string::npos);
-
-    r = run_command(rookie_binary() + " tablebase stats --size 6 --json" + db);
-    REQUIRE(r.exit_code == 0);
-    REQUIRE(r.err.empty());  // read from the database
-    REQUIRE(r.out.find("\"size\":6,\"legal_white\":25440,\"legal_black\":35360") !=
-            std::string::npos);
-    REQUIRE(r.out.find("\"ply_classes\":[14,70,36,231,") != std::string::npos);
-
-    r = run_command(rookie_binary() + " tablebase verify --size 6" + db);
-    REQUIRE(r.exit_code == 0);
-    REQUIRE(r.out.find("60800 positions checked, 0 errors") != std::string::npos);
+    require_build_stats_verify(
+        " --size 6", db,
+        {.build = {"6x6 KRK tablebase built and stored", "25440       25440  ok (REFERENCE.md)",
+                   "12          12  ok (OEIS A225552)"},
+         .stats = {"\"size\":6,\"legal_white\":25440,\"legal_black\":35360",
+                   "\"ply_classes\":[14,70,36,231,"},
+         .verify = "60800 positions checked, 0 errors"});
 
     // Another size is not in the file: built in memory, said on stderr.
-    r = run_command(
+    auto r = run_command(
         rookie_binary() + " tablebase probe --size 12 --json" + db +
         " '12/12/12/12/12/12/12/4k7/12/12/1K10/R11 w - - 0 1' '8/8/8/4k3/8/8/8/R3K3 w - -'");
     REQUIRE(r.exit_code == 3);

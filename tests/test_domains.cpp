@@ -524,43 +524,35 @@ TEST_CASE("train and eval --domain grid: learned on 5x5, optimal on 25x20", "[cl
 TEST_CASE("train and eval --domain taxi: relational, flat, transfer", "[cli-domains]") {
     const rookie::testing::TempDir dir;
     const std::string db = (dir / "r.db").string();
-    auto r =
-        run_command(rookie_binary() + " train --domain taxi --variant augmented --json --db " + db);
+    const auto rookie = [&](const std::string& args) {
+        return run_command(rookie_binary() + " " + args + " --db " + db);
+    };
+    auto r = rookie("train --domain taxi --variant augmented --json");
     REQUIRE(r.exit_code == 0);
     REQUIRE_THAT(r.out, Catch::Contains("\"name\":\"taxi-augmented-s1\""));
-    r = run_command(rookie_binary() +
-                    " eval --domain taxi --variant modified --policy taxi-augmented-s1 --json "
-                    "--db " +
-                    db);
+    r = rookie("eval --domain taxi --variant modified --policy taxi-augmented-s1 --json");
     REQUIRE(r.exit_code == 0);
     const auto j = nlohmann::json::parse(r.out);
     REQUIRE(j.at("learned_on") == "augmented");
     REQUIRE(j.at("environment") == "modified");
     REQUIRE(j.at("success_rate").get<double>() == Approx(1.0).margin(1e-12));
 
-    r = run_command(rookie_binary() +
-                    " train --domain taxi --baseline flat --episodes 200 --quiet --db " + db);
+    r = rookie("train --domain taxi --baseline flat --episodes 200 --quiet");
     REQUIRE(r.exit_code == 0);
     REQUIRE_THAT(r.out, Catch::Contains("taxi-classic-flat-s1: 200 episodes"));
     // A flat policy's states exist only where it learned.
-    r = run_command(rookie_binary() +
-                    " eval --domain taxi --policy taxi-classic-flat-s1 --variant augmented --db " +
-                    db);
+    r = rookie("eval --domain taxi --policy taxi-classic-flat-s1 --variant augmented");
     REQUIRE(r.exit_code == 2);
     REQUIRE_THAT(r.err, Catch::Contains("is flat"));
     // Resuming keeps the environment and the flat view.
-    r = run_command(rookie_binary() +
-                    " train --domain taxi --name taxi-classic-flat-s1 --resume --episodes 300 "
-                    "--json --db " +
-                    db);
+    r = rookie("train --domain taxi --name taxi-classic-flat-s1 --resume --episodes 300 --json");
     REQUIRE(r.exit_code == 0);
     REQUIRE_THAT(r.out, Catch::Contains("\"environment\":\"classic\",\"flat\":true"));
     REQUIRE_THAT(r.out, Catch::Contains("\"episodes\":300"));
     // ... and asking for another place on resume is refused.
-    r = run_command(rookie_binary() +
-                    " train --domain taxi --name taxi-classic-flat-s1 --resume --episodes 400 "
-                    "--variant augmented --db " +
-                    db);
+    r = rookie(
+        "train --domain taxi --name taxi-classic-flat-s1 --resume --episodes 400 "
+        "--variant augmented");
     REQUIRE(r.exit_code == 2);
     REQUIRE_THAT(r.err, Catch::Contains("--resume keeps that"));
 }

@@ -96,16 +96,22 @@ struct MiniGrid {
 static_assert(Domain<MiniGrid>);
 static_assert(PrimitiveDomain<MiniGrid>);
 
+// The settings of the updates worked by hand below: alpha 0.1, gamma 0.9, greedy.
+LearnerSettings by_hand_settings(learn::Method method) {
+    LearnerSettings set;
+    set.method = method;
+    set.alpha = 0.1;
+    set.gamma = 0.9;
+    set.epsilon = 0;
+    return set;
+}
+
 }  // namespace
 
 TEST_CASE("one-step rQ-learning updates as Table 1, by hand", "[learner]") {
     Chain d;
     QTable q;
-    LearnerSettings set;
-    set.method = learn::Method::OneStep;
-    set.alpha = 0.1;
-    set.gamma = 0.9;
-    set.epsilon = 0;
+    const LearnerSettings set = by_hand_settings(learn::Method::OneStep);
     Rng rng(1);
     learn_episode(d, q, set, rng);
     CHECK(q.value(0, 1) == Approx(0.0));  // 0 + 0.1 (0 + 0.9 * 0 - 0)
@@ -119,12 +125,8 @@ TEST_CASE("one-step rQ-learning updates as Table 1, by hand", "[learner]") {
 TEST_CASE("Watkins's Q(lambda) spreads the TD error along the trace, by hand", "[learner]") {
     Chain d;
     QTable q;
-    LearnerSettings set;
-    set.method = learn::Method::QLambda;
-    set.alpha = 0.1;
-    set.gamma = 0.9;
+    LearnerSettings set = by_hand_settings(learn::Method::QLambda);
     set.lambda = 0.9;
-    set.epsilon = 0;
     Rng rng(1);
     learn_episode(d, q, set, rng);
     // Step 2's error 2 reaches (0, 1) through its trace gamma * lambda = 0.81.
@@ -325,13 +327,19 @@ TEST_CASE("the learned policy read from the tables plays the same moves in every
     }
 }
 
-TEST_CASE("the model-based learner learns the grid, the same however often it publishes",
-          "[learner]") {
+// Two model-based learners of the mini grid on one seed: `a` has learned 300 episodes in one
+// go, `b` nothing yet; each test trains `b` another way and compares.
+struct ModelRuns {
     MiniGrid g;
     const LearnerSettings set = model_settings();
     QTable a, b;
-    Rng ra(7), rb(7);
-    train(g, a, set, ra, 0, 300);
+    Rng ra{7}, rb{7};
+    ModelRuns() { train(g, a, set, ra, 0, 300); }
+};
+
+TEST_CASE_METHOD(ModelRuns,
+                 "the model-based learner learns the grid, the same however often it publishes",
+                 "[learner]") {
     TrainHooks hooks;
     hooks.checkpoint_every = 7;
     int checkpoints = 0;
@@ -343,13 +351,10 @@ TEST_CASE("the model-based learner learns the grid, the same however often it pu
     REQUIRE(a.value(0, 0) > a.value(0, 1));
 }
 
-TEST_CASE("the model-based learner resumed from its stored model goes on as if it never stopped",
-          "[learner]") {
-    MiniGrid g;
-    const LearnerSettings set = model_settings();
-    QTable a, b;
-    Rng ra(7), rb(7);
-    train(g, a, set, ra, 0, 300);
+TEST_CASE_METHOD(
+    ModelRuns,
+    "the model-based learner resumed from its stored model goes on as if it never stopped",
+    "[learner]") {
     std::optional<RModel> first;
     train(g, b, set, rb, 0, 120, {}, &first);
     REQUIRE(first.has_value());

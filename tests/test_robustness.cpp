@@ -51,6 +51,13 @@ bool one_line(const std::string& s) {
     return !s.empty() && s.back() == '\n' && s.find('\n') == s.size() - 1;
 }
 
+// A refusal: exit `code` and one line on stderr that names `reason`.
+void require_refused(const rookie::CommandResult& r, int code, const std::string& reason) {
+    REQUIRE(r.exit_code == code);
+    REQUIRE(one_line(r.err));
+    REQUIRE_THAT(r.err, Catch::Contains(reason));
+}
+
 std::size_t count(const std::string& text, const std::string& what) {
     std::size_t n = 0;
     for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
@@ -347,9 +354,7 @@ TEST_CASE("damaged database files are refused by every command: exit 3, one line
         for (const auto& [command, input] : commands) {
             INFO(kind.name << ": rookie " << command);
             const auto r = run_command(Rookie + " " + command + " --db " + quoted(db), input);
-            REQUIRE(r.exit_code == 3);
-            REQUIRE(one_line(r.err));
-            REQUIRE_THAT(r.err, Catch::Contains(kind.reason));
+            require_refused(r, 3, kind.reason);
             REQUIRE(read_file(db) == kind.bytes);
             REQUIRE_FALSE(fs::exists(dir / "damaged.db-wal"));
         }
@@ -383,9 +388,7 @@ TEST_CASE("a file whose migration fails is refused, byte for byte as it was", "[
     for (const char* command : {"tablebase build", "train --episodes 10"}) {
         INFO(command);
         const auto r = run_command(Rookie + " " + command + " --db " + quoted(db));
-        REQUIRE(r.exit_code == 3);
-        REQUIRE(one_line(r.err));
-        REQUIRE_THAT(r.err, Catch::Contains("malformed"));
+        require_refused(r, 3, "malformed");
         REQUIRE(read_file(db) == bytes);
     }
 }
@@ -431,9 +434,7 @@ TEST_CASE("readers read the policies of an older schema without migrating the fi
     REQUIRE(r.exit_code == 0);
     REQUIRE_THAT(r.out, Catch::StartsWith("no policies in"));
     r = run_command(Rookie + " eval --strategy learned --quiet --db " + quoted(db));
-    REQUIRE(r.exit_code == 3);
-    REQUIRE(one_line(r.err));
-    REQUIRE_THAT(r.err, Catch::Contains("no KRK policy in"));
+    require_refused(r, 3, "no KRK policy in");
     REQUIRE(read_file(db) == bytes);
 }
 
@@ -473,9 +474,7 @@ TEST_CASE("a read-only database is read, and writers refuse it with exit 3, unto
         r = run_command(as + (std::string(command) == "demo" ? "env ROOKIE_DB=" + quoted(db) : "") +
                         " " + rookie + " " + command +
                         (std::string(command) == "demo" ? "" : " --db " + quoted(db)));
-        REQUIRE(r.exit_code == 3);
-        REQUIRE(one_line(r.err));
-        REQUIRE_THAT(r.err, Catch::Contains("is read-only"));
+        require_refused(r, 3, "is read-only");
         REQUIRE(read_file(db) == bytes);
     }
 }
@@ -487,9 +486,7 @@ TEST_CASE("a missing directory: writers refuse with exit 3 and create nothing", 
          {"tablebase build", "train --episodes 10", "rspace optimize --max-iterations 1"}) {
         INFO(command);
         const auto r = run_command(Rookie + " " + command + " --db " + quoted(db));
-        REQUIRE(r.exit_code == 3);
-        REQUIRE(one_line(r.err));
-        REQUIRE_THAT(r.err, Catch::Contains("does not exist"));
+        require_refused(r, 3, "does not exist");
         REQUIRE_FALSE(fs::exists(dir / "no"));
     }
 }

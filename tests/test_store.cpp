@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
+#include <string>
 
 #include "store/baseline_table.hpp"
 #include "store/policy_table.hpp"
@@ -37,6 +39,32 @@ void require_refused(const std::filesystem::path& path, const std::string& messa
     }
     REQUIRE_THROWS_AS(open_for_reading(path), StoreError);
     REQUIRE(read_file(path) == before);
+}
+
+// A new file at schema `version` exactly as rookie wrote it then: the first `version` migrations.
+Database database_at_version(const std::filesystem::path& path, int version) {
+    Database db(path, OpenMode::ReadWriteCreate);
+    for (int v = 0; v < version; ++v) db.exec(rookie::store::detail::migrations()[std::size_t(v)]);
+    db.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = " + std::to_string(version) +
+            ";");
+    return db;
+}
+
+// A reader does not migrate: it reads the file at `version` through the same expressions, and
+// `check` holds; a writer migrates it to SchemaVersion, and `check` still holds. Returns the
+// migrated database.
+Database require_read_then_migrated(const std::filesystem::path& path, int version,
+                                    const std::function<void(Database&)>& check) {
+    {
+        auto reader = open_for_reading(path);
+        REQUIRE(reader.has_value());
+        REQUIRE(reader->query_int("PRAGMA user_version") == version);
+        check(*reader);
+    }
+    auto db = open_for_writing(path);
+    REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
+    check(db);
+    return db;
 }
 
 }  // namespace
@@ -194,9 +222,7 @@ TEST_CASE("a database of an older schema is migrated, its content kept", "[store
     TempDir dir;
     {
         // Schema version 1 exactly as rookie 0.1 wrote it: the tablebase, no policies.
-        Database v1(dir / "old.db", OpenMode::ReadWriteCreate);
-        v1.exec(rookie::store::detail::migrations()[0]);
-        v1.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 1;");
+        database_at_version(dir / "old.db", 1);
     }
     {
         Database v1(dir / "old.db", OpenMode::ReadWrite);
@@ -254,9 +280,7 @@ TEST_CASE("a policy round-trips through the database", "[store]") {
 
 // A version-3 file: policies whose `defender` column holds the environment of every domain.
 void write_v3_policies(const std::filesystem::path& path) {
-    Database v3(path, OpenMode::ReadWriteCreate);
-    for (int v = 0; v < 3; ++v) v3.exec(rookie::store::detail::migrations()[std::size_t(v)]);
-    v3.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 3;");
+    Database v3 = database_at_version(path, 3);
     const char* rows[][3] = {{"demo-visits-s2", "krk", "optimal"},
                              {"demo-grid-7", "grid", "7x3"},
                              {"taxi-augmented-flat-s1", "taxi", "augmented"},
@@ -293,24 +317,13 @@ TEST_CASE("schema 3 to 4 (then 9) moves each environment to its column and names
         }
         CHECK(list_policies(db).size() == std::size(want));
     };
-    {
-        // A reader does not migrate: it reads the version-3 file through the same expressions.
-        auto reader = open_for_reading(dir / "v3.db");
-        REQUIRE(reader.has_value());
-        REQUIRE(reader->query_int("PRAGMA user_version") == 3);
-        check(*reader);
-    }
-    auto db = open_for_writing(dir / "v3.db");
-    REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
-    check(db);
+    require_read_then_migrated(dir / "v3.db", 3, check);
 }
 
 TEST_CASE("schema 4 to 5 names each run's method and prior", "[store]") {
     TempDir dir;
     {
-        Database v4(dir / "v4.db", OpenMode::ReadWriteCreate);
-        for (int v = 0; v < 4; ++v) v4.exec(rookie::store::detail::migrations()[std::size_t(v)]);
-        v4.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 4;");
+        Database v4 = database_at_version(dir / "v4.db", 4);
         const char* rows[][3] = {{"lambda", "1", "visits"},
                                  {"one-step", "0", "constant"},
                                  {"best", "1", "policy-iteration"}};
@@ -328,22 +341,13 @@ TEST_CASE("schema 4 to 5 names each run's method and prior", "[store]") {
         CHECK(load_policy(db, "best", "krk")->info.method == "policy-iteration");
         for (const auto& p : list_policies(db)) CHECK(p.prior == "handmade");
     };
-    {
-        auto reader = open_for_reading(dir / "v4.db");
-        REQUIRE(reader->query_int("PRAGMA user_version") == 4);
-        check(*reader);
-    }
-    auto db = open_for_writing(dir / "v4.db");
-    REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
-    check(db);
+    require_read_then_migrated(dir / "v4.db", 4, check);
 }
 
 TEST_CASE("schema 5 to 6 keeps every policy, learned on 8x8", "[store]") {
     TempDir dir;
     {
-        Database v5(dir / "v5.db", OpenMode::ReadWriteCreate);
-        for (int v = 0; v < 5; ++v) v5.exec(rookie::store::detail::migrations()[std::size_t(v)]);
-        v5.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 5;");
+        Database v5 = database_at_version(dir / "v5.db", 5);
         v5.exec(
             "INSERT INTO policy (name, domain, rspace, rspace_hash, alpha, alpha_min, gamma, "
             "epsilon, lambda, q0, traces, schedule, defender, seed, episodes, rng_state, "
@@ -373,9 +377,7 @@ TEST_CASE("schema 5 to 6 keeps every policy, learned on 8x8", "[store]") {
 TEST_CASE("schema 8 to 9 puts each policy's environment options in one column", "[store]") {
     TempDir dir;
     {
-        Database v8(dir / "v8.db", OpenMode::ReadWriteCreate);
-        for (int v = 0; v < 8; ++v) v8.exec(rookie::store::detail::migrations()[std::size_t(v)]);
-        v8.exec("PRAGMA application_id = 1919905643; PRAGMA user_version = 8;");
+        Database v8 = database_at_version(dir / "v8.db", 8);
         const char* rows[][5] = {{"k", "krk", "optimal", "", "12"},
                                  {"g", "grid", "", "7x3", "8"},
                                  {"t", "taxi", "", "", "8"}};
@@ -395,14 +397,7 @@ TEST_CASE("schema 8 to 9 puts each policy's environment options in one column", 
         CHECK(load_policy(db, "g", "")->info.environment == R"({"size":"7x3"})");
         CHECK(load_policy(db, "t", "")->info.environment == R"({"variant":"modified"})");
     };
-    {
-        auto reader = open_for_reading(dir / "v8.db");
-        REQUIRE(reader->query_int("PRAGMA user_version") == 8);
-        check(*reader);
-    }
-    auto db = open_for_writing(dir / "v8.db");
-    REQUIRE(db.query_int("PRAGMA user_version") == SchemaVersion);
-    check(db);
+    auto db = require_read_then_migrated(dir / "v8.db", 8, check);
     // The option columns are gone: one column holds them all.
     REQUIRE(db.query_int("SELECT count(*) FROM pragma_table_info('policy') WHERE name IN "
                          "('defender', 'grid_size', 'taxi_variant', 'board_size')") == 0);

@@ -31,6 +31,16 @@ class Engine {
   public:
     explicit Engine(std::vector<std::string> argv) : p_(std::move(argv)) {}
     void send(const std::string& line) { REQUIRE(p_.write_line(line)); }
+    // Sends `line`, then reads until its answer (see `until`).
+    std::string ask(const std::string& line, const std::string& prefix) {
+        send(line);
+        return until(prefix);
+    }
+    // Sets up a position (`position`'s arguments: "fen ..." and any moves) and starts a search.
+    void search(const std::string& position, const std::string& go = "go") {
+        send("position " + position);
+        send(go);
+    }
     // Lines until one starts with `prefix` (returned); all lines seen are kept.
     std::string until(const std::string& prefix, std::chrono::milliseconds timeout = 10s) {
         for (;;) {
@@ -72,8 +82,7 @@ std::string bestmove_of(const std::string& line) {
 
 TEST_CASE("uci: handshake, options and isready", "[uci]") {
     Engine e = rookie_uci();
-    e.send("uci");
-    e.until("uciok");
+    e.ask("uci", "uciok");
     bool strategy = false, policy = false, shield = false, database = false, hash = false,
          threads = false, overhead = false;
     for (const auto& l : e.seen) {
@@ -91,46 +100,39 @@ TEST_CASE("uci: handshake, options and isready", "[uci]") {
     }
     REQUIRE((strategy && policy && shield && database && hash && threads && overhead));
     REQUIRE(e.seen.front().rfind("id name rookie", 0) == 0);
-    e.send("isready");
-    e.until("readyok");
+    e.ask("isready", "readyok");
     e.send("quit");
     REQUIRE(e.wait() == 0);
 }
 
 TEST_CASE("uci: go answers with mate scores from either side, and one bestmove each", "[uci]") {
     Engine e = rookie_uci();
-    e.send("uci");
-    e.until("uciok");
-    e.send("position fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
-    e.send("go wtime 1000 btime 1000 winc 10 binc 10 movestogo 20");
+    e.ask("uci", "uciok");
+    e.search("fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1",
+             "go wtime 1000 btime 1000 winc 10 binc 10 movestogo 20");
     REQUIRE_THAT(e.until("info depth 1"), Catch::StartsWith("info depth 1 score mate 16 pv "));
     const std::string best = bestmove_of(e.until("bestmove"));
     const Position p = parse_fen("8/8/8/8/8/2k5/1R6/K7 w - - 0 1").value();
     REQUIRE(solved().best_moves(p).contains(parse_uci_move(p, best).value()));
     // Black owns the rook and is to move: the engine is the attacker, colours flipped back.
-    e.send("position fen r3k3/8/8/8/4K3/8/8/8 b - - 0 1");
-    e.send("go depth 1");
+    e.search("fen r3k3/8/8/8/4K3/8/8/8 b - - 0 1", "go depth 1");
     REQUIRE_THAT(e.until("info depth 1"), Catch::StartsWith("info depth 1 score mate 14 pv "));
     const std::string flipped = bestmove_of(e.until("bestmove"));
     REQUIRE(parse_fen_oriented("r3k3/8/8/8/4K3/8/8/8 b - - 0 1")->position.side_to_move ==
             Color::White);
     REQUIRE((flipped[0] == 'a' || flipped[0] == 'e'));  // a rook (a8) or king (e8) move
     // The defender resists: a negative mate score.
-    e.send("position fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1 moves a1b1");
-    e.send("go movetime 50");
+    e.search("fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1 moves a1b1", "go movetime 50");
     REQUIRE_THAT(e.until("info depth 1"), Catch::StartsWith("info depth 1 score mate -15"));
     e.until("bestmove");
     // Mate and stalemate at the root, K vs K.
-    e.send("position fen k6R/8/1K6/8/8/8/8/8 b - - 0 1");
-    e.send("go");
+    e.search("fen k6R/8/1K6/8/8/8/8/8 b - - 0 1");
     REQUIRE(e.until("info depth 0") == "info depth 0 score mate 0");
     REQUIRE(e.until("bestmove") == "bestmove 0000");
-    e.send("position fen k7/8/K7/8/8/8/8/1R6 b - - 0 1");
-    e.send("go");
+    e.search("fen k7/8/K7/8/8/8/8/1R6 b - - 0 1");
     REQUIRE(e.until("info depth 0") == "info depth 0 score cp 0");
     REQUIRE(e.until("bestmove") == "bestmove 0000");
-    e.send("position fen 8/8/8/4k3/8/8/8/4K3 w - - 0 1 moves");
-    e.send("go nodes 1000 depth 3 mate 2");
+    e.search("fen 8/8/8/4k3/8/8/8/4K3 w - - 0 1 moves", "go nodes 1000 depth 3 mate 2");
     REQUIRE_THAT(e.until("info depth 1"), Catch::StartsWith("info depth 1 score cp 0"));
     e.until("bestmove");
     e.send("quit");
@@ -141,24 +143,19 @@ TEST_CASE(
     "uci: go infinite holds bestmove until stop, isready answered meanwhile, a stray stop ignored",
     "[uci]") {
     Engine e = rookie_uci();
-    e.send("position fen 8/8/8/4k3/8/8/8/R3K3 w - - 0 1");
-    e.send("go infinite");
-    e.send("isready");
-    e.until("readyok");
+    e.search("fen 8/8/8/4k3/8/8/8/R3K3 w - - 0 1", "go infinite");
+    e.ask("isready", "readyok");
     REQUIRE(e.none_of("bestmove", 300ms));
-    e.send("stop");
-    e.until("bestmove");
+    e.ask("stop", "bestmove");
     e.send("stop");  // stray
-    e.send("isready");
-    e.until("readyok");
+    e.ask("isready", "readyok");
     int bestmoves = 0;
     for (const auto& l : e.seen) bestmoves += l.rfind("bestmove", 0) == 0;
     REQUIRE(bestmoves == 1);
     // ponder, then ponderhit.
     e.send("go ponder");
     REQUIRE(e.none_of("bestmove", 200ms));
-    e.send("ponderhit");
-    e.until("bestmove");
+    e.ask("ponderhit", "bestmove");
     // quit while thinking.
     e.send("go infinite");
     e.send("quit");
@@ -178,31 +175,26 @@ TEST_CASE("uci: bad input gets info string and bestmove 0000, never silence", "[
     for (const auto& [cmd, reason] : cases) {
         INFO(cmd);
         e.send(cmd);
-        e.send("go");
-        REQUIRE_THAT(e.until("info string"), Catch::Contains(reason));
+        REQUIRE_THAT(e.ask("go", "info string"), Catch::Contains(reason));
         REQUIRE(e.until("bestmove") == "bestmove 0000");
     }
     // Garbage, then a valid position: the engine recovers. \r and extra spaces are fine.
     e.send("  position   fen   8/8/8/8/8/2k5/1R6/K7   w  -  -   \r");
-    e.send("go\r");
-    REQUIRE_THAT(e.until("info depth 1"), Catch::Contains("score mate 16"));
+    REQUIRE_THAT(e.ask("go\r", "info depth 1"), Catch::Contains("score mate 16"));
     e.until("bestmove");
-    e.send("frobnicate");
-    REQUIRE_THAT(e.until("info string"), Catch::Contains("unknown command 'frobnicate'"));
-    e.send("setoption name Strategy value nonsense");
-    REQUIRE_THAT(e.until("info string"), Catch::Contains("Strategy must be"));
-    e.send("setoption name Shield value sometimes");
-    REQUIRE_THAT(e.until("info string"),
+    REQUIRE_THAT(e.ask("frobnicate", "info string"),
+                 Catch::Contains("unknown command 'frobnicate'"));
+    REQUIRE_THAT(e.ask("setoption name Strategy value nonsense", "info string"),
+                 Catch::Contains("Strategy must be"));
+    REQUIRE_THAT(e.ask("setoption name Shield value sometimes", "info string"),
                  Catch::Contains("Shield must be progress, budget or none, not 'sometimes'"));
     e.send("setoption name strategy value MANUAL");  // names and values case-insensitive
-    e.send("position fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
-    e.send("go");
+    e.search("fen 8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
     REQUIRE_THAT(e.until("info string rstate"), Catch::Contains("raction "));
     e.until("bestmove");
     e.send("setoption name Strategy value learned");
     e.send("setoption name Database value /nonexistent/none.db");
-    e.send("go");
-    REQUIRE_THAT(e.until("info string"), Catch::Contains("playing the manual strategy"));
+    REQUIRE_THAT(e.ask("go", "info string"), Catch::Contains("playing the manual strategy"));
     e.until("bestmove");
     e.send("quit");
     REQUIRE(e.wait() == 0);
@@ -210,8 +202,7 @@ TEST_CASE("uci: bad input gets info string and bestmove 0000, never silence", "[
 
 TEST_CASE("uci: EOF on input means quit", "[uci]") {
     Engine e = rookie_uci();
-    e.send("isready");
-    e.until("readyok");
+    e.ask("isready", "readyok");
     REQUIRE(e.wait() == 0);  // closes stdin and waits
 }
 
@@ -222,16 +213,14 @@ int play(Engine& white, Engine& black, const std::string& fen, const std::string
     Position p = parse_fen(fen).value();
     std::string moves;
     for (int white_moves = 1; white_moves <= 60; ++white_moves) {
-        white.send("position fen " + fen + (moves.empty() ? "" : " moves" + moves));
-        white.send("go movetime 10");
+        white.search("fen " + fen + (moves.empty() ? "" : " moves" + moves), "go movetime 10");
         // The first move of a learned strategy tabulates every position (slow under a
         // sanitizer).
         const std::string w = bestmove_of(white.until("bestmove", 120s));
         p = make_move(p, parse_uci_move(p, w).value());
         moves += " " + w;
         if (legal_moves(p).empty()) return in_check(p) ? white_moves : -1;
-        black.send("position fen " + fen + " moves" + moves);
-        black.send(go_black);
+        black.search("fen " + fen + " moves" + moves, go_black);
         const std::string b = bestmove_of(black.until("bestmove"));
         p = make_move(p, parse_uci_move(p, b).value());
         moves += " " + b;
@@ -312,8 +301,7 @@ TEST_CASE(
         testing::skip_test(std::string(StockfishPath) +
                            " is not installed (make deps installs it)");
     Engine stockfish({StockfishPath});
-    stockfish.send("uci");
-    stockfish.until("uciok");
+    stockfish.ask("uci", "uciok");
     rookie::testing::TempDir dir;
     const std::string db = trained_policy(dir, "6");
     for (const std::string strategy : {"tablebase", "manual", "learned", "learned budget"}) {
@@ -344,8 +332,7 @@ TEST_CASE("polyglot drives a whole game to its own 1-0 {White mates}", "[uci][or
         testing::skip_test(polyglot + " is not installed (make deps installs it)");
     Engine pg({polyglot, "-noini", "-ec", std::string(ROOKIE_BINARY_PATH) + " uci"});
     pg.send("xboard");
-    pg.send("protover 2");
-    pg.until("feature done=1");
+    pg.ask("protover 2", "feature done=1");
     const std::string fen = "8/8/8/4k3/8/8/8/R3K3 w - - 0 1";
     Position p = parse_fen(fen).value();
     pg.send("new");
