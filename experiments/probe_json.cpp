@@ -2,22 +2,23 @@
 
 #include <string>
 
+#include "base/enum_names.hpp"
+
 namespace rookie {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string_view result_name(Outcome outcome) {
-    switch (outcome) {
-        case Outcome::Win:
-            return "win";
-        case Outcome::Draw:
-            return "draw";
-        case Outcome::Mated:
-            return "mated";
-    }
-    return "";
+constexpr EnumName<Outcome> ResultNames[] = {
+    {Outcome::Win, "win"}, {Outcome::Draw, "draw"}, {Outcome::Mated, "mated"}};
+
+// A histogram's counts from index `from` on (1: no DTM 0 with white to move), as an array.
+template <class Counts>
+Json counts_from(const Counts& counts, std::size_t from) {
+    Json out = Json::array();
+    for (std::size_t n = from; n < counts.size(); ++n) out.push_back(counts[n]);
+    return out;
 }
 
 }  // namespace
@@ -31,18 +32,13 @@ Json probe_json(const ProbeAnswer& a) {
     }
     if (a.size != 8) j["size"] = a.size;
     j["stm"] = std::string(1, a.stm);
-    j["result"] = result_name(a.probe.outcome);
+    j["result"] = name_of(ResultNames, a.probe.outcome);
     j["dtm"] = a.probe.dtm ? Json(*a.probe.dtm) : Json(nullptr);
     j["best"] = a.best_uci();
     return j;
 }
 
 Json stats_json(const TablebaseStats& s) {
-    auto list = [](const std::array<long, MaxDtm + 1>& h, int from) {
-        Json out = Json::array();
-        for (int n = from; n <= MaxDtm; ++n) out.push_back(h[static_cast<std::size_t>(n)]);
-        return out;
-    };
     Json j;
     j["legal_white"] = s.legal[0];
     j["legal_black"] = s.legal[1];
@@ -55,9 +51,9 @@ Json stats_json(const TablebaseStats& s) {
     j["longest_white"] = s.longest[0];
     j["longest_black"] = s.longest[1];
     j["mean_white_dtm"] = s.mean_white_dtm;
-    j["white_histogram"] = list(s.histogram[0], 1);
-    j["black_histogram"] = list(s.histogram[1], 0);
-    j["black_class_histogram"] = list(s.black_class_histogram, 0);
+    j["white_histogram"] = counts_from(s.histogram[0], 1);
+    j["black_histogram"] = counts_from(s.histogram[1], 0);
+    j["black_class_histogram"] = counts_from(s.black_class_histogram, 0);
     return j;
 }
 
@@ -72,14 +68,9 @@ Json stats_json(const sized::SizedStats& s) {
     j["white_not_won"] = s.white_not_won;
     j["longest_white"] = s.longest;
     j["mean_white_dtm"] = s.mean_white_dtm;
-    Json white = Json::array(), black = Json::array(), plies = Json::array();
-    for (std::size_t d = 1; d < s.white_histogram.size(); ++d)
-        white.push_back(s.white_histogram[d]);
-    for (long c : s.black_histogram) black.push_back(c);
-    for (long c : s.ply_classes) plies.push_back(c);
-    j["white_histogram"] = white;
-    j["black_histogram"] = black;
-    if (!s.ply_classes.empty()) j["ply_classes"] = plies;
+    j["white_histogram"] = counts_from(s.white_histogram, 1);
+    j["black_histogram"] = counts_from(s.black_histogram, 0);
+    if (!s.ply_classes.empty()) j["ply_classes"] = counts_from(s.ply_classes, 0);
     return j;
 }
 
