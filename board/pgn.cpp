@@ -1,9 +1,8 @@
 #include "board/pgn.hpp"
 
-#include <chrono>
-#include <ctime>
 #include <sstream>
 
+#include "base/utc_time.hpp"
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
@@ -12,15 +11,6 @@
 namespace rookie {
 
 namespace {
-
-std::string today() {
-    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[16];
-    std::strftime(buf, sizeof buf, "%Y.%m.%d", &tm);
-    return buf;
-}
 
 std::string tag(const std::string& name, const std::string& value) {
     std::string escaped;
@@ -62,10 +52,10 @@ template <class P, class M>
 std::string write(const BasicPgnGame<P, M>& g) {
     const std::string variant = variant_of(g.start);
     std::string out = tag("Event", g.event) + tag("Site", g.site) +
-                      tag("Date", g.date.empty() ? today() : g.date) + tag("Round", g.round) +
-                      tag("White", g.white) + tag("Black", g.black) + tag("Result", g.result) +
-                      (variant.empty() ? "" : tag("Variant", variant)) + tag("SetUp", "1") +
-                      tag("FEN", to_fen(g.start)) + "\n";
+                      tag("Date", g.date.empty() ? utc_now("%Y.%m.%d") : g.date) +
+                      tag("Round", g.round) + tag("White", g.white) + tag("Black", g.black) +
+                      tag("Result", g.result) + (variant.empty() ? "" : tag("Variant", variant)) +
+                      tag("SetUp", "1") + tag("FEN", to_fen(g.start)) + "\n";
     std::vector<std::string> tokens;
     P p = g.start;
     for (std::size_t i = 0; i < g.moves.size(); ++i) {

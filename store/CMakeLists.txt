@@ -7,4 +7,4 @@ add_library(rookie::store ALIAS rookie_store)
 target_include_directories(rookie_store PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(rookie_store PUBLIC cxx_std_20)
 target_link_libraries(rookie_store PUBLIC rookie::sanitizers
-                                   PRIVATE SQLite::SQLite3 fmt::fmt rookie::warnings)
+                                   PRIVATE rookie::base SQLite::SQLite3 fmt::fmt rookie::warnings)

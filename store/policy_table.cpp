@@ -1,9 +1,8 @@
 #include "store/policy_table.hpp"
 
-#include <chrono>
-#include <ctime>
 #include <span>
 
+#include "base/utc_time.hpp"
 #include "store/schema.hpp"
 
 namespace rookie::store {
@@ -73,12 +72,7 @@ bool has_policies(Database& db) {
 }  // namespace
 
 std::string utc_now() {
-    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
+    return rookie::utc_now("%Y-%m-%dT%H:%M:%SZ");
 }
 
 std::int64_t save_policy(Database& db, PolicyRow info, const std::vector<QRow>& q,
