@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "base/enum_names.hpp"
+
 #include "domains/krk/learned.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/policies.hpp"
@@ -32,7 +34,7 @@ double StrategyContext::optimum() {
     return *optimum_;
 }
 
-const learn::QTable& StrategyContext::learned() {
+const learn::QTable& LearnedPolicySource::learned() {
     if (!learned_) {
         const auto policy = load_krk_policy(policy_db_, policy_name_);
         learned_ = std::make_unique<learn::QTable>(from_policy(policy));
@@ -41,26 +43,23 @@ const learn::QTable& StrategyContext::learned() {
     return *learned_;
 }
 
+namespace {
+
+constexpr EnumName<ShieldMode> ShieldNames[] = {
+    {ShieldMode::Progress, "progress"}, {ShieldMode::Budget, "budget"}, {ShieldMode::None, "none"}};
+
+}  // namespace
+
 std::string_view to_string(ShieldMode m) {
-    switch (m) {
-        case ShieldMode::Progress:
-            return "progress";
-        case ShieldMode::Budget:
-            return "budget";
-        case ShieldMode::None:
-            return "none";
-    }
-    return "none";
+    return name_of(ShieldNames, m);
 }
 
 std::optional<ShieldMode> parse_shield(std::string_view name) {
-    for (ShieldMode m : {ShieldMode::Progress, ShieldMode::Budget, ShieldMode::None})
-        if (to_string(m) == name) return m;
-    return std::nullopt;
+    return value_of(ShieldNames, name);
 }
 
 const std::vector<std::string>& shield_names() {
-    static const std::vector<std::string> names = {"progress", "budget", "none"};
+    static const std::vector<std::string> names = names_of(ShieldNames);
     return names;
 }
 
@@ -81,7 +80,7 @@ const krk::Shield& StrategyContext::learned_shield() {
 
 krk::ShieldedGame& StrategyContext::learned_game() {
     const auto memory =
-        shield_mode_ == ShieldMode::Budget ? krk::ShieldMemory::Budget : krk::ShieldMemory::None;
+        shield() == ShieldMode::Budget ? krk::ShieldMemory::Budget : krk::ShieldMemory::None;
     if (!game_) game_ = std::make_unique<krk::ShieldedGame>(learned_shield(), memory);
     return *game_;
 }
@@ -162,15 +161,6 @@ Result<ShieldMode> sized_shield(const std::optional<std::string>& name, int size
             "default) or none",
             size, size)};
     return *mode;
-}
-
-const learn::QTable& SizedStrategyContext::learned() {
-    if (!learned_) {
-        const auto policy = load_krk_policy(policy_db_, policy_name_);
-        learned_ = std::make_unique<learn::QTable>(from_policy(policy));
-        learned_name_ = policy.info.name;
-    }
-    return *learned_;
 }
 
 const sized::SizedGraph& SizedStrategyContext::graph() {

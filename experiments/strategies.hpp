@@ -28,10 +28,10 @@ enum class ShieldMode { Progress, Budget, None };
 [[nodiscard]] std::optional<ShieldMode> parse_shield(std::string_view name);
 [[nodiscard]] const std::vector<std::string>& shield_names();
 
-/// What strategies may need, built on first use and shared.
-class StrategyContext {
+/// The stored policy the `learned` strategy plays and the shield it plays under: what the 8x8
+/// and the n x n strategy contexts share.
+class LearnedPolicySource {
   public:
-    explicit StrategyContext(const Tablebase& tb) : tb_(tb) {}
     /// Where the `learned` strategy finds its policy: a database and a name (empty: newest).
     void set_policy_source(std::filesystem::path db, std::string name) {
         policy_db_ = std::move(db);
@@ -40,9 +40,22 @@ class StrategyContext {
     /// The learned Q-table, loaded on first use; throws std::runtime_error if unavailable.
     [[nodiscard]] const learn::QTable& learned();
     [[nodiscard]] const std::string& learned_name() const { return learned_name_; }
-    /// The shield the `learned` strategy plays under (default progress).
+    /// The shield the `learned` strategy plays under (default progress; on an n x n board
+    /// progress or none, see sized_shield).
     void set_shield(ShieldMode mode) { shield_mode_ = mode; }
     [[nodiscard]] ShieldMode shield() const { return shield_mode_; }
+
+  private:
+    std::filesystem::path policy_db_ = "rookie.db";
+    std::string policy_name_, learned_name_;
+    std::unique_ptr<learn::QTable> learned_;
+    ShieldMode shield_mode_ = ShieldMode::Progress;
+};
+
+/// What strategies may need, built on first use and shared.
+class StrategyContext : public LearnedPolicySource {
+  public:
+    explicit StrategyContext(const Tablebase& tb) : tb_(tb) {}
     /// The hand-made strategy's proof, computed on first use (a tenth of a second).
     [[nodiscard]] const krk::Certificate& certificate();
     /// The learned policy under the shield, and its game in play (the shield's memory).
@@ -63,10 +76,6 @@ class StrategyContext {
     std::unique_ptr<Expectimax> expectimax_;
     std::unique_ptr<krk::KrkTables> tables_;
     std::optional<double> optimum_;
-    std::filesystem::path policy_db_ = "rookie.db";
-    std::string policy_name_, learned_name_;
-    std::unique_ptr<learn::QTable> learned_;
-    ShieldMode shield_mode_ = ShieldMode::Progress;
     std::unique_ptr<krk::Certificate> certificate_;
     std::unique_ptr<krk::Shield> shield_;
     std::unique_ptr<krk::ShieldedGame> game_;
@@ -108,20 +117,9 @@ struct StrategyInfo {
 
 /// What strategies may need on an n x n board (n != 8), built on first use and shared: the n x n
 /// counterpart of StrategyContext, for `eval --size` and `play --size`.
-class SizedStrategyContext {
+class SizedStrategyContext : public LearnedPolicySource {
   public:
     explicit SizedStrategyContext(const sized::SizedTablebase& tb) : tb_(tb) {}
-    /// Where the `learned` strategy finds its policy: a database and a name (empty: newest).
-    void set_policy_source(std::filesystem::path db, std::string name) {
-        policy_db_ = std::move(db);
-        policy_name_ = std::move(name);
-    }
-    /// The learned Q-table, loaded on first use; throws std::runtime_error if unavailable.
-    [[nodiscard]] const learn::QTable& learned();
-    [[nodiscard]] const std::string& learned_name() const { return learned_name_; }
-    /// The shield the `learned` strategy plays under: progress (the default) or none.
-    void set_shield(ShieldMode mode) { shield_mode_ = mode; }
-    [[nodiscard]] ShieldMode shield() const { return shield_mode_; }
     [[nodiscard]] const sized::SizedTablebase& tablebase() const { return tb_; }
     [[nodiscard]] const sized::SizedGraph& graph();
     /// The progress shield: the hand-made proof on the n x n graph, computed on first use.
@@ -134,10 +132,6 @@ class SizedStrategyContext {
     std::unique_ptr<sized::SizedGraph> graph_;
     std::unique_ptr<krk::SizedShield> shield_;
     std::unique_ptr<std::vector<double>> expectimax_;
-    std::filesystem::path policy_db_ = "rookie.db";
-    std::string policy_name_, learned_name_;
-    std::unique_ptr<learn::QTable> learned_;
-    ShieldMode shield_mode_ = ShieldMode::Progress;
 };
 
 /// The n x n policy of a named strategy, for exact evaluation and played games alike (the n x n
