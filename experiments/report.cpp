@@ -1,5 +1,6 @@
 // The report's output and what its sections share: number and CSV formatting, safe file
-// names for names read from the database, and the choice of an experiment to show.
+// names for names read from the database, an experiment's runs on a chart, and the choice of
+// an experiment to show.
 
 #include "experiments/report.hpp"
 
@@ -11,6 +12,7 @@
 
 #include "experiments/registry.hpp"
 #include "experiments/report_sections.hpp"
+#include "plot/svg.hpp"
 
 namespace rookie {
 
@@ -50,6 +52,25 @@ std::string file_name(const ReportOutput& out, std::string_view stem, std::strin
 
 void progress(const ReportInput& in, std::string_view what) {
     if (in.note) in.note(what);
+}
+
+void add_runs(plot::LineChart& chart, const CurveAcross& exploring, const CurveAcross& greedy,
+              const RunLabels& labels) {
+    chart.bands.push_back({.label = labels.band,
+                           .x = exploring.x,
+                           .lo = exploring.lo,
+                           .hi = exploring.hi,
+                           .color = plot::colour(0)});
+    chart.series.push_back({.label = labels.exploring,
+                            .x = exploring.x,
+                            .y = exploring.mean,
+                            .color = plot::colour(0)});
+    if (!greedy.x.empty())
+        chart.series.push_back({.label = labels.greedy,
+                                .x = greedy.x,
+                                .y = greedy.mean,
+                                .color = plot::colour(1),
+                                .markers = true});
 }
 
 const Experiment* largest_experiment(const std::vector<Experiment>& experiments,

@@ -29,19 +29,10 @@ std::string steps_per_trial(const Experiment& e, const Environment& env, double 
                           .x_label = "trial",
                           .y_label = "steps",
                           .y_min = 0.0};
-    chart.bands.push_back({.label = "min-max over runs",
-                           .x = ex.x,
-                           .lo = ex.lo,
-                           .hi = ex.hi,
-                           .color = plot::colour(0)});
-    chart.series.push_back(
-        {.label = "mean over runs (exploring)", .x = ex.x, .y = ex.mean, .color = plot::colour(0)});
-    if (!gr.x.empty())
-        chart.series.push_back({.label = "greedy policy (mean over runs)",
-                                .x = gr.x,
-                                .y = gr.mean,
-                                .color = plot::colour(1),
-                                .markers = true});
+    add_runs(chart, ex, gr,
+             {.band = "min-max over runs",
+              .exploring = "mean over runs (exploring)",
+              .greedy = "greedy policy (mean over runs)"});
     chart.references.push_back(
         {.label = fmt::format("optimum {:.3f}", optimum), .y = optimum, .color = "#000000"});
     out.svg("grid_steps.svg", plot::render(chart), "grid steps per trial");

@@ -361,21 +361,10 @@ bool experiment_chart(const Experiment& e, const KrkFigures& fig, ReportOutput& 
                           .y_label = "white moves per game",
                           .y_min = 0.0,
                           .x_min = 0.0};
-    chart.bands.push_back({.label = "min-max over runs (exploring)",
-                           .x = ex.x,
-                           .lo = ex.lo,
-                           .hi = ex.hi,
-                           .color = plot::colour(0)});
-    chart.series.push_back({.label = "mean over runs, per 500 games (exploring)",
-                            .x = ex.x,
-                            .y = ex.mean,
-                            .color = plot::colour(0)});
-    if (!gr.x.empty())
-        chart.series.push_back({.label = "greedy policy, exact (mean over runs)",
-                                .x = gr.x,
-                                .y = gr.mean,
-                                .color = plot::colour(1),
-                                .markers = true});
+    add_runs(chart, ex, gr,
+             {.band = "min-max over runs (exploring)",
+              .exploring = "mean over runs, per 500 games (exploring)",
+              .greedy = "greedy policy, exact (mean over runs)"});
     add_references(chart, fig, "paper: 12.07 after 5,000 games");
     out.svg(file_name(out, "learning_" + e.name, "svg"), plot::render(chart),
             "learning curve " + e.name);

@@ -12,6 +12,9 @@
 
 namespace rookie {
 
+namespace plot {
+struct LineChart;
+}
 struct ReportInput;
 struct ReportOutput;
 
@@ -50,6 +53,17 @@ void taxi_report(ReportInput& in, ReportOutput& out);
 
 /// Progress on the input's note, if any.
 void progress(const ReportInput& in, std::string_view what);
+
+/// The legend entries of an experiment's runs on a learning-curve chart.
+struct RunLabels {
+    std::string band, exploring, greedy;
+};
+
+/// An experiment's runs on `chart`: the min-max band and the mean over the runs of the
+/// exploring curve (colour 0), and the greedy policy's mean over the runs with markers (colour 1)
+/// where it was evaluated.
+void add_runs(plot::LineChart& chart, const CurveAcross& exploring, const CurveAcross& greedy,
+              const RunLabels& labels);
 
 /// The experiment with the most runs (the first of those, by name) whose environment `keep`
 /// accepts; nullptr when there is none.
