@@ -7,6 +7,8 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "base/statistics.hpp"
 #include "domains/krk/policies.hpp"
@@ -31,6 +33,14 @@ double time_ms(F&& f) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// The median of `runs` timings of `f`, in ms.
+template <class F>
+double median_ms(int runs, F&& f) {
+    std::vector<double> t;
+    for (int i = 0; i < runs; ++i) t.push_back(time_ms(f));
+    return median(t);
+}
+
 // What one board's build, store and load figures are called, their targets, and how many runs
 // each takes (the median is kept).
 struct TableFigures {
@@ -46,13 +56,11 @@ template <class Build, class Write, class Load>
 void time_table(const TableFigures& f, Build build, Write write, Load load,
                 std::vector<BenchFigure>& out) {
     namespace fs = std::filesystem;
-    std::vector<double> t;
-    for (int i = 0; i < f.builds; ++i) t.push_back(time_ms(build));
-    out.push_back({f.build, median(t), "ms", f.build_target});
+    out.push_back({f.build, median_ms(f.builds, build), "ms", f.build_target});
     const fs::path dir =
         fs::temp_directory_path() / ("rookie-bench-" + std::to_string(std::random_device{}()));
     fs::create_directories(dir);
-    t.clear();
+    std::vector<double> t;
     for (int i = 0; i < f.writes; ++i) {
         fs::remove(dir / "tb.db");
         t.push_back(time_ms([&] {
@@ -61,20 +69,19 @@ void time_table(const TableFigures& f, Build build, Write write, Load load,
         }));
     }
     out.push_back({f.write, median(t), "ms", f.write_target});
-    t.clear();
-    for (int i = 0; i < f.loads; ++i)
-        t.push_back(time_ms([&] {
-            auto db = store::open_for_reading(dir / "tb.db");
-            load(*db);
-        }));
-    out.push_back({f.load, median(t), "ms", f.load_target});
+    out.push_back({f.load,
+                   median_ms(f.loads,
+                             [&] {
+                                 auto db = store::open_for_reading(dir / "tb.db");
+                                 load(*db);
+                             }),
+                   "ms", f.load_target});
     fs::remove_all(dir);
 }
 
 // The 16 x 16 table (one core), stored and loaded; the hand-made strategy evaluated exactly on
 // 12 x 12 and 16 x 16 (its relations tabulated on all cores).
 void sized_figures(int repeat, std::vector<BenchFigure>& out) {
-    std::vector<double> t;
     sized::SizedTablebase tb;
     const TableFigures figures{"16x16 retrograde build in memory (one core)",
                                "<= 1000 ms",
@@ -99,13 +106,14 @@ void sized_figures(int repeat, std::vector<BenchFigure>& out) {
 
     const sized::SizedTablebase twelve = sized::build_sized_tablebase(12);
     const sized::SizedGraph graph(twelve);
-    for (int i = 0; i < repeat; ++i)
-        t.push_back(time_ms([&] {
-            static_cast<void>(evaluate_exact(graph, krk::sized_manual_policy(), Defender::Random,
-                                             PolicySymmetry::Symmetric));
-        }));
-    out.push_back({"12x12 exact evaluation, hand-made strategy vs random king", median(t), "ms",
-                   "16x16 <= 30000 ms"});
+    out.push_back({"12x12 exact evaluation, hand-made strategy vs random king",
+                   median_ms(repeat,
+                             [&] {
+                                 static_cast<void>(evaluate_exact(graph, krk::sized_manual_policy(),
+                                                                  Defender::Random,
+                                                                  PolicySymmetry::Symmetric));
+                             }),
+                   "ms", "16x16 <= 30000 ms"});
     // Once, whatever the repeat count: a minute or more, most of it the policy's relations
     // of 14 million starts.
     const sized::SizedGraph sixteen(tb);
@@ -117,11 +125,31 @@ void sized_figures(int repeat, std::vector<BenchFigure>& out) {
                    "ms", "<= 15000 ms"});
 }
 
+// The median over `repeat` runs of the mean time of one probe of a random legal position (4096
+// of them, the index computed each time), in ns.
+double median_probe_ns(const Tablebase& tb, int repeat) {
+    std::vector<Position> positions;
+    for (std::uint32_t i = 0; i < IndexSize && positions.size() < 4096; i += 61)
+        if (tb.value(i) != IllegalValue) positions.push_back(position_from_index(i));
+    if (positions.size() != 4096) throw std::logic_error("probe sample is not 4096 positions");
+    std::vector<double> t;
+    constexpr int Probes = 10'000'000;
+    for (int i = 0; i < repeat; ++i) {
+        unsigned sum = 0;
+        const double ms = time_ms([&] {
+            for (int k = 0; k < Probes; ++k)
+                sum += tb.value(position_index(positions[static_cast<std::size_t>(k) & 4095]));
+        });
+        probe_sink = sum;  // keeps the loop from being optimised away
+        t.push_back(ms * 1e6 / Probes);
+    }
+    return median(t);
+}
+
 }  // namespace
 
 std::vector<BenchFigure> run_tablebase_bench(int repeat) {
     std::vector<BenchFigure> out;
-    std::vector<double> t;
     Tablebase tb, loaded;
     const TableFigures figures{"retrograde build in memory",
                                "<= 10 ms",
@@ -137,49 +165,31 @@ std::vector<BenchFigure> run_tablebase_bench(int repeat) {
         [&](auto& db) { store::write_tablebase(db, tb.values(), 0); },
         [&](auto& db) { loaded = Tablebase(store::read_tablebase(db)->values); }, out);
 
-    // Probes of random legal positions, the index computed each time.
-    std::vector<Position> positions;
-    for (std::uint32_t i = 0; i < IndexSize && positions.size() < 4096; i += 61)
-        if (tb.value(i) != IllegalValue) positions.push_back(position_from_index(i));
-    if (positions.size() != 4096) throw std::logic_error("probe sample is not 4096 positions");
-    t.clear();
-    constexpr int Probes = 10'000'000;
-    for (int i = 0; i < repeat; ++i) {
-        unsigned sum = 0;
-        const double ms = time_ms([&] {
-            for (int k = 0; k < Probes; ++k)
-                sum += tb.value(position_index(positions[static_cast<std::size_t>(k) & 4095]));
-        });
-        probe_sink = sum;  // keeps the loop from being optimised away
-        t.push_back(ms * 1e6 / Probes);
-    }
-    out.push_back({"in-memory probe", median(t), "ns", "<= 5 ns"});
+    out.push_back({"in-memory probe", median_probe_ns(tb, repeat), "ns", "<= 5 ns"});
 
     std::unique_ptr<PositionGraph> graph;
-    t.clear();
-    for (int i = 0; i < repeat; ++i)
-        t.push_back(time_ms([&] { graph = std::make_unique<PositionGraph>(tb); }));
-    out.push_back({"position graph (once per process)", median(t), "ms", ""});
-    for (Defender d : {Defender::Random, Defender::Optimal}) {
-        const std::string defender = d == Defender::Random ? "random king" : "optimal defender";
-        t.clear();
-        for (int i = 0; i < repeat; ++i)
-            t.push_back(time_ms(
-                [&] { static_cast<void>(evaluate_exact(*graph, tablebase_policy(tb), d)); }));
-        out.push_back(
-            {"exact evaluation, tablebase policy vs " + defender, median(t), "ms", "<= 1000 ms"});
-    }
-    for (Defender d : {Defender::Random, Defender::Optimal}) {
-        const std::string defender = d == Defender::Random ? "random king" : "optimal defender";
-        t.clear();
-        for (int i = 0; i < repeat; ++i)
-            t.push_back(time_ms([&] {
-                static_cast<void>(
-                    evaluate_exact(*graph, krk::manual_policy(), d, PolicySymmetry::Symmetric));
-            }));
-        out.push_back({"8x8 exact evaluation, hand-made strategy vs " + defender, median(t), "ms",
-                       "<= 300 ms"});
-    }
+    out.push_back({"position graph (once per process)",
+                   median_ms(repeat, [&] { graph = std::make_unique<PositionGraph>(tb); }), "ms",
+                   ""});
+    const std::pair<Defender, const char*> defenders[] = {{Defender::Random, "random king"},
+                                                          {Defender::Optimal, "optimal defender"}};
+    for (const auto& [d, name] : defenders)
+        out.push_back({"exact evaluation, tablebase policy vs " + std::string(name),
+                       median_ms(repeat,
+                                 [&, d = d] {
+                                     static_cast<void>(
+                                         evaluate_exact(*graph, tablebase_policy(tb), d));
+                                 }),
+                       "ms", "<= 1000 ms"});
+    for (const auto& [d, name] : defenders)
+        out.push_back({"8x8 exact evaluation, hand-made strategy vs " + std::string(name),
+                       median_ms(repeat,
+                                 [&, d = d] {
+                                     static_cast<void>(evaluate_exact(*graph, krk::manual_policy(),
+                                                                      d,
+                                                                      PolicySymmetry::Symmetric));
+                                 }),
+                       "ms", "<= 300 ms"});
     sized_figures(repeat, out);
     return out;
 }

@@ -1,6 +1,8 @@
 #include "experiments/tablebase_source.hpp"
 
 #include <chrono>
+#include <optional>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -11,38 +13,52 @@
 
 namespace rookie {
 
-Tablebase load_tablebase(const std::filesystem::path& path, bool quiet) {
+namespace {
+
+// The table `read` finds in the file; else the one `build` makes, in memory, said on stderr
+// unless quiet: `what` is missing, how long the build took, and `store` would keep it.
+template <class Table, class Read, class Build>
+Table stored_or_built(const std::filesystem::path& path, bool quiet, std::string_view what,
+                      std::string_view store, Read read, Build build) {
     if (auto db = store::open_for_reading(path)) {
-        if (auto stored = store::read_tablebase(*db)) return Tablebase(std::move(stored->values));
+        if (std::optional<Table> stored = read(*db)) return std::move(*stored);
     }
     const auto start = std::chrono::steady_clock::now();
-    Tablebase tb = build_tablebase();
+    Table tb = build();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!quiet)
         fmt::print(stderr,
-                   "rookie: no tablebase in '{}'; built one in memory ({:.1f} ms). "
-                   "'rookie tablebase build' stores it.\n",
-                   path.string(), ms);
+                   "rookie: no {} in '{}'; built one in memory ({:.1f} ms). '{}' stores it.\n",
+                   what, path.string(), ms, store);
     return tb;
+}
+
+}  // namespace
+
+Tablebase load_tablebase(const std::filesystem::path& path, bool quiet) {
+    return stored_or_built<Tablebase>(
+        path, quiet, "tablebase", "rookie tablebase build",
+        [](store::Database& db) -> std::optional<Tablebase> {
+            if (auto stored = store::read_tablebase(db))
+                return Tablebase(std::move(stored->values));
+            return std::nullopt;
+        },
+        [] { return build_tablebase(); });
 }
 
 sized::SizedTablebase load_sized_tablebase(const std::filesystem::path& path, int size,
                                            bool quiet) {
-    if (auto db = store::open_for_reading(path)) {
-        if (auto stored = store::read_sized_tablebase(*db, size))
-            return sized::SizedTablebase(size, std::move(stored->white), std::move(stored->black));
-    }
-    const auto start = std::chrono::steady_clock::now();
-    sized::SizedTablebase tb = sized::build_sized_tablebase(size);
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (!quiet)
-        fmt::print(stderr,
-                   "rookie: no {0}x{0} tablebase in '{1}'; built one in memory ({2:.1f} ms). "
-                   "'rookie tablebase build --size {0}' stores it.\n",
-                   size, path.string(), ms);
-    return tb;
+    return stored_or_built<sized::SizedTablebase>(
+        path, quiet, fmt::format("{0}x{0} tablebase", size),
+        fmt::format("rookie tablebase build --size {}", size),
+        [size](store::Database& db) -> std::optional<sized::SizedTablebase> {
+            if (auto stored = store::read_sized_tablebase(db, size))
+                return sized::SizedTablebase(size, std::move(stored->white),
+                                             std::move(stored->black));
+            return std::nullopt;
+        },
+        [size] { return sized::build_sized_tablebase(size); });
 }
 
 }  // namespace rookie
