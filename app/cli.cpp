@@ -40,6 +40,12 @@ void add_db(CLI::App* cmd, std::optional<std::string>& db) {
     cmd->add_option("--db", db, "Database file (default: $ROOKIE_DB, else rookie.db)");
 }
 
+void add_domain(CLI::App* cmd, std::string& domain, const std::string& help) {
+    cmd->add_option("--domain", domain, help)
+        ->check(CLI::IsMember(domain_names()))
+        ->capture_default_str();
+}
+
 std::vector<std::string> strategy_names() {
     std::vector<std::string> out;
     for (const auto& s : strategies()) out.emplace_back(s.name);
@@ -168,9 +174,7 @@ Command add_eval(CLI::App& app, EvalOptions& o, bool& exact) {
         "Evaluate a strategy: exactly over all 175,168 starts (default), or by the paper's "
         "protocol of played games (--positions N --repeat R --seed S); with --domain grid or "
         "taxi, a learned policy's greedy steps against the optimum");
-    cmd->add_option("--domain", o.domain, "krk, or grid or taxi (a policy learned there)")
-        ->check(CLI::IsMember(domain_names()))
-        ->capture_default_str();
+    add_domain(cmd, o.domain, "krk, or grid or taxi (a policy learned there)");
     cmd->add_option("--size", o.environment.size,
                     "krk: play on the n x n board, N or NxN, 3..16 (default 8), exactly over its "
                     "starts; grid: play on this WxH grid (default the one it learned on)");
@@ -240,10 +244,8 @@ Command add_train(CLI::App& app, TrainOptions& o, std::string& baseline) {
         "train",
         "Self-play learning over the r-space (krk: model-based by default; grid, taxi: "
         "Q(lambda)), stored as a policy");
-    cmd->add_option("--domain", o.domain,
-                    "Learning domain: krk, grid (the paper's section 4) or taxi (section 4.1)")
-        ->check(CLI::IsMember(domain_names()))
-        ->capture_default_str();
+    add_domain(cmd, o.domain,
+               "Learning domain: krk, grid (the paper's section 4) or taxi (section 4.1)");
     cmd->add_option("--episodes,--games", o.episodes,
                     "Episodes to train up to (default: " + per_domain([](const DomainSpec& d) {
                         return std::to_string(d.train.episodes);
@@ -331,9 +333,7 @@ Command add_sweep(CLI::App& app, SweepOptions& o) {
         "sweep",
         "A grid of training runs (methods x priors x --param values x seeds), each an "
         "independent `rookie train` writing its own database in --db-dir");
-    cmd->add_option("--domain", o.domain, "Learning domain")
-        ->check(CLI::IsMember(domain_names()))
-        ->capture_default_str();
+    add_domain(cmd, o.domain, "Learning domain");
     cmd->add_option("--method", o.methods,
                     "Methods, comma-separated or repeated: qlambda, q, model (default: the "
                     "domain's)")
@@ -410,10 +410,7 @@ Command add_explain(CLI::App& app, ExplainOptions& o) {
         "explain", "The relations, r-state and r-actions of a position, with each move's DTM");
     cmd->add_option("fen", o.fen, "Position in FEN, the rook's side to move");
     cmd->add_flag("--list", o.list, "List the relations and r-actions instead");
-    cmd->add_option("--domain", o.domain,
-                    "Whose relations and r-actions: krk, grid or taxi (with --list)")
-        ->check(CLI::IsMember(domain_names()))
-        ->capture_default_str();
+    add_domain(cmd, o.domain, "Whose relations and r-actions: krk, grid or taxi (with --list)");
     cmd->add_flag("--markdown", o.markdown, "With --list: the Markdown of docs/relations.md");
     cmd->add_option("--size", o.size, "The FEN's n x n board, 3..16 (default 8)")
         ->check(CLI::Range(3, 16))

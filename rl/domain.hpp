@@ -38,4 +38,14 @@ concept Domain = requires(D& d, const typename D::State& s, int action, Rng& rng
     { d.step(s, action, rng) } -> std::same_as<Step<typename D::State>>;
 };
 
+/// The r-actions with at least one primitive instantiation in `s` (`instantiations(s, a)` not
+/// empty), as a mask: `applicable` for a domain that lists its instantiations.
+template <class D>
+[[nodiscard]] ActionMask instantiated_actions(const D& domain, const typename D::State& s) {
+    ActionMask mask = 0;
+    for (int a = 0; a < domain.action_count(); ++a)
+        if (!domain.instantiations(s, a).empty()) mask |= ActionMask{1} << a;
+    return mask;
+}
+
 }  // namespace rookie::learn

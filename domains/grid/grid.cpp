@@ -110,10 +110,7 @@ std::vector<int> GridWorld::instantiations(const State& s, int a) const {
 }
 
 learn::ActionMask GridWorld::applicable(const State& s) const {
-    learn::ActionMask mask = 0;
-    for (int a = 0; a < RActionCount; ++a)
-        if (!instantiations(s, a).empty()) mask |= learn::ActionMask{1} << a;
-    return mask;
+    return learn::instantiated_actions(*this, s);
 }
 
 State GridWorld::start(learn::Rng& rng) const {

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "rl/domain.hpp"
+#include "rl/named.hpp"
 
 namespace rookie::grid {
 
@@ -50,10 +51,7 @@ inline constexpr int RActionCount = 2;
 inline constexpr int PrimitiveCount = 4;
 
 /// A named, documented unit (relation or r-action), as `explain` and the docs print it.
-struct Named {
-    std::string_view name;
-    std::string_view meaning;
-};
+using learn::Named;
 [[nodiscard]] const std::array<Named, RelationCount>& relation_table();
 [[nodiscard]] const std::array<Named, RActionCount>& raction_table();
 [[nodiscard]] std::string_view primitive_name(int action);

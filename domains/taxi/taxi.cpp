@@ -336,10 +336,7 @@ std::vector<int> TaxiWorld::instantiations(const State& s, int a) const {
 }
 
 learn::ActionMask TaxiWorld::applicable(const State& s) const {
-    learn::ActionMask mask = 0;
-    for (int a = 0; a < RActionCount; ++a)
-        if (!instantiations(s, a).empty()) mask |= learn::ActionMask{1} << a;
-    return mask;
+    return learn::instantiated_actions(*this, s);
 }
 
 State TaxiWorld::start(learn::Rng& rng) const {

@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "rl/domain.hpp"
+#include "rl/named.hpp"
 
 namespace rookie::taxi {
 
@@ -114,10 +115,7 @@ enum RAction : int {
 };
 inline constexpr int RActionCount = 14;
 
-struct Named {
-    std::string_view name;
-    std::string_view meaning;
-};
+using learn::Named;
 [[nodiscard]] const std::array<Named, RelationCount>& relation_table();
 [[nodiscard]] const std::array<Named, RActionCount>& raction_table();
 
