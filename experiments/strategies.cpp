@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "base/enum_names.hpp"
-
 #include "domains/krk/learned.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/policies.hpp"
