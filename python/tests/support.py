@@ -30,3 +30,22 @@ def rookie_json(*args, stdin=None):
                              input=stdin, capture_output=True, text=True, check=True)
     lines = [json.loads(line) for line in out.stdout.splitlines() if line.strip()]
     return lines[0] if len(lines) == 1 else lines
+
+
+FILES = "abcdefghijklmnop"
+
+
+def fen_from(n, pieces, side):
+    """The FEN of an n x n board: pieces maps square names ("a10") to "K", "R" or "k"."""
+    rows = []
+    for rank in range(n, 0, -1):
+        row, empty = "", 0
+        for f in range(n):
+            piece = pieces.get(f"{FILES[f]}{rank}")
+            if piece:
+                row += (str(empty) if empty else "") + piece
+                empty = 0
+            else:
+                empty += 1
+        rows.append(row + (str(empty) if empty else ""))
+    return "/".join(rows) + f" {side} - - 0 1"

@@ -10,7 +10,7 @@ import numpy as np
 
 import rookie
 from rookie import _rookie, krk
-from support import rookie_json
+from support import FILES, fen_from, rookie_json
 
 CONFIGS = [("KRK-v0", {"observation": "relational"}),
            ("KRK-v0", {"observation": "board", "defender": "optimal"}),
@@ -21,9 +21,6 @@ CONFIGS = [("KRK-v0", {"observation": "relational"}),
 
 
 # ---- KRK positions in Python, from the FEN alone (for the n x n checks) ---------------------
-
-FILES = "abcdefghijklmnop"
-
 
 def pieces_of(fen):
     """(n, {square: piece}, side to move) of a FEN; squares named as in UCI ("a10")."""
@@ -39,21 +36,6 @@ def pieces_of(fen):
                 pieces[f"{FILES[f]}{len(ranks) - i}"] = token
                 f += 1
     return len(ranks), pieces, side
-
-
-def fen_from(n, pieces, side):
-    rows = []
-    for rank in range(n, 0, -1):
-        row, empty = "", 0
-        for f in range(n):
-            piece = pieces.get(f"{FILES[f]}{rank}")
-            if piece:
-                row += (str(empty) if empty else "") + piece
-                empty = 0
-            else:
-                empty += 1
-        rows.append(row + (str(empty) if empty else ""))
-    return "/".join(rows) + f" {side} - - 0 1"
 
 
 def after(fen, uci):
@@ -82,10 +64,10 @@ def first_legal(info):
     return int(np.flatnonzero(info["action_mask"])[0])
 
 
-def episode(env, seed, rng_seed, limit=400):
+def episode(env, seed, rng_seed, limit=400, options=None):
     """One episode with random offered actions: every (obs, reward, terminated, truncated)."""
     rng = np.random.default_rng(rng_seed)
-    obs, info = env.reset(seed=seed)
+    obs, info = env.reset(seed=seed, options=options)
     out = [(np.array(obs).tolist(), None, False, False)]
     for _ in range(limit):
         a = int(rng.choice(np.flatnonzero(info["action_mask"])))
@@ -98,16 +80,7 @@ def episode(env, seed, rng_seed, limit=400):
 
 def episode_from(env, fen, seed, rng_seed, limit=400):
     """episode() from a FEN start."""
-    rng = np.random.default_rng(rng_seed)
-    obs, info = env.reset(seed=seed, options={"fen": fen})
-    out = [(np.array(obs).tolist(), None, False, False)]
-    for _ in range(limit):
-        a = int(rng.choice(np.flatnonzero(info["action_mask"])))
-        obs, reward, terminated, truncated, info = env.step(a)
-        out.append((np.array(obs).tolist(), reward, terminated, truncated))
-        if terminated or truncated:
-            break
-    return out
+    return episode(env, seed, rng_seed, limit, options={"fen": fen})
 
 
 class Api(unittest.TestCase):

@@ -6,25 +6,16 @@ import unittest
 import numpy as np
 
 import rookie
-from support import rookie_json
-
-FILES = "abcdefghijklmnop"
+from support import FILES, fen_from, rookie_json
 
 
 def fen_of(n, wk, wr, bk, stm):
     """A FEN on the n x n board; squares are (file, rank) pairs, wr may be None."""
-    rows = []
-    for rank in range(n - 1, -1, -1):
-        row, empty = "", 0
-        for f in range(n):
-            piece = {wk: "K", wr: "R", bk: "k"}.get((f, rank))
-            if piece:
-                row += (str(empty) if empty else "") + piece
-                empty = 0
-            else:
-                empty += 1
-        rows.append(row + (str(empty) if empty else ""))
-    return "/".join(rows) + f" {stm} - - 0 1"
+    name = lambda sq: f"{FILES[sq[0]]}{sq[1] + 1}"
+    pieces = {name(wk): "K", name(bk): "k"}
+    if wr is not None:
+        pieces[name(wr)] = "R"
+    return fen_from(n, pieces, stm)
 
 
 def king_steps(sq, n):
