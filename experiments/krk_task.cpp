@@ -9,13 +9,16 @@ namespace rookie {
 
 namespace {
 
-// KRK on either board: the domain learns from `Source` (the 8x8 tables, the n x n tablebase),
-// and the greedy policy, made by `Play` from a Q-table, is evaluated exactly on `Graph`.
-template <class Domain, class Source, class Graph, class Play>
+// KRK on either board: the table domain learns from the board's tables (shared, or owned),
+// and the greedy policy, read from the same tables, is evaluated exactly on their graph.
+template <class P>
 class KrkTask final : public Task {
   public:
-    KrkTask(const Environment& environment, const Source& source, const Graph& graph, Play play)
-        : Task(environment), source_(source), graph_(graph), play_(std::move(play)) {}
+    using Tables = krk::BasicKrkTables<P>;
+    KrkTask(const Environment& environment, const Tables& tables)
+        : Task(environment), tables_(tables) {}
+    KrkTask(const Environment& environment, std::unique_ptr<const Tables> owned)
+        : Task(environment), owned_(std::move(owned)), tables_(*owned_) {}
 
     std::string rspace() const override { return krk::rspace_names(); }
     std::string rspace_hash() const override { return krk::rspace_hash(); }
@@ -25,12 +28,13 @@ class KrkTask final : public Task {
     learn::TrainResult train(learn::QTable& q, const learn::LearnerSettings& set, learn::Rng& rng,
                              long first, long last, const learn::TrainHooks& hooks,
                              std::optional<learn::RModel>* model) const override {
-        Domain domain(environment().defender, source_);
+        krk::BasicKrkTableDomain<P> domain(environment().defender, tables_);
         return learn::train(domain, q, set, rng, first, last, hooks, model);
     }
 
     Assessment assess(const learn::QTable& q) const override {
-        const ExactEvaluation e = evaluate_exact(graph_, play_(q), Defender::Random);
+        const ExactEvaluation e =
+            evaluate_exact(tables_.graph(), krk::learned_policy(q, tables_), Defender::Random);
         return {.mean = e.mean_white_moves,
                 .success = 1 - e.draw_probability_mean,
                 .optimal = std::nullopt,
@@ -42,33 +46,21 @@ class KrkTask final : public Task {
     std::vector<Path> paths(const learn::QTable&, int, learn::Rng&) const override { return {}; }
 
   private:
-    const Source& source_;
-    const Graph& graph_;
-    Play play_;
+    std::unique_ptr<const Tables> owned_;
+    const Tables& tables_;
 };
-
-template <class Domain, class Source, class Graph, class Play>
-std::unique_ptr<Task> make(const Environment& environment, const Source& source, const Graph& graph,
-                           Play play) {
-    return std::make_unique<KrkTask<Domain, Source, Graph, Play>>(environment, source, graph,
-                                                                  std::move(play));
-}
 
 }  // namespace
 
 std::unique_ptr<Task> make_sized_krk_task(const Environment& environment,
                                           const sized::SizedTablebase& tb,
                                           const sized::SizedGraph& graph) {
-    return make<krk::SizedKrkDomain>(environment, tb, graph, [](const learn::QTable& q) {
-        return krk::sized_learned_policy(q);
-    });
+    return std::make_unique<KrkTask<sized::Position>>(
+        environment, std::make_unique<const krk::SizedKrkTables>(graph, tb));
 }
 
 std::unique_ptr<Task> make_krk_task(const Environment& environment, StrategyContext& krk) {
-    const krk::KrkTables& tables = krk.tables();
-    return make<krk::KrkTableDomain>(
-        environment, tables, krk.graph(),
-        [&tables](const learn::QTable& q) { return krk::learned_policy(q, tables); });
+    return std::make_unique<KrkTask<Position>>(environment, krk.tables());
 }
 
 }  // namespace rookie

@@ -181,16 +181,42 @@ TEST_CASE("flat Q-learning on the primitive view learns the grid too", "[learner
     REQUIRE(late.curve.back().mean_steps < early.curve.front().mean_steps);
 }
 
-TEST_CASE("the same seed gives the same Q-table, bit for bit, with or without tables",
-          "[learner]") {
-    const Tablebase tb = build_tablebase();
-    const PositionGraph graph(tb);
-    const krk::KrkTables tables(graph, tb);
+namespace {
+
+// A board's tablebase, graph and r-space tables, for the tests that run on both boards: the
+// 8x8 one and 6x6 (small enough to build in a few milliseconds, large enough for every
+// r-action to matter).
+template <class P>
+struct KrkWorld;
+
+template <>
+struct KrkWorld<Position> {
+    Tablebase tb = build_tablebase();
+    PositionGraph graph{tb};
+    krk::KrkTables tables{graph, tb};
+    using Distribution = MoveDistribution;
+    static MovePolicy analysed(const QTable& q) { return krk::learned_policy(q); }
+};
+
+template <>
+struct KrkWorld<sized::Position> {
+    sized::SizedTablebase tb = sized::build_sized_tablebase(6);
+    sized::SizedGraph graph{tb};
+    krk::SizedKrkTables tables{graph, tb};
+    using Distribution = SizedMoveDistribution;
+    static SizedMovePolicy analysed(const QTable& q) { return krk::sized_learned_policy(q); }
+};
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("the same seed gives the same Q-table, bit for bit, with or without tables",
+                   "[learner]", Position, sized::Position) {
+    const KrkWorld<TestType> w;
     LearnerSettings set;
     set.schedule = AlphaSchedule::Visits;
     for (Defender defender : {Defender::Random, Defender::Optimal}) {
-        krk::KrkTableDomain fast(defender, tables);
-        krk::KrkDomain direct(defender, tb);
+        krk::BasicKrkTableDomain<TestType> fast(defender, w.tables);
+        krk::BasicKrkDomain<TestType> direct(defender, w.tb);
         QTable a, b, c;
         Rng ra(17), rb(17), rc(18);
         train(fast, a, set, ra, 0, 150);
@@ -199,6 +225,44 @@ TEST_CASE("the same seed gives the same Q-table, bit for bit, with or without ta
         REQUIRE(a.pairs() > 100);
         REQUIRE(a == b);
         REQUIRE_FALSE(a == c);
+    }
+}
+
+TEMPLATE_TEST_CASE("every offered r-action steps alike with or without tables", "[learner]",
+                   Position, sized::Position) {
+    // Start by start, each offered r-action (any_move too, whose moves the tables keep only
+    // where nothing else is offered) from the same generator: the same position after the
+    // defender's reply, the same reward, the same end, and the generators still in step.
+    const KrkWorld<TestType> w;
+    for (Defender defender : {Defender::Random, Defender::Optimal}) {
+        krk::BasicKrkTableDomain<TestType> fast(defender, w.tables);
+        krk::BasicKrkDomain<TestType> direct(defender, w.tb);
+        Rng starts(5);
+        long differ = 0, any_moves = 0, steps = 0;
+        for (int game = 0; game < 300; ++game) {
+            Rng rf = starts, rd = starts;
+            const krk::KrkTableState sf = fast.start(rf);
+            const krk::BasicKrkState<TestType> sd = direct.start(rd);
+            starts = rf;
+            differ += w.graph.id(sd.position) != sf.w || rf != rd;
+            REQUIRE(fast.applicable(sf) == direct.applicable(sd));
+            REQUIRE(fast.rstate(sf) == direct.rstate(sd));
+            for (ActionMask m = fast.applicable(sf); m; m &= m - 1) {
+                const int a = std::countr_zero(m);
+                const auto f = fast.step(sf, a, rf);
+                const auto d = direct.step(sd, a, rd);
+                ++steps;
+                any_moves +=
+                    a == krk::RActionCount - 1 && (m & (m - 1)) == 0 && fast.applicable(sf) != m;
+                differ += f.reward != d.reward || f.done != d.done || f.success != d.success ||
+                          f.truncated != d.truncated || rf != rd;
+                if (!f.done || f.truncated) differ += f.next.w != w.graph.id(d.next.position);
+            }
+        }
+        CAPTURE(defender == Defender::Random);
+        REQUIRE(steps > 1000);
+        REQUIRE(any_moves > 200);  // any_move where something else is offered
+        REQUIRE(differ == 0);
     }
 }
 
@@ -291,12 +355,10 @@ LearnerSettings model_settings() {
     return set;
 }
 
-TEST_CASE("the learned policy read from the tables plays the same moves in every start",
-          "[learner]") {
-    const Tablebase tb = build_tablebase();
-    const PositionGraph graph(tb);
-    const krk::KrkTables tables(graph, tb);
-    krk::KrkTableDomain domain(Defender::Random, tables);
+TEMPLATE_TEST_CASE("the learned policy read from the tables plays the same moves in every start",
+                   "[learner]", Position, sized::Position) {
+    const KrkWorld<TestType> w;
+    krk::BasicKrkTableDomain<TestType> domain(Defender::Random, w.tables);
     // A few hundred games leave many r-states unvisited, so both fallbacks are exercised: the
     // hand-made order, and a shuffled one.
     for (const bool shuffled : {false, true}) {
@@ -305,17 +367,18 @@ TEST_CASE("the learned policy read from the tables plays the same moves in every
         QTable q(0, ActionOrder(set.order));
         Rng rng(9);
         train(domain, q, set, rng, 0, 300);
-        const MovePolicy analysed = krk::learned_policy(q), tabled = krk::learned_policy(q, tables);
-        MoveDistribution a, b;
+        const auto analysed = KrkWorld<TestType>::analysed(q);
+        const auto tabled = krk::learned_policy(q, w.tables);
+        typename KrkWorld<TestType>::Distribution a, b;
         std::size_t differ = 0;
-        for (std::uint32_t w = 0; w < graph.white_count(); ++w) {
+        for (std::uint32_t s = 0; s < w.graph.white_count(); ++s) {
+            std::vector<std::uint16_t> ma, mb;
             a.clear();
             b.clear();
-            analysed(graph.white_position(w), a);
-            tabled(graph.white_position(w), b);
-            std::vector<Move> ma, mb;
-            for (const auto& m : a) ma.push_back(m.move);
-            for (const auto& m : b) mb.push_back(m.move);
+            analysed(w.graph.white_position(s), a);
+            tabled(w.graph.white_position(s), b);
+            for (const auto& m : a) ma.push_back(m.move.raw());
+            for (const auto& m : b) mb.push_back(m.move.raw());
             std::sort(ma.begin(), ma.end());
             std::sort(mb.begin(), mb.end());
             differ += ma != mb || ma.empty();
@@ -410,8 +473,8 @@ TEST_CASE("the n x n r-space tables and optimiser at n = 8 are the 8x8 ones", "[
             for (std::uint64_t m = tables8.moves(w8, a); m; m &= m - 1)
                 mine.push_back(
                     sized::to_uci(tables8.white_moves(w8)[std::size_t(std::countr_zero(m))]));
-            for (std::uint32_t m = tables.moves(w, a); m; m &= m - 1)
-                theirs.push_back(to_uci(graph.white_moves(w)[std::size_t(std::countr_zero(m))]));
+            for (std::uint64_t m = tables.moves(w, a); m; m &= m - 1)
+                theirs.push_back(to_uci(tables.white_moves(w)[std::size_t(std::countr_zero(m))]));
             differ += mine != theirs;
         }
     }

@@ -63,9 +63,9 @@ TEST_CASE("the hand-made proof: a bound for every start, consistent, never below
         // The fixpoint equation: one of the hand-made r-action's moves realises the bound.
         const int manual = std::countr_zero(w.tables.applicable(s));
         int best = krk::Certificate::Unproven;
-        for (std::uint32_t bits = w.tables.moves(s, manual); bits; bits &= bits - 1)
-            best = std::min(
-                best, w.certificate.after(g.white_targets(s)[std::size_t(std::countr_zero(bits))]));
+        for (std::uint64_t bits = w.tables.moves(s, manual); bits; bits &= bits - 1)
+            best = std::min(best, w.certificate.after(w.tables.white_targets(
+                                      s)[std::size_t(std::countr_zero(bits))]));
         REQUIRE(bound == best + 1);
         longest = std::max(longest, bound);
     }

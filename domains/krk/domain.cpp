@@ -3,15 +3,19 @@
 #include <bit>
 
 #include "board/movegen.hpp"
-#include "board/random_position.hpp"
 
 namespace rookie::krk {
 
 namespace {
 
+// One of n choices, uniformly: every draw of both implementations on both boards.
+int pick_of(int n, learn::Rng& rng) {
+    return std::uniform_int_distribution<int>(0, n - 1)(rng);
+}
+
 // The k-th set bit of a mask, k uniform: the same draw for both implementations.
 int pick_bit(std::uint64_t mask, learn::Rng& rng) {
-    int k = std::uniform_int_distribution<int>(0, std::popcount(mask) - 1)(rng);
+    int k = pick_of(std::popcount(mask), rng);
     for (;; mask &= mask - 1)
         if (k-- == 0) return std::countr_zero(mask);
 }
@@ -73,82 +77,54 @@ learn::Step<State> play(const P& p, int moves, int action, Defender defender, co
 
 }  // namespace
 
-KrkState KrkDomain::start(learn::Rng& rng) const {
-    return {random_position(rng, Color::White), 0};
+template <class P>
+typename BasicKrkDomain<P>::State BasicKrkDomain<P>::start(learn::Rng& rng) const {
+    return {KrkBoard<P>::random_start(rng, KrkBoard<P>::size(tb_)), 0};
 }
 
-learn::ActionMask KrkDomain::applicable(const State& s) const {
+template <class P>
+learn::ActionMask BasicKrkDomain<P>::applicable(const State& s) const {
     return offered(s.position);
 }
 
-learn::Step<KrkState> KrkDomain::step(const State& s, int action, learn::Rng& rng) const {
-    return play<KrkState>(
-        s.position, s.moves, action, defender_,
-        [&](const Position& p) { return tb_.best_moves(p); }, rng);
+template <class P>
+learn::Step<typename BasicKrkDomain<P>::State> BasicKrkDomain<P>::step(const State& s, int action,
+                                                                       learn::Rng& rng) const {
+    return play<State>(
+        s.position, s.moves, action, defender_, [&](const P& p) { return tb_.best_moves(p); }, rng);
 }
 
-SizedKrkState SizedKrkDomain::start(learn::Rng& rng) const {
-    return {sized::random_position(rng, tb_.size(), Color::White), 0};
+template <class P>
+KrkTableState BasicKrkTableDomain<P>::start(learn::Rng& rng) const {
+    const auto& g = t_.graph();
+    return {g.id(KrkBoard<P>::random_start(rng, KrkBoard<P>::size(g))), 0};
 }
 
-learn::ActionMask SizedKrkDomain::applicable(const State& s) const {
-    return offered(s.position);
+template <class P>
+learn::Step<KrkTableState> BasicKrkTableDomain<P>::step(const State& s, int action,
+                                                        learn::Rng& rng) const {
+    const std::uint64_t bits = t_.moves(s.w, action);
+    // The tables keep any_move's moves only where nothing else is offered; elsewhere its
+    // moves are every legal move, drawn as the computing domain draws them.
+    if (!bits)
+        return play_move(s, pick_of(int(legal_moves(t_.graph().white_position(s.w)).size()), rng),
+                         rng);
+    return after_white(s, t_.white_targets(s.w)[std::size_t(pick_bit(bits, rng))], rng);
 }
 
-learn::Step<SizedKrkState> SizedKrkDomain::step(const State& s, int action, learn::Rng& rng) const {
-    return play<SizedKrkState>(
-        s.position, s.moves, action, defender_,
-        [&](const sized::Position& p) { return tb_.best_moves(p); }, rng);
+template <class P>
+learn::Step<KrkTableState> BasicKrkTableDomain<P>::play_move(const State& s, int k,
+                                                             learn::Rng& rng) const {
+    const auto& g = t_.graph();
+    const P p = g.white_position(s.w);
+    return after_white(s, g.id(make_move(p, legal_moves(p)[std::size_t(k)])), rng);
 }
 
-KrkTables::KrkTables(const PositionGraph& graph, const Tablebase& tb) : graph_(graph) {
-    const std::uint32_t nw = graph.white_count(), nb = graph.black_count();
-    rstate_.resize(nw);
-    applicable_.resize(nw);
-    moves_.assign(std::size_t(nw) * RActionCount, 0);
-    const auto& table = raction_table();
-    for (std::uint32_t w = 0; w < nw; ++w) {
-        const Position& p = graph.white_position(w);
-        const Analysis a = analyse(p);
-        const RState st = krk::rstate(p, a);
-        rstate_[w] = st;
-        const auto legal = graph.white_moves(w);
-        for (int k = 0; k < RActionCount; ++k) {
-            const auto& r = table[std::size_t(k)];
-            if (!krk::applicable(r, st)) continue;
-            const MoveList own = r.instantiate(p, a);
-            std::uint32_t bits = 0;
-            for (std::size_t j = 0; j < legal.size(); ++j)
-                if (own.contains(legal[j])) bits |= 1u << j;
-            moves_[std::size_t(w) * RActionCount + std::size_t(k)] = bits;
-            if (bits) applicable_[w] |= learn::ActionMask{1} << k;
-        }
-    }
-    reply_begin_.push_back(0);
-    best_begin_.push_back(0);
-    for (std::uint32_t b = 0; b < nb; ++b) {
-        const Position& p = graph.black_position(b);
-        auto id_after = [&](Move m) {
-            return m.to() == p.white_rook ? PositionGraph::NoId : graph.id(make_move(p, m));
-        };
-        for (Move m : legal_moves(p)) reply_.push_back(id_after(m));
-        for (Move m : tb.best_moves(p)) best_.push_back(id_after(m));
-        reply_begin_.push_back(std::uint32_t(reply_.size()));
-        best_begin_.push_back(std::uint32_t(best_.size()));
-    }
-}
-
-KrkTableState KrkTableDomain::start(learn::Rng& rng) const {
-    return {t_.graph().id(random_position(rng, Color::White)), 0};
-}
-
-learn::Step<KrkTableState> KrkTableDomain::step(const State& s, int action, learn::Rng& rng) const {
-    return play_move(s, pick_bit(t_.moves(s.w, action), rng), rng);
-}
-
-learn::Step<KrkTableState> KrkTableDomain::play_move(const State& s, int k, learn::Rng& rng) const {
-    const PositionGraph& g = t_.graph();
-    const std::uint32_t b = g.white_targets(s.w)[std::size_t(k)];
+template <class P>
+learn::Step<KrkTableState> BasicKrkTableDomain<P>::after_white(const State& s, std::uint32_t b,
+                                                               learn::Rng& rng) const {
+    constexpr std::uint32_t NoId = BasicKrkTables<P>::NoId;
+    const auto& g = t_.graph();
     learn::Step<KrkTableState> out;
     out.next = {s.w, s.moves + 1};
     if (g.black_mated(b) || g.black_stalemated(b)) {
@@ -159,15 +135,20 @@ learn::Step<KrkTableState> KrkTableDomain::play_move(const State& s, int k, lear
     }
     const auto replies = defender_ == Defender::Random ? t_.replies(b) : t_.best_replies(b);
     const std::uint32_t w = replies[pick_index(replies.size(), rng)];
-    if (w == PositionGraph::NoId || s.moves + 1 >= FiftyMoveLimit) {
+    if (w == NoId || s.moves + 1 >= FiftyMoveLimit) {
         out.done = true;
         out.reward = DrawReward;
-        out.truncated = w != PositionGraph::NoId;
-        if (w != PositionGraph::NoId) out.next.w = w;
+        out.truncated = w != NoId;
+        if (w != NoId) out.next.w = w;
         return out;
     }
     out.next.w = w;
     return out;
 }
+
+template class BasicKrkDomain<Position>;
+template class BasicKrkDomain<sized::Position>;
+template class BasicKrkTableDomain<Position>;
+template class BasicKrkTableDomain<sized::Position>;
 
 }  // namespace rookie::krk

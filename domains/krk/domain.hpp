@@ -1,9 +1,11 @@
 #pragma once
-// KRK as a learning domain (rl/domain.hpp's Domain concept).
+// KRK as a learning domain (rl/domain.hpp's Domain concept), on the 8x8 board or an n x n one
+// (3..16).
 //
 //   State      a legal white-to-move KRK position (the learner always moves white) and the
 //              number of white moves played in the episode.
-//   R-state    the 26-bit set of relations that hold (relations/relations.hpp).
+//   R-state    the 26-bit set of relations that hold (relations/relations.hpp); they mean the
+//              same on every board, so a Q-table learned on one size plays on any other.
 //   Actions    the 27 r-actions (ractions/ractions.hpp). An r-action is offered when its
 //              precondition holds in the r-state and it has at least one move in this position
 //              (the well-definedness condition fails for a few pairs; see `rookie rspace`).
@@ -17,34 +19,39 @@
 //              board/rules.hpp); 0 otherwise. With gamma < 1 the learner prefers shorter
 //              mates.
 //
-// Two implementations with identical behaviour for the same generator: KrkDomain computes
-// relations and instantiations as it goes; KrkTableDomain reads them from KrkTables,
-// precomputed once over all positions (about a second), which makes training fast.
+// Two implementations with identical behaviour for the same generator, each one template over
+// the position type with both boards instantiated in domain.cpp: BasicKrkDomain computes
+// relations and instantiations as it goes; BasicKrkTableDomain reads them from the tables
+// (tables.hpp), computed once over all positions, which makes training fast (8x8: KrkDomain
+// and KrkTableDomain; n x n: SizedKrkDomain and SizedKrkTableDomain). Both draw the same
+// random numbers in the same order: the start, then the k-th move of the r-action in
+// legal-move order, then the k-th reply.
 
 #include <cstdint>
-#include <span>
-#include <vector>
 
 #include "board/rules.hpp"
+#include "domains/krk/tables.hpp"
 #include "ractions/ractions.hpp"
 #include "rl/domain.hpp"
 #include "tablebase/evaluate.hpp"
-#include "tablebase/graph.hpp"
 
 namespace rookie::krk {
 
 inline constexpr double MateReward = 1.0;
 inline constexpr double DrawReward = -1.0;
 
-struct KrkState {
-    Position position;
+template <class P>
+struct BasicKrkState {
+    P position;
     int moves = 0;  // white moves played so far
 };
 
-class KrkDomain {
+template <class P>
+class BasicKrkDomain {
   public:
-    using State = KrkState;
-    KrkDomain(Defender defender, const Tablebase& tb) : defender_(defender), tb_(tb) {}
+    using State = BasicKrkState<P>;
+    using Tablebase = typename KrkBoard<P>::Tablebase;
+    BasicKrkDomain(Defender defender, const Tablebase& tb) : defender_(defender), tb_(tb) {}
 
     [[nodiscard]] int action_count() const { return RActionCount; }
     [[nodiscard]] State start(learn::Rng& rng) const;
@@ -57,87 +64,51 @@ class KrkDomain {
     const Tablebase& tb_;
 };
 
-/// Per-position r-states, offered r-actions and their moves, and the defenders' replies,
-/// tabulated over the PositionGraph.
-class KrkTables {
-  public:
-    explicit KrkTables(const PositionGraph& graph, const Tablebase& tb);
-
-    const PositionGraph& graph() const { return graph_; }
-    RState rstate(std::uint32_t w) const { return rstate_[w]; }
-    learn::ActionMask applicable(std::uint32_t w) const { return applicable_[w]; }
-    /// Bit k: white_moves(w)[k] is one of action a's moves.
-    std::uint32_t moves(std::uint32_t w, int a) const {
-        return moves_[std::size_t(w) * RActionCount + std::size_t(a)];
-    }
-    /// Black's replies in legal-move order (random defender) and the longest-resistance ones
-    /// (optimal defender); NoId marks the capture of the rook.
-    std::span<const std::uint32_t> replies(std::uint32_t b) const {
-        return {reply_.data() + reply_begin_[b], reply_begin_[b + 1] - reply_begin_[b]};
-    }
-    std::span<const std::uint32_t> best_replies(std::uint32_t b) const {
-        return {best_.data() + best_begin_[b], best_begin_[b + 1] - best_begin_[b]};
-    }
-
-  private:
-    const PositionGraph& graph_;
-    std::vector<RState> rstate_;
-    std::vector<learn::ActionMask> applicable_;
-    std::vector<std::uint32_t> moves_;
-    std::vector<std::uint32_t> reply_begin_, reply_, best_begin_, best_;
-};
-
 struct KrkTableState {
-    std::uint32_t w = 0;  // PositionGraph id of the white-to-move position
+    std::uint32_t w = 0;  // graph id of the white-to-move position
     int moves = 0;
 };
 
-class KrkTableDomain {
+template <class P>
+class BasicKrkTableDomain {
   public:
     using State = KrkTableState;
-    KrkTableDomain(Defender defender, const KrkTables& tables) : defender_(defender), t_(tables) {}
+    BasicKrkTableDomain(Defender defender, const BasicKrkTables<P>& tables)
+        : defender_(defender), t_(tables) {}
 
     [[nodiscard]] int action_count() const { return RActionCount; }
     [[nodiscard]] State start(learn::Rng& rng) const;
     [[nodiscard]] learn::RStateKey rstate(const State& s) const { return t_.rstate(s.w); }
     [[nodiscard]] learn::ActionMask applicable(const State& s) const { return t_.applicable(s.w); }
     [[nodiscard]] learn::Step<State> step(const State& s, int action, learn::Rng& rng) const;
-    /// The step after white's k-th legal move (graph().white_moves(s.w)[k]): the board view's
+    /// The step after white's k-th legal move (legal_moves(position)[k]): the board view's
     /// step, where the move is chosen, not an r-action.
     [[nodiscard]] learn::Step<State> play_move(const State& s, int k, learn::Rng& rng) const;
 
   private:
+    // The step once white's move has led to black position b: the game's end, or the reply.
+    [[nodiscard]] learn::Step<State> after_white(const State& s, std::uint32_t b,
+                                                 learn::Rng& rng) const;
+
     Defender defender_;
-    const KrkTables& t_;
+    const BasicKrkTables<P>& t_;
 };
 
-/// KrkDomain on an n x n board: the same states, r-actions, steps and rewards over
-/// sized::Position, the optimal defender read from the n x n tablebase. Relations and
-/// instantiations are computed as it goes (fast enough for the small boards one learns on).
-struct SizedKrkState {
-    sized::Position position;
-    int moves = 0;
-};
+using KrkState = BasicKrkState<Position>;
+using KrkDomain = BasicKrkDomain<Position>;
+using KrkTableDomain = BasicKrkTableDomain<Position>;
+using SizedKrkState = BasicKrkState<sized::Position>;
+using SizedKrkDomain = BasicKrkDomain<sized::Position>;
+using SizedKrkTableDomain = BasicKrkTableDomain<sized::Position>;
 
-class SizedKrkDomain {
-  public:
-    using State = SizedKrkState;
-    SizedKrkDomain(Defender defender, const sized::SizedTablebase& tb)
-        : defender_(defender), tb_(tb) {}
-
-    [[nodiscard]] int action_count() const { return RActionCount; }
-    [[nodiscard]] State start(learn::Rng& rng) const;
-    [[nodiscard]] learn::RStateKey rstate(const State& s) const { return krk::rstate(s.position); }
-    [[nodiscard]] learn::ActionMask applicable(const State& s) const;
-    [[nodiscard]] learn::Step<State> step(const State& s, int action, learn::Rng& rng) const;
-
-  private:
-    Defender defender_;
-    const sized::SizedTablebase& tb_;
-};
+extern template class BasicKrkDomain<Position>;
+extern template class BasicKrkDomain<sized::Position>;
+extern template class BasicKrkTableDomain<Position>;
+extern template class BasicKrkTableDomain<sized::Position>;
 
 static_assert(learn::Domain<KrkDomain>);
 static_assert(learn::Domain<SizedKrkDomain>);
 static_assert(learn::Domain<KrkTableDomain>);
+static_assert(learn::Domain<SizedKrkTableDomain>);
 
 }  // namespace rookie::krk

@@ -6,7 +6,8 @@
 
 namespace rookie::krk {
 
-int learned_choice(const learn::QTable& q, const KrkTables& tables, std::uint32_t w) {
+template <class P>
+int learned_choice(const learn::QTable& q, const BasicKrkTables<P>& tables, std::uint32_t w) {
     learn::ActionMask offered = tables.applicable(w);
     const learn::ActionMask any = learn::ActionMask{1} << (RActionCount - 1);
     if (offered & ~any) offered &= ~any;
@@ -38,6 +39,8 @@ int learned_choice(const learn::QTable& q, const P& p, const BasicAnalysis<P>& a
     return manual_choice(p, a, s);
 }
 
+template int learned_choice(const learn::QTable&, const KrkTables&, std::uint32_t);
+template int learned_choice(const learn::QTable&, const SizedKrkTables&, std::uint32_t);
 template int learned_choice(const learn::QTable&, const Position&, const Analysis&, RState);
 template int learned_choice(const learn::QTable&, const sized::Position&, const SizedAnalysis&,
                             RState);
@@ -51,13 +54,29 @@ SizedMovePolicy sized_learned_policy(const learn::QTable& q) {
     };
 }
 
+namespace {
+
+// The learned policy's moves in p on either board, read from the tables.
+template <class P, class Distribution>
+void add_learned_moves(const learn::QTable& q, const BasicKrkTables<P>& tables, const P& p,
+                       Distribution& out) {
+    const std::uint32_t w = tables.graph().id(p);
+    const auto moves = tables.white_moves(w);
+    for (std::uint64_t bits = tables.moves(w, learned_choice(q, tables, w)); bits; bits &= bits - 1)
+        out.add(moves[std::size_t(std::countr_zero(bits))]);
+}
+
+}  // namespace
+
 MovePolicy learned_policy(const learn::QTable& q, const KrkTables& tables) {
     return [&q, &tables](const Position& p, MoveDistribution& out) {
-        const std::uint32_t w = tables.graph().id(p);
-        const auto moves = tables.graph().white_moves(w);
-        for (std::uint32_t bits = tables.moves(w, learned_choice(q, tables, w)); bits;
-             bits &= bits - 1)
-            out.add(moves[std::size_t(std::countr_zero(bits))]);
+        add_learned_moves(q, tables, p, out);
+    };
+}
+
+SizedMovePolicy learned_policy(const learn::QTable& q, const SizedKrkTables& tables) {
+    return [&q, &tables](const sized::Position& p, SizedMoveDistribution& out) {
+        add_learned_moves(q, tables, p, out);
     };
 }
 

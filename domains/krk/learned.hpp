@@ -16,12 +16,16 @@ namespace rookie::krk {
 [[nodiscard]] MovePolicy learned_policy(const learn::QTable& q);
 
 /// The same policy read from the tables, computing no relation (about 10 times faster to
-/// tabulate over every start): the same moves as learned_policy(q) in every start
-/// (tests/test_learner.cpp). For positions of tables.graph() only.
+/// tabulate over every start): the same moves as learned_policy(q) (8x8) or
+/// sized_learned_policy(q) (n x n) in every start (tests/test_learner.cpp). For positions of
+/// tables.graph() only; the tables must outlive it.
 [[nodiscard]] MovePolicy learned_policy(const learn::QTable& q, const KrkTables& tables);
+[[nodiscard]] SizedMovePolicy learned_policy(const learn::QTable& q, const SizedKrkTables& tables);
 
 /// The r-action the learned policy takes in start w, read from the tables (the same choice).
-[[nodiscard]] int learned_choice(const learn::QTable& q, const KrkTables& tables, std::uint32_t w);
+template <class P>
+[[nodiscard]] int learned_choice(const learn::QTable& q, const BasicKrkTables<P>& tables,
+                                 std::uint32_t w);
 
 /// The r-action the learned policy takes in a position (analysed, with its r-state).
 template <class P>

@@ -7,7 +7,6 @@
 #include <map>
 #include <random>
 #include <set>
-#include <span>
 
 namespace rookie::krk {
 
@@ -17,21 +16,6 @@ constexpr int AnyMove = RActionCount - 1;
 constexpr double LoopCost = 1000;  // expected moves used for a start that may never end
 constexpr std::uint32_t NoId = PositionGraph::NoId;  // a reply that takes the rook
 static_assert(NoId == sized::SizedGraph::NoId);
-
-// The same algorithm on either board: the tables differ only in where a start's moves and
-// their targets are kept (the 8x8 graph holds them; the n x n tables do).
-std::span<const std::uint32_t> white_targets(const KrkTables& t, std::uint32_t w) {
-    return t.graph().white_targets(w);
-}
-std::span<const Move> white_moves(const KrkTables& t, std::uint32_t w) {
-    return t.graph().white_moves(w);
-}
-std::span<const std::uint32_t> white_targets(const SizedKrkTables& t, std::uint32_t w) {
-    return t.white_targets(w);
-}
-std::span<const sized::Move> white_moves(const SizedKrkTables& t, std::uint32_t w) {
-    return t.white_moves(w);
-}
 
 // The r-action the policy plays in position w.
 template <class Tables>
@@ -66,7 +50,7 @@ std::vector<double> black_values(const Tables& t, const std::vector<double>& e, 
 template <class Tables>
 double q_value(const Tables& t, const std::vector<double>& eb, std::uint32_t w, int a) {
     const auto& g = t.graph();
-    const auto targets = white_targets(t, w);
+    const auto targets = t.white_targets(w);
     double sum = 0;
     int n = 0;
     for (std::uint64_t bits = t.moves(w, a); bits; bits &= bits - 1, ++n) {
@@ -86,7 +70,7 @@ std::vector<double> occupancy(const Tables& t, const std::function<int(std::uint
     for (int sweep = 0; sweep < 300; ++sweep) {
         std::fill(next.begin(), next.end(), 1.0 / nw);
         for (std::uint32_t w = 0; w < nw; ++w) {
-            const auto targets = white_targets(t, w);
+            const auto targets = t.white_targets(w);
             const std::uint64_t bits = t.moves(w, choose(w));
             const double share = d[w] / std::popcount(bits);
             for (std::uint64_t m = bits; m; m &= m - 1) {
@@ -123,7 +107,7 @@ std::vector<double> values_of(const Tables& t, const RSpacePolicy& policy, Defen
 template <class Tables, class P, class Distribution>
 void add_rspace_moves(const Tables& t, const RSpacePolicy& policy, const P& p, Distribution& out) {
     const std::uint32_t w = t.graph().id(p);
-    const auto moves = white_moves(t, w);
+    const auto moves = t.white_moves(w);
     for (std::uint64_t bits = t.moves(w, choice(t, policy, w)); bits; bits &= bits - 1)
         out.add(moves[std::size_t(std::countr_zero(bits))]);
 }

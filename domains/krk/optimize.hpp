@@ -21,8 +21,8 @@
 // max_iterations, and returns the best policy seen: the best found, not a proven optimum.
 //
 // One algorithm on every board: each function below that takes `Tables` is instantiated for
-// KrkTables (8x8, domain.hpp) and SizedKrkTables (n x n, sized_tables.hpp), which offer the same
-// per-start r-states, offered r-actions and move bits, and per-black-position replies.
+// KrkTables (8x8) and SizedKrkTables (n x n), the two instantiations of tables.hpp's
+// BasicKrkTables.
 
 #include <cstdint>
 #include <functional>
@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "domains/krk/domain.hpp"
-#include "domains/krk/sized_tables.hpp"
+#include "domains/krk/tables.hpp"
 
 namespace rookie::krk {
 

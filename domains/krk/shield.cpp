@@ -47,8 +47,8 @@ ManualTargets manual_targets(const KrkTables& tables) {
     ManualTargets out;
     out.begin.reserve(std::size_t(g.white_count()) + 1);
     for (std::uint32_t w = 0; w < g.white_count(); ++w) {
-        const auto targets = g.white_targets(w);
-        for (std::uint32_t bits = tables.moves(w, manual_in(tables, w)); bits; bits &= bits - 1)
+        const auto targets = tables.white_targets(w);
+        for (std::uint64_t bits = tables.moves(w, manual_in(tables, w)); bits; bits &= bits - 1)
             out.to.push_back(targets[std::size_t(std::countr_zero(bits))]);
         out.begin.push_back(std::uint32_t(out.to.size()));
     }
@@ -165,11 +165,10 @@ Shield::Shield(const KrkTables& tables, const Certificate& certificate, Choices 
 }
 
 ShieldChoice Shield::moves(std::uint32_t w, int budget, MoveDistribution& out) const {
-    const PositionGraph& g = tables_.graph();
-    const auto moves = g.white_moves(w);
-    const auto targets = g.white_targets(w);
+    const auto moves = tables_.white_moves(w);
+    const auto targets = tables_.white_targets(w);
     auto add_within = [&](int action) {
-        for (std::uint32_t bits = tables_.moves(w, action); bits; bits &= bits - 1) {
+        for (std::uint64_t bits = tables_.moves(w, action); bits; bits &= bits - 1) {
             const auto k = std::size_t(std::countr_zero(bits));
             if (certificate_.after(targets[k]) < budget) out.add(moves[k]);
         }

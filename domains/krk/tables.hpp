@@ -1,0 +1,131 @@
+#pragma once
+// The r-space tables of a board, 8x8 or n x n: every start's r-state, offered r-actions and
+// their moves, and every black position's replies, tabulated once over the game graph for the
+// table domain (domain.hpp: training), the learned policy read from tables (learned.hpp), the
+// r-space optimiser (optimize.hpp) and the shield (shield.hpp, 8x8).
+//
+// Per start (graph id): its r-state, the r-actions offered (applicable in the r-state and with
+// a move), each one's moves as bits over the start's stored moves, and the black position each
+// stored move leads to. Per black position: the replies of both defenders in order (the legal
+// moves for the random king, the tablebase's longest-resistance ones for the optimal
+// defender), NoId for the capture of the rook.
+//
+// A start stores only the moves of the r-actions it offers, in legal-move order, and
+// any_move's (every legal move) only where nothing else is offered, the one place where a
+// greedy policy plays it: the n x n graph stores no white moves (some 30 per start, 14 million
+// starts on 16 x 16), and neither do these tables in full. Elsewhere moves(w, any_move) is 0
+// though any_move is offered; the table domain, which explores with it, then draws among the
+// legal moves of the position itself (domain.cpp).
+//
+// One template over the position type, instantiated for both boards in tables.cpp (as
+// Stockfish instantiates generate<Type> at the end of src/movegen.cpp): KrkTables (8x8 over
+// PositionGraph, about a second to build) and SizedKrkTables (n x n over SizedGraph).
+
+#include <cstdint>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "board/position.hpp"
+#include "board/random_position.hpp"
+#include "board/sized.hpp"
+#include "ractions/ractions.hpp"
+#include "rl/domain.hpp"
+#include "tablebase/graph.hpp"
+#include "tablebase/sized_graph.hpp"
+#include "tablebase/sized_tablebase.hpp"
+#include "tablebase/tablebase.hpp"
+
+namespace rookie::krk {
+
+/// What KRK learning needs to know of a board beyond its position type: its tablebase and
+/// game graph, its size, and how a uniformly random start is drawn.
+template <class P>
+struct KrkBoard;
+
+template <>
+struct KrkBoard<Position> {
+    using Move = rookie::Move;
+    using Tablebase = rookie::Tablebase;
+    using Graph = PositionGraph;
+    static int size(const Tablebase&) { return 8; }
+    static int size(const Graph&) { return 8; }
+    static Position random_start(std::mt19937_64& rng, int /*size*/) {
+        return random_position(rng, Color::White);
+    }
+};
+
+template <>
+struct KrkBoard<sized::Position> {
+    using Move = sized::Move;
+    using Tablebase = sized::SizedTablebase;
+    using Graph = sized::SizedGraph;
+    static int size(const Tablebase& tb) { return tb.size(); }
+    static int size(const Graph& g) { return g.size(); }
+    static sized::Position random_start(std::mt19937_64& rng, int size) {
+        return sized::random_position(rng, size, Color::White);
+    }
+};
+
+template <class P>
+class BasicKrkTables {
+  public:
+    using Move = typename KrkBoard<P>::Move;
+    using Graph = typename KrkBoard<P>::Graph;
+    using Tablebase = typename KrkBoard<P>::Tablebase;
+    static constexpr std::uint32_t NoId = Graph::NoId;
+
+    /// Analyses every start of the graph once and reads the optimal defender's replies from
+    /// the tablebase (8x8: about a second; 6x6: a tenth; 10x10: several seconds).
+    BasicKrkTables(const Graph& graph, const Tablebase& tb);
+
+    [[nodiscard]] const Graph& graph() const { return graph_; }
+    [[nodiscard]] RState rstate(std::uint32_t w) const { return rstate_[w]; }
+    [[nodiscard]] learn::ActionMask applicable(std::uint32_t w) const { return applicable_[w]; }
+    /// Bit k: white_moves(w)[k] is one of action a's moves (0 for any_move where something
+    /// else is offered).
+    [[nodiscard]] std::uint64_t moves(std::uint32_t w, int a) const {
+        for (std::uint32_t e = entry_begin_[w]; e < entry_begin_[w + 1]; ++e)
+            if (entry_action_[e] == a) return entry_bits_[e];
+        return 0;
+    }
+    /// The start's stored moves (a subsequence of its legal moves) and the black position
+    /// each leads to.
+    [[nodiscard]] std::span<const Move> white_moves(std::uint32_t w) const {
+        return {move_.data() + move_begin_[w], move_begin_[w + 1] - move_begin_[w]};
+    }
+    [[nodiscard]] std::span<const std::uint32_t> white_targets(std::uint32_t w) const {
+        return {target_.data() + move_begin_[w], move_begin_[w + 1] - move_begin_[w]};
+    }
+    /// Black's replies in legal-move order (random defender) and the longest-resistance ones
+    /// (optimal defender); NoId marks the capture of the rook.
+    [[nodiscard]] std::span<const std::uint32_t> replies(std::uint32_t b) const {
+        return {reply_.data() + reply_begin_[b], reply_begin_[b + 1] - reply_begin_[b]};
+    }
+    [[nodiscard]] std::span<const std::uint32_t> best_replies(std::uint32_t b) const {
+        return {best_.data() + best_begin_[b], best_begin_[b + 1] - best_begin_[b]};
+    }
+
+  private:
+    void add_start(std::uint32_t w);
+    void add_black(const Tablebase& tb, std::uint32_t b);
+
+    const Graph& graph_;
+    std::vector<RState> rstate_;
+    std::vector<learn::ActionMask> applicable_;
+    // Start w's moves and targets: [move_begin_[w], move_begin_[w + 1]); its r-actions with
+    // their move bits: [entry_begin_[w], entry_begin_[w + 1]), in r-action order.
+    std::vector<std::uint32_t> move_begin_{0}, target_, entry_begin_{0};
+    std::vector<Move> move_;
+    std::vector<std::uint8_t> entry_action_;
+    std::vector<std::uint64_t> entry_bits_;
+    std::vector<std::uint32_t> reply_begin_{0}, reply_, best_begin_{0}, best_;
+};
+
+using KrkTables = BasicKrkTables<Position>;
+using SizedKrkTables = BasicKrkTables<sized::Position>;
+
+extern template class BasicKrkTables<Position>;
+extern template class BasicKrkTables<sized::Position>;
+
+}  // namespace rookie::krk
