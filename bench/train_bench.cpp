@@ -2,13 +2,53 @@
 
 #include <chrono>
 
+#include <fmt/format.h>
+
 #include "base/statistics.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/shield.hpp"
 #include "learner/train.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tablebase/sized_graph.hpp"
 
 namespace rookie {
+
+namespace {
+
+// The n x n board's figures: tabulating its tables (6x6 and 10x10), and on 6x6 training games
+// per second with them, the same learner and defender as the 8x8 figure.
+std::vector<BenchFigure> sized_train_figures(int repeat, long games) {
+    using Clock = std::chrono::steady_clock;
+    auto seconds = [](Clock::time_point t) {
+        return std::chrono::duration<double>(Clock::now() - t).count();
+    };
+    std::vector<BenchFigure> out;
+    for (const int n : {6, 10}) {
+        const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
+        const sized::SizedGraph graph(tb);
+        const auto start = Clock::now();
+        const krk::SizedKrkTables tables(graph, tb);
+        out.push_back({fmt::format("tabulate r-states and r-actions of all {}x{} positions", n, n),
+                       seconds(start) * 1e3, "ms", ""});
+        if (n != 6) continue;
+        learn::LearnerSettings set;
+        set.schedule = learn::AlphaSchedule::Visits;
+        std::vector<double> rate;
+        for (int r = 0; r < repeat; ++r) {
+            krk::SizedKrkTableDomain domain(Defender::Random, tables);
+            learn::QTable q;
+            learn::Rng rng(static_cast<std::uint64_t>(r + 1));
+            const auto begin = Clock::now();
+            static_cast<void>(learn::train(domain, q, set, rng, 0, games));
+            rate.push_back(double(games) / seconds(begin));
+        }
+        out.push_back(
+            {"KRK training games per second on 6x6, tables, one core", median(rate), "/s", ""});
+    }
+    return out;
+}
+
+}  // namespace
 
 std::vector<BenchFigure> run_train_bench(int repeat) {
     using Clock = std::chrono::steady_clock;
@@ -58,7 +98,7 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
         static_cast<void>(learn::train(direct, q2, set, rng, 0, SlowGames));
         slow.push_back(double(SlowGames) / seconds(start));
     }
-    return {
+    std::vector<BenchFigure> out = {
         {"tabulate r-states and r-actions of all positions", tabulate * 1e3, "ms", ""},
         {"KRK training games per second, tables, one core", median(fast), "/s", ">= 100000 /s"},
         {"the same against the optimal defender", median(against_optimal), "/s", ">= 100000 /s"},
@@ -67,6 +107,8 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
         {"exact evaluation under the progress shield, optimal defender", median(shielded), "ms",
          ""},
         {"KRK training games per second, relations computed each step", median(slow), "/s", ""}};
+    for (BenchFigure& f : sized_train_figures(repeat, Games)) out.push_back(std::move(f));
+    return out;
 }
 
 }  // namespace rookie
