@@ -3,5 +3,6 @@
 add_library(rookie_krk STATIC policies.cpp domain.cpp learned.cpp optimize.cpp shield.cpp
                               tables.cpp)
 add_library(rookie::krk ALIAS rookie_krk)
+find_package(Threads REQUIRED)
 target_link_libraries(rookie_krk PUBLIC rookie::ractions rookie::tablebase rookie::rl
-                                 PRIVATE rookie::warnings)
+                                 PRIVATE Threads::Threads rookie::warnings)

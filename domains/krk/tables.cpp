@@ -1,7 +1,9 @@
 #include "domains/krk/tables.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cassert>
+#include <thread>
 
 #include "board/movegen.hpp"
 
@@ -20,7 +22,21 @@ BasicKrkTables<P>::BasicKrkTables(const Graph& graph, const Tablebase& tb) : gra
     applicable_.resize(nw);
     move_begin_.reserve(std::size_t(nw) + 1);
     entry_begin_.reserve(std::size_t(nw) + 1);
-    for (std::uint32_t w = 0; w < nw; ++w) add_start(w);
+    // The starts in consecutive blocks, one a thread (r-states and offers written in place,
+    // the rest into the block's part), the parts then appended in order.
+    const unsigned threads =
+        std::max(1u, std::min(std::thread::hardware_concurrency(), nw / 4096 + 1));
+    std::vector<Part> parts(threads);
+    auto run = [&](unsigned t) {
+        const auto from = static_cast<std::uint32_t>(std::uint64_t{nw} * t / threads);
+        const auto to = static_cast<std::uint32_t>(std::uint64_t{nw} * (t + 1) / threads);
+        for (std::uint32_t w = from; w < to; ++w) add_start(w, parts[t]);
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(run, t);
+    run(0);
+    for (auto& th : pool) th.join();
+    for (Part& part : parts) append(part);
     reply_begin_.reserve(std::size_t(nb) + 1);
     best_begin_.reserve(std::size_t(nb) + 1);
     for (std::uint32_t b = 0; b < nb; ++b) add_black(tb, b);
@@ -28,7 +44,7 @@ BasicKrkTables<P>::BasicKrkTables(const Graph& graph, const Tablebase& tb) : gra
 
 // Start w's r-state, its offered r-actions and their moves over the legal moves they use.
 template <class P>
-void BasicKrkTables<P>::add_start(std::uint32_t w) {
+void BasicKrkTables<P>::add_start(std::uint32_t w, Part& part) {
     const P p = graph_.white_position(w);
     const BasicAnalysis<P> a = analyse(p);
     const RState st = krk::rstate(p, a);
@@ -56,21 +72,35 @@ void BasicKrkTables<P>::add_start(std::uint32_t w) {
     for (std::size_t j = 0; j < legal.size(); ++j)
         if (used >> j & 1) {
             rank[j] = n++;
-            move_.push_back(legal[j]);
-            target_.push_back(graph_.id(make_move(p, legal[j])));
+            part.move.push_back(legal[j]);
+            part.target.push_back(graph_.id(make_move(p, legal[j])));
         }
-    move_begin_.push_back(std::uint32_t(move_.size()));
+    part.move_end.push_back(std::uint32_t(part.move.size()));
     for (int k = 0; k < RActionCount; ++k) {
         const std::uint64_t bits = over_legal[std::size_t(k)];
         if (!bits) continue;
         std::uint64_t renumbered = 0;
         for (std::size_t j = 0; j < legal.size(); ++j)
             if (bits >> j & 1) renumbered |= std::uint64_t{1} << rank[j];
-        entry_action_.push_back(std::uint8_t(k));
-        entry_bits_.push_back(renumbered);
+        part.entry_action.push_back(std::uint8_t(k));
+        part.entry_bits.push_back(renumbered);
     }
-    entry_begin_.push_back(std::uint32_t(entry_action_.size()));
-    assert(move_.size() < 0xFFFFFFFFu);
+    part.entry_end.push_back(std::uint32_t(part.entry_action.size()));
+}
+
+// Appends a part's starts after those already stored, its offsets shifted, and frees it (so
+// that the peak is the tables and one part, not twice the tables).
+template <class P>
+void BasicKrkTables<P>::append(Part& part) {
+    assert(move_.size() + part.move.size() < 0xFFFFFFFFu);
+    const auto moves = std::uint32_t(move_.size()), entries = std::uint32_t(entry_action_.size());
+    for (std::uint32_t end : part.move_end) move_begin_.push_back(moves + end);
+    for (std::uint32_t end : part.entry_end) entry_begin_.push_back(entries + end);
+    move_.insert(move_.end(), part.move.begin(), part.move.end());
+    target_.insert(target_.end(), part.target.begin(), part.target.end());
+    entry_action_.insert(entry_action_.end(), part.entry_action.begin(), part.entry_action.end());
+    entry_bits_.insert(entry_bits_.end(), part.entry_bits.begin(), part.entry_bits.end());
+    part = Part{};
 }
 
 // Black position b's replies: every legal move (random defender) and the tablebase's

@@ -75,8 +75,9 @@ class BasicKrkTables {
     using Tablebase = typename KrkBoard<P>::Tablebase;
     static constexpr std::uint32_t NoId = Graph::NoId;
 
-    /// Analyses every start of the graph once and reads the optimal defender's replies from
-    /// the tablebase (8x8: about a second; 6x6: a tenth; 10x10: several seconds).
+    /// Analyses every start of the graph once, on every core (some 10 us a start), and reads
+    /// the optimal defender's replies from the tablebase (`rookie bench train` times 8x8, 6x6
+    /// and 10x10).
     BasicKrkTables(const Graph& graph, const Tablebase& tb);
 
     [[nodiscard]] const Graph& graph() const { return graph_; }
@@ -107,7 +108,16 @@ class BasicKrkTables {
     }
 
   private:
-    void add_start(std::uint32_t w);
+    // Consecutive starts' moves, targets and entries, as one thread tabulates them: each
+    // begin vector holds the ends of its starts' ranges, offsets from the part's own front.
+    struct Part {
+        std::vector<std::uint32_t> move_end, target, entry_end;
+        std::vector<Move> move;
+        std::vector<std::uint8_t> entry_action;
+        std::vector<std::uint64_t> entry_bits;
+    };
+    void add_start(std::uint32_t w, Part& part);
+    void append(Part& part);
     void add_black(const Tablebase& tb, std::uint32_t b);
 
     const Graph& graph_;
