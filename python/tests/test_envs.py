@@ -60,6 +60,18 @@ def planes_of(fen):
     return out
 
 
+def check_board_mask(test, board, tb, seed):
+    """Resets the board view: its mask must be the tablebase's legal moves, each action the
+    encoding of its move. Returns the legal actions."""
+    _, info = board.reset(seed=seed)
+    fen = board.render()
+    legal = sorted(krk.move_action(fen, m["uci"]) for m in tb.probe(fen)["moves"])
+    test.assertEqual(np.flatnonzero(info["action_mask"]).tolist(), legal, fen)
+    for a in legal:
+        test.assertEqual(krk.move_action(fen, krk.action_move(fen, a)), a)
+    return legal
+
+
 def first_legal(info):
     return int(np.flatnonzero(info["action_mask"])[0])
 
@@ -142,12 +154,7 @@ class Api(unittest.TestCase):
             self.assertEqual(info["rstate"], krk.rstate_key(obs))
             offered = [r["applicable"] and len(r["moves"]) > 0 for r in explained["ractions"]]
             self.assertEqual(info["action_mask"].tolist(), offered, fen)
-            obs, info = board.reset(seed=seed)
-            fen = board.render()
-            legal = sorted(krk.move_action(fen, m["uci"]) for m in tb.probe(fen)["moves"])
-            self.assertEqual(np.flatnonzero(info["action_mask"]).tolist(), legal, fen)
-            for a in legal:
-                self.assertEqual(krk.move_action(fen, krk.action_move(fen, a)), a)
+            check_board_mask(self, board, tb, seed)
 
     def test_fifty_move_rule_truncates(self):
         # White always plays its slowest winning move, so it neither mates nor loses the rook.
@@ -401,12 +408,7 @@ class Boards(unittest.TestCase):
             tb = rookie.Tablebase(size=n)
             for seed in range(2):
                 with self.subTest(n=n, seed=seed):
-                    obs, info = board.reset(seed=seed)
-                    fen = board.render()
-                    legal = sorted(krk.move_action(fen, m["uci"]) for m in tb.probe(fen)["moves"])
-                    self.assertEqual(np.flatnonzero(info["action_mask"]).tolist(), legal, fen)
-                    for a in legal:
-                        self.assertEqual(krk.move_action(fen, krk.action_move(fen, a)), a)
+                    for a in check_board_mask(self, board, tb, seed):
                         self.assertLess(a, 2 * n * n)
                     obs, info = relational.reset(seed=seed)
                     fen = relational.render()
