@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     o.seed = data[1];
     std::istringstream in(std::string(reinterpret_cast<const char*>(data + 2), size - 2));
     std::ostringstream out;
-    rookie::Console console(o, rookie::fuzzing::solved(), context(), out);
+    rookie::Console<rookie::Position> console(o, rookie::fuzzing::solved(), context(), out);
     console.run(in);
     return 0;
 }
