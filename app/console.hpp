@@ -12,20 +12,15 @@
 #include <iosfwd>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
-#include "board/move.hpp"
-#include "board/position.hpp"
-#include "board/sized.hpp"
+#include "tablebase/board_types.hpp"
 
 namespace rookie {
 
-class Tablebase;
 class StrategyContext;
 class SizedStrategyContext;
-namespace sized {
-class SizedTablebase;
-}
 
 struct ConsoleOptions {
     bool human_white = true;  // --as white: attack against perfect defence; black: defend
@@ -38,28 +33,18 @@ struct ConsoleOptions {
     int size = 8;  // the board's n (Console<Position> plays 8 only)
 };
 
-/// What the console plays with on a board: its tablebase, strategies and moves.
+/// The strategies the console's engine plays with on a board (both contexts: experiments/
+/// strategies.hpp).
 template <class P>
-struct ConsoleBoard;
-template <>
-struct ConsoleBoard<Position> {
-    using Tablebase = rookie::Tablebase;
-    using Context = StrategyContext;
-    using Move = rookie::Move;
-};
-template <>
-struct ConsoleBoard<sized::Position> {
-    using Tablebase = sized::SizedTablebase;
-    using Context = SizedStrategyContext;
-    using Move = sized::Move;
-};
+using ConsoleContext =
+    std::conditional_t<std::is_same_v<P, Position>, StrategyContext, SizedStrategyContext>;
 
 template <class P>
 class Console {
   public:
-    using Tablebase = typename ConsoleBoard<P>::Tablebase;
-    using Context = typename ConsoleBoard<P>::Context;
-    using Move = typename ConsoleBoard<P>::Move;
+    using Tablebase = typename BoardTypes<P>::Tablebase;
+    using Context = ConsoleContext<P>;
+    using Move = typename BoardTypes<P>::Move;
 
     Console(const ConsoleOptions& options, const Tablebase& tb, Context& ctx, std::ostream& out);
     /// Reads commands and moves until `quit` or the end of input.

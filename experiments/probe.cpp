@@ -52,6 +52,22 @@ TablebaseBuild build_and_store(const std::filesystem::path& path) {
     return b;
 }
 
+std::vector<ReferenceCount> reference_counts(const TablebaseStats& s) {
+    return {
+        {"legal placements, white to move", s.legal[0], reference::LegalWhite},
+        {"legal placements, black to move", s.legal[1], reference::LegalBlack},
+        {"symmetry classes, white to move", s.unique[0], reference::UniqueWhite},
+        {"symmetry classes, black to move", s.unique[1], reference::UniqueBlack},
+        {"checkmated (black to move)", s.mated, reference::Mated},
+        {"stalemated (black to move)", s.stalemated, reference::Stalemated},
+        {"draws (black to move)", s.draws, reference::Draws},
+        {"draw classes (black to move)", s.draw_classes, reference::DrawClasses},
+        {"white to move, not won", s.white_losses_or_draws, 0},
+        {"longest mate, white to move", s.longest[0], reference::Longest},
+        {"longest mate, black to move", s.longest[1], reference::Longest},
+    };
+}
+
 SizedTablebaseBuild build_and_store(const std::filesystem::path& path, int size) {
     SizedTablebaseBuild b;
     b.database = path.string();

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "experiments/refusal.hpp"  // Refusal
@@ -55,6 +56,15 @@ struct SizedTablebaseBuild {
 /// The n x n table's figures; the symmetry classes by plies (a pass over 8 images of every
 /// position) only where OEIS A358339 has a row to hold them against.
 [[nodiscard]] sized::SizedStats sized_stats(const sized::SizedTablebase& tb);
+
+/// One of the 8x8 table's counts beside the figure docs/reference.md publishes for it.
+struct ReferenceCount {
+    std::string_view figure;
+    long rookie = 0, reference = 0;
+};
+/// The 8x8 table's counts against docs/reference.md, in the order `tablebase stats` and the
+/// report list them (the mean DTM and the histograms are compared on their own).
+[[nodiscard]] std::vector<ReferenceCount> reference_counts(const TablebaseStats& s);
 
 // ---- probe ----
 

@@ -21,6 +21,16 @@ Json counts_from(const Counts& counts, std::size_t from) {
     return out;
 }
 
+// The counts both boards' tables have, under the same keys.
+template <class Stats>
+Json outcome_counts(const Stats& s) {
+    return {{"legal_white", s.legal[0]},
+            {"legal_black", s.legal[1]},
+            {"mated", s.mated},
+            {"stalemated", s.stalemated},
+            {"draws", s.draws}};
+}
+
 }  // namespace
 
 Json probe_json(const ProbeAnswer& a) {
@@ -39,14 +49,9 @@ Json probe_json(const ProbeAnswer& a) {
 }
 
 Json stats_json(const TablebaseStats& s) {
-    Json j;
-    j["legal_white"] = s.legal[0];
-    j["legal_black"] = s.legal[1];
+    Json j = outcome_counts(s);
     j["unique_white"] = s.unique[0];
     j["unique_black"] = s.unique[1];
-    j["mated"] = s.mated;
-    j["stalemated"] = s.stalemated;
-    j["draws"] = s.draws;
     j["draw_classes"] = s.draw_classes;
     j["longest_white"] = s.longest[0];
     j["longest_black"] = s.longest[1];
@@ -58,13 +63,8 @@ Json stats_json(const TablebaseStats& s) {
 }
 
 Json stats_json(const sized::SizedStats& s) {
-    Json j;
-    j["size"] = s.size;
-    j["legal_white"] = s.legal[0];
-    j["legal_black"] = s.legal[1];
-    j["mated"] = s.mated;
-    j["stalemated"] = s.stalemated;
-    j["draws"] = s.draws;
+    Json j{{"size", s.size}};
+    j.update(outcome_counts(s));
     j["white_not_won"] = s.white_not_won;
     j["longest_white"] = s.longest;
     j["mean_white_dtm"] = s.mean_white_dtm;

@@ -63,21 +63,10 @@ void print_report(std::string_view what, const VerifyReport& r) {
 
 int print_stats(const TablebaseStats& s) {
     Comparison c;
-    auto row = [&](std::string_view name, long ours, long ref) {
-        fmt::print("  {:<34} {:>9} {:>11}  {}\n", name, ours, ref, c.mark(ours == ref));
-    };
     fmt::print("  {:<34} {:>9} {:>11}\n", "", "rookie", "reference");
-    row("legal placements, white to move", s.legal[0], reference::LegalWhite);
-    row("legal placements, black to move", s.legal[1], reference::LegalBlack);
-    row("symmetry classes, white to move", s.unique[0], reference::UniqueWhite);
-    row("symmetry classes, black to move", s.unique[1], reference::UniqueBlack);
-    row("checkmated (black to move)", s.mated, reference::Mated);
-    row("stalemated (black to move)", s.stalemated, reference::Stalemated);
-    row("draws (black to move)", s.draws, reference::Draws);
-    row("draw classes (black to move)", s.draw_classes, reference::DrawClasses);
-    row("white to move, not won", s.white_losses_or_draws, 0);
-    row("longest mate, white to move", s.longest[0], reference::Longest);
-    row("longest mate, black to move", s.longest[1], reference::Longest);
+    for (const auto& r : reference_counts(s))
+        fmt::print("  {:<34} {:>9} {:>11}  {}\n", r.figure, r.rookie, r.reference,
+                   c.mark(r.rookie == r.reference));
     const bool mean_ok = std::abs(s.mean_white_dtm - reference::MeanWhiteDtm) < 5e-5;
     fmt::print("  {:<34} {:>9.4f} {:>11.4f}  {}\n", "mean DTM, white to move", s.mean_white_dtm,
                reference::MeanWhiteDtm, c.mark(mean_ok));

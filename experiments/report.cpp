@@ -16,6 +16,12 @@
 
 namespace rookie {
 
+std::string ReportOutput::csv(std::string name, std::string content) {
+    std::string link = fmt::format("[CSV]({})", name);
+    file(std::move(name), std::move(content));
+    return link;
+}
+
 void ReportOutput::svg(std::string name, std::string content, std::string_view alt) {
     md += fmt::format("![{}]({})\n\n", alt, name);
     file(std::move(name), std::move(content));
@@ -52,6 +58,14 @@ std::string file_name(const ReportOutput& out, std::string_view stem, std::strin
 
 void progress(const ReportInput& in, std::string_view what) {
     if (in.note) in.note(what);
+}
+
+plot::LineChart learning_chart(std::string title, std::string y_label, std::string x_label) {
+    return {.title = std::move(title),
+            .x_label = std::move(x_label),
+            .y_label = std::move(y_label),
+            .y_min = 0.0,
+            .x_min = 0.0};
 }
 
 void add_runs(plot::LineChart& chart, const CurveAcross& exploring, const CurveAcross& greedy,

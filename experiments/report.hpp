@@ -39,6 +39,8 @@ struct ReportOutput {
     void file(std::string name, std::string content) {
         files.push_back({std::move(name), std::move(content)});
     }
+    /// A CSV file; returns the Markdown link to it.
+    [[nodiscard]] std::string csv(std::string name, std::string content);
     /// An SVG file and the Markdown that shows it.
     void svg(std::string name, std::string content, std::string_view alt);
 };

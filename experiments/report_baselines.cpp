@@ -120,15 +120,15 @@ std::string table_row(const std::string& method, const std::vector<Run>& runs) {
 }
 
 struct Charts {
-    plot::LineChart means{.title = "Greedy policies that draw from at most 1% of the starts",
-                          .x_label = "games learned from",
-                          .y_label = "exact mean white moves",
-                          .y_min = 0.0};
-    plot::LineChart draws{.title = "Greedy policies, exact, against the random king",
-                          .x_label = "games learned from",
-                          .y_label = "draw probability",
-                          .y_min = 0.0,
-                          .y_max = 1.0};
+    plot::LineChart means =
+        learning_chart("Greedy policies that draw from at most 1% of the starts",
+                       "exact mean white moves", "games learned from");
+    plot::LineChart draws = [] {
+        auto c = learning_chart("Greedy policies, exact, against the random king",
+                                "draw probability", "games learned from");
+        c.y_max = 1.0;
+        return c;
+    }();
     std::string csv = "method,run,games,exact_mean_white_moves,draw_probability,mates\n";
 };
 

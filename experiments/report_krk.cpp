@@ -23,6 +23,7 @@
 #include "experiments/analysis.hpp"
 #include "experiments/paper.hpp"
 #include "experiments/policies.hpp"
+#include "experiments/probe.hpp"
 #include "experiments/report.hpp"
 #include "experiments/report_sections.hpp"
 #include "experiments/strategies.hpp"
@@ -99,12 +100,10 @@ void tablebase_histogram(const TablebaseStats& s, ReportOutput& out) {
         differences += (white != white_ref) + (black != black_ref);
     }
     chart.groups = {wg, wr, bg, br};
-    out.file("tablebase_histogram.csv", csv);
     out.svg("tablebase_histogram.svg", plot::render(chart), "DTM histograms");
     out.md += fmt::format(
-        "The DTM histograms of both sides ([CSV](tablebase_histogram.csv)) differ from the "
-        "reference in {} of 34 bins.\n\n",
-        differences);
+        "The DTM histograms of both sides ({}) differ from the reference in {} of 34 bins.\n\n",
+        out.csv("tablebase_histogram.csv", csv), differences);
 }
 
 void tablebase_section(const Tablebase& tb, ReportOutput& out) {
@@ -114,18 +113,10 @@ void tablebase_section(const Tablebase& tb, ReportOutput& out) {
         "Computed by retrograde analysis, checked against docs/reference.md's published "
         "counts.\n\n";
     out.md += "| figure | rookie | reference |\n|---|---:|---:|\n";
-    auto row = [&](const char* what, auto mine, auto ref) {
-        out.md += fmt::format("| {} | {} | {} |\n", what, mine, ref);
-    };
-    row("legal positions, white to move", s.legal[0], reference::LegalWhite);
-    row("legal positions, black to move", s.legal[1], reference::LegalBlack);
-    row("symmetry classes, white to move", s.unique[0], reference::UniqueWhite);
-    row("symmetry classes, black to move", s.unique[1], reference::UniqueBlack);
-    row("black checkmated", s.mated, reference::Mated);
-    row("black stalemated", s.stalemated, reference::Stalemated);
-    row("draws, black to move", s.draws, reference::Draws);
-    row("longest mate (white moves)", s.longest[0], reference::Longest);
-    row("mean DTM, white to move", fixed(s.mean_white_dtm), fixed(reference::MeanWhiteDtm));
+    for (const auto& r : reference_counts(s))
+        out.md += fmt::format("| {} | {} | {} |\n", r.figure, r.rookie, r.reference);
+    out.md += fmt::format("| mean DTM, white to move | {} | {} |\n", fixed(s.mean_white_dtm),
+                          fixed(reference::MeanWhiteDtm));
     out.md += "\n";
     tablebase_histogram(s, out);
 }
@@ -301,8 +292,7 @@ void strategies_section(const ReportInput& in, const KrkFigures& fig, ReportOutp
         fmt::format("| docs/reference.md: the optimum | {} | 0 | | | | | |\n\n", paper::Optimum);
     out.md += "Sources: ";
     for (const auto& r : fig.rows) out.md += fmt::format("*{}*: {}; ", r.name, r.source);
-    out.md += "\n\n[CSV](strategies.csv)\n\n";
-    out.file("strategies.csv", csv);
+    out.md += "\n\n" + out.csv("strategies.csv", csv) + "\n\n";
 }
 
 void by_dtm_section(const KrkFigures& fig, ReportOutput& out) {
@@ -355,12 +345,10 @@ void add_references(plot::LineChart& chart, const KrkFigures& fig, std::string p
 bool experiment_chart(const Experiment& e, const KrkFigures& fig, ReportOutput& out) {
     const CurveAcross ex = across(e, CurveValue::Exploring), gr = across(e, CurveValue::Greedy);
     if (ex.x.empty()) return false;
-    plot::LineChart chart{.title = fmt::format("{}: white moves per game ({} run{})", e.name,
-                                               e.runs.size(), e.runs.size() == 1 ? "" : "s"),
-                          .x_label = "games",
-                          .y_label = "white moves per game",
-                          .y_min = 0.0,
-                          .x_min = 0.0};
+    plot::LineChart chart =
+        learning_chart(fmt::format("{}: white moves per game ({} run{})", e.name, e.runs.size(),
+                                   e.runs.size() == 1 ? "" : "s"),
+                       "white moves per game");
     add_runs(chart, ex, gr,
              {.band = "min-max over runs (exploring)",
               .exploring = "mean over runs, per 500 games (exploring)",
@@ -373,11 +361,9 @@ bool experiment_chart(const Experiment& e, const KrkFigures& fig, ReportOutput& 
 
 // The experiments side by side: each one's greedy policy, exact, at its checkpoints.
 void side_by_side(const KrkFigures& fig, ReportOutput& out) {
-    plot::LineChart all{.title = "KRK: the greedy policy's exact mean, experiments side by side",
-                        .x_label = "games",
-                        .y_label = "white moves against the random king (exact)",
-                        .y_min = 0.0,
-                        .x_min = 0.0};
+    plot::LineChart all =
+        learning_chart("KRK: the greedy policy's exact mean, experiments side by side",
+                       "white moves against the random king (exact)");
     std::size_t k = 0;
     for (const auto& e : fig.experiments) {
         const CurveAcross gr = across(e, CurveValue::Greedy);
@@ -409,8 +395,7 @@ void learning_section(const KrkFigures& fig, ReportOutput& out) {
     }
     if (!curves) out.md += "No KRK policy with a learning curve is stored.\n\n";
     side_by_side(fig, out);
-    out.md += "[CSV](learning_curves.csv)\n\n";
-    out.file("learning_curves.csv", csv);
+    out.md += out.csv("learning_curves.csv", csv) + "\n\n";
 }
 
 // ---- methods over seeds ----
@@ -457,11 +442,9 @@ std::string reach_row(const Experiment& e) {
 }
 
 struct MethodsOut {
-    plot::LineChart chart{.title = "KRK: the greedy policy's exact mean over seeds, by method",
-                          .x_label = "games",
-                          .y_label = "white moves against the random king (exact)",
-                          .y_min = 0.0,
-                          .x_min = 0.0};
+    plot::LineChart chart =
+        learning_chart("KRK: the greedy policy's exact mean over seeds, by method",
+                       "white moves against the random king (exact)");
     std::string csv = "experiment,method,prior,episode,runs,mean,ci_lo,ci_hi,iqm,worst\n";
     std::string table =
         "| experiment | method | runs | 1,000 | 2,000 | 5,000 | 20,000 |\n"
@@ -531,8 +514,7 @@ void methods_section(const KrkFigures& fig, ReportOutput& out) {
         "Games until the greedy policy is at or below each figure and draws from at most 0.1% "
         "of the starts (the first checkpoint that is; the median over seeds, a seed that never "
         "gets there counted as slower than every other):\n\n" +
-        m.reach + "\n[CSV](methods_over_seeds.csv)\n\n";
-    out.file("methods_over_seeds.csv", m.csv);
+        m.reach + "\n" + out.csv("methods_over_seeds.csv", m.csv) + "\n\n";
 }
 
 // ---- the r-space ----

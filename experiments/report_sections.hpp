@@ -54,6 +54,10 @@ void taxi_report(ReportInput& in, ReportOutput& out);
 /// Progress on the input's note, if any.
 void progress(const ReportInput& in, std::string_view what);
 
+/// A learning-curve chart: `x_label` (games or episodes) against `y_label`, both axes from 0.
+[[nodiscard]] plot::LineChart learning_chart(std::string title, std::string y_label,
+                                             std::string x_label = "games");
+
 /// The legend entries of an experiment's runs on a learning-curve chart.
 struct RunLabels {
     std::string band, exploring, greedy;

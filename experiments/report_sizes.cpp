@@ -183,8 +183,7 @@ void render_table(const SizesSection& s, ReportOutput& out) {
     out.md += head + "\n" + rule + "\n";
     csv += "\n";
     for (const auto& r : s.rows) render_row(r, out.md, csv);
-    out.md += "\n[CSV](board_sizes.csv)\n\n";
-    out.file("board_sizes.csv", csv);
+    out.md += "\n" + out.csv("board_sizes.csv", csv) + "\n\n";
 }
 
 // Mean white moves against n, the random king.

@@ -76,12 +76,9 @@ void learning_curves(const ReportInput& in, const std::vector<const Experiment*>
                                .make_task(taxi_environment("classic", false), tasks)
                                ->assess(learn::QTable())
                                .optimal.value_or(std::nan(""));
-    plot::LineChart chart{.title = "Taxi (classic): the greedy policy's exact mean steps",
-                          .x_label = "episodes",
-                          .y_label = "mean steps over Taxi-v3's 300 starts",
-                          .y_min = 0.0,
-                          .y_max = 60.0,
-                          .x_min = 0.0};
+    plot::LineChart chart = learning_chart("Taxi (classic): the greedy policy's exact mean steps",
+                                           "mean steps over Taxi-v3's 300 starts", "episodes");
+    chart.y_max = 60.0;
     std::string csv = "learner,episode,greedy_mean,greedy_min,greedy_max\n";
     out.md +=
         "| learner | runs | r-states | pairs | within 2% of the optimum from episode "
@@ -115,8 +112,8 @@ void learning_curves(const ReportInput& in, const std::vector<const Experiment*>
     }
     out.md +=
         "The bands are the min-max over runs; r-states and pairs are the largest over "
-        "runs (flat: states and state-action pairs). [CSV](taxi_learning.csv)\n\n";
-    out.file("taxi_learning.csv", csv);
+        "runs (flat: states and state-action pairs). " +
+        out.csv("taxi_learning.csv", csv) + "\n\n";
 }
 
 // Paths on a taxi layout: its walls, its ranks by letter, and where the passenger got in.

@@ -23,6 +23,8 @@ class PositionGraph : public BlackSide {
     static constexpr std::uint32_t NoId = 0xFFFFFFFF;
 
     explicit PositionGraph(const Tablebase& tb);
+    /// The board's n, as sized::SizedGraph has it.
+    [[nodiscard]] static constexpr int size() { return 8; }
 
     [[nodiscard]] std::uint32_t white_count() const { return std::uint32_t(white_.size()); }
 

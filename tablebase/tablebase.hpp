@@ -49,6 +49,8 @@ class Tablebase {
     [[nodiscard]] std::uint8_t value(const Position& p) const { return values_[position_index(p)]; }
     [[nodiscard]] std::span<const std::uint8_t> values() const { return values_; }
     [[nodiscard]] bool empty() const { return values_.empty(); }
+    /// The board's n, as sized::SizedTablebase has it.
+    [[nodiscard]] static constexpr int size() { return 8; }
 
     /// The value of a legal position (K vs K is a draw).
     [[nodiscard]] Probe probe(const Position& p) const;

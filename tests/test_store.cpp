@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "store/baseline_table.hpp"
 #include "store/policy_table.hpp"
@@ -26,6 +27,16 @@ const Tablebase& solved() {
     static const Tablebase tb = build_tablebase();
     return tb;
 }
+
+// The first row of a query, its first `columns` columns as text (NULL as "NULL").
+std::vector<std::string> first_row(Database& db, const char* sql, int columns) {
+    auto q = db.prepare(sql);
+    REQUIRE(q.step());
+    std::vector<std::string> row;
+    for (int c = 0; c < columns; ++c) row.push_back(q.is_null(c) ? "NULL" : q.column_text(c));
+    return row;
+}
+using Row = std::vector<std::string>;
 
 // Opening the file for writing must fail with `message` in the error and leave it unchanged.
 void require_refused(const std::filesystem::path& path, const std::string& message) {
@@ -91,28 +102,18 @@ TEST_CASE("the krk_tablebase view has one row per legal position", "[store]") {
     TempDir dir;
     auto db = open_for_writing(dir / "r.db");
     write_tablebase(db, solved().values(), 0);
-    auto count = db.prepare(
-        "SELECT count(*), sum(stm = 'w'), sum(result = 'draw'), sum(result = 'mated'), max(dtm) "
-        "FROM krk_tablebase");
-    REQUIRE(count.step());
-    CHECK(count.column_int(0) == 399'112);
-    CHECK(count.column_int(1) == 175'168);
-    CHECK(count.column_int(2) == 22'244);
-    CHECK(count.column_int(3) == 216);
-    CHECK(count.column_int(4) == 16);
-    auto row = db.prepare(
-        "SELECT fen, result, dtm FROM krk_tablebase WHERE wk = 'a1' AND wr = 'b2' AND bk = 'c3' "
-        "AND stm = 'w'");
-    REQUIRE(row.step());
-    CHECK(row.column_text(0) == "8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
-    CHECK(row.column_text(1) == "win");
-    CHECK(row.column_int(2) == 16);
-    auto draw = db.prepare(
-        "SELECT result, dtm IS NULL FROM krk_tablebase WHERE fen = "
-        "'8/8/8/8/8/4K3/1k6/R7 b - - 0 1'");
-    REQUIRE(draw.step());
-    CHECK(draw.column_text(0) == "draw");
-    CHECK(draw.column_int(1) == 1);
+    CHECK(first_row(db,
+                    "SELECT count(*), sum(stm = 'w'), sum(result = 'draw'), "
+                    "sum(result = 'mated'), max(dtm) FROM krk_tablebase",
+                    5) == Row{"399112", "175168", "22244", "216", "16"});
+    CHECK(first_row(db,
+                    "SELECT fen, result, dtm FROM krk_tablebase WHERE wk = 'a1' AND wr = 'b2' "
+                    "AND bk = 'c3' AND stm = 'w'",
+                    3) == Row{"8/8/8/8/8/2k5/1R6/K7 w - - 0 1", "win", "16"});
+    CHECK(first_row(db,
+                    "SELECT result, dtm FROM krk_tablebase WHERE fen = "
+                    "'8/8/8/8/8/4K3/1k6/R7 b - - 0 1'",
+                    2) == Row{"draw", "NULL"});
 }
 
 TEST_CASE("an interrupted write leaves the previous tablebase", "[store]") {

@@ -79,7 +79,7 @@ learn::Step<State> play(const P& p, int moves, int action, Defender defender, co
 
 template <class P>
 typename BasicKrkDomain<P>::State BasicKrkDomain<P>::start(learn::Rng& rng) const {
-    return {KrkBoard<P>::random_start(rng, KrkBoard<P>::size(tb_)), 0};
+    return {BoardTypes<P>::random_start(rng, tb_.size()), 0};
 }
 
 template <class P>
@@ -97,7 +97,7 @@ learn::Step<typename BasicKrkDomain<P>::State> BasicKrkDomain<P>::step(const Sta
 template <class P>
 KrkTableState BasicKrkTableDomain<P>::start(learn::Rng& rng) const {
     const auto& g = t_.graph();
-    return {g.id(KrkBoard<P>::random_start(rng, KrkBoard<P>::size(g))), 0};
+    return {g.id(BoardTypes<P>::random_start(rng, g.size())), 0};
 }
 
 template <class P>

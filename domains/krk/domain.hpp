@@ -50,7 +50,7 @@ template <class P>
 class BasicKrkDomain {
   public:
     using State = BasicKrkState<P>;
-    using Tablebase = typename KrkBoard<P>::Tablebase;
+    using Tablebase = typename BoardTypes<P>::Tablebase;
     BasicKrkDomain(Defender defender, const Tablebase& tb) : defender_(defender), tb_(tb) {}
 
     [[nodiscard]] int action_count() const { return RActionCount; }

@@ -22,57 +22,21 @@
 // PositionGraph, about a second to build) and SizedKrkTables (n x n over SizedGraph).
 
 #include <cstdint>
-#include <random>
 #include <span>
 #include <vector>
 
-#include "board/position.hpp"
-#include "board/random_position.hpp"
-#include "board/sized.hpp"
 #include "ractions/ractions.hpp"
 #include "rl/domain.hpp"
-#include "tablebase/graph.hpp"
-#include "tablebase/sized_graph.hpp"
-#include "tablebase/sized_tablebase.hpp"
-#include "tablebase/tablebase.hpp"
+#include "tablebase/board_types.hpp"
 
 namespace rookie::krk {
-
-/// What KRK learning needs to know of a board beyond its position type: its tablebase and
-/// game graph, its size, and how a uniformly random start is drawn.
-template <class P>
-struct KrkBoard;
-
-template <>
-struct KrkBoard<Position> {
-    using Move = rookie::Move;
-    using Tablebase = rookie::Tablebase;
-    using Graph = PositionGraph;
-    static int size(const Tablebase&) { return 8; }
-    static int size(const Graph&) { return 8; }
-    static Position random_start(std::mt19937_64& rng, int /*size*/) {
-        return random_position(rng, Color::White);
-    }
-};
-
-template <>
-struct KrkBoard<sized::Position> {
-    using Move = sized::Move;
-    using Tablebase = sized::SizedTablebase;
-    using Graph = sized::SizedGraph;
-    static int size(const Tablebase& tb) { return tb.size(); }
-    static int size(const Graph& g) { return g.size(); }
-    static sized::Position random_start(std::mt19937_64& rng, int size) {
-        return sized::random_position(rng, size, Color::White);
-    }
-};
 
 template <class P>
 class BasicKrkTables {
   public:
-    using Move = typename KrkBoard<P>::Move;
-    using Graph = typename KrkBoard<P>::Graph;
-    using Tablebase = typename KrkBoard<P>::Tablebase;
+    using Move = typename BoardTypes<P>::Move;
+    using Graph = typename BoardTypes<P>::Graph;
+    using Tablebase = typename BoardTypes<P>::Tablebase;
     static constexpr std::uint32_t NoId = Graph::NoId;
 
     /// Analyses every start of the graph once, on every core (some 10 us a start), and reads
