@@ -6,6 +6,7 @@
 #include <span>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <utility>
 
 #include "board/fen.hpp"
@@ -30,16 +31,34 @@ struct Support {
     [[nodiscard]] std::size_t size(std::uint32_t w) const { return begin[w + 1] - begin[w]; }
 };
 
-// The black position a white move of start w leads to, NoId for an illegal move.
-std::uint32_t target_of(const PositionGraph& g, std::uint32_t w, Move m) {
-    const auto moves = g.white_moves(w);
-    const auto it = std::find(moves.begin(), moves.end(), m);
-    if (it == moves.end()) return PositionGraph::NoId;
-    return g.white_targets(w)[static_cast<std::size_t>(it - moves.begin())];
-}
-std::uint32_t target_of(const sized::SizedGraph& g, std::uint32_t w, sized::Move m) {
-    return g.target(w, m);
-}
+// The black positions the white moves of a start lead to, NoId for a move that is not legal
+// there: on 8x8 read from the graph's stored moves, on n x n played (the start's legal moves,
+// against which each move is checked, generated once).
+struct StartTargets {
+    const PositionGraph& g;
+    std::uint32_t w;
+    StartTargets(const PositionGraph& graph, std::uint32_t start, const Position&)
+        : g(graph), w(start) {}
+    std::uint32_t operator()(Move m) const {
+        const auto moves = g.white_moves(w);
+        const auto it = std::find(moves.begin(), moves.end(), m);
+        if (it == moves.end()) return PositionGraph::NoId;
+        return g.white_targets(w)[static_cast<std::size_t>(it - moves.begin())];
+    }
+};
+struct SizedStartTargets {
+    const sized::SizedGraph& g;
+    const sized::Position& p;
+    sized::MoveList legal;
+    SizedStartTargets(const sized::SizedGraph& graph, std::uint32_t, const sized::Position& start)
+        : g(graph), p(start), legal(legal_moves(start)) {}
+    std::uint32_t operator()(sized::Move m) const {
+        return legal.contains(m) ? g.id(make_move(p, m)) : sized::SizedGraph::NoId;
+    }
+};
+template <class Graph>
+using TargetsOf =
+    std::conditional_t<std::is_same_v<Graph, PositionGraph>, StartTargets, SizedStartTargets>;
 
 // The rows of starts [from, to) into s (whose begin already has the first offset): row(w, s)
 // appends start w's black positions and probabilities.
@@ -100,8 +119,9 @@ void policy_row(const Graph& g, const Policy& policy, std::uint32_t w, Support& 
     const double total = dist.total_weight();
     if (dist.empty() || !(total > 0))
         throw std::invalid_argument("the policy chose no move in " + to_fen(p));
+    const TargetsOf<Graph> target(g, w, p);
     for (const auto& wm : dist) {
-        const std::uint32_t b = target_of(g, w, wm.move);
+        const std::uint32_t b = target(wm.move);
         if (b == PositionGraph::NoId || !(wm.weight >= 0))
             throw std::invalid_argument("the policy chose the illegal move " + to_uci(wm.move) +
                                         " in " + to_fen(p));
@@ -116,13 +136,8 @@ void policy_row(const Graph& g, const Policy& policy, std::uint32_t w, Support& 
 std::size_t board_key(const PositionGraph&, const Position& p) {
     return position_index(p);
 }
-std::size_t board_key(const sized::SizedGraph&, const sized::Position& p) {
-    // The order of SizedTablebase::placement_index, computed here where it can be inlined.
-    const auto n = static_cast<std::size_t>(p.size);
-    auto dense = [&](sized::Square s) {
-        return static_cast<std::size_t>(rank_of(s)) * n + static_cast<std::size_t>(file_of(s));
-    };
-    return (dense(p.white_king) * n * n + dense(p.white_rook)) * n * n + dense(p.black_king);
+std::size_t board_key(const sized::SizedGraph& g, const sized::Position& p) {
+    return g.tablebase().placement_index(p);
 }
 
 // The symmetry that takes p to the representative of its class: the image with the least key

@@ -27,19 +27,6 @@ SizedGraph::SizedGraph(const SizedTablebase& tb) : tb_(&tb) {
         add_black(black_position(b), [this](const Position& q) { return id(q); });
 }
 
-Position SizedGraph::white_position(std::uint32_t w) const {
-    return placement_at(tb_->size(), white_[w], Color::White);
-}
-
-Position SizedGraph::black_position(std::uint32_t b) const {
-    return placement_at(tb_->size(), black_[b], Color::Black);
-}
-
-std::uint32_t SizedGraph::id(const Position& p) const {
-    const std::size_t i = tb_->placement_index(p);
-    return p.side_to_move == Color::White ? white_id_[i] : black_id_[i];
-}
-
 std::uint32_t SizedGraph::target(std::uint32_t w, Move m) const {
     const Position p = white_position(w);
     if (!legal_moves(p).contains(m)) return NoId;

@@ -22,10 +22,17 @@ class SizedGraph : public BlackSide {
     [[nodiscard]] int size() const { return tb_->size(); }
     [[nodiscard]] const SizedTablebase& tablebase() const { return *tb_; }
     [[nodiscard]] std::uint32_t white_count() const { return std::uint32_t(white_.size()); }
-    [[nodiscard]] Position white_position(std::uint32_t w) const;
-    [[nodiscard]] Position black_position(std::uint32_t b) const;
+    [[nodiscard]] Position white_position(std::uint32_t w) const {
+        return placement_at(tb_->size(), white_[w], Color::White);
+    }
+    [[nodiscard]] Position black_position(std::uint32_t b) const {
+        return placement_at(tb_->size(), black_[b], Color::Black);
+    }
     /// The id of a legal position with the rook on the board.
-    [[nodiscard]] std::uint32_t id(const Position& p) const;
+    [[nodiscard]] std::uint32_t id(const Position& p) const {
+        const std::size_t i = tb_->placement_index(p);
+        return p.side_to_move == Color::White ? white_id_[i] : black_id_[i];
+    }
     /// The black position a legal white move of start w leads to; NoId for an illegal move.
     [[nodiscard]] std::uint32_t target(std::uint32_t w, Move m) const;
 

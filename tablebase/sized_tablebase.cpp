@@ -20,31 +20,9 @@ SizedTablebase::SizedTablebase(int size, std::vector<std::uint8_t> white,
                                     " values per side");
 }
 
-std::size_t SizedTablebase::placement_index(const Position& p) const {
-    const auto n = static_cast<std::size_t>(size_);
-    auto dense = [&](Square s) {
-        return static_cast<std::size_t>(rank_of(s)) * n + static_cast<std::size_t>(file_of(s));
-    };
-    return (dense(p.white_king) * n * n + dense(p.white_rook)) * n * n + dense(p.black_king);
-}
-
 std::uint8_t SizedTablebase::value(const Position& p) const {
     assert(p.size == size_ && p.has_rook());
     return values(p.side_to_move)[placement_index(p)];
-}
-
-Position placement_at(int size, std::size_t index, Color side) {
-    const auto cells = static_cast<std::size_t>(size * size);
-    auto square = [&](std::size_t dense) {
-        return make_square(static_cast<int>(dense) % size, static_cast<int>(dense) / size);
-    };
-    Position p;
-    p.size = static_cast<std::uint8_t>(size);
-    p.black_king = square(index % cells);
-    p.white_rook = square(index / cells % cells);
-    p.white_king = square(index / cells / cells);
-    p.side_to_move = side;
-    return p;
 }
 
 SizedTablebase build_sized_tablebase(int n, SizedTimings* timings) {

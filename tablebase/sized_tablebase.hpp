@@ -35,8 +35,17 @@ class SizedTablebase {
     [[nodiscard]] const std::vector<std::uint8_t>& values(Color side) const {
         return side == Color::White ? white_ : black_;
     }
-    /// The dense index of a placement (side to move aside).
-    [[nodiscard]] std::size_t placement_index(const Position& p) const;
+    /// The dense index of a placement (side to move aside): (wk * n^2 + wr) * n^2 + bk, each
+    /// square as rank * n + file. Inline, in 32 bits (n^6 < 2^24): the graph and the exact
+    /// evaluator compute it some 10^8 times on 16 x 16.
+    [[nodiscard]] std::size_t placement_index(const Position& p) const {
+        const auto n = static_cast<std::uint32_t>(size_);
+        auto dense = [n](Square s) {
+            return static_cast<std::uint32_t>(rank_of(s)) * n +
+                   static_cast<std::uint32_t>(file_of(s));
+        };
+        return (dense(p.white_king) * n * n + dense(p.white_rook)) * n * n + dense(p.black_king);
+    }
     [[nodiscard]] std::uint8_t value(const Position& p) const;
 
     /// As Tablebase::probe and Tablebase::best_moves.
@@ -50,8 +59,22 @@ class SizedTablebase {
     std::vector<std::uint8_t> white_, black_;
 };
 
-/// The position of a dense index on an n x n board.
-[[nodiscard]] Position placement_at(int size, std::size_t index, Color side);
+/// The position of a dense index on an n x n board (inline, in 32 bits, as placement_index).
+[[nodiscard]] inline Position placement_at(int size, std::size_t index, Color side) {
+    const auto n = static_cast<std::uint32_t>(size);
+    const auto cells = n * n;
+    auto square = [n](std::uint32_t dense) {
+        return make_square(static_cast<int>(dense % n), static_cast<int>(dense / n));
+    };
+    const auto i = static_cast<std::uint32_t>(index);
+    Position p;
+    p.size = static_cast<std::uint8_t>(size);
+    p.black_king = square(i % cells);
+    p.white_rook = square(i / cells % cells);
+    p.white_king = square(i / cells / cells);
+    p.side_to_move = side;
+    return p;
+}
 
 /// As RetrogradeTimings, propagate including the finish (the draws marked after the rounds).
 struct SizedTimings {
