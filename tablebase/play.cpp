@@ -1,5 +1,6 @@
 #include "tablebase/play.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "board/movegen.hpp"
@@ -9,28 +10,39 @@ namespace rookie {
 
 namespace {
 
-Move pick(const MoveList& moves, std::mt19937_64& rng) {
+template <class List>
+auto pick(const List& moves, std::mt19937_64& rng) {
     std::uniform_int_distribution<std::size_t> k(0, moves.size() - 1);
     return moves[k(rng)];
 }
 
+// A random white-to-move start of the table's board.
+Position random_start(std::mt19937_64& rng, const Tablebase&) {
+    return random_position(rng, Color::White);
+}
+sized::Position random_start(std::mt19937_64& rng, const sized::SizedTablebase& tb) {
+    return sized::random_position(rng, tb.size(), Color::White);
+}
+
 // White moves played from `start` until the game ends; `mated` tells how.
-int play_game(Position p, const MovePolicy& policy, Defender defender, const Tablebase& tb,
-              std::mt19937_64& rng, bool& mated, std::vector<Move>* record) {
-    MoveDistribution dist;
+template <class P>
+int play_game(P p, const typename PlayBoard<P>::Policy& policy, Defender defender,
+              const typename PlayBoard<P>::Table& tb, std::mt19937_64& rng, bool& mated,
+              std::vector<typename PlayBoard<P>::Move>* record) {
+    typename PlayBoard<P>::Distribution dist;
     mated = false;
     for (int moves = 1; moves <= FiftyMoveLimit; ++moves) {
         dist.clear();
         policy(p, dist);
-        const Move move = dist.sample(rng);
+        const auto move = dist.sample(rng);
         if (record) record->push_back(move);
         p = make_move(p, move);
-        const MoveList replies = legal_moves(p);
+        const auto replies = legal_moves(p);
         if (replies.empty()) {
             mated = in_check(p);
             return moves;
         }
-        const Move reply =
+        const auto reply =
             defender == Defender::Random ? pick(replies, rng) : pick(tb.best_moves(p), rng);
         if (record) record->push_back(reply);
         p = make_move(p, reply);
@@ -39,41 +51,54 @@ int play_game(Position p, const MovePolicy& policy, Defender defender, const Tab
     return FiftyMoveLimit;
 }
 
+// The games' figures from their lengths and mates.
+void summarise(PlayedFigures& out) {
+    out.games = out.lengths.size();
+    if (!out.games) return;
+    double sum = 0, sum_sq = 0;
+    for (const int n : out.lengths) {
+        sum += n;
+        sum_sq += double(n) * n;
+    }
+    const double g = double(out.games);
+    out.max_white_moves = *std::max_element(out.lengths.begin(), out.lengths.end());
+    out.mean_white_moves = sum / g;
+    out.sd_white_moves =
+        std::sqrt(std::max(0.0, sum_sq / g - out.mean_white_moves * out.mean_white_moves));
+    out.draw_fraction = double(out.games - out.mates) / g;
+}
+
 }  // namespace
 
-PlayedGames play_protocol(const MovePolicy& policy, Defender defender, const Tablebase& tb,
-                          int positions, int repeat, std::uint64_t seed, bool record) {
+template <class P>
+BasicPlayedGames<P> play_protocol(const typename PlayBoard<P>::Policy& policy, Defender defender,
+                                  const typename PlayBoard<P>::Table& tb, int positions, int repeat,
+                                  std::uint64_t seed, bool record) {
     std::mt19937_64 rng(seed);
-    std::vector<Position> starts;
-    for (int i = 0; i < positions; ++i) starts.push_back(random_position(rng, Color::White));
-    PlayedGames out;
-    double sum = 0, sum_sq = 0;
+    std::vector<P> starts;
+    for (int i = 0; i < positions; ++i) starts.push_back(random_start(rng, tb));
+    BasicPlayedGames<P> out;
     for (int r = 0; r < repeat; ++r)
-        for (const Position& start : starts) {
+        for (const P& start : starts) {
             bool mated = false;
-            std::vector<Move> moves;
-            const int n =
-                play_game(start, policy, defender, tb, rng, mated, record ? &moves : nullptr);
+            std::vector<typename PlayBoard<P>::Move> moves;
+            out.lengths.push_back(
+                play_game<P>(start, policy, defender, tb, rng, mated, record ? &moves : nullptr));
+            out.mates += mated;
             if (record) {
                 out.starts.push_back(start);
                 out.moves.push_back(std::move(moves));
                 out.mated.push_back(mated);
             }
-            out.lengths.push_back(n);
-            out.mates += mated;
-            sum += n;
-            sum_sq += double(n) * n;
-            out.max_white_moves = std::max(out.max_white_moves, n);
         }
-    out.games = out.lengths.size();
-    if (out.games) {
-        const double g = double(out.games);
-        out.mean_white_moves = sum / g;
-        out.sd_white_moves =
-            std::sqrt(std::max(0.0, sum_sq / g - out.mean_white_moves * out.mean_white_moves));
-        out.draw_fraction = double(out.games - out.mates) / g;
-    }
+    summarise(out);
     return out;
 }
+
+template PlayedGames play_protocol<Position>(const MovePolicy&, Defender, const Tablebase&, int,
+                                             int, std::uint64_t, bool);
+template SizedPlayedGames play_protocol<sized::Position>(const SizedMovePolicy&, Defender,
+                                                         const sized::SizedTablebase&, int, int,
+                                                         std::uint64_t, bool);
 
 }  // namespace rookie

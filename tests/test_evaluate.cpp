@@ -152,6 +152,95 @@ TEST_CASE("the paper's protocol is reproducible and mates with optimal play", "[
     REQUIRE(random.max_white_moves <= FiftyMoveLimit);
 }
 
+namespace {
+
+// FNV-1a over a recorded protocol: every game's length, start squares and moves, in play order.
+template <class Games>
+std::uint64_t digest(const Games& g) {
+    std::uint64_t h = 14695981039346656037ull;
+    const auto mix = [&h](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
+    for (std::size_t i = 0; i < g.games; ++i) {
+        mix(std::uint64_t(g.lengths[i]));
+        mix(std::uint64_t(index(g.starts[i].white_king)));
+        mix(std::uint64_t(index(g.starts[i].white_rook)));
+        mix(std::uint64_t(index(g.starts[i].black_king)));
+        for (const auto m : g.moves[i]) mix(m.raw());
+        mix(g.mated[i]);
+    }
+    return h;
+}
+
+}  // namespace
+
+TEST_CASE("the 8x8 protocol plays the games it played before it served every board", "[evaluate]") {
+    // Figures recorded from main before play_protocol became a template over the position: the
+    // same seed draws the same starts, moves and replies.
+    auto& f = fixture();
+    const auto optimal =
+        play_protocol(tablebase_policy(f.tb), Defender::Optimal, f.tb, 40, 2, 42, true);
+    const auto random = play_protocol(random_policy(), Defender::Random, f.tb, 40, 2, 5, true);
+    REQUIRE(optimal.games == 80);
+    CHECK(optimal.mates == 80);
+    CHECK(optimal.mean_white_moves == Approx(9.6).margin(1e-12));
+    CHECK(digest(optimal) == 5478593216720720214ull);
+    REQUIRE(random.games == 80);
+    CHECK(random.mates == 0);
+    CHECK(random.mean_white_moves == Approx(32.4875).margin(1e-12));
+    CHECK(digest(random) == 16027134451817370898ull);
+}
+
+TEST_CASE("on 5x5 and 6x6 DTM-optimal play mates the best defence in each start's DTM",
+          "[evaluate][sized]") {
+    for (int n : {5, 6}) {
+        const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
+        const auto g =
+            play_protocol(sized_tablebase_policy(tb), Defender::Optimal, tb, 60, 2, 11, true);
+        INFO(n);
+        REQUIRE(g.games == 120);
+        REQUIRE(g.starts.size() == 120);
+        CHECK(g.mates == 120);
+        CHECK(g.draw_fraction == 0);
+        for (std::size_t i = 0; i < g.games; ++i) {
+            REQUIRE(int(g.starts[i].size) == n);
+            REQUIRE(g.starts[i].side_to_move == Color::White);
+            const Probe probe = tb.probe(g.starts[i]);
+            REQUIRE(probe.dtm.has_value());
+            CHECK(g.lengths[i] == *probe.dtm);
+            CHECK(g.moves[i].size() == std::size_t(2 * *probe.dtm - 1));  // mate ends on white's
+        }
+        // Two rounds over the same starts: each start's game lasts its DTM both times.
+        for (std::size_t i = 0; i < 60; ++i) CHECK(g.lengths[i] == g.lengths[i + 60]);
+    }
+}
+
+TEST_CASE("random play on 5x5 records legal games that end as the protocol says",
+          "[evaluate][sized]") {
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(5);
+    const auto g = play_protocol(sized_random_policy(), Defender::Random, tb, 40, 3, 4, true);
+    REQUIRE(g.games == 120);
+    std::size_t mates = 0;
+    for (std::size_t i = 0; i < g.games; ++i) {
+        sized::Position p = g.starts[i];
+        int white_moves = 0;
+        for (const sized::Move m : g.moves[i]) {
+            REQUIRE(sized::legal_moves(p).contains(m));
+            white_moves += p.side_to_move == Color::White;
+            p = make_move(p, m);
+        }
+        CHECK(white_moves == g.lengths[i]);
+        CHECK(bool(g.mated[i]) == sized::is_checkmate(p));
+        mates += g.mated[i];
+        // Every game that is not mate is drawn: stalemate, the rook taken, or the fifty moves.
+        if (!g.mated[i])
+            CHECK((sized::is_stalemate(p) || !p.has_rook() || g.lengths[i] == FiftyMoveLimit));
+    }
+    CHECK(mates == g.mates);
+    CHECK(g.draw_fraction == Approx(double(g.games - mates) / double(g.games)));
+    // The same seed plays the same games.
+    const auto again = play_protocol(sized_random_policy(), Defender::Random, tb, 40, 3, 4);
+    CHECK(again.lengths == g.lengths);
+}
+
 TEST_CASE("the evaluation by components equals plain value iteration on 4x4 and 5x5",
           "[evaluate][sized]") {
     for (int n : {4, 5}) {
