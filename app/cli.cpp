@@ -177,7 +177,8 @@ Command add_eval(CLI::App& app, EvalOptions& o, bool& exact) {
     add_domain(cmd, o.domain, "krk, or grid or taxi (a policy learned there)");
     cmd->add_option("--size", o.environment.size,
                     "krk: play on the n x n board, N or NxN, 3..16 (default 8), exactly over its "
-                    "starts; grid: play on this WxH grid (default the one it learned on)");
+                    "starts or by the protocol (--positions); grid: play on this WxH grid "
+                    "(default the one it learned on)");
     cmd->add_option("--variant", o.environment.variant,
                     "taxi: play on this variant: classic, augmented or modified (default the "
                     "one it learned on)");

@@ -77,10 +77,12 @@ KrkExactResult exact(const EvaluationOptions& o, const std::filesystem::path& db
 
 // ---- KRK, the paper's protocol ----
 
-bool write_pgn(const EvaluationOptions& o, const PlayedGames& g, Defender defender) {
+// The games of either board, each with its start's FEN (and, on n x n, the Variant tag).
+template <class P>
+bool write_pgn(const EvaluationOptions& o, const BasicPlayedGames<P>& g, Defender defender) {
     std::ofstream file(o.pgn);
     for (std::size_t i = 0; i < g.games && file; ++i) {
-        PgnGame game;
+        BasicPgnGame<P, typename PlayBoard<P>::Move> game;
         game.event = "rookie eval";
         game.round = std::to_string(i + 1);
         game.white = "rookie " + o.strategy;
@@ -93,21 +95,24 @@ bool write_pgn(const EvaluationOptions& o, const PlayedGames& g, Defender defend
     return static_cast<bool>(file);
 }
 
-Evaluation protocol(const EvaluationOptions& o, const MovePolicy& policy, const Tablebase& tb,
-                    Defender defender) {
-    KrkProtocolResult r{o.strategy, defender, o.positions, o.repeat, o.seed, {}};
-    r.games = play_protocol(policy, defender, tb, o.positions, o.repeat, o.seed, !o.pgn.empty());
-    if (!o.pgn.empty() && !write_pgn(o, r.games, defender))
+// The protocol on P's board of `size` (the table's).
+template <class P>
+Evaluation protocol(const EvaluationOptions& o, const typename PlayBoard<P>::Policy& policy,
+                    const typename PlayBoard<P>::Table& tb, Defender defender, int size) {
+    KrkProtocolResult r{o.strategy, defender, o.positions, o.repeat, o.seed, {}, size};
+    const auto games =
+        play_protocol<P>(policy, defender, tb, o.positions, o.repeat, o.seed, !o.pgn.empty());
+    if (!o.pgn.empty() && !write_pgn(o, games, defender))
         return data(fmt::format("cannot write '{}'", o.pgn));
+    r.games = games;
     return r;
 }
 
-// ---- KRK on an n x n board (n != 8), exact ----
+// ---- KRK on an n x n board (n != 8) ----
 
-// Every strategy on n x n, exactly over all starts; no played games.
+// Every strategy on n x n, exactly over all starts or by the paper's protocol.
 Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet,
                       int n, Defender defender, bool learned) {
-    if (o.positions > 0) return usage("--positions (played games) is for the 8x8 board only");
     if (o.shield && !learned) return usage("--shield applies to --strategy learned");
     const auto shield = sized_shield(o.shield, n);
     if (!shield) return usage(shield.error());
@@ -124,6 +129,7 @@ Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& d
     if (learned) (void)ctx.learned();
     const auto start = Clock::now();
     const SizedMovePolicy policy = *make_strategy(o.strategy, ctx);
+    if (o.positions > 0) return protocol<sized::Position>(o, policy, tb, defender, n);
     const auto symmetry =
         policy_symmetry(*find_strategy(o.strategy), learned && *shield != ShieldMode::None);
     KrkExactResult r{o.strategy,
@@ -179,7 +185,7 @@ Evaluation krk_eval(const EvaluationOptions& o, const std::filesystem::path& db,
     } catch (const std::runtime_error& e) {
         return data(e.what());
     }
-    if (o.positions > 0) return protocol(o, *policy, tb, *defender);
+    if (o.positions > 0) return protocol<Position>(o, *policy, tb, *defender, 8);
     try {
         return exact(o, db, ctx, *defender, info->learned);
     } catch (const std::runtime_error& e) {

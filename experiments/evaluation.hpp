@@ -77,14 +77,15 @@ struct KrkExactResult {
     int size = 8;        // the board's
 };
 
-/// A KRK strategy by the paper's protocol: `positions` random starts, each played `repeat`
-/// times.
+/// A KRK strategy by the paper's protocol on the 8x8 board or an n x n one: `positions` random
+/// starts, each played `repeat` times (the games themselves go to `--pgn`'s file).
 struct KrkProtocolResult {
     std::string strategy;
     Defender defender = Defender::Random;
     int positions = 0, repeat = 0;
     std::uint64_t seed = 0;
-    PlayedGames games;
+    PlayedFigures games;
+    int size = 8;  // the board's
 };
 
 /// A grid or taxi policy's greedy steps, where it learned or in another environment.

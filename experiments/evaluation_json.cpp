@@ -112,20 +112,22 @@ Json evaluation_json(const KrkExactResult& r) {
 }
 
 Json evaluation_json(const KrkProtocolResult& r) {
-    const PlayedGames& g = r.games;
-    return {{"strategy", r.strategy},
-            {"defender", to_string(r.defender)},
-            {"mode", "protocol"},
-            {"positions", r.positions},
-            {"repeat", r.repeat},
-            {"seed", r.seed},
-            {"games", g.games},
-            {"mates", g.mates},
-            {"mean_white_moves", finite(g.mean_white_moves)},
-            {"sd_white_moves", finite(g.sd_white_moves)},
-            {"draw_probability", finite(g.draw_fraction)},
-            {"max_white_moves", g.max_white_moves},
-            {"forced_draw_starts", nullptr}};
+    const PlayedFigures& g = r.games;
+    Json j = {{"strategy", r.strategy},
+              {"defender", to_string(r.defender)},
+              {"mode", "protocol"},
+              {"positions", r.positions},
+              {"repeat", r.repeat},
+              {"seed", r.seed},
+              {"games", g.games},
+              {"mates", g.mates},
+              {"mean_white_moves", finite(g.mean_white_moves)},
+              {"sd_white_moves", finite(g.sd_white_moves)},
+              {"draw_probability", finite(g.draw_fraction)},
+              {"max_white_moves", g.max_white_moves},
+              {"forced_draw_starts", nullptr}};
+    if (r.size != 8) j["size"] = r.size;  // as the exact n x n result
+    return j;
 }
 
 Json evaluation_json(const GreedyResult& r) {

@@ -74,11 +74,16 @@ std::string path_text(const Path& p, std::size_t i) {
                        cells);
 }
 
+// "on the 6x6 board: " before the first line off the 8x8 board.
+std::string board_prefix(int size) {
+    return size != 8 ? fmt::format("on the {}x{} board: ", size, size) : "";
+}
+
 }  // namespace
 
 std::string evaluation_text(const KrkExactResult& r) {
     const ExactEvaluation& e = r.e;
-    std::string out = r.size != 8 ? fmt::format("on the {}x{} board: ", r.size, r.size) : "";
+    std::string out = board_prefix(r.size);
     auto to = std::back_inserter(out);
     fmt::format_to(to, "strategy {} against the {} defender, exact over all {} starts\n", played(r),
                    to_string(r.defender), e.starts);
@@ -102,8 +107,8 @@ std::string evaluation_text(const KrkExactResult& r) {
 }
 
 std::string evaluation_text(const KrkProtocolResult& r) {
-    const PlayedGames& g = r.games;
-    std::string out;
+    const PlayedFigures& g = r.games;
+    std::string out = board_prefix(r.size);
     auto to = std::back_inserter(out);
     fmt::format_to(to, "strategy {} against the {} defender, {} starts x {} (seed {})\n",
                    r.strategy, to_string(r.defender), r.positions, r.repeat, r.seed);

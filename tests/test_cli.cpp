@@ -264,6 +264,22 @@ TEST_CASE("train --size learns on a small board and eval --size plays the policy
     REQUIRE(r.exit_code == 3);
     REQUIRE(r.err == "rookie explain: bad FEN: placement: 8 ranks; expected 12 (--size 12)\n");
 
+    // The paper's protocol on 6x6: the learned policy under the shield mates the best defence
+    // in every game; bare, it plays games too.
+    r = run_command(rookie_binary() +
+                    " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --defender "
+                    "optimal --positions 30 --repeat 2 --json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"games\":60,\"mates\":60,"));
+    REQUIRE_THAT(r.out, Catch::Contains("\"size\":6"));
+    r = run_command(rookie_binary() +
+                    " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --shield none "
+                    "--positions 30 --json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("\"games\":90,"));
+
     r = run_command(rookie_binary() +
                     " eval --size 4 --strategy manual --defender optimal --json --quiet" + db);
     REQUIRE(r.exit_code == 0);
@@ -271,7 +287,9 @@ TEST_CASE("train --size learns on a small board and eval --size plays the policy
     REQUIRE(r.out.find("\"forced_draw_starts\":0") != std::string::npos);
 
     for (const auto& [bad, message] : std::vector<std::pair<std::string, std::string>>{
-             {" eval --size 6 --positions 10", "for the 8x8 board only"},
+             {" eval --size 6 --positions 10 --strategy learned --policy krk-random-5x5-s3 "
+              "--shield budget",
+              "on the 8x8 board only so far"},
              {" eval --size 6 --strategy learned --shield budget", "on the 8x8 board only so far"},
              {" eval --size 6 --strategy manual --shield none", "applies to --strategy learned"},
              {" eval --size 20", "is not N or NxN with N from 3 to 16"},
@@ -858,6 +876,60 @@ TEST_CASE("eval writes the protocol's games as PGN that replays", "[cli]") {
         ++games;
     }
     REQUIRE(games == 3);
+}
+
+TEST_CASE("eval --size N plays the protocol on n x n and its PGN replays on that board", "[cli]") {
+    rookie::testing::TempDir dir;
+    const auto file = dir / "games.pgn";
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    auto r = run_command(rookie_binary() +
+                         " eval --size 5 --strategy random --positions 4 --repeat 2 --seed 3 "
+                         "--quiet --pgn '" +
+                         file.string() + "'" + db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::StartsWith("on the 5x5 board: strategy random against the random "
+                                          "defender, 4 starts x 2 (seed 3)\n"));
+    REQUIRE_THAT(r.out, Catch::Contains("  games              8\n"));
+    const std::string text = rookie::testing::read_file(file);
+    // Eight games, each read back on the 5x5 board (its moves replayed and checked for
+    // legality), the result tag saying how it ended.
+    std::size_t games = 0;
+    for (std::size_t at = text.find("[Event"); at != std::string::npos;
+         at = text.find("[Event", at + 1)) {
+        const std::size_t end = text.find("[Event", at + 1);
+        const auto game = rookie::parse_sized_pgn(
+            text.substr(at, end == std::string::npos ? std::string::npos : end - at));
+        REQUIRE(game.ok());
+        REQUIRE(int(game->start.size) == 5);
+        auto p = game->start;
+        for (const auto m : game->moves) p = rookie::make_move(p, m);
+        REQUIRE(game->result == (rookie::sized::is_checkmate(p) ? "1-0" : "1/2-1/2"));
+        ++games;
+    }
+    REQUIRE(games == 8);
+    REQUIRE_THAT(text, Catch::Contains("[Variant \"5x5+0_fairy\"]"));
+
+    // The tablebase against the best defence mates in every game; the JSON names the board.
+    r = run_command(rookie_binary() +
+                    " eval --size 6 --strategy tablebase --defender optimal --positions 50 "
+                    "--json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    REQUIRE(j.at("mode") == "protocol");
+    REQUIRE(j.at("size") == 6);
+    REQUIRE(j.at("games") == 150);
+    REQUIRE(j.at("mates") == 150);
+    REQUIRE(j.at("max_white_moves").get<int>() <= 12);  // 6x6's longest mate (A225552)
+
+    for (const char* bad : {" eval --size 6 --positions 10 --exact", " eval --size 6 --positions 0",
+                            " eval --size 6 --positions 10 --strategy manual --shield none"}) {
+        INFO(bad);
+        r = run_command(rookie_binary() + bad + db);
+        REQUIRE(r.exit_code == 2);
+        REQUIRE(one_line(r.err));
+        REQUIRE(r.out.empty());
+    }
 }
 
 TEST_CASE("policies --json stays valid JSON and UTF-8 for hostile names and bytes", "[cli]") {
