@@ -60,12 +60,16 @@ TEST_CASE("evaluate refuses bad requests before it computes anything", "[service
     o.domain = "chess";
     REQUIRE(refused(o).message == "unknown domain 'chess'");
     REQUIRE_THAT(refused(krk_on("20", "manual")).message, Catch::Contains("is not N or NxN"));
-    o = krk_on("6", "manual");
-    o.positions = 10;
-    REQUIRE(refused(o).message == "--positions (played games) is for the 8x8 board only");
     o = krk_on("6", "learned");
     o.shield = "budget";
     REQUIRE_THAT(refused(o).message, Catch::Contains("on the 8x8 board only so far"));
+    o.positions = 10;  // played or exact, the budget shield is 8x8's
+    REQUIRE_THAT(refused(o).message, Catch::Contains("on the 8x8 board only so far"));
+    o = krk_on("6", "manual");
+    o.positions = 10;
+    o.shield = "none";
+    REQUIRE(refused(o).message == "--shield applies to --strategy learned");
+    o = krk_on("6", "learned");
     o.shield = "fortress";
     REQUIRE(refused(o).message == "unknown shield 'fortress'");
     // No KRK policy stored: the data is refused, not the flags.
@@ -100,6 +104,33 @@ TEST_CASE("evaluate gives a small board's exact figures, as JSON and text", "[se
     const std::string text = evaluation_text(r);
     REQUIRE(text.rfind("on the 4x4 board: strategy manual against the optimal defender", 0) == 0);
     REQUIRE_THAT(text, Catch::Contains("converged"));
+}
+
+TEST_CASE("evaluate plays the paper's protocol on a small board, as JSON and text", "[services]") {
+    rookie::testing::TempDir dir;
+    EvaluationOptions o = krk_on("4", "tablebase");
+    o.defender = "optimal";
+    o.positions = 20;
+    o.repeat = 2;
+    o.seed = 9;
+    const Evaluation e = evaluate(o, dir / "empty.db", true);
+    REQUIRE(std::holds_alternative<KrkProtocolResult>(e));
+    const auto& r = std::get<KrkProtocolResult>(e);
+    REQUIRE(r.size == 4);
+    REQUIRE(r.games.games == 40);
+    REQUIRE(r.games.mates == 40);
+    REQUIRE(r.games.max_white_moves <= 7);  // 4x4's longest mate (A225552)
+    const auto j = evaluation_json(r);
+    REQUIRE(j["size"] == 4);
+    REQUIRE(j["mode"] == "protocol");
+    REQUIRE(j["games"] == 40);
+    const std::string text = evaluation_text(r);
+    REQUIRE(text.rfind("on the 4x4 board: strategy tablebase against the optimal defender, 20 "
+                       "starts x 2 (seed 9)\n",
+                       0) == 0);
+    // The same request plays the same games.
+    REQUIRE(std::get<KrkProtocolResult>(evaluate(o, dir / "empty.db", true)).games.lengths ==
+            r.games.lengths);
 }
 
 TEST_CASE("evaluate plays a stored grid policy where it learned and on another grid",
