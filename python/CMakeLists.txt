@@ -13,7 +13,7 @@ target_link_libraries(rookie_python PRIVATE rookie::experiments rookie::krk rook
                                             rookie::taxi rookie::store fmt::fmt rookie::warnings)
 
 # The package's Python files, copied next to the extension whenever they change.
-set(ROOKIE_PYTHON_SOURCES __init__.py spaces.py envs.py krk.py dqn.py bench.py)
+set(ROOKIE_PYTHON_SOURCES __init__.py spaces.py envs.py vector.py sb3.py krk.py dqn.py bench.py)
 set(copied)
 foreach(name ${ROOKIE_PYTHON_SOURCES})
   set(src ${CMAKE_CURRENT_SOURCE_DIR}/rookie/${name})

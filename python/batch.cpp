@@ -4,6 +4,9 @@
 #include "python/batch.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
+#include <charconv>
+#include <climits>
 
 #include "domains/grid/grid.hpp"
 #include "domains/taxi/taxi.hpp"
@@ -12,13 +15,15 @@
 
 namespace rookie::python {
 
-Batch::Batch(int n, int actions, ObsKind kind, std::vector<long> shape, long count, int max_steps)
+Batch::Batch(int n, int actions, ObsKind kind, std::vector<long> shape, long count, int max_steps,
+             double illegal_reward)
     : n_(n),
       actions_(actions),
       kind_(kind),
       shape_(std::move(shape)),
       count_(count),
-      max_steps_(max_steps) {
+      max_steps_(max_steps),
+      illegal_reward_(illegal_reward) {
     if (n < 1) throw std::invalid_argument(fmt::format("num_envs must be at least 1, not {}", n));
     size_ = 1;
     for (long d : shape_) size_ *= d;
@@ -34,9 +39,35 @@ Batch::Batch(int n, int actions, ObsKind kind, std::vector<long> shape, long cou
     terminated.assign(std::size_t(n), 0);
     truncated.assign(std::size_t(n), 0);
     success.assign(std::size_t(n), 0);
+    illegal.assign(std::size_t(n), 0);
     ended.assign(std::size_t(n), 0);
     steps.assign(std::size_t(n), 0);
 }
+
+namespace {
+
+// The penalty of an action outside the mask (batch.hpp's IllegalAction): the grid's step cost,
+// and Taxi-v3's -10 for a pickup or dropoff that cannot be done.
+constexpr double GridIllegalReward = -1.0;
+constexpr double TaxiIllegalReward = -10.0;
+
+// A start given as a state id (decimal, 0 <= id < count) that `usable` accepts.
+template <class World, class Usable>
+auto state_start(std::shared_ptr<World> world, std::int64_t count, Usable usable, const char* why) {
+    return [world, count, usable, why](const std::string& text) {
+        std::int64_t id = -1;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, id);
+        if (ec != std::errc{} || ptr != end || id < 0 || id >= count)
+            throw std::invalid_argument(
+                fmt::format("state={}: expected a state id from 0 to {}", text, count - 1));
+        const auto s = world->state_at(int(id));
+        if (!usable(*world, s)) throw std::invalid_argument(fmt::format("state={}: {}", id, why));
+        return s;
+    };
+}
+
+}  // namespace
 
 std::unique_ptr<Batch> make_grid(int n, int width, int height, bool relational) {
     std::string error;
@@ -47,16 +78,22 @@ std::unique_ptr<Batch> make_grid(int n, int width, int height, bool relational) 
         return fmt::format("agent ({}, {}) goal ({}, {}) on {}x{}", s.agent.x, s.agent.y, s.goal.x,
                            s.goal.y, w->width(), w->height());
     };
+    // Ids past an int are not enumerable (grid.hpp's state_at): a start id must fit one.
+    const std::int64_t count = std::min<std::int64_t>(world->state_count(), INT32_MAX);
+    auto start = state_start(
+        world, count,
+        [](const grid::GridWorld& w, const grid::State& s) { return !w.in_goal_position(s); },
+        "the agent is on the goal (a start has them apart)");
     if (relational)
         return std::make_unique<DomainBatch<grid::GridWorld, RelationalView<grid::GridWorld>>>(
             n, grid::RActionCount, ObsKind::Bits, std::vector<long>{grid::RelationCount}, 0,
-            world->max_steps(), world, *world, RelationalView<grid::GridWorld>{grid::RelationCount},
-            render);
+            world->max_steps(), GridIllegalReward, world, *world,
+            RelationalView<grid::GridWorld>{grid::RelationCount}, render, start);
     using Flat = learn::FlatView<grid::GridWorld>;
-    const long count = world->state_count();
     return std::make_unique<DomainBatch<Flat, DiscreteView<Flat>>>(
-        n, grid::PrimitiveCount, ObsKind::Discrete, std::vector<long>{}, count, world->max_steps(),
-        world, Flat(*world), DiscreteView<Flat>{{0}}, render);
+        n, grid::PrimitiveCount, ObsKind::Discrete, std::vector<long>{}, world->state_count(),
+        world->max_steps(), GridIllegalReward, world, Flat(*world), DiscreteView<Flat>{{0}}, render,
+        start);
 }
 
 std::unique_ptr<Batch> make_taxi(int n, const std::string& variant, bool relational) {
@@ -73,15 +110,20 @@ std::unique_ptr<Batch> make_taxi(int n, const std::string& variant, bool relatio
         return fmt::format("{}passenger {}, destination {}\n", w->layout().picture(s.taxi), where,
                            w->layout().rank_letters[std::size_t(s.destination)]);
     };
+    auto start = state_start(
+        world, world->state_count(),
+        [](const taxi::TaxiWorld&, const taxi::State& s) { return s.passenger != s.destination; },
+        "the passenger is already at the destination");
     if (relational)
         return std::make_unique<DomainBatch<taxi::TaxiWorld, RelationalView<taxi::TaxiWorld>>>(
             n, taxi::RActionCount, ObsKind::Bits, std::vector<long>{taxi::RelationCount}, 0,
-            taxi::TaxiWorld::max_steps(), world, *world,
-            RelationalView<taxi::TaxiWorld>{taxi::RelationCount}, render);
+            taxi::TaxiWorld::max_steps(), TaxiIllegalReward, world, *world,
+            RelationalView<taxi::TaxiWorld>{taxi::RelationCount}, render, start);
     using Flat = learn::FlatView<taxi::TaxiWorld>;
     return std::make_unique<DomainBatch<Flat, DiscreteView<Flat>>>(
         n, taxi::PrimitiveCount, ObsKind::Discrete, std::vector<long>{}, world->state_count(),
-        taxi::TaxiWorld::max_steps(), world, Flat(*world), DiscreteView<Flat>{{0}}, render);
+        taxi::TaxiWorld::max_steps(), TaxiIllegalReward, world, Flat(*world),
+        DiscreteView<Flat>{{0}}, render, start);
 }
 
 }  // namespace rookie::python

@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -61,9 +62,9 @@ class DomainBatch final : public Batch {
     using ParseStart = std::function<State(const std::string&)>;
 
     DomainBatch(int n, int actions, ObsKind kind, std::vector<long> shape, long count,
-                int max_steps, std::shared_ptr<void> owner, D domain, View view, Render render,
-                ParseStart parse_start = nullptr)
-        : Batch(n, actions, kind, std::move(shape), count, max_steps),
+                int max_steps, double illegal_reward, std::shared_ptr<void> owner, D domain,
+                View view, Render render, ParseStart parse_start)
+        : Batch(n, actions, kind, std::move(shape), count, max_steps, illegal_reward),
           owner_(std::move(owner)),
           domain_(std::move(domain)),
           view_(view),
@@ -71,45 +72,53 @@ class DomainBatch final : public Batch {
           parse_start_(std::move(parse_start)),
           state_(std::size_t(n)),
           rng_(std::size_t(n)),
-          played_(std::size_t(n), 0) {
+          played_(std::size_t(n), 0),
+          log_(std::size_t(n)) {
         std::random_device entropy;  // until reset(seed=...) reseeds a copy
         for (auto& rng : rng_)
             rng.seed((std::uint64_t{entropy()} << 32) ^ std::uint64_t{entropy()});
         for (int i = 0; i < n; ++i) reset(i);
     }
 
-    void seed(int i, std::uint64_t seed) override { rng_[std::size_t(i)].seed(seed); }
-
-    void reset(int i) override { begin(i, domain_.start(rng_[std::size_t(i)])); }
-
-    void reset_to(int i, const std::string& start) override {
-        if (!parse_start_) throw std::invalid_argument("this environment takes no start position");
-        begin(i, parse_start_(start));
+    void seed(int i, std::uint64_t seed) override {
+        rng_[std::size_t(i)].seed(seed);
+        log_[std::size_t(i)] += fmt::format("seed {}\n", seed);
     }
 
-    void step(const std::int64_t* actions, bool autoreset) override {
-        for (int i = 0; i < num_envs(); ++i) check(i, actions[i]);
-        for (int i = 0; i < num_envs(); ++i) {
-            const auto k = std::size_t(i);
-            const auto st = view_.play(domain_, state_[k], int(actions[i]), rng_[k]);
-            state_[k] = st.next;
-            steps[k] = ++played_[k];
-            reward[k] = st.reward;
-            success[k] = st.success;
-            const bool limit = !st.done && max_steps() > 0 && steps[k] >= max_steps();
-            truncated[k] = st.truncated || limit;
-            terminated[k] = st.done && !st.truncated;
-            write(i, obs.data(), obs_id.data());
-            if (!st.done && !limit) continue;
-            if (autoreset) {
-                write(i, final_obs.data(), final_obs_id.data());
-                const std::int32_t length = steps[k];
-                reset(i);
-                steps[k] = length;  // the ended episode's length, reported with this step
-                played_[k] = 0;
-            } else {
-                ended[k] = 1;
-            }
+    void reset(int i) override {
+        open_log(i);
+        log_[std::size_t(i)] += "reset\n";
+        begin(i, domain_.start(rng_[std::size_t(i)]));
+    }
+
+    void reset_to(int i, const std::string& start) override {
+        const State s = parse_start_(start);  // first: a bad start changes nothing
+        open_log(i);
+        log_[std::size_t(i)] += fmt::format("start {}\n", start);
+        begin(i, s);
+    }
+
+    void step(const std::int64_t* actions, Autoreset autoreset) override {
+        for (int i = 0; i < num_envs(); ++i) check(i, actions[i], autoreset);
+        for (int i = 0; i < num_envs(); ++i) step_one(i, actions[i], autoreset);
+    }
+
+    [[nodiscard]] std::string snapshot(int i) const override { return log_[std::size_t(i)]; }
+
+    // The events of a log, in order: "rng STATE" (the generator), "reset" (a start drawn from
+    // it), "start TEXT", "seed S", "step A" (an action, played as it was: the batch's options
+    // are the same and its log ends where a same-step autoreset would have begun a new one).
+    void restore(int i, const std::string& snapshot) override {
+        std::istringstream lines(snapshot);
+        std::string line;
+        try {
+            while (std::getline(lines, line)) replay(i, line);
+        } catch (const std::logic_error& e) {  // std::invalid_argument, std::out_of_range
+            reset(i);
+            throw std::invalid_argument(
+                fmt::format("environment {}: not a snapshot of this "
+                            "environment ({})",
+                            i, e.what()));
         }
     }
 
@@ -121,26 +130,113 @@ class DomainBatch final : public Batch {
     }
 
   private:
+    void replay(int i, const std::string& line) {
+        const auto space = line.find(' ');
+        const std::string event = line.substr(0, space);
+        const std::string rest = space == std::string::npos ? "" : line.substr(space + 1);
+        if (event == "rng") {
+            std::istringstream in(rest);
+            in >> rng_[std::size_t(i)];
+            if (!in) throw std::invalid_argument("a bad generator state");
+        } else if (event == "reset") {
+            reset(i);
+        } else if (event == "start") {
+            reset_to(i, rest);
+        } else if (event == "seed") {
+            seed(i, std::stoull(rest));
+        } else if (event == "step") {
+            const std::int64_t a = std::stoll(rest);
+            check(i, a, Autoreset::Off);
+            step_one(i, a, Autoreset::Off);
+        } else {
+            throw std::invalid_argument(fmt::format("unknown event '{}'", event));
+        }
+    }
+
+    static std::string rng_line(const learn::Rng& rng) {
+        std::ostringstream out;
+        out << rng;
+        return "rng " + out.str() + "\n";
+    }
+
+    // A new episode's log: the generator as it is before the start.
+    void open_log(int i) { log_[std::size_t(i)] = rng_line(rng_[std::size_t(i)]); }
+
     void begin(int i, const State& s) {
         const auto k = std::size_t(i);
         state_[k] = s;
         steps[k] = played_[k] = 0;
         ended[k] = 0;
+        reward[k] = 0;
+        terminated[k] = truncated[k] = success[k] = illegal[k] = 0;
         write(i, obs.data(), obs_id.data());
     }
 
-    void check(int i, std::int64_t a) const {
-        if (ended[std::size_t(i)])
+    bool offered(int i, std::int64_t a) const {
+        return mask[std::size_t(i) * std::size_t(action_count()) + std::size_t(a)] != 0;
+    }
+
+    void check(int i, std::int64_t a, Autoreset autoreset) const {
+        if (ended[std::size_t(i)]) {
+            if (autoreset == Autoreset::NextStep) return;  // the action is ignored
             throw std::invalid_argument(
                 fmt::format("environment {}: the episode is over; call reset() first", i));
+        }
         if (a < 0 || a >= action_count())
             throw std::invalid_argument(fmt::format(
                 "environment {}: action {} is out of range 0..{}", i, a, action_count() - 1));
-        if (!mask[std::size_t(i) * std::size_t(action_count()) + std::size_t(a)])
+        if (illegal_action() == IllegalAction::Raise && !offered(i, a))
             throw std::invalid_argument(
                 fmt::format("environment {}: action {} is not offered here (see "
-                            "info['action_mask'])",
+                            "info['action_mask'], or make the environment with "
+                            "illegal_action='penalty' or 'terminate')",
                             i, a));
+    }
+
+    // Copy i's step: its action played, or refused by the IllegalAction policy, or (an ended
+    // copy under NextStep) a new episode.
+    void step_one(int i, std::int64_t a, Autoreset autoreset) {
+        const auto k = std::size_t(i);
+        if (ended[k]) {  // NextStep: check() let it through
+            reset(i);
+            return;
+        }
+        log_[k] += fmt::format("step {}\n", a);
+        learn::Step<State> st;
+        illegal[k] = !offered(i, a);
+        if (illegal[k]) {
+            st.next = state_[k];
+            st.reward = illegal_reward();
+            st.done = illegal_action() == IllegalAction::Terminate;
+        } else {
+            st = view_.play(domain_, state_[k], int(a), rng_[k]);
+        }
+        state_[k] = st.next;
+        steps[k] = ++played_[k];
+        reward[k] = st.reward;
+        success[k] = st.success;
+        const bool limit = !st.done && max_steps() > 0 && steps[k] >= max_steps();
+        truncated[k] = st.truncated || limit;
+        terminated[k] = st.done && !st.truncated;
+        write(i, obs.data(), obs_id.data());
+        if (!st.done && !limit) return;
+        if (autoreset == Autoreset::SameStep) {
+            write(i, final_obs.data(), final_obs_id.data());
+            const std::int32_t length = steps[k];
+            const double r = reward[k];
+            const std::uint8_t term = terminated[k], trunc = truncated[k], won = success[k],
+                               bad = illegal[k];
+            reset(i);
+            steps[k] = length;  // the ended episode's, reported with this step
+            reward[k] = r;
+            terminated[k] = term;
+            truncated[k] = trunc;
+            success[k] = won;
+            illegal[k] = bad;
+            played_[k] = 0;
+        } else {
+            ended[k] = 1;
+        }
     }
 
     void write(int i, std::uint8_t* bytes, std::int64_t* ids) {
@@ -158,6 +254,7 @@ class DomainBatch final : public Batch {
     std::vector<State> state_;
     std::vector<learn::Rng> rng_;
     std::vector<std::int32_t> played_;  // steps of the running episode
+    std::vector<std::string> log_;      // the running episode's events (snapshot())
 };
 
 }  // namespace rookie::python

@@ -184,11 +184,12 @@ std::unique_ptr<Batch> krk_batch(int n, const KrkOptions& o, D domain, Positions
     if (o.board)
         return std::make_unique<DomainBatch<D, BoardView<Positions>>>(
             n, board_actions(o.size), ObsKind::Planes,
-            std::vector<long>{BoardPlanes, o.size, o.size}, 0, FiftyMoveLimit, nullptr, domain,
-            BoardView<Positions>{positions}, render, start);
+            std::vector<long>{BoardPlanes, o.size, o.size}, 0, FiftyMoveLimit, krk::DrawReward,
+            nullptr, domain, BoardView<Positions>{positions}, render, start);
     return std::make_unique<DomainBatch<D, KrkRelationalView<D>>>(
         n, krk::RActionCount, ObsKind::Bits, std::vector<long>{krk::RelationCount}, 0,
-        FiftyMoveLimit, nullptr, domain, KrkRelationalView<D>{{krk::RelationCount}}, render, start);
+        FiftyMoveLimit, krk::DrawReward, nullptr, domain,
+        KrkRelationalView<D>{{krk::RelationCount}}, render, start);
 }
 
 }  // namespace

@@ -64,10 +64,30 @@ py::array observation(const Batch& b, bool final) {
     return bytes_array(final ? b.final_obs : b.obs, shape, b.obs_kind() == python::ObsKind::Bits);
 }
 
-py::array action_mask(const Batch& b) {
-    py::array_t<bool> out({py::ssize_t(b.num_envs()), py::ssize_t(b.action_count())});
+// The N x A mask: int8 (Gymnasium's action_mask, for Discrete.sample(mask=...)) or bool.
+py::array action_mask(const Batch& b, bool as_int8) {
+    const std::vector<py::ssize_t> shape{py::ssize_t(b.num_envs()), py::ssize_t(b.action_count())};
+    if (as_int8)
+        return py::array_t<std::int8_t>(shape, reinterpret_cast<const std::int8_t*>(b.mask.data()));
+    py::array_t<bool> out(shape);
     std::copy(b.mask.begin(), b.mask.end(), static_cast<bool*>(out.mutable_data()));
     return out;
+}
+
+python::Autoreset autoreset_of(const std::string& name) {
+    if (name == "off") return python::Autoreset::Off;
+    if (name == "same_step") return python::Autoreset::SameStep;
+    if (name == "next_step") return python::Autoreset::NextStep;
+    throw py::value_error(
+        fmt::format("autoreset='{}': expected 'off', 'same_step' or 'next_step'", name));
+}
+
+python::IllegalAction illegal_action_of(const std::string& name) {
+    if (name == "raise") return python::IllegalAction::Raise;
+    if (name == "penalty") return python::IllegalAction::Penalty;
+    if (name == "terminate") return python::IllegalAction::Terminate;
+    throw py::value_error(
+        fmt::format("illegal_action='{}': expected one of 'penalty', 'terminate', 'raise'", name));
 }
 
 py::array bool_array(const std::vector<std::uint8_t>& v) {
@@ -130,7 +150,8 @@ void bind_batch(py::module_& m) {
         .def(
             "step",
             [](Batch& b, py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> a,
-               bool autoreset) {
+               const std::string& autoreset_name) {
+                const python::Autoreset autoreset = autoreset_of(autoreset_name);
                 if (a.ndim() != 1 || a.shape(0) != b.num_envs())
                     throw py::value_error(fmt::format(
                         "expected {} actions, got an array of shape "
@@ -146,7 +167,39 @@ void bind_batch(py::module_& m) {
             py::arg("actions"), py::arg("autoreset"))
         .def("observation", [](const Batch& b) { return observation(b, false); })
         .def("final_observation", [](const Batch& b) { return observation(b, true); })
-        .def("action_mask", &action_mask)
+        .def("action_mask", &action_mask, py::arg("as_int8") = false)
+        .def_property(
+            "illegal_action",
+            [](const Batch& b) {
+                switch (b.illegal_action()) {
+                    case python::IllegalAction::Penalty:
+                        return std::string("penalty");
+                    case python::IllegalAction::Terminate:
+                        return std::string("terminate");
+                    case python::IllegalAction::Raise:
+                        break;
+                }
+                return std::string("raise");
+            },
+            [](Batch& b, const std::string& name) {
+                b.set_illegal_action(illegal_action_of(name));
+            })
+        .def_property_readonly("illegal_reward", &Batch::illegal_reward)
+        .def("illegal", [](const Batch& b) { return bool_array(b.illegal); })
+        .def("snapshot",
+             [](const Batch& b, int i) {
+                 check_index(b, i);
+                 return b.snapshot(i);
+             })
+        .def("restore",
+             [](Batch& b, int i, const std::string& text) {
+                 check_index(b, i);
+                 try {
+                     b.restore(i, text);
+                 } catch (const std::invalid_argument& e) {
+                     throw py::value_error(e.what());
+                 }
+             })
         .def("reward", [](const Batch& b) { return vector_array(b.reward); })
         .def("terminated", [](const Batch& b) { return bool_array(b.terminated); })
         .def("truncated", [](const Batch& b) { return bool_array(b.truncated); })

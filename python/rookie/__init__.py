@@ -1,5 +1,7 @@
-"""rookie from Python: Gymnasium-style environments (KRK-v0, Grid-v0, Taxi-v0), the KRK
-tablebase in the shape of the Lichess tablebase API, and exact evaluation over every start.
+"""rookie from Python: Gymnasium environments (KRK-v0, Grid-v0, Taxi-v0; registered with
+gymnasium as rookie/KRK-v0, ... when it is importable), a Stable-Baselines3 VecEnv adapter
+(rookie.sb3, when SB3 is importable), the KRK tablebase in the shape of the Lichess tablebase
+API, and exact evaluation over every start.
 
 Needs Debian's /usr/bin/python3 (python3-numpy; python3-torch for rookie.dqn). See
 docs/python.md.
@@ -7,7 +9,8 @@ docs/python.md.
 
 from . import _rookie
 from . import krk
-from .envs import make, make_vec, RookieEnv, VecEnv, register as _register
+from .envs import make, make_vec, RookieEnv, register as _register
+from .vector import VecEnv
 from .krk import evaluate_positions, evaluate_rspace
 
 

@@ -21,7 +21,7 @@ CASES = [("KRK-v0", {"observation": "relational"}), ("KRK-v0", {"observation": "
 
 
 def measure(env_id, kwargs, num_envs, seconds):
-    vec = envs.make_vec(env_id, num_envs=num_envs, **kwargs)
+    vec = envs.make_vec(env_id, num_envs=num_envs, autoreset_mode="same_step", **kwargs)
     obs, info = vec.reset(seed=1)
     steps, start = 0, time.perf_counter()
     while True:

@@ -85,21 +85,25 @@ def play(net, games, seed, defender, torch=None):
     that end in mate, in a draw by the game (stalemate, the rook taken) and by the fifty-move
     rule."""
     copies = min(games, 100)
-    vec = envs.make_vec("KRK-v0", num_envs=copies, observation="board", defender=defender)
+    vec = envs.make_vec("KRK-v0", num_envs=copies, observation="board", defender=defender,
+                        autoreset_mode="same_step")
     obs, info = vec.reset(seed=seed)
     rng = np.random.default_rng(seed)
     ended = 0
     counts = {"mate": 0, "draw": 0, "fifty_move": 0}
     while ended < games:
-        mask = info["action_mask"]
+        mask = vec.action_masks()
         if net is None:
             actions = np.array([rng.choice(np.flatnonzero(m)) for m in mask])
         else:
             actions = greedy_actions(net, obs, mask, torch)
         obs, reward, terminated, truncated, info = vec.step(actions)
         take = np.flatnonzero(terminated | truncated)[:games - ended]
-        counts["mate"] += int(info["success"][take].sum())
-        counts["draw"] += int((terminated[take] & ~info["success"][take]).sum())
+        if take.size == 0:
+            continue
+        success = info["final_info"]["success"]  # the ended games' (same-step autoreset)
+        counts["mate"] += int(success[take].sum())
+        counts["draw"] += int((terminated[take] & ~success[take]).sum())
         counts["fifty_move"] += int(truncated[take].sum())
         ended += len(take)
     return {k: v / games for k, v in counts.items()}
@@ -118,9 +122,10 @@ def run(args, log=lambda text: None):
     target = copy.deepcopy(net)
     opt = torch.optim.Adam(net.parameters(), lr=args.lr)
 
-    vec = envs.make_vec("KRK-v0", num_envs=args.envs, observation="board", defender=args.defender)
+    vec = envs.make_vec("KRK-v0", num_envs=args.envs, observation="board", defender=args.defender,
+                        autoreset_mode="same_step")
     obs, info = vec.reset(seed=args.seed)
-    mask = info["action_mask"]
+    mask = vec.action_masks()
     n = args.buffer
     buf_obs = np.zeros((n, 192), np.uint8)
     buf_next = np.zeros((n, 192), np.uint8)
@@ -152,7 +157,7 @@ def run(args, log=lambda text: None):
         done = terminated | truncated
         real_next = next_obs.copy()
         if done.any():
-            real_next[done] = info["final_observation"][done]
+            real_next[done] = info["final_obs"][done]
         for i in range(args.envs):
             buf_obs[head] = obs[i].reshape(192)
             buf_next[head] = real_next[i].reshape(192)
@@ -165,7 +170,7 @@ def run(args, log=lambda text: None):
         # Games that end in the same step as the last one counted are not counted: `games` is
         # exactly --games at the end (the unfinished games' moves are learned from all along).
         games = min(games + int(done.sum()), args.games)
-        obs, mask = next_obs, info["action_mask"]
+        obs, mask = next_obs, vec.action_masks()
 
         if stored >= max(args.batch, 1000):
             idx = rng.integers(0, stored, args.batch)

@@ -1,9 +1,18 @@
 """rookie's environments with Gymnasium's API (docs/python.md).
 
 Every environment is a batch of copies stepped in C++ (``rookie._rookie.Batch``); a single
-environment is a batch of one. ``make(id, **kwargs)`` builds one, ``make_vec(id, num_envs=N,
-**kwargs)`` a batched one.
+environment is a batch of one. ``make(id, **kwargs)`` builds one (``RookieEnv``, here), and
+``make_vec(id, num_envs=N, **kwargs)`` a batched one (``rookie.vector.VecEnv``).
+
+The contract, as Gymnasium's own environments keep it (Taxi-v3): every action of the action
+space is accepted, and ``info["action_mask"]`` (int8) is advice. An action outside the mask is
+handled by ``illegal_action``: "penalty" (the default: nothing moves, the domain's penalty
+reward, the step counts towards the episode's limit), "terminate" (the episode ends, terminated,
+with that reward) or "raise" (ValueError, nothing moves). ``info["illegal_action"]`` says when
+a step's action was outside the mask.
 """
+
+import warnings
 
 import numpy as np
 
@@ -12,10 +21,16 @@ from . import spaces
 
 if spaces.HAVE_GYMNASIUM:  # pragma: no cover - depends on the machine
     import gymnasium
+    from gymnasium.envs.registration import EnvSpec
 
     _EnvBase = gymnasium.Env
 else:
     _EnvBase = object
+
+# What a step does with an action outside the mask (python/batch.hpp), the first the default.
+ILLEGAL_ACTIONS = ("penalty", "terminate", "raise")
+RENDER_MODES = ["ansi"]
+SEED_LIMIT = 2 ** 64  # the C++ generators take 64-bit seeds
 
 # The domains of rookie's registry (experiments/registry.hpp) by their Gymnasium ids, with
 # their environment options as data: names, defaults and choices come from C++.
@@ -53,12 +68,14 @@ def defaults(env_id):
     options = {"observation": _OBSERVATIONS[env_id][0]}
     for p in _DOMAINS[env_id]["parameters"]:
         options[p["name"]] = _python_value(env_id, p["name"], p["default"])
+    options["illegal_action"] = ILLEGAL_ACTIONS[0]
     return options
 
 
 def _check(env_id, options):
     """Each option's value within its choices (C++'s registry, and the views above)."""
     _choice("observation", options["observation"], _OBSERVATIONS[env_id])
+    _choice("illegal_action", options["illegal_action"], ILLEGAL_ACTIONS)
     for p in _DOMAINS[env_id]["parameters"]:
         if p["choices"]:
             _choice(p["name"], options[p["name"]],
@@ -72,8 +89,6 @@ def _check(env_id, options):
 
 def _batch(env_id, num_envs, kwargs):
     """The C++ batch for an id and its options, and the options as understood."""
-    kwargs = dict(kwargs)
-    kwargs.pop("render_mode", None)
     options = defaults(env_id)
     for key in kwargs:
         if key not in options:
@@ -91,6 +106,7 @@ def _batch(env_id, num_envs, kwargs):
         batch = _rookie.make_grid(num_envs, int(size[0]), int(size[1]), relational)
     else:
         batch = _rookie.make_taxi(num_envs, str(options["variant"]), relational)
+    batch.illegal_action = options["illegal_action"]
     return batch, options
 
 
@@ -104,16 +120,87 @@ def _spaces_of(batch):
     return obs, spaces.discrete(batch.action_count)
 
 
-def _start_option(env_id, options):
-    """The FEN of ``reset(options={"fen": ...})`` (KRK only), or None."""
+# The reset option that starts an episode from a given state: KRK a FEN, grid and taxi a state
+# id (the primitive observation).
+START_OPTION = {"KRK-v0": "fen", "Grid-v0": "state", "Taxi-v0": "state"}
+
+
+def start_text(env_id, value, where="reset"):
+    """A start option's value as the C++ batch takes it (batch.hpp's reset_to)."""
+    name = START_OPTION[env_id]
+    if name == "fen":
+        if not isinstance(value, str):
+            raise ValueError(f"{where}: fen={value!r}: expected a FEN string")
+        return value
+    if not is_integer(value):
+        raise ValueError(f"{where}: state={value!r}: expected an integer state id")
+    return str(int(value))
+
+
+def start_option(env_id, options, where="reset"):
+    """The start in ``reset(options=...)``, or None: {"fen": FEN} for KRK, {"state": id} for
+    grid and taxi."""
     options = dict(options or {})
-    fen = options.pop("fen", None) if env_id == "KRK-v0" else None
+    name = START_OPTION[env_id]
+    start = options.pop(name, None)
     if options:
-        taken = "only 'fen' is taken" if env_id == "KRK-v0" else "none are taken"
-        raise ValueError(f"reset: unknown options {sorted(options)} ({taken})")
-    if fen is not None and not isinstance(fen, str):
-        raise ValueError(f"reset: fen={fen!r}: expected a FEN string")
-    return fen
+        raise ValueError(f"{where}: unknown options {sorted(options)} (only {name!r} is taken)")
+    return start
+
+
+def is_integer(x):
+    """An integer and not a bool: int, numpy integers, 0-d integer arrays."""
+    if isinstance(x, np.ndarray):
+        return x.shape == () and np.issubdtype(x.dtype, np.integer)
+    return isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_))
+
+
+def check_seed(seed):
+    """A seed as the C++ generators take it: None or an integer from 0 to 2**64 - 1."""
+    if seed is None:
+        return None
+    if not is_integer(seed) or not 0 <= int(seed) < SEED_LIMIT:
+        raise ValueError(f"seed={seed!r}: expected None or an integer from 0 to 2**64 - 1")
+    return int(seed)
+
+
+def check_action(action, n):
+    """A single environment's action: an integer (Python, numpy, or a 0-d or one-element integer
+    array); in range 0..n-1 is for the batch to check."""
+    if isinstance(action, np.ndarray) and action.size == 1:
+        action = action.reshape(())
+    if not is_integer(action):
+        raise TypeError(f"step: action {action!r} ({type(action).__name__}): expected an integer "
+                        f"from 0 to {n - 1} (the action space is Discrete({n}))")
+    return int(action)
+
+
+def check_render_mode(render_mode):
+    """None or "ansi". Another mode raises TypeError: what Stable-Baselines3 (make_vec_env, a
+    string id given to an algorithm) catches before it makes the environment without one."""
+    if render_mode not in (None, *RENDER_MODES):
+        raise TypeError(f"render_mode={render_mode!r}: rookie's environments render text; expected "
+                        "None or 'ansi'")
+    return render_mode
+
+
+def warn_no_render_mode(env_id):
+    """Gymnasium's warning for render() without a render mode (render() then returns None)."""
+    message = (f"render() was called without a render mode; make the environment with "
+               f"render_mode='ansi', e.g. rookie.make({env_id!r}, render_mode='ansi')")
+    if spaces.HAVE_GYMNASIUM:
+        gymnasium.logger.warn(message)
+    else:
+        warnings.warn(message, stacklevel=3)
+
+
+def spec_of(env_id, options, render_mode):  # pragma: no cover - with gymnasium only
+    """The EnvSpec gymnasium.make would give, so that env.spec.make() and check_env's render
+    and close checks work on an environment from rookie.make too."""
+    kwargs = dict(options, render_mode=render_mode)
+    return EnvSpec(id="rookie/" + env_id, entry_point=f"rookie.envs:{_CLASSES[env_id]}",
+                   vector_entry_point=f"rookie.vector:{_CLASSES[env_id]}", kwargs=kwargs,
+                   disable_env_checker=True, order_enforce=False)
 
 
 def _strip(env_id):
@@ -124,66 +211,91 @@ class RookieEnv(_EnvBase):
     """One environment with Gymnasium's API.
 
     ``reset(seed=None, options=None) -> (obs, info)`` and ``step(action) -> (obs, reward,
-    terminated, truncated, info)``; ``info["action_mask"]`` marks the actions offered (an
-    action outside it raises ValueError). The same seed gives the same episode.
+    terminated, truncated, info)``. ``info["action_mask"]`` (int8) marks the actions offered
+    and ``action_masks()`` (bool) gives the same for sb3-contrib's MaskablePPO. An action
+    outside the mask is handled by ``illegal_action`` (module docstring). The same seed gives
+    the same episode; ``copy.deepcopy`` and pickle keep the episode, the generator included.
     """
 
-    metadata = {"render_modes": ["ansi"], "render_fps": 4}
+    metadata = {"render_modes": RENDER_MODES, "render_fps": 4}
 
     def __init__(self, env_id, render_mode=None, **kwargs):
         self.env_id = _strip(env_id)
-        if render_mode not in (None, "ansi"):
-            raise ValueError(f"render_mode={render_mode!r}: expected None or 'ansi'")
-        self.render_mode = render_mode
+        self.render_mode = check_render_mode(render_mode)
         self._batch, self.options = _batch(self.env_id, 1, kwargs)
         self.observation_space, self.action_space = _spaces_of(self._batch)
         self._over = True
+        if spaces.HAVE_GYMNASIUM:  # pragma: no cover
+            self.spec = spec_of(self.env_id, self.options, render_mode)
 
     def _observation(self):
         obs = self._batch.observation()
         return int(obs[0]) if self._batch.obs_kind == "discrete" else obs[0]
 
     def _info(self):
-        info = {"action_mask": self._batch.action_mask()[0],
+        info = {"action_mask": self._batch.action_mask(True)[0],
                 "steps": int(self._batch.steps()[0])}
         if self._batch.obs_kind == "bits":
             info["rstate"] = int(self._batch.keys()[0])
         return info
 
     def reset(self, *, seed=None, options=None):
-        """Starts an episode: a random start, or for KRK ``options={"fen": fen}``, that position
-        (a FEN of the board's size, white to move with the rook; ValueError otherwise)."""
-        if spaces.HAVE_GYMNASIUM:
+        """Starts an episode: a random start, or the one of ``options``: {"fen": FEN} for KRK (a
+        FEN of the board's size, white to move with the rook), {"state": id} for the grid (the
+        agent off the goal) and the taxi (the passenger not at the destination). A bad start or
+        seed raises ValueError and changes nothing."""
+        seed = check_seed(seed)
+        start = start_option(self.env_id, options)
+        if start is not None:
+            self._batch.reset_to(0, start_text(self.env_id, start))  # first: a bad one changes nothing
+        if spaces.HAVE_GYMNASIUM:  # pragma: no cover
             super().reset(seed=seed)
-        fen = _start_option(self.env_id, options)
-        if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
-            raise ValueError(f"seed={seed!r}: expected a non-negative integer")
-        if fen is not None:
-            self._batch.reset_to(0, fen)  # first: a bad FEN changes nothing
         if seed is not None:
-            self._batch.seed(0, int(seed))
-        if fen is None:
+            self._batch.seed(0, seed)
+        if start is None:
             self._batch.reset(0)
         self._over = False
         return self._observation(), self._info()
 
     def step(self, action):
+        action = check_action(action, self._batch.action_count)
         if self._over:
             raise RuntimeError("step: the episode is over (or never started); call reset() first")
-        self._batch.step(np.array([int(action)], dtype=np.int64), False)
+        self._batch.step(np.array([action], dtype=np.int64), "off")
         terminated = bool(self._batch.terminated()[0])
         truncated = bool(self._batch.truncated()[0])
         self._over = terminated or truncated
         info = self._info()
         info["success"] = bool(self._batch.success()[0])
+        info["illegal_action"] = bool(self._batch.illegal()[0])
         return (self._observation(), float(self._batch.reward()[0]), terminated, truncated, info)
 
+    def action_masks(self):
+        """The actions offered here, as bools (sb3-contrib's MaskablePPO calls this)."""
+        return self._batch.action_mask()[0]
+
     def render(self):
-        text = self._batch.render(0)
-        return text if self.render_mode == "ansi" else print(text)
+        """The text of the state (a FEN for KRK, the map for the taxi) when render_mode is
+        "ansi"; without a render mode, Gymnasium's warning and None."""
+        if self.render_mode is None:
+            warn_no_render_mode(self.env_id)
+            return None
+        return self._batch.render(0)
 
     def close(self):
         pass
+
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        state["_batch"] = self._batch.snapshot(0)
+        return state
+
+    def __setstate__(self, state):
+        state = dict(state)
+        snapshot = state.pop("_batch")
+        self.__dict__.update(state)
+        self._batch, _ = _batch(self.env_id, 1, self.options)
+        self._batch.restore(0, snapshot)
 
 
 class KrkEnv(RookieEnv):
@@ -201,55 +313,8 @@ class TaxiEnv(RookieEnv):
         super().__init__("Taxi-v0", render_mode, **kwargs)
 
 
-class VecEnv:
-    """N copies stepped together in C++, numpy in and out (Gymnasium's vector API).
-
-    An episode that ends is reset in the same step (autoreset); its last observation is in
-    ``info["final_observation"]`` where ``info["_final_observation"]`` is True.
-    ``reset(seed=s)`` seeds copy i with s + i.
-    """
-
-    def __init__(self, env_id, num_envs, **kwargs):
-        if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
-            raise ValueError(f"num_envs={num_envs!r}: expected a positive integer")
-        self.env_id = _strip(env_id)
-        self.num_envs = int(num_envs)
-        self._batch, self.options = _batch(self.env_id, self.num_envs, kwargs)
-        self.single_observation_space, self.single_action_space = _spaces_of(self._batch)
-        self.action_count = self._batch.action_count
-
-    def _info(self):
-        info = {"action_mask": self._batch.action_mask(), "steps": self._batch.steps()}
-        if self._batch.obs_kind == "bits":
-            info["rstate"] = self._batch.keys()
-        return info
-
-    def reset(self, *, seed=None, options=None):
-        if options:
-            raise ValueError(f"reset: unknown options {sorted(options)} (none are taken)")
-        for i in range(self.num_envs):
-            if seed is not None:
-                self._batch.seed(i, int(seed) + i)
-            self._batch.reset(i)
-        return self._batch.observation(), self._info()
-
-    def step(self, actions):
-        self._batch.step(np.asarray(actions, dtype=np.int64), True)
-        terminated = self._batch.terminated()
-        truncated = self._batch.truncated()
-        info = self._info()
-        info["success"] = self._batch.success()
-        done = terminated | truncated
-        if done.any():
-            info["final_observation"] = self._batch.final_observation()
-            info["_final_observation"] = done
-        return self._batch.observation(), self._batch.reward(), terminated, truncated, info
-
-    def render(self, i=0):
-        return self._batch.render(i)
-
-    def close(self):
-        pass
+# Each id's class here (entry_point) and in rookie.vector (vector_entry_point).
+_CLASSES = {"KRK-v0": "KrkEnv", "Grid-v0": "GridEnv", "Taxi-v0": "TaxiEnv"}
 
 
 def make(env_id, **kwargs):
@@ -258,16 +323,20 @@ def make(env_id, **kwargs):
 
 
 def make_vec(env_id, num_envs=1, **kwargs):
-    """A batch of ``num_envs`` copies of an environment, stepped in C++."""
+    """A batch of ``num_envs`` copies of an environment, stepped in C++ (rookie.vector.VecEnv)."""
+    from .vector import VecEnv
+
     return VecEnv(env_id, num_envs, **kwargs)
 
 
 def register():
-    """Registers the environments with gymnasium, when it is importable."""
+    """Registers the environments with gymnasium, when it is importable: ``rookie/KRK-v0``,
+    ``rookie/Grid-v0`` and ``rookie/Taxi-v0``, with vector entry points (gymnasium.make_vec)."""
     if not spaces.HAVE_GYMNASIUM:  # pragma: no cover
         return False
-    for env_id, cls in (("KRK-v0", "KrkEnv"), ("Grid-v0", "GridEnv"), ("Taxi-v0", "TaxiEnv")):
+    for env_id, cls in _CLASSES.items():  # pragma: no cover
         name = "rookie/" + env_id
         if name not in gymnasium.envs.registry:
-            gymnasium.register(id=name, entry_point=f"rookie.envs:{cls}")
-    return True
+            gymnasium.register(id=name, entry_point=f"rookie.envs:{cls}",
+                               vector_entry_point=f"rookie.vector:{cls}")
+    return True  # pragma: no cover

@@ -96,6 +96,39 @@ class Box(Space):
         return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
 
 
+class MultiDiscrete(Space):
+    """Arrays of integers, entry i in 0 .. nvec[i]-1 (a batch of Discrete spaces)."""
+
+    def __init__(self, nvec, seed=None):
+        self.nvec = np.asarray(nvec, dtype=np.int64)
+        super().__init__(self.nvec.shape, np.int64, seed)
+
+    def sample(self, mask=None):
+        return (self._rng.random(self.shape) * self.nvec).astype(np.int64)
+
+    def contains(self, x):
+        x = np.asarray(x)
+        return (x.shape == self.shape and np.issubdtype(x.dtype, np.integer)
+                and bool(np.all((x >= 0) & (x < self.nvec))))
+
+    def __repr__(self):
+        return f"MultiDiscrete({self.nvec.tolist()})"
+
+
+def batch(space, n):
+    """The space of n stacked samples of `space`, as gymnasium.vector.utils.batch_space makes
+    it: Discrete(k) -> MultiDiscrete([k] * n), MultiBinary and Box -> a Box with n rows."""
+    if HAVE_GYMNASIUM:  # pragma: no cover
+        from gymnasium.vector.utils import batch_space
+
+        return batch_space(space, n)
+    if isinstance(space, Discrete):
+        return MultiDiscrete(np.full(n, space.n))
+    if isinstance(space, MultiBinary):
+        return Box(0, 1, (n, space.n), np.int8)
+    return Box(space.low.flat[0], space.high.flat[0], (n, *space.shape), space.dtype)
+
+
 def discrete(n):
     return _gym_spaces.Discrete(n) if HAVE_GYMNASIUM else Discrete(n)
 
