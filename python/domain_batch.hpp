@@ -73,7 +73,9 @@ class DomainBatch final : public Batch {
           state_(std::size_t(n)),
           rng_(std::size_t(n)),
           played_(std::size_t(n), 0),
-          log_(std::size_t(n)) {
+          start_rng_(std::size_t(n)),
+          start_text_(std::size_t(n)),
+          events_(std::size_t(n)) {
         std::random_device entropy;  // until reset(seed=...) reseeds a copy
         for (auto& rng : rng_)
             rng.seed((std::uint64_t{entropy()} << 32) ^ std::uint64_t{entropy()});
@@ -82,19 +84,17 @@ class DomainBatch final : public Batch {
 
     void seed(int i, std::uint64_t seed) override {
         rng_[std::size_t(i)].seed(seed);
-        log_[std::size_t(i)] += fmt::format("seed {}\n", seed);
+        events_[std::size_t(i)].push_back({'s', seed});
     }
 
     void reset(int i) override {
-        open_log(i);
-        log_[std::size_t(i)] += "reset\n";
+        open_log(i, "");
         begin(i, domain_.start(rng_[std::size_t(i)]));
     }
 
     void reset_to(int i, const std::string& start) override {
         const State s = parse_start_(start);  // first: a bad start changes nothing
-        open_log(i);
-        log_[std::size_t(i)] += fmt::format("start {}\n", start);
+        open_log(i, start);
         begin(i, s);
     }
 
@@ -103,7 +103,15 @@ class DomainBatch final : public Batch {
         for (int i = 0; i < num_envs(); ++i) step_one(i, actions[i], autoreset);
     }
 
-    [[nodiscard]] std::string snapshot(int i) const override { return log_[std::size_t(i)]; }
+    [[nodiscard]] std::string snapshot(int i) const override {
+        const auto k = std::size_t(i);
+        std::ostringstream out;
+        out << "rng " << start_rng_[k] << '\n';
+        out << (start_text_[k].empty() ? std::string("reset") : "start " + start_text_[k]) << '\n';
+        for (const auto& [kind, value] : events_[k])
+            out << (kind == 's' ? "seed " : "step ") << value << '\n';
+        return out.str();
+    }
 
     // The events of a log, in order: "rng STATE" (the generator), "reset" (a start drawn from
     // it), "start TEXT", "seed S", "step A" (an action, played as it was: the batch's options
@@ -153,14 +161,14 @@ class DomainBatch final : public Batch {
         }
     }
 
-    static std::string rng_line(const learn::Rng& rng) {
-        std::ostringstream out;
-        out << rng;
-        return "rng " + out.str() + "\n";
+    // A new episode's log: the generator as it is before the start, and the start given as
+    // text (empty: drawn from the generator).
+    void open_log(int i, const std::string& start) {
+        const auto k = std::size_t(i);
+        start_rng_[k] = rng_[k];
+        start_text_[k] = start;
+        events_[k].clear();  // keeps its capacity: no allocation in a running batch
     }
-
-    // A new episode's log: the generator as it is before the start.
-    void open_log(int i) { log_[std::size_t(i)] = rng_line(rng_[std::size_t(i)]); }
 
     void begin(int i, const State& s) {
         const auto k = std::size_t(i);
@@ -201,7 +209,7 @@ class DomainBatch final : public Batch {
             reset(i);
             return;
         }
-        log_[k] += fmt::format("step {}\n", a);
+        events_[k].push_back({'a', std::uint64_t(a)});
         learn::Step<State> st;
         illegal[k] = !offered(i, a);
         if (illegal[k]) {
@@ -254,7 +262,12 @@ class DomainBatch final : public Batch {
     std::vector<State> state_;
     std::vector<learn::Rng> rng_;
     std::vector<std::int32_t> played_;  // steps of the running episode
-    std::vector<std::string> log_;      // the running episode's events (snapshot())
+    // The running episode of each copy (snapshot()): the generator before its start, the start
+    // given as text (empty: drawn), then reseeds ('s') and actions ('a') in order. Apart, so
+    // that a step touches only the small events.
+    std::vector<learn::Rng> start_rng_;
+    std::vector<std::string> start_text_;
+    std::vector<std::vector<std::pair<char, std::uint64_t>>> events_;
 };
 
 }  // namespace rookie::python

@@ -167,6 +167,8 @@ def check_seed(seed):
 def check_action(action, n):
     """A single environment's action: an integer (Python, numpy, or a 0-d or one-element integer
     array); in range 0..n-1 is for the batch to check."""
+    if type(action) is int or isinstance(action, np.integer):  # the common case, first
+        return int(action)
     if isinstance(action, np.ndarray) and action.size == 1:
         action = action.reshape(())
     if not is_integer(action):

@@ -49,9 +49,10 @@ def _metadata_mode(mode):
 
 
 def _with_masks(info, present):
-    """Gymnasium's vector info: each key k with "_k", which copies have it."""
+    """Gymnasium's vector info: each key k with "_k", which copies have it (`present`, shared
+    and read-only when every copy has the key)."""
     for key in list(info):
-        info["_" + key] = present.copy()
+        info["_" + key] = present
     return info
 
 
@@ -73,6 +74,8 @@ class VecEnv(_VectorBase):
         self.observation_space = spaces.batch(self.single_observation_space, self.num_envs)
         self.action_space = spaces.batch(self.single_action_space, self.num_envs)
         self.action_count = self._batch.action_count
+        self._every = np.ones(self.num_envs, dtype=bool)  # the "_k" of keys all copies have
+        self._every.setflags(write=False)
 
     @property
     def autoreset_mode(self):
@@ -122,32 +125,35 @@ class VecEnv(_VectorBase):
                 self._batch.seed(i, seeds[i])
             if starts[i] is None:
                 self._batch.reset(i)
-        info = _with_masks(self._info(), np.ones(self.num_envs, dtype=bool))
-        return self._batch.observation(), info
+        return self._batch.observation(), _with_masks(self._info(), self._every)
 
     def step(self, actions):
         """One step of every copy: ``actions`` an integer array of num_envs actions."""
-        actions = np.asarray(actions)
+        if type(actions) is not np.ndarray:
+            actions = np.asarray(actions)
         if actions.dtype.kind not in "iu":
             raise TypeError(f"step: actions of dtype {actions.dtype}: expected integers "
                             f"(an int array of {self.num_envs} actions)")
-        self._batch.step(actions.astype(np.int64, copy=False), self._mode)
-        terminated, truncated = self._batch.terminated(), self._batch.truncated()
-        info = self._info()
-        info["success"] = self._batch.success()
-        info["illegal_action"] = self._batch.illegal()
-        info = _with_masks(info, np.ones(self.num_envs, dtype=bool))
-        done = terminated | truncated
-        if self._mode == "same_step" and done.any():
-            self._final(info, done)
-        return self._batch.observation(), self._batch.reward(), terminated, truncated, info
+        b, every = self._batch, self._every
+        b.step(actions, self._mode)  # the binding casts integer dtypes to int64
+        terminated, truncated = b.terminated(), b.truncated()
+        info = {"action_mask": b.action_mask(True), "_action_mask": every,
+                "steps": b.steps(), "_steps": every, "success": b.success(), "_success": every,
+                "illegal_action": b.illegal(), "_illegal_action": every}
+        if b.obs_kind == "bits":
+            info["rstate"], info["_rstate"] = b.keys(), every
+        if self._mode == "same_step":
+            done = terminated | truncated
+            if done.any():
+                self._final(info, done)
+        return b.observation(), b.reward(), terminated, truncated, info
 
     def _final(self, info, done):
         """Same-step autoreset: the ended episodes' last observation and info under final_obs
         and final_info; the step's own info is the new episodes' start."""
         final = {key: info[key].copy() for key in ("steps", "success", "illegal_action")}
         info["final_obs"], info["_final_obs"] = self._batch.final_observation(), done.copy()
-        info["final_info"] = _with_masks(final, done)
+        info["final_info"] = _with_masks(final, done.copy())
         info["_final_info"] = done.copy()
         info["steps"][done] = 0
         info["success"][done] = False
