@@ -59,17 +59,14 @@ std::string fen_error(const PlayOptions& o, int n) {
     return rook ? "" : "the console plays K+R vs K with white owning the rook";
 }
 
-// The learned strategy's shield (none given: the context's default), or why it is refused: on
-// n x n, budget is not available (experiments/strategies.hpp's sized_shield says why).
-Result<std::optional<ShieldMode>> shield_of(const PlayOptions& o, int n) {
+// The learned strategy's shield (none given: the context's default), or why it is refused.
+// Every shield plays on every board.
+Result<std::optional<ShieldMode>> shield_of(const PlayOptions& o) {
     if (!o.shield) return std::optional<ShieldMode>{};
     const auto mode = parse_shield(*o.shield);
     if (!mode) return Error{fmt::format("unknown shield '{}'", *o.shield)};
     const StrategyInfo* info = find_strategy(o.strategy);
     if (!info || !info->learned) return Error{"--shield applies to --strategy learned"};
-    if (n != 8)
-        if (const auto on_board = sized_shield(o.shield, n); !on_board)
-            return Error{on_board.error()};
     return std::optional<ShieldMode>{*mode};
 }
 
@@ -95,7 +92,7 @@ int run_play(const PlayOptions& o) {
     const int n = board_of(o);
     if (const std::string why = fen_error(o, n); !why.empty())
         return fail(ExitCode::Data, "bad FEN: " + why);
-    const auto shield = shield_of(o, n);
+    const auto shield = shield_of(o);
     if (!shield) return fail(ExitCode::Usage, shield.error());
     const auto path = store::database_path(o.db);
     if (n == 8) {
@@ -106,13 +103,14 @@ int run_play(const PlayOptions& o) {
         return run_console<Position>(o, path.string(), n, tb, ctx);
     }
     const sized::SizedTablebase tb = load_sized_tablebase(path, n, true);
-    if (o.strategy == "learned" && o.as == "black" &&
-        shield->value_or(ShieldMode::Progress) != ShieldMode::None)
+    const ShieldMode mode = shield->value_or(ShieldMode::Progress);
+    if (o.strategy == "learned" && o.as == "black" && mode != ShieldMode::None)
         fmt::print(stderr,
-                   "rookie play: the progress shield's proof is computed over every start of "
-                   "{}x{} before rookie's first move (seconds on 10x10, minutes on 16x16; "
-                   "--shield none starts at once)\n",
-                   n, n);
+                   "rookie play: the {} shield's {} computed over every start of {}x{} before "
+                   "rookie's first move ({}; --shield none starts at once)\n",
+                   to_string(mode), mode == ShieldMode::Budget ? "tables are" : "proof is", n, n,
+                   mode == ShieldMode::Budget ? "5 s on 10x10, 3 minutes and 4 GB on 16x16"
+                                              : "seconds on 10x10, minutes on 16x16");
     SizedStrategyContext ctx(tb);
     ctx.set_policy_source(path, o.policy);
     if (*shield) ctx.set_shield(**shield);

@@ -109,7 +109,7 @@ Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& d
                       int n, Defender defender, bool learned) {
     if (o.positions > 0) return usage("--positions (played games) is for the 8x8 board only");
     if (o.shield && !learned) return usage("--shield applies to --strategy learned");
-    const auto shield = sized_shield(o.shield, n);
+    const auto shield = sized_shield(o.shield);
     if (!shield) return usage(shield.error());
     // The policy before the tablebase: a missing one is reported before a table is built.
     if (learned) try {
@@ -123,20 +123,20 @@ Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& d
     ctx.set_shield(*shield);
     if (learned) (void)ctx.learned();
     const auto start = Clock::now();
-    const SizedMovePolicy policy = *make_strategy(o.strategy, ctx);
-    const auto symmetry =
-        policy_symmetry(*find_strategy(o.strategy), learned && *shield != ShieldMode::None);
+    std::vector<double> overrides;
     KrkExactResult r{o.strategy,
                      defender,
-                     evaluate_exact(ctx.graph(), policy, defender, symmetry),
+                     evaluate_strategy(o.strategy, ctx, defender, &overrides),
                      0,
                      {},
                      {},
                      learned ? ctx.learned_name() : "",
                      n};
-    if (learned && *shield == ShieldMode::Progress)
-        r.shield = ShieldReport{ShieldMode::Progress,
-                                ctx.learned_shield().certificate().max_bound(), std::nullopt};
+    // The overrides figure comes from the budget shield's own exact pass only.
+    if (shielded(o.strategy, ctx))
+        r.shield = ShieldReport{
+            *shield, ctx.shield_certificate().max_bound(),
+            overrides.empty() ? std::nullopt : std::optional<double>(mean_of(overrides))};
     r.seconds = seconds_since(start);
     return r;
 }

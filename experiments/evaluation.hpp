@@ -60,8 +60,8 @@ struct LossReport {
 struct ShieldReport {
     ShieldMode mode = ShieldMode::Progress;
     int bound_max = 0;  // the proof's cap on any game's length
-    // Moves where it set the learned choice aside, per start (8x8 only: measured by the
-    // shield's own exact pass).
+    // Moves where it set the learned choice aside, per start (measured by the shield's own
+    // exact pass: on 8x8, and under the budget shield on n x n).
     std::optional<double> overrides_per_game;
 };
 

@@ -49,8 +49,7 @@ Json to_json(const LossReport& l) {
     return j;
 }
 
-// On an n x n board the learned strategy plays under the progress shield or bare, and there
-// is no loss split.
+// On an n x n board there is no loss split; the overrides figure comes with the budget shield.
 Json sized_json(const KrkExactResult& r) {
     Json j = evaluation_json(r.strategy, r.e, r.seconds);
     j["size"] = r.size;
@@ -58,6 +57,8 @@ Json sized_json(const KrkExactResult& r) {
         j["policy"] = r.policy;
         j["shield"] = r.shield ? to_string(r.shield->mode) : "none";
         if (r.shield) j["shield_bound_max"] = r.shield->bound_max;
+        if (r.shield && r.shield->overrides_per_game)
+            j["shield_overrides_per_game"] = *r.shield->overrides_per_game;
     }
     return j;
 }

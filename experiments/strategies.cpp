@@ -11,19 +11,56 @@
 
 namespace rookie {
 
-const PositionGraph& StrategyContext::graph() {
-    if (!graph_) graph_ = std::make_unique<PositionGraph>(tb_);
+template <class P>
+auto BasicStrategyContext<P>::graph() -> const Graph& {
+    if (!graph_) graph_ = std::make_unique<Graph>(tb_);
     return *graph_;
 }
+
+template <class P>
+const krk::BasicKrkTables<P>& BasicStrategyContext<P>::tables() {
+    if (!tables_) tables_ = std::make_unique<krk::BasicKrkTables<P>>(graph(), tb_);
+    return *tables_;
+}
+
+template <class P>
+const krk::Certificate& BasicStrategyContext<P>::certificate() {
+    if (!certificate_) certificate_ = std::make_unique<krk::Certificate>(tables());
+    return *certificate_;
+}
+
+template <class P>
+const krk::BasicShield<P>& BasicStrategyContext<P>::learned_shield() {
+    if (!shield_) {
+        // The policy first: a missing one is reported before the tables are built.
+        const learn::QTable& q = learned();
+        shield_ = std::make_unique<krk::BasicShield<P>>(tables(), certificate(),
+                                                        krk::learned_choices(q, tables()));
+    }
+    return *shield_;
+}
+
+namespace {
+
+krk::ShieldMemory memory_of(ShieldMode mode) {
+    return mode == ShieldMode::Budget ? krk::ShieldMemory::Budget : krk::ShieldMemory::None;
+}
+
+}  // namespace
+
+template <class P>
+krk::BasicShieldedGame<P>& BasicStrategyContext<P>::learned_game() {
+    if (!game_)
+        game_ = std::make_unique<krk::BasicShieldedGame<P>>(learned_shield(), memory_of(shield()));
+    return *game_;
+}
+
+template class BasicStrategyContext<Position>;
+template class BasicStrategyContext<sized::Position>;
 
 const Expectimax& StrategyContext::expectimax() {
     if (!expectimax_) expectimax_ = std::make_unique<Expectimax>(graph());
     return *expectimax_;
-}
-
-const krk::KrkTables& StrategyContext::tables() {
-    if (!tables_) tables_ = std::make_unique<krk::KrkTables>(graph(), tb_);
-    return *tables_;
 }
 
 double StrategyContext::optimum() {
@@ -60,28 +97,6 @@ std::optional<ShieldMode> parse_shield(std::string_view name) {
 const std::vector<std::string>& shield_names() {
     static const std::vector<std::string> names = names_of(ShieldNames);
     return names;
-}
-
-const krk::Certificate& StrategyContext::certificate() {
-    if (!certificate_) certificate_ = std::make_unique<krk::Certificate>(tables());
-    return *certificate_;
-}
-
-const krk::Shield& StrategyContext::learned_shield() {
-    if (!shield_) {
-        // The policy first: a missing one is reported before a second of tabulating.
-        const learn::QTable& q = learned();
-        shield_ = std::make_unique<krk::Shield>(tables(), certificate(),
-                                                krk::learned_choices(q, tables()));
-    }
-    return *shield_;
-}
-
-krk::ShieldedGame& StrategyContext::learned_game() {
-    const auto memory =
-        shield() == ShieldMode::Budget ? krk::ShieldMemory::Budget : krk::ShieldMemory::None;
-    if (!game_) game_ = std::make_unique<krk::ShieldedGame>(learned_shield(), memory);
-    return *game_;
 }
 
 const std::vector<StrategyInfo>& strategies() {
@@ -123,16 +138,14 @@ std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& 
 
 namespace rookie {
 
-bool shielded(std::string_view name, const StrategyContext& ctx) {
+bool shielded(std::string_view name, const LearnedPolicySource& ctx) {
     return name == "learned" && ctx.shield() != ShieldMode::None;
 }
 
 ExactEvaluation evaluate_strategy(std::string_view name, StrategyContext& ctx, Defender defender,
                                   std::vector<double>* overrides) {
     if (shielded(name, ctx))
-        return krk::evaluate_shielded(ctx.learned_shield(), defender,
-                                      ctx.shield() == ShieldMode::Budget ? krk::ShieldMemory::Budget
-                                                                         : krk::ShieldMemory::None,
+        return krk::evaluate_shielded(ctx.learned_shield(), defender, memory_of(ctx.shield()),
                                       overrides);
     const auto policy = make_strategy(name, ctx);
     if (!policy) throw std::invalid_argument("unknown strategy '" + std::string(name) + "'");
@@ -151,25 +164,19 @@ PolicySymmetry policy_symmetry(const StrategyInfo& strategy, bool shielded) {
 
 namespace rookie {
 
-Result<ShieldMode> sized_shield(const std::optional<std::string>& name, int size) {
+Result<ShieldMode> sized_shield(const std::optional<std::string>& name) {
     const auto mode = name ? parse_shield(*name) : ShieldMode::Progress;
     if (!mode) return Error{fmt::format("unknown shield '{}'", *name)};
-    if (*mode == ShieldMode::Budget)
-        return Error{fmt::format(
-            "--shield budget is played on the 8x8 board only so far; on {}x{}: progress (the "
-            "default) or none",
-            size, size)};
     return *mode;
 }
 
-const sized::SizedGraph& SizedStrategyContext::graph() {
-    if (!graph_) graph_ = std::make_unique<sized::SizedGraph>(tb_);
-    return *graph_;
+const krk::SizedProgressShield& SizedStrategyContext::progress_shield() {
+    if (!progress_) progress_ = std::make_unique<krk::SizedProgressShield>(graph());
+    return *progress_;
 }
 
-const krk::SizedShield& SizedStrategyContext::learned_shield() {
-    if (!shield_) shield_ = std::make_unique<krk::SizedShield>(graph());
-    return *shield_;
+const krk::Certificate& SizedStrategyContext::shield_certificate() {
+    return shield() == ShieldMode::Budget ? certificate() : progress_shield().certificate();
 }
 
 const std::vector<double>& SizedStrategyContext::expectimax() {
@@ -187,9 +194,23 @@ std::optional<SizedMovePolicy> make_strategy(std::string_view name, SizedStrateg
         // The policy first: a missing one is reported before the shield's proof is computed.
         const learn::QTable& q = ctx.learned();
         if (ctx.shield() == ShieldMode::None) return krk::sized_learned_policy(q);
-        return ctx.learned_shield().policy(q);
+        if (ctx.shield() == ShieldMode::Progress) return ctx.progress_shield().policy(q);
+        krk::SizedShieldedGame* game = &ctx.learned_game();
+        return
+            [game](const sized::Position& p, SizedMoveDistribution& out) { game->moves(p, out); };
     }
     return std::nullopt;
+}
+
+ExactEvaluation evaluate_strategy(std::string_view name, SizedStrategyContext& ctx,
+                                  Defender defender, std::vector<double>* overrides) {
+    if (name == "learned" && ctx.shield() == ShieldMode::Budget)
+        return krk::evaluate_shielded(ctx.learned_shield(), defender, krk::ShieldMemory::Budget,
+                                      overrides);
+    const auto policy = make_strategy(name, ctx);
+    if (!policy) throw std::invalid_argument("unknown strategy '" + std::string(name) + "'");
+    return evaluate_exact(ctx.graph(), *policy, defender,
+                          policy_symmetry(*find_strategy(name), shielded(name, ctx)));
 }
 
 }  // namespace rookie

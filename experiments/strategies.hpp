@@ -40,8 +40,7 @@ class LearnedPolicySource {
     /// The learned Q-table, loaded on first use; throws std::runtime_error if unavailable.
     [[nodiscard]] const learn::QTable& learned();
     [[nodiscard]] const std::string& learned_name() const { return learned_name_; }
-    /// The shield the `learned` strategy plays under (default progress; on an n x n board
-    /// progress or none, see sized_shield).
+    /// The shield the `learned` strategy plays under (default progress).
     void set_shield(ShieldMode mode) { shield_mode_ = mode; }
     [[nodiscard]] ShieldMode shield() const { return shield_mode_; }
 
@@ -52,33 +51,52 @@ class LearnedPolicySource {
     ShieldMode shield_mode_ = ShieldMode::Progress;
 };
 
-/// What strategies may need, built on first use and shared.
-class StrategyContext : public LearnedPolicySource {
+/// What strategies may need on a board (8x8 or n x n), built on first use and shared: the
+/// game graph, the KRK tables and the shield from them, one code for both boards.
+template <class P>
+class BasicStrategyContext : public LearnedPolicySource {
   public:
-    explicit StrategyContext(const Tablebase& tb) : tb_(tb) {}
-    /// The hand-made strategy's proof, computed on first use (a tenth of a second).
-    [[nodiscard]] const krk::Certificate& certificate();
-    /// The learned policy under the shield, and its game in play (the shield's memory).
-    [[nodiscard]] const krk::Shield& learned_shield();
-    [[nodiscard]] krk::ShieldedGame& learned_game();
+    using Tablebase = typename krk::KrkBoard<P>::Tablebase;
+    using Graph = typename krk::KrkBoard<P>::Graph;
+
+    explicit BasicStrategyContext(const Tablebase& tb) : tb_(tb) {}
     [[nodiscard]] const Tablebase& tablebase() const { return tb_; }
-    [[nodiscard]] const PositionGraph& graph();
+    [[nodiscard]] const Graph& graph();
+    /// The r-states, r-actions and replies of every position, tabulated (about a second on
+    /// 8x8; shield.hpp gives the n x n costs).
+    [[nodiscard]] const krk::BasicKrkTables<P>& tables();
+    /// The hand-made strategy's proof from the tables, computed on first use (a tenth of a
+    /// second on 8x8).
+    [[nodiscard]] const krk::Certificate& certificate();
+    /// The learned policy under the shield from the tables, and its game in play (the
+    /// shield's memory).
+    [[nodiscard]] const krk::BasicShield<P>& learned_shield();
+    [[nodiscard]] krk::BasicShieldedGame<P>& learned_game();
+
+  private:
+    const Tablebase& tb_;
+    std::unique_ptr<Graph> graph_;
+    std::unique_ptr<krk::BasicKrkTables<P>> tables_;
+    std::unique_ptr<krk::Certificate> certificate_;
+    std::unique_ptr<krk::BasicShield<P>> shield_;
+    std::unique_ptr<krk::BasicShieldedGame<P>> game_;
+};
+
+extern template class BasicStrategyContext<Position>;
+extern template class BasicStrategyContext<sized::Position>;
+
+/// The 8x8 board's: the shared parts, expectimax and the optimum.
+class StrategyContext : public BasicStrategyContext<Position> {
+  public:
+    using BasicStrategyContext::BasicStrategyContext;
     [[nodiscard]] const Expectimax& expectimax();
-    /// The r-states, r-actions and replies of every position, tabulated (about a second).
-    [[nodiscard]] const krk::KrkTables& tables();
     /// The optimum against the random king: expectimax's exact mean white moves, evaluated
     /// once.
     [[nodiscard]] double optimum();
 
   private:
-    const Tablebase& tb_;
-    std::unique_ptr<PositionGraph> graph_;
     std::unique_ptr<Expectimax> expectimax_;
-    std::unique_ptr<krk::KrkTables> tables_;
     std::optional<double> optimum_;
-    std::unique_ptr<krk::Certificate> certificate_;
-    std::unique_ptr<krk::Shield> shield_;
-    std::unique_ptr<krk::ShieldedGame> game_;
 };
 
 struct StrategyInfo {
@@ -108,34 +126,34 @@ struct StrategyInfo {
 [[nodiscard]] std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& ctx);
 
 /// Whether the named strategy plays under a shield in this context.
-[[nodiscard]] bool shielded(std::string_view name, const StrategyContext& ctx);
+[[nodiscard]] bool shielded(std::string_view name, const LearnedPolicySource& ctx);
 
 /// The learned strategy's shield on an n x n board (n != 8), from its name (nullopt: the
-/// default, progress): progress (the hand-made proof computed on the n x n graph) or none; the
-/// budget's memory is for the 8x8 board only so far, and refused with the reason.
-[[nodiscard]] Result<ShieldMode> sized_shield(const std::optional<std::string>& name, int size);
+/// default, progress): progress, budget or none, as on 8x8; an unknown name is refused.
+[[nodiscard]] Result<ShieldMode> sized_shield(const std::optional<std::string>& name);
 
-/// What strategies may need on an n x n board (n != 8), built on first use and shared: the n x n
-/// counterpart of StrategyContext, for `eval --size` and `play --size`.
-class SizedStrategyContext : public LearnedPolicySource {
+/// What strategies may need on an n x n board (n != 8), for `eval --size` and `play --size`:
+/// the shared parts (the budget shield from the n x n tables), the progress shield without
+/// tables (shield.hpp says why) and expectimax's values.
+class SizedStrategyContext : public BasicStrategyContext<sized::Position> {
   public:
-    explicit SizedStrategyContext(const sized::SizedTablebase& tb) : tb_(tb) {}
-    [[nodiscard]] const sized::SizedTablebase& tablebase() const { return tb_; }
-    [[nodiscard]] const sized::SizedGraph& graph();
+    using BasicStrategyContext::BasicStrategyContext;
     /// The progress shield: the hand-made proof on the n x n graph, computed on first use.
-    [[nodiscard]] const krk::SizedShield& learned_shield();
+    [[nodiscard]] const krk::SizedProgressShield& progress_shield();
+    /// The proof the learned strategy's shield plays by: the tables' under the budget shield,
+    /// else the progress shield's (the same bounds).
+    [[nodiscard]] const krk::Certificate& shield_certificate();
     /// Expectimax's values (sized_expectimax_values), computed on first use.
     [[nodiscard]] const std::vector<double>& expectimax();
 
   private:
-    const sized::SizedTablebase& tb_;
-    std::unique_ptr<sized::SizedGraph> graph_;
-    std::unique_ptr<krk::SizedShield> shield_;
+    std::unique_ptr<krk::SizedProgressShield> progress_;
     std::unique_ptr<std::vector<double>> expectimax_;
 };
 
-/// The n x n policy of a named strategy, for exact evaluation and played games alike (the n x n
-/// shield has no memory); nullopt for an unknown name.
+/// The n x n policy of a named strategy, for exact evaluation and played games alike; nullopt
+/// for an unknown name. Under the budget shield the learned strategy keeps its memory in the
+/// context (one game at a time), as on 8x8: evaluate_strategy evaluates it.
 [[nodiscard]] std::optional<SizedMovePolicy> make_strategy(std::string_view name,
                                                            SizedStrategyContext& ctx);
 
@@ -143,6 +161,11 @@ class SizedStrategyContext : public LearnedPolicySource {
 /// shielded learned strategy through evaluate_shielded (on the product with its memory), with
 /// the expected moves per start in which the shield set the learned choice aside.
 [[nodiscard]] ExactEvaluation evaluate_strategy(std::string_view name, StrategyContext& ctx,
+                                                Defender defender,
+                                                std::vector<double>* overrides = nullptr);
+/// The same on an n x n board: the budget shield through evaluate_shielded, every other
+/// strategy (the progress shield's too) through evaluate_exact.
+[[nodiscard]] ExactEvaluation evaluate_strategy(std::string_view name, SizedStrategyContext& ctx,
                                                 Defender defender,
                                                 std::vector<double>* overrides = nullptr);
 

@@ -185,7 +185,7 @@ namespace {
 struct SizedWorld {
     sized::SizedTablebase tb;
     sized::SizedGraph graph{tb};
-    krk::SizedShield shield{graph};
+    krk::SizedProgressShield shield{graph};
     explicit SizedWorld(int n) : tb(sized::build_sized_tablebase(n)) {}
 };
 

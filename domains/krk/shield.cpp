@@ -14,13 +14,15 @@ namespace {
 
 // The hand-made strategy's r-action in start w: the first applicable one with a move (the
 // tables offer an r-action only where it has one).
-int manual_in(const KrkTables& t, std::uint32_t w) {
+template <class P>
+int manual_in(const BasicKrkTables<P>& t, std::uint32_t w) {
     return std::countr_zero(t.applicable(w));
 }
 
 }  // namespace
 
-Choices learned_choices(const learn::QTable& q, const KrkTables& tables) {
+template <class P>
+Choices learned_choices(const learn::QTable& q, const BasicKrkTables<P>& tables) {
     Choices out(tables.graph().white_count());
     const learn::ActionMask any = learn::ActionMask{1} << (RActionCount - 1);
     for (std::uint32_t w = 0; w < out.size(); ++w) {
@@ -42,8 +44,9 @@ Choices learned_choices(const learn::QTable& q, const KrkTables& tables) {
 
 namespace {
 
-ManualTargets manual_targets(const KrkTables& tables) {
-    const PositionGraph& g = tables.graph();
+template <class P>
+ManualTargets manual_targets(const BasicKrkTables<P>& tables) {
+    const auto& g = tables.graph();
     ManualTargets out;
     out.begin.reserve(std::size_t(g.white_count()) + 1);
     for (std::uint32_t w = 0; w < g.white_count(); ++w) {
@@ -57,7 +60,8 @@ ManualTargets manual_targets(const KrkTables& tables) {
 
 }  // namespace
 
-Certificate::Certificate(const KrkTables& tables)
+template <class P>
+Certificate::Certificate(const BasicKrkTables<P>& tables)
     : Certificate(tables.graph(), manual_targets(tables)) {}
 
 // A least fixpoint, by sweeps from "unproven" everywhere: after n sweeps every start from which
@@ -140,10 +144,10 @@ std::array<int, 4> sized_choices(const learn::QTable& q, const sized::Position& 
 
 }  // namespace
 
-SizedShield::SizedShield(const sized::SizedGraph& graph)
+SizedProgressShield::SizedProgressShield(const sized::SizedGraph& graph)
     : graph_(graph), certificate_(graph, manual_targets(graph)) {}
 
-SizedMovePolicy SizedShield::policy(const learn::QTable& q) const {
+SizedMovePolicy SizedProgressShield::policy(const learn::QTable& q) const {
     return [this, &q](const sized::Position& p, SizedMoveDistribution& out) {
         const std::uint32_t w = graph_.id(p);
         const int budget = certificate_.bound(w);
@@ -158,33 +162,46 @@ SizedMovePolicy SizedShield::policy(const learn::QTable& q) const {
     };
 }
 
-Shield::Shield(const KrkTables& tables, const Certificate& certificate, Choices choices)
+template <class P>
+BasicShield<P>::BasicShield(const Tables& tables, const Certificate& certificate, Choices choices)
     : tables_(tables), certificate_(certificate), choices_(std::move(choices)) {
     if (choices_.size() != tables.graph().white_count())
         throw std::invalid_argument("a shield needs one choice per start");
 }
 
-ShieldChoice Shield::moves(std::uint32_t w, int budget, MoveDistribution& out) const {
-    const auto moves = tables_.white_moves(w);
+template <class P>
+ShieldChoice BasicShield<P>::choose(std::uint32_t w, int budget) const {
     const auto targets = tables_.white_targets(w);
-    auto add_within = [&](int action) {
-        for (std::uint64_t bits = tables_.moves(w, action); bits; bits &= bits - 1) {
-            const auto k = std::size_t(std::countr_zero(bits));
-            if (certificate_.after(targets[k]) < budget) out.add(moves[k]);
-        }
-        return !out.empty();
+    auto within = [&](int action) {
+        std::uint64_t kept = 0;
+        for (std::uint64_t bits = tables_.moves(w, action); bits; bits &= bits - 1)
+            if (certificate_.after(targets[std::size_t(std::countr_zero(bits))]) < budget)
+                kept |= bits & -bits;
+        return kept;
     };
-    out.clear();
-    for (std::uint8_t c : choices_[w])
-        if (c != NoChoice && add_within(c)) return {c, c != choices_[w][0]};
+    for (std::uint8_t c : choices_[w]) {
+        if (c == NoChoice) continue;
+        if (const std::uint64_t kept = within(c)) return {c, c != choices_[w][0], kept};
+    }
     const int manual = manual_in(tables_, w);
-    if (!add_within(manual))
-        throw std::logic_error("the shield's budget fell below the start's bound");
-    return {manual, true};
+    const std::uint64_t kept = within(manual);
+    if (!kept) throw std::logic_error("the shield's budget fell below the start's bound");
+    return {manual, true, kept};
 }
 
-ShieldChoice ShieldedGame::moves(const Position& p, MoveDistribution& out) {
-    const PositionGraph& g = shield_.tables().graph();
+template <class P>
+ShieldChoice BasicShield<P>::moves(std::uint32_t w, int budget, Distribution& out) const {
+    const ShieldChoice c = choose(w, budget);
+    const auto moves = tables_.white_moves(w);
+    out.clear();
+    for (std::uint64_t bits = c.moves; bits; bits &= bits - 1)
+        out.add(moves[std::size_t(std::countr_zero(bits))]);
+    return c;
+}
+
+template <class P>
+ShieldChoice BasicShieldedGame<P>::moves(const P& p, Distribution& out) {
+    const auto& g = shield_.tables().graph();
     const std::uint32_t w = g.id(p);
     bool follows = false;
     for (std::uint32_t b : targets_) {
@@ -192,17 +209,15 @@ ShieldChoice ShieldedGame::moves(const Position& p, MoveDistribution& out) {
         follows |= std::find(next.begin(), next.end(), w) != next.end();
     }
     int budget = shield_.certificate().bound(w);
-    if (memory_ == ShieldMemory::Budget && start_ != PositionGraph::NoId && follows)
+    if (memory_ == ShieldMemory::Budget && start_ != BasicKrkTables<P>::NoId && follows)
         budget = std::max(budget, budget_ - 1);
     last_ = shield_.moves(w, budget, out);
     start_ = w;
     budget_ = budget;
     targets_.clear();
-    const auto moves = g.white_moves(w);
-    const auto targets = g.white_targets(w);
-    for (const WeightedMove& m : out)
-        targets_.push_back(
-            targets[std::size_t(std::find(moves.begin(), moves.end(), m.move) - moves.begin())]);
+    const auto targets = shield_.tables().white_targets(w);
+    for (std::uint64_t bits = last_.moves; bits; bits &= bits - 1)
+        targets_.push_back(targets[std::size_t(std::countr_zero(bits))]);
     return last_;
 }
 
@@ -216,7 +231,7 @@ struct Outlook {
 // Black to move in b, the white starts after it valued by `next`: the random defender's mean
 // (the capture of the rook a draw), or the optimal defender's draw where it can, else its
 // longest expected game.
-Outlook black_outlook(const PositionGraph& g, std::uint32_t b, Defender defender,
+Outlook black_outlook(const BlackSide& g, std::uint32_t b, Defender defender,
                       const std::vector<Outlook>& next) {
     if (g.black_mated(b)) return {};
     if (g.black_stalemated(b)) return {.e = 0, .d = 1, .o = 0};
@@ -244,32 +259,30 @@ Outlook black_outlook(const PositionGraph& g, std::uint32_t b, Defender defender
 // Layer by layer in the budget: a start with budget B moves to black positions whose replies
 // are evaluated with budget B - 1 (memoryless: with their own bounds, all below B), so every
 // value is computed once from values already final, with no iteration and no tolerance.
-ExactEvaluation evaluate_shielded(const Shield& shield, Defender defender, ShieldMemory memory,
-                                  std::vector<double>* overrides) {
+template <class P>
+ExactEvaluation evaluate_shielded(const BasicShield<P>& shield, Defender defender,
+                                  ShieldMemory memory, std::vector<double>* overrides) {
     const Certificate& cert = shield.certificate();
-    const PositionGraph& g = shield.tables().graph();
+    const auto& g = shield.tables().graph();
     const std::uint32_t nw = g.white_count();
     const bool budgeted = memory == ShieldMemory::Budget;
     // Budget memory: `below` holds layer B - 1 while `layer` receives layer B. Memoryless:
     // `own` holds each start's value at its own bound.
-    std::vector<Outlook> below(nw), layer(nw), own(nw), start(nw);
-    MoveDistribution dist;
+    std::vector<Outlook> below(budgeted ? nw : 0), layer(budgeted ? nw : 0), own(budgeted ? 0 : nw),
+        start(nw);
     for (int budget = 1; budget <= cert.max_bound(); ++budget) {
         const std::vector<Outlook>& next = budgeted ? below : own;
         std::vector<Outlook>& here = budgeted ? layer : own;
         for (std::uint32_t w = 0; w < nw; ++w) {
             const int bound = cert.bound(w);
             if (budgeted ? bound > budget : bound != budget) continue;
-            const bool overridden = shield.moves(w, budget, dist).overridden;
-            const auto legal = g.white_moves(w);
-            const auto targets = g.white_targets(w);
-            const double total = dist.total_weight();
-            Outlook v{.e = 1, .d = 0, .o = overridden ? 1.0 : 0.0};
-            for (const WeightedMove& m : dist) {
-                const auto k =
-                    std::size_t(std::find(legal.begin(), legal.end(), m.move) - legal.begin());
-                const Outlook after = black_outlook(g, targets[k], defender, next);
-                const double weight = m.weight / total;
+            const ShieldChoice c = shield.choose(w, budget);
+            const auto targets = shield.tables().white_targets(w);
+            const double weight = 1.0 / std::popcount(c.moves);  // uniformly among its moves
+            Outlook v{.e = 1, .d = 0, .o = c.overridden ? 1.0 : 0.0};
+            for (std::uint64_t bits = c.moves; bits; bits &= bits - 1) {
+                const Outlook after =
+                    black_outlook(g, targets[std::size_t(std::countr_zero(bits))], defender, next);
                 v.e += weight * after.e;
                 v.d += weight * after.d;
                 v.o += weight * after.o;
@@ -307,5 +320,19 @@ ExactEvaluation evaluate_shielded(const Shield& shield, Defender defender, Shiel
     out.converged = true;
     return out;
 }
+
+// Both boards (as Stockfish instantiates generate<Type> at the end of src/movegen.cpp).
+template Certificate::Certificate(const KrkTables&);
+template Certificate::Certificate(const SizedKrkTables&);
+template Choices learned_choices(const learn::QTable&, const KrkTables&);
+template Choices learned_choices(const learn::QTable&, const SizedKrkTables&);
+template class BasicShield<Position>;
+template class BasicShield<sized::Position>;
+template class BasicShieldedGame<Position>;
+template class BasicShieldedGame<sized::Position>;
+template ExactEvaluation evaluate_shielded(const Shield&, Defender, ShieldMemory,
+                                           std::vector<double>*);
+template ExactEvaluation evaluate_shielded(const SizedShield&, Defender, ShieldMemory,
+                                           std::vector<double>*);
 
 }  // namespace rookie::krk

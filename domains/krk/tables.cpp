@@ -36,9 +36,22 @@ BasicKrkTables<P>::BasicKrkTables(const Graph& graph, const Tablebase& tb) : gra
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(run, t);
     run(0);
     for (auto& th : pool) th.join();
+    // Room for all parts first: growing by doubling would hold old and new arrays at once
+    // (6.1 GB at the peak on 16 x 16 for 3.9 GB of tables).
+    std::size_t moves = 0, entries = 0;
+    for (const Part& part : parts) {
+        moves += part.move.size();
+        entries += part.entry_action.size();
+    }
+    move_.reserve(moves);
+    target_.reserve(moves);
+    entry_action_.reserve(entries);
+    entry_bits_.reserve(entries);
     for (Part& part : parts) append(part);
     reply_begin_.reserve(std::size_t(nb) + 1);
     best_begin_.reserve(std::size_t(nb) + 1);
+    reply_.reserve(std::size_t(nb) * 8);  // a king has at most 8 steps: address space only
+    best_.reserve(std::size_t(nb) * 8);
     for (std::uint32_t b = 0; b < nb; ++b) add_black(tb, b);
 }
 
