@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "board/movegen.hpp"
+#include "board/notation.hpp"
+#include "board/sized_notation.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/policies.hpp"
@@ -221,5 +225,163 @@ TEST_CASE("a policy learned on 8x8 under the n x n shield: no looping start, no 
         // The proof's bounds are never below perfect play's distances (the tablebase checks it).
         for (std::uint32_t s = 0; s < w.graph.white_count(); s += 7)
             REQUIRE(c.bound(s) >= *w.tb.probe(w.graph.white_position(s)).dtm);
+    }
+}
+
+namespace {
+
+// The shield from the n x n tables, with the proof computed from them.
+struct SizedTablesWorld {
+    sized::SizedTablebase tb;
+    sized::SizedGraph graph{tb};
+    krk::SizedKrkTables tables{graph, tb};
+    krk::Certificate certificate{tables};
+    explicit SizedTablesWorld(int n) : tb(sized::build_sized_tablebase(n)) {}
+};
+
+// A policy learned on the n x n board from its tables, `games` games against the random king.
+learn::QTable trained_on(const krk::SizedKrkTables& tables, long games, std::uint64_t seed) {
+    krk::SizedKrkTableDomain domain(Defender::Random, tables);
+    learn::QTable q;
+    learn::LearnerSettings set;
+    set.schedule = learn::AlphaSchedule::Visits;
+    learn::Rng rng(seed);
+    learn::train(domain, q, set, rng, 0, games);
+    return q;
+}
+
+// A distribution's moves as sorted UCI strings, to compare moves across boards and orders.
+template <class Distribution>
+std::vector<std::string> uci_of(const Distribution& d) {
+    std::vector<std::string> out;
+    for (const auto& m : d) {
+        if constexpr (std::is_same_v<Distribution, MoveDistribution>)
+            out.push_back(to_uci(m.move));
+        else
+            out.push_back(sized::to_uci(m.move));
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("the budget shield from the n x n tables: no looping start, no draw, within the bound",
+          "[shield]") {
+    for (const int n : {5, 6}) {
+        INFO(n << "x" << n);
+        const SizedTablesWorld w(n);
+        const learn::QTable q = trained_on(w.tables, 300, 21);
+        const auto bare = evaluate_exact(w.graph, krk::sized_learned_policy(q), Defender::Optimal);
+        REQUIRE(bare.forced_draw_starts > 0);  // the problem the shield solves on this board
+        const krk::Choices hang(w.graph.white_count(), {std::uint8_t(krk::RActionCount - 1),
+                                                        krk::NoChoice, krk::NoChoice});
+        for (const krk::Choices& choices : {krk::learned_choices(q, w.tables), hang}) {
+            const krk::SizedShield shield(w.tables, w.certificate, choices);
+            for (const Defender d : {Defender::Optimal, Defender::Random}) {
+                const auto e = krk::evaluate_shielded(shield, d, krk::ShieldMemory::Budget);
+                REQUIRE(e.starts == w.graph.white_count());
+                REQUIRE(e.forced_draw_starts == 0);
+                REQUIRE(e.mates == e.starts);
+                REQUIRE(e.draw_probability_mean == 0.0);
+                REQUIRE(e.max_white_moves <= w.certificate.max_bound() + 1e-9);
+                REQUIRE(e.mean_white_moves <= w.certificate.mean_bound() + 1e-9);
+                for (std::uint32_t s = 0; s < w.graph.white_count(); ++s)
+                    REQUIRE(e.expected_moves[s] <= w.certificate.bound(s) + 1e-9);
+            }
+        }
+    }
+}
+
+TEST_CASE("the memoryless shield from the n x n tables plays the progress shield's moves",
+          "[shield]") {
+    for (const int n : {5, 6}) {
+        INFO(n << "x" << n);
+        const SizedTablesWorld w(n);
+        const krk::SizedProgressShield progress(w.graph);
+        const learn::QTable q = trained_on(w.tables, 300, 22);
+        const krk::SizedShield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
+        const SizedMovePolicy analysed = progress.policy(q);
+        SizedMoveDistribution mine, theirs;
+        long differ = 0;
+        for (std::uint32_t s = 0; s < w.graph.white_count(); ++s) {
+            REQUIRE(w.certificate.bound(s) == progress.certificate().bound(s));
+            (void)shield.moves(s, w.certificate.bound(s), mine);
+            theirs.clear();
+            analysed(w.graph.white_position(s), theirs);
+            differ += uci_of(mine) != uci_of(theirs);
+        }
+        REQUIRE(differ == 0);
+    }
+}
+
+TEST_CASE("the n x n shield at n = 8 makes the 8x8 shield's choice in every start", "[shield]") {
+    const World& w = world();
+    const SizedTablesWorld eight(8);
+    const learn::QTable q = trained(2000, 12);
+    const krk::Shield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
+    const krk::SizedShield sized(eight.tables, eight.certificate,
+                                 krk::learned_choices(q, eight.tables));
+    REQUIRE(eight.certificate.max_bound() == w.certificate.max_bound());
+    MoveDistribution mine;
+    SizedMoveDistribution theirs;
+    long differ = 0;
+    for (std::uint32_t s8 = 0; s8 < eight.graph.white_count(); ++s8) {
+        const std::uint32_t s = w.graph.id(sized::to_8x8(eight.graph.white_position(s8)));
+        REQUIRE(eight.certificate.bound(s8) == w.certificate.bound(s));
+        // At the start's own bound (progress) and with budget to spare (the budget's slack).
+        for (const int spare : {0, 2}) {
+            const int budget = w.certificate.bound(s) + spare;
+            const krk::ShieldChoice a = shield.moves(s, budget, mine);
+            const krk::ShieldChoice b = sized.moves(s8, budget, theirs);
+            differ += a.action != b.action || a.overridden != b.overridden ||
+                      uci_of(mine) != uci_of(theirs);
+        }
+    }
+    REQUIRE(differ == 0);
+    const auto own = krk::evaluate_shielded(shield, Defender::Optimal, krk::ShieldMemory::Budget);
+    const auto from_sized =
+        krk::evaluate_shielded(sized, Defender::Optimal, krk::ShieldMemory::Budget);
+    REQUIRE(from_sized.mean_white_moves == Approx(own.mean_white_moves).margin(1e-12));
+    REQUIRE(from_sized.max_white_moves == Approx(own.max_white_moves).margin(1e-12));
+}
+
+TEST_CASE("the n x n budget shield in played games: its memory, within the bound", "[shield]") {
+    const SizedTablesWorld w(5);
+    const learn::QTable q = trained_on(w.tables, 300, 23);
+    const krk::SizedShield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
+    const auto exact = krk::evaluate_shielded(shield, Defender::Random, krk::ShieldMemory::Budget);
+    learn::Rng rng(7);
+    SizedMoveDistribution dist;
+    for (const std::uint32_t s : {std::uint32_t(0), w.graph.white_count() / 2}) {
+        const int bound = w.certificate.bound(s);
+        double sum = 0, sum_sq = 0;
+        constexpr int Games = 2000;
+        for (int k = 0; k < Games; ++k) {
+            krk::SizedShieldedGame game(shield, krk::ShieldMemory::Budget);
+            sized::Position p = w.graph.white_position(s);
+            int moves = 0;
+            for (;;) {
+                game.moves(p, dist);
+                REQUIRE(game.budget() == bound - moves);  // falls by one each move
+                p = make_move(p, dist.sample(rng));
+                ++moves;
+                const sized::MoveList replies = legal_moves(p);
+                if (replies.empty()) {
+                    REQUIRE(in_check(p));  // mate, never stalemate
+                    break;
+                }
+                p = make_move(p, replies[std::uniform_int_distribution<std::size_t>(
+                                     0, replies.size() - 1)(rng)]);
+                REQUIRE(p.has_rook());
+            }
+            REQUIRE(moves <= bound);
+            sum += moves;
+            sum_sq += double(moves) * moves;
+        }
+        const double mean = sum / Games;
+        const double se = std::sqrt(std::max(1e-12, sum_sq / Games - mean * mean) / Games);
+        INFO("start " << s << ": played " << mean << ", exact " << exact.expected_moves[s]);
+        REQUIRE(std::abs(mean - exact.expected_moves[s]) < 4.5 * se + 1e-9);
     }
 }
