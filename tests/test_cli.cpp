@@ -234,6 +234,24 @@ TEST_CASE("train --size learns on a small board and eval --size plays the policy
     REQUIRE(r.exit_code == 0);
     REQUIRE(r.out.find("\"policy\":\"krk-random-5x5-s3\",\"shield\":\"none\"") !=
             std::string::npos);
+    // The budget shield, from the 6x6 tables: mate from every start, the overrides measured.
+    r = run_command(rookie_binary() +
+                    " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --shield budget "
+                    "--defender optimal --json --quiet" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("\"starts\":25440,\"mates\":25440") != std::string::npos);
+    REQUIRE(r.out.find("\"forced_draw_starts\":0") != std::string::npos);
+    REQUIRE(r.out.find("\"shield\":\"budget\"") != std::string::npos);
+    REQUIRE(r.out.find("\"shield_overrides_per_game\":") != std::string::npos);
+    // play --size with it: rookie, white, moves under the budget shield.
+    r = run_command(rookie_binary() +
+                        " play --size 6 --strategy learned --policy krk-random-5x5-s3 --shield "
+                        "budget --as black --fen '6/6/2k3/6/1K4/R5 w - - 0 1'" +
+                        db,
+                    "quit\n");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("rookie plays"));
     // Even on 3x3, where the hand-made strategy's uniform choice lets the optimal defender draw
     // from 8 of the 108 starts, its proof holds every start, and so does the shield.
     r = run_command(rookie_binary() +
@@ -272,7 +290,6 @@ TEST_CASE("train --size learns on a small board and eval --size plays the policy
 
     for (const auto& [bad, message] : std::vector<std::pair<std::string, std::string>>{
              {" eval --size 6 --positions 10", "for the 8x8 board only"},
-             {" eval --size 6 --strategy learned --shield budget", "on the 8x8 board only so far"},
              {" eval --size 6 --strategy manual --shield none", "applies to --strategy learned"},
              {" eval --size 20", "is not N or NxN with N from 3 to 16"},
              {" eval --size 5x6", "is not N or NxN"},
@@ -815,7 +832,7 @@ TEST_CASE("play --size 10: hint, a refused move, a judged one, explain, undo, ne
     REQUIRE_THAT(r.out, Catch::Contains("\n 1  R . . . . . . . . .\n    a b c d e f g h i j\n"));
 }
 
-TEST_CASE("play --size: bad sizes, FENs of another board and 8x8-only shields refused", "[cli]") {
+TEST_CASE("play --size: bad sizes, FENs of another board and misplaced shields refused", "[cli]") {
     rookie::testing::TempDir dir;
     const std::string db = " --db '" + (dir / "r.db").string() + "'";
     for (const auto& [args, exit, message] : std::vector<std::tuple<std::string, int, std::string>>{
@@ -827,7 +844,6 @@ TEST_CASE("play --size: bad sizes, FENs of another board and 8x8-only shields re
               "rookie play: bad FEN: placement: 8 ranks; expected 12 (--size 12)\n"},
              {"--fen '5/5/2k2/5/K4 w - - 0 1'", 3,
               "rookie play: bad FEN: the console plays K+R vs K with white owning the rook\n"},
-             {"--size 6 --strategy learned --shield budget", 2, "on the 8x8 board only so far"},
              {"--size 6 --strategy manual --shield none", 2, "applies to --strategy learned"}}) {
         INFO(args);
         const auto r = run_command(rookie_binary() + " play " + args + db, "quit\n");
