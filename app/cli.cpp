@@ -140,7 +140,7 @@ void add_shield(CLI::App* cmd, std::optional<std::string>& shield) {
     cmd->add_option(
            "--shield", shield,
            "With --strategy learned: progress (the default: every move brings the "
-           "hand-made proof's bound down, so no defender can hold it), budget (8x8 only: "
+           "hand-made proof's bound down, so no defender can hold it), budget ("
            "the same within a budget of moves that falls each move; one number of memory) or "
            "none (the bare greedy policy)")
         ->check(CLI::IsMember(shield_names()));

@@ -109,7 +109,7 @@ int run_play(const PlayOptions& o) {
                    "rookie play: the {} shield's {} computed over every start of {}x{} before "
                    "rookie's first move ({}; --shield none starts at once)\n",
                    to_string(mode), mode == ShieldMode::Budget ? "tables are" : "proof is", n, n,
-                   mode == ShieldMode::Budget ? "5 s on 10x10, 3 minutes and 4 GB on 16x16"
+                   mode == ShieldMode::Budget ? "5 s on 10x10, 3 minutes and 6 GB on 16x16"
                                               : "seconds on 10x10, minutes on 16x16");
     SizedStrategyContext ctx(tb);
     ctx.set_policy_source(path, o.policy);

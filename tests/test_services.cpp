@@ -64,8 +64,9 @@ TEST_CASE("evaluate refuses bad requests before it computes anything", "[service
     o.positions = 10;
     REQUIRE(refused(o).message == "--positions (played games) is for the 8x8 board only");
     o = krk_on("6", "learned");
-    o.shield = "budget";
-    REQUIRE_THAT(refused(o).message, Catch::Contains("on the 8x8 board only so far"));
+    o.shield = "budget";  // plays on n x n too: only the missing policy is refused
+    REQUIRE(refused(o).kind == Refusal::Kind::Data);
+    REQUIRE_THAT(refused(o).message, Catch::Contains("no database"));
     o.shield = "fortress";
     REQUIRE(refused(o).message == "unknown shield 'fortress'");
     // No KRK policy stored: the data is refused, not the flags.

@@ -29,13 +29,13 @@
 //   - n x n, budget: from the n x n tables on every n from 3 to 16; evaluating the product of
 //     position and budget asks the shield in every start once per budget, which only tables
 //     make affordable. Tabulating costs 5.4 s and 230 MB on 10 x 10, 21 s and 580 MB on
-//     12 x 12, 171 s and 3.9 GB on 16 x 16 (peak RSS of tabulating 16 x 16 alone: 6.1 GB before
-//     the parts were reserved; measured 2026-12-20 on 2 loaded cores).
+//     12 x 12, 171 s and 3.9 GB on 16 x 16 (peak RSS 5.9 GB, the graph's 0.8 GB included;
+//     measured 2026-12-20 on 2 loaded cores).
 //   - n x n, progress: `SizedProgressShield`, no tables: the proof from one analysis of each
 //     start, then each position analysed as the exact evaluator asks for it (the whole command
 //     138 s and 1.6 GB on 16 x 16). Its moves are the tables' shield's without memory in every
-//     start (tests/test_shield.cpp), so the figures are the same either way; the tables would
-//     only cost more memory on the large boards.
+//     start (tests/test_shield.cpp), so the figures are the same either way (up to value
+//     iteration's tolerance); the tables would only cost more time and memory on large boards.
 
 #include <array>
 #include <cstdint>
