@@ -2,7 +2,7 @@
 // The r-space tables of a board, 8x8 or n x n: every start's r-state, offered r-actions and
 // their moves, and every black position's replies, tabulated once over the game graph for the
 // table domain (domain.hpp: training), the learned policy read from tables (learned.hpp), the
-// r-space optimiser (optimize.hpp) and the shield (shield.hpp, 8x8).
+// r-space optimiser (optimize.hpp) and the shield (shield.hpp).
 //
 // Per start (graph id): its r-state, the r-actions offered (applicable in the r-state and with
 // a move), each one's moves as bits over the start's stored moves, and the black position each
