@@ -114,7 +114,7 @@ Evaluation protocol(const EvaluationOptions& o, const typename PlayBoard<P>::Pol
 Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet,
                       int n, Defender defender, bool learned) {
     if (o.shield && !learned) return usage("--shield applies to --strategy learned");
-    const auto shield = sized_shield(o.shield, n);
+    const auto shield = sized_shield(o.shield);
     if (!shield) return usage(shield.error());
     // The policy before the tablebase: a missing one is reported before a table is built.
     if (learned) try {
@@ -128,21 +128,22 @@ Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& d
     ctx.set_shield(*shield);
     if (learned) (void)ctx.learned();
     const auto start = Clock::now();
-    const SizedMovePolicy policy = *make_strategy(o.strategy, ctx);
-    if (o.positions > 0) return protocol<sized::Position>(o, policy, tb, defender, n);
-    const auto symmetry =
-        policy_symmetry(*find_strategy(o.strategy), learned && *shield != ShieldMode::None);
+    if (o.positions > 0)
+        return protocol<sized::Position>(o, *make_strategy(o.strategy, ctx), tb, defender, n);
+    std::vector<double> overrides;
     KrkExactResult r{o.strategy,
                      defender,
-                     evaluate_exact(ctx.graph(), policy, defender, symmetry),
+                     evaluate_strategy(o.strategy, ctx, defender, &overrides),
                      0,
                      {},
                      {},
                      learned ? ctx.learned_name() : "",
                      n};
-    if (learned && *shield == ShieldMode::Progress)
-        r.shield = ShieldReport{ShieldMode::Progress,
-                                ctx.learned_shield().certificate().max_bound(), std::nullopt};
+    // The overrides figure comes from the budget shield's own exact pass only.
+    if (shielded(o.strategy, ctx))
+        r.shield = ShieldReport{
+            *shield, ctx.shield_certificate().max_bound(),
+            overrides.empty() ? std::nullopt : std::optional<double>(mean_of(overrides))};
     r.seconds = seconds_since(start);
     return r;
 }

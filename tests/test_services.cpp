@@ -61,10 +61,11 @@ TEST_CASE("evaluate refuses bad requests before it computes anything", "[service
     REQUIRE(refused(o).message == "unknown domain 'chess'");
     REQUIRE_THAT(refused(krk_on("20", "manual")).message, Catch::Contains("is not N or NxN"));
     o = krk_on("6", "learned");
-    o.shield = "budget";
-    REQUIRE_THAT(refused(o).message, Catch::Contains("on the 8x8 board only so far"));
-    o.positions = 10;  // played or exact, the budget shield is 8x8's
-    REQUIRE_THAT(refused(o).message, Catch::Contains("on the 8x8 board only so far"));
+    o.shield = "budget";  // plays on n x n too, exact or played: only the missing policy is refused
+    REQUIRE(refused(o).kind == Refusal::Kind::Data);
+    REQUIRE_THAT(refused(o).message, Catch::Contains("no database"));
+    o.positions = 10;
+    REQUIRE_THAT(refused(o).message, Catch::Contains("no database"));
     o = krk_on("6", "manual");
     o.positions = 10;
     o.shield = "none";
