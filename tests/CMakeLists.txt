@@ -1,7 +1,9 @@
 include(Catch)
 
-# Shared test helpers: random legal positions, a naive move generator, running the binary.
-add_library(rookie_testing STATIC random_positions.cpp naive_movegen.cpp run_command.cpp)
+# Shared test helpers: random legal positions, naive move generators of both boards, running the
+# binary.
+add_library(rookie_testing STATIC random_positions.cpp naive_movegen.cpp sized_naive_movegen.cpp
+                                  run_command.cpp)
 target_include_directories(rookie_testing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rookie_testing PUBLIC rookie::board rookie::bench PRIVATE rookie::warnings)
 target_compile_definitions(rookie_testing PRIVATE ROOKIE_BINARY="$<TARGET_FILE:rookie>")
@@ -40,7 +42,7 @@ endfunction()
 
 rookie_test(test_board board
   test_square.cpp test_attacks.cpp test_movegen.cpp test_fen.cpp test_notation.cpp
-  test_perft.cpp test_index.cpp test_sized.cpp)
+  test_perft.cpp test_index.cpp)
 rookie_test(test_oracles oracle test_stockfish.cpp)
 rookie_test(test_tablebase tablebase SOURCE_DIR
   test_tablebase.cpp test_evaluate.cpp test_sized_tablebase.cpp LIBS rookie::tablebase rookie::gaviota)

@@ -1,8 +1,9 @@
 #pragma once
 // The two boards as the generic tests see them (TEMPLATE_TEST_CASE over Position and
-// sized::Position): how to read a FEN and draw random legal positions of each. Everything else
-// the tests call (to_fen, legal_moves, make_move, to_uci, to_san, parse_move) is found for both
-// by argument-dependent lookup.
+// sized::Position): its move and move list types, how to read a FEN and draw random legal
+// positions of each. Everything else the tests call (to_fen, legal_moves, make_move, perft,
+// transform, to_uci, to_san, parse_move, square_on, rstate) is found for both by
+// argument-dependent lookup.
 
 #include <cstdint>
 #include <random>
@@ -11,6 +12,7 @@
 
 #include "base/result.hpp"
 #include "board/fen.hpp"
+#include "board/movegen.hpp"
 #include "board/position.hpp"
 #include "board/sized.hpp"
 #include "board/sized_notation.hpp"
@@ -23,6 +25,8 @@ struct Board;
 
 template <>
 struct Board<Position> {
+    using Move = rookie::Move;
+    using MoveList = rookie::MoveList;
     [[nodiscard]] static Result<Position> parse(std::string_view fen) { return parse_fen(fen); }
     /// Random legal positions, both sides to move.
     [[nodiscard]] static std::vector<Position> random(std::uint64_t seed, int count) {
@@ -32,6 +36,8 @@ struct Board<Position> {
 
 template <>
 struct Board<sized::Position> {
+    using Move = sized::Move;
+    using MoveList = sized::MoveList;
     [[nodiscard]] static Result<sized::Position> parse(std::string_view fen) {
         return sized::parse_fen(fen);
     }

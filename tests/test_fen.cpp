@@ -1,6 +1,6 @@
 // FEN on both boards: what they share as template tests over the 8x8 Position and
 // sized::Position, then what only the 8x8 board does (its fixed 8 ranks, single-digit runs and
-// the colour flip). The n x n board's own cases are in test_sized.cpp.
+// the colour flip), then what only the n x n board does (its sizes, multi-digit ranks and runs).
 
 #include <catch2/catch.hpp>
 
@@ -8,6 +8,7 @@
 #include "board/sized.hpp"
 #include "board/sized_notation.hpp"
 #include "tests/boards.hpp"
+#include "tests/random_positions.hpp"
 
 using namespace rookie;
 using testing::Board;
@@ -118,6 +119,17 @@ TEST_CASE("a position where black owns the rook is colour-flipped", "[board][fen
     REQUIRE_FALSE(parse_fen_oriented("8/8/8/4k3/8/8/8/R3K3 w - - 0 1")->flipped);
 }
 
+TEST_CASE("a colour-flipped FEN reads back as the position it was written from", "[board][fen]") {
+    for (const Position& p : testing::random_positions(7, 200)) {
+        INFO(to_fen(p));
+        // The same position with black owning the rook, parsed back.
+        const auto flipped = parse_fen_oriented(to_fen(p, true));
+        REQUIRE(flipped.ok());
+        REQUIRE(flipped->flipped);
+        REQUIRE(flipped->position == p);
+    }
+}
+
 TEST_CASE("8x8 FENs have 8 ranks and single-digit runs", "[board][fen]") {
     const std::vector<std::pair<const char*, const char*>> cases = {
         {"8/8/8/4k3/8/8/R3K3 w - - 0 1", "placement: 7 ranks; expected 8"},
@@ -132,4 +144,40 @@ TEST_CASE("8x8 FENs have 8 ranks and single-digit runs", "[board][fen]") {
         REQUIRE_FALSE(r.ok());
         REQUIRE(r.error() == message);
     }
+}
+
+TEST_CASE("n x n FEN of a 16 x 16 board, with multi-digit runs", "[board][fen][sized]") {
+    const auto p =
+        sized::parse_fen("16/16/16/16/16/16/16/16/8k7/16/16/16/16/16/1K14/R15 w - - 3 9");
+    REQUIRE(p.ok());
+    CHECK(p->size == 16);
+    CHECK(p->white_rook == sized::make_square(0, 0));
+    CHECK(p->white_king == sized::make_square(1, 1));
+    CHECK(p->black_king == sized::make_square(8, 7));
+    CHECK(p->halfmove_clock == 3);
+    CHECK(p->fullmove_number == 9);
+    CHECK(sized::to_string(p->black_king) == "i8");
+    CHECK(sized::to_fen(*p) == "16/16/16/16/16/16/16/16/8k7/16/16/16/16/16/1K14/R15 w - - 3 9");
+}
+
+TEST_CASE("n x n FENs of the wrong size or shape are refused with the reason",
+          "[board][fen][sized]") {
+    auto error = [](std::string_view fen, int size = 0) {
+        const auto r = sized::parse_fen(fen, size);
+        REQUIRE_FALSE(r.ok());
+        return r.error();
+    };
+    CHECK(error("8/8/8/4k3/8/8/8/R3K3 w - - 0 1", 12) ==
+          "placement: 8 ranks; expected 12 (--size 12)");
+    CHECK(error("2/2 w - -") == "placement: 2 ranks; boards from 3x3 to 16x16 are supported");
+    CHECK(error("5/5/2k2/5/R3K w - -", 6) == "placement: 5 ranks; expected 6 (--size 6)");
+    CHECK(error("5/5/2k2/5/R2K w - - 0 1", 5) == "placement: rank 1 has 4 files; expected 5");
+    CHECK(error("5/5/2k2/05/R3K w - - 0 1", 5) == "placement: a run of 0 empty squares in rank 2");
+    CHECK(error("5/5/2k2/5/r3K w - - 0 1", 5).find("black owns the rook") == 0);
+    CHECK(error("5/5/2k2/5/R3Q w - - 0 1", 5) == "not a KRK position: 'Q' on e1");
+    CHECK(error("5/5/2k2/5/R3K x - - 0 1", 5) == "side to move 'x' must be 'w' or 'b'");
+    CHECK(error("5/5/5/1k3/R1K2 w - - 0 1", 5) == "kings are adjacent");
+    CHECK(error("5/5/k4/5/R1K2 w - - 0 1", 5) == "side not to move is in check");
+    CHECK(error("5/5/5/5/R3K w - - 0 1", 5) == "black king missing");
+    CHECK(error("") == "empty FEN");
 }

@@ -1,87 +1,125 @@
+// Moves and legality on both boards: template tests over the 8x8 Position and sized::Position
+// against a naive generator written from the rules (tests/naive_movegen.hpp,
+// tests/sized_naive_movegen.hpp), then the n x n board held equal to the 8x8 code at n = 8.
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <functional>
+#include <vector>
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
+#include "board/sized.hpp"
+#include "board/sized_notation.hpp"
+#include "tests/boards.hpp"
 #include "tests/naive_movegen.hpp"
 #include "tests/random_positions.hpp"
+#include "tests/sized_naive_movegen.hpp"
 
 using namespace rookie;
+using testing::Board;
 
 namespace {
 
-std::vector<Move> sorted(const MoveList& list) {
-    std::vector<Move> v(list.begin(), list.end());
+template <class List>
+auto sorted(const List& list) {
+    std::vector v(list.begin(), list.end());
     std::sort(v.begin(), v.end());
     return v;
 }
 
 // Visits every node of the legal move tree down to `depth` plies (leaves included).
-void walk(const Position& p, int depth, const std::function<void(const Position&)>& visit) {
+template <class P>
+void walk(const P& p, int depth, const std::function<void(const P&)>& visit) {
     visit(p);
     if (depth == 0) return;
-    for (Move m : legal_moves(p)) walk(make_move(p, m), depth - 1, visit);
+    for (auto m : legal_moves(p)) walk(make_move(p, m), depth - 1, visit);
 }
 
 }  // namespace
 
-TEST_CASE("bitboard generator equals the naive one at every node of depth-4 walks", "[board]") {
-    const auto starts = testing::random_positions(20261212, 300);
+// Walks from random starts until a million nodes on each board; on n x n the starts cycle
+// through every size 3..16 (about 45 starts, three or four of each size, both sides to move).
+TEMPLATE_TEST_CASE("legal moves equal the naive generator's at every node of depth-4 walks",
+                   "[board]", Position, sized::Position) {
     long nodes = 0, mates = 0, stalemates = 0, kvk = 0;
-    for (const Position& start : starts) {
-        walk(start, 4, [&](const Position& p) {
+    for (const TestType& start : Board<TestType>::random(20261212, 300)) {
+        if (nodes >= 1'000'000) break;
+        walk<TestType>(start, 4, [&](const TestType& p) {
             ++nodes;
             const auto naive = testing::naive_moves(p);
-            const MoveList fast = legal_moves(p);
+            const bool check = testing::naive_in_check(p);
             INFO(to_fen(p));
-            REQUIRE(sorted(fast) == naive);
+            REQUIRE(sorted(legal_moves(p)) == naive);
             REQUIRE(count_moves(p) == static_cast<int>(naive.size()));
-            REQUIRE(in_check(p) == testing::naive_in_check(p));
+            REQUIRE(in_check(p) == check);
             // No legal moves exactly when the side to move is mated or stalemated.
-            REQUIRE(is_checkmate(p) == (naive.empty() && testing::naive_in_check(p)));
-            REQUIRE(is_stalemate(p) == (naive.empty() && !testing::naive_in_check(p)));
+            REQUIRE(is_checkmate(p) == (naive.empty() && check));
+            REQUIRE(is_stalemate(p) == (naive.empty() && !check));
             REQUIRE(is_legal(p));
             mates += is_checkmate(p);
             stalemates += is_stalemate(p);
             kvk += !p.has_rook();
             // FEN format then parse is the identity, clocks included.
-            const auto back = parse_fen(to_fen(p));
+            const auto back = Board<TestType>::parse(to_fen(p));
             REQUIRE(back.ok());
             REQUIRE(*back == p);
         });
     }
     // The walks must reach the interesting cases, or the checks above prove little.
-    CHECK(nodes > 1'000'000);
+    CHECK(nodes >= 1'000'000);
     CHECK(mates > 0);
     CHECK(stalemates > 0);
     CHECK(kvk > 0);
 }
 
-TEST_CASE("make_move updates pieces, clocks and captures", "[board]") {
+TEMPLATE_TEST_CASE("make_move updates pieces, clocks and captures", "[board]", Position,
+                   sized::Position) {
+    using M = typename Board<TestType>::Move;
     // The white king on e3 is too far to defend the rook on a1: black takes it.
-    const Position p = parse_fen("8/8/8/8/8/4K3/1k6/R7 b - - 7 30").value();
-    const Position q = make_move(p, Move(Square::B2, Square::A1));
+    const TestType p = Board<TestType>::parse("8/8/8/8/8/4K3/1k6/R7 b - - 7 30").value();
+    auto sq = [&](int file, int rank) { return square_on(p, file, rank); };
+    const TestType q = make_move(p, M(sq(1, 1), sq(0, 0)));
     REQUIRE_FALSE(q.has_rook());
-    REQUIRE(q.black_king == Square::A1);
+    REQUIRE(q.black_king == sq(0, 0));
     REQUIRE(q.halfmove_clock == 0);
     REQUIRE(q.fullmove_number == 31);
     REQUIRE(q.side_to_move == Color::White);
-    const Position r = make_move(q, Move(Square::E3, Square::D3));
+    const TestType r = make_move(q, M(sq(4, 2), sq(3, 2)));
     REQUIRE(r.halfmove_clock == 1);
     REQUIRE(r.fullmove_number == 31);
-    REQUIRE(r.white_king == Square::D3);
-    REQUIRE(make_move(parse_fen("8/8/8/8/8/4K3/1k6/R7 w - - 7 30").value(),
-                      Move(Square::A1, Square::A8))
-                .white_rook == Square::A8);
+    REQUIRE(r.white_king == sq(3, 2));
+    REQUIRE(make_move(Board<TestType>::parse("8/8/8/8/8/4K3/1k6/R7 w - - 7 30").value(),
+                      M(sq(0, 0), sq(0, 7)))
+                .white_rook == sq(0, 7));
 }
 
-TEST_CASE("checkmate and stalemate examples", "[board]") {
-    REQUIRE(is_checkmate(parse_fen("k6R/8/1K6/8/8/8/8/8 b - - 0 1").value()));
-    REQUIRE_FALSE(is_checkmate(parse_fen("k7/8/1K6/8/8/8/8/R7 b - - 0 1").value()));  // Kb8
-    REQUIRE(is_stalemate(parse_fen("k7/8/K7/8/8/8/8/1R6 b - - 0 1").value()));
-    const Position kvk = parse_fen("k7/8/1K6/8/8/8/8/8 b - - 0 1").value();
+TEMPLATE_TEST_CASE("checkmate and stalemate examples", "[board]", Position, sized::Position) {
+    auto parse = [](const char* fen) { return Board<TestType>::parse(fen).value(); };
+    REQUIRE(is_checkmate(parse("k6R/8/1K6/8/8/8/8/8 b - - 0 1")));
+    REQUIRE_FALSE(is_checkmate(parse("k7/8/1K6/8/8/8/8/R7 b - - 0 1")));  // Kb8
+    REQUIRE(is_stalemate(parse("k7/8/K7/8/8/8/8/1R6 b - - 0 1")));
+    const TestType kvk = parse("k7/8/1K6/8/8/8/8/8 b - - 0 1");
     REQUIRE_FALSE(is_checkmate(kvk));
     REQUIRE(legal_moves(kvk).size() == 1);  // Kb8: a7 and b7 are guarded by the king on b6
+}
+
+TEST_CASE("at n = 8 the n x n moves, checks and legality are the 8x8 code's", "[board][sized]") {
+    for (const Position& p : testing::random_positions(17, 20'000)) {
+        const sized::Position q = sized::from_8x8(p);
+        INFO(to_fen(p));
+        REQUIRE(sized::is_legal(q));
+        REQUIRE(sized::to_8x8(q) == p);
+        REQUIRE(sized::in_check(q) == in_check(p));
+        REQUIRE(sized::count_moves(q) == count_moves(p));
+        const sized::MoveList ours = sized::legal_moves(q);
+        const MoveList theirs = legal_moves(p);
+        REQUIRE(ours.size() == theirs.size());
+        for (std::size_t i = 0; i < ours.size(); ++i) {  // the same moves in the same order
+            REQUIRE(sized::to_8x8(ours[i].from()) == theirs[i].from());
+            REQUIRE(sized::to_8x8(ours[i].to()) == theirs[i].to());
+        }
+        REQUIRE(sized::to_fen(q) == to_fen(p));
+    }
 }

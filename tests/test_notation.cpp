@@ -1,5 +1,5 @@
 // Move notation on both boards (template tests over the 8x8 Position and sized::Position where
-// they share it), the 8x8 board's UCI, and PGN.
+// they share it), the 8x8 board's UCI, the n x n board's large squares, and PGN.
 
 #include <catch2/catch.hpp>
 
@@ -109,6 +109,32 @@ TEST_CASE("malformed 8x8 moves are refused with a reason", "[board][notation]") 
         REQUIRE_FALSE(r.ok());
         REQUIRE(r.error() == message);
     }
+}
+
+TEST_CASE("coordinate and SAN moves on large n x n boards", "[board][notation][sized]") {
+    const auto p = sized::parse_fen("12/12/12/12/12/12/12/4k7/12/12/1K10/R11 w - - 0 1", 12);
+    REQUIRE(p.ok());
+    const auto up = sized::parse_move(*p, "a1a10");
+    REQUIRE(up.ok());
+    CHECK(sized::to_uci(*up) == "a1a10");
+    CHECK(sized::to_san(*p, *up) == "Ra10");
+    const auto san = sized::parse_move(*p, "Ra5+");
+    REQUIRE(san.ok());
+    CHECK(sized::to_uci(*san) == "a1a5");
+    CHECK(sized::parse_move(*p, "Kc3").ok());
+    CHECK(sized::parse_move(*p, "a1a13").error() == "move 'a1a13': no square 'a13' on this board");
+    CHECK(sized::parse_move(*p, "a1b2").error() ==
+          "illegal move 'a1b2': a rook moves along a file or rank");
+    CHECK(sized::parse_move(*p, "Qd4").error() == "illegal move 'Qd4': no Q in KRK, only K and R");
+    CHECK(sized::parse_move(*p, "d4").error().find("neither coordinates") != std::string::npos);
+    // A mate on 16 x 16 is written with '#'.
+    const auto m =
+        sized::parse_fen("k15/16/1K14/16/16/16/16/16/16/16/16/16/16/16/16/15R w - - 0 1");
+    REQUIRE(m.ok());
+    const auto mate = sized::parse_move(*m, "p1p16");
+    REQUIRE(mate.ok());
+    CHECK(sized::to_san(*m, *mate) == "Rp16#");
+    CHECK(sized::is_checkmate(sized::make_move(*m, *mate)));
 }
 
 TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the same game",

@@ -1,12 +1,20 @@
+// Perft: the 8x8 reference table, then what holds on both boards (template tests over the 8x8
+// Position and sized::Position), then the n x n perft held equal to the 8x8 one at n = 8.
+
 #include <catch2/catch.hpp>
 
 #include <array>
 
 #include "board/fen.hpp"
+#include "board/movegen.hpp"
 #include "board/perft.hpp"
+#include "board/sized.hpp"
+#include "board/sized_notation.hpp"
+#include "tests/boards.hpp"
 #include "tests/random_positions.hpp"
 
 using namespace rookie;
+using testing::Board;
 
 namespace {
 
@@ -54,17 +62,24 @@ TEST_CASE("perft divide sums to perft", "[board][perft]") {
     REQUIRE(perft(p, 0) == 1);
 }
 
-TEST_CASE("perft is invariant under the 8 symmetries and the colour flip", "[board][perft]") {
-    for (const Position& p : testing::random_positions(7, 200)) {
+// On n x n the positions cycle through every size 3..16.
+TEMPLATE_TEST_CASE("the 8 symmetries keep legality, move counts and perft", "[board][perft]",
+                   Position, sized::Position) {
+    for (const TestType& p : Board<TestType>::random(7, 200)) {
         const std::uint64_t expected = perft(p, 4);
         for (Symmetry sym : AllSymmetries) {
             INFO(to_fen(p) << " symmetry " << static_cast<int>(sym));
-            REQUIRE(perft(transform(sym, p), 4) == expected);
+            const TestType q = transform(sym, p);
+            REQUIRE(is_legal(q));
+            REQUIRE(count_moves(q) == count_moves(p));
+            REQUIRE(perft(q, 4) == expected);
         }
-        // The same position with black owning the rook, parsed back, counts the same.
-        const auto flipped = parse_fen_oriented(to_fen(p, true));
-        REQUIRE(flipped.ok());
-        REQUIRE(flipped->flipped);
-        REQUIRE(flipped->position == p);
+    }
+}
+
+TEST_CASE("at n = 8 the n x n perft equals the 8x8 perft", "[board][perft][sized]") {
+    for (const Position& p : testing::random_positions(5, 40)) {
+        INFO(to_fen(p));
+        REQUIRE(sized::perft(sized::from_8x8(p), 4) == perft(p, 4));
     }
 }
