@@ -45,9 +45,9 @@ rookie_test(test_board board
   test_perft.cpp test_index.cpp)
 rookie_test(test_oracles oracle test_stockfish.cpp)
 rookie_test(test_tablebase tablebase SOURCE_DIR
-  test_tablebase.cpp test_evaluate.cpp test_sized_tablebase.cpp LIBS rookie::tablebase rookie::gaviota)
+  test_tablebase.cpp test_evaluate.cpp LIBS rookie::tablebase rookie::gaviota rookie::krk)
 rookie_test(test_relations relations TIMEOUT 900
-  test_relations.cpp test_ractions.cpp test_sized_relations.cpp LIBS rookie::krk)
+  test_relations.cpp test_ractions.cpp LIBS rookie::krk)
 rookie_test(test_learner learner test_learner.cpp LIBS rookie::krk rookie::learner)
 rookie_test(test_shield shield test_shield.cpp LIBS rookie::krk rookie::learner)
 rookie_test(test_uci uci RUNS_ROOKIE test_uci.cpp LIBS rookie::tablebase)

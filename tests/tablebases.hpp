@@ -1,8 +1,9 @@
 #pragma once
 // The two tablebases as the generic tests see them (TEMPLATE_TEST_CASE over Tablebase and
-// sized::SizedTablebase): each size's table solved once per process, random legal positions of
-// its board, a copy with one value changed, and the sizes the generic tests look at. Probe,
-// best moves and the consistency check are then called the same way on both.
+// sized::SizedTablebase): each size's table solved once per process, its position graph, random
+// legal positions of its board, a copy with one value changed, and the sizes the generic tests
+// look at. Probe, best moves, the consistency check and the exact evaluator are then called the
+// same way on both.
 
 #include <array>
 #include <cstdint>
@@ -12,7 +13,9 @@
 
 #include "board/index.hpp"
 #include "board/sized.hpp"
+#include "tablebase/graph.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tablebase/sized_graph.hpp"
 #include "tablebase/sized_tablebase.hpp"
 #include "tests/random_positions.hpp"
 
@@ -24,8 +27,11 @@ struct Tables;
 template <>
 struct Tables<Tablebase> {
     using Position = rookie::Position;
-    static constexpr std::array<int, 1> CheckedSizes = {8};  // by check_consistency
-    static constexpr std::array<int, 1> PlayedSizes = {8};   // by best moves to mate
+    using Graph = PositionGraph;
+    static constexpr std::array<int, 1> CheckedSizes = {8};    // by check_consistency
+    static constexpr std::array<int, 1> PlayedSizes = {8};     // by best moves to mate
+    static constexpr std::array<int, 1> EvaluatedSizes = {8};  // by the exact evaluator
+    static constexpr int QuickSize = 8;  // for the tests that play or evaluate on one board
 
     [[nodiscard]] static const Tablebase& solved(int) {
         static const Tablebase tb = build_tablebase();
@@ -46,8 +52,11 @@ struct Tables<Tablebase> {
 template <>
 struct Tables<sized::SizedTablebase> {
     using Position = sized::Position;
+    using Graph = sized::SizedGraph;
     static constexpr std::array<int, 3> CheckedSizes = {3, 5, 9};
     static constexpr std::array<int, 2> PlayedSizes = {10, 12};
+    static constexpr std::array<int, 4> EvaluatedSizes = {4, 5, 6, 7};
+    static constexpr int QuickSize = 5;  // every start evaluated in well under a second
 
     [[nodiscard]] static const sized::SizedTablebase& solved(int n) {
         static std::map<int, sized::SizedTablebase> built;

@@ -1,17 +1,31 @@
+// The exact evaluator: the 8x8 figures of docs/reference.md, hand-checked cases, what holds on
+// both boards (template tests over the 8x8 and n x n tablebases), and on n x n the reference's
+// figures for every size, plain value iteration on small boards and equality with 8x8 at n = 8.
+
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <random>
 #include <utility>
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
+#include "board/sized_notation.hpp"
+#include "domains/krk/learned.hpp"
+#include "domains/krk/policies.hpp"
+#include "ractions/ractions.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/play.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tablebase/sized_reference.hpp"
 #include "tablebase/sized_tablebase.hpp"
 #include "tests/plain_evaluation.hpp"
+#include "tests/tablebases.hpp"
 
 using namespace rookie;
+using namespace rookie::krk;
 
 namespace {
 
@@ -292,4 +306,145 @@ TEST_CASE("the evaluation by components equals plain value iteration on 4x4 and 
                 if (name == std::string("shuffle")) CHECK(ours.forced_draw_starts > 0);
             }
     }
+}
+
+TEST_CASE("on n x n up to 8x8 DTM-optimal play against the best defence takes the mean DTM",
+          "[evaluate][sized]") {
+    for (const auto& ref : sized::reference::IndependentCounts) {
+        if (ref.size > 8) continue;
+        INFO("n = " << ref.size);
+        const sized::SizedTablebase tb = sized::build_sized_tablebase(ref.size);
+        const sized::SizedGraph graph(tb);
+        REQUIRE(graph.white_count() == std::uint32_t(ref.legal_white));
+        const ExactEvaluation e =
+            evaluate_exact(graph, sized_tablebase_policy(tb), Defender::Optimal);
+        REQUIRE(e.mates == e.starts);
+        REQUIRE(e.mean_white_moves == Approx(ref.mean_white_dtm).margin(5e-5));
+        REQUIRE(e.max_white_moves == Approx(ref.longest));
+    }
+}
+
+TEST_CASE("at n = 8 the n x n evaluator's figures are the 8x8 evaluator's", "[evaluate][sized]") {
+    const Tablebase tb8 = build_tablebase();
+    const PositionGraph g8(tb8);
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(8);
+    const sized::SizedGraph g(tb);
+    for (Defender d : {Defender::Random, Defender::Optimal}) {
+        const ExactEvaluation ours = evaluate_exact(g, sized_manual_policy(), d);
+        const ExactEvaluation theirs = evaluate_exact(g8, manual_policy(), d);
+        REQUIRE(ours.mean_white_moves == Approx(theirs.mean_white_moves).epsilon(1e-12));
+        REQUIRE(ours.max_white_moves == Approx(theirs.max_white_moves).epsilon(1e-12));
+        REQUIRE(ours.mates == theirs.mates);
+    }
+    // DTM-optimal play against the random king: docs/reference.md's 6.8948.
+    const ExactEvaluation dtm = evaluate_exact(g, sized_tablebase_policy(tb), Defender::Random);
+    REQUIRE(dtm.mean_white_moves == Approx(6.8948).margin(5e-5));
+}
+
+namespace {
+
+// The hand-made strategy of the graph's board.
+MovePolicy manual_policy_for(const PositionGraph&) {
+    return krk::manual_policy();
+}
+SizedMovePolicy manual_policy_for(const sized::SizedGraph&) {
+    return krk::sized_manual_policy();
+}
+
+// The largest difference between two evaluations of the same starts: in the expected moves
+// where they are finite, and in the draw probability.
+double max_gap(const ExactEvaluation& a, const ExactEvaluation& b, std::uint32_t starts) {
+    double gap = 0;
+    for (std::uint32_t w = 0; w < starts; ++w) {
+        if (!std::isinf(a.expected_moves[w]) && !std::isinf(b.expected_moves[w]))
+            gap = std::max(gap, std::abs(a.expected_moves[w] - b.expected_moves[w]));
+        gap = std::max(gap, std::abs(a.draw_probability[w] - b.draw_probability[w]));
+    }
+    return gap;
+}
+
+// The policy's distribution at p as a map from move to weight.
+std::map<std::uint16_t, double> distribution(const SizedMovePolicy& policy,
+                                             const sized::Position& p) {
+    SizedMoveDistribution d;
+    policy(p, d);
+    std::map<std::uint16_t, double> out;
+    for (const auto& wm : d) out[wm.move.raw()] += wm.weight;
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("the n x n hand-made strategy commutes with the 8 symmetries", "[evaluate][sized]") {
+    // What PolicySymmetry::Symmetric assumes of it: its moves at the image of a start are the
+    // images of its moves there, with the same weights. Every start of 6x6, a sample of 9x9.
+    const SizedMovePolicy manual = sized_manual_policy();
+    for (int n : {6, 9}) {
+        const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
+        const sized::SizedGraph g(tb);
+        long compared = 0, differences = 0;
+        for (std::uint32_t w = 0; w < g.white_count(); w += n == 6 ? 1 : 97) {
+            const sized::Position p = g.white_position(w);
+            SizedMoveDistribution here;
+            manual(p, here);
+            for (Symmetry sym : AllSymmetries) {
+                std::map<std::uint16_t, double> mapped;
+                for (const auto& wm : here)
+                    mapped[sized::Move(sized::transform(sym, wm.move.from(), n),
+                                       sized::transform(sym, wm.move.to(), n))
+                               .raw()] += wm.weight;
+                ++compared;
+                if (distribution(manual, transform(sym, p)) != mapped) {
+                    if (differences++ == 0) UNSCOPED_INFO("first: " << sized::to_fen(p));
+                }
+            }
+        }
+        INFO(n << "x" << n << ": " << compared << " images compared");
+        CHECK(compared > 30'000);
+        CHECK(differences == 0);
+    }
+}
+
+TEMPLATE_TEST_CASE("asking the hand-made strategy once per class gives the same values",
+                   "[evaluate]", Tablebase, sized::SizedTablebase) {
+    using T = testing::Tables<TestType>;
+    const typename T::Graph g(T::solved(T::QuickSize));
+    for (Defender d : {Defender::Random, Defender::Optimal}) {
+        INFO("against the " << to_string(d) << " defender");
+        const ExactEvaluation every = evaluate_exact(g, manual_policy_for(g), d);
+        const ExactEvaluation once =
+            evaluate_exact(g, manual_policy_for(g), d, PolicySymmetry::Symmetric);
+        REQUIRE(once.mates == every.mates);
+        REQUIRE(once.forced_draw_starts == every.forced_draw_starts);
+        REQUIRE(max_gap(once, every, g.white_count()) < 1e-9);
+    }
+}
+
+TEST_CASE("asking a learned, the tablebase or the random policy once per class changes no value",
+          "[evaluate][sized]") {
+    // On 5x5, where a random learned policy's cycles are small enough to solve in a second.
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(5);
+    const sized::SizedGraph g(tb);
+    // A learned policy: random Q-values on the r-states of half the starts (the others
+    // unvisited, so the hand-made order decides there), played bare.
+    learn::QTable q;
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> value(-1, 1);
+    for (std::uint32_t w = 0; w < g.white_count(); w += 2)
+        for (int a = 0; a < RActionCount; ++a)
+            q.set(rstate(g.white_position(w)), a, {value(rng), 1});
+    const std::pair<const char*, SizedMovePolicy> policies[] = {
+        {"learned, bare", sized_learned_policy(q)},
+        {"tablebase", sized_tablebase_policy(tb)},
+        {"random", sized_random_policy()}};
+    for (const auto& [name, policy] : policies)
+        for (Defender d : {Defender::Random, Defender::Optimal}) {
+            INFO(name << " against the " << to_string(d) << " defender");
+            const ExactEvaluation every = evaluate_exact(g, policy, d);
+            const ExactEvaluation once = evaluate_exact(g, policy, d, PolicySymmetry::Symmetric);
+            REQUIRE(once.forced_draw_starts == every.forced_draw_starts);
+            for (std::uint32_t w = 0; w < g.white_count(); ++w)
+                REQUIRE(std::isinf(once.expected_moves[w]) == std::isinf(every.expected_moves[w]));
+            CHECK(max_gap(once, every, g.white_count()) < 1e-9);
+        }
 }

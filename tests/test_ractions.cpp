@@ -1,21 +1,43 @@
+// The r-actions: their table, what they stand for and the hand-made strategy on both boards
+// (template tests over the 8x8 and n x n boards), the learning domain's episodes, and the
+// r-space survey on 8x8 and n x n.
+
 #include <catch2/catch.hpp>
 
 #include <map>
 #include <set>
 #include <tuple>
 
+#include "board/fen.hpp"
 #include "board/index.hpp"
 #include "board/movegen.hpp"
 #include "board/rules.hpp"
+#include "board/sized.hpp"
+#include "board/sized_notation.hpp"
+#include "domains/krk/domain.hpp"
 #include "domains/krk/policies.hpp"
 #include "ractions/ractions.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/play.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tablebase/sized_tablebase.hpp"
+#include "tests/boards.hpp"
+#include "tests/tablebases.hpp"
 
 using namespace rookie;
 using namespace rookie::krk;
+
+namespace {
+
+// The hand-made strategy of the graph's board.
+MovePolicy manual_policy_for(const PositionGraph&) {
+    return manual_policy();
+}
+SizedMovePolicy manual_policy_for(const sized::SizedGraph&) {
+    return sized_manual_policy();
+}
+
+}  // namespace
 
 TEST_CASE("there are 27 named r-actions and the last is any legal move", "[ractions]") {
     const auto& table = raction_table();
@@ -28,42 +50,87 @@ TEST_CASE("there are 27 named r-actions and the last is any legal move", "[racti
     REQUIRE(table.back().excludes == 0);
 }
 
-TEST_CASE("r-actions stand for legal moves, any_move for all of them", "[ractions]") {
-    for (std::uint32_t i = 0; i < IndexSize / 2; i += 53) {
-        const Position p = position_from_index(i);
-        if (!is_legal(p)) continue;
-        const Analysis a = analyse(p);
+// On n x n the positions cycle through every size 3..16.
+TEMPLATE_TEST_CASE("r-actions stand for legal moves, any_move for all of them", "[ractions]",
+                   Position, sized::Position) {
+    long checked = 0;
+    for (const TestType& p : testing::Board<TestType>::random(53, 4'000)) {
+        if (p.side_to_move != Color::White) continue;  // r-actions are white's
+        ++checked;
+        INFO(to_fen(p));
+        const auto a = analyse(p);
         const RState s = rstate(p, a);
-        const MoveList legal = legal_moves(p);
+        const auto legal = legal_moves(p);
         for (const auto& r : raction_table()) {
             if (!applicable(r, s)) continue;
-            for (Move m : r.instantiate(p, a)) REQUIRE(legal.contains(m));
+            for (auto m : r.moves_of(p, a)) REQUIRE(legal.contains(m));
         }
-        REQUIRE(raction_table().back().instantiate(p, a).size() == legal.size());
+        REQUIRE(raction_table().back().moves_of(p, a).size() == legal.size());
         const int k = manual_choice(p, a, s);
         REQUIRE(applicable(raction_table()[static_cast<std::size_t>(k)], s));
-        REQUIRE_FALSE(raction_table()[static_cast<std::size_t>(k)].instantiate(p, a).empty());
+        REQUIRE_FALSE(raction_table()[static_cast<std::size_t>(k)].moves_of(p, a).empty());
+    }
+    REQUIRE(checked > 1'500);
+}
+
+// 8x8, and every n x n board from 4x4 to 7x7 (on 3x3 some r-states offer r-actions without a
+// move: the r-space survey below counts them).
+TEMPLATE_TEST_CASE("the hand-made strategy mates from every start against both defenders",
+                   "[ractions]", Tablebase, sized::SizedTablebase) {
+    using T = testing::Tables<TestType>;
+    for (int n : T::EvaluatedSizes) {
+        const typename T::Graph graph(T::solved(n));
+        for (Defender d : {Defender::Random, Defender::Optimal}) {
+            INFO("n = " << n << " against the " << to_string(d) << " defender");
+            const ExactEvaluation e = evaluate_exact(graph, manual_policy_for(graph), d);
+            REQUIRE(e.converged);
+            CHECK(e.mates == e.starts);
+            CHECK(e.mates == graph.white_count());
+            CHECK(e.forced_draw_starts == 0);
+            CHECK(e.draw_probability_mean == Approx(0).margin(1e-12));
+            // Within the fifty-move rule from every start, against the best defence.
+            if (d == Defender::Optimal) CHECK(e.max_white_moves <= FiftyMoveLimit);
+        }
     }
 }
 
-TEST_CASE("the hand-made strategy mates from every start against both defenders", "[ractions]") {
-    const Tablebase tb = build_tablebase();
+TEST_CASE("the 8x8 hand-made strategy beats the paper's figure and mates in played games",
+          "[ractions]") {
+    const Tablebase& tb = testing::Tables<Tablebase>::solved(8);
     const PositionGraph graph(tb);
     const auto random = evaluate_exact(graph, manual_policy(), Defender::Random);
-    REQUIRE(random.converged);
     CHECK(random.mates == 175'168);
-    CHECK(random.forced_draw_starts == 0);
-    CHECK(random.draw_probability_mean == Approx(0).margin(1e-9));
     CHECK(random.mean_white_moves <= 14.646);  // the paper's hand-made strategy
-    const auto optimal = evaluate_exact(graph, manual_policy(), Defender::Optimal);
-    REQUIRE(optimal.converged);
-    CHECK(optimal.forced_draw_starts == 0);
-    CHECK(optimal.mates == 175'168);
-    CHECK(optimal.max_white_moves <=
-          FiftyMoveLimit);  // within the fifty-move rule from every start
     // Played games agree: every game is a mate.
     const auto games = play_protocol(manual_policy(), Defender::Random, tb, 100, 3, 11);
     CHECK(games.mates == 300);
+}
+
+TEMPLATE_TEST_CASE("learning episodes play legal moves and end as the rules say", "[ractions]",
+                   Tablebase, sized::SizedTablebase) {
+    using T = testing::Tables<TestType>;
+    for (Defender d : {Defender::Random, Defender::Optimal}) {
+        krk::BasicKrkDomain<typename T::Position> domain(d, T::solved(T::QuickSize));
+        learn::Rng rng(7);
+        for (int game = 0; game < 200; ++game) {
+            auto s = domain.start(rng);
+            REQUIRE(board_size(s.position) == T::QuickSize);
+            for (;;) {
+                REQUIRE(is_legal(s.position));
+                const learn::ActionMask offered = domain.applicable(s);
+                REQUIRE(offered != 0);
+                int action = 0;
+                while (!((offered >> action) & 1)) ++action;
+                const auto step = domain.step(s, action, rng);
+                if (step.done) {
+                    REQUIRE((step.reward == MateReward) == step.success);
+                    break;
+                }
+                REQUIRE(step.reward == 0);
+                s = step.next;
+            }
+        }
+    }
 }
 
 TEST_CASE("the r-space survey counts r-states and pairs consistently", "[ractions]") {

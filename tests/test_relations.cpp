@@ -1,3 +1,7 @@
+// The relations: their table, each against a brute-force reference on every 8x8 position, what
+// holds on both boards (template tests over the 8x8 Position and sized::Position), and the n x n
+// relations held equal to the 8x8 ones at n = 8 and following n at the edges.
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -7,7 +11,12 @@
 #include "board/fen.hpp"
 #include "board/index.hpp"
 #include "board/movegen.hpp"
+#include "board/sized.hpp"
+#include "board/sized_notation.hpp"
+#include "ractions/ractions.hpp"
+#include "relations/geometry.hpp"
 #include "relations/relations.hpp"
+#include "tests/boards.hpp"
 #include "tests/naive_movegen.hpp"
 #include "tests/sanitized.hpp"
 
@@ -229,20 +238,68 @@ TEST_CASE(
     }
 }
 
-TEST_CASE("relations are invariant under the 8 symmetries", "[relations]") {
-    for (std::uint32_t i = 0; i < IndexSize / 2; i += 37) {
-        const Position p = position_from_index(i);
-        if (!is_legal(p)) continue;
+// On n x n the positions cycle through every size 3..16.
+TEMPLATE_TEST_CASE("relations are invariant under the 8 symmetries", "[relations]", Position,
+                   sized::Position) {
+    long checked = 0;
+    for (const TestType& p : testing::Board<TestType>::random(37, 6'000)) {
+        if (p.side_to_move != Color::White) continue;  // relations describe white to move
+        ++checked;
         const RState s = rstate(p);
         for (Symmetry sym : AllSymmetries) REQUIRE(rstate(transform(sym, p)) == s);
     }
+    REQUIRE(checked > 2'000);
 }
 
-TEST_CASE("a few relations by hand", "[relations]") {
-    const Position p = parse_fen("8/8/8/4k3/8/8/8/R3K3 w - - 0 1").value();
-    REQUIRE(describe_rstate(rstate(p)) ==
+TEMPLATE_TEST_CASE("a few relations by hand", "[relations]", Position, sized::Position) {
+    auto parse = [](const char* fen) { return testing::Board<TestType>::parse(fen).value(); };
+    REQUIRE(describe_rstate(rstate(parse("8/8/8/4k3/8/8/8/R3K3 w - - 0 1"))) ==
             "wk_on_edge rook_far can_squeeze can_rook_home can_rook_safe");
-    const Position mate = parse_fen("k7/8/1K6/8/8/8/8/7R w - - 0 1").value();
+    const TestType mate = parse("k7/8/1K6/8/8/8/8/7R w - - 0 1");
     REQUIRE(holds(rstate(mate), Relation::CanMate));
     REQUIRE(holds(rstate(mate), Relation::BkInCorner));
+}
+
+TEST_CASE("at n = 8 every n x n r-state, offer and move is the 8x8 code's", "[relations][sized]") {
+    const auto& table = raction_table();
+    long compared = 0, differences = 0;
+    std::string first;  // the first position that differs
+    for (std::uint32_t i = 0; i < IndexSize / 2; ++i) {
+        const Position p = position_from_index(i);
+        if (!is_legal(p)) continue;
+        const sized::Position q = sized::from_8x8(p);
+        const Analysis a = analyse(p);
+        const SizedAnalysis b = analyse(q);
+        const RState s = rstate(p, a);
+        bool same = rstate(q, b) == s && manual_choice(q, b, s) == manual_choice(p, a, s);
+        for (const auto& r : table) {
+            const MoveList ours = r.moves_of(p, a);
+            const sized::MoveList theirs = r.moves_of(q, b);
+            same &= ours.size() == theirs.size();
+            for (std::size_t k = 0; same && k < ours.size(); ++k)
+                same &= sized::to_8x8(theirs[k].from()) == ours[k].from() &&
+                        sized::to_8x8(theirs[k].to()) == ours[k].to();
+        }
+        if (!same && differences++ == 0) first = sized::to_fen(q);
+        ++compared;
+    }
+    INFO("first difference: " << first);
+    REQUIRE(differences == 0);
+    REQUIRE(compared == 175'168);
+}
+
+TEST_CASE("the board's edges, corners and room follow n", "[relations][sized]") {
+    const auto p =
+        sized::parse_fen("12/12/12/12/12/12/12/4k7/12/12/1K10/R11 w - - 0 1", 12).value();
+    const RState s = rstate(p);
+    CHECK_FALSE(holds(s, Relation::BkOnEdge));
+    CHECK(holds(s, Relation::WkOnEdge) == false);
+    const auto corner = sized::parse_fen("11k/12/12/12/12/12/12/12/12/9K2/12/R11 w - - 0 1", 12);
+    REQUIRE(corner.ok());
+    CHECK(holds(rstate(*corner), Relation::BkInCorner));
+    CHECK(holds(rstate(*corner), Relation::BkOnEdge));
+    // The rook on a1 confines the king on l12 to the whole board less the rook's lines: a
+    // room of 11 + 11, where 8x8's formula with 7 would give 14.
+    CHECK(room(*corner) == 22);
+    CHECK(unconfined_room(*corner) == 23);
 }
