@@ -1,18 +1,20 @@
 #pragma once
 // The two boards as the generic tests see them (TEMPLATE_TEST_CASE over Position and
-// sized::Position): its move and move list types, how to read a FEN and draw random legal
-// positions of each. Everything else the tests call (to_fen, legal_moves, make_move, perft,
-// transform, to_uci, to_san, parse_move, square_on, rstate) is found for both by
+// sized::Position): its move, move list and PGN game types, how to read a FEN and a PGN game, and
+// how to draw random legal positions of each. Everything else the tests call (to_fen, legal_moves,
+// make_move, perft, transform, to_uci, to_san, parse_move, square_on, rstate) is found for both by
 // argument-dependent lookup.
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "base/result.hpp"
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
+#include "board/pgn.hpp"
 #include "board/position.hpp"
 #include "board/sized.hpp"
 #include "board/sized_notation.hpp"
@@ -27,7 +29,9 @@ template <>
 struct Board<Position> {
     using Move = rookie::Move;
     using MoveList = rookie::MoveList;
+    using Pgn = PgnGame;
     [[nodiscard]] static Result<Position> parse(std::string_view fen) { return parse_fen(fen); }
+    [[nodiscard]] static Result<Pgn> parse_game(const std::string& pgn) { return parse_pgn(pgn); }
     /// Random legal positions, both sides to move.
     [[nodiscard]] static std::vector<Position> random(std::uint64_t seed, int count) {
         return random_positions(seed, count);
@@ -38,8 +42,12 @@ template <>
 struct Board<sized::Position> {
     using Move = sized::Move;
     using MoveList = sized::MoveList;
+    using Pgn = SizedPgnGame;
     [[nodiscard]] static Result<sized::Position> parse(std::string_view fen) {
         return sized::parse_fen(fen);
+    }
+    [[nodiscard]] static Result<Pgn> parse_game(const std::string& pgn) {
+        return parse_sized_pgn(pgn);
     }
     /// Random legal positions of every size MinSize..MaxSize in turn, both sides to move.
     [[nodiscard]] static std::vector<sized::Position> random(std::uint64_t seed, int count) {

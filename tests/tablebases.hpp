@@ -1,9 +1,9 @@
 #pragma once
 // The two tablebases as the generic tests see them (TEMPLATE_TEST_CASE over Tablebase and
-// sized::SizedTablebase): each size's table solved once per process, its position graph, random
-// legal positions of its board, a copy with one value changed, and the sizes the generic tests
-// look at. Probe, best moves, the consistency check and the exact evaluator are then called the
-// same way on both.
+// sized::SizedTablebase): each size's table solved once per process, its position graph and
+// policy types, the random policy, random legal positions of its board, a copy with one value
+// changed, and the sizes the generic tests look at. Probe, best moves, the consistency check and
+// the exact evaluator are then called the same way on both.
 
 #include <array>
 #include <cstdint>
@@ -13,7 +13,9 @@
 
 #include "board/index.hpp"
 #include "board/sized.hpp"
+#include "tablebase/evaluate.hpp"
 #include "tablebase/graph.hpp"
+#include "tablebase/policy.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tablebase/sized_graph.hpp"
 #include "tablebase/sized_tablebase.hpp"
@@ -28,6 +30,8 @@ template <>
 struct Tables<Tablebase> {
     using Position = rookie::Position;
     using Graph = PositionGraph;
+    using Policy = MovePolicy;
+    using Distribution = MoveDistribution;
     static constexpr std::array<int, 1> CheckedSizes = {8};    // by check_consistency
     static constexpr std::array<int, 1> PlayedSizes = {8};     // by best moves to mate
     static constexpr std::array<int, 1> EvaluatedSizes = {8};  // by the exact evaluator
@@ -37,6 +41,7 @@ struct Tables<Tablebase> {
         static const Tablebase tb = build_tablebase();
         return tb;
     }
+    [[nodiscard]] static Policy random_policy() { return rookie::random_policy(); }
     /// Random legal positions, alternating white and black to move.
     [[nodiscard]] static std::vector<Position> random(int, std::uint64_t seed, int count) {
         return random_positions(seed, count);
@@ -53,6 +58,8 @@ template <>
 struct Tables<sized::SizedTablebase> {
     using Position = sized::Position;
     using Graph = sized::SizedGraph;
+    using Policy = SizedMovePolicy;
+    using Distribution = SizedMoveDistribution;
     static constexpr std::array<int, 3> CheckedSizes = {3, 5, 9};
     static constexpr std::array<int, 2> PlayedSizes = {10, 12};
     static constexpr std::array<int, 4> EvaluatedSizes = {4, 5, 6, 7};
@@ -64,6 +71,7 @@ struct Tables<sized::SizedTablebase> {
         if (it == built.end()) it = built.emplace(n, sized::build_sized_tablebase(n)).first;
         return it->second;
     }
+    [[nodiscard]] static Policy random_policy() { return sized_random_policy(); }
     /// Random legal positions of the n x n board, alternating white and black to move.
     [[nodiscard]] static std::vector<Position> random(int n, std::uint64_t seed, int count) {
         std::mt19937_64 rng(seed);

@@ -21,6 +21,7 @@
 #include "tablebase/retrograde.hpp"
 #include "tablebase/sized_reference.hpp"
 #include "tablebase/sized_tablebase.hpp"
+#include "tests/boards.hpp"
 #include "tests/plain_evaluation.hpp"
 #include "tests/tablebases.hpp"
 
@@ -115,39 +116,48 @@ TEST_CASE("a hand-checked mixture: half mate now, half a move that allows mate n
     }
 }
 
-TEST_CASE("hanging the rook is a forced draw against the optimal defender", "[evaluate]") {
-    auto& f = fixture();
+TEMPLATE_TEST_CASE("hanging the rook is a forced draw against the optimal defender", "[evaluate]",
+                   Tablebase, sized::SizedTablebase) {
+    using T = testing::Tables<TestType>;
+    const typename T::Graph g(T::solved(T::QuickSize));
     // The random policy lets black take the rook from every start, sooner or later.
-    const auto e = evaluate_exact(f.graph, random_policy(), Defender::Optimal);
+    const auto e = evaluate_exact(g, T::random_policy(), Defender::Optimal);
     REQUIRE(e.converged);
-    CHECK(e.forced_draw_starts == 175'168);
+    CHECK(e.forced_draw_starts == g.white_count());
     CHECK(e.mates == 0);
     CHECK(e.draw_probability_mean > 0.99);
     CHECK(e.draw_probability_mean < 1.0);  // some random moves mate at once
 }
 
-TEST_CASE("a policy that never mates loops forever", "[evaluate]") {
-    auto& f = fixture();
+TEMPLATE_TEST_CASE("a policy that never mates loops forever", "[evaluate]", Tablebase,
+                   sized::SizedTablebase) {
+    using T = testing::Tables<TestType>;
+    using P = typename T::Position;
+    const typename T::Graph g(T::solved(T::QuickSize));
     // Only king moves that keep the rook defended, never a rook move: black is never mated.
-    const MovePolicy shuffle = [](const Position& p, MoveDistribution& out) {
-        for (Move m : legal_moves(p))
+    const typename T::Policy shuffle = [](const P& p, typename T::Distribution& out) {
+        for (auto m : legal_moves(p))
             if (m.from() == p.white_king && distance(m.to(), p.white_rook) == 1) out.add(m);
         if (out.empty())
-            for (Move m : legal_moves(p)) out.add(m);
+            for (auto m : legal_moves(p)) out.add(m);
     };
-    const auto e = evaluate_exact(f.graph, shuffle, Defender::Optimal);
-    CHECK(e.forced_draw_starts > 100'000);
+    const auto e = evaluate_exact(g, shuffle, Defender::Optimal);
+    CHECK(e.forced_draw_starts > e.starts / 2);
     CHECK(e.mates + e.forced_draw_starts == e.starts);
 }
 
-TEST_CASE("a policy choosing an illegal move is refused", "[evaluate]") {
-    auto& f = fixture();
-    const MovePolicy bad = [](const Position&, MoveDistribution& out) {
-        out.add(Move(Square::A1, Square::H8));
+TEMPLATE_TEST_CASE("a policy choosing an illegal move is refused", "[evaluate]", Tablebase,
+                   sized::SizedTablebase) {
+    using T = testing::Tables<TestType>;
+    using P = typename T::Position;
+    using M = typename testing::Board<P>::Move;
+    const typename T::Graph g(T::solved(T::QuickSize));
+    const typename T::Policy bad = [](const P& p, typename T::Distribution& out) {
+        out.add(M(square_on(p, 0, 0), square_on(p, last_line(p), last_line(p))));
     };
-    REQUIRE_THROWS_AS(evaluate_exact(f.graph, bad, Defender::Random), std::invalid_argument);
-    const MovePolicy none = [](const Position&, MoveDistribution&) {};
-    REQUIRE_THROWS_AS(evaluate_exact(f.graph, none, Defender::Random), std::invalid_argument);
+    REQUIRE_THROWS_AS(evaluate_exact(g, bad, Defender::Random), std::invalid_argument);
+    const typename T::Policy none = [](const P&, typename T::Distribution&) {};
+    REQUIRE_THROWS_AS(evaluate_exact(g, none, Defender::Random), std::invalid_argument);
 }
 
 TEST_CASE("the paper's protocol is reproducible and mates with optimal play", "[evaluate]") {

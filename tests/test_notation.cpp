@@ -137,20 +137,24 @@ TEST_CASE("coordinate and SAN moves on large n x n boards", "[board][notation][s
     CHECK(sized::is_checkmate(sized::make_move(*m, *mate)));
 }
 
-TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the same game",
-          "[board][pgn]") {
+// On n x n the starts are 4x4, 5x5 and 6x6 (Board::random's black-to-move positions).
+TEMPLATE_TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the same game",
+                   "[board][pgn]", Position, sized::Position) {
     for (std::uint64_t seed : {1u, 2u, 3u}) {
         std::mt19937_64 rng(seed);
-        PgnGame g;
+        typename Board<TestType>::Pgn g;
         g.white = "rookie \"manual\"";
         g.result = "1/2-1/2";
-        g.start = testing::random_positions(seed, 2)[1];  // black to move: "N..." first
+        std::vector<TestType> black;  // black to move: "N..." first
+        for (const TestType& p : Board<TestType>::random(seed, 28))
+            if (p.side_to_move == Color::Black) black.push_back(p);
+        g.start = black.at(seed);
         g.start.fullmove_number = 7;
-        Position p = g.start;
+        TestType p = g.start;
         for (int ply = 0; ply < 60; ++ply) {
-            const MoveList moves = legal_moves(p);
+            const auto moves = legal_moves(p);
             if (moves.empty() || !p.has_rook()) break;
-            const Move m =
+            const auto m =
                 moves[std::uniform_int_distribution<std::size_t>(0, moves.size() - 1)(rng)];
             g.moves.push_back(m);
             p = make_move(p, m);
@@ -175,20 +179,20 @@ TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the s
                 REQUIRE(i - line_start < 80);
                 line_start = i + 1;
             }
-        const auto back = parse_pgn(text);
+        const auto back = Board<TestType>::parse_game(text);
         REQUIRE(back.ok());
         REQUIRE(back->moves == g.moves);
         REQUIRE(back->start == g.start);
-        Position q = back->start;
-        for (Move m : back->moves) q = make_move(q, m);
+        TestType q = back->start;
+        for (auto m : back->moves) q = make_move(q, m);
         REQUIRE(q == p);
         REQUIRE(back->result == "1/2-1/2");
     }
-    REQUIRE_FALSE(parse_pgn("[Event \"x\"]\n\n1. e4 *\n").ok());
+    REQUIRE_FALSE(Board<TestType>::parse_game("[Event \"x\"]\n\n1. e4 *\n").ok());
 }
 
 TEST_CASE("PGN on n x n: a Variant tag before the FEN, read back to the same game",
-          "[board][pgn]") {
+          "[board][pgn][sized]") {
     for (int n : {3, 5, 10, 16}) {
         INFO(n);
         std::mt19937_64 rng{static_cast<std::uint64_t>(n)};

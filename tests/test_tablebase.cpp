@@ -16,6 +16,7 @@
 #include "tablebase/sized_reference.hpp"
 #include "tablebase/sized_tablebase.hpp"
 #include "tablebase/verify.hpp"
+#include "tests/boards.hpp"
 #include "tests/skip.hpp"
 #include "tests/tablebases.hpp"
 
@@ -112,20 +113,23 @@ TEST_CASE("every row of the UCI krkopt data set agrees", "[tablebase][oracle]") 
     CHECK(check_krkopt(solved(), wrong).errors == 2);
 }
 
-TEST_CASE("probes and best moves", "[tablebase]") {
-    const Tablebase& tb = solved();
-    const Position deepest = parse_fen("8/8/8/8/8/2k5/1R6/K7 w - - 0 1").value();
+TEMPLATE_TEST_CASE("probes and best moves", "[tablebase]", Tablebase, sized::SizedTablebase) {
+    using P = typename testing::Tables<TestType>::Position;
+    using M = typename testing::Board<P>::Move;
+    const TestType& tb = testing::Tables<TestType>::solved(8);
+    auto parse = [](const char* fen) { return testing::Board<P>::parse(fen).value(); };
+    const P deepest = parse("8/8/8/8/8/2k5/1R6/K7 w - - 0 1");
     REQUIRE(tb.probe(deepest).outcome == Outcome::Win);
     REQUIRE(tb.probe(deepest).dtm == 16);
     REQUIRE(describe(tb.probe(deepest)) == "mate in 16");
-    const Position mated = parse_fen("k6R/8/1K6/8/8/8/8/8 b - - 0 1").value();
+    const P mated = parse("k6R/8/1K6/8/8/8/8/8 b - - 0 1");
     REQUIRE(tb.probe(mated).outcome == Outcome::Mated);
     REQUIRE(describe(tb.probe(mated)) == "checkmated");
-    const Position take = parse_fen("8/8/8/8/8/4K3/1k6/R7 b - - 0 1").value();
+    const P take = parse("8/8/8/8/8/4K3/1k6/R7 b - - 0 1");
     REQUIRE(tb.probe(take).outcome == Outcome::Draw);
     REQUIRE(tb.best_moves(take).size() == 1);
-    REQUIRE(tb.best_moves(take)[0] == Move(Square::B2, Square::A1));
-    REQUIRE(tb.probe(parse_fen("8/8/8/4k3/8/8/8/4K3 w - - 0 1").value()).outcome == Outcome::Draw);
+    REQUIRE(tb.best_moves(take)[0] == M(square_on(take, 1, 1), square_on(take, 0, 0)));
+    REQUIRE(tb.probe(parse("8/8/8/4k3/8/8/8/4K3 w - - 0 1")).outcome == Outcome::Draw);
 }
 
 TEMPLATE_TEST_CASE("best moves keep the depth to mate and mate in exactly the probed moves",
