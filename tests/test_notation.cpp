@@ -1,5 +1,5 @@
 // Move notation on both boards (template tests over the 8x8 Position and sized::Position where
-// they share it), the 8x8 board's UCI, and PGN.
+// they share it), the 8x8 board's UCI, the n x n board's large squares, and PGN.
 
 #include <catch2/catch.hpp>
 
@@ -111,20 +111,50 @@ TEST_CASE("malformed 8x8 moves are refused with a reason", "[board][notation]") 
     }
 }
 
-TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the same game",
-          "[board][pgn]") {
+TEST_CASE("coordinate and SAN moves on large n x n boards", "[board][notation][sized]") {
+    const auto p = sized::parse_fen("12/12/12/12/12/12/12/4k7/12/12/1K10/R11 w - - 0 1", 12);
+    REQUIRE(p.ok());
+    const auto up = sized::parse_move(*p, "a1a10");
+    REQUIRE(up.ok());
+    CHECK(sized::to_uci(*up) == "a1a10");
+    CHECK(sized::to_san(*p, *up) == "Ra10");
+    const auto san = sized::parse_move(*p, "Ra5+");
+    REQUIRE(san.ok());
+    CHECK(sized::to_uci(*san) == "a1a5");
+    CHECK(sized::parse_move(*p, "Kc3").ok());
+    CHECK(sized::parse_move(*p, "a1a13").error() == "move 'a1a13': no square 'a13' on this board");
+    CHECK(sized::parse_move(*p, "a1b2").error() ==
+          "illegal move 'a1b2': a rook moves along a file or rank");
+    CHECK(sized::parse_move(*p, "Qd4").error() == "illegal move 'Qd4': no Q in KRK, only K and R");
+    CHECK(sized::parse_move(*p, "d4").error().find("neither coordinates") != std::string::npos);
+    // A mate on 16 x 16 is written with '#'.
+    const auto m =
+        sized::parse_fen("k15/16/1K14/16/16/16/16/16/16/16/16/16/16/16/16/15R w - - 0 1");
+    REQUIRE(m.ok());
+    const auto mate = sized::parse_move(*m, "p1p16");
+    REQUIRE(mate.ok());
+    CHECK(sized::to_san(*m, *mate) == "Rp16#");
+    CHECK(sized::is_checkmate(sized::make_move(*m, *mate)));
+}
+
+// On n x n the starts are 4x4, 5x5 and 6x6 (Board::random's black-to-move positions).
+TEMPLATE_TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the same game",
+                   "[board][pgn]", Position, sized::Position) {
     for (std::uint64_t seed : {1u, 2u, 3u}) {
         std::mt19937_64 rng(seed);
-        PgnGame g;
+        typename Board<TestType>::Pgn g;
         g.white = "rookie \"manual\"";
         g.result = "1/2-1/2";
-        g.start = testing::random_positions(seed, 2)[1];  // black to move: "N..." first
+        std::vector<TestType> black;  // black to move: "N..." first
+        for (const TestType& p : Board<TestType>::random(seed, 28))
+            if (p.side_to_move == Color::Black) black.push_back(p);
+        g.start = black.at(seed);
         g.start.fullmove_number = 7;
-        Position p = g.start;
+        TestType p = g.start;
         for (int ply = 0; ply < 60; ++ply) {
-            const MoveList moves = legal_moves(p);
+            const auto moves = legal_moves(p);
             if (moves.empty() || !p.has_rook()) break;
-            const Move m =
+            const auto m =
                 moves[std::uniform_int_distribution<std::size_t>(0, moves.size() - 1)(rng)];
             g.moves.push_back(m);
             p = make_move(p, m);
@@ -149,20 +179,20 @@ TEST_CASE("PGN: the Seven Tag Roster, SetUp/FEN, short lines, read back to the s
                 REQUIRE(i - line_start < 80);
                 line_start = i + 1;
             }
-        const auto back = parse_pgn(text);
+        const auto back = Board<TestType>::parse_game(text);
         REQUIRE(back.ok());
         REQUIRE(back->moves == g.moves);
         REQUIRE(back->start == g.start);
-        Position q = back->start;
-        for (Move m : back->moves) q = make_move(q, m);
+        TestType q = back->start;
+        for (auto m : back->moves) q = make_move(q, m);
         REQUIRE(q == p);
         REQUIRE(back->result == "1/2-1/2");
     }
-    REQUIRE_FALSE(parse_pgn("[Event \"x\"]\n\n1. e4 *\n").ok());
+    REQUIRE_FALSE(Board<TestType>::parse_game("[Event \"x\"]\n\n1. e4 *\n").ok());
 }
 
 TEST_CASE("PGN on n x n: a Variant tag before the FEN, read back to the same game",
-          "[board][pgn]") {
+          "[board][pgn][sized]") {
     for (int n : {3, 5, 10, 16}) {
         INFO(n);
         std::mt19937_64 rng{static_cast<std::uint64_t>(n)};
