@@ -47,9 +47,6 @@ Result<P> read_fen(const std::string& fen, int size) {
         return parse_fen(fen);
 }
 
-template <class P>
-using DistributionOf = std::conditional_t<IsSized<P>, SizedMoveDistribution, MoveDistribution>;
-
 }  // namespace
 
 template <class P>
@@ -163,7 +160,7 @@ typename Console<P>::Move Console<P>::engine_move(const P& p) {
         const auto best = tb_.best_moves(p);  // perfect defence
         return best[std::uniform_int_distribution<std::size_t>(0, best.size() - 1)(rng_)];
     }
-    DistributionOf<P> dist;
+    typename BoardTypes<P>::Distribution dist;
     try {
         (*make_strategy(o_.strategy, ctx_))(p, dist);
     } catch (const std::exception& e) {
@@ -199,6 +196,19 @@ void Console<P>::print_pgn() {
     out_ << to_pgn(g);
 }
 
+// The move formats, with a legal move of the position on the board as the example (so the
+// squares exist on every n), and the commands.
+template <class P>
+void Console<P>::print_help() {
+    const P& p = history_.back();
+    const auto moves = legal_moves(p);
+    if (moves.empty())
+        out_ << "moves in SAN or UCI";
+    else
+        out_ << "moves in SAN (" << to_san(p, moves[0]) << ") or UCI (" << to_uci(moves[0]) << ")";
+    out_ << "; commands: new [FEN|random], undo, hint, explain, fen, pgn, help, quit\n";
+}
+
 template <class P>
 bool Console<P>::command(const std::string& raw) {
     const std::string line = trim(raw);
@@ -207,8 +217,7 @@ bool Console<P>::command(const std::string& raw) {
     const std::string arg = line.size() > word.size() ? trim(line.substr(word.size())) : "";
     if (word == "quit" || word == "exit") return false;
     if (word == "help")
-        out_ << "moves in SAN (Kd2, Ra8+) or UCI (e1d2); commands: new [FEN|random], undo, hint, "
-                "explain, fen, pgn, help, quit\n";
+        print_help();
     else if (word == "new")
         new_game(arg);
     else if (word == "fen")

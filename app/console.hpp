@@ -66,6 +66,7 @@ class Console {
     std::string game_over() const;  // the reason, or empty
     bool human_to_move() const;
     void print_pgn();
+    void print_help();
 
     ConsoleOptions o_;
     const Tablebase& tb_;

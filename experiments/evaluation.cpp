@@ -82,7 +82,7 @@ template <class P>
 bool write_pgn(const EvaluationOptions& o, const BasicPlayedGames<P>& g, Defender defender) {
     std::ofstream file(o.pgn);
     for (std::size_t i = 0; i < g.games && file; ++i) {
-        BasicPgnGame<P, typename PlayBoard<P>::Move> game;
+        BasicPgnGame<P, typename BoardTypes<P>::Move> game;
         game.event = "rookie eval";
         game.round = std::to_string(i + 1);
         game.white = "rookie " + o.strategy;
@@ -97,8 +97,8 @@ bool write_pgn(const EvaluationOptions& o, const BasicPlayedGames<P>& g, Defende
 
 // The protocol on P's board of `size` (the table's).
 template <class P>
-Evaluation protocol(const EvaluationOptions& o, const typename PlayBoard<P>::Policy& policy,
-                    const typename PlayBoard<P>::Table& tb, Defender defender, int size) {
+Evaluation protocol(const EvaluationOptions& o, const typename BoardTypes<P>::Policy& policy,
+                    const typename BoardTypes<P>::Tablebase& tb, Defender defender, int size) {
     KrkProtocolResult r{o.strategy, defender, o.positions, o.repeat, o.seed, {}, size};
     const auto games =
         play_protocol<P>(policy, defender, tb, o.positions, o.repeat, o.seed, !o.pgn.empty());

@@ -26,10 +26,10 @@ sized::Position random_start(std::mt19937_64& rng, const sized::SizedTablebase& 
 
 // White moves played from `start` until the game ends; `mated` tells how.
 template <class P>
-int play_game(P p, const typename PlayBoard<P>::Policy& policy, Defender defender,
-              const typename PlayBoard<P>::Table& tb, std::mt19937_64& rng, bool& mated,
-              std::vector<typename PlayBoard<P>::Move>* record) {
-    typename PlayBoard<P>::Distribution dist;
+int play_game(P p, const typename BoardTypes<P>::Policy& policy, Defender defender,
+              const typename BoardTypes<P>::Tablebase& tb, std::mt19937_64& rng, bool& mated,
+              std::vector<typename BoardTypes<P>::Move>* record) {
+    typename BoardTypes<P>::Distribution dist;
     mated = false;
     for (int moves = 1; moves <= FiftyMoveLimit; ++moves) {
         dist.clear();
@@ -71,9 +71,9 @@ void summarise(PlayedFigures& out) {
 }  // namespace
 
 template <class P>
-BasicPlayedGames<P> play_protocol(const typename PlayBoard<P>::Policy& policy, Defender defender,
-                                  const typename PlayBoard<P>::Table& tb, int positions, int repeat,
-                                  std::uint64_t seed, bool record) {
+BasicPlayedGames<P> play_protocol(const typename BoardTypes<P>::Policy& policy, Defender defender,
+                                  const typename BoardTypes<P>::Tablebase& tb, int positions,
+                                  int repeat, std::uint64_t seed, bool record) {
     std::mt19937_64 rng(seed);
     std::vector<P> starts;
     for (int i = 0; i < positions; ++i) starts.push_back(random_start(rng, tb));
@@ -81,7 +81,7 @@ BasicPlayedGames<P> play_protocol(const typename PlayBoard<P>::Policy& policy, D
     for (int r = 0; r < repeat; ++r)
         for (const P& start : starts) {
             bool mated = false;
-            std::vector<typename PlayBoard<P>::Move> moves;
+            std::vector<typename BoardTypes<P>::Move> moves;
             out.lengths.push_back(
                 play_game<P>(start, policy, defender, tb, rng, mated, record ? &moves : nullptr));
             out.mates += mated;

@@ -19,29 +19,11 @@
 
 #include "board/rules.hpp"
 #include "board/sized.hpp"
+#include "tablebase/board_types.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/sized_tablebase.hpp"
 
 namespace rookie {
-
-/// What the protocol needs of a board: its move, white's policy (and the distribution it fills)
-/// and the referee's table.
-template <class P>
-struct PlayBoard;
-template <>
-struct PlayBoard<Position> {
-    using Move = rookie::Move;
-    using Distribution = MoveDistribution;
-    using Policy = MovePolicy;
-    using Table = Tablebase;
-};
-template <>
-struct PlayBoard<sized::Position> {
-    using Move = sized::Move;
-    using Distribution = SizedMoveDistribution;
-    using Policy = SizedMovePolicy;
-    using Table = sized::SizedTablebase;
-};
 
 /// The protocol's figures, whatever the board.
 struct PlayedFigures {
@@ -58,7 +40,7 @@ struct PlayedFigures {
 template <class P>
 struct BasicPlayedGames : PlayedFigures {
     std::vector<P> starts;
-    std::vector<std::vector<typename PlayBoard<P>::Move>> moves;
+    std::vector<std::vector<typename BoardTypes<P>::Move>> moves;
     std::vector<bool> mated;
 };
 
@@ -68,9 +50,9 @@ using SizedPlayedGames = BasicPlayedGames<sized::Position>;
 /// The protocol on P's board (the n x n board's size is the table's). Instantiated for
 /// Position and sized::Position (play.cpp).
 template <class P>
-[[nodiscard]] BasicPlayedGames<P> play_protocol(const typename PlayBoard<P>::Policy& policy,
+[[nodiscard]] BasicPlayedGames<P> play_protocol(const typename BoardTypes<P>::Policy& policy,
                                                 Defender defender,
-                                                const typename PlayBoard<P>::Table& tb,
+                                                const typename BoardTypes<P>::Tablebase& tb,
                                                 int positions, int repeat, std::uint64_t seed,
                                                 bool record = false);
 

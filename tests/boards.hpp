@@ -18,6 +18,7 @@
 #include "board/position.hpp"
 #include "board/sized.hpp"
 #include "board/sized_notation.hpp"
+#include "tablebase/board_types.hpp"
 #include "tests/random_positions.hpp"
 
 namespace rookie::testing {
@@ -26,9 +27,7 @@ template <class P>
 struct Board;
 
 template <>
-struct Board<Position> {
-    using Move = rookie::Move;
-    using MoveList = rookie::MoveList;
+struct Board<Position> : BoardTypes<Position> {
     using Pgn = PgnGame;
     [[nodiscard]] static Result<Position> parse(std::string_view fen) { return parse_fen(fen); }
     [[nodiscard]] static Result<Pgn> parse_game(const std::string& pgn) { return parse_pgn(pgn); }
@@ -39,9 +38,7 @@ struct Board<Position> {
 };
 
 template <>
-struct Board<sized::Position> {
-    using Move = sized::Move;
-    using MoveList = sized::MoveList;
+struct Board<sized::Position> : BoardTypes<sized::Position> {
     using Pgn = SizedPgnGame;
     [[nodiscard]] static Result<sized::Position> parse(std::string_view fen) {
         return sized::parse_fen(fen);

@@ -13,6 +13,7 @@
 
 #include "board/index.hpp"
 #include "board/sized.hpp"
+#include "tablebase/board_types.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/graph.hpp"
 #include "tablebase/policy.hpp"
@@ -27,11 +28,8 @@ template <class Table>
 struct Tables;
 
 template <>
-struct Tables<Tablebase> {
+struct Tables<Tablebase> : BoardTypes<rookie::Position> {
     using Position = rookie::Position;
-    using Graph = PositionGraph;
-    using Policy = MovePolicy;
-    using Distribution = MoveDistribution;
     static constexpr std::array<int, 1> CheckedSizes = {8};    // by check_consistency
     static constexpr std::array<int, 1> PlayedSizes = {8};     // by best moves to mate
     static constexpr std::array<int, 1> EvaluatedSizes = {8};  // by the exact evaluator
@@ -55,11 +53,8 @@ struct Tables<Tablebase> {
 };
 
 template <>
-struct Tables<sized::SizedTablebase> {
+struct Tables<sized::SizedTablebase> : BoardTypes<sized::Position> {
     using Position = sized::Position;
-    using Graph = sized::SizedGraph;
-    using Policy = SizedMovePolicy;
-    using Distribution = SizedMoveDistribution;
     static constexpr std::array<int, 3> CheckedSizes = {3, 5, 9};
     static constexpr std::array<int, 2> PlayedSizes = {10, 12};
     static constexpr std::array<int, 4> EvaluatedSizes = {4, 5, 6, 7};

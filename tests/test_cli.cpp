@@ -284,20 +284,16 @@ TEST_CASE("train --size learns on a small board and eval --size plays the policy
 
     // The paper's protocol on 6x6: the learned policy under the shield mates the best defence
     // in every game; bare, it plays games too.
-    r = run_command(rookie_binary() +
-                    " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --defender "
-                    "optimal --positions 30 --repeat 2 --json --quiet" +
-                    db);
-    REQUIRE(r.exit_code == 0);
-    REQUIRE_THAT(r.out, Catch::Contains("\"games\":60,\"mates\":60,"));
-    REQUIRE_THAT(r.out, Catch::Contains("\"size\":6"));
     // Under the budget shield too: the game carries its budget from move to move.
-    r = run_command(rookie_binary() +
-                    " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --defender "
-                    "optimal --shield budget --positions 30 --repeat 2 --json --quiet" +
-                    db);
-    REQUIRE(r.exit_code == 0);
-    REQUIRE_THAT(r.out, Catch::Contains("\"games\":60,\"mates\":60,"));
+    for (const char* shield : {"progress", "budget"}) {
+        r = run_command(rookie_binary() +
+                        " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --defender "
+                        "optimal --positions 30 --repeat 2 --json --quiet --shield " +
+                        shield + db);
+        REQUIRE(r.exit_code == 0);
+        REQUIRE_THAT(r.out, Catch::Contains("\"games\":60,\"mates\":60,"));
+        REQUIRE_THAT(r.out, Catch::Contains("\"size\":6"));
+    }
     r = run_command(rookie_binary() +
                     " eval --size 6 --strategy learned --policy krk-random-5x5-s3 --shield none "
                     "--positions 30 --json --quiet" +
@@ -852,6 +848,16 @@ TEST_CASE("play --size 10: hint, a refused move, a judged one, explain, undo, ne
     // Ten ranks, the numbers right-aligned, ten files.
     REQUIRE_THAT(r.out, Catch::Contains("\n10  . . . . . . . . . .\n 9  . . . . . . . . . .\n"));
     REQUIRE_THAT(r.out, Catch::Contains("\n 1  R . . . . . . . . .\n    a b c d e f g h i j\n"));
+}
+
+TEST_CASE("play help gives its move formats with a legal move of the board on the board", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    // On 4x4 there is no e1: the example is the position's first legal move, Ka1 here.
+    const auto r = run_command(rookie_binary() + " play --ascii --fen 'k3/4/1K2/3R w - - 0 1'" + db,
+                               "help\nquit\n");
+    REQUIRE(r.exit_code == 0);
+    REQUIRE_THAT(r.out, Catch::Contains("moves in SAN (Ka1) or UCI (b2a1); commands: new"));
 }
 
 TEST_CASE("play --size: bad sizes, FENs of another board and misplaced shields refused", "[cli]") {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <type_traits>
 #include <vector>
 
 #include "board/fen.hpp"
@@ -39,13 +40,15 @@ void walk(const P& p, int depth, const std::function<void(const P&)>& visit) {
 
 }  // namespace
 
-// Walks from random starts until a million nodes on each board; on n x n the starts cycle
-// through every size 3..16 (about 45 starts, three or four of each size, both sides to move).
+// Walks from random starts: all 300 on 8x8 (some 2.9 million nodes), until a million nodes on
+// n x n, where the starts cycle through every size 3..16 (about 45 starts, three or four of
+// each size, both sides to move) and a node costs about 1.6 times as much.
 TEMPLATE_TEST_CASE("legal moves equal the naive generator's at every node of depth-4 walks",
                    "[board]", Position, sized::Position) {
+    constexpr long Enough = std::is_same_v<TestType, Position> ? 10'000'000 : 1'000'000;
     long nodes = 0, mates = 0, stalemates = 0, kvk = 0;
     for (const TestType& start : Board<TestType>::random(20261212, 300)) {
-        if (nodes >= 1'000'000) break;
+        if (nodes >= Enough) break;
         walk<TestType>(start, 4, [&](const TestType& p) {
             ++nodes;
             const auto naive = testing::naive_moves(p);

@@ -35,21 +35,65 @@ const World& world() {
 }
 
 // A policy as `rookie train --episodes N --seed S` learns it (Q(lambda), 1/n step sizes,
-// against the random king).
-learn::QTable trained(long episodes, std::uint64_t seed) {
-    krk::KrkTableDomain domain(Defender::Random, world().tables);
+// against the random king), from a board's tables.
+template <class P>
+learn::QTable trained_on(const krk::BasicKrkTables<P>& tables, long games, std::uint64_t seed) {
+    krk::BasicKrkTableDomain<P> domain(Defender::Random, tables);
     learn::QTable q;
     learn::LearnerSettings set;
     set.schedule = learn::AlphaSchedule::Visits;
     learn::Rng rng(seed);
-    learn::train(domain, q, set, rng, 0, episodes);
+    learn::train(domain, q, set, rng, 0, games);
     return q;
+}
+// The same on the 8x8 board.
+learn::QTable trained(long episodes, std::uint64_t seed) {
+    return trained_on(world().tables, episodes, seed);
 }
 
 // Every start gets the same r-action, whatever it does: the least helpful policy there is.
 krk::Choices everywhere(int action) {
     return krk::Choices(world().graph.white_count(),
                         {std::uint8_t(action), krk::NoChoice, krk::NoChoice});
+}
+
+// Plays `games` games from start s under the budget shield against the random king: the
+// budget starts at the bound and falls by one each move, every game ends in mate (never
+// stalemate, never the rook lost) within the bound, and the mean length is the exact value
+// within 4.5 standard errors.
+template <class P>
+void check_budget_games(const krk::BasicShield<P>& shield, const krk::Certificate& certificate,
+                        const ExactEvaluation& exact, std::uint32_t s, int games, learn::Rng& rng) {
+    const auto& g = shield.tables().graph();
+    typename BoardTypes<P>::Distribution dist;
+    const int bound = certificate.bound(s);
+    double sum = 0, sum_sq = 0;
+    for (int k = 0; k < games; ++k) {
+        krk::BasicShieldedGame<P> game(shield, krk::ShieldMemory::Budget);
+        P p = g.white_position(s);
+        int moves = 0;
+        for (;;) {
+            game.moves(p, dist);
+            REQUIRE(game.budget() == bound - moves);
+            p = make_move(p, dist.sample(rng));
+            ++moves;
+            const auto replies = legal_moves(p);
+            if (replies.empty()) {
+                REQUIRE(in_check(p));
+                break;
+            }
+            p = make_move(
+                p, replies[std::uniform_int_distribution<std::size_t>(0, replies.size() - 1)(rng)]);
+            REQUIRE(p.has_rook());
+        }
+        REQUIRE(moves <= bound);
+        sum += moves;
+        sum_sq += double(moves) * moves;
+    }
+    const double mean = sum / games;
+    const double se = std::sqrt(std::max(1e-12, sum_sq / games - mean * mean) / games);
+    INFO("start " << s << ": played " << mean << ", exact " << exact.expected_moves[s]);
+    REQUIRE(std::abs(mean - exact.expected_moves[s]) < 4.5 * se + 1e-9);
 }
 
 }  // namespace
@@ -149,39 +193,8 @@ TEST_CASE("the budget shield in played games: its memory, within the bound, as e
     const krk::Shield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
     const auto exact = krk::evaluate_shielded(shield, Defender::Random, krk::ShieldMemory::Budget);
     learn::Rng rng(5);
-    MoveDistribution dist;
-    for (const std::uint32_t s : {std::uint32_t(0), g.white_count() / 3, g.white_count() - 1}) {
-        const int bound = w.certificate.bound(s);
-        double sum = 0, sum_sq = 0;
-        constexpr int Games = 3000;
-        for (int k = 0; k < Games; ++k) {
-            krk::ShieldedGame game(shield, krk::ShieldMemory::Budget);
-            Position p = g.white_position(s);
-            int moves = 0;
-            for (;;) {
-                game.moves(p, dist);
-                // The budget starts at the bound and falls by one each move.
-                REQUIRE(game.budget() == bound - moves);
-                p = make_move(p, dist.sample(rng));
-                ++moves;
-                const MoveList replies = legal_moves(p);
-                if (replies.empty()) {
-                    REQUIRE(in_check(p));  // mate, never stalemate
-                    break;
-                }
-                p = make_move(p, replies[std::uniform_int_distribution<std::size_t>(
-                                     0, replies.size() - 1)(rng)]);
-                REQUIRE(p.has_rook());
-            }
-            REQUIRE(moves <= bound);
-            sum += moves;
-            sum_sq += double(moves) * moves;
-        }
-        const double mean = sum / Games;
-        const double se = std::sqrt(std::max(1e-12, sum_sq / Games - mean * mean) / Games);
-        INFO("start " << s << ": played " << mean << ", exact " << exact.expected_moves[s]);
-        REQUIRE(std::abs(mean - exact.expected_moves[s]) < 4.5 * se + 1e-9);
-    }
+    for (const std::uint32_t s : {std::uint32_t(0), g.white_count() / 3, g.white_count() - 1})
+        check_budget_games(shield, w.certificate, exact, s, 3000, rng);
 }
 
 namespace {
@@ -238,17 +251,6 @@ struct SizedTablesWorld {
     krk::Certificate certificate{tables};
     explicit SizedTablesWorld(int n) : tb(sized::build_sized_tablebase(n)) {}
 };
-
-// A policy learned on the n x n board from its tables, `games` games against the random king.
-learn::QTable trained_on(const krk::SizedKrkTables& tables, long games, std::uint64_t seed) {
-    krk::SizedKrkTableDomain domain(Defender::Random, tables);
-    learn::QTable q;
-    learn::LearnerSettings set;
-    set.schedule = learn::AlphaSchedule::Visits;
-    learn::Rng rng(seed);
-    learn::train(domain, q, set, rng, 0, games);
-    return q;
-}
 
 // A distribution's moves as sorted UCI strings, to compare moves across boards and orders.
 template <class Distribution>
@@ -352,36 +354,6 @@ TEST_CASE("the n x n budget shield in played games: its memory, within the bound
     const krk::SizedShield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
     const auto exact = krk::evaluate_shielded(shield, Defender::Random, krk::ShieldMemory::Budget);
     learn::Rng rng(7);
-    SizedMoveDistribution dist;
-    for (const std::uint32_t s : {std::uint32_t(0), w.graph.white_count() / 2}) {
-        const int bound = w.certificate.bound(s);
-        double sum = 0, sum_sq = 0;
-        constexpr int Games = 2000;
-        for (int k = 0; k < Games; ++k) {
-            krk::SizedShieldedGame game(shield, krk::ShieldMemory::Budget);
-            sized::Position p = w.graph.white_position(s);
-            int moves = 0;
-            for (;;) {
-                game.moves(p, dist);
-                REQUIRE(game.budget() == bound - moves);  // falls by one each move
-                p = make_move(p, dist.sample(rng));
-                ++moves;
-                const sized::MoveList replies = legal_moves(p);
-                if (replies.empty()) {
-                    REQUIRE(in_check(p));  // mate, never stalemate
-                    break;
-                }
-                p = make_move(p, replies[std::uniform_int_distribution<std::size_t>(
-                                     0, replies.size() - 1)(rng)]);
-                REQUIRE(p.has_rook());
-            }
-            REQUIRE(moves <= bound);
-            sum += moves;
-            sum_sq += double(moves) * moves;
-        }
-        const double mean = sum / Games;
-        const double se = std::sqrt(std::max(1e-12, sum_sq / Games - mean * mean) / Games);
-        INFO("start " << s << ": played " << mean << ", exact " << exact.expected_moves[s]);
-        REQUIRE(std::abs(mean - exact.expected_moves[s]) < 4.5 * se + 1e-9);
-    }
+    for (const std::uint32_t s : {std::uint32_t(0), w.graph.white_count() / 2})
+        check_budget_games(shield, w.certificate, exact, s, 2000, rng);
 }

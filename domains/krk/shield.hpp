@@ -108,16 +108,11 @@ struct ShieldChoice {
     std::uint64_t moves = 0;
 };
 
-/// The move distribution of a board's move policies.
-template <class P>
-using DistributionOf =
-    std::conditional_t<std::is_same_v<P, Position>, MoveDistribution, SizedMoveDistribution>;
-
 template <class P>
 class BasicShield {
   public:
     using Tables = BasicKrkTables<P>;
-    using Distribution = DistributionOf<P>;
+    using Distribution = typename BoardTypes<P>::Distribution;
 
     BasicShield(const Tables& tables, const Certificate& certificate, Choices choices);
 
@@ -148,7 +143,7 @@ using SizedShield = BasicShield<sized::Position>;
 template <class P>
 class BasicShieldedGame {
   public:
-    using Distribution = DistributionOf<P>;
+    using Distribution = typename BoardTypes<P>::Distribution;
     BasicShieldedGame(const BasicShield<P>& shield, ShieldMemory memory)
         : shield_(shield), memory_(memory) {}
     ShieldChoice moves(const P& p, Distribution& out);
