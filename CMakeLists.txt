@@ -34,6 +34,7 @@ add_subdirectory(domains/grid)
 add_subdirectory(domains/taxi)
 add_subdirectory(bench)
 add_subdirectory(experiments)
+add_subdirectory(serve)
 add_subdirectory(app)
 
 include(CTest)

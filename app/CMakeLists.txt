@@ -3,14 +3,15 @@ find_package(Threads REQUIRED)
 add_library(rookie_app STATIC
   cli.cpp json.cpp version.cpp perft_command.cpp bench_command.cpp demo_command.cpp
   tablebase_command.cpp eval_command.cpp explain_command.cpp rspace_command.cpp train_command.cpp policies_command.cpp
-  report_command.cpp sweep_command.cpp interrupt.cpp refuse.cpp fen_input.cpp uci_engine.cpp uci_command.cpp console.cpp play_command.cpp)
+  report_command.cpp sweep_command.cpp interrupt.cpp refuse.cpp fen_input.cpp uci_engine.cpp uci_command.cpp console.cpp play_command.cpp
+  serve_command.cpp)
 add_library(rookie::app ALIAS rookie_app)
 target_include_directories(rookie_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rookie_app PRIVATE ROOKIE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rookie_app PUBLIC rookie::experiments rookie::board rookie::tablebase
                                         rookie::store fmt::fmt nlohmann_json::nlohmann_json
                                         Threads::Threads
-                                 PRIVATE rookie::gaviota rookie::plot rookie::bench CLI11::CLI11
+                                 PRIVATE rookie::gaviota rookie::plot rookie::bench rookie::serve CLI11::CLI11
                                          rookie::warnings)
 
 add_executable(rookie main.cpp)

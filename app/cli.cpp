@@ -383,6 +383,25 @@ Command add_policies(CLI::App& app, PoliciesOptions& o) {
     return {cmd, [&o] { return run_policies(o); }};
 }
 
+Command add_serve(CLI::App& app, ServeOptions& o) {
+    auto* cmd = app.add_subcommand(
+        "serve", "HTTP server: the Lichess tablebase API, explain, engine moves (docs/serve.md)");
+    cmd->add_option("--host", o.host, "Address to listen on (another than localhost exposes it)")
+        ->capture_default_str();
+    cmd->add_option("--port", o.port, "Port (0: any free one, printed)")
+        ->check(CLI::Range(0, 65535))
+        ->capture_default_str();
+    cmd->add_option("--threads", o.threads,
+                    "Server threads: one per kept-alive connection, so at least the clients")
+        ->check(CLI::Range(1, 256))
+        ->capture_default_str();
+    add_db(cmd, o.db);
+    cmd->add_option("--static", o.static_dir,
+                    "Directory of the page's files (default: the repository's serve/static)");
+    cmd->add_flag("--quiet", o.quiet, "Say nothing on stderr about tables built in memory");
+    return {cmd, [&o] { return run_serve(o); }};
+}
+
 Command add_play(CLI::App& app, PlayOptions& o) {
     auto* cmd =
         app.add_subcommand("play", "Play KRK against rookie in the console (or through a pipe)");
@@ -487,6 +506,7 @@ struct Options {
     ExplainOptions explain;
     RSpaceOptions rspace;
     DemoOptions demo;
+    ServeOptions serve;
 };
 
 std::vector<Command> add_commands(CLI::App& app, Options& o) {
@@ -514,6 +534,7 @@ std::vector<Command> add_commands(CLI::App& app, Options& o) {
     all.push_back(add_play(app, o.play));
     all.push_back(add_explain(app, o.explain));
     all.push_back(add_rspace(app, o.rspace));
+    all.push_back(add_serve(app, o.serve));
     return all;
 }
 

@@ -106,6 +106,17 @@ struct PoliciesOptions {
 };
 int run_policies(const PoliciesOptions& options);
 
+/// serve's options (serve/server.hpp): where to listen and what to serve.
+struct ServeOptions {
+    std::string host = "127.0.0.1";
+    int port = 8080;  // 0: any free port
+    int threads = 8;
+    std::optional<std::string> db;
+    std::optional<std::string> static_dir;  // default: the repository's serve/static
+    bool quiet = false;
+};
+int run_serve(const ServeOptions& options);
+
 /// report's options: what to report (experiments/report.hpp), and whether to say progress.
 struct ReportOptions : ReportRequest {
     bool quiet = false;
