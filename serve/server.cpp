@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include "serve/static_files.hpp"
 
@@ -63,29 +64,35 @@ struct Server::Impl {
         res.set_content(std::move(f.body), f.content_type.c_str());
     }
 
-    // Only reads are served: preflight requests are answered, other methods refused.
-    httplib::Server::HandlerResponse screen(const httplib::Request& req,
-                                            httplib::Response& res) const {
-        if (req.method == "GET" || req.method == "HEAD")
-            return httplib::Server::HandlerResponse::Unhandled;
-        if (req.method == "OPTIONS") {
+    // Only reads are served: preflight requests are answered, other methods refused once
+    // their body is read (so that a kept-alive connection stays in step).
+    void refuse_writes() {
+        const auto refuse = [](const httplib::Request&, httplib::Response& res) {
+            write_json(res, error_reply(405, library_error(405)));
+        };
+        http.Post(".*", refuse);
+        http.Put(".*", refuse);
+        http.Patch(".*", refuse);
+        http.Delete(".*", refuse);
+        http.Options(".*", [](const httplib::Request&, httplib::Response& res) {
             res.status = 204;
             res.set_header("Access-Control-Allow-Methods", "GET, HEAD, OPTIONS");
-        } else {
-            write_json(res, error_reply(405, library_error(405)));
-        }
-        return httplib::Server::HandlerResponse::Handled;
+        });
     }
 
     void set_up() {
         http.set_default_headers({{"Access-Control-Allow-Origin", "*"}});
+        // SO_REUSEADDR only: the library's default adds SO_REUSEPORT, which would let a second
+        // server bind the same port and share its connections instead of being refused.
+        http.set_socket_options([](auto sock) {
+            const int yes = 1;
+            setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+        });
         http.set_keep_alive_max_count(1'000'000);
         http.set_payload_max_length(8192);
         const auto threads = static_cast<std::size_t>(options.threads);
         http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
-        http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-            return screen(req, res);
-        });
+        refuse_writes();
         route("/standard", &Service::standard);
         route("/api/explain", &Service::explain);
         route("/api/move", &Service::move);

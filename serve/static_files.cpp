@@ -64,10 +64,12 @@ std::variant<StaticFile, Reply> static_file(const fs::path& root, const std::str
     const fs::path base = fs::canonical(root, ec);
     if (ec) return error_reply(404, "no static files are served");
     fs::path file = fs::weakly_canonical(base / path.substr(1), ec);
-    if (!ec && fs::is_directory(file, ec)) file = fs::weakly_canonical(file / "index.html", ec);
+    std::error_code missing;  // a file that is not there is a 404, not an error
+    if (!ec && fs::is_directory(file, missing))
+        file = fs::weakly_canonical(file / "index.html", ec);
     if (ec || !inside(base, file))
         return error_reply(403, "path outside the served files: " + path);
-    if (!fs::is_regular_file(file, ec)) return error_reply(404, "no such file: " + path);
+    if (!fs::is_regular_file(file, missing)) return error_reply(404, "no such file: " + path);
     std::ifstream in(file, std::ios::binary);
     std::ostringstream body;
     body << in.rdbuf();

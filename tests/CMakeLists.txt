@@ -64,6 +64,7 @@ rookie_test(test_probe_service probe_service test_probe_service.cpp
   LIBS rookie::experiments rookie::store)
 rookie_test(test_demo_sweep demo_sweep test_demo_sweep.cpp
   LIBS rookie::experiments rookie::store)
+rookie_test(test_serve serve RUNS_ROOKIE test_serve.cpp LIBS rookie::serve rookie::httplib)
 
 # The command layer's shape (issue 26): no function in app/ or experiments/ over 60 lines, no
 # app/*_command.cpp over 150 lines, app/ at most 3,000 lines. The script says what is over.
