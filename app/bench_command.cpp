@@ -12,6 +12,7 @@
 #include "app/json.hpp"
 #include "bench/perft_bench.hpp"
 #include "bench/relations_bench.hpp"
+#include "bench/serve_bench.hpp"
 #include "bench/stockfish.hpp"
 #include "bench/tablebase_bench.hpp"
 #include "bench/train_bench.hpp"
@@ -90,9 +91,10 @@ struct FigureGroup {
     std::vector<BenchFigure> (*run)(int repeat);
 };
 
-constexpr std::array<FigureGroup, 3> FigureGroups = {{{"tablebase", run_tablebase_bench},
+constexpr std::array<FigureGroup, 4> FigureGroups = {{{"tablebase", run_tablebase_bench},
                                                       {"train", run_train_bench},
-                                                      {"relations", run_relations_bench}}};
+                                                      {"relations", run_relations_bench},
+                                                      {"serve", run_serve_bench}}};
 
 // Runs what was asked, printing text as each part ends, or collecting the JSON object in
 // `json`; the exit code.

@@ -88,8 +88,9 @@ Command add_perft(CLI::App& app, PerftOptions& o) {
 
 Command add_bench(CLI::App& app, BenchOptions& o, bool& no_stockfish) {
     auto* cmd = app.add_subcommand("bench", "Speed figures, one line each");
-    cmd->add_option("what", o.what, "Which benchmark: perft, tablebase, relations, train or all")
-        ->check(CLI::IsMember({"perft", "tablebase", "relations", "train", "all"}))
+    cmd->add_option("what", o.what,
+                    "Which benchmark: perft, tablebase, relations, train, serve or all")
+        ->check(CLI::IsMember({"perft", "tablebase", "relations", "train", "serve", "all"}))
         ->capture_default_str();
     cmd->add_option("--depth", o.perft_depth, "Perft depth")
         ->check(CLI::Range(1, 10))

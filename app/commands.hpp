@@ -24,7 +24,7 @@ struct PerftOptions {
 int run_perft(const PerftOptions& options);
 
 struct BenchOptions {
-    std::string what = "all";  // perft | tablebase | relations | train | all
+    std::string what = "all";  // perft | tablebase | relations | train | serve | all
     int perft_depth = 8;
     int repeat = 1;
     bool stockfish = true;

@@ -83,7 +83,10 @@ struct Server::Impl {
     void set_up() {
         http.set_default_headers({{"Access-Control-Allow-Origin", "*"}});
         // SO_REUSEADDR only: the library's default adds SO_REUSEPORT, which would let a second
-        // server bind the same port and share its connections instead of being refused.
+        // server bind the same port and share its connections instead of being refused. No
+        // Nagle delay: a response's header and body go out in two writes, and a client's delayed
+        // ACK would hold the second 40 ms.
+        http.set_tcp_nodelay(true);
         http.set_socket_options([](auto sock) {
             const int yes = 1;
             setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));

@@ -45,6 +45,7 @@ class RunningServer {
         port_ = std::stoi(line->substr(colon + 1));
         client_ = std::make_unique<httplib::Client>("127.0.0.1", port_);
         client_->set_keep_alive(true);
+        client_->set_tcp_nodelay(true);
         client_->set_read_timeout(120);
     }
 
