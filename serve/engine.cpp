@@ -189,8 +189,13 @@ std::optional<std::string> Engine::plan(const MoveRequest& r, int size, Plan& ou
         return r.policy.empty() ? fmt::format("no stored KRK policy in '{}'", db_.string())
                                 : fmt::format("unknown policy '{}'", r.policy);
     if (size != 8) {
-        const auto mode = sized_shield(r.shield, size);
+        const auto mode = sized_shield(r.shield);
         if (!mode) return mode.error();
+        // The budget's memory on n x n would mean tabulating the board's tables (minutes and
+        // gigabytes on 16 x 16) for a per-game state that clients share: not served there.
+        if (*mode == ShieldMode::Budget)
+            return fmt::format("shield 'budget' is served on 8x8 only; on {}x{}: progress or none",
+                               size, size);
         out.shield = *mode;
         return std::nullopt;
     }
@@ -267,7 +272,7 @@ MoveReply Engine::move(const MoveRequest& r, const sized::SizedTablebase& tb) {
     if (how.strategy == "learned" && how.shield == ShieldMode::None)
         policy = krk::sized_learned_policy(how.policy->q);
     else if (how.strategy == "learned")
-        policy = board.ctx.learned_shield().policy(how.policy->q);
+        policy = board.ctx.progress_shield().policy(how.policy->q);
     else
         policy = *make_strategy(how.strategy, board.ctx);
     SizedMoveDistribution dist;
@@ -317,7 +322,7 @@ Json Engine::choices(const sized::Position& p, const sized::SizedTablebase& tb) 
         const Policy& policy = *policies_.at(name);
         const int choice = krk::learned_choice(policy.q, p, a, s);
         SizedMoveDistribution allowed;
-        board_of(tb).ctx.learned_shield().policy(policy.q)(p, allowed);
+        board_of(tb).ctx.progress_shield().policy(policy.q)(p, allowed);
         const int plays = raction_of(p, a, s, allowed.begin()->move, choice);
         out.push_back({{"policy", name},
                        {"choice", raction_name(choice)},

@@ -307,6 +307,12 @@ TEST_CASE("serve's explain, policies and engine moves agree with the commands an
     REQUIRE(served[0]["name"] == "p1");
     REQUIRE(served[0]["served"] == true);
 
+    // On n x n the budget shield is not served (its tables would take minutes): a 400, said.
+    const auto [status, body] =
+        server.get("/api/move?size=6&shield=budget&fen=6/6/2k3/6/6/K4R_w_-_-_0_1");
+    REQUIRE(status == 400);
+    REQUIRE_THAT(body, Catch::Contains("served on 8x8 only"));
+
     const auto positions = rookie::testing::random_positions(7, 40);
     for (std::size_t i = 0; i < positions.size(); ++i) {
         const std::string fen = rookie::to_fen(positions[i], i % 4 >= 2);
