@@ -68,6 +68,15 @@ rookie_test(test_demo_sweep demo_sweep test_demo_sweep.cpp
   LIBS rookie::experiments rookie::store)
 rookie_test(test_serve serve RUNS_ROOKIE test_serve.cpp LIBS rookie::serve rookie::httplib)
 
+# The page of `rookie serve` in Debian's chromium, headless (issue 30): a FEN, the move table
+# against /standard, a game to mate, 10x10, screenshots in build/page/. Not under the sanitizers:
+# it tests the page, and test_serve the server under them.
+if(NOT ROOKIE_SANITIZE)
+  add_test(NAME serve.page COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_page.py
+                                   --rookie $<TARGET_FILE:rookie> --out ${CMAKE_BINARY_DIR}/page)
+  set_tests_properties(serve.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 # The command layer's shape (issue 26): no function in app/ or experiments/ over 60 lines, no
 # app/*_command.cpp over 150 lines, app/ at most 3,000 lines. The script says what is over.
 add_test(NAME code.shape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/code_shape.py
