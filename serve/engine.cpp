@@ -23,6 +23,7 @@ namespace rookie::serve {
 namespace {
 
 using Json = nlohmann::ordered_json;
+using krk::raction_name;
 
 MoveReply refused(std::string why) {
     return {{}, std::move(why)};
@@ -43,10 +44,6 @@ auto draw(const Dist& d, std::mt19937_64& rng) {
         x -= w.weight;
     }
     return (d.end() - 1)->move;
-}
-
-std::string_view raction_name(int k) {
-    return krk::raction_table()[static_cast<std::size_t>(k)].name;
 }
 
 // The r-action of state s that move m stands for: `prefer` if its moves include m, else the
@@ -221,6 +218,21 @@ krk::ShieldedGame& Engine::game_of(Policy& policy, ShieldMode mode) {
     return *game;
 }
 
+// The reply's body for the rook side's move m in p, on either board: its notation and the
+// position after it (`said`), the strategy, and the why (with the learned policy's own choice).
+template <class P, class M>
+Json Engine::rook_reply(const Plan& how, const P& p, M m, const Said& said) {
+    const auto a = krk::analyse(p);
+    const int learned =
+        how.policy ? krk::learned_choice(how.policy->q, p, a, krk::rstate(p, a)) : -1;
+    Json body{{"uci", said.uci}, {"san", said.san}, {"strategy", how.strategy}};
+    if (how.policy) body.update({{"policy", how.policy->name}, {"shield", to_string(how.shield)}});
+    body.update(rook_why(how.strategy, p, a, m, learned));
+    body["fen_after"] = said.fen_after;
+    body["dtm_after"] = said.dtm_after ? Json(*said.dtm_after) : Json(nullptr);
+    return body;
+}
+
 MoveReply Engine::move(const MoveRequest& r) {
     const auto parsed = parse_fen_oriented(r.fen);
     if (!parsed) return refused("bad FEN: " + parsed.error());
@@ -243,19 +255,11 @@ MoveReply Engine::move(const MoveRequest& r) {
     MoveDistribution dist;
     policy(p, dist);
     const Move m = draw(dist, rng_);
-    const krk::Analysis a = krk::analyse(p);
-    const int learned =
-        how.policy ? krk::learned_choice(how.policy->q, p, a, krk::rstate(p, a)) : -1;
     const Position after = make_move(p, m);
-    Json body{{"uci", to_uci(parsed->to_original(m))},
-              {"san", to_san(*parsed, m)},
-              {"strategy", how.strategy}};
-    if (how.policy) body.update({{"policy", how.policy->name}, {"shield", to_string(how.shield)}});
-    body.update(rook_why(how.strategy, p, a, m, learned));
-    body["fen_after"] = to_fen(after, parsed->flipped);
-    const auto dtm = ctx_.tablebase().probe(after).dtm;
-    body["dtm_after"] = dtm ? Json(*dtm) : Json(nullptr);
-    return {std::move(body), std::nullopt};
+    return {rook_reply(how, p, m,
+                       {to_uci(parsed->to_original(m)), to_san(*parsed, m),
+                        to_fen(after, parsed->flipped), ctx_.tablebase().probe(after).dtm}),
+            std::nullopt};
 }
 
 MoveReply Engine::move(const MoveRequest& r, const sized::SizedTablebase& tb) {
@@ -278,17 +282,11 @@ MoveReply Engine::move(const MoveRequest& r, const sized::SizedTablebase& tb) {
     SizedMoveDistribution dist;
     policy(p, dist);
     const sized::Move m = draw(dist, rng_);
-    const krk::SizedAnalysis a = krk::analyse(p);
-    const int learned =
-        how.policy ? krk::learned_choice(how.policy->q, p, a, krk::rstate(p, a)) : -1;
     const sized::Position after = sized::make_move(p, m);
-    Json body{{"uci", sized::to_uci(m)}, {"san", sized::to_san(p, m)}, {"strategy", how.strategy}};
-    if (how.policy) body.update({{"policy", how.policy->name}, {"shield", to_string(how.shield)}});
-    body.update(rook_why(how.strategy, p, a, m, learned));
-    body["fen_after"] = sized::to_fen(after);
-    const auto dtm = tb.probe(after).dtm;
-    body["dtm_after"] = dtm ? Json(*dtm) : Json(nullptr);
-    return {std::move(body), std::nullopt};
+    return {rook_reply(
+                how, p, m,
+                {sized::to_uci(m), sized::to_san(p, m), sized::to_fen(after), tb.probe(after).dtm}),
+            std::nullopt};
 }
 
 Json Engine::choices(const Position& p) {

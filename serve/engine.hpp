@@ -75,6 +75,13 @@ class Engine {
         Policy* policy = nullptr;  // for `learned`
         ShieldMode shield = ShieldMode::Progress;
     };
+    /// A rook-side move as the reply gives it: notation, and the position after with its DTM.
+    struct Said {
+        std::string uci, san, fen_after;
+        std::optional<int> dtm_after;
+    };
+    template <class P, class M>
+    static nlohmann::ordered_json rook_reply(const Plan& how, const P& p, M m, const Said& said);
     /// The request's plan on the board of `size`, or why it is refused.
     std::optional<std::string> plan(const MoveRequest& r, int size, Plan& out);
     Policy* find(const std::string& name);

@@ -230,7 +230,7 @@ def run(args, work):
         check(len(rows) == len(probe(base, fen)["moves"]) > 0, "an empty move table")
         check(browser.js("document.getElementById('verdict').textContent") == "White to move mates in 16.",
               "the verdict of the typed FEN")
-        check(browser.js("document.querySelectorAll('#relations li').length") > 0, "no relation shown")
+        browser.wait("document.querySelectorAll('#relations li').length > 0", "the relational view")
         # An r-action picked in the relational view is drawn as arrows on the board.
         browser.js("document.querySelector('#ractions button[data-raction=\"rook_safe\"]').click(); true")
         check(browser.js("document.querySelectorAll('#board line.arrow').length") == 2,

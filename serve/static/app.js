@@ -420,13 +420,14 @@ function drawMoves() {
   }
 }
 
-function drawExplain() {
+function drawExplain(explaining = false) {
   const x = state.explain;
   $("explain").hidden = !x;
   if (!x) {
     const over = state.probe && state.probe.moves.length === 0;
-    $("explain-note").textContent = over ? "The game is over here."
-      : "The lone king is to move: the relations and r-actions describe the rook's side's positions.";
+    $("explain-note").textContent = explaining ? "Computing the relational view…"
+      : over ? "The game is over here."
+        : "The lone king is to move: the relations and r-actions describe the rook's side's positions.";
     return;
   }
   $("explain-note").textContent = "";
@@ -573,8 +574,9 @@ function checkEnd() {
   else if (g.seen.get(key) >= 3) [g.result, g.reason] = ["1/2-1/2", "threefold repetition"];
 }
 
-// Shows a position: asks the server for its values (and the relational view when the rook's
-// side is to move), then lets rookie move if it is rookie's turn.
+// Shows a position: asks the server for its values, shows them, lets rookie move if it is
+// rookie's turn, and meanwhile asks for the relational view when the rook's side is to move (the
+// first one on a large board waits for the shield's proof: seconds).
 async function show(fen, { inGame = false } = {}) {
   const seq = ++state.seq;
   let pos;
@@ -584,37 +586,47 @@ async function show(fen, { inGame = false } = {}) {
     showError(`FEN: ${e.message}`);
     return;
   }
-  if (!hasRook(pos) && inGame) {
-    Object.assign(state, { pos, probe: { moves: [], checkmate: false, stalemate: false, category: "draw" }, explain: null });
-    finishShow();
-    return;
-  }
-  try {
-    const params = { fen: toFen(pos), ...(pos.n !== 8 ? { size: pos.n } : {}) };
-    const probe = await get("/standard", params);
-    const explain = pos.turn === rookSide(pos) && probe.moves.length ? await get("/api/explain", params) : null;
-    if (seq !== state.seq) return;
-    if (!inGame) {
-      newLine(toFen(pos));
-      $("why").textContent = "";
+  const params = { fen: toFen(pos), ...(pos.n !== 8 ? { size: pos.n } : {}) };
+  let probe = { moves: [], checkmate: false, stalemate: false, category: "draw" };
+  if (hasRook(pos) || !inGame) {
+    try {
+      probe = await get("/standard", params);
+    } catch (e) {
+      if (seq === state.seq) showError(e.message);
+      return;
     }
-    Object.assign(state, { pos, probe, explain, selected: null, hoverMove: null });
-    state.highlight = explain ? (explain.policies[0]?.shield.plays ?? explain.manual) : null;
-    showError("");
-    finishShow();
+  }
+  if (seq !== state.seq) return;
+  if (!inGame) {
+    newLine(toFen(pos));
+    $("why").textContent = "";
+  }
+  Object.assign(state, { pos, probe, explain: null, selected: null, hoverMove: null, highlight: null });
+  showError("");
+  const explaining = hasRook(pos) && pos.turn === rookSide(pos) && probe.moves.length > 0;
+  finishShow(explaining);
+  if (!explaining) return;
+  try {
+    const explain = await get("/api/explain", params);
+    if (seq !== state.seq) return;
+    state.explain = explain;
+    state.highlight = explain.policies[0]?.shield.plays ?? explain.manual;
+    drawExplain();
+    drawMoves();
+    drawBoard();
   } catch (e) {
     if (seq === state.seq) showError(e.message);
   }
 }
 
-function finishShow() {
+function finishShow(explaining = false) {
   $("fen").value = toFen(state.pos);
   $("size").value = String(state.pos.n);
   const g = state.game;
   checkEnd();
   drawBoard();
   drawMoves();
-  drawExplain();
+  drawExplain(explaining);
   drawGame();
   drawStatus();
   if (g.active && !g.result && g.human !== state.pos.turn) engineMove();
