@@ -3,17 +3,19 @@
 #include <chrono>
 
 #include "base/statistics.hpp"
+#include "base/stopwatch.hpp"
 #include "board/index.hpp"
 #include "ractions/ractions.hpp"
 
 namespace rookie {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
 volatile std::uint32_t relations_sink = 0;
-}
+}  // namespace
 
 std::vector<BenchFigure> run_relations_bench(int repeat) {
-    using Clock = std::chrono::steady_clock;
     std::vector<Position> positions;
     for (std::uint32_t i = 0; i < IndexSize / 2; ++i) {
         const Position p = position_from_index(i);
@@ -24,7 +26,7 @@ std::vector<BenchFigure> run_relations_bench(int repeat) {
         std::uint32_t sum = 0;
         auto start = Clock::now();
         for (const Position& p : positions) sum += krk::rstate(p);
-        double s = std::chrono::duration<double>(Clock::now() - start).count();
+        double s = seconds_since(start);
         rstate_rate.push_back(double(positions.size()) / s);
 
         start = Clock::now();
@@ -35,7 +37,7 @@ std::vector<BenchFigure> run_relations_bench(int repeat) {
                 if (krk::applicable(ra, st))
                     sum += static_cast<std::uint32_t>(ra.instantiate(p, a).size());
         }
-        s = std::chrono::duration<double>(Clock::now() - start).count();
+        s = seconds_since(start);
         instantiate_rate.push_back(double(positions.size()) / s);
         relations_sink = sum;
     }

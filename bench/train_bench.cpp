@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "base/statistics.hpp"
+#include "base/stopwatch.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/shield.hpp"
 #include "learner/train.hpp"
@@ -15,13 +16,11 @@ namespace rookie {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 // The n x n board's figures: tabulating its tables (6x6 and 10x10), and on 6x6 training games
 // per second with them, the same learner and defender as the 8x8 figure.
 std::vector<BenchFigure> sized_train_figures(int repeat, long games) {
-    using Clock = std::chrono::steady_clock;
-    auto seconds = [](Clock::time_point t) {
-        return std::chrono::duration<double>(Clock::now() - t).count();
-    };
     std::vector<BenchFigure> out;
     for (const int n : {6, 10}) {
         const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
@@ -29,7 +28,7 @@ std::vector<BenchFigure> sized_train_figures(int repeat, long games) {
         const auto start = Clock::now();
         const krk::SizedKrkTables tables(graph, tb);
         out.push_back({fmt::format("tabulate r-states and r-actions of all {}x{} positions", n, n),
-                       seconds(start) * 1e3, "ms", ""});
+                       seconds_since(start) * 1e3, "ms", ""});
         if (n != 6) continue;
         learn::LearnerSettings set;
         set.schedule = learn::AlphaSchedule::Visits;
@@ -40,7 +39,7 @@ std::vector<BenchFigure> sized_train_figures(int repeat, long games) {
             learn::Rng rng(static_cast<std::uint64_t>(r + 1));
             const auto begin = Clock::now();
             static_cast<void>(learn::train(domain, q, set, rng, 0, games));
-            rate.push_back(double(games) / seconds(begin));
+            rate.push_back(double(games) / seconds_since(begin));
         }
         out.push_back(
             {"KRK training games per second on 6x6, tables, one core", median(rate), "/s", ""});
@@ -51,15 +50,11 @@ std::vector<BenchFigure> sized_train_figures(int repeat, long games) {
 }  // namespace
 
 std::vector<BenchFigure> run_train_bench(int repeat) {
-    using Clock = std::chrono::steady_clock;
-    auto seconds = [](Clock::time_point t) {
-        return std::chrono::duration<double>(Clock::now() - t).count();
-    };
     const Tablebase tb = build_tablebase();
     const PositionGraph graph(tb);
     auto start = Clock::now();
     const krk::KrkTables tables(graph, tb);
-    const double tabulate = seconds(start);
+    const double tabulate = seconds_since(start);
 
     learn::LearnerSettings set;
     set.schedule = learn::AlphaSchedule::Visits;
@@ -70,7 +65,7 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
         krk::KrkTableDomain domain(defender, tables);
         const auto begin = Clock::now();
         static_cast<void>(learn::train(domain, q, set, rng, 0, Games));
-        return seconds(begin);
+        return seconds_since(begin);
     };
     for (int r = 0; r < repeat; ++r) {
         learn::QTable q, q_optimal;
@@ -85,18 +80,18 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
 
         start = Clock::now();
         const krk::Certificate certificate(tables);
-        proof.push_back(seconds(start) * 1e3);
+        proof.push_back(seconds_since(start) * 1e3);
         const krk::Shield shield(tables, certificate, krk::learned_choices(q, tables));
         start = Clock::now();
         static_cast<void>(krk::evaluate_shielded(shield, Defender::Optimal));
-        shielded.push_back(seconds(start) * 1e3);
+        shielded.push_back(seconds_since(start) * 1e3);
 
         constexpr long SlowGames = 1'000;
         krk::KrkDomain direct(Defender::Random, tb);
         learn::QTable q2;
         start = Clock::now();
         static_cast<void>(learn::train(direct, q2, set, rng, 0, SlowGames));
-        slow.push_back(double(SlowGames) / seconds(start));
+        slow.push_back(double(SlowGames) / seconds_since(start));
     }
     std::vector<BenchFigure> out = {
         {"tabulate r-states and r-actions of all positions", tabulate * 1e3, "ms", ""},

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "base/stopwatch.hpp"
 #include "board/fen.hpp"
 #include "board/pgn.hpp"
 #include "domains/krk/learned.hpp"
@@ -19,18 +20,6 @@ namespace rookie {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-Refusal usage(std::string message) {
-    return {std::move(message), Refusal::Kind::Usage};
-}
-
-Refusal data(std::string message) {
-    return {std::move(message), Refusal::Kind::Data};
-}
 
 // ---- KRK, exact ----
 
@@ -103,7 +92,7 @@ Evaluation protocol(const EvaluationOptions& o, const typename BoardTypes<P>::Po
     const auto games =
         play_protocol<P>(policy, defender, tb, o.positions, o.repeat, o.seed, !o.pgn.empty());
     if (!o.pgn.empty() && !write_pgn(o, games, defender))
-        return data(fmt::format("cannot write '{}'", o.pgn));
+        return Refusal::data(fmt::format("cannot write '{}'", o.pgn));
     r.games = games;
     return r;
 }
@@ -113,14 +102,14 @@ Evaluation protocol(const EvaluationOptions& o, const typename BoardTypes<P>::Po
 // Every strategy on n x n, exactly over all starts or by the paper's protocol.
 Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet,
                       int n, Defender defender, bool learned) {
-    if (o.shield && !learned) return usage("--shield applies to --strategy learned");
+    if (o.shield && !learned) return Refusal::usage("--shield applies to --strategy learned");
     const auto shield = sized_shield(o.shield);
-    if (!shield) return usage(shield.error());
+    if (!shield) return Refusal::usage(shield.error());
     // The policy before the tablebase: a missing one is reported before a table is built.
     if (learned) try {
             (void)load_krk_policy(db, o.policy);
         } catch (const std::runtime_error& e) {
-            return data(e.what());
+            return Refusal::data(e.what());
         }
     const sized::SizedTablebase tb = load_sized_tablebase(db, n, quiet);
     SizedStrategyContext ctx(tb);
@@ -160,21 +149,21 @@ Result<int> board_size(const EvaluationOptions& o) {
 
 Evaluation krk_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet) {
     const auto defender = parse_defender(o.defender);
-    if (!defender) return usage(fmt::format("unknown defender '{}'", o.defender));
+    if (!defender) return Refusal::usage(fmt::format("unknown defender '{}'", o.defender));
     const StrategyInfo* info = find_strategy(o.strategy);
-    if (!info) return usage(fmt::format("unknown strategy '{}'", o.strategy));
+    if (!info) return Refusal::usage(fmt::format("unknown strategy '{}'", o.strategy));
     const auto size = board_size(o);
-    if (!size) return usage(size.error());
+    if (!size) return Refusal::usage(size.error());
     if (*size != 8) try {
             return sized_eval(o, db, quiet, *size, *defender, info->learned);
         } catch (const std::runtime_error& e) {
-            return data(e.what());
+            return Refusal::data(e.what());
         }
     std::optional<ShieldMode> shield;
     if (o.shield) {
-        if (!info->learned) return usage("--shield applies to --strategy learned");
+        if (!info->learned) return Refusal::usage("--shield applies to --strategy learned");
         shield = parse_shield(*o.shield);
-        if (!shield) return usage(fmt::format("unknown shield '{}'", *o.shield));
+        if (!shield) return Refusal::usage(fmt::format("unknown shield '{}'", *o.shield));
     }
     const Tablebase tb = load_tablebase(db, quiet);
     StrategyContext ctx(tb);
@@ -184,13 +173,13 @@ Evaluation krk_eval(const EvaluationOptions& o, const std::filesystem::path& db,
     try {
         policy = make_strategy(o.strategy, ctx);
     } catch (const std::runtime_error& e) {
-        return data(e.what());
+        return Refusal::data(e.what());
     }
     if (o.positions > 0) return protocol<Position>(o, *policy, tb, *defender, 8);
     try {
         return exact(o, db, ctx, *defender, info->learned);
     } catch (const std::runtime_error& e) {
-        return data(e.what());
+        return Refusal::data(e.what());
     }
 }
 
@@ -210,30 +199,30 @@ Result<Environment> played_on(const EvaluationOptions& o, const DomainSpec& spec
 Evaluation small_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet,
                       const DomainSpec& spec) {
     if (o.positions > 0)
-        return usage(
+        return Refusal::usage(
             fmt::format("--positions is the KRK protocol; {} is evaluated exactly", spec.name));
     GreedyResult r{&spec, {}, {}, {}, 0, 0, {}, 0, {}};
     store::StoredPolicy stored;
     try {
         stored = load_policy(db, o.policy, spec);
     } catch (const std::runtime_error& e) {
-        return data(e.what());
+        return Refusal::data(e.what());
     }
     r.policy = stored.info;
     r.learned_on = *environment_of(stored.info);  // load_policy checked it
     const auto env = played_on(o, spec, r.learned_on);
-    if (!env) return usage(env.error());
+    if (!env) return Refusal::usage(env.error());
     r.played_on = *env;
     if (r.learned_on.flat && !(r.played_on == r.learned_on))
-        return usage(fmt::format("policy '{}' is flat: its states exist only in {} {}, not in {}",
-                                 r.policy.name, spec.name, r.learned_on.label(),
-                                 r.played_on.label()));
+        return Refusal::usage(
+            fmt::format("policy '{}' is flat: its states exist only in {} {}, not in {}",
+                        r.policy.name, spec.name, r.learned_on.label(), r.played_on.label()));
     TaskContext context(db, quiet);
     std::unique_ptr<Task> task;
     try {
         task = spec.make_task(r.played_on, context);
     } catch (const std::invalid_argument& e) {
-        return usage(e.what());
+        return Refusal::usage(e.what());
     }
     const learn::QTable q = from_policy(stored);
     r.rstates = q.rstates();
@@ -250,8 +239,8 @@ Evaluation small_eval(const EvaluationOptions& o, const std::filesystem::path& d
 
 Evaluation evaluate(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet) {
     const DomainSpec* spec = find_domain(o.domain);
-    if (!spec) return usage(fmt::format("unknown domain '{}'", o.domain));
-    if (auto misplaced = misplaced_option(*spec, o.given)) return usage(*misplaced);
+    if (!spec) return Refusal::usage(fmt::format("unknown domain '{}'", o.domain));
+    if (auto misplaced = misplaced_option(*spec, o.given)) return Refusal::usage(*misplaced);
     if (spec->id == DomainId::Krk) return krk_eval(o, db, quiet);
     return small_eval(o, db, quiet, *spec);
 }

@@ -7,6 +7,8 @@
 
 namespace rookie {
 
+using krk::raction_name;
+
 namespace {
 
 using Json = nlohmann::ordered_json;  // keys in the order they are set, as the docs list them
@@ -18,10 +20,6 @@ Json finite(double x) {
 template <class T>
 Json value_or_null(const std::optional<T>& x) {
     return x ? Json(*x) : Json(nullptr);
-}
-
-std::string_view raction_name(int a) {
-    return krk::raction_table()[std::size_t(a)].name;
 }
 
 Json to_json(const LossReport& l) {

@@ -8,11 +8,9 @@
 
 namespace rookie {
 
-namespace {
+using krk::raction_name;
 
-std::string_view raction_name(int a) {
-    return krk::raction_table()[std::size_t(a)].name;
-}
+namespace {
 
 void append_text(std::string& out, const LossReport& l) {
     auto to = std::back_inserter(out);

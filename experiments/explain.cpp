@@ -13,12 +13,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Refusal data(std::string message) {
-    return {std::move(message), Refusal::Kind::Data};
-}
-
 Refusal not_krk() {
-    return data("relations are defined for K+R vs K with the rook's side to move and a legal move");
+    return Refusal::data(
+        "relations are defined for K+R vs K with the rook's side to move and a legal move");
 }
 
 template <class T>
@@ -74,7 +71,7 @@ Explanation explain(const sized::Position& p, const std::string& given_fen,
 Explained explain_sized(const std::string& fen, int size, const std::filesystem::path& db,
                         bool quiet) {
     const auto p = sized::parse_fen(fen, size);
-    if (!p) return data("bad FEN: " + p.error());
+    if (!p) return Refusal::data("bad FEN: " + p.error());
     if (!p->has_rook() || p->side_to_move != Color::White || sized::count_moves(*p) == 0)
         return not_krk();
     const auto tb = load_sized_tablebase(db, size, quiet);
@@ -87,7 +84,7 @@ Explained explain_position(const std::string& fen, int size, const std::filesyst
                            bool quiet) {
     if (size != 8) return explain_sized(fen, size, db, quiet);
     const auto parsed = parse_fen_oriented(fen);
-    if (!parsed) return data("bad FEN: " + parsed.error());
+    if (!parsed) return Refusal::data("bad FEN: " + parsed.error());
     const Position& p = parsed->position;
     if (!p.has_rook() || p.side_to_move != Color::White || count_moves(p) == 0) return not_krk();
     const Tablebase tb = load_tablebase(db, quiet);

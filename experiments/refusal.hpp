@@ -5,6 +5,7 @@
 // asked for by the user (interrupted).
 
 #include <string>
+#include <utility>
 
 namespace rookie {
 
@@ -12,6 +13,9 @@ struct Refusal {
     enum class Kind { Usage, Data, Interrupted };
     std::string message;
     Kind kind = Kind::Usage;
+
+    [[nodiscard]] static Refusal usage(std::string m) { return {std::move(m), Kind::Usage}; }
+    [[nodiscard]] static Refusal data(std::string m) { return {std::move(m), Kind::Data}; }
 };
 
 }  // namespace rookie

@@ -35,6 +35,8 @@
 
 namespace rookie {
 
+using krk::raction_name;
+
 namespace {
 
 // Experiments of this many runs or more have only their first seed in the strategies table
@@ -518,10 +520,6 @@ void methods_section(const KrkFigures& fig, ReportOutput& out) {
 }
 
 // ---- the r-space ----
-
-std::string_view raction_name(int a) {
-    return krk::raction_table()[std::size_t(a)].name;
-}
 
 // Each learned policy's loss split against the best r-space policy (`rookie rspace optimize`).
 void loss_split(const ReportInput& in, const KrkFigures& fig, ReportOutput& out) {

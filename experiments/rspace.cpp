@@ -85,10 +85,6 @@ std::optional<Refusal> check_size(int size) {
 
 }  // namespace
 
-std::string_view raction_name(int k) {
-    return krk::raction_table()[static_cast<std::size_t>(k)].name;
-}
-
 RSpaceReport survey_rspace_report() {
     RSpaceReport r;
     (void)survey_rspace_report(8, r);

@@ -20,12 +20,12 @@
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/refusal.hpp"  // Refusal
+#include "ractions/ractions.hpp"
 #include "tablebase/evaluate.hpp"
 
 namespace rookie {
 
-/// The name of the k-th r-action (ractions/ractions.hpp's order).
-[[nodiscard]] std::string_view raction_name(int k);
+using krk::raction_name;  // the k-th r-action's name (ractions/ractions.hpp)
 
 // ---- the survey ----
 

@@ -8,15 +8,13 @@
 
 #include <fmt/format.h>
 
+#include "base/stopwatch.hpp"
+
 namespace rookie {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-    return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // The CPU seconds of the calling thread: a run's learning time, whatever else runs beside it.
 double thread_seconds() {
@@ -44,17 +42,13 @@ learn::LearnerSettings settings_from(const TrainingOptions& o, const DomainSpec&
     return s;
 }
 
-Refusal data(std::string message) {
-    return {std::move(message), Refusal::Kind::Data};
-}
-
 // A stored run to continue: refused when it learned elsewhere or over another r-space, or
 // when what it stored cannot be resumed.
 std::optional<Refusal> resume_run(const TrainingOptions& o, const DomainSpec& spec,
                                   const Environment& asked, const store::StoredPolicy& stored,
                                   TrainingRun& run) {
     const auto env = environment_of(stored.info);
-    if (!env) return data(env.error());
+    if (!env) return Refusal::data(env.error());
     if (env->domain != asked.domain)
         return Refusal{fmt::format("policy '{}' is a {} policy, not {}", run.who.name,
                                    stored.info.domain, spec.name)};
@@ -65,12 +59,13 @@ std::optional<Refusal> resume_run(const TrainingOptions& o, const DomainSpec& sp
             "--name)",
             run.who.name, env->label(), env->flat ? " (flat)" : "")};
     if (!current_rspace(stored.info))
-        return data(
+        return Refusal::data(
             fmt::format("policy '{}' was learned over another r-space (version {}, "
                         "this rookie's is {})",
                         run.who.name, stored.info.rspace_hash, current_rspace_hash(stored.info)));
     if (!restore_rng(stored.info.rng_state, run.rng))
-        return data(fmt::format("policy '{}' has no generator state to resume from", run.who.name));
+        return Refusal::data(
+            fmt::format("policy '{}' has no generator state to resume from", run.who.name));
     if (!o.experiment.empty() && o.experiment != stored.info.experiment)
         return Refusal{fmt::format("policy '{}' belongs to experiment '{}'; --resume keeps that",
                                    run.who.name, stored.info.experiment)};
@@ -81,13 +76,13 @@ std::optional<Refusal> resume_run(const TrainingOptions& o, const DomainSpec& sp
     run.q = from_policy(stored);
     if (run.settings.method == learn::Method::Model) {
         if (!stored.model)
-            return data(
+            return Refusal::data(
                 fmt::format("policy '{}' learned with --method model before rookie "
                             "stored its model (schema 8): train a new policy",
                             run.who.name));
         run.model = learn::RModel::from_bytes(*stored.model, run.q.order());
         if (!run.model)
-            return data(
+            return Refusal::data(
                 fmt::format("policy '{}' has a damaged model; it cannot be resumed", run.who.name));
     }
     run.first = stored.info.episodes;

@@ -46,6 +46,11 @@ struct RActionInfo {
 
 [[nodiscard]] const std::array<RActionInfo, RActionCount>& raction_table();
 
+/// The name of r-action k (its index in raction_table()).
+[[nodiscard]] inline std::string_view raction_name(int k) {
+    return raction_table()[static_cast<std::size_t>(k)].name;
+}
+
 [[nodiscard]] constexpr bool applicable(const RActionInfo& r, RState s) {
     return (s & r.required) == r.required && (s & r.excludes) == 0;
 }
