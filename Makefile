@@ -47,8 +47,13 @@ test-release: configure
 	cmake --build build -j $(JOBS)
 	cd build && ctest --output-on-failure -j $(JOBS)
 
+# The sanitizer builds (ASan+UBSan, libFuzzer, TSan) compile with -O1 and line tables only: their
+# reports keep every frame's file and line, and the builds take about half the time of -O2 -g
+# (RelWithDebInfo's default), which made the ASan build alone 20 minutes of make test.
+SANITIZED_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+
 test-asan: deps
-	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROOKIE_SANITIZE=ON -DROOKIE_WERROR=ON -DROOKIE_PYTHON=OFF
+	cmake -S . -B build-asan $(SANITIZED_FLAGS) -DROOKIE_SANITIZE=ON -DROOKIE_WERROR=ON -DROOKIE_PYTHON=OFF
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
@@ -90,7 +95,7 @@ FUZZ_SECONDS ?= 15
 FUZZERS      := fuzz_fen fuzz_move fuzz_uci fuzz_console fuzz_database
 
 fuzz: deps
-	cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 $(SANITIZED_FLAGS) \
 	  -DROOKIE_FUZZ=ON -DROOKIE_SANITIZE=ON -DROOKIE_WERROR=ON -DBUILD_TESTING=OFF \
 	  -DROOKIE_PYTHON=OFF
 	cmake --build build-fuzz -j $(JOBS) --target rookie_fuzzers
@@ -107,7 +112,7 @@ fuzz: deps
 # The UCI engine's threads under ThreadSanitizer (gcc), the uci.* tests only. Not -Werror:
 # with -fsanitize=thread GCC 12 reports a false -Wnull-dereference inside CLI11's headers.
 test-tsan: deps
-	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROOKIE_TSAN=ON -DROOKIE_PYTHON=OFF
+	cmake -S . -B build-tsan $(SANITIZED_FLAGS) -DROOKIE_TSAN=ON -DROOKIE_PYTHON=OFF
 	cmake --build build-tsan -j $(JOBS) --target rookie test_uci
 	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
 	  ctest --output-on-failure -j $(JOBS) -R '^uci\.'
