@@ -37,6 +37,15 @@ add_subdirectory(experiments)
 add_subdirectory(serve)
 add_subdirectory(app)
 
+# The libraries of many translation units compiled as a few unity files: make test sets it for the
+# sanitizer builds, which take half the time of these four libraries per file; the Release build
+# stays per file, so that it still catches a missing include or a clash between two files' names.
+option(ROOKIE_UNITY "Unity-build experiments/, app/, serve/ and bench/" OFF)
+if(ROOKIE_UNITY)
+  set_target_properties(rookie_experiments rookie_app rookie_serve rookie_bench
+                        PROPERTIES UNITY_BUILD ON)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)

@@ -49,8 +49,10 @@ test-release: configure
 
 # The sanitizer builds (ASan+UBSan, libFuzzer, TSan) compile with -O1 and line tables only: their
 # reports keep every frame's file and line, and the builds take about half the time of -O2 -g
-# (RelWithDebInfo's default), which made the ASan build alone 20 minutes of make test.
-SANITIZED_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+# (RelWithDebInfo's default), which made the ASan build alone 20 minutes of make test. They also
+# unity-build the four libraries of many files (ROOKIE_UNITY, CMakeLists.txt).
+SANITIZED_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+                   -DROOKIE_UNITY=ON
 
 test-asan: deps
 	cmake -S . -B build-asan $(SANITIZED_FLAGS) -DROOKIE_SANITIZE=ON -DROOKIE_WERROR=ON -DROOKIE_PYTHON=OFF
