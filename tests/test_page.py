@@ -139,6 +139,8 @@ window.$rows = () => [...document.querySelectorAll('#moves tbody tr')].map(r => 
 window.$centre = (name) => { const b = document.querySelector(`rect[data-square="${name}"]`).getBoundingClientRect();
   return [b.left + b.width / 2, b.top + b.height / 2]; };
 window.$fen = () => document.getElementById('board').dataset.fen;
+window.$sans = () => document.getElementById('pgn').value.split('\n\n')[1].split(/\s+/)
+  .filter(t => t && !/^\d+\.(\.\.)?$/.test(t) && !/^(1-0|0-1|1\/2-1\/2|\*)$/.test(t));
 true
 """
 
@@ -182,6 +184,33 @@ def move_table_matches_server(browser, base, fen, size=8):
         check(r["san"] == m["san"] and r["kind"] == kind and r["value"] == value,
               f"{fen}: row {r} but /standard says {m['san']} {kind} {value}")
     return rows
+
+
+def explain(base, fen, size=8):
+    query = {"fen": fen} | ({"size": size} if size != 8 else {})
+    return json.load(urllib.request.urlopen(f"{base}api/explain?{urllib.parse.urlencode(query)}"))
+
+
+def square_of(name):
+    return ord(name[0]) - ord("a"), int(name[1:]) - 1
+
+
+def play_by_keyboard(browser, uci, flipped):
+    """Plays a move with the board's keyboard: arrows to the piece, Enter, arrows, Enter."""
+    frm = uci[: 2 if uci[2].isalpha() else 3]
+    to = uci[len(frm):]
+    browser.js("document.getElementById('board').focus(); true")
+    sign = -1 if flipped else 1
+    for target in (frm, to):
+        cursor = browser.js("document.getElementById('board').dataset.cursor")
+        (cf, cr), (tf, tr) = square_of(cursor), square_of(target)
+        keys = (["ArrowRight" if (tf - cf) * sign > 0 else "ArrowLeft"] * abs(tf - cf) +
+                ["ArrowUp" if (tr - cr) * sign > 0 else "ArrowDown"] * abs(tr - cr))
+        for k in keys:
+            browser.key(k)
+        reached = browser.js("document.getElementById('board').dataset.cursor")
+        check(reached == target, f"the arrow keys took the cursor to {reached}, not {target}")
+        browser.key("Enter", text="\r")
 
 
 def play_by_mouse(browser, uci, drag):
@@ -230,7 +259,14 @@ def run(args, work):
         check(len(rows) == len(probe(base, fen)["moves"]) > 0, "an empty move table")
         check(browser.js("document.getElementById('verdict').textContent") == "White to move mates in 16.",
               "the verdict of the typed FEN")
+        check(rows[0]["value"] == "mate in 16" and rows[0]["kind"] == "win",
+              f"the best move of a mate in 16 reads {rows[0]}")
         browser.wait("document.querySelectorAll('#relations li').length > 0", "the relational view")
+        # The r-action the first policy plays (after the shield) is the one drawn at first.
+        plays = explain(base, fen)["policies"][0]["shield"]["plays"]
+        pressed = browser.js("document.querySelector('#ractions button[aria-pressed=\"true\"]')?.dataset.raction")
+        check(pressed == plays, f"the r-action drawn at first is {pressed}, the policy plays {plays}")
+        check(browser.js("document.querySelectorAll('#board line.arrow').length") > 0, "no arrow drawn")
         # An r-action picked in the relational view is drawn as arrows on the board.
         browser.js("document.querySelector('#ractions button[data-raction=\"rook_safe\"]').click(); true")
         check(browser.js("document.querySelectorAll('#board line.arrow').length") == 2,
@@ -238,22 +274,37 @@ def run(args, work):
 
         # A game against rookie: it plays the rook (a learned policy under the progress shield),
         # the test plays the lone king's longest resistance from the move table.
-        browser.js("document.getElementById('human-side').value = 'b';"
+        browser.js("document.getElementById('human-side').value = 'lone';"
                    "document.getElementById('human-side').dispatchEvent(new Event('change'));"
                    "document.getElementById('strategy').value = 'learned:progress';"
                    "document.getElementById('strategy').dispatchEvent(new Event('change')); true")
         browser.js("document.getElementById('new-game').click(); true")
+        flipped = False
         for ply in range(100):
             status = browser.wait("$status().startsWith('Your move') || $status().startsWith('Game over')"
                                   " ? $status() : ''", "rookie's move")
             if status.startswith("Game over"):
                 break
-            best = browser.js("$rows()")[0]
+            before, played = browser.js("$fen()"), len(browser.js("$sans()"))
+            rows = browser.js("$rows()")
+            best = rows[0]
             if ply == 0:
+                # The lone king's table: every move loses, the longest resistance first.
+                move_table_matches_server(browser, base, before)
+                check(all(r["kind"] == "loss" and r["value"].startswith("mated in ") for r in rows),
+                      f"the lone king's moves: {rows}")
                 type_into(browser, "move-input", best["san"])
+            elif ply == 1:
+                # On the flipped board, with the keyboard; the mouse moves after it are on it too.
+                browser.js("document.getElementById('flip').click(); true")
+                flipped = True
+                play_by_keyboard(browser, best["uci"], flipped)
             else:
                 play_by_mouse(browser, best["uci"], drag=ply % 2 == 0)
-            browser.wait(f"$fen() !== {json.dumps(browser.js('$fen()'))}", f"the move {best['san']}")
+            browser.wait(f"$fen() !== {json.dumps(before)}", f"the move {best['san']}")
+            sans = browser.js("$sans()")
+            check(len(sans) > played and sans[played] == best["san"],
+                  f"ply {ply}: the game recorded {sans[played:]} for {best['san']}")
         status = browser.js("$status()")
         check(status == "Game over: checkmate, 1-0.", f"the game ended '{status}', not in mate")
         why = browser.js("document.getElementById('why').textContent")
@@ -262,6 +313,7 @@ def run(args, work):
         check('[Result "1-0"]' in pgn and f'[FEN "{fen}"]' in pgn and pgn.rstrip().endswith("1-0")
               and "#" in pgn, f"the PGN: {pgn}")
         check(browser.js("document.querySelectorAll('#game-moves li').length") >= 2, "no move list")
+        check(browser.js("document.getElementById('error').textContent") == "", "an error line after the game")
         browser.screenshot(os.path.join(args.out, "serve-page.png"))
 
         # 10x10: a board of 100 squares, whose move table is the server's for its FEN.
@@ -272,9 +324,11 @@ def run(args, work):
         fen10 = browser.js("$fen()")
         check(fen10.count("/") == 9, f"the 10x10 FEN {fen10}")
         move_table_matches_server(browser, base, fen10, 10)
-        browser.js("document.getElementById('flip').click(); true")
+        # Still flipped from the game: the first file label is the last file.
         check(browser.js("document.querySelector('#board text.coord').textContent") == "j",
               "the flipped board's first file is not j")
+        browser.wait("document.querySelectorAll('#relations li').length > 0", "the 10x10 relational view")
+        check(browser.js("document.getElementById('error').textContent") == "", "an error line on 10x10")
         browser.screenshot(os.path.join(args.out, "serve-page-10x10.png"))
 
         # A phone-wide window: one column, nothing wider than the screen.

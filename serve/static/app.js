@@ -21,8 +21,11 @@ const state = {
   highlight: null,    // the r-action whose moves are drawn as arrows
   hoverMove: null,    // the move table's row under the pointer
   policies: [],       // the served policies' names
-  game: null,         // {start, moves: [{uci, san}], human, active, result, reason, seen}
-  busy: false,
+  game: null,         // {id, start, moves: [{uci, san}], human, engine, active, result, reason, seen}
+  games: 0,           // the last game's id: an engine reply for an older game is dropped
+  busy: false,        // rookie is thinking
+  pending: false,     // a move is played and its position not yet shown
+  strategiesFor: 0,   // the board size the strategy list was made for
   seq: 0,             // answers to an older request than the last are dropped
 };
 
@@ -278,6 +281,7 @@ function drawBoard() {
       fill: white ? "#ffffff" : "#1f2328", stroke: white ? "#1f2328" : "#ffffff",
       "stroke-width": 0.03, "paint-order": "stroke" }, svg).textContent = GLYPH[piece];
   }
+  if (state.cursor !== null) svg.dataset.cursor = squareName(state.cursor, n);
   if (state.cursor !== null && document.activeElement === svg) {
     const [x, y] = cell(state.cursor, n);
     el("rect", { x: x + 0.04, y: y + 0.04, width: 0.92, height: 0.92, class: "cursor" }, svg);
@@ -286,7 +290,7 @@ function drawBoard() {
 
 // The user may move when no game runs (analysis: both sides) or when it is their turn.
 function canMove() {
-  if (!state.probe || state.busy) return false;
+  if (!state.probe || state.busy || state.pending) return false;
   const g = state.game;
   if (g && g.result) return false;
   return !g || !g.active || g.human === state.pos.turn;
@@ -420,8 +424,10 @@ function drawMoves() {
   }
 }
 
-function drawExplain(explaining = false) {
+function drawExplain() {
   const x = state.explain;
+  const pos = state.pos;
+  const explaining = !x && hasRook(pos) && pos.turn === rookSide(pos) && state.probe.moves.length > 0;
   $("explain").hidden = !x;
   if (!x) {
     const over = state.probe && state.probe.moves.length === 0;
@@ -518,14 +524,13 @@ function drawGame() {
 function pgnOf(g) {
   const start = parseFen(g.start);
   const date = new Date().toISOString().slice(0, 10).replace(/-/g, ".");
-  const engine = engineName();
   const names = { w: "?", b: "?" };
   if (g.human) {
     names[g.human] = "You";
-    names[g.human === "w" ? "b" : "w"] = `rookie (${engine})`;
+    names[g.human === "w" ? "b" : "w"] = `rookie (${g.engine.name})`;
   }
   const result = g.result || "*";
-  const tag = (k, v) => `[${k} "${v}"]\n`;
+  const tag = (k, v) => `[${k} "${String(v).replace(/[\\"]/g, "\\$&")}"]\n`;
   let out = tag("Event", "rookie serve") + tag("Site", location.host) + tag("Date", date) + tag("Round", "-") +
     tag("White", names.w) + tag("Black", names.b) + tag("Result", result);
   if (start.n !== 8) out += tag("Variant", `${start.n}x${start.n}+0_fairy`);
@@ -547,22 +552,33 @@ function pgnOf(g) {
   return `${out}${line}\n`;
 }
 
-function engineName() {
+// How rookie plays the rook, as the game controls say now: strategy, policy, shield and a name.
+function engineSettings() {
   const [strategy, shield] = $("strategy").value.split(":");
-  if (strategy === "learned") return `policy ${$("policy").value}, ${shield === "none" ? "no shield" : `${shield} shield`}`;
-  return $("strategy").selectedOptions[0]?.textContent || strategy;
+  const policy = strategy === "learned" ? $("policy").value : "";
+  const name = strategy === "learned" ? `policy ${policy}, ${shield === "none" ? "no shield" : `${shield} shield`}`
+    : $("strategy").selectedOptions[0]?.textContent || strategy;
+  return { strategy, shield, policy, name };
 }
 
 // ---------------------------------------------------------------- the game
 
-function newLine(fen, human = null) {
-  state.game = { start: fen, moves: [], human, active: Boolean(human), result: null, reason: "",
-    seen: new Map() };
+// A new line from a position: a game when the user takes a role ("rook" or "lone" king: the
+// colour follows the FEN's rook), else analysis. rookie's strategy is fixed for the game.
+function newLine(fen, role = null) {
+  const pos = parseFen(fen);
+  const rook = rookSide(pos);
+  const human = role === null ? null : role === "rook" ? rook : rook === "w" ? "b" : "w";
+  const engine = role === "rook" ? { strategy: "", name: "the tablebase's longest resistance" } : engineSettings();
+  state.game = { id: ++state.games, start: fen, moves: [], human, engine, active: Boolean(human), result: null,
+    reason: "", seen: new Map() };
 }
 
 // The end of a game: mate, stalemate, the rook taken, fifty moves, or a threefold repetition.
+// Analysis has no end: the verdict says mate or stalemate, and any position may follow.
 function checkEnd() {
   const g = state.game;
+  if (!g.active) return;
   const pos = state.pos;
   const key = toFen(pos).split(" ").slice(0, 2).join(" ");
   g.seen.set(key, (g.seen.get(key) || 0) + 1);
@@ -574,10 +590,10 @@ function checkEnd() {
   else if (g.seen.get(key) >= 3) [g.result, g.reason] = ["1/2-1/2", "threefold repetition"];
 }
 
-// Shows a position: asks the server for its values, shows them, lets rookie move if it is
-// rookie's turn, and meanwhile asks for the relational view when the rook's side is to move (the
+// Shows a position, after `move` when it continues the line (else a new line of analysis starts
+// there): asks the server for its values, shows them, lets rookie move if it is rookie's turn, and meanwhile asks for the relational view when the rook's side is to move (the
 // first one on a large board waits for the shield's proof: seconds).
-async function show(fen, { inGame = false } = {}) {
+async function show(fen, { continues = false, move = null } = {}) {
   const seq = ++state.seq;
   let pos;
   try {
@@ -588,24 +604,28 @@ async function show(fen, { inGame = false } = {}) {
   }
   const params = { fen: toFen(pos), ...(pos.n !== 8 ? { size: pos.n } : {}) };
   let probe = { moves: [], checkmate: false, stalemate: false, category: "draw" };
-  if (hasRook(pos) || !inGame) {
+  if (hasRook(pos) || !continues) {
     try {
       probe = await get("/standard", params);
     } catch (e) {
-      if (seq === state.seq) showError(e.message);
+      if (seq === state.seq) {
+        state.pending = false;
+        showError(e.message);
+        drawMoves();
+      }
       return;
     }
   }
   if (seq !== state.seq) return;
-  if (!inGame) {
+  if (move) state.game.moves.push(move);
+  if (!continues) {
     newLine(toFen(pos));
     $("why").textContent = "";
   }
   Object.assign(state, { pos, probe, explain: null, selected: null, hoverMove: null, highlight: null });
   showError("");
-  const explaining = hasRook(pos) && pos.turn === rookSide(pos) && probe.moves.length > 0;
-  finishShow(explaining);
-  if (!explaining) return;
+  finishShow();
+  if (!hasRook(pos) || pos.turn !== rookSide(pos) || probe.moves.length === 0) return;
   try {
     const explain = await get("/api/explain", params);
     if (seq !== state.seq) return;
@@ -619,14 +639,16 @@ async function show(fen, { inGame = false } = {}) {
   }
 }
 
-function finishShow(explaining = false) {
+function finishShow() {
+  state.pending = false;
   $("fen").value = toFen(state.pos);
   $("size").value = String(state.pos.n);
+  if (state.strategiesFor !== state.pos.n) fillStrategies(state.pos.n);
   const g = state.game;
   checkEnd();
   drawBoard();
   drawMoves();
-  drawExplain(explaining);
+  drawExplain();
   drawGame();
   drawStatus();
   if (g.active && !g.result && g.human !== state.pos.turn) engineMove();
@@ -636,9 +658,9 @@ function playUserMove(uci) {
   if (!canMove()) return;
   const move = state.probe.moves.find((m) => m.uci === uci);
   if (!move) return;
-  state.game.moves.push({ uci, san: move.san });
+  state.pending = true;
   $("why").textContent = "";
-  show(toFen(afterMove(state.pos, uci)), { inGame: true });
+  show(toFen(afterMove(state.pos, uci)), { continues: true, move: { uci, san: move.san } });
 }
 
 // rookie plays the side to move: the rook with the chosen strategy, the lone king with the
@@ -646,10 +668,11 @@ function playUserMove(uci) {
 async function engineMove() {
   if (state.busy || !state.probe.moves.length) return;
   const params = { fen: toFen(state.pos) };
+  const g = state.game;
   if (state.pos.turn === rookSide(state.pos)) {
-    const [strategy, shield] = $("strategy").value.split(":");
-    params.strategy = strategy;
-    if (strategy === "learned") Object.assign(params, { policy: $("policy").value, shield });
+    const e = g.active ? g.engine : engineSettings();
+    params.strategy = e.strategy;
+    if (e.strategy === "learned") Object.assign(params, { policy: e.policy, shield: e.shield });
   }
   state.busy = true;
   drawStatus();
@@ -658,10 +681,14 @@ async function engineMove() {
   try {
     const reply = await get("/api/move", sizeParams(params));
     state.busy = false;
-    if (seq !== state.seq) return;
-    state.game.moves.push({ uci: reply.uci, san: reply.san });
+    if (seq !== state.seq || g !== state.game) {
+      drawStatus();
+      drawMoves();
+      return;
+    }
     $("why").textContent = `rookie played ${reply.san}: ${reply.why}.`;
-    show(toFen(afterMove(state.pos, reply.uci)), { inGame: true });
+    state.pending = true;
+    show(toFen(afterMove(state.pos, reply.uci)), { continues: true, move: { uci: reply.uci, san: reply.san } });
   } catch (e) {
     state.busy = false;
     showError(e.message);
@@ -694,13 +721,14 @@ function fillStrategies(size) {
   options.push(["tablebase", "the tablebase (DTM-optimal)"], ["manual", "the hand-made strategy"]);
   select.replaceChildren(...options.map(([value, text]) => new Option(text, value)));
   if (options.some(([value]) => value === previous)) select.value = previous;
+  state.strategiesFor = size;
   updateGameControls();
 }
 
 function updateGameControls() {
   const learned = $("strategy").value.startsWith("learned");
   $("policy-label").hidden = !learned;
-  $("strategy").disabled = $("human-side").value === "w";
+  $("strategy").disabled = $("human-side").value === "rook";
 }
 
 async function start() {
@@ -716,13 +744,13 @@ async function start() {
   $("policy").replaceChildren(...state.policies.map((name) => new Option(name, name)));
   fillStrategies(8);
   setUpBoardInput();
-  sizes.addEventListener("change", () => { fillStrategies(Number(sizes.value)); show(startFen(Number(sizes.value))); });
+  sizes.addEventListener("change", () => show(startFen(Number(sizes.value))));
   $("flip").addEventListener("click", flip);
   $("random").addEventListener("click", () => show(randomFen(state.pos.n)));
   $("start").addEventListener("click", () => show(startFen(state.pos.n)));
   $("fen-form").addEventListener("submit", (event) => {
     event.preventDefault();
-    show($("fen").value).then(() => fillStrategies(state.pos.n));
+    show($("fen").value);
   });
   $("move-form").addEventListener("submit", (event) => {
     event.preventDefault();
@@ -736,9 +764,11 @@ async function start() {
     finishShow();
   });
   $("stop-game").addEventListener("click", () => {
-    state.game.active = false;
-    drawStatus();
-    drawMoves();
+    // The game's line stays, as analysis (you move both sides); a reply still coming is dropped.
+    const { start, moves } = state.game;
+    newLine(start);
+    state.game.moves = moves;
+    finishShow();
   });
   $("engine-move").addEventListener("click", () => engineMove());
   $("copy-pgn").addEventListener("click", async () => {
@@ -751,6 +781,12 @@ async function start() {
   });
   const fromUrl = new URLSearchParams(location.search).get("fen");
   await show(fromUrl || startFen(8));
+  if (!state.pos) {
+    // A bad ?fen=: the start position, and the reason it was refused.
+    const why = $("error").textContent;
+    await show(startFen(8));
+    showError(why);
+  }
 }
 
 start();
