@@ -38,8 +38,9 @@ add_subdirectory(serve)
 add_subdirectory(app)
 
 # The libraries of many translation units compiled as a few unity files: make test sets it for the
-# sanitizer builds, which take half the time of these four libraries per file; the Release build
-# stays per file, so that it still catches a missing include or a clash between two files' names.
+# sanitizer builds (in Release these four took 220 s of CPU as unity files, 367 s file by file);
+# the Release build stays per file, so that it still catches a missing include or a clash
+# between two files' names.
 option(ROOKIE_UNITY "Unity-build experiments/, app/, serve/ and bench/" OFF)
 if(ROOKIE_UNITY)
   set_target_properties(rookie_experiments rookie_app rookie_serve rookie_bench

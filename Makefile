@@ -48,9 +48,9 @@ test-release: configure
 	cd build && ctest --output-on-failure -j $(JOBS)
 
 # The sanitizer builds (ASan+UBSan, libFuzzer, TSan) compile with -O1 and line tables only: their
-# reports keep every frame's file and line, and the builds take about half the time of -O2 -g
-# (RelWithDebInfo's default), which made the ASan build alone 20 minutes of make test. They also
-# unity-build the four libraries of many files (ROOKIE_UNITY, CMakeLists.txt).
+# reports keep every frame's file and line, and the ASan build took 750 s instead of 1,231 s with
+# RelWithDebInfo's -O2 -g (its suite ran as fast). They also unity-build the four libraries of
+# many files (ROOKIE_UNITY, CMakeLists.txt).
 SANITIZED_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
                    -DROOKIE_UNITY=ON
 
