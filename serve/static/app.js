@@ -151,8 +151,9 @@ function rookAttacks(rook, target, blocker, n) {
 
 // ---------------------------------------------------------------- the server
 
-function sizeParams(params) {
-  return state.pos && state.pos.n !== 8 ? { ...params, size: state.pos.n } : params;
+// A request's parameters for a position: its FEN, and its size unless 8x8.
+function positionParams(pos) {
+  return { fen: toFen(pos), ...(pos.n !== 8 ? { size: pos.n } : {}) };
 }
 
 async function get(path, params = {}) {
@@ -203,11 +204,10 @@ function cell(sq, n) {
   return state.flipped ? [n - 1 - file, rank] : [file, n - 1 - rank];
 }
 
-function squareAtPoint(clientX, clientY) {
-  const box = $("board").getBoundingClientRect();
+// The square under a pointer event, or null off the board.
+function squareAt(event) {
   const n = state.pos.n;
-  const x = Math.floor(((clientX - box.left) / box.width) * n);
-  const y = Math.floor(((clientY - box.top) / box.height) * n);
+  const [x, y] = svgPoint(event).map(Math.floor);
   if (x < 0 || y < 0 || x >= n || y >= n) return null;
   const file = state.flipped ? n - 1 - x : x;
   const rank = state.flipped ? y : n - 1 - y;
@@ -319,7 +319,7 @@ function setUpBoardInput() {
   const svg = $("board");
   svg.addEventListener("pointerdown", (event) => {
     if (!state.pos) return;
-    const sq = squareAtPoint(event.clientX, event.clientY);
+    const sq = squareAt(event);
     state.cursor = sq;
     const picked = pressSquare(sq);
     if (picked && state.selected === sq) {
@@ -340,7 +340,7 @@ function setUpBoardInput() {
     if (!state.drag) return;
     const { from, moved } = state.drag;
     state.drag = null;
-    const sq = squareAtPoint(event.clientX, event.clientY);
+    const sq = squareAt(event);
     if (moved && sq !== from) pressSquare(sq);
     drawBoard();
   });
@@ -602,7 +602,7 @@ async function show(fen, { continues = false, move = null } = {}) {
     showError(`FEN: ${e.message}`);
     return;
   }
-  const params = { fen: toFen(pos), ...(pos.n !== 8 ? { size: pos.n } : {}) };
+  const params = positionParams(pos);
   let probe = { moves: [], checkmate: false, stalemate: false, category: "draw" };
   if (hasRook(pos) || !continues) {
     try {
@@ -667,7 +667,7 @@ function playUserMove(uci) {
 // tablebase's longest resistance.
 async function engineMove() {
   if (state.busy || !state.probe.moves.length) return;
-  const params = { fen: toFen(state.pos) };
+  const params = positionParams(state.pos);
   const g = state.game;
   if (state.pos.turn === rookSide(state.pos)) {
     const e = g.active ? g.engine : engineSettings();
@@ -679,7 +679,7 @@ async function engineMove() {
   drawMoves();
   const seq = state.seq;
   try {
-    const reply = await get("/api/move", sizeParams(params));
+    const reply = await get("/api/move", params);
     state.busy = false;
     if (seq !== state.seq || g !== state.game) {
       drawStatus();
