@@ -136,7 +136,7 @@ bool UciEngine::handle(std::string_view raw) {
     } else if (cmd == "ucinewgame") {
         finish_search();
         rng_.seed(20261212);
-        context_.reset();  // a policy retrained since is loaded afresh
+        if (context_) context_->forget_policy();  // a policy retrained since is read afresh
     } else if (cmd == "position") {
         finish_search();
         set_position(rest);
@@ -350,7 +350,11 @@ std::string UciEngine::choose_move() {
 StrategyContext& UciEngine::strategy_context(const Tablebase& tb) {
     const std::string key = strategy_ + "\n" + policy_ + "\n" + shield_ + "\n" + database_;
     if (!context_ || context_key_ != key) {
-        context_ = std::make_unique<StrategyContext>(tb);
+        // The graph, tables and proof depend on the tablebase alone, and a new tablebase (the
+        // Database option) drops the context with it: another strategy, policy or shield keeps
+        // them.
+        if (!context_) context_ = std::make_unique<StrategyContext>(tb);
+        context_->forget_policy();
         context_->set_policy_source(database_.empty() ? store::database_path(std::nullopt)
                                                       : std::filesystem::path(database_),
                                     policy_);

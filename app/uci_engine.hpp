@@ -66,7 +66,7 @@ class UciEngine {
 
     std::unique_ptr<Tablebase> tablebase_;
     std::unique_ptr<StrategyContext> context_;
-    std::string context_key_;  // strategy/policy/database the context was made for
+    std::string context_key_;  // the strategy, policy, shield and database it was set for
     std::mt19937_64 rng_{20261212};
 
     // The search worker.

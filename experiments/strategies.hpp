@@ -40,6 +40,11 @@ class LearnedPolicySource {
     /// The learned Q-table, loaded on first use; throws std::runtime_error if unavailable.
     [[nodiscard]] const learn::QTable& learned();
     [[nodiscard]] const std::string& learned_name() const { return learned_name_; }
+    /// Forgets the loaded Q-table: the next use reads it from the database again.
+    void forget_learned() {
+        learned_.reset();
+        learned_name_.clear();
+    }
     /// The shield the `learned` strategy plays under (default progress).
     void set_shield(ShieldMode mode) { shield_mode_ = mode; }
     [[nodiscard]] ShieldMode shield() const { return shield_mode_; }
@@ -72,6 +77,14 @@ class BasicStrategyContext : public LearnedPolicySource {
     /// shield's memory).
     [[nodiscard]] const krk::BasicShield<P>& learned_shield();
     [[nodiscard]] krk::BasicShieldedGame<P>& learned_game();
+    /// Forgets the learned policy, the shield made from it and its game, and keeps what the
+    /// board alone gives (the graph, the tables, the proof): a new game, or another policy or
+    /// shield, reads the policy afresh without tabulating the board again.
+    void forget_policy() {
+        forget_learned();
+        game_.reset();
+        shield_.reset();
+    }
 
   private:
     const Tablebase& tb_;
