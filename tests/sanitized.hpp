@@ -1,15 +1,17 @@
 #pragma once
 // The brute-force checks under the sanitizers. make test runs the suite twice, in Release and
 // under address+undefined sanitizers (ROOKIE_SANITIZED, tests/CMakeLists.txt), where code runs
-// some ten times slower. The Release run checks every position; under the sanitizers, whose
+// some five to ten times slower. The Release run checks everything; under the sanitizers, whose
 // point is memory errors and undefined behaviour on the same code paths, the slowest checks
-// take one position in SanitizedStride.
+// take one position (start, seed) in SanitizedStride, or less work as each one says.
 
 namespace rookie::testing {
 
 #ifdef ROOKIE_SANITIZED
-inline constexpr long SanitizedStride = 3;
+inline constexpr bool Sanitized = true;
+inline constexpr long SanitizedStride = 5;
 #else
+inline constexpr bool Sanitized = false;
 inline constexpr long SanitizedStride = 1;
 #endif
 

@@ -15,6 +15,7 @@
 #include "learner/policy_iteration.hpp"
 #include "learner/train.hpp"
 #include "tests/run_command.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace rookie;
@@ -119,7 +120,8 @@ TEST_CASE("grid: the exact evaluation of a random walk matches its closed form",
 }
 
 TEST_CASE("grid: a policy learned on 5x5 in 20 episodes is optimal on any rectangle", "[grid]") {
-    for (std::uint64_t seed = 1; seed <= 35; ++seed) {
+    // 35 seeds; one in SanitizedStride under the sanitizers.
+    for (std::uint64_t seed = 1; seed <= 35; seed += testing::SanitizedStride) {
         grid::GridWorld g(5, 5);
         learn::QTable q;
         learn::Rng rng(seed);

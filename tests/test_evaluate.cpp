@@ -9,6 +9,7 @@
 #include <map>
 #include <random>
 #include <utility>
+#include <vector>
 
 #include "board/fen.hpp"
 #include "board/movegen.hpp"
@@ -23,6 +24,7 @@
 #include "tablebase/sized_tablebase.hpp"
 #include "tests/boards.hpp"
 #include "tests/plain_evaluation.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/tablebases.hpp"
 
 using namespace rookie;
@@ -267,7 +269,8 @@ TEST_CASE("random play on 5x5 records legal games that end as the protocol says"
 
 TEST_CASE("the evaluation by components equals plain value iteration on 4x4 and 5x5",
           "[evaluate][sized]") {
-    for (int n : {4, 5}) {
+    // 4x4 only under the sanitizers: the same code paths on the smaller graph.
+    for (int n : testing::Sanitized ? std::vector{4} : std::vector{4, 5}) {
         const sized::SizedTablebase tb = sized::build_sized_tablebase(n);
         const sized::SizedGraph g(tb);
         // Policies with no cycle (DTM-optimal), one cycle through everything (random), and

@@ -14,6 +14,7 @@
 #include "learner/train.hpp"
 #include "tablebase/play.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tests/sanitized.hpp"
 
 using namespace rookie;
 using namespace rookie::learn;
@@ -290,7 +291,8 @@ TEST_CASE("the per-r-state costs of a learned policy add up to its gap to the re
     const Tablebase tb = build_tablebase();
     const PositionGraph graph(tb);
     const krk::KrkTables tables(graph, tb);
-    const auto best = krk::optimize_rspace(tables, Defender::Random, {}, 2);
+    const int rounds = testing::Sanitized ? 1 : 2;  // of policy iteration
+    const auto best = krk::optimize_rspace(tables, Defender::Random, {}, rounds);
     krk::KrkTableDomain domain(Defender::Random, tables);
     QTable q;
     LearnerSettings set;
@@ -310,7 +312,7 @@ TEST_CASE("the per-r-state costs of a learned policy add up to its gap to the re
     REQUIRE(diffs.size() > 10);
     // The performance-difference identity: exact, not an estimate.
     REQUIRE(sum == Approx(learned - reference).margin(1e-6));
-    REQUIRE(best.steps.size() == 2);
+    REQUIRE(best.steps.size() == std::size_t(rounds));
     REQUIRE(best.best_mean == Approx(reference).margin(1e-9));
 
     // A random start for the optimiser: fixed by its seed, one offered r-action (never
@@ -468,7 +470,9 @@ TEST_CASE("the n x n r-space tables and optimiser at n = 8 are the 8x8 ones", "[
     // r-actions, each with the same moves (any_move's where nothing else is offered).
     const ActionMask any = ActionMask{1} << (krk::RActionCount - 1);
     long differ = 0;
-    for (std::uint32_t w8 = 0; w8 < graph8.white_count(); ++w8) {
+    // Every start; one in SanitizedStride under the sanitizers.
+    for (std::uint32_t w8 = 0; w8 < graph8.white_count();
+         w8 += std::uint32_t(testing::SanitizedStride)) {
         const std::uint32_t w = graph.id(sized::to_8x8(graph8.white_position(w8)));
         differ += tables8.rstate(w8) != tables.rstate(w);
         differ += tables8.applicable(w8) != tables.applicable(w);
@@ -484,9 +488,11 @@ TEST_CASE("the n x n r-space tables and optimiser at n = 8 are the 8x8 ones", "[
         }
     }
     REQUIRE(differ == 0);
-    // Two rounds of policy iteration from the hand-made start: the same policies and means.
-    const auto eight = krk::optimize_rspace(tables, Defender::Random, {}, 2);
-    const auto sized8 = krk::optimize_rspace(tables8, Defender::Random, {}, 2);
+    // Two rounds of policy iteration from the hand-made start (one under the sanitizers): the
+    // same policies and means.
+    const int rounds = testing::Sanitized ? 1 : 2;
+    const auto eight = krk::optimize_rspace(tables, Defender::Random, {}, rounds);
+    const auto sized8 = krk::optimize_rspace(tables8, Defender::Random, {}, rounds);
     REQUIRE(sized8.steps.size() == eight.steps.size());
     for (std::size_t i = 0; i < eight.steps.size(); ++i) {
         CHECK(sized8.steps[i].mean_white_moves ==

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "tests/boards.hpp"
 #include "tests/naive_movegen.hpp"
 #include "tests/random_positions.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/sized_naive_movegen.hpp"
 
 using namespace rookie;
@@ -42,18 +44,24 @@ void walk(const P& p, int depth, const std::function<void(const P&)>& visit) {
 
 // Walks from random starts: all 300 on 8x8 (some 2.9 million nodes), until a million nodes on
 // n x n, where the starts cycle through every size 3..16 (about 45 starts, three or four of
-// each size, both sides to move) and a node costs about 1.6 times as much.
+// each size, both sides to move) and a node costs about 1.6 times as much. Under the
+// sanitizers 60 starts on 8x8 (some 580,000 nodes), and 400,000 nodes on n x n (still every
+// size at least once).
 TEMPLATE_TEST_CASE("legal moves equal the naive generator's at every node of depth-4 walks",
                    "[board]", Position, sized::Position) {
-    constexpr long Enough = std::is_same_v<TestType, Position> ? 10'000'000 : 1'000'000;
-    long nodes = 0, mates = 0, stalemates = 0, kvk = 0;
-    for (const TestType& start : Board<TestType>::random(20261212, 300)) {
+    constexpr bool Bitboard = std::is_same_v<TestType, Position>;
+    constexpr long Enough = Bitboard ? 10'000'000 : testing::Sanitized ? 400'000 : 1'000'000;
+    constexpr int Starts = int(300 / testing::SanitizedStride);
+    long nodes = 0, mates = 0, stalemates = 0, kvk = 0, walked = 0;
+    for (const TestType& start : Board<TestType>::random(20261212, Starts)) {
         if (nodes >= Enough) break;
+        ++walked;
         walk<TestType>(start, 4, [&](const TestType& p) {
             ++nodes;
             const auto naive = testing::naive_moves(p);
             const bool check = testing::naive_in_check(p);
-            INFO(to_fen(p));
+            const std::string fen = to_fen(p);
+            INFO(fen);
             REQUIRE(sorted(legal_moves(p)) == naive);
             REQUIRE(count_moves(p) == static_cast<int>(naive.size()));
             REQUIRE(in_check(p) == check);
@@ -65,13 +73,14 @@ TEMPLATE_TEST_CASE("legal moves equal the naive generator's at every node of dep
             stalemates += is_stalemate(p);
             kvk += !p.has_rook();
             // FEN format then parse is the identity, clocks included.
-            const auto back = Board<TestType>::parse(to_fen(p));
+            const auto back = Board<TestType>::parse(fen);
             REQUIRE(back.ok());
             REQUIRE(*back == p);
         });
     }
     // The walks must reach the interesting cases, or the checks above prove little.
-    CHECK(nodes >= 1'000'000);
+    CHECK(nodes >= (testing::Sanitized ? 200'000 : 1'000'000));
+    if constexpr (!Bitboard) CHECK(walked >= sized::MaxSize - sized::MinSize + 1);
     CHECK(mates > 0);
     CHECK(stalemates > 0);
     CHECK(kvk > 0);

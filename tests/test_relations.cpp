@@ -210,7 +210,7 @@ TEST_CASE("there are 26 relations with distinct snake_case names", "[relations]"
 
 TEST_CASE(
     "every relation equals its brute-force reference on all 175,168 positions (one in "
-    "3 under the sanitizers)",
+    "5 under the sanitizers)",
     "[relations][slow]") {
     std::array<long, RelationCount> held{};
     long positions = 0, checked = 0;

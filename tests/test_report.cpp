@@ -8,10 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "store/baseline_table.hpp"
 #include "store/rookie_db.hpp"
 #include "tests/run_command.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 #include "tests/xml_check.hpp"
 
@@ -74,17 +77,22 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     const rookie::testing::TempDir dir;
     const std::string db = " --db " + (dir / "r.db").string();
     const std::string out = (dir / "report").string();
-    for (const char* train :
-         {"train --episodes 600 --curve-every 100 --checkpoint-every 300 --name k",
-          "train --domain grid --episodes 10 --runs 3 --name g",
-          "train --domain taxi --episodes 60 --runs 2 --name t",
-          "train --domain taxi --baseline flat --episodes 300 --curve-every 50 --runs 2 --name f",
-          "train --domain taxi --variant augmented --episodes 60 --name a",
-          // Grouped with t-1 and t-2 by its experiment column, not by its name.
-          "train --domain taxi --episodes 60 --name other --experiment t",
-          // Names from the database go into CSV cells and file names.
-          "train --episodes 300 --curve-every 100 --name 'q\"x, y' --experiment '../e\"x'",
-          "train --size 5 --episodes 300 --checkpoint-every 300 --name small"}) {
+    // Under the sanitizers a curve point every 300 games, not 100: each is an exact evaluation.
+    const bool fewer = rookie::testing::Sanitized;
+    for (const std::string& train : std::vector<std::string>{
+             std::string("train --episodes 600 --curve-every ") + (fewer ? "300" : "100") +
+                 " --checkpoint-every 300 --name k",
+             "train --domain grid --episodes 10 --runs 3 --name g",
+             "train --domain taxi --episodes 60 --runs 2 --name t",
+             "train --domain taxi --baseline flat --episodes 300 --curve-every 50 --runs 2 --name "
+             "f",
+             "train --domain taxi --variant augmented --episodes 60 --name a",
+             // Grouped with t-1 and t-2 by its experiment column, not by its name.
+             "train --domain taxi --episodes 60 --name other --experiment t",
+             // Names from the database go into CSV cells and file names.
+             std::string("train --episodes 300 --curve-every ") + (fewer ? "300" : "100") +
+                 " --name 'q\"x, y' --experiment '../e\"x'",
+             "train --size 5 --episodes 300 --checkpoint-every 300 --name small"}) {
         const auto r = run_command(rookie_binary() + " " + train + " --quiet" + db);
         INFO(train << ": " << r.err);
         REQUIRE(r.exit_code == 0);
@@ -181,7 +189,8 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     REQUIRE(curve[0] == "../e\"x");
     REQUIRE(curve[1] == "q\"x, y");
 
-    // The strategy table's figures are rookie eval's.
+    // The strategy table's figures are rookie eval's (under the sanitizers, k's rows only: the
+    // other evaluations take the same code paths).
     const std::string csv = read_file(std::filesystem::path(out) / "strategies.csv");
     for (const auto& [row, args] : std::vector<std::pair<std::string, std::string>>{
              {"\"learned: k\"", "--strategy learned --policy k --shield none"},
@@ -189,11 +198,13 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
              {"\"manual\"", "--strategy manual"},
              {"\"learned: q\"\"x, y\"", "--strategy learned --policy 'q\"x, y' --shield none"},
              {"\"tablebase\"", "--strategy tablebase"}}) {
+        const auto cells = csv_row(csv, row);
+        CAPTURE(row);
+        REQUIRE(cells.size() == 10);
+        if (fewer && !row.starts_with("\"learned: k")) continue;
         const auto e = run_command(rookie_binary() + " eval --json --quiet " + args + db);
         REQUIRE(e.exit_code == 0);
-        const auto cells = csv_row(csv, row);
-        CAPTURE(row, e.out);
-        REQUIRE(cells.size() == 10);
+        CAPTURE(e.out);
         REQUIRE(std::stod(cells[2]) == Approx(json_number(e.out, "mean_white_moves")).margin(1e-6));
         REQUIRE(std::stod(cells[3]) == Approx(json_number(e.out, "draw_probability")).margin(1e-6));
         // Against the optimal defender: the looping starts, and the mean over the others.
