@@ -1,16 +1,26 @@
 # The command line: every command as a library (tests and fuzzers link it), and a small main.
 find_package(Threads REQUIRED)
+
+# The UCI engine and the console on their own, over the experiments layer: what the UCI and
+# console fuzzers drive, so that `make fuzz` does not build every command.
+add_library(rookie_play STATIC uci_engine.cpp console.cpp version.cpp)
+add_library(rookie::play ALIAS rookie_play)
+target_include_directories(rookie_play PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rookie_play PRIVATE ROOKIE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rookie_play PUBLIC rookie::experiments rookie::board rookie::tablebase
+                                         rookie::store fmt::fmt Threads::Threads
+                                  PRIVATE rookie::warnings)
+
 add_library(rookie_app STATIC
-  cli.cpp json.cpp version.cpp perft_command.cpp bench_command.cpp demo_command.cpp
+  cli.cpp json.cpp perft_command.cpp bench_command.cpp demo_command.cpp
   tablebase_command.cpp eval_command.cpp explain_command.cpp rspace_command.cpp train_command.cpp policies_command.cpp
-  report_command.cpp sweep_command.cpp interrupt.cpp refuse.cpp fen_input.cpp uci_engine.cpp uci_command.cpp console.cpp play_command.cpp
+  report_command.cpp sweep_command.cpp interrupt.cpp refuse.cpp fen_input.cpp uci_command.cpp play_command.cpp
   serve_command.cpp)
 add_library(rookie::app ALIAS rookie_app)
 target_include_directories(rookie_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(rookie_app PRIVATE ROOKIE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rookie_app PUBLIC rookie::experiments rookie::board rookie::tablebase
-                                        rookie::store fmt::fmt nlohmann_json::nlohmann_json
-                                        Threads::Threads
+target_link_libraries(rookie_app PUBLIC rookie::play rookie::experiments rookie::board
+                                        rookie::tablebase rookie::store fmt::fmt
+                                        nlohmann_json::nlohmann_json Threads::Threads
                                  PRIVATE rookie::gaviota rookie::plot rookie::bench rookie::serve CLI11::CLI11
                                          rookie::warnings)
 

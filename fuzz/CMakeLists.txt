@@ -7,7 +7,8 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 target_compile_options(rookie_sanitizers INTERFACE -fsanitize=fuzzer-no-link -UNDEBUG)
 
-# The UCI and console harnesses drive the app library (app/) in-process, as the tests do.
+# The UCI and console harnesses drive the UCI engine and the console (rookie::play, app/)
+# in-process, as the tests do.
 
 add_custom_target(rookie_fuzzers)
 function(rookie_fuzzer name)
@@ -19,6 +20,6 @@ endfunction()
 
 rookie_fuzzer(fuzz_fen rookie::board)
 rookie_fuzzer(fuzz_move rookie::board)
-rookie_fuzzer(fuzz_uci rookie::app)
-rookie_fuzzer(fuzz_console rookie::app)
+rookie_fuzzer(fuzz_uci rookie::play)
+rookie_fuzzer(fuzz_console rookie::play)
 rookie_fuzzer(fuzz_database rookie::store)
