@@ -1,7 +1,7 @@
 #pragma once
 // The brute-force checks under the sanitizers. make test runs the suite twice, in Release and
 // under address+undefined sanitizers (ROOKIE_SANITIZED, tests/CMakeLists.txt), where code runs
-// some five to ten times slower. The Release run checks everything; under the sanitizers, whose
+// some three to ten times slower. The Release run checks everything; under the sanitizers, whose
 // point is memory errors and undefined behaviour on the same code paths, the slowest checks
 // take one position (start, seed) in SanitizedStride, or less work as each one says.
 
