@@ -19,11 +19,6 @@ namespace rookie {
 
 namespace {
 
-int fail(ExitCode exit, std::string_view message) {
-    fmt::print(stderr, "rookie eval: {}\n", message);
-    return code(exit);
-}
-
 template <class R>
 void render(const EvalOptions& o, const R& r) {
     if (o.json)
@@ -39,7 +34,8 @@ int run_eval(const EvalOptions& o) {
     if (const auto* refusal = std::get_if<Refusal>(&e)) return refuse("eval", *refusal);
     if (const auto* exact = std::get_if<KrkExactResult>(&e)) {
         render(o, *exact);
-        if (!exact->e.converged) return fail(ExitCode::Failure, "value iteration did not converge");
+        if (!exact->e.converged)
+            return fail("eval", ExitCode::Failure, "value iteration did not converge");
         return code(ExitCode::Success);
     }
     if (const auto* protocol = std::get_if<KrkProtocolResult>(&e))

@@ -19,11 +19,6 @@ namespace rookie {
 
 namespace {
 
-int fail(ExitCode exit, std::string_view message) {
-    fmt::print(stderr, "rookie explain: {}\n", message);
-    return code(exit);
-}
-
 void print_text(const Explanation& e) {
     fmt::print("{}  ({})\n\n", e.fen, describe(e.probe));
     fmt::print("relations (r-state {:#09x}):\n", e.rstate);
@@ -52,13 +47,14 @@ void print_text(const Explanation& e) {
 
 int run_explain(const ExplainOptions& o) {
     const DomainSpec* domain = find_domain(o.domain);
-    if (!domain) return fail(ExitCode::Usage, fmt::format("unknown domain '{}'", o.domain));
+    if (!domain)
+        return fail("explain", ExitCode::Usage, fmt::format("unknown domain '{}'", o.domain));
     if (o.list) {
         fmt::print("{}", domain->tables(o.markdown ? DocFormat::Markdown : DocFormat::Text));
         return code(ExitCode::Success);
     }
     if (domain->id != DomainId::Krk)
-        return fail(ExitCode::Usage,
+        return fail("explain", ExitCode::Usage,
                     fmt::format("--domain {} lists its tables: add --list", domain->name));
     const Explained x =
         explain_position(o.fen, o.size, store::database_path(o.db), o.quiet || o.json);

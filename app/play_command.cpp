@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/console.hpp"
 #include "app/exit_code.hpp"
+#include "app/refuse.hpp"
 #include "board/fen.hpp"
 #include "board/sized_notation.hpp"
 #include "experiments/strategies.hpp"
@@ -19,11 +20,6 @@
 namespace rookie {
 
 namespace {
-
-int fail(ExitCode exit, std::string_view message) {
-    fmt::print(stderr, "rookie play: {}\n", message);
-    return code(exit);
-}
 
 // The number of ranks of a FEN's placement (its '/' plus one).
 int fen_ranks(const std::string& fen) {
@@ -91,9 +87,9 @@ int run_console(const PlayOptions& o, const std::string& db, int n, const Tableb
 int run_play(const PlayOptions& o) {
     const int n = board_of(o);
     if (const std::string why = fen_error(o, n); !why.empty())
-        return fail(ExitCode::Data, "bad FEN: " + why);
+        return fail("play", ExitCode::Data, "bad FEN: " + why);
     const auto shield = shield_of(o);
-    if (!shield) return fail(ExitCode::Usage, shield.error());
+    if (!shield) return fail("play", ExitCode::Usage, shield.error());
     const auto path = store::database_path(o.db);
     if (n == 8) {
         const Tablebase tb = load_tablebase(path, true);

@@ -20,4 +20,9 @@ int refuse(std::string_view command, const Refusal& r) {
     return InterruptGuard::exit_code();
 }
 
+int fail(std::string_view command, ExitCode exit, std::string_view message) {
+    fmt::print(stderr, "rookie {}: {}\n", command, message);
+    return code(exit);
+}
+
 }  // namespace rookie

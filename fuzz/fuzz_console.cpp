@@ -2,8 +2,9 @@
 //
 // The first byte picks the options (the human's colour, rookie's strategy, ASCII or Unicode
 // board) and the second the seed of the random start; the rest is what the human types. The
-// tablebase and the strategies' context (with the sample database's learned policy) are made
-// once. Checked: the console returns at the end of the input or at `quit`.
+// tablebase and the strategies' context (with the sample database's learned policy, its tables
+// and shield) are made once, before the fuzzing. Checked: the console returns at the end of the
+// input or at `quit`.
 
 #include <array>
 #include <cstddef>
@@ -29,7 +30,9 @@ rookie::StrategyContext& context() {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-    static_cast<void>(context());
+    // The learned strategy's tables, proof and shield before the fuzzing starts (some 10 s
+    // under the sanitizers), so that -max_total_time goes to fuzzing.
+    static_cast<void>(context().learned_game());
     return 0;
 }
 

@@ -1,11 +1,12 @@
 // libFuzzer harness: the UCI engine (app/uci_engine.hpp) fed whole sessions, one input line
 // per '\n'-separated piece of the fuzz data, in-process.
 //
-// One engine serves every input (its tablebase is loaded once); each session starts from the
-// same state: no search running, the default options, a new game, no position. After the
-// session the engine is made to quit (as EOF does). Checked: every `go` handled gets exactly
-// one `bestmove`, and every line written is one line. `setoption name Database` lines are
-// skipped, so that the engine only ever opens the sample database ($ROOKIE_DB).
+// One engine serves every input (its tablebase is loaded and its tables are made once, before
+// the fuzzing); each session starts from the same state: no search running, the default
+// options, a new game, no position. After the session the engine is made to quit (as EOF does).
+// Checked: every `go` handled gets exactly one `bestmove`, and every line written is one line.
+// `setoption name Database` lines are skipped, so that the engine only ever opens the sample
+// database ($ROOKIE_DB).
 
 #include <algorithm>
 #include <cctype>
@@ -45,6 +46,13 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     setenv("ROOKIE_DB", rookie::fuzzing::make_sample_database().c_str(), 1);
     engine = std::make_unique<rookie::UciEngine>(
         [](const std::string& line) { written.push_back(line); });
+    // One move of the learned strategy before the fuzzing starts: it tabulates every position
+    // (some 10 s under the sanitizers), which the engine keeps for every input after it, so
+    // that -max_total_time goes to fuzzing.
+    for (const char* warm : {"setoption name Strategy value learned",
+                             "position fen 8/8/8/4k3/8/8/8/R3K3 w - - 0 1", "go"})
+        engine->handle(warm);
+    engine->quit();
     return 0;
 }
 
