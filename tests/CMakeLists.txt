@@ -60,7 +60,7 @@ rookie_test(test_relations relations TIMEOUT 900
   test_relations.cpp test_ractions.cpp LIBS rookie::krk)
 rookie_test(test_learner learner test_learner.cpp LIBS rookie::krk rookie::learner)
 rookie_test(test_shield shield test_shield.cpp LIBS rookie::krk rookie::learner)
-rookie_test(test_uci uci RUNS_ROOKIE DRIVER test_uci.cpp LIBS rookie::tablebase)
+rookie_test(test_uci uci RUNS_ROOKIE DRIVER test_uci.cpp LIBS rookie::tablebase rookie::store rookie::krk)
 rookie_test(test_store store test_store.cpp LIBS rookie::store rookie::tablebase)
 rookie_test(test_cli cli RUNS_ROOKIE DRIVER SOURCE_DIR TIMEOUT 600 COST 10 test_cli.cpp)
 rookie_test(test_robustness robustness RUNS_ROOKIE DRIVER SOURCE_DIR TIMEOUT 600 test_robustness.cpp

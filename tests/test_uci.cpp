@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -11,6 +14,10 @@
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
 #include "board/rules.hpp"
+#include "ractions/ractions.hpp"
+#include "relations/relations.hpp"
+#include "store/policy_table.hpp"
+#include "store/rookie_db.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tests/random_positions.hpp"
 #include "tests/skip.hpp"
@@ -324,6 +331,59 @@ TEST_CASE(
         }
         REQUIRE(games == 20);
     }
+}
+
+// The r-action named by the engine's "info string rstate ... raction NAME" line.
+std::string raction_of(const std::string& info) {
+    const auto at = info.find(" raction ");
+    REQUIRE(at != std::string::npos);
+    const auto begin = at + 9;
+    return info.substr(begin, info.find(' ', begin) - begin);
+}
+
+TEST_CASE("uci: a new game reads the policy afresh, and a game in play keeps its own", "[uci]") {
+    rookie::testing::TempDir dir;
+    const std::string db = trained_policy(dir, "5");
+    const std::string fen = "8/8/8/4k3/8/8/8/R3K3 w - - 0 1";
+    const krk::RState s = krk::rstate(parse_fen(fen).value());
+    // Rewrites policy p's Q-values: none (every r-state unvisited: the first offered r-action),
+    // or in the r-state of `fen` every r-action but `avoid` valued by its index.
+    auto rewrite = [&](std::optional<int> avoid) {
+        auto w = store::open_for_writing(db);
+        auto stored = store::load_policy(w, "p", "krk");
+        REQUIRE(stored.has_value());
+        std::vector<store::QRow> q;
+        if (avoid)
+            for (int a = 0; a < krk::RActionCount; ++a)
+                q.push_back({s, a, a == *avoid ? -1.0 : double(a), 1});
+        store::save_policy(w, stored->info, q, {}, stored->model);
+    };
+    auto index_of = [](const std::string& name) {
+        for (std::size_t i = 0; i < krk::raction_table().size(); ++i)
+            if (krk::raction_table()[i].name == name) return int(i);
+        FAIL("no r-action " << name);
+        return -1;
+    };
+    rewrite(std::nullopt);
+    Engine e = rookie_uci();
+    play_learned(e, db, "none");
+    e.search("fen " + fen);
+    const std::string first = raction_of(e.until("info string rstate"));
+    e.until("bestmove");
+    // Rewritten while the game goes on: the game keeps the policy it started with.
+    rewrite(index_of(first));
+    e.search("fen " + fen);
+    CHECK(raction_of(e.until("info string rstate")) == first);
+    e.until("bestmove");
+    // A new game reads it again.
+    e.send("ucinewgame");
+    e.search("fen " + fen);
+    const std::string second = raction_of(e.until("info string rstate"));
+    e.until("bestmove");
+    CHECK(second != first);
+    CHECK(second != "any_move");
+    e.send("quit");
+    REQUIRE(e.wait() == 0);
 }
 
 TEST_CASE("polyglot drives a whole game to its own 1-0 {White mates}", "[uci][oracle]") {
