@@ -79,7 +79,9 @@ class BasicStrategyContext : public LearnedPolicySource {
     [[nodiscard]] krk::BasicShieldedGame<P>& learned_game();
     /// Forgets the learned policy, the shield made from it and its game, and keeps what the
     /// board alone gives (the graph, the tables, the proof): a new game, or another policy or
-    /// shield, reads the policy afresh without tabulating the board again.
+    /// shield, reads the policy afresh without tabulating the board again. A policy that
+    /// make_strategy made from this context reads its Q-table and game, so it must not be
+    /// used after this call.
     void forget_policy() {
         forget_learned();
         game_.reset();

@@ -59,7 +59,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     for (const char* reset :
          {"stop", "setoption name Strategy value tablebase", "setoption name Policy value <empty>",
-          "debug off", "ucinewgame", "position"})
+          "setoption name Shield value progress", "debug off", "ucinewgame", "position"})
         engine->handle(reset);
     engine->quit();
     written.clear();

@@ -488,8 +488,9 @@ TEST_CASE("the n x n r-space tables and optimiser at n = 8 are the 8x8 ones", "[
         }
     }
     REQUIRE(differ == 0);
-    // Two rounds of policy iteration from the hand-made start (one under the sanitizers): the
-    // same policies and means.
+    // Two rounds of policy iteration from the hand-made start (one under the sanitizers, where
+    // the best policy found is then the start itself; cli's rspace optimize test takes two
+    // rounds through the binary): the same policies and means.
     const int rounds = testing::Sanitized ? 1 : 2;
     const auto eight = krk::optimize_rspace(tables, Defender::Random, {}, rounds);
     const auto sized8 = krk::optimize_rspace(tables8, Defender::Random, {}, rounds);

@@ -368,7 +368,8 @@ TEST_CASE("uci: a new game reads the policy afresh, and a game in play keeps its
     Engine e = rookie_uci();
     play_learned(e, db, "none");
     e.search("fen " + fen);
-    const std::string first = raction_of(e.until("info string rstate"));
+    // The first move tabulates every position (slow under a sanitizer).
+    const std::string first = raction_of(e.until("info string rstate", 120s));
     e.until("bestmove");
     // Rewritten while the game goes on: the game keeps the policy it started with.
     rewrite(index_of(first));
@@ -384,6 +385,7 @@ TEST_CASE("uci: a new game reads the policy afresh, and a game in play keeps its
     CHECK(second != "any_move");
     e.send("quit");
     REQUIRE(e.wait() == 0);
+    for (const std::string& line : e.seen) REQUIRE_THAT(line, !Catch::Contains("manual strategy"));
 }
 
 TEST_CASE("polyglot drives a whole game to its own 1-0 {White mates}", "[uci][oracle]") {
