@@ -30,7 +30,7 @@ rookie::StrategyContext& context() {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-    // The learned strategy's tables, proof and shield before the fuzzing starts (some 10 s
+    // The learned strategy's tables, proof and shield before the fuzzing starts (31 s here
     // under the sanitizers), so that -max_total_time goes to fuzzing.
     static_cast<void>(context().learned_game());
     return 0;

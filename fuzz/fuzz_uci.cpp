@@ -47,7 +47,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     engine = std::make_unique<rookie::UciEngine>(
         [](const std::string& line) { written.push_back(line); });
     // One move of the learned strategy before the fuzzing starts: it tabulates every position
-    // (some 10 s under the sanitizers), which the engine keeps for every input after it, so
+    // (15 s here under the sanitizers), which the engine keeps for every input after it, so
     // that -max_total_time goes to fuzzing.
     for (const char* warm : {"setoption name Strategy value learned",
                              "position fen 8/8/8/4k3/8/8/8/R3K3 w - - 0 1", "go"})
