@@ -10,6 +10,8 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/interrupt.hpp"
+#include "experiments/ladder.hpp"
+#include "store/rookie_db.hpp"
 
 namespace rookie {
 
@@ -42,9 +44,39 @@ void render_finished(const FinishedJob& f, bool quiet) {
                f.seconds, code == 0 ? "" : fmt::format("; see {}", f.job->log.string()));
 }
 
+// The ablation ladder, in-process into DIR/ladder.db, one line per run done.
+int run_ladder_sweep(const SweepOptions& o) {
+    const LadderRequest r{.seeds = o.seeds,
+                          .games = o.episodes.value_or(100'000),
+                          .db = std::filesystem::path(o.db_dir) / "ladder.db",
+                          .tablebase_db = store::database_path(std::nullopt),
+                          .jobs = o.jobs,
+                          .quiet = o.quiet};
+    std::filesystem::create_directories(o.db_dir);
+    const InterruptGuard guard;
+    LadderSummary s;
+    if (auto refused = run_ladder(
+            r, [] { return InterruptGuard::interrupted(); },
+            [&o](const LadderRunDone& d) {
+                if (!o.quiet)
+                    fmt::print(stderr,
+                               "rookie sweep: [{}/{}] {} done ({:.1f} s): {} moves, draws {:.4f}\n",
+                               d.finished, d.total, d.name, d.seconds,
+                               d.last_mean ? fmt::format("{:.3f}", *d.last_mean) : "no mate",
+                               d.last_draw);
+            },
+            s))
+        return refuse(*refused);
+    if (guard.interrupted()) return guard.exit_code();
+    fmt::print("{} ladder runs: {} trained, {} already done; stored in {}\n", s.runs, s.trained,
+               s.skipped, r.db.string());
+    return code(ExitCode::Success);
+}
+
 }  // namespace
 
 int run_sweep(const SweepOptions& o) {
+    if (o.ladder) return run_ladder_sweep(o);
     SweepPlan plan;
     if (auto refused = plan_sweep(o, plan)) return refuse(*refused);
     if (o.print_jobs) {

@@ -20,6 +20,7 @@ class StrategyContext;
 
 struct ReportInput {
     std::filesystem::path db;                    // the database the figures come from
+    std::vector<std::filesystem::path> dbs;      // every database merged (db first)
     std::vector<store::StoredPolicy> policies;   // this domain's stored policies, by name
     std::vector<std::string> strategies;         // KRK built-in strategies wanted (empty: all)
     std::uint64_t seed = 1;                      // the paper's protocol and example paths

@@ -53,10 +53,14 @@ using Methods = std::map<std::string, std::vector<Run>>;
 // "dqn", ..., then each rQ-learning experiment: "rQ-learning demo-model (model)".
 Methods compute_methods(const ReportInput& in) {
     std::vector<store::BaselineRun> stored;
-    if (auto db = store::open_for_reading(in.db)) stored = store::read_baselines(*db);
+    for (const auto& path : in.dbs)
+        if (auto db = store::open_for_reading(path))
+            for (auto& b : store::read_baselines(*db)) stored.push_back(std::move(b));
     Methods methods;
     for (const auto& b : stored) {
-        if (b.domain != "krk" || b.defender != "random") continue;
+        // The ablation ladder's runs have a section of their own (report_ladder.cpp).
+        if (b.domain != "krk" || b.defender != "random" || b.method.starts_with("ladder/"))
+            continue;
         Run r{b.name, b.seconds, {}};
         for (const auto& p : b.curve)
             r.curve.push_back(

@@ -31,6 +31,10 @@ void sizes_report(ReportInput& in, ReportOutput& out);
 /// their greedy policies' exact evaluations at checkpoints: a table of the games each needs to
 /// reach 12.07, 10 and 8 white moves, and a plot. Absent when no baseline run is stored.
 void baselines_report(ReportInput& in, ReportOutput& out);
+/// KRK: the ablation ladder (`rookie sweep --ladder`, experiments/ladder.hpp) from every merged
+/// database: each rung's exact figures over seeds at 1,000 to 1,000,000 games, bare and
+/// shielded, the games to each mark, what each step buys, and the curves. Absent without runs.
+void ladder_report(ReportInput& in, ReportOutput& out);
 /// The grid world: the largest relational experiment's curves and its policy on 25 x 20.
 void grid_report(ReportInput& in, ReportOutput& out);
 /// The taxi: rQ-learning against the flat baseline on the classic taxi, and the transfer of

@@ -148,6 +148,7 @@ ReportOutput compute_report(const ReportRequest& r, const std::vector<fs::path>&
     TaskContext tasks(paths.front(), !r.note);
     for (const DomainSpec& spec : domains()) {
         ReportInput in{.db = paths.front(),
+                       .dbs = paths,
                        .policies = std::move(policies[spec.id]),
                        .strategies = r.strategies,
                        .seed = r.seed,

@@ -4,8 +4,6 @@
 #include <exception>
 #include <thread>
 
-#include <time.h>
-
 #include <fmt/format.h>
 
 #include "base/stopwatch.hpp"
@@ -15,13 +13,6 @@ namespace rookie {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// The CPU seconds of the calling thread: a run's learning time, whatever else runs beside it.
-double thread_seconds() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
-}
 
 learn::LearnerSettings settings_from(const TrainingOptions& o, const DomainSpec& spec, bool flat,
                                      std::uint64_t seed) {
@@ -94,7 +85,7 @@ std::optional<Refusal> resume_run(const TrainingOptions& o, const DomainSpec& sp
 }  // namespace
 
 double TrainingRun::learning_seconds() const {
-    return earlier_learning_seconds + thread_seconds() - started_cpu - assess_seconds;
+    return earlier_learning_seconds + thread_cpu_seconds() - started_cpu - assess_seconds;
 }
 
 Training::Training(const DomainSpec& spec, long episodes, long curve_every, long checkpoint_every,
@@ -145,9 +136,9 @@ void Training::train(TrainingRun& r, const std::function<bool()>& should_stop) {
     hooks.assess_every =
         assess_every_.value_or(task_->cheap_assessment() ? curve_every_ : checkpoint_every_);
     hooks.assess = [&](learn::CurvePoint& c) {
-        const double begun = thread_seconds();
+        const double begun = thread_cpu_seconds();
         const Assessment a = task_->assess(r.q);
-        r.assess_seconds += thread_seconds() - begun;
+        r.assess_seconds += thread_cpu_seconds() - begun;
         c.greedy_mean = a.mean;
         c.greedy_success = a.success;
     };
@@ -164,7 +155,7 @@ void Training::train(TrainingRun& r, const std::function<bool()>& should_stop) {
     hooks.on_checkpoint = [&](long) { checkpoint(r); };
     hooks.should_stop = [&] { return stop_all_.load() || (should_stop && should_stop()); };
     r.started = Clock::now();
-    r.started_cpu = thread_seconds();
+    r.started_cpu = thread_cpu_seconds();
     const auto result = task_->train(r.q, r.settings, r.rng, r.first, episodes_, hooks, &r.model);
     r.seconds = seconds_since(r.started);
     r.done = result.episodes_done;

@@ -42,11 +42,13 @@ class RModel {
     RModel(int actions, ActionOrder order) : actions_(actions), order_(order) {}
 
     /// One step: in r-state s action a gave `reward` and either ended the episode or reached
-    /// r-state `next` offering `next_mask` (an empty one ends it).
-    void record(RStateKey s, int a, double reward, bool ended, RStateKey next,
-                ActionMask next_mask);
+    /// r-state `next` offering `next_mask` (an empty one ends it). Returns s's index.
+    std::uint32_t record(RStateKey s, int a, double reward, bool ended, RStateKey next,
+                         ActionMask next_mask);
     /// One Gauss-Seidel sweep of value iteration over the values the learner acts on.
     void sweep(double gamma) { sweep(q_, v_, gamma, 1, 0); }
+    /// The same over the r-states of these indices only, in this order.
+    void sweep(const std::vector<std::uint32_t>& states, double gamma);
     /// The greedy action among `mask` in r-state s (ties and untried pairs by the order).
     [[nodiscard]] int greedy(RStateKey s, ActionMask mask) const;
     /// The model's Q-values iterated to convergence (1e-9, at most 10,000 sweeps), written
@@ -83,6 +85,9 @@ class RModel {
         return std::size_t(s) * std::size_t(actions_) + std::size_t(a);
     }
     double state_value(const std::vector<double>& q, std::uint32_t s) const;
+    // Brings the Q-values of r-state s up to date from v; returns the largest change.
+    double update(std::vector<double>& q, std::vector<double>& v, std::uint32_t s,
+                  double gamma) const;
     // Sweeps over values q, with v the r-states' values (max over the tried pairs) kept in step.
     void sweep(std::vector<double>& q, std::vector<double>& v, double gamma, int sweeps,
                double tolerance) const;
@@ -110,8 +115,8 @@ inline std::uint32_t RModel::index(RStateKey s) {
     return it->second;
 }
 
-inline void RModel::record(RStateKey s, int a, double reward, bool ended, RStateKey next,
-                           ActionMask next_mask) {
+inline std::uint32_t RModel::record(RStateKey s, int a, double reward, bool ended, RStateKey next,
+                                    ActionMask next_mask) {
     const std::uint32_t i = index(s);
     const std::uint32_t j = ended || !next_mask ? 0 : index(next);  // before the reference
     tried_[i] |= ActionMask{1} << a;
@@ -119,13 +124,14 @@ inline void RModel::record(RStateKey s, int a, double reward, bool ended, RState
     ++p.n;
     ++transitions_;
     p.reward += reward;
-    if (ended || !next_mask) return;
+    if (ended || !next_mask) return i;
     for (auto& [k, c] : p.next)
         if (k == j) {
             ++c;
-            return;
+            return i;
         }
     p.next.emplace_back(j, 1);
+    return i;
 }
 
 inline double RModel::state_value(const std::vector<double>& q, std::uint32_t s) const {
@@ -139,25 +145,35 @@ inline double RModel::state_value(const std::vector<double>& q, std::uint32_t s)
     return best;
 }
 
+inline double RModel::update(std::vector<double>& values, std::vector<double>& v, std::uint32_t s,
+                             double gamma) const {
+    double change = 0;
+    for (ActionMask m = tried_[s]; m; m &= m - 1) {
+        const int a = std::countr_zero(m);
+        const Pair& p = pairs_[at(s, a)];
+        double sum = p.reward;
+        for (const auto& [j, c] : p.next) sum += gamma * double(c) * v[j];
+        double& q = values[at(s, a)];
+        const double updated = sum / double(p.n);
+        change = std::max(change, std::abs(updated - q));
+        q = updated;
+    }
+    v[s] = state_value(values, s);
+    return change;
+}
+
 inline void RModel::sweep(std::vector<double>& values, std::vector<double>& v, double gamma,
                           int sweeps, double tolerance) const {
     for (int k = 0; k < sweeps; ++k) {
         double change = 0;
-        for (std::uint32_t s = 0; s < keys_.size(); ++s) {
-            for (ActionMask m = tried_[s]; m; m &= m - 1) {
-                const int a = std::countr_zero(m);
-                const Pair& p = pairs_[at(s, a)];
-                double sum = p.reward;
-                for (const auto& [j, c] : p.next) sum += gamma * double(c) * v[j];
-                double& q = values[at(s, a)];
-                const double updated = sum / double(p.n);
-                change = std::max(change, std::abs(updated - q));
-                q = updated;
-            }
-            v[s] = state_value(values, s);
-        }
+        for (std::uint32_t s = 0; s < keys_.size(); ++s)
+            change = std::max(change, update(values, v, s, gamma));
         if (change <= tolerance) break;
     }
+}
+
+inline void RModel::sweep(const std::vector<std::uint32_t>& states, double gamma) {
+    for (const std::uint32_t s : states) update(q_, v_, s, gamma);
 }
 
 inline int RModel::greedy(RStateKey s, ActionMask mask) const {
@@ -185,10 +201,12 @@ inline void RModel::publish(QTable& q, double gamma) const {
 }
 
 /// One episode of the model-based learner: epsilon-greedy on the model's values, every step
-/// recorded, then one sweep.
+/// recorded, then one sweep (over the episode's r-states, last first, when
+/// set.sweep_episode_only).
 template <Domain D>
 EpisodeResult model_episode(D& domain, RModel& model, const LearnerSettings& set, Rng& rng) {
     EpisodeResult result;
+    std::vector<std::uint32_t> visited;
     auto s = domain.start(rng);
     RStateKey S = domain.rstate(s);
     ActionMask mask = domain.applicable(s);
@@ -201,7 +219,8 @@ EpisodeResult model_episode(D& domain, RModel& model, const LearnerSettings& set
         result.reward += st.reward;
         const RStateKey S2 = st.done ? 0 : domain.rstate(st.next);
         const ActionMask mask2 = st.done ? 0 : domain.applicable(st.next);
-        model.record(S, A, st.reward, st.done, S2, mask2);
+        const std::uint32_t i = model.record(S, A, st.reward, st.done, S2, mask2);
+        if (set.sweep_episode_only) visited.push_back(i);
         if (st.done) {
             result.success = st.success;
             break;
@@ -210,7 +229,12 @@ EpisodeResult model_episode(D& domain, RModel& model, const LearnerSettings& set
         S = S2;
         mask = mask2;
     }
-    model.sweep(set.gamma);
+    if (set.sweep_episode_only) {
+        std::reverse(visited.begin(), visited.end());
+        model.sweep(visited, set.gamma);
+    } else {
+        model.sweep(set.gamma);
+    }
     return result;
 }
 

@@ -51,6 +51,10 @@ struct LearnerSettings {
     // the ids' order, for KRK the hand-made strategy's). The Q-table carries it.
     std::vector<int> order;
     int max_steps = 10'000;  // a safety cap on an episode's length (domains end theirs)
+    // The model-based learner's sweep after each episode: over every r-state of the model (the
+    // default), or over those the episode visited only, last first (the ablation ladder's
+    // choice on every rung, where the states can be 175,168 positions).
+    bool sweep_episode_only = false;
 };
 
 struct EpisodeResult {

@@ -7,11 +7,12 @@
 namespace rookie::krk {
 
 template <class P>
-int learned_choice(const learn::QTable& q, const BasicKrkTables<P>& tables, std::uint32_t w) {
+int learned_choice(const learn::QTable& q, const BasicKrkTables<P>& tables, std::uint32_t w,
+                   QRows rows) {
     learn::ActionMask offered = tables.applicable(w);
     const learn::ActionMask any = learn::ActionMask{1} << (RActionCount - 1);
     if (offered & ~any) offered &= ~any;
-    const RState s = tables.rstate(w);
+    const learn::RStateKey s = rows == QRows::RStates ? tables.rstate(w) : w;
     return q.seen(s) ? q.greedy(s, offered) : q.order().first(offered);
 }
 
@@ -39,8 +40,8 @@ int learned_choice(const learn::QTable& q, const P& p, const BasicAnalysis<P>& a
     return manual_choice(p, a, s);
 }
 
-template int learned_choice(const learn::QTable&, const KrkTables&, std::uint32_t);
-template int learned_choice(const learn::QTable&, const SizedKrkTables&, std::uint32_t);
+template int learned_choice(const learn::QTable&, const KrkTables&, std::uint32_t, QRows);
+template int learned_choice(const learn::QTable&, const SizedKrkTables&, std::uint32_t, QRows);
 template int learned_choice(const learn::QTable&, const Position&, const Analysis&, RState);
 template int learned_choice(const learn::QTable&, const sized::Position&, const SizedAnalysis&,
                             RState);
@@ -58,25 +59,26 @@ namespace {
 
 // The learned policy's moves in p on either board, read from the tables.
 template <class P, class Distribution>
-void add_learned_moves(const learn::QTable& q, const BasicKrkTables<P>& tables, const P& p,
-                       Distribution& out) {
+void add_learned_moves(const learn::QTable& q, const BasicKrkTables<P>& tables, QRows rows,
+                       const P& p, Distribution& out) {
     const std::uint32_t w = tables.graph().id(p);
     const auto moves = tables.white_moves(w);
-    for (std::uint64_t bits = tables.moves(w, learned_choice(q, tables, w)); bits; bits &= bits - 1)
+    for (std::uint64_t bits = tables.moves(w, learned_choice(q, tables, w, rows)); bits;
+         bits &= bits - 1)
         out.add(moves[std::size_t(std::countr_zero(bits))]);
 }
 
 }  // namespace
 
-MovePolicy learned_policy(const learn::QTable& q, const KrkTables& tables) {
-    return [&q, &tables](const Position& p, MoveDistribution& out) {
-        add_learned_moves(q, tables, p, out);
+MovePolicy learned_policy(const learn::QTable& q, const KrkTables& tables, QRows rows) {
+    return [&q, &tables, rows](const Position& p, MoveDistribution& out) {
+        add_learned_moves(q, tables, rows, p, out);
     };
 }
 
-SizedMovePolicy learned_policy(const learn::QTable& q, const SizedKrkTables& tables) {
-    return [&q, &tables](const sized::Position& p, SizedMoveDistribution& out) {
-        add_learned_moves(q, tables, p, out);
+SizedMovePolicy learned_policy(const learn::QTable& q, const SizedKrkTables& tables, QRows rows) {
+    return [&q, &tables, rows](const sized::Position& p, SizedMoveDistribution& out) {
+        add_learned_moves(q, tables, rows, p, out);
     };
 }
 

@@ -15,17 +15,24 @@ namespace rookie::krk {
 
 [[nodiscard]] MovePolicy learned_policy(const learn::QTable& q);
 
+/// What a Q-table's rows are: r-states (every learner of the r-space), or starts by graph id
+/// (the ablation ladder's positions with r-actions, ladder.hpp), whose policy plays the same
+/// way with the start in place of its r-state.
+enum class QRows { RStates, Positions };
+
 /// The same policy read from the tables, computing no relation (about 10 times faster to
 /// tabulate over every start): the same moves as learned_policy(q) (8x8) or
 /// sized_learned_policy(q) (n x n) in every start (tests/test_learner.cpp). For positions of
 /// tables.graph() only; the tables must outlive it.
-[[nodiscard]] MovePolicy learned_policy(const learn::QTable& q, const KrkTables& tables);
-[[nodiscard]] SizedMovePolicy learned_policy(const learn::QTable& q, const SizedKrkTables& tables);
+[[nodiscard]] MovePolicy learned_policy(const learn::QTable& q, const KrkTables& tables,
+                                        QRows rows = QRows::RStates);
+[[nodiscard]] SizedMovePolicy learned_policy(const learn::QTable& q, const SizedKrkTables& tables,
+                                             QRows rows = QRows::RStates);
 
 /// The r-action the learned policy takes in start w, read from the tables (the same choice).
 template <class P>
 [[nodiscard]] int learned_choice(const learn::QTable& q, const BasicKrkTables<P>& tables,
-                                 std::uint32_t w);
+                                 std::uint32_t w, QRows rows = QRows::RStates);
 
 /// The r-action the learned policy takes in a position (analysed, with its r-state).
 template <class P>

@@ -22,13 +22,13 @@ int manual_in(const BasicKrkTables<P>& t, std::uint32_t w) {
 }  // namespace
 
 template <class P>
-Choices learned_choices(const learn::QTable& q, const BasicKrkTables<P>& tables) {
+Choices learned_choices(const learn::QTable& q, const BasicKrkTables<P>& tables, QRows rows) {
     Choices out(tables.graph().white_count());
     const learn::ActionMask any = learn::ActionMask{1} << (RActionCount - 1);
     for (std::uint32_t w = 0; w < out.size(); ++w) {
         out[w] = {NoChoice, NoChoice, NoChoice};
-        out[w][0] = std::uint8_t(learned_choice(q, tables, w));
-        const RState s = tables.rstate(w);
+        out[w][0] = std::uint8_t(learned_choice(q, tables, w, rows));
+        const learn::RStateKey s = rows == QRows::RStates ? tables.rstate(w) : w;
         learn::ActionMask rest = 0;
         for (learn::ActionMask m = tables.applicable(w) & ~any; m; m &= m - 1)
             if (const int a = std::countr_zero(m); a != out[w][0] && q.entry(s, a).visits)
@@ -324,8 +324,8 @@ ExactEvaluation evaluate_shielded(const BasicShield<P>& shield, Defender defende
 // Both boards (as Stockfish instantiates generate<Type> at the end of src/movegen.cpp).
 template Certificate::Certificate(const KrkTables&);
 template Certificate::Certificate(const SizedKrkTables&);
-template Choices learned_choices(const learn::QTable&, const KrkTables&);
-template Choices learned_choices(const learn::QTable&, const SizedKrkTables&);
+template Choices learned_choices(const learn::QTable&, const KrkTables&, QRows);
+template Choices learned_choices(const learn::QTable&, const SizedKrkTables&, QRows);
 template class BasicShield<Position>;
 template class BasicShield<sized::Position>;
 template class BasicShieldedGame<Position>;

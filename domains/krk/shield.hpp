@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "domains/krk/domain.hpp"
+#include "domains/krk/learned.hpp"
 #include "domains/krk/tables.hpp"
 #include "rl/qtable.hpp"
 #include "tablebase/black_side.hpp"
@@ -90,9 +91,10 @@ inline constexpr std::uint8_t NoChoice = 0xFF;
 using Choices = std::vector<std::array<std::uint8_t, 3>>;
 
 /// A Q-table's preferences: its greedy choice (learned_choice), then its next two r-actions by
-/// Q among the visited pairs offered (any_move never).
+/// Q among the visited pairs offered (any_move never). `rows` says what the table's rows are.
 template <class P>
-[[nodiscard]] Choices learned_choices(const learn::QTable& q, const BasicKrkTables<P>& tables);
+[[nodiscard]] Choices learned_choices(const learn::QTable& q, const BasicKrkTables<P>& tables,
+                                      QRows rows = QRows::RStates);
 
 /// How the shield sets its budget: afresh from each position's own bound (no memory: every
 /// move must bring the bound down; the default), or from the game's start, falling by one each
