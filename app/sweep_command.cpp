@@ -52,7 +52,6 @@ int run_ladder_sweep(const SweepOptions& o) {
                           .tablebase_db = store::database_path(std::nullopt),
                           .jobs = o.jobs,
                           .quiet = o.quiet};
-    std::filesystem::create_directories(o.db_dir);
     const InterruptGuard guard;
     LadderSummary s;
     if (auto refused = run_ladder(

@@ -155,6 +155,7 @@ std::optional<std::pair<store::BaselineRun, store::BaselineRun>> run_job(
 std::optional<Refusal> run_ladder(const LadderRequest& r, const std::function<bool()>& should_stop,
                                   const std::function<void(const LadderRunDone&)>& on_done,
                                   LadderSummary& out) {
+    out = {};
     const auto seeds = parse_number_list(r.seeds, 0, std::uint64_t(1) << 62);
     if (!seeds) return Refusal{fmt::format("--seeds '{}': expected A-B or A,B,C", r.seeds)};
     if (r.games < 1000)
@@ -173,6 +174,14 @@ std::optional<Refusal> run_ladder(const LadderRequest& r, const std::function<bo
                                     fmt::format("ladder-{}-{}-s{}", rung.key, order, seed)});
     out.runs = jobs.size();
 
+    if (!r.db.parent_path().empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(r.db.parent_path(), ec);
+        if (ec)
+            return Refusal{fmt::format("cannot create the directory '{}': {}",
+                                       r.db.parent_path().string(), ec.message()),
+                           Refusal::Kind::Data};
+    }
     store::Database db = store::open_for_writing(r.db);
     std::set<std::string> stored;
     for (const auto& b : store::read_baselines(db))

@@ -72,6 +72,7 @@ rookie_test(test_report report RUNS_ROOKIE DRIVER TIMEOUT 600 COST 100 test_repo
   LIBS rookie::store)
 rookie_test(test_experiments experiments test_experiments.cpp
   LIBS rookie::experiments rookie::store)
+rookie_test(test_ladder ladder test_ladder.cpp LIBS rookie::experiments rookie::store)
 rookie_test(test_services services test_services.cpp LIBS rookie::experiments rookie::store)
 rookie_test(test_probe_service probe_service test_probe_service.cpp
   LIBS rookie::experiments rookie::store)

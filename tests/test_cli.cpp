@@ -676,6 +676,19 @@ TEST_CASE("sweep prints one job per run, runs them, and leaves databases alone",
         REQUIRE_THAT(r.err, Catch::Contains(message));
     }
     REQUIRE(!std::filesystem::exists(runs));
+    // The ablation ladder takes the seeds, games, directory and jobs, and nothing of the grid.
+    for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+             {"--method model", "--method excludes --ladder"},
+             {"--domain grid", "--domain excludes --ladder"},
+             {"--episodes 999", "--episodes 999: the ladder's first checkpoint is 1000 games"},
+             {"--seeds 3-x", "--seeds '3-x'"}}) {
+        r = run_command(rookie_binary() + " sweep --ladder " + args + " --db-dir " + runs);
+        CAPTURE(args, r.err);
+        REQUIRE(r.exit_code == 2);
+        REQUIRE(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        REQUIRE_THAT(r.err, Catch::Contains(message));
+    }
+    REQUIRE(!std::filesystem::exists(runs));
 
     // Run locally, two at a time; a second sweep finds them done, and an unfinished or
     // foreign database is reported and left alone.

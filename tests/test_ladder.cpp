@@ -1,0 +1,213 @@
+// The ablation ladder (experiments/ladder.hpp, domains/krk/ladder.hpp): its views step as the
+// table domain does, a Q-table over positions plays as the r-space's where its rows agree, and
+// the service stores every run bare and shielded, skips what it has, refuses bad requests, and
+// its default-learner rung is what `rookie train` learns.
+
+#include <catch2/catch.hpp>
+
+#include <bit>
+#include <cmath>
+
+#include "board/movegen.hpp"
+#include "domains/krk/ladder.hpp"
+#include "domains/krk/learned.hpp"
+#include "domains/krk/shield.hpp"
+#include "experiments/ladder.hpp"
+#include "experiments/report.hpp"
+#include "experiments/report_sections.hpp"
+#include "experiments/training.hpp"
+#include "learner/train.hpp"
+#include "store/baseline_table.hpp"
+#include "store/rookie_db.hpp"
+#include "tablebase/retrograde.hpp"
+#include "tests/sanitized.hpp"
+#include "tests/temp_dir.hpp"
+
+using namespace rookie;
+
+namespace {
+
+struct World {
+    Tablebase tb = build_tablebase();
+    PositionGraph graph{tb};
+    krk::KrkTables tables{graph, tb};
+};
+
+const World& world() {
+    static const World w;
+    return w;
+}
+
+bool same(const learn::Step<krk::KrkTableState>& a, const learn::Step<krk::KrkTableState>& b) {
+    return a.next.w == b.next.w && a.next.moves == b.next.moves && a.done == b.done &&
+           a.success == b.success && a.reward == b.reward && a.truncated == b.truncated;
+}
+
+}  // namespace
+
+TEST_CASE("the ladder's views step as the table domain: by r-action, or by legal move",
+          "[ladder]") {
+    const auto& t = world().tables;
+    const krk::KrkTableDomain domain(Defender::Random, t);
+    const krk::PositionMoves moves(domain, world().graph);
+    const krk::PositionRActions ractions(domain);
+    REQUIRE(moves.action_count() == 22);  // 8 king moves and 14 rook moves at most
+    REQUIRE(ractions.action_count() == krk::RActionCount);
+    const std::uint32_t stride = rookie::testing::Sanitized ? 997 : 97;
+    for (std::uint32_t w = 0; w < world().graph.white_count(); w += stride) {
+        const krk::KrkTableState s{w, 3};
+        const auto legal = legal_moves(world().graph.white_position(w));
+        REQUIRE(std::popcount(moves.applicable(s)) == int(legal.size()));
+        REQUIRE(moves.rstate(s) == w);
+        REQUIRE(ractions.rstate(s) == w);
+        REQUIRE(ractions.applicable(s) == t.applicable(w));
+        for (int k = 0; k < int(legal.size()); ++k) {
+            learn::Rng a(w + 7u * std::uint64_t(k)), b = a;
+            REQUIRE(same(moves.step(s, k, a), domain.play_move(s, k, b)));
+        }
+        for (learn::ActionMask m = t.applicable(w); m; m &= m - 1) {
+            learn::Rng a(w), b = a;
+            const int r = std::countr_zero(m);
+            REQUIRE(same(ractions.step(s, r, a), domain.step(s, r, b)));
+        }
+    }
+}
+
+TEST_CASE("a Q-table over positions plays as the r-space's where each row is its r-state's",
+          "[ladder]") {
+    const auto& t = world().tables;
+    krk::KrkTableDomain domain(Defender::Random, t);
+    learn::QTable q;
+    learn::LearnerSettings set;
+    set.method = learn::Method::Model;
+    set.epsilon = learn::ModelEpsilon;
+    learn::Rng rng(5);
+    learn::train(domain, q, set, rng, 0, 300);
+    // A table keyed by position, each sampled start given its r-state's row.
+    learn::QTable by_position;
+    std::vector<std::uint32_t> sample;
+    for (std::uint32_t w = 0; w < world().graph.white_count(); w += 13) {
+        sample.push_back(w);
+        for (int a = 0; a < krk::RActionCount; ++a)
+            if (const auto e = q.entry(t.rstate(w), a); e.visits) by_position.set(w, a, e);
+    }
+    const krk::Choices a = krk::learned_choices(q, t);
+    const krk::Choices b = krk::learned_choices(by_position, t, krk::QRows::Positions);
+    std::size_t differs = 0;
+    for (const std::uint32_t w : sample) {
+        REQUIRE(krk::learned_choice(by_position, t, w, krk::QRows::Positions) ==
+                krk::learned_choice(q, t, w));
+        REQUIRE(a[w] == b[w]);
+        // The same table read by r-state would be another policy: the rows are not r-states.
+        differs += krk::learned_choice(by_position, t, w) != krk::learned_choice(q, t, w);
+    }
+    REQUIRE(differs > 0);
+
+    // Over moves: the largest Q among the legal moves, the first legal move where unvisited.
+    learn::QTable flat;
+    const std::uint32_t w = sample[5];
+    const Position p = world().graph.white_position(w);
+    const auto legal = legal_moves(p);
+    flat.set(w, 3, {0.5, 1});
+    flat.set(w, 1, {-0.5, 1});
+    const MovePolicy policy = krk::position_move_policy(flat, world().graph);
+    MoveDistribution d;
+    policy(p, d);
+    REQUIRE(d.size() == 1);
+    REQUIRE(d.begin()->move == legal[3]);
+    const Position other = world().graph.white_position(sample[6]);
+    MoveDistribution e;
+    policy(other, e);
+    REQUIRE(e.begin()->move == legal_moves(other)[0]);
+}
+
+TEST_CASE("the ladder's checkpoints are 1, 2 and 5 times the powers of ten, and its last games",
+          "[ladder]") {
+    REQUIRE(ladder_checkpoints(100'000) ==
+            std::vector<long>{1000, 2000, 5000, 10'000, 20'000, 50'000, 100'000});
+    REQUIRE(ladder_checkpoints(1500) == std::vector<long>{1000, 1500});
+    REQUIRE(ladder_checkpoints(1000) == std::vector<long>{1000});
+}
+
+TEST_CASE(
+    "the ladder stores each run bare and shielded, skips what it has, and its default "
+    "learner's rung is rookie train's",
+    "[ladder]") {
+    rookie::testing::TempDir dir;
+    LadderRequest r{.seeds = "3",
+                    .games = 1000,
+                    .db = dir / "ladder.db",
+                    .tablebase_db = dir / "none.db",
+                    .quiet = true};
+    LadderSummary s;
+    auto never = [] { return false; };
+    std::vector<std::string> done;
+    auto note = [&](const LadderRunDone& d) { done.push_back(d.name); };
+
+    r.games = 999;
+    REQUIRE(run_ladder(r, never, note, s)->message ==
+            "--episodes 999: the ladder's first checkpoint is 1000 games");
+    r.games = 1000;
+    r.seeds = "3-x";
+    REQUIRE(run_ladder(r, never, note, s));
+    r.seeds = "3";
+    r.rungs = {"rstate-ractions", "attic"};
+    REQUIRE(run_ladder(r, never, note, s)->message == "unknown rung 'attic'");
+    REQUIRE_FALSE(std::filesystem::exists(r.db));  // refused before anything is written
+
+    r.rungs = {"rstate-ractions", "rstate-full"};
+    REQUIRE_FALSE(run_ladder(r, never, note, s));
+    REQUIRE(s.runs == 4);
+    REQUIRE(s.trained == 4);
+    REQUIRE(done.size() == 4);
+    std::vector<store::BaselineRun> stored;
+    {
+        auto db = store::open_for_reading(r.db);
+        REQUIRE(db);
+        stored = store::read_baselines(*db);
+    }
+    REQUIRE(stored.size() == 8);
+    const store::BaselineRun* full = nullptr;
+    for (const auto& b : stored) {
+        REQUIRE(b.games == 1000);
+        REQUIRE(b.curve.size() == 1);
+        REQUIRE(b.curve[0].draw_probability >= 0);
+        REQUIRE(b.curve[0].draw_probability <= 1);
+        if (b.method == "ladder/rstate-full/handmade/bare") full = &b;
+    }
+    REQUIRE(full);
+    REQUIRE(full->name == "ladder-rstate-full-handmade-s3");
+
+    // rookie train's run of the same seed and games: the same exact figure.
+    TrainingOptions o;
+    o.episodes = 1000;
+    o.seed = 3;
+    o.name = "train-s3";
+    store::Database db = store::open_for_writing(dir / "train.db");
+    std::unique_ptr<Training> training;
+    REQUIRE_FALSE(prepare_training(o, db, training));
+    TaskContext context(dir / "train.db", true);
+    training->make_task(context);
+    training->run(never);
+    const auto results = training->results();
+    REQUIRE(results.at(0).greedy.mean == Approx(full->curve[0].mean_white_moves).margin(1e-9));
+
+    // Again: nothing to do.
+    done.clear();
+    REQUIRE_FALSE(run_ladder(r, never, note, s));
+    REQUIRE(s.skipped == 4);
+    REQUIRE(s.trained == 0);
+    REQUIRE(done.empty());
+
+    // The report's section from it.
+    ReportInput in{.db = r.db, .dbs = {r.db}};
+    ReportOutput out;
+    ladder_report(in, out);
+    REQUIRE_THAT(out.md, Catch::Contains("## The ablation ladder"));
+    REQUIRE_THAT(out.md, Catch::Contains("| r-states x r-actions, hand-made order | 1 |"));
+    REQUIRE_THAT(out.md, Catch::Contains("| the hand-made order (r-states x r-actions) |"));
+    REQUIRE_THAT(out.md, !Catch::Contains("| positions x moves, no order |"));
+    bool csv = false;
+    for (const auto& f : out.files) csv |= f.name == "ladder.csv";
+    REQUIRE(csv);
+}
