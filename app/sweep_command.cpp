@@ -66,7 +66,13 @@ int run_ladder_sweep(const SweepOptions& o) {
             },
             s))
         return refuse(*refused);
-    if (guard.interrupted()) return guard.exit_code();
+    if (guard.interrupted()) {
+        fmt::print(stderr,
+                   "rookie sweep: interrupted; {} ladder runs stored, the same command runs the "
+                   "rest\n",
+                   s.trained + s.skipped);
+        return guard.exit_code();
+    }
     fmt::print("{} ladder runs: {} trained, {} already done; stored in {}\n", s.runs, s.trained,
                s.skipped, r.db.string());
     return code(ExitCode::Success);

@@ -26,10 +26,10 @@ namespace rookie {
 
 const std::vector<LadderRung>& ladder_rungs() {
     static const std::vector<LadderRung> all{
-        {"position-moves", "positions x moves", {"none"}, false},
-        {"position-ractions", "positions x r-actions", {"handmade", "shuffled"}, true},
-        {"rstate-ractions", "r-states x r-actions", {"handmade", "shuffled"}, true},
-        {"rstate-full", "r-states x r-actions, full sweeps", {"handmade", "shuffled"}, true},
+        {"position-moves", "positions x moves", {"none"}},
+        {"position-ractions", "positions x r-actions", {"handmade", "shuffled"}},
+        {"rstate-ractions", "r-states x r-actions", {"handmade", "shuffled"}},
+        {"rstate-full", "r-states x r-actions, full sweeps", {"handmade", "shuffled"}},
     };
     return all;
 }
@@ -120,7 +120,11 @@ std::optional<std::pair<store::BaselineRun, store::BaselineRun>> learn_run(
                                       : krk::learned_policy(q, b.tables, rows);
         out.first.curve.push_back(
             point(c, evaluate_exact(graph, policy, Defender::Random), learning));
-        if (j.rung->shield) {
+        if (j.rung->key == "position-moves") {
+            const MovePolicy shielded = krk::shielded_move_policy(q, b.tables, b.certificate);
+            out.second.curve.push_back(
+                point(c, evaluate_exact(graph, shielded, Defender::Random), learning));
+        } else {
             const krk::Shield shield(b.tables, b.certificate,
                                      krk::learned_choices(q, b.tables, rows));
             out.second.curve.push_back(
@@ -188,7 +192,7 @@ std::optional<Refusal> run_ladder(const LadderRequest& r, const std::function<bo
         if (b.games == r.games) stored.insert(b.name);
     std::vector<const Job*> todo;
     for (const Job& j : jobs)
-        if (stored.count(j.name) && (!j.rung->shield || stored.count(j.name + "-shield")))
+        if (stored.count(j.name) && stored.count(j.name + "-shield"))
             ++out.skipped;
         else
             todo.push_back(&j);
@@ -211,7 +215,7 @@ std::optional<Refusal> run_ladder(const LadderRequest& r, const std::function<bo
                 if (!runs) return;
                 const std::scoped_lock held(lock);
                 store::save_baseline(db, runs->first);
-                if (todo[k]->rung->shield) store::save_baseline(db, runs->second);
+                store::save_baseline(db, runs->second);
                 const auto& last = runs->first.curve.back();
                 ++out.trained;
                 on_done({.name = todo[k]->name,

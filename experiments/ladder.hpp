@@ -11,7 +11,7 @@
 // applicable r-action) and with a shuffled one (positions x moves has neither: its ties go to
 // the move generator's order), each greedy policy evaluated exactly over all 175,168 starts
 // against the random king at every checkpoint (1,000, 2,000, 5,000, 10,000, ... games), bare and
-// under the progress shield (r-action rungs: the shield sets r-actions aside).
+// under the progress shield (over moves: domains/krk/ladder.hpp's shielded_move_policy).
 //
 // After each game the learner sweeps the states that game visited, last first, on every rung
 // (a full sweep per game over 175,168 positions would cost minutes per thousand games); one more
@@ -48,7 +48,6 @@ struct LadderRung {
     std::string key;    // "position-moves", "position-ractions", "rstate-ractions", "rstate-full"
     std::string title;  // "positions x moves", ...
     std::vector<std::string> orders;  // "none" (the move generator's), "handmade", "shuffled"
-    bool shield = true;               // whether the shield applies (r-actions)
 };
 [[nodiscard]] const std::vector<LadderRung>& ladder_rungs();
 

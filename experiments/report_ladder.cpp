@@ -41,8 +41,7 @@ std::vector<Row> read_rows(const ReportInput& in) {
     std::vector<Row> rows;
     for (const LadderRung& rung : ladder_rungs())
         for (const std::string& order : rung.orders)
-            for (const bool shielded : {false, true})
-                if (!shielded || rung.shield) rows.push_back({&rung, order, shielded, {}});
+            for (const bool shielded : {false, true}) rows.push_back({&rung, order, shielded, {}});
     bool any = false;
     for (const auto& path : in.dbs) {
         auto db = store::open_for_reading(path);

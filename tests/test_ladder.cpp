@@ -121,6 +121,39 @@ TEST_CASE("a Q-table over positions plays as the r-space's where each row is its
     REQUIRE(e.begin()->move == legal_moves(other)[0]);
 }
 
+TEST_CASE(
+    "the shield over moves plays only moves that lower the proof's bound, and mates from "
+    "every start",
+    "[ladder]") {
+    const auto& t = world().tables;
+    const krk::Certificate certificate(t);
+    // A table that likes the first legal move everywhere it was seen: a policy that shuffles
+    // its pieces about, which the shield must keep making progress.
+    learn::QTable q;
+    for (std::uint32_t w = 0; w < world().graph.white_count(); w += 3) q.set(w, 0, {0.9, 1});
+    const MovePolicy shielded = krk::shielded_move_policy(q, t, certificate);
+    std::size_t own = 0, checked = 0;
+    for (std::uint32_t w = 0; w < world().graph.white_count(); w += 11, ++checked) {
+        const Position p = world().graph.white_position(w);
+        MoveDistribution d;
+        shielded(p, d);
+        REQUIRE_FALSE(d.empty());
+        for (const auto& m : d)
+            REQUIRE(certificate.after(world().graph.id(make_move(p, m.move))) <
+                    certificate.bound(w));
+        own += d.size() == 1 && d.begin()->move == legal_moves(p)[0];
+    }
+    REQUIRE(own > checked / 10);  // the policy's own move where it progresses
+    const ExactEvaluation e = evaluate_exact(world().graph, shielded, Defender::Random);
+    REQUIRE(e.forced_draw_starts == 0);
+    REQUIRE(e.draw_probability_mean < 1e-9);
+    REQUIRE(e.max_white_moves <= certificate.max_bound());
+    // Bare, the same table draws: the shield is what mates.
+    const ExactEvaluation bare = evaluate_exact(
+        world().graph, krk::position_move_policy(q, world().graph), Defender::Random);
+    REQUIRE(bare.draw_probability_mean > 0.01);
+}
+
 TEST_CASE("the ladder's checkpoints are 1, 2 and 5 times the powers of ten, and its last games",
           "[ladder]") {
     REQUIRE(ladder_checkpoints(100'000) ==

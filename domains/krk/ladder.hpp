@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "domains/krk/domain.hpp"
+#include "domains/krk/shield.hpp"
 #include "rl/qtable.hpp"
 #include "tablebase/policy.hpp"
 
@@ -72,5 +73,12 @@ static_assert(learn::Domain<PositionMoves>);
 /// among the legal moves, ties and unvisited positions to the first legal move. For positions
 /// of `graph` only; q and graph must outlive it.
 [[nodiscard]] MovePolicy position_move_policy(const learn::QTable& q, const PositionGraph& graph);
+
+/// The same under the progress shield, as shield.hpp plays a policy over r-actions: the greedy
+/// move, else the next two by Q among the visited legal moves, the first after which every
+/// reply lowers the hand-made proof's bound; else the hand-made r-action's moves that do. A
+/// stationary policy, so evaluate_exact evaluates it. q, tables and certificate must outlive it.
+[[nodiscard]] MovePolicy shielded_move_policy(const learn::QTable& q, const KrkTables& tables,
+                                              const Certificate& certificate);
 
 }  // namespace rookie::krk
