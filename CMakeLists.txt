@@ -35,6 +35,7 @@ add_subdirectory(domains/taxi)
 add_subdirectory(bench)
 add_subdirectory(experiments)
 add_subdirectory(serve)
+add_subdirectory(play)
 add_subdirectory(app)
 
 # The libraries of many translation units compiled as a few unity files: make test sets it for the

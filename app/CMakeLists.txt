@@ -1,16 +1,6 @@
 # The command line: every command as a library (tests and fuzzers link it), and a small main.
 find_package(Threads REQUIRED)
 
-# The UCI engine and the console on their own, over the experiments layer: what the UCI and
-# console fuzzers drive, so that `make fuzz` does not build every command.
-add_library(rookie_play STATIC uci_engine.cpp console.cpp version.cpp)
-add_library(rookie::play ALIAS rookie_play)
-target_include_directories(rookie_play PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(rookie_play PRIVATE ROOKIE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rookie_play PUBLIC rookie::experiments rookie::board rookie::tablebase
-                                         rookie::store fmt::fmt Threads::Threads
-                                  PRIVATE rookie::warnings)
-
 add_library(rookie_app STATIC
   cli.cpp json.cpp perft_command.cpp bench_command.cpp demo_command.cpp
   tablebase_command.cpp eval_command.cpp explain_command.cpp rspace_command.cpp train_command.cpp policies_command.cpp

@@ -5,17 +5,18 @@
 #include "app/cli.hpp"
 
 #include <functional>
+#include <set>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
-#include "app/version.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/registry.hpp"
 #include "experiments/strategies.hpp"
 #include "learner/model_learning.hpp"
+#include "play/version.hpp"
 #include "store/database.hpp"
 
 namespace rookie {
@@ -40,8 +41,8 @@ void add_db(CLI::App* cmd, std::optional<std::string>& db) {
     cmd->add_option("--db", db, "Database file (default: $ROOKIE_DB, else rookie.db)");
 }
 
-CLI::Option* add_domain(CLI::App* cmd, std::string& domain, const std::string& help) {
-    return cmd->add_option("--domain", domain, help)
+void add_domain(CLI::App* cmd, std::string& domain, const std::string& help) {
+    cmd->add_option("--domain", domain, help)
         ->check(CLI::IsMember(domain_names()))
         ->capture_default_str();
 }
@@ -335,56 +336,53 @@ Command add_sweep(CLI::App& app, SweepOptions& o) {
         "sweep",
         "A grid of training runs (methods x priors x --param values x seeds), each an "
         "independent `rookie train` writing its own database in --db-dir");
-    std::vector<CLI::Option*> grid{add_domain(cmd, o.domain, "Learning domain")};
-    grid.push_back(
-        cmd->add_option("--method", o.methods,
-                        "Methods, comma-separated or repeated: qlambda, q, model (default: the "
-                        "domain's)")
-            ->delimiter(',')
-            ->check(CLI::IsMember(learn::method_names())));
-    grid.push_back(
-        cmd->add_option("--prior", o.priors, "Priors, comma-separated: handmade, shuffled")
-            ->delimiter(',')
-            ->check(CLI::IsMember(prior_names()))
-            ->capture_default_str());
-    grid.push_back(cmd->add_option("--param", o.params,
-                                   "A train option's values, NAME=V1,V2,... (repeatable; NAME: "
-                                   "epsilon, gamma, lambda, alpha, alpha-min, q0)"));
+    add_domain(cmd, o.domain, "Learning domain");
+    cmd->add_option("--method", o.methods,
+                    "Methods, comma-separated or repeated: qlambda, q, model (default: the "
+                    "domain's)")
+        ->delimiter(',')
+        ->check(CLI::IsMember(learn::method_names()));
+    cmd->add_option("--prior", o.priors, "Priors, comma-separated: handmade, shuffled")
+        ->delimiter(',')
+        ->check(CLI::IsMember(prior_names()))
+        ->capture_default_str();
+    cmd->add_option("--param", o.params,
+                    "A train option's values, NAME=V1,V2,... (repeatable; NAME: epsilon, gamma, "
+                    "lambda, alpha, alpha-min, q0)");
     cmd->add_option("--seeds", o.seeds, "Seeds: A-B or A,B,C")->capture_default_str();
     cmd->add_option("--episodes,--games", o.episodes,
                     "Episodes of every run (default: the domain's)")
         ->check(CLI::Range(1L, 1'000'000'000L));
-    grid.push_back(
-        cmd->add_option("--checkpoint-every", o.checkpoint_every,
-                        "Episodes between checkpoints (each one an exact evaluation; default "
-                        "train's)")
-            ->check(CLI::Range(1L, 1'000'000'000L)));
-    grid.push_back(cmd->add_option("--curve-every", o.curve_every,
-                                   "Episodes per learning-curve point (KRK evaluates at the first "
-                                   "point after each checkpoint; default train's)")
-                       ->check(CLI::Range(1L, 1'000'000'000L)));
-    grid.push_back(
-        cmd->add_option("--defender", o.defender, "krk: the defender every run learns against")
-            ->check(CLI::IsMember(defender_names())));
-    grid.push_back(cmd->add_option("--size", o.size, "grid: the size every run learns on"));
-    grid.push_back(
-        cmd->add_option("--variant", o.variant, "taxi: the variant every run learns on"));
-    grid.push_back(cmd->add_option("--baseline", o.baseline, "grid, taxi: flat")
-                       ->check(CLI::IsMember({"none", "flat"})));
+    cmd->add_option("--checkpoint-every", o.checkpoint_every,
+                    "Episodes between checkpoints (each one an exact evaluation; default train's)")
+        ->check(CLI::Range(1L, 1'000'000'000L));
+    cmd->add_option("--curve-every", o.curve_every,
+                    "Episodes per learning-curve point (KRK evaluates at the first point after "
+                    "each checkpoint; default train's)")
+        ->check(CLI::Range(1L, 1'000'000'000L));
+    cmd->add_option("--defender", o.defender, "krk: the defender every run learns against")
+        ->check(CLI::IsMember(defender_names()));
+    cmd->add_option("--size", o.size, "grid: the size every run learns on");
+    cmd->add_option("--variant", o.variant, "taxi: the variant every run learns on");
+    cmd->add_option("--baseline", o.baseline, "grid, taxi: flat")
+        ->check(CLI::IsMember({"none", "flat"}));
     cmd->add_option("--db-dir", o.db_dir, "Directory of the runs' databases (and logs)")
         ->capture_default_str();
     cmd->add_option("-j,--jobs", o.jobs, "Runs at a time")
         ->check(CLI::Range(1, 64))
         ->capture_default_str();
-    grid.push_back(cmd->add_flag(
+    cmd->add_flag(
         "--print-jobs", o.print_jobs,
-        "Print one command line per run (for GNU parallel or a Slurm array) and run none"));
+        "Print one command line per run (for GNU parallel or a Slurm array) and run none");
+    cmd->add_flag("--quiet", o.quiet, "Only failures on stderr");
     auto* ladder = cmd->add_flag("--ladder", o.ladder,
                                  "krk: the ablation ladder instead (positions x moves, positions x "
                                  "r-actions, r-states x r-actions; docs/learner.md), in-process "
                                  "into DIR/ladder.db (default --episodes 100000)");
-    for (auto* option : grid) ladder->excludes(option);
-    cmd->add_flag("--quiet", o.quiet, "Only failures on stderr");
+    const std::set<std::string> its{"--ladder", "--seeds", "--episodes", "--db-dir",
+                                    "--jobs",   "--quiet", "--help"};
+    for (CLI::Option* option : cmd->get_options())
+        if (!its.count(option->get_name())) ladder->excludes(option);
     return {cmd, [&o] { return run_sweep(o); }};
 }
 

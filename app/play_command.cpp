@@ -1,4 +1,4 @@
-// `rookie play`: a human against the engine in the console (app/console.hpp), on the 8x8 board
+// `rookie play`: a human against the engine in the console (play/console.hpp), on the 8x8 board
 // or an n x n one (--size N, 3..16). Without --size, a --fen gives the board by its number of
 // ranks; with it, the FEN must be of that size.
 
@@ -8,13 +8,13 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
-#include "app/console.hpp"
 #include "app/exit_code.hpp"
 #include "app/refuse.hpp"
 #include "board/fen.hpp"
 #include "board/sized_notation.hpp"
 #include "experiments/strategies.hpp"
 #include "experiments/tablebase_source.hpp"
+#include "play/console.hpp"
 #include "store/rookie_db.hpp"
 
 namespace rookie {

@@ -1,4 +1,4 @@
-// `rookie uci`: the UCI engine (app/uci_engine.hpp) on stdin and stdout.
+// `rookie uci`: the UCI engine (play/uci_engine.hpp) on stdin and stdout.
 
 #include <csignal>
 #include <cstdio>
@@ -7,7 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
-#include "app/uci_engine.hpp"
+#include "play/uci_engine.hpp"
 
 namespace rookie {
 

@@ -154,12 +154,8 @@ std::optional<std::pair<store::BaselineRun, store::BaselineRun>> run_job(
     return learn_run(j, domain, b, checkpoints, should_stop);
 }
 
-}  // namespace
-
-std::optional<Refusal> run_ladder(const LadderRequest& r, const std::function<bool()>& should_stop,
-                                  const std::function<void(const LadderRunDone&)>& on_done,
-                                  LadderSummary& out) {
-    out = {};
+// The jobs `r` asks for, or a refusal.
+std::optional<Refusal> plan(const LadderRequest& r, std::vector<Job>& jobs) {
     const auto seeds = parse_number_list(r.seeds, 0, std::uint64_t(1) << 62);
     if (!seeds) return Refusal{fmt::format("--seeds '{}': expected A-B or A,B,C", r.seeds)};
     if (r.games < 1000)
@@ -169,40 +165,35 @@ std::optional<Refusal> run_ladder(const LadderRequest& r, const std::function<bo
         if (std::none_of(ladder_rungs().begin(), ladder_rungs().end(),
                          [&](const LadderRung& rung) { return rung.key == key; }))
             return Refusal{fmt::format("unknown rung '{}'", key)};
-    std::vector<Job> jobs;
     for (const LadderRung& rung : ladder_rungs())
         if (r.rungs.empty() || std::count(r.rungs.begin(), r.rungs.end(), rung.key))
             for (const std::string& order : rung.orders)
                 for (const std::uint64_t seed : *seeds)
                     jobs.push_back({&rung, order, seed,
                                     fmt::format("ladder-{}-{}-s{}", rung.key, order, seed)});
-    out.runs = jobs.size();
+    return std::nullopt;
+}
 
-    if (!r.db.parent_path().empty()) {
+// The database, its directory created if need be; a refusal when that cannot be.
+std::optional<Refusal> open_store(const std::filesystem::path& path,
+                                  std::optional<store::Database>& db) {
+    if (!path.parent_path().empty()) {
         std::error_code ec;
-        std::filesystem::create_directories(r.db.parent_path(), ec);
+        std::filesystem::create_directories(path.parent_path(), ec);
         if (ec)
             return Refusal{fmt::format("cannot create the directory '{}': {}",
-                                       r.db.parent_path().string(), ec.message()),
+                                       path.parent_path().string(), ec.message()),
                            Refusal::Kind::Data};
     }
-    store::Database db = store::open_for_writing(r.db);
-    std::set<std::string> stored;
-    for (const auto& b : store::read_baselines(db))
-        if (b.games == r.games) stored.insert(b.name);
-    std::vector<const Job*> todo;
-    for (const Job& j : jobs)
-        if (stored.count(j.name) && stored.count(j.name + "-shield"))
-            ++out.skipped;
-        else
-            todo.push_back(&j);
-    if (todo.empty()) return std::nullopt;
+    db.emplace(store::open_for_writing(path));
+    return std::nullopt;
+}
 
-    TaskContext tasks(r.tablebase_db, r.quiet);
-    StrategyContext& ctx = tasks.krk();
-    const Board board{ctx.tables(), ctx.certificate()};
-    const std::vector<long> checkpoints = ladder_checkpoints(r.games);
-
+// Runs the jobs on `threads` threads, each stored as it is done.
+void run_jobs(const std::vector<const Job*>& todo, int threads, const Board& board,
+              const std::vector<long>& checkpoints, store::Database& db,
+              const std::function<bool()>& should_stop,
+              const std::function<void(const LadderRunDone&)>& on_done, LadderSummary& out) {
     std::atomic<std::size_t> next{0};
     std::mutex lock;
     std::exception_ptr failure;
@@ -234,11 +225,39 @@ std::optional<Refusal> run_ladder(const LadderRequest& r, const std::function<bo
             }
         }
     };
-    std::vector<std::thread> threads;
-    for (int t = 1; t < std::min<int>(r.jobs, int(todo.size())); ++t) threads.emplace_back(work);
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min<int>(threads, int(todo.size())); ++t) pool.emplace_back(work);
     work();
-    for (auto& t : threads) t.join();
+    for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace
+
+std::optional<Refusal> run_ladder(const LadderRequest& r, const std::function<bool()>& should_stop,
+                                  const std::function<void(const LadderRunDone&)>& on_done,
+                                  LadderSummary& out) {
+    out = {};
+    std::vector<Job> jobs;
+    if (auto refused = plan(r, jobs)) return refused;
+    out.runs = jobs.size();
+    std::optional<store::Database> db;
+    if (auto refused = open_store(r.db, db)) return refused;
+    std::set<std::string> stored;
+    for (const auto& b : store::read_baselines(*db))
+        if (b.games == r.games) stored.insert(b.name);
+    std::vector<const Job*> todo;
+    for (const Job& j : jobs)
+        if (stored.count(j.name) && stored.count(j.name + "-shield"))
+            ++out.skipped;
+        else
+            todo.push_back(&j);
+    if (todo.empty()) return std::nullopt;
+
+    TaskContext tasks(r.tablebase_db, r.quiet);
+    StrategyContext& ctx = tasks.krk();
+    const Board board{ctx.tables(), ctx.certificate()};
+    run_jobs(todo, r.jobs, board, ladder_checkpoints(r.games), *db, should_stop, on_done, out);
     out.stopped = out.trained + out.skipped < out.runs;
     return std::nullopt;
 }

@@ -1,4 +1,4 @@
-// libFuzzer harness: console play (app/console.hpp) reading arbitrary input, in-process.
+// libFuzzer harness: console play (play/console.hpp) reading arbitrary input, in-process.
 //
 // The first byte picks the options (the human's colour, rookie's strategy, ASCII or Unicode
 // board) and the second the seed of the random start; the rest is what the human types. The
@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "app/console.hpp"
 #include "experiments/strategies.hpp"
 #include "fuzz/sample_database.hpp"
+#include "play/console.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// libFuzzer harness: the UCI engine (app/uci_engine.hpp) fed whole sessions, one input line
+// libFuzzer harness: the UCI engine (play/uci_engine.hpp) fed whole sessions, one input line
 // per '\n'-separated piece of the fuzz data, in-process.
 //
 // One engine serves every input (its tablebase is loaded and its tables are made once, before
@@ -18,8 +18,8 @@
 #include <string_view>
 #include <vector>
 
-#include "app/uci_engine.hpp"
 #include "fuzz/sample_database.hpp"
+#include "play/uci_engine.hpp"
 
 namespace {
 

@@ -17,7 +17,7 @@ import sys
 FUNCTION_LINES = 60
 COMMAND_LINES = 150
 APP_LINES = 3000
-FOLDERS = ("app", "experiments")
+FOLDERS = ("app", "experiments", "play")
 NOT_FUNCTION = re.compile(r"\b(if|for|while|switch|catch|namespace|struct|class|enum|union)\b")
 
 

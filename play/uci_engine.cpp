@@ -1,4 +1,4 @@
-#include "app/uci_engine.hpp"
+#include "play/uci_engine.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,12 +8,12 @@
 
 #include <fmt/format.h>
 
-#include "app/version.hpp"
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
 #include "domains/krk/learned.hpp"
 #include "experiments/strategies.hpp"
 #include "experiments/tablebase_source.hpp"
+#include "play/version.hpp"
 #include "ractions/ractions.hpp"
 #include "store/database.hpp"
 #include "store/rookie_db.hpp"

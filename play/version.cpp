@@ -1,4 +1,4 @@
-#include "app/version.hpp"
+#include "play/version.hpp"
 
 namespace rookie {
 

@@ -1,4 +1,4 @@
-#include "app/console.hpp"
+#include "play/console.hpp"
 
 #include <iostream>
 #include <type_traits>
