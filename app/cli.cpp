@@ -12,6 +12,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
+#include "experiments/ladder.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/registry.hpp"
 #include "experiments/strategies.hpp"
@@ -379,8 +380,13 @@ Command add_sweep(CLI::App& app, SweepOptions& o) {
                                  "krk: the ablation ladder instead (positions x moves, positions x "
                                  "r-actions, r-states x r-actions; docs/learner.md), in-process "
                                  "into DIR/ladder.db (default --episodes 100000)");
-    const std::set<std::string> its{"--ladder", "--seeds", "--episodes", "--db-dir",
-                                    "--jobs",   "--quiet", "--help"};
+    cmd->add_option("--rungs", o.rungs,
+                    "With --ladder: the rungs to run, comma-separated (default all): "
+                    "position-moves, position-ractions, rstate-ractions, rstate-full")
+        ->delimiter(',')
+        ->check(CLI::IsMember(ladder_rung_keys()));
+    const std::set<std::string> its{"--ladder", "--rungs", "--seeds", "--episodes",
+                                    "--db-dir", "--jobs",  "--quiet", "--help"};
     for (CLI::Option* option : cmd->get_options())
         if (!its.count(option->get_name())) ladder->excludes(option);
     return {cmd, [&o] { return run_sweep(o); }};

@@ -96,6 +96,7 @@ int run_train(const TrainOptions& options);
 /// sweep's options: the grid and where it goes (experiments/sweep.hpp), and how to show it.
 struct SweepOptions : SweepRequest {
     bool ladder = false;  // the ablation ladder (experiments/ladder.hpp) instead of the grid
+    std::vector<std::string> rungs;  // --ladder's rungs (empty: all)
     bool print_jobs = false;
     bool quiet = false;
 };

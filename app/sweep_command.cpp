@@ -51,7 +51,8 @@ int run_ladder_sweep(const SweepOptions& o) {
                           .db = std::filesystem::path(o.db_dir) / "ladder.db",
                           .tablebase_db = store::database_path(std::nullopt),
                           .jobs = o.jobs,
-                          .quiet = o.quiet};
+                          .quiet = o.quiet,
+                          .rungs = o.rungs};
     const InterruptGuard guard;
     LadderSummary s;
     if (auto refused = run_ladder(

@@ -34,6 +34,12 @@ const std::vector<LadderRung>& ladder_rungs() {
     return all;
 }
 
+std::vector<std::string> ladder_rung_keys() {
+    std::vector<std::string> out;
+    for (const LadderRung& r : ladder_rungs()) out.push_back(r.key);
+    return out;
+}
+
 std::string ladder_method(const LadderRung& rung, const std::string& order, bool shielded) {
     return fmt::format("ladder/{}/{}/{}", rung.key, order, shielded ? "shield" : "bare");
 }

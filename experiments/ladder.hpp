@@ -50,6 +50,8 @@ struct LadderRung {
     std::vector<std::string> orders;  // "none" (the move generator's), "handmade", "shuffled"
 };
 [[nodiscard]] const std::vector<LadderRung>& ladder_rungs();
+/// Their keys, in order.
+[[nodiscard]] std::vector<std::string> ladder_rung_keys();
 
 /// The stored method of a run: "ladder/<rung>/<order>/<bare|shield>".
 [[nodiscard]] std::string ladder_method(const LadderRung& rung, const std::string& order,

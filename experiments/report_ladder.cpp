@@ -60,6 +60,16 @@ std::vector<Row> read_rows(const ReportInput& in) {
     return rows;
 }
 
+// 100000 as "100,000".
+std::string grouped(long n) {
+    std::string digits = std::to_string(n), out;
+    for (std::size_t k = 0; k < digits.size(); ++k) {
+        if (k && (digits.size() - k) % 3 == 0) out += ',';
+        out += digits[k];
+    }
+    return out;
+}
+
 const store::BaselinePoint* at(const store::BaselineRun& r, long games) {
     for (const auto& p : r.curve)
         if (p.games == games) return &p;
@@ -97,7 +107,9 @@ std::string cell(const Row& r, long games) {
     if (means.empty()) return fmt::format("mates nowhere; draws {}", d);
     const SeedSummary s = summarize_seeds(means);
     return fmt::format("{:.3f} [{:.3f}, {:.3f}]; draws {}{}", s.mean, s.lo, s.hi, d,
-                       never ? fmt::format(" ({} seeds mate nowhere)", never) : "");
+                       never == 1 ? " (1 seed mates nowhere)"
+                       : never    ? fmt::format(" ({} seeds mate nowhere)", never)
+                                  : "");
 }
 
 std::string reach(const Row& r, double mark) {
@@ -159,11 +171,16 @@ std::string step_cell(const Row& from, const Row& to, long games) {
             all_moves = false;
     }
     if (draws.empty()) return "-";
-    const SeedSummary d = summarize_seeds(draws);
-    std::string out = fmt::format("draws {:+.2f} pp [{:+.2f}, {:+.2f}]", d.mean, d.lo, d.hi);
+    // Draws that change by less than 0.00005 points on every seed are not shown.
+    std::string out;
+    if (std::any_of(draws.begin(), draws.end(), [](double v) { return std::abs(v) >= 5e-5; })) {
+        const SeedSummary d = summarize_seeds(draws);
+        out = fmt::format("draws {:+.2f} pp [{:+.2f}, {:+.2f}]", d.mean, d.lo, d.hi);
+    }
     if (all_moves && !moves.empty()) {
         const SeedSummary m = summarize_seeds(moves);
-        out += fmt::format("; moves {:+.3f} [{:+.3f}, {:+.3f}]", m.mean, m.lo, m.hi);
+        out += fmt::format("{}moves {:+.3f} [{:+.3f}, {:+.3f}]", out.empty() ? "" : "; ", m.mean,
+                           m.lo, m.hi);
     }
     return out + fmt::format(" ({} seeds)", draws.size());
 }
@@ -172,7 +189,7 @@ void render_tables(const std::vector<Row>& rows, const std::vector<long>& shown,
                    ReportOutput& out) {
     std::string head = "| rung, order | seeds |", rule = "|---|---:|";
     for (const long g : shown) {
-        head += fmt::format(" {} games |", g);
+        head += fmt::format(" {} games |", grouped(g));
         rule += "---|";
     }
     out.md += head + "\n" + rule + "\n";
@@ -184,18 +201,18 @@ void render_tables(const std::vector<Row>& rows, const std::vector<long>& shown,
     out.md += fmt::format(
         "\nGames until the greedy policy is at or below each figure and draws from at most "
         "{:.1f}% of the starts (the median over seeds, a seed that never gets there counted as "
-        "slower than every other):\n\n| rung, order | to 12.07 | to 10 | to 9 | to 8 | to 6 |\n"
-        "|---|---|---|---|---|---|\n",
+        "slower than every other):\n\n| rung, order | to 12.07 | to 10 | to 9 | to 8 |\n"
+        "|---|---|---|---|---|\n",
         paper::MarkMaxDraw * 100);
     for (const Row& r : rows)
-        out.md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", r.label(), reach(r, 12.07),
-                              reach(r, 10), reach(r, 9), reach(r, 8), reach(r, 6));
+        out.md += fmt::format("| {} | {} | {} | {} | {} |\n", r.label(), reach(r, 12.07),
+                              reach(r, 10), reach(r, 9), reach(r, 8));
     out.md +=
         "\nWhat each step buys: the change from one row to the next, paired over the seeds both "
         "have (mean [95% bootstrap interval over seeds]); draws in percentage points, moves "
         "where both policies mate from the starts that count (negative is better for both):\n\n";
     out.md += "| step |";
-    for (const long g : shown) out.md += fmt::format(" {} games |", g);
+    for (const long g : shown) out.md += fmt::format(" {} games |", grouped(g));
     out.md += "\n|---|";
     for (std::size_t k = 0; k < shown.size(); ++k) out.md += "---|";
     out.md += "\n";
