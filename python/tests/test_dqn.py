@@ -1,5 +1,12 @@
-"""The DQN baseline: a short run learns (fewer games drawn by the game than random play) and
-ends with an exact figure, stored for the report."""
+"""The DQN baseline: a short run ends with an exact figure, stored for the report.
+
+It checks no learning. The check it had (the greedy network of 300 games loses fewer of 500
+played games to a stalemate or the rook taken than random play) is passed by an untrained
+network as well: measured on seeds 1-3, untrained networks lost 41-49% of them that way and
+trained ones 42-62% (seeds 1-5), against 71% for random play, since a network that shuffles
+its pieces draws by the fifty-move rule instead. In mate-in-one positions the trained networks
+of seeds 1-3 mated in 5-11% of 300, the untrained ones in 2-11%. After 300 games this DQN has
+not learned anything a test can tell apart from its start (docs/python.md)."""
 
 import contextlib
 import io
@@ -23,7 +30,7 @@ class Dqn(unittest.TestCase):
         if torch is None:
             skip("python3-torch is not installed (make deps installs it)")
 
-    def test_a_short_run_learns_and_is_stored(self):
+    def test_a_short_run_is_evaluated_and_stored(self):
         with tempfile.TemporaryDirectory() as scratch:
             db = os.path.join(scratch, "t.db")
             out = io.StringIO()
@@ -40,11 +47,9 @@ class Dqn(unittest.TestCase):
                 rows = con.execute("SELECT name, method, games FROM baseline_run").fetchall()
                 self.assertEqual(rows, [("dqn-random-s3", "dqn", 300)])
                 self.assertEqual(con.execute("SELECT count(*) FROM baseline_curve").fetchone(), (1,))
-        # Learning: the greedy network loses far fewer games to a stalemate or the rook taken
-        # than random play does, over the same 500 starts.
-        learned = dqn.play(dqn.run.net, 500, 99, "random", torch)
-        random = dqn.play(None, 500, 99, "random")
-        self.assertLess(learned["draw"], 0.85 * random["draw"], (learned, random))
+        # The played-games protocol over the greedy network: shares that add up.
+        learned = dqn.play(dqn.run.net, 100, 99, "random", torch)
+        self.assertAlmostEqual(sum(learned.values()), 1.0)
 
     def test_bad_flags(self):
         with self.assertRaises(SystemExit), contextlib.redirect_stderr(io.StringIO()):
