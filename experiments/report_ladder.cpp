@@ -226,49 +226,71 @@ void render_tables(const std::vector<Row>& rows, const std::vector<long>& shown,
     out.md += "\n";
 }
 
-void render_charts(const std::vector<Row>& rows, ReportOutput& out) {
-    auto means = learning_chart("The ladder, bare: mean over seeds", "exact mean white moves",
-                                "log10 of the games learned from");
-    auto draws = learning_chart("The ladder, bare: mean over seeds", "draw probability",
-                                "log10 of the games learned from");
-    draws.y_max = 1.0;
+// A row's curve: the mean over seeds at each checkpoint of its first run, of `value`; NaN where
+// a seed lacks the point or `keep` refuses the means.
+template <class Value, class Keep>
+plot::Series curve(const Row& r, std::size_t colour, Value value, Keep keep) {
+    plot::Series out{.label = r.label(), .color = plot::colour(colour), .markers = true};
+    for (const auto& p : r.runs.begin()->second.curve) {
+        std::vector<double> vs, draws;
+        for (const auto& [seed, run] : r.runs)
+            if (const auto* q = at(run, long(p.games))) {
+                vs.push_back(value(*q));
+                draws.push_back(q->draw_probability);
+            }
+        const bool all =
+            vs.size() == r.runs.size() &&
+            std::all_of(vs.begin(), vs.end(), [](double v) { return std::isfinite(v); });
+        const double mean = all ? summarize_seeds(vs).mean : NAN;
+        out.x.push_back(std::log10(double(p.games)));
+        out.y.push_back(all && keep(mean, summarize_seeds(draws).mean) ? mean : NAN);
+    }
+    return out;
+}
+
+std::string csv_of(const std::vector<Row>& rows) {
     std::string csv =
         "rung,order,shield,seed,games,exact_mean_white_moves,draw_probability,"
         "mates,forced_draws,learning_seconds\n";
-    std::size_t colour = 0;
-    for (const Row& r : rows) {
+    for (const Row& r : rows)
         for (const auto& [seed, run] : r.runs)
             for (const auto& p : run.curve)
                 csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.rung->key, r.order,
                                    r.shielded ? "progress" : "none", seed, p.games,
                                    fixed(p.mean_white_moves, 6), fixed(p.draw_probability, 6),
                                    p.mates, p.forced_draws, fixed(p.seconds, 3));
-        if (r.shielded) continue;
-        plot::Series m{.label = r.label(), .color = plot::colour(colour), .markers = true};
-        plot::Series d{.label = r.label(), .color = plot::colour(colour++), .markers = true};
-        for (const auto& p : r.runs.begin()->second.curve) {
-            std::vector<double> ms, ds;
-            for (const auto& [seed, run] : r.runs)
-                if (const auto* q = at(run, long(p.games))) {
-                    ms.push_back(q->mean_white_moves);
-                    ds.push_back(q->draw_probability);
-                }
-            const bool finite =
-                std::all_of(ms.begin(), ms.end(), [](double v) { return std::isfinite(v); });
-            m.x.push_back(std::log10(double(p.games)));
-            m.y.push_back(finite ? summarize_seeds(ms).mean : NAN);
-            d.x.push_back(std::log10(double(p.games)));
-            d.y.push_back(summarize_seeds(ds).mean);
+    return csv;
+}
+
+void render_charts(const std::vector<Row>& rows, ReportOutput& out) {
+    const std::string x = "log10 of the games learned from";
+    auto bare = learning_chart("Bare: the means that draw at most 1% and need at most 16",
+                               "exact mean white moves", x);
+    auto shielded = learning_chart("Under the shield (never a draw)", "exact mean white moves", x);
+    auto draws = learning_chart("Bare: draws", "draw probability", x);
+    draws.y_max = 1.0;
+    auto moves = [](const store::BaselinePoint& p) { return p.mean_white_moves; };
+    auto drawn = [](const store::BaselinePoint& p) { return p.draw_probability; };
+    std::size_t colour = 0;
+    for (const Row& r : rows) {
+        if (r.shielded) {
+            shielded.series.push_back(
+                curve(r, colour - 1, moves, [](double, double) { return true; }));
+            continue;
         }
-        means.series.push_back(std::move(m));
-        draws.series.push_back(std::move(d));
+        bare.series.push_back(
+            curve(r, colour, moves, [](double m, double d) { return d <= 0.01 && m <= 16; }));
+        draws.series.push_back(curve(r, colour++, drawn, [](double, double) { return true; }));
     }
-    means.x_min = draws.x_min = 3;
+    for (auto* c : {&bare, &shielded, &draws}) c->x_min = 3;
     for (const double mark : paper::Marks)
-        means.references.push_back({.label = fmt::format("{}", mark), .y = mark});
-    out.svg("ladder_moves.svg", plot::render(means), "the ladder's exact mean moves by games");
+        for (auto* c : {&bare, &shielded})
+            c->references.push_back({.label = fmt::format("{}", mark), .y = mark});
+    out.svg("ladder_moves.svg", plot::render(bare), "the ladder's exact mean moves by games, bare");
+    out.svg("ladder_shield.svg", plot::render(shielded),
+            "the ladder's exact mean moves by games, under the shield");
     out.svg("ladder_draws.svg", plot::render(draws), "the ladder's draw probability by games");
-    out.md += out.csv("ladder.csv", csv) + "\n\n";
+    out.md += out.csv("ladder.csv", csv_of(rows)) + "\n\n";
 }
 
 }  // namespace
