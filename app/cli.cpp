@@ -384,7 +384,8 @@ Command add_sweep(CLI::App& app, SweepOptions& o) {
                     "With --ladder: the rungs to run, comma-separated (default all): "
                     "position-moves, position-ractions, rstate-ractions, rstate-full")
         ->delimiter(',')
-        ->check(CLI::IsMember(ladder_rung_keys()));
+        ->check(CLI::IsMember(ladder_rung_keys()))
+        ->needs(ladder);
     const std::set<std::string> its{"--ladder", "--rungs", "--seeds", "--episodes",
                                     "--db-dir", "--jobs",  "--quiet", "--help"};
     for (CLI::Option* option : cmd->get_options())

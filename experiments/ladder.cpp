@@ -70,7 +70,8 @@ struct Board {
 
 store::BaselinePoint point(long games, const ExactEvaluation& e, double seconds) {
     return {.games = games,
-            .mean_white_moves = e.mates ? e.mean_white_moves : NAN,
+            // NaN only when every start may draw for ever: the mean is over the others.
+            .mean_white_moves = e.forced_draw_starts < e.starts ? e.mean_white_moves : NAN,
             .draw_probability = e.draw_probability_mean,
             .seconds = seconds,
             .mates = static_cast<long long>(e.mates),
@@ -201,14 +202,16 @@ void run_jobs(const std::vector<const Job*>& todo, int threads, const Board& boa
               const std::function<bool()>& should_stop,
               const std::function<void(const LadderRunDone&)>& on_done, LadderSummary& out) {
     std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};  // a run failed: the others stop too
     std::mutex lock;
     std::exception_ptr failure;
+    const std::function<bool()> stop = [&] { return failed || should_stop(); };
     auto work = [&] {
         for (std::size_t k; (k = next++) < todo.size();) {
-            if (should_stop()) return;
+            if (stop()) return;
             const auto started = std::chrono::steady_clock::now();
             try {
-                const auto runs = run_job(*todo[k], board, checkpoints, should_stop);
+                const auto runs = run_job(*todo[k], board, checkpoints, stop);
                 if (!runs) return;
                 const std::scoped_lock held(lock);
                 store::save_baseline(db, runs->first);
@@ -226,7 +229,7 @@ void run_jobs(const std::vector<const Job*>& todo, int threads, const Board& boa
             } catch (...) {
                 const std::scoped_lock held(lock);
                 if (!failure) failure = std::current_exception();
-                next = todo.size();
+                failed = true;
                 return;
             }
         }
@@ -249,9 +252,13 @@ std::optional<Refusal> run_ladder(const LadderRequest& r, const std::function<bo
     out.runs = jobs.size();
     std::optional<store::Database> db;
     if (auto refused = open_store(r.db, db)) return refused;
+    // A run is there when it reached these games: one stored with more (a million-game row,
+    // say) is kept, since its curve passes through every checkpoint of this one.
     std::set<std::string> stored;
     for (const auto& b : store::read_baselines(*db))
-        if (b.games == r.games) stored.insert(b.name);
+        if (b.games >= r.games && std::any_of(b.curve.begin(), b.curve.end(),
+                                              [&](const auto& p) { return p.games == r.games; }))
+            stored.insert(b.name);
     std::vector<const Job*> todo;
     for (const Job& j : jobs)
         if (stored.count(j.name) && stored.count(j.name + "-shield"))

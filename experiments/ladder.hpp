@@ -19,8 +19,11 @@
 // `rookie train --seed S` on 8x8 against the random king.
 //
 // Each (rung, order, seed) is one run, stored when it is done as two baseline runs (bare and
-// shielded; store/baseline_table.hpp) in one database; a run already stored is skipped, so an
-// interrupted ladder continues where it stopped (the run in progress is learned again).
+// shielded; store/baseline_table.hpp) in one database; a run already stored with at least the
+// games asked for is skipped, so an interrupted ladder continues where it stopped (the run in
+// progress is learned again), and a run with more games replaces one with fewer. A run's
+// learning seconds are its thread's CPU time, the exact evaluations left out and the model's
+// publication (value iteration to convergence) at every checkpoint counted in.
 
 #include <cstdint>
 #include <filesystem>
@@ -34,7 +37,7 @@
 namespace rookie {
 
 struct LadderRequest {
-    std::string seeds = "101-110";       // A-B or A,B,C
+    std::string seeds;                   // A-B or A,B,C (sweep --ladder passes its --seeds)
     long games = 100'000;                // the last checkpoint
     std::filesystem::path db;            // where the runs are stored (created when missing)
     std::filesystem::path tablebase_db;  // the tablebase's database (built in memory if absent)

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -52,10 +53,13 @@ using Methods = std::map<std::string, std::vector<Run>>;
 
 // "dqn", ..., then each rQ-learning experiment: "rQ-learning demo-model (model)".
 Methods compute_methods(const ReportInput& in) {
+    // Every merged database's runs; a name met again in a later database is that run again.
     std::vector<store::BaselineRun> stored;
+    std::set<std::string> names;
     for (const auto& path : in.dbs)
         if (auto db = store::open_for_reading(path))
-            for (auto& b : store::read_baselines(*db)) stored.push_back(std::move(b));
+            for (auto& b : store::read_baselines(*db))
+                if (names.insert(b.name).second) stored.push_back(std::move(b));
     Methods methods;
     for (const auto& b : stored) {
         // The ablation ladder's runs have a section of their own (report_ladder.cpp).

@@ -50,7 +50,10 @@ std::vector<Row> read_rows(const ReportInput& in) {
             for (Row& r : rows)
                 if (b.method == ladder_method(*r.rung, r.order, r.shielded) && b.domain == "krk" &&
                     b.defender == "random") {
-                    r.runs[b.seed] = std::move(b);
+                    // The same run in several databases: the one with the most games.
+                    if (auto it = r.runs.find(b.seed);
+                        it == r.runs.end() || it->second.games < b.games)
+                        r.runs[b.seed] = std::move(b);
                     any = true;
                     break;
                 }

@@ -7,7 +7,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 target_compile_options(rookie_sanitizers INTERFACE -fsanitize=fuzzer-no-link -UNDEBUG)
 
-# The UCI and console harnesses drive the UCI engine and the console (rookie::play, app/)
+# The UCI and console harnesses drive the UCI engine and the console (rookie::play, play/)
 # in-process, as the tests do.
 
 add_custom_target(rookie_fuzzers)

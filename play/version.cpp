@@ -3,7 +3,7 @@
 namespace rookie {
 
 std::string_view version() {
-    return ROOKIE_VERSION;  // defined by app/CMakeLists.txt from project(VERSION)
+    return ROOKIE_VERSION;  // defined by play/CMakeLists.txt from project(VERSION)
 }
 
 }  // namespace rookie

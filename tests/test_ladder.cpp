@@ -127,12 +127,16 @@ TEST_CASE(
     "[ladder]") {
     const auto& t = world().tables;
     const krk::Certificate certificate(t);
-    // A table that likes the first legal move everywhere it was seen: a policy that shuffles
-    // its pieces about, which the shield must keep making progress.
+    // A table that likes the first legal moves, in order, everywhere it was seen: a policy that
+    // shuffles its pieces about, which the shield must keep making progress.
     learn::QTable q;
-    for (std::uint32_t w = 0; w < world().graph.white_count(); w += 3) q.set(w, 0, {0.9, 1});
+    for (std::uint32_t w = 0; w < world().graph.white_count(); w += 3) {
+        q.set(w, 0, {0.9, 1});
+        q.set(w, 1, {0.5, 1});
+        q.set(w, 2, {0.1, 1});
+    }
     const MovePolicy shielded = krk::shielded_move_policy(q, t, certificate);
-    std::size_t own = 0, checked = 0;
+    std::size_t own = 0, second = 0, checked = 0;
     for (std::uint32_t w = 0; w < world().graph.white_count(); w += 11, ++checked) {
         const Position p = world().graph.white_position(w);
         MoveDistribution d;
@@ -142,8 +146,12 @@ TEST_CASE(
             REQUIRE(certificate.after(world().graph.id(make_move(p, m.move))) <
                     certificate.bound(w));
         own += d.size() == 1 && d.begin()->move == legal_moves(p)[0];
+        // Its second or third choice where the first does not progress and they do.
+        second += w % 3 == 0 && d.size() == 1 &&
+                  (d.begin()->move == legal_moves(p)[1] || d.begin()->move == legal_moves(p)[2]);
     }
     REQUIRE(own > checked / 10);  // the policy's own move where it progresses
+    REQUIRE(second > checked / 100);
     const ExactEvaluation e = evaluate_exact(world().graph, shielded, Defender::Random);
     REQUIRE(e.forced_draw_starts == 0);
     REQUIRE(e.draw_probability_mean < 1e-9);
@@ -231,6 +239,28 @@ TEST_CASE(
     REQUIRE(s.skipped == 4);
     REQUIRE(s.trained == 0);
     REQUIRE(done.empty());
+    // More games replace a run, two at a time, through the same first checkpoint; fewer games
+    // then find it there.
+    r.rungs = {"rstate-ractions"};
+    r.games = 2000;
+    r.jobs = 2;
+    REQUIRE_FALSE(run_ladder(r, never, note, s));
+    REQUIRE(s.trained == 2);
+    r.games = 1000;
+    REQUIRE_FALSE(run_ladder(r, never, note, s));
+    REQUIRE(s.skipped == 2);
+    REQUIRE(s.trained == 0);
+    {
+        auto again = store::open_for_reading(r.db);
+        for (const auto& b : store::read_baselines(*again))
+            if (b.method.starts_with("ladder/rstate-ractions/")) {
+                REQUIRE(b.games == 2000);
+                REQUIRE(b.curve.size() == 2);
+                for (const auto& old : stored)
+                    if (old.name == b.name)
+                        REQUIRE(old.curve[0].mean_white_moves == b.curve[0].mean_white_moves);
+            }
+    }
 
     // The report's section from it.
     ReportInput in{.db = r.db, .dbs = {r.db}};
