@@ -20,6 +20,7 @@
 #include "store/baseline_table.hpp"
 #include "store/rookie_db.hpp"
 #include "tablebase/retrograde.hpp"
+#include "tests/krk_world.hpp"
 #include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -27,16 +28,7 @@ using namespace rookie;
 
 namespace {
 
-struct World {
-    Tablebase tb = build_tablebase();
-    PositionGraph graph{tb};
-    krk::KrkTables tables{graph, tb};
-};
-
-const World& world() {
-    static const World w;
-    return w;
-}
+using rookie::testing::world;
 
 bool same(const learn::Step<krk::KrkTableState>& a, const learn::Step<krk::KrkTableState>& b) {
     return a.next.w == b.next.w && a.next.moves == b.next.moves && a.done == b.done &&
@@ -126,7 +118,7 @@ TEST_CASE(
     "every start",
     "[ladder]") {
     const auto& t = world().tables;
-    const krk::Certificate certificate(t);
+    const krk::Certificate& certificate = world().certificate;
     // A table that likes the first legal moves, in order, everywhere it was seen: a policy that
     // shuffles its pieces about, which the shield must keep making progress.
     learn::QTable q;

@@ -17,22 +17,13 @@
 #include "tablebase/retrograde.hpp"
 #include "tablebase/sized_graph.hpp"
 #include "tablebase/sized_tablebase.hpp"
+#include "tests/krk_world.hpp"
 
 using namespace rookie;
 
 namespace {
 
-struct World {
-    Tablebase tb = build_tablebase();
-    PositionGraph graph{tb};
-    krk::KrkTables tables{graph, tb};
-    krk::Certificate certificate{tables};
-};
-
-const World& world() {
-    static const World w;
-    return w;
-}
+using rookie::testing::world;
 
 // A policy as `rookie train --episodes N --seed S` learns it (Q(lambda), 1/n step sizes,
 // against the random king), from a board's tables.
@@ -100,7 +91,7 @@ void check_budget_games(const krk::BasicShield<P>& shield, const krk::Certificat
 
 TEST_CASE("the hand-made proof: a bound for every start, consistent, never below the DTM",
           "[shield]") {
-    const World& w = world();
+    const auto& w = world();
     const auto& g = w.graph;
     int longest = 0;
     for (std::uint32_t s = 0; s < g.white_count(); ++s) {
@@ -132,7 +123,7 @@ TEST_CASE(
     "a policy trained 5,000 games under the shield: no looping start, no draw, against "
     "any defender",
     "[shield]") {
-    const World& w = world();
+    const auto& w = world();
     const learn::QTable q = trained(5000, 11);
     const auto bare = evaluate_exact(w.graph, krk::learned_policy(q), Defender::Optimal);
     REQUIRE(bare.forced_draw_starts > 0);  // the problem the shield solves
@@ -158,7 +149,7 @@ TEST_CASE(
 }
 
 TEST_CASE("the shield holds even for a policy that would hang the rook everywhere", "[shield]") {
-    const World& w = world();
+    const auto& w = world();
     const krk::Shield shield(w.tables, w.certificate, everywhere(krk::RActionCount - 1));
     for (const auto memory : {krk::ShieldMemory::None, krk::ShieldMemory::Budget}) {
         const auto e = krk::evaluate_shielded(shield, Defender::Optimal, memory);
@@ -170,7 +161,7 @@ TEST_CASE("the shield holds even for a policy that would hang the rook everywher
 
 TEST_CASE("the memoryless shield evaluated on its own equals the general exact evaluator",
           "[shield]") {
-    const World& w = world();
+    const auto& w = world();
     const learn::QTable q = trained(2000, 12);
     const krk::Shield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
     krk::ShieldedGame game(shield, krk::ShieldMemory::None);
@@ -187,7 +178,7 @@ TEST_CASE("the memoryless shield evaluated on its own equals the general exact e
 
 TEST_CASE("the budget shield in played games: its memory, within the bound, as evaluated",
           "[shield]") {
-    const World& w = world();
+    const auto& w = world();
     const auto& g = w.graph;
     const learn::QTable q = trained(2000, 13);
     const krk::Shield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
@@ -318,7 +309,7 @@ TEST_CASE("the memoryless shield from the n x n tables plays the progress shield
 }
 
 TEST_CASE("the n x n shield at n = 8 makes the 8x8 shield's choice in every start", "[shield]") {
-    const World& w = world();
+    const auto& w = world();
     const SizedTablesWorld eight(8);
     const learn::QTable q = trained(2000, 12);
     const krk::Shield shield(w.tables, w.certificate, krk::learned_choices(q, w.tables));
