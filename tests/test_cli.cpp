@@ -662,27 +662,22 @@ TEST_CASE("sweep prints one job per run, runs them, and leaves databases alone",
                                         "grid-qlambda-shuffled-epsilon0.2"));
     REQUIRE(!std::filesystem::exists(runs));  // printing runs nothing
 
-    // Bad grids are refused before anything runs.
+    // Bad grids are refused before anything runs, in one line; so is a bad ablation ladder,
+    // which takes the seeds, games, rungs, directory and jobs, and nothing of the grid.
     for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
-             {"--seeds 5-3", "--seeds '5-3'"},
-             {"--seeds x", "--seeds 'x'"},
-             {"--param tau=1", "NAME one of epsilon"},
-             {"--param epsilon=2", "not a number in [0, 1]"},
-             {"--defender optimal", "--defender applies to --domain krk"},
-             {"--method sarsa", "--method"}}) {
-        r = run_command(rookie_binary() + " sweep --domain grid " + args + " --db-dir " + runs);
-        CAPTURE(args, r.err);
-        REQUIRE(r.exit_code == 2);
-        REQUIRE_THAT(r.err, Catch::Contains(message));
-    }
-    REQUIRE(!std::filesystem::exists(runs));
-    // The ablation ladder takes the seeds, games, directory and jobs, and nothing of the grid.
-    for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
-             {"--method model", "--method excludes --ladder"},
-             {"--domain grid", "--domain excludes --ladder"},
-             {"--episodes 999", "--episodes 999: the ladder's first checkpoint is 1000 games"},
-             {"--seeds 3-x", "--seeds '3-x'"}}) {
-        r = run_command(rookie_binary() + " sweep --ladder " + args + " --db-dir " + runs);
+             {"--domain grid --seeds 5-3", "--seeds '5-3'"},
+             {"--domain grid --seeds x", "--seeds 'x'"},
+             {"--domain grid --param tau=1", "NAME one of epsilon"},
+             {"--domain grid --param epsilon=2", "not a number in [0, 1]"},
+             {"--domain grid --defender optimal", "--defender applies to --domain krk"},
+             {"--domain grid --method sarsa", "--method"},
+             {"--ladder --method model", "--method excludes --ladder"},
+             {"--ladder --domain grid", "--domain excludes --ladder"},
+             {"--rungs rstate-ractions", "--rungs requires --ladder"},
+             {"--ladder --episodes 999",
+              "--episodes 999: the ladder's first checkpoint is 1000 games"},
+             {"--ladder --seeds 3-x", "--seeds '3-x'"}}) {
+        r = run_command(rookie_binary() + " sweep " + args + " --db-dir " + runs);
         CAPTURE(args, r.err);
         REQUIRE(r.exit_code == 2);
         REQUIRE(std::count(r.err.begin(), r.err.end(), '\n') == 1);
