@@ -105,7 +105,7 @@ std::string cell(const Row& r, long games) {
         else
             ++never;
     }
-    const double draw = summarize_seeds(draws).mean * 100;
+    const double draw = mean_of(draws) * 100;
     const std::string d = draw >= 1 ? fmt::format("{:.1f}%", draw) : fmt::format("{:.2f}%", draw);
     if (means.empty()) return fmt::format("mates nowhere; draws {}", d);
     const SeedSummary s = summarize_seeds(means);
@@ -244,9 +244,9 @@ plot::Series curve(const Row& r, std::size_t colour, Value value, Keep keep) {
         const bool all =
             vs.size() == r.runs.size() &&
             std::all_of(vs.begin(), vs.end(), [](double v) { return std::isfinite(v); });
-        const double mean = all ? summarize_seeds(vs).mean : NAN;
+        const double mean = all ? mean_of(vs) : NAN;
         out.x.push_back(std::log10(double(p.games)));
-        out.y.push_back(all && keep(mean, summarize_seeds(draws).mean) ? mean : NAN);
+        out.y.push_back(all && keep(mean, mean_of(draws)) ? mean : NAN);
     }
     return out;
 }
