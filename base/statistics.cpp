@@ -4,8 +4,37 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <tuple>
+#include <utility>
 
 namespace rookie {
+
+namespace {
+
+constexpr std::uint64_t BootstrapSeed = 20211206;
+constexpr std::size_t Resamples = 10'000;
+
+// The 2.5% and 97.5% points of sorted bootstrap statistics.
+std::pair<double, double> percentile_interval(std::vector<double>& stats) {
+    std::sort(stats.begin(), stats.end());
+    return {stats[stats.size() * 25 / 1000], stats[stats.size() * 975 / 1000 - 1]};
+}
+
+std::vector<double> resample(const std::vector<double>& xs, std::mt19937_64& rng) {
+    std::uniform_int_distribution<std::size_t> pick(0, xs.size() - 1);
+    std::vector<double> out(xs.size());
+    for (double& x : out) x = xs[pick(rng)];
+    return out;
+}
+
+double lower_share(const std::vector<double>& x, const std::vector<double>& y) {
+    double wins = 0;
+    for (const double a : x)
+        for (const double b : y) wins += a < b ? 1.0 : a == b ? 0.5 : 0.0;
+    return wins / (double(x.size()) * double(y.size()));
+}
+
+}  // namespace
 
 double mean_of(const std::vector<double>& xs) {
     double s = 0;
@@ -27,31 +56,59 @@ SeedSummary summarize_seeds(const std::vector<double>& values) {
     if (values.empty()) return out;
     out.mean = mean_of(values);
     out.worst = *std::max_element(values.begin(), values.end());
-    std::vector<double> sorted = values;
-    std::sort(sorted.begin(), sorted.end());
-    // The interquartile mean: the middle half, the quartiles' shares of the boundary values
-    // weighted in (so that it is defined for any n).
-    const double n = double(sorted.size()), cut = n / 4;
-    double sum = 0, weight = 0;
-    for (std::size_t i = 0; i < sorted.size(); ++i) {
-        const double from = std::max(double(i), cut), to = std::min(double(i + 1), n - cut);
-        if (to > from) {
-            sum += (to - from) * sorted[i];
-            weight += to - from;
-        }
-    }
-    out.iqm = weight > 0 ? sum / weight : out.mean;
-    std::mt19937_64 rng(20211206);
+    out.iqm = interquartile_mean(values);
+    const double n = double(values.size());
+    std::mt19937_64 rng(BootstrapSeed);
     std::uniform_int_distribution<std::size_t> pick(0, values.size() - 1);
-    std::vector<double> means(10'000);
+    std::vector<double> means(Resamples);
     for (double& m : means) {
         double s = 0;
         for (std::size_t k = 0; k < values.size(); ++k) s += values[pick(rng)];
         m = s / n;
     }
-    std::sort(means.begin(), means.end());
-    out.lo = means[means.size() * 25 / 1000];
-    out.hi = means[means.size() * 975 / 1000 - 1];
+    std::tie(out.lo, out.hi) = percentile_interval(means);
+    return out;
+}
+
+double interquartile_mean(std::vector<double> values) {
+    if (values.empty()) return 0;
+    std::sort(values.begin(), values.end());
+    const double n = double(values.size()), cut = n / 4;
+    double sum = 0, weight = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const double from = std::max(double(i), cut), to = std::min(double(i + 1), n - cut);
+        if (to > from) {
+            sum += (to - from) * values[i];
+            weight += to - from;
+        }
+    }
+    return sum / weight;
+}
+
+Estimate iqm_interval(const std::vector<double>& runs) {
+    Estimate out;
+    out.n = runs.size();
+    if (runs.empty()) return out;
+    out.value = interquartile_mean(runs);
+    std::mt19937_64 rng(BootstrapSeed);
+    std::vector<double> stats(Resamples);
+    for (double& s : stats) s = interquartile_mean(resample(runs, rng));
+    std::tie(out.lo, out.hi) = percentile_interval(stats);
+    return out;
+}
+
+Estimate probability_of_improvement(const std::vector<double>& x, const std::vector<double>& y) {
+    Estimate out;
+    out.n = std::min(x.size(), y.size());
+    if (x.empty() || y.empty()) {
+        out.value = out.lo = out.hi = std::numeric_limits<double>::quiet_NaN();
+        return out;
+    }
+    out.value = lower_share(x, y);
+    std::mt19937_64 rng(BootstrapSeed);
+    std::vector<double> stats(Resamples);
+    for (double& s : stats) s = lower_share(resample(x, rng), resample(y, rng));
+    std::tie(out.lo, out.hi) = percentile_interval(stats);
     return out;
 }
 

@@ -26,6 +26,30 @@ struct SeedSummary {
 };
 [[nodiscard]] SeedSummary summarize_seeds(const std::vector<double>& values);
 
+/// The interquartile mean: the mean of the middle half of the sorted sample, the values at the
+/// quartiles weighted by their share (so it is defined for any n; Agarwal et al. 2021). An
+/// infinite value in the middle half makes it infinite. 0 for an empty sample.
+[[nodiscard]] double interquartile_mean(std::vector<double> values);
+
+/// A statistic with its 95% percentile bootstrap interval.
+struct Estimate {
+    double value = 0, lo = 0, hi = 0;
+    std::size_t n = 0;  // the runs it is over (for two samples, the smaller one's)
+};
+
+/// The interquartile mean of runs with its stratified bootstrap interval, as rliable computes
+/// it: 10,000 resamples of the runs, drawn within each task (here one task per call, so the
+/// runs of the one method and budget), a fixed generator. Scores may be infinite (a run that
+/// draws, worse than any that mates).
+[[nodiscard]] Estimate iqm_interval(const std::vector<double>& runs);
+
+/// rliable's probability of improvement of x over y, lower scores being better: the chance
+/// that a run of x scores lower than a run of y, ties counted half (the Mann-Whitney U over
+/// n m), with its stratified bootstrap interval (x's and y's runs resampled separately,
+/// 10,000 times). NaN for an empty sample.
+[[nodiscard]] Estimate probability_of_improvement(const std::vector<double>& x,
+                                                  const std::vector<double>& y);
+
 /// How many games runs needed to reach a mark: per run, the first checkpoint at or past it,
 /// or nullopt when it never got there within its games.
 struct Reaching {

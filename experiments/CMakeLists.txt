@@ -5,7 +5,7 @@ add_library(rookie_experiments STATIC analysis.cpp registry.cpp krk_task.cpp sma
   evaluation_json.cpp
   evaluation.cpp evaluation_text.cpp explain.cpp probe.cpp probe_json.cpp probe_text.cpp rspace.cpp
   policies.cpp strategies.cpp tablebase_source.cpp domain_docs.cpp report.cpp report_writer.cpp report_krk.cpp report_sizes.cpp report_baselines.cpp
-  report_ladder.cpp report_grid.cpp report_taxi.cpp sweep.cpp ladder.cpp demo.cpp demo_summary.cpp dqn_baseline.cpp)
+  report_ladder.cpp report_compare.cpp report_grid.cpp report_taxi.cpp sweep.cpp ladder.cpp demo.cpp demo_summary.cpp dqn_baseline.cpp)
 add_library(rookie::experiments ALIAS rookie_experiments)
 target_include_directories(rookie_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rookie_experiments PUBLIC rookie::board rookie::tablebase rookie::store

@@ -27,6 +27,15 @@ void ReportOutput::svg(std::string name, std::string content, std::string_view a
     file(std::move(name), std::move(content));
 }
 
+std::string grouped(long n) {
+    std::string digits = std::to_string(n), out;
+    for (std::size_t k = 0; k < digits.size(); ++k) {
+        if (k && (digits.size() - k) % 3 == 0) out += ',';
+        out += digits[k];
+    }
+    return out;
+}
+
 std::string fixed(double v, int digits) {
     return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
 }

@@ -63,16 +63,6 @@ std::vector<Row> read_rows(const ReportInput& in) {
     return rows;
 }
 
-// 100000 as "100,000".
-std::string grouped(long n) {
-    std::string digits = std::to_string(n), out;
-    for (std::size_t k = 0; k < digits.size(); ++k) {
-        if (k && (digits.size() - k) % 3 == 0) out += ',';
-        out += digits[k];
-    }
-    return out;
-}
-
 const store::BaselinePoint* at(const store::BaselineRun& r, long games) {
     for (const auto& p : r.curve)
         if (p.games == games) return &p;

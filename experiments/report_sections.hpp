@@ -35,6 +35,11 @@ void baselines_report(ReportInput& in, ReportOutput& out);
 /// database: each rung's exact figures over seeds at 1,000 to 1,000,000 games, bare and
 /// shielded, the games to each mark, what each step buys, and the curves. Absent without runs.
 void ladder_report(ReportInput& in, ReportOutput& out);
+/// KRK: rookie's learner beside the stored baselines (MaskablePPO on both views, the DQN, the
+/// ladder's flat rung) by rliable's statistics: IQM with stratified bootstrap intervals, the
+/// probability of improvement, performance profiles. Absent without rookie's ladder runs and
+/// one baseline's.
+void compare_report(ReportInput& in, ReportOutput& out);
 /// The grid world: the largest relational experiment's curves and its policy on 25 x 20.
 void grid_report(ReportInput& in, ReportOutput& out);
 /// The taxi: rQ-learning against the flat baseline on the classic taxi, and the transfer of
@@ -42,6 +47,9 @@ void grid_report(ReportInput& in, ReportOutput& out);
 void taxi_report(ReportInput& in, ReportOutput& out);
 
 // ---- shared by the sections ----
+
+/// 100000 as "100,000".
+[[nodiscard]] std::string grouped(long n);
 
 /// `v` with `digits` decimals; "-" when it is not finite.
 [[nodiscard]] std::string fixed(double v, int digits = 4);

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "base/number_list.hpp"
 #include "experiments/analysis.hpp"
@@ -247,6 +248,40 @@ TEST_CASE("seeds are summarised by the mean, a bootstrap interval, the IQM and t
     REQUIRE(t.mean == Approx(10));
     REQUIRE(t.hi - t.lo == Approx(2 * 1.96 * 0.575 / std::sqrt(10.0)).epsilon(0.25));
     REQUIRE(summarize_seeds({}).n == 0);
+}
+
+TEST_CASE("the IQM weighs the quartiles' shares in, and a drawing run counts as the worst",
+          "[experiments]") {
+    // n = 6: the middle half is 3 values, the 2nd and 5th weighted 1/2.
+    REQUIRE(interquartile_mean({1, 2, 3, 4, 5, 60}) == Approx((0.5 * 2 + 3 + 4 + 0.5 * 5) / 3));
+    REQUIRE(interquartile_mean({}) == 0);
+    const double inf = std::numeric_limits<double>::infinity();
+    REQUIRE(interquartile_mean({1, 2, 3, inf}) == Approx(2.5));  // the worst run is cut off
+    REQUIRE(std::isinf(interquartile_mean({1, inf, inf, inf})));
+    const Estimate e = iqm_interval({8.1, 8.3, 8.2, 8.6, 8.4, 8.0, 8.5, 8.2, 8.3, 8.4});
+    REQUIRE(e.n == 10);
+    REQUIRE(e.lo <= e.value);
+    REQUIRE(e.value <= e.hi);
+    REQUIRE(e.lo >= 8.0);
+    REQUIRE(e.hi <= 8.6);
+    REQUIRE(e.hi - e.lo > 0);
+}
+
+TEST_CASE("the probability of improvement is the share of pairs the first sample wins",
+          "[experiments]") {
+    const Estimate all = probability_of_improvement({1, 2}, {3, 4, 5});
+    REQUIRE(all.value == 1.0);
+    REQUIRE(all.lo == 1.0);  // every resample: still every pair won
+    REQUIRE(probability_of_improvement({3, 4, 5}, {1, 2}).value == 0.0);
+    // 2 < 3 (won), 2 == 2 (half), 4 > 3 and 4 > 2 (lost): 1.5 of 4 pairs.
+    REQUIRE(probability_of_improvement({2, 4}, {3, 2}).value == Approx(1.5 / 4));
+    const double inf = std::numeric_limits<double>::infinity();
+    REQUIRE(probability_of_improvement({9, 9}, {inf, 8}).value == Approx(0.5));
+    const Estimate mixed = probability_of_improvement({1, 3, 5, 7}, {2, 4, 6, 8});
+    REQUIRE(mixed.value == Approx(10.0 / 16));
+    REQUIRE(mixed.lo < mixed.value);
+    REQUIRE(mixed.hi > mixed.value);
+    REQUIRE(std::isnan(probability_of_improvement({}, {1}).value));
 }
 
 TEST_CASE("a prior round-trips through its text, and bad text is refused", "[experiments]") {
