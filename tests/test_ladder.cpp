@@ -7,6 +7,9 @@
 
 #include <bit>
 #include <cmath>
+#include <set>
+
+#include <fmt/format.h>
 
 #include "board/movegen.hpp"
 #include "domains/krk/ladder.hpp"
@@ -265,4 +268,53 @@ TEST_CASE(
     bool csv = false;
     for (const auto& f : out.files) csv |= f.name == "ladder.csv";
     REQUIRE(csv);
+}
+
+TEST_CASE("learners are compared by IQM and the probability of improvement, a draw the worst",
+          "[ladder]") {
+    rookie::testing::TempDir dir;
+    const auto path = dir / "compare.db";
+    auto run = [](std::string method, long long seed, double mean, double draw) {
+        store::BaselineRun r;
+        r.name = fmt::format("{}-s{}", method, seed);
+        r.method = std::move(method);
+        r.defender = "random";
+        r.seed = seed;
+        r.games = 1000;
+        r.settings = "{}";
+        r.curve.push_back(
+            {.games = 1000, .mean_white_moves = mean, .draw_probability = draw, .seconds = 0.5});
+        return r;
+    };
+    {
+        auto db = store::open_for_writing(path);
+        const double rookie[] = {9.0, 9.2, 9.4, 9.6};
+        for (long long s = 1; s <= 4; ++s)
+            store::save_baseline(db, run("ladder/rstate-full/handmade/bare", s, rookie[s - 1], 0));
+    }
+    ReportInput in{.db = path, .dbs = {path}};
+    ReportOutput alone;
+    compare_report(in, alone);
+    REQUIRE(alone.md.empty());  // nothing to compare it with
+    {
+        auto db = store::open_for_writing(path);
+        // Seed 3 mates in 2.5 moves from the few starts it does not draw from: the worst run.
+        const double ppo[] = {10.0, 10.5, 2.5, 11.0}, draws[] = {0, 0, 0.5, 0};
+        for (long long s = 1; s <= 4; ++s)
+            store::save_baseline(db, run("maskable-ppo/relational", s, ppo[s - 1], draws[s - 1]));
+    }
+    ReportOutput out;
+    compare_report(in, out);
+    REQUIRE_THAT(out.md, Catch::Contains("## Learners compared"));
+    // The middle halves: 9.2 and 9.4; 10.5 and 11 (the drawing run sorts last).
+    REQUIRE_THAT(out.md, Catch::Contains(
+                             "| rookie's learner (model-based), hand-made order | 1-4 | 9.300 ["));
+    REQUIRE_THAT(out.md, Catch::Contains("| MaskablePPO, relational view | 1-4 | 10.750 ["));
+    REQUIRE_THAT(out.md, Catch::Contains("| MaskablePPO, relational view | 1.00 [1.00, 1.00] |"));
+    REQUIRE_THAT(out.md, !Catch::Contains("| MaskablePPO, board view |"));
+    std::set<std::string> files;
+    for (const auto& f : out.files) files.insert(f.name);
+    REQUIRE(files.count("compare_iqm.svg"));
+    REQUIRE(files.count("compare_profile_10000.svg"));
+    REQUIRE(files.count("compare.csv"));
 }
