@@ -29,16 +29,19 @@ constexpr double Inf = std::numeric_limits<double>::infinity();
 struct Method {
     std::string_view method;  // baseline_run.method
     std::string_view label;
+    std::string_view key;  // the charts' legend
 };
 
 // rookie's learner first: the probabilities of improvement are of it over the others.
 constexpr Method Methods[] = {
-    {"ladder/rstate-full/handmade/bare", "rookie's learner (model-based), hand-made order"},
-    {"ladder/rstate-full/shuffled/bare", "rookie's learner (model-based), shuffled order"},
-    {"maskable-ppo/relational", "MaskablePPO, relational view"},
-    {"maskable-ppo/board", "MaskablePPO, board view"},
-    {"dqn", "DQN, board view"},
-    {"ladder/position-moves/none/bare", "model-based over positions x moves"},
+    {"ladder/rstate-full/handmade/bare", "rookie's learner (model-based), hand-made order",
+     "rookie, hand-made order"},
+    {"ladder/rstate-full/shuffled/bare", "rookie's learner (model-based), shuffled order",
+     "rookie, shuffled order"},
+    {"maskable-ppo/relational", "MaskablePPO, relational view", "MaskablePPO, relational"},
+    {"maskable-ppo/board", "MaskablePPO, board view", "MaskablePPO, board"},
+    {"dqn", "DQN, board view", "DQN, board"},
+    {"ladder/position-moves/none/bare", "model-based over positions x moves", "positions x moves"},
 };
 
 constexpr long Budgets[] = {1000, 2000, 5000, 10'000, 20'000, 50'000, 100'000};
@@ -105,6 +108,7 @@ std::string probability_cell(const Estimate& e) {
 
 std::string seeds_text(const Row& r) {
     const long long lo = r.runs.begin()->first, hi = r.runs.rbegin()->first;
+    if (lo == hi) return std::to_string(lo);
     return hi - lo + 1 == static_cast<long long>(r.runs.size())
                ? fmt::format("{}-{}", lo, hi)
                : fmt::format("{} seeds", r.runs.size());
@@ -174,10 +178,10 @@ void render_charts(const std::vector<Row>& rows, ReportOutput& out) {
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const Row& r = rows[i];
         plot::Series line{
-            .label = std::string(r.method->label), .color = plot::colour(i), .markers = true};
+            .label = std::string(r.method->key), .color = plot::colour(i), .markers = true};
         plot::Band band{.color = plot::colour(i)};
         plot::Series better{
-            .label = std::string(r.method->label), .color = plot::colour(i), .markers = true};
+            .label = std::string(r.method->key), .color = plot::colour(i), .markers = true};
         plot::Band better_band{.color = plot::colour(i)};
         for (const long g : Budgets) {
             const auto s = scores(r, g);
@@ -211,6 +215,7 @@ void render_charts(const std::vector<Row>& rows, ReportOutput& out) {
         improvement.bands.push_back(better_band);
     }
     iqm.x_min = improvement.x_min = 3;
+    iqm.y_min = 7.0;
     for (const double mark : paper::Marks)
         iqm.references.push_back({.label = fmt::format("{}", mark), .y = mark});
     out.svg("compare_iqm.svg", plot::render(iqm), "IQM of exact mean moves by games, per method");
@@ -225,11 +230,12 @@ void render_profiles(const std::vector<Row>& rows, ReportOutput& out) {
                                       "share of runs at most tau", "tau: exact mean white moves");
         profile.y_min = 0.0;
         profile.y_max = 1.0;
+        profile.x_min = 7.0;
+        profile.x_max = 12.0;
         for (std::size_t i = 0; i < rows.size(); ++i) {
             const auto s = scores(rows[i], g);
             if (!s) continue;
-            plot::Series line{.label = std::string(rows[i].method->label),
-                              .color = plot::colour(i)};
+            plot::Series line{.label = std::string(rows[i].method->key), .color = plot::colour(i)};
             for (double tau = 7; tau <= 12.0001; tau += 0.025) {
                 const double share = double(std::count_if(s->begin(), s->end(),
                                                           [&](double v) { return v <= tau; })) /
