@@ -11,9 +11,10 @@ environment, so it is the recipe of docs/python.md. It learns from played games 
 game count the greedy policy is evaluated exactly over all 175,168 starts against the random
 king: on the relational view as an r-space policy (its r-action read once per r-state, at the
 r-state's first start), on the board view move by move. One JSON line per checkpoint: games,
-steps, the exact figures and the process's CPU seconds of learning (evaluation left out). With
---db the run is stored there as a baseline run (method maskable-ppo/VIEW, name
-maskable-ppo-VIEW-sSEED) for `rookie report`, beside rookie's own learners.
+steps, the exact figures and the process's CPU seconds so far, the evaluations left out
+(start-up, a few seconds, counted in). With --db the run is stored there as a baseline run
+(method maskable-ppo/VIEW, name maskable-ppo-VIEW-sSEED) for `rookie report`, beside rookie's
+own learners. The same seed gives the same figures (checked: seed 104 twice).
 """
 
 import argparse
