@@ -1,6 +1,6 @@
-// The report's "Deep-RL baseline" section: the stored baseline runs (python3 -m rookie.dqn)
-// beside rQ-learning's stored KRK policies, by the exact evaluation of each greedy policy at
-// its checkpoints, against the random king on 8x8.
+// The report's "Deep-RL baseline" section: the stored baseline runs (python3 -m rookie.dqn,
+// bench/sb3_maskable_ppo.py) beside rQ-learning's stored KRK policies, by the exact evaluation
+// of each greedy policy at its checkpoints, against the random king on 8x8.
 
 #include <algorithm>
 #include <array>
@@ -94,7 +94,8 @@ void render_intro(ReportOutput& out) {
     out.md += fmt::format(
         "Each learner's greedy policy evaluated exactly over all 175,168 starts against the "
         "random king at its checkpoints: the stored baseline runs (`python3 -m rookie.dqn`: "
-        "DQN on the board planes, 128 encoded moves) beside the stored rQ-learning policies "
+        "DQN on the board planes, 128 encoded moves; `bench/sb3_maskable_ppo.py`: sb3-contrib's "
+        "MaskablePPO on either view) beside the stored rQ-learning policies "
         "learned on 8x8 against the random king, all bare. A mark counts as reached at the first "
         "checkpoint whose policy needs at most that many white moves and draws from at most "
         "{:.1f}% of the starts; games are the median over the runs, a run that never reached it "
