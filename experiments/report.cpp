@@ -13,6 +13,7 @@
 #include "experiments/registry.hpp"
 #include "experiments/report_sections.hpp"
 #include "plot/svg.hpp"
+#include "store/rookie_db.hpp"
 
 namespace rookie {
 
@@ -25,6 +26,27 @@ std::string ReportOutput::csv(std::string name, std::string content) {
 void ReportOutput::svg(std::string name, std::string content, std::string_view alt) {
     md += fmt::format("![{}]({})\n\n", alt, name);
     file(std::move(name), std::move(content));
+}
+
+std::map<std::string, RunsBySeed> krk_baselines_by_seed(const ReportInput& in) {
+    std::map<std::string, RunsBySeed> out;
+    for (const auto& path : in.dbs) {
+        auto db = store::open_for_reading(path);
+        if (!db) continue;
+        for (auto& b : store::read_baselines(*db)) {
+            if (b.domain != "krk" || b.defender != "random") continue;
+            RunsBySeed& runs = out[b.method];
+            if (auto it = runs.find(b.seed); it == runs.end() || it->second.games < b.games)
+                runs[b.seed] = std::move(b);
+        }
+    }
+    return out;
+}
+
+const store::BaselinePoint* point_at(const store::BaselineRun& r, long games) {
+    for (const auto& p : r.curve)
+        if (p.games == games) return &p;
+    return nullptr;
 }
 
 std::string grouped(long n) {

@@ -53,20 +53,12 @@ struct Row {
 
 std::vector<Row> read_rows(const ReportInput& in) {
     std::vector<Row> rows;
-    for (const Method& m : Methods) rows.push_back({&m, {}});
-    for (const auto& path : in.dbs) {
-        auto db = store::open_for_reading(path);
-        if (!db) continue;
-        for (auto& b : store::read_baselines(*db))
-            for (Row& r : rows)
-                if (b.method == r.method->method && b.domain == "krk" && b.defender == "random") {
-                    // The same seed in several databases: the run with the most games.
-                    if (auto it = r.runs.find(b.seed);
-                        it == r.runs.end() || it->second.games < b.games)
-                        r.runs[b.seed] = std::move(b);
-                    break;
-                }
-    }
+    auto all = krk_baselines_by_seed(in);
+    for (const Method& m : Methods)
+        if (auto it = all.find(std::string(m.method)); it != all.end())
+            rows.push_back({&m, std::move(it->second)});
+        else
+            rows.push_back({&m, {}});
     // Nothing to compare rookie's learner with: no section.
     const bool other =
         std::any_of(rows.begin() + 2, rows.end() - 1, [](const Row& r) { return !r.runs.empty(); });
@@ -75,18 +67,12 @@ std::vector<Row> read_rows(const ReportInput& in) {
     return rows;
 }
 
-const store::BaselinePoint* at(const store::BaselineRun& r, long games) {
-    for (const auto& p : r.curve)
-        if (p.games == games) return &p;
-    return nullptr;
-}
-
 // A run's score at a budget: its exact mean white moves, or infinity when it draws from more
 // than 0.1% of the starts (worse than any run that mates). Empty when a seed lacks the budget.
 std::optional<std::vector<double>> scores(const Row& r, long games) {
     std::vector<double> out;
     for (const auto& [seed, run] : r.runs) {
-        const auto* p = at(run, games);
+        const auto* p = point_at(run, games);
         if (!p) return std::nullopt;
         out.push_back(p->draw_probability <= paper::MarkMaxDraw &&
                               std::isfinite(p->mean_white_moves)
@@ -158,7 +144,7 @@ void render_tables(const std::vector<Row>& rows, ReportOutput& out) {
         for (const long g : {5000L, 20'000L, 100'000L}) {
             std::vector<double> s;
             for (const auto& [seed, run] : r.runs)
-                if (const auto* p = at(run, g)) s.push_back(p->seconds);
+                if (const auto* p = point_at(run, g)) s.push_back(p->seconds);
             out.md += s.size() == r.runs.size() ? fmt::format(" {:.3g} |", median(s)) : " - |";
         }
         out.md += "\n";

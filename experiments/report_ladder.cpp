@@ -43,30 +43,15 @@ std::vector<Row> read_rows(const ReportInput& in) {
         for (const std::string& order : rung.orders)
             for (const bool shielded : {false, true}) rows.push_back({&rung, order, shielded, {}});
     bool any = false;
-    for (const auto& path : in.dbs) {
-        auto db = store::open_for_reading(path);
-        if (!db) continue;
-        for (auto& b : store::read_baselines(*db))
-            for (Row& r : rows)
-                if (b.method == ladder_method(*r.rung, r.order, r.shielded) && b.domain == "krk" &&
-                    b.defender == "random") {
-                    // The same run in several databases: the one with the most games.
-                    if (auto it = r.runs.find(b.seed);
-                        it == r.runs.end() || it->second.games < b.games)
-                        r.runs[b.seed] = std::move(b);
-                    any = true;
-                    break;
-                }
-    }
+    auto all = krk_baselines_by_seed(in);
+    for (Row& r : rows)
+        if (auto it = all.find(ladder_method(*r.rung, r.order, r.shielded)); it != all.end()) {
+            r.runs = std::move(it->second);
+            any = true;
+        }
     if (!any) return {};
     std::erase_if(rows, [](const Row& r) { return r.runs.empty(); });
     return rows;
-}
-
-const store::BaselinePoint* at(const store::BaselineRun& r, long games) {
-    for (const auto& p : r.curve)
-        if (p.games == games) return &p;
-    return nullptr;
 }
 
 // The budgets the table shows: those of 1,000, 5,000, 20,000, 100,000 and 1,000,000 that every
@@ -76,7 +61,7 @@ std::vector<long> budgets(const std::vector<Row>& rows) {
     for (const long g : {1000L, 5000L, 20'000L, 100'000L, 1'000'000L})
         if (std::any_of(rows.begin(), rows.end(), [g](const Row& r) {
                 return std::all_of(r.runs.begin(), r.runs.end(),
-                                   [g](const auto& s) { return at(s.second, g) != nullptr; });
+                                   [g](const auto& s) { return point_at(s.second, g) != nullptr; });
             }))
             out.push_back(g);
     return out;
@@ -87,7 +72,7 @@ std::string cell(const Row& r, long games) {
     std::vector<double> means, draws;
     std::size_t never = 0;
     for (const auto& [seed, run] : r.runs) {
-        const auto* p = at(run, games);
+        const auto* p = point_at(run, games);
         if (!p) return "-";
         draws.push_back(p->draw_probability);
         if (std::isfinite(p->mean_white_moves))
@@ -155,7 +140,7 @@ std::string step_cell(const Row& from, const Row& to, long games) {
     for (const auto& [seed, a] : from.runs) {
         const auto b = to.runs.find(seed);
         if (b == to.runs.end()) continue;
-        const auto *p = at(a, games), *q = at(b->second, games);
+        const auto *p = point_at(a, games), *q = point_at(b->second, games);
         if (!p || !q) continue;
         draws.push_back((q->draw_probability - p->draw_probability) * 100);
         if (std::isfinite(p->mean_white_moves) && std::isfinite(q->mean_white_moves))
@@ -227,7 +212,7 @@ plot::Series curve(const Row& r, std::size_t colour, Value value, Keep keep) {
     for (const auto& p : r.runs.begin()->second.curve) {
         std::vector<double> vs, draws;
         for (const auto& [seed, run] : r.runs)
-            if (const auto* q = at(run, long(p.games))) {
+            if (const auto* q = point_at(run, long(p.games))) {
                 vs.push_back(value(*q));
                 draws.push_back(q->draw_probability);
             }

@@ -3,12 +3,14 @@
 // each DomainSpec's `report_sections`. Below them, what the sections share.
 
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "experiments/analysis.hpp"
 #include "experiments/environment.hpp"
+#include "store/baseline_table.hpp"
 
 namespace rookie {
 
@@ -47,6 +49,14 @@ void grid_report(ReportInput& in, ReportOutput& out);
 void taxi_report(ReportInput& in, ReportOutput& out);
 
 // ---- shared by the sections ----
+
+/// A method's baseline runs by seed.
+using RunsBySeed = std::map<long long, store::BaselineRun>;
+/// Every merged database's KRK baseline runs against the random king, by method and seed; a
+/// seed met in several databases is its run with the most games.
+[[nodiscard]] std::map<std::string, RunsBySeed> krk_baselines_by_seed(const ReportInput& in);
+/// The point of a run's curve at `games`; nullptr when it has none.
+[[nodiscard]] const store::BaselinePoint* point_at(const store::BaselineRun& r, long games);
 
 /// 100000 as "100,000".
 [[nodiscard]] std::string grouped(long n);
