@@ -13,6 +13,7 @@
 PACKAGES := cmake g++ make catch2 libfmt-dev libsqlite3-dev sqlite3 libcli11-dev nlohmann-json3-dev \
             stockfish polyglot gaviotatb libgaviotatb-dev clang-format \
             clang-14 libclang-rt-14-dev pybind11-dev python3-dev python3-numpy python3-torch \
+            libopenblas0-serial \
             libcpp-httplib-dev chromium python3-websocket
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 SOURCES   = $(shell git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' 2>/dev/null)

@@ -94,7 +94,8 @@ void render_intro(ReportOutput& out) {
     out.md += fmt::format(
         "Each learner's greedy policy evaluated exactly over all 175,168 starts against the "
         "random king at its checkpoints: the stored baseline runs (`python3 -m rookie.dqn`: "
-        "DQN on the board planes, 128 encoded moves; `bench/sb3_maskable_ppo.py`: sb3-contrib's "
+        "DQN on the board planes and 128 encoded moves, or on the relational view, untuned or "
+        "--tuned; `bench/sb3_maskable_ppo.py`: sb3-contrib's "
         "MaskablePPO on either view) beside the stored rQ-learning policies "
         "learned on 8x8 against the random king, all bare. A mark counts as reached at the first "
         "checkpoint whose policy needs at most that many white moves and draws from at most "

@@ -1,5 +1,5 @@
 // The report's "Learners compared" section: rookie's own learner beside a standard deep-RL
-// library's (sb3-contrib's MaskablePPO, bench/sb3_maskable_ppo.py), the DQN and the ladder's
+// library's (sb3-contrib's MaskablePPO, bench/sb3_maskable_ppo.py), the DQNs and the ladder's
 // flat rung, by the statistics of rliable (Agarwal et al. 2021): the interquartile mean over
 // runs with stratified bootstrap intervals, the probability of improvement between methods,
 // and performance profiles, at each budget of games.
@@ -29,7 +29,8 @@ constexpr double Inf = std::numeric_limits<double>::infinity();
 struct Method {
     std::string_view method;  // baseline_run.method
     std::string_view label;
-    std::string_view key;  // the charts' legend
+    std::string_view key;   // the charts' legend
+    bool external = false;  // a learner other than rookie's model-based one
 };
 
 // rookie's learner first: the probabilities of improvement are of it over the others.
@@ -38,9 +39,11 @@ constexpr Method Methods[] = {
      "rookie, hand-made order"},
     {"ladder/rstate-full/shuffled/bare", "rookie's learner (model-based), shuffled order",
      "rookie, shuffled order"},
-    {"maskable-ppo/relational", "MaskablePPO, relational view", "MaskablePPO, relational"},
-    {"maskable-ppo/board", "MaskablePPO, board view", "MaskablePPO, board"},
-    {"dqn", "DQN, board view", "DQN, board"},
+    {"maskable-ppo/relational", "MaskablePPO, relational view", "MaskablePPO, relational", true},
+    {"maskable-ppo/board", "MaskablePPO, board view", "MaskablePPO, board", true},
+    {"dqn-tuned/relational", "DQN tuned, relational view", "DQN tuned, relational", true},
+    {"dqn-tuned/board", "DQN tuned, board view", "DQN tuned, board", true},
+    {"dqn", "DQN untuned, board view", "DQN untuned, board", true},
     {"ladder/position-moves/none/bare", "model-based over positions x moves", "positions x moves"},
 };
 
@@ -57,13 +60,10 @@ std::vector<Row> read_rows(const ReportInput& in) {
     for (const Method& m : Methods)
         if (auto it = all.find(std::string(m.method)); it != all.end())
             rows.push_back({&m, std::move(it->second)});
-        else
-            rows.push_back({&m, {}});
     // Nothing to compare rookie's learner with: no section.
     const bool other =
-        std::any_of(rows.begin() + 2, rows.end() - 1, [](const Row& r) { return !r.runs.empty(); });
-    if (rows.front().runs.empty() || !other) return {};
-    std::erase_if(rows, [](const Row& r) { return r.runs.empty(); });
+        std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.method->external; });
+    if (rows.empty() || rows.front().method != &Methods[0] || !other) return {};
     return rows;
 }
 
@@ -256,7 +256,9 @@ void compare_report(ReportInput& in, ReportOutput& out) {
         "baseline runs stored: sb3-contrib's MaskablePPO with its library defaults "
         "(bench/sb3_maskable_ppo.py: gamma 0.9, 8 environments, an MlpPolicy; untuned) on "
         "`KRK-v0`'s relational view (the same 26 relations and 27 r-actions) and board view, "
-        "the DQN, and the same model-based learner over positions and moves. Each run's greedy "
+        "the DQN on either view (`python3 -m rookie.dqn`: untuned, or --tuned with the "
+        "settings chosen on development seeds 2001-2003 by bench/dqn_tune.py), and the same "
+        "model-based learner over positions and moves. Each run's greedy "
         "policy is evaluated exactly over all 175,168 starts against the random king, bare; a "
         "run that draws from more than 0.1% of the starts scores as worse than any that mates. "
         "Each cell: the interquartile mean (IQM) of the runs' exact mean white moves [95% "

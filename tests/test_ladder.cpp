@@ -291,6 +291,8 @@ TEST_CASE("learners are compared by IQM and the probability of improvement, a dr
         const double rookie[] = {9.0, 9.2, 9.4, 9.6};
         for (long long s = 1; s <= 4; ++s)
             store::save_baseline(db, run("ladder/rstate-full/handmade/bare", s, rookie[s - 1], 0));
+        // rookie's own learner over positions x moves is no other learner.
+        store::save_baseline(db, run("ladder/position-moves/none/bare", 1, 30.0, 0));
     }
     ReportInput in{.db = path, .dbs = {path}};
     ReportOutput alone;
@@ -302,6 +304,7 @@ TEST_CASE("learners are compared by IQM and the probability of improvement, a dr
         const double ppo[] = {10.0, 10.5, 2.5, 11.0}, draws[] = {0, 0, 0.5, 0};
         for (long long s = 1; s <= 4; ++s)
             store::save_baseline(db, run("maskable-ppo/relational", s, ppo[s - 1], draws[s - 1]));
+        store::save_baseline(db, run("dqn-tuned/relational", 7, 8.5, 0));
     }
     ReportOutput out;
     compare_report(in, out);
@@ -312,6 +315,8 @@ TEST_CASE("learners are compared by IQM and the probability of improvement, a dr
     REQUIRE_THAT(out.md, Catch::Contains("| MaskablePPO, relational view | 1-4 | 10.750 ["));
     REQUIRE_THAT(out.md, Catch::Contains("| MaskablePPO, relational view | 1.00 [1.00, 1.00] |"));
     REQUIRE_THAT(out.md, !Catch::Contains("| MaskablePPO, board view |"));
+    REQUIRE_THAT(out.md, Catch::Contains("| DQN tuned, relational view | 7 | 8.500 ["));
+    REQUIRE_THAT(out.md, Catch::Contains("| model-based over positions x moves | 1 | 30.000 ["));
     std::set<std::string> files;
     for (const auto& f : out.files) files.insert(f.name);
     REQUIRE(files.count("compare_iqm.svg"));

@@ -1,12 +1,13 @@
-"""The DQN baseline: a short run ends with an exact figure, stored for the report.
+"""The DQN baseline: a short run ends with an exact figure, stored for the report; on the
+relational view a short run learns.
 
-It checks no learning. The check it had (the greedy network of 300 games loses fewer of 500
-played games to a stalemate or the rook taken than random play) is passed by an untrained
-network as well: measured on seeds 1-3, untrained networks lost 41-49% of them that way and
-trained ones 42-62% (seeds 1-5), against 71% for random play, since a network that shuffles
-its pieces draws by the fifty-move rule instead. In mate-in-one positions the trained networks
-of seeds 1-3 mated in 5-11% of 300, the untrained ones in 2-11%. After 300 games this DQN has
-not learned anything a test can tell apart from its start (docs/python.md)."""
+The board view's 300 games teach nothing a test can tell apart from the untrained network (see
+test_a_short_run_is_evaluated_and_stored). The relational view's learning check has its margin
+from seeds 1-6, measured with OpenBLAS (make deps): after 1,500 games the greedy networks mated
+from every start in 9.18 to 9.91 exact white moves against the random king; the same untrained
+networks drew from every start (seeds 1, 4, 5), from 0.3% or 49% of them (2, 6), or mated in
+56.85 (3). The check asks for mate from every start in at most 10.5.
+"""
 
 import contextlib
 import io
@@ -51,11 +52,45 @@ class Dqn(unittest.TestCase):
         learned = dqn.play(dqn.run.net, 100, 99, "random", torch)
         self.assertAlmostEqual(sum(learned.values()), 1.0)
 
+    def test_the_relational_view_learns_in_1500_games(self):
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(io.StringIO()):
+            dqn.main(["--view", "relational", "--games", "1500", "--checkpoints", "1", "--seed",
+                      "3", "--threads", "1", "--json", "--no-store"])
+        result = json.loads(out.getvalue().splitlines()[-1])
+        self.assertEqual(result["method"], "dqn-custom/relational")
+        self.assertEqual(result["curve"][-1]["mates"], 175168)
+        self.assertLess(result["draw_probability"], 1e-9)
+        self.assertLessEqual(result["exact_mean_white_moves"], 10.5)
+        self.assertEqual(result["settings"]["network"], "26-128-128-27 MLP, ReLU")
+
+    def test_the_method_names_the_settings(self):
+        def method(flags):
+            args = dqn._parser().parse_args(flags)
+            dqn._resolve(args)
+            return args.method, args.replay_ratio
+
+        self.assertEqual(method([]), ("dqn", 0.125))
+        self.assertEqual(method(["--replay-ratio", "0.125"]), ("dqn", 0.125))
+        tuned = dqn.TUNED["relational"]["replay_ratio"]
+        self.assertEqual(method(["--tuned", "--view", "relational"]),
+                         ("dqn-tuned/relational", tuned))
+        self.assertEqual(method(["--tuned", "--view", "board", "--replay-ratio", "2"]),
+                         ("dqn-custom/board", 2.0))
+        self.assertEqual(method(["--view", "relational"])[0], "dqn-custom/relational")
+
     def test_bad_flags(self):
         with self.assertRaises(SystemExit), contextlib.redirect_stderr(io.StringIO()):
             dqn.main(["--games", "0"])
         with self.assertRaises(SystemExit), contextlib.redirect_stderr(io.StringIO()):
             dqn.main(["--defender", "nobody"])
+        for bad in (["--at", "5000,x"], ["--at", "0"], ["--at", "100,200", "--games", "100"],
+                    ["--replay-ratio", "0"], ["--n-step", "0"], ["--epsilon-until", "-1"],
+                    ["--layers", "0"]):
+            with self.subTest(flags=bad), self.assertRaises(SystemExit) as e, \
+                    contextlib.redirect_stderr(io.StringIO()):
+                dqn.main(bad + ["--no-store"])
+            self.assertIn("rookie.dqn: --", str(e.exception.code))
 
 
 if __name__ == "__main__":

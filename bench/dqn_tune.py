@@ -1,0 +1,99 @@
+"""The DQN's tuning on development seeds (issue 29; docs/python.md, "The DQN, tuned").
+
+    PYTHONPATH=build/python /usr/bin/python3 bench/dqn_tune.py --grid relational \\
+        --seeds 2001-2003 --at 5000,10000,20000 > relational.jsonl
+
+Runs every setting of a named grid (GRIDS below) on each development seed, one process-CPU
+thread each, and prints one JSON line per run: the grid's overrides of the DQN's first
+settings, the seed, and at each game count the exact mean white moves against the random king,
+the draw probability and the learning CPU seconds. --summary reads such lines back and prints,
+per setting and game count, the mean over seeds of the exact figure (a run that draws from more
+than 0.1% of the starts counts as a draw) and of the CPU seconds: the table the tuned settings
+(rookie.dqn.TUNED) were chosen from. Development seeds only; the figures reported are on
+evaluation seeds (101 on), run with --tuned.
+"""
+
+import argparse
+import json
+import sys
+
+# Stage 1 crosses the replay ratio, the n-step returns and the network; the target network is
+# copied every 500 environment steps' worth of gradient steps (4,000 transitions) whatever the
+# ratio; epsilon falls over the first 2,500 games of every run, so that a run's checkpoints are
+# the figures of shorter runs. Stage 2 ("-epsilon") varies the exploration of stage 1's best.
+_BASE = {"epsilon_until": 2500}
+_NETS = ({"hidden": 128, "layers": 2}, {"hidden": 256, "layers": 3})
+
+
+def _stage1(ratios):
+    out = []
+    for ratio in ratios:
+        for n in (1, 3):
+            for net in _NETS:
+                target = max(1, round(500 * ratio * 8))
+                out.append(dict(_BASE, replay_ratio=ratio, n_step=n, target_every=target, **net))
+    return out
+
+
+GRIDS = {
+    "relational": _stage1((0.125, 1.0)),
+    "board": [dict(_BASE, replay_ratio=r, n_step=n, target_every=max(1, round(4000 * r)),
+                   hidden=256, layers=2) for r in (0.125, 0.25) for n in (1, 3)],
+}
+
+
+def _seeds(text):
+    lo, _, hi = text.partition("-")
+    return list(range(int(lo), int(hi or lo) + 1))
+
+
+def _summary(lines):
+    rows = {}
+    for line in lines:
+        run = json.loads(line)
+        key = json.dumps(run["overrides"], sort_keys=True)
+        for p in run["curve"]:
+            figure = (p["exact_mean_white_moves"] if p["draw_probability"] <= 0.001
+                      else float("inf"))
+            rows.setdefault((key, p["games"]), []).append((figure, p["seconds"]))
+    for (key, games), values in sorted(rows.items(), key=lambda kv: (kv[0][1], kv[0][0])):
+        mean = sum(v[0] for v in values) / len(values)
+        cpu = sum(v[1] for v in values) / len(values)
+        print(f"{games:>7} {mean:8.3f} {cpu:8.1f} s  {len(values)} seeds  {key}")
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--grid", choices=sorted(GRIDS))
+    p.add_argument("--seeds", default="2001-2003", help="development seeds, LO-HI")
+    p.add_argument("--at", default="5000,10000,20000", help="game counts to evaluate at")
+    p.add_argument("--only", type=int, default=None, help="run the grid's setting of this index")
+    p.add_argument("--summary", action="store_true", help="summarize JSON lines from stdin")
+    args = p.parse_args(argv)
+    if args.summary:
+        _summary(sys.stdin)
+        return 0
+    if args.grid is None:
+        p.error("--grid is needed (or --summary)")
+    from rookie import dqn
+    view = "board" if args.grid.startswith("board") else "relational"
+    settings = GRIDS[args.grid] if args.only is None else [GRIDS[args.grid][args.only]]
+    for overrides in settings:
+        for seed in _seeds(args.seeds):
+            if seed < 2000:
+                p.error("--seeds: development seeds are 2000 and up")
+            flags = ["--view", view, "--seed", str(seed), "--at", args.at, "--threads", "1",
+                     "--no-store"]
+            for k, v in overrides.items():
+                flags += ["--" + k.replace("_", "-"), str(v)]
+            ns = dqn._parser().parse_args(flags)
+            dqn._resolve(ns)
+            dqn._check(ns)
+            result = dqn.run(ns)
+            print(json.dumps({"grid": args.grid, "overrides": overrides, "seed": seed,
+                              "curve": result["curve"]}), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
