@@ -20,7 +20,8 @@ import sys
 # Stage 1 crosses the replay ratio, the n-step returns and the network; the target network is
 # copied every 500 environment steps' worth of gradient steps (4,000 transitions) whatever the
 # ratio; epsilon falls over the first 2,500 games of every run, so that a run's checkpoints are
-# the figures of shorter runs. Stage 2 ("-epsilon") varies the exploration of stage 1's best.
+# the figures of shorter runs. Settings of a 256 x 3 network at ratio 1 would take about
+# 3,000 CPU seconds a run of 100,000 games, over the budget (docs/python.md), and were not run.
 _BASE = {"epsilon_until": 2500}
 _NETS = ({"hidden": 128, "layers": 2}, {"hidden": 256, "layers": 3})
 
@@ -35,8 +36,12 @@ def _stage1(ratios):
     return out
 
 
+# Stage 2: changes to stage 1's best setting (--base), the step size and the exploration.
+_STAGE2 = [{"lr": 2.5e-4}, {"lr": 1e-4}, {"epsilon_until": 1000}]
+
 GRIDS = {
     "relational": _stage1((0.125, 1.0)),
+    "relational-2": _STAGE2,
     "board": [dict(_BASE, replay_ratio=r, n_step=n, target_every=max(1, round(4000 * r)),
                    hidden=256, layers=2) for r in (0.125, 0.25) for n in (1, 3)],
 }
@@ -53,13 +58,21 @@ def _summary(lines):
         run = json.loads(line)
         key = json.dumps(run["overrides"], sort_keys=True)
         for p in run["curve"]:
+            p["games"] = max(g for g in run.get("at", [p["games"]]) if g <= p["games"])
             figure = (p["exact_mean_white_moves"] if p["draw_probability"] <= 0.001
                       else float("inf"))
             rows.setdefault((key, p["games"]), []).append((figure, p["seconds"]))
+    score = {}
     for (key, games), values in sorted(rows.items(), key=lambda kv: (kv[0][1], kv[0][0])):
         mean = sum(v[0] for v in values) / len(values)
         cpu = sum(v[1] for v in values) / len(values)
+        score.setdefault(key, []).append(mean)
         print(f"{games:>7} {mean:8.3f} {cpu:8.1f} s  {len(values)} seeds  {key}")
+    # The choice: the lowest mean over the game counts of the mean over seeds (a setting with a
+    # drawing run at any count ranks below every setting without).
+    print("ranked:")
+    for key, means in sorted(score.items(), key=lambda kv: sum(kv[1]) / len(kv[1])):
+        print(f"  {sum(means) / len(means):8.3f}  {key}")
 
 
 def main(argv=None):
@@ -67,6 +80,8 @@ def main(argv=None):
     p.add_argument("--grid", choices=sorted(GRIDS))
     p.add_argument("--seeds", default="2001-2003", help="development seeds, LO-HI")
     p.add_argument("--at", default="5000,10000,20000", help="game counts to evaluate at")
+    p.add_argument("--base", default="{}",
+                   help="JSON settings the grid's changes apply to (stage 2: stage 1's best)")
     p.add_argument("--only", type=int, default=None, help="run the grid's setting of this index")
     p.add_argument("--summary", action="store_true", help="summarize JSON lines from stdin")
     args = p.parse_args(argv)
@@ -78,7 +93,9 @@ def main(argv=None):
     from rookie import dqn
     view = "board" if args.grid.startswith("board") else "relational"
     settings = GRIDS[args.grid] if args.only is None else [GRIDS[args.grid][args.only]]
-    for overrides in settings:
+    base = json.loads(args.base)
+    for change in settings:
+        overrides = dict(base, **change)
         for seed in _seeds(args.seeds):
             if seed < 2000:
                 p.error("--seeds: development seeds are 2000 and up")
@@ -91,6 +108,7 @@ def main(argv=None):
             dqn._check(ns)
             result = dqn.run(ns)
             print(json.dumps({"grid": args.grid, "overrides": overrides, "seed": seed,
+                              "at": sorted(int(g) for g in args.at.split(",")),
                               "curve": result["curve"]}), flush=True)
     return 0
 

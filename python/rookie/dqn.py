@@ -354,11 +354,14 @@ def run(args, log=lambda text: None):
             t = time.process_time()
             e = evaluate(learner.net, args.view, args.defender, torch)
             evaluating += time.process_time() - t
-            point = {"games": games, "exact_mean_white_moves": e["mean_white_moves"],
+            # The checkpoint's game count: a game or two that ended in the same step as the
+            # mark-th have been learned from as well.
+            point = {"games": checkpoints[next_checkpoint],
+                     "exact_mean_white_moves": e["mean_white_moves"],
                      "draw_probability": e["draw_probability"], "mates": e["mates"],
                      "forced_draw_starts": e["forced_draw_starts"], "seconds": learning}
             curve.append(point)
-            log(f"games {games}: mates from {e['mates']} starts, exact mean "
+            log(f"games {point['games']}: mates from {e['mates']} starts, exact mean "
                 f"{point['exact_mean_white_moves']}, draw probability "
                 f"{point['draw_probability']:.4f}, learning {learning:.1f} s, evaluation "
                 f"{time.process_time() - t:.1f} s")
