@@ -24,8 +24,8 @@ namespace {
 
 using paper::Marks;
 
-// The KRK runs use the evaluation seeds of docs/learner.md, 101-110.
-constexpr int EvaluationSeeds = 10;
+// The KRK runs use the evaluation seeds of docs/learner.md, 101-120.
+constexpr int EvaluationSeeds = DemoKrkSeeds;
 constexpr std::uint64_t FirstEvaluationSeed = 101;
 
 // Thrown out of an experiment when the demo is stopped (its runs stored as far as they got).
@@ -109,8 +109,8 @@ DemoExperiment small(std::string name, const EnvironmentOptions& options, Domain
     return x;
 }
 
-// Ten KRK runs of 5,000 games on the evaluation seeds, stored as NAME-s<seed>, a curve point
-// every 500 games and the greedy policy assessed every `assess_every`.
+// DemoKrkSeeds KRK runs of 5,000 games on the evaluation seeds, stored as NAME-s<seed>, a curve
+// point every 500 games and the greedy policy assessed every `assess_every`.
 DemoExperiment krk_experiment(std::string name, const learn::LearnerSettings& settings,
                               long assess_every, const Environment& environment = {}) {
     DemoExperiment x;
@@ -168,8 +168,8 @@ void strategy_figures(Session& s) {
     s.request.note("evaluated the hand-made, tablebase and expectimax strategies");
 }
 
-// Ten runs of 5,000 games for each step-size schedule, the greedy policy evaluated exactly at
-// the end; then the default method, model-based learning, assessed every 500 games for the
+// DemoKrkSeeds runs of 5,000 games for each step-size schedule, the greedy policy evaluated exactly
+// at the end; then the default method, model-based learning, assessed every 500 games for the
 // games-to-a-mark figures beside the deep-RL baseline (docs/learner.md).
 void learned_figures(Session& s) {
     for (const auto schedule : {learn::AlphaSchedule::Constant, learn::AlphaSchedule::Visits}) {
@@ -178,16 +178,18 @@ void learned_figures(Session& s) {
         const DemoExperiment x =
             krk_experiment(fmt::format("demo-{}", learn::to_string(schedule)), settings, 5000);
         s.out.krk[schedule] = summarize_seeds(run_experiment(s, x).final_greedy);
-        s.request.note(
-            fmt::format("KRK: 10 runs of 5,000 games, Q(lambda), alpha {}, seeds 101-110",
-                        learn::to_string(schedule)));
+        s.request.note(fmt::format("KRK: {} runs of 5,000 games, Q(lambda), alpha {}, seeds {}-{}",
+                                   EvaluationSeeds, learn::to_string(schedule), FirstEvaluationSeed,
+                                   FirstEvaluationSeed + EvaluationSeeds - 1));
     }
     s.out.model_runs = run_experiment(s, krk_experiment("demo-model", model_settings(), 500));
     s.out.model = summarize_seeds(s.out.model_runs.final_greedy);
-    s.request.note("KRK: 10 runs of 5,000 games, model-based (the default), seeds 101-110");
+    s.request.note(fmt::format(
+        "KRK: {} runs of 5,000 games, model-based (the default), seeds {}-{}", EvaluationSeeds,
+        FirstEvaluationSeed, FirstEvaluationSeed + EvaluationSeeds - 1));
 }
 
-// The ten 1/n runs (demo-visits-s101..110) against the optimal defender: bare, and as rookie
+// The 1/n runs (demo-visits-s101..120) against the optimal defender: bare, and as rookie
 // plays them, under the progress shield.
 void shield_figures(Session& s) {
     StrategyContext& ctx = s.context.krk();
@@ -251,7 +253,8 @@ void board_sizes(Session& s) {
                         .mean_white_moves;
     f.manual_12 =
         evaluate_exact(twelve.graph, krk::sized_manual_policy(), Defender::Random).mean_white_moves;
-    s.request.note("KRK: learned on 6x6 (10 runs), played on 8x8 and 12x12");
+    s.request.note(
+        fmt::format("KRK: learned on 6x6 ({} runs), played on 8x8 and 12x12", EvaluationSeeds));
 }
 
 // The grid on 5 x 5 (its first policy applied to 25 x 20), the taxi's rQ-learning against flat

@@ -1,8 +1,9 @@
 #pragma once
 // The demo service: the paper's experiments end to end, stored in one database, and their
 // figures as one summary. The tablebase built (or reused); the hand-made, tablebase and
-// expectimax strategies evaluated exactly; ten Q(lambda) runs of 5,000 games for each step-size
-// schedule and ten of the default model-based learner, on the evaluation seeds 101-110
+// expectimax strategies evaluated exactly; DemoKrkSeeds (20) Q(lambda) runs of 5,000 games for
+// each step-size schedule and as many of the default model-based learner, on the evaluation
+// seeds 101-120
 // (docs/learner.md), through the training service; the 1/n runs bare and under the progress
 // shield; the best r-space policy by policy iteration; KRK learned on 6x6 and played on 8x8 and
 // 12x12; the grid (35 runs on 5 x 5, applied to 25 x 20) and the taxi (rQ-learning against flat
@@ -31,6 +32,10 @@ namespace rookie {
 /// Where `rookie demo` writes its report (Markdown, SVG plots, CSV).
 inline constexpr std::string_view DemoReportDir = "reports/demo";
 
+/// The KRK experiments' runs, on the evaluation seeds 101 on (the headline figures: rliable's
+/// advice of at least 20; the grid and taxi keep the paper's 35 and 10).
+inline constexpr int DemoKrkSeeds = 20;
+
 /// What a caller asks of the demo.
 struct DemoRequest {
     std::filesystem::path db;  // where every run is stored (and the tablebase)
@@ -58,7 +63,7 @@ struct DemoSummary {
     std::filesystem::path db;
     double optimum = 0, manual = 0, manual_worst_optimal = 0, tablebase = 0, best_rspace = 0;
     std::map<learn::AlphaSchedule, SeedSummary> krk;  // Q(lambda) over the seeds, by schedule
-    SeedSummary model;  // the default method over the evaluation seeds 101-110
+    SeedSummary model;  // the default method over the evaluation seeds 101-120
     // The 1/n runs bare against the optimal defender, and under the progress shield.
     double bare_looping = 0, shielded_looping = 0, shielded_optimal = 0, shielded_worst = 0;
     SeedSummary shielded_random;
@@ -66,8 +71,8 @@ struct DemoSummary {
     double grid_big = 0;               // the first grid policy on 25 x 20
     std::vector<Assessment> transfer;  // each augmented policy on modified
     double modified_optimum = 0;
-    // KRK learned on 6x6 (model-based, 5,000 games, the 10 evaluation seeds): on 6x6 itself,
-    // on 8x8 (all ten, bare), on 12x12 (the first seed), beside the hand-made strategy there.
+    // KRK learned on 6x6 (model-based, 5,000 games, the 20 evaluation seeds): on 6x6 itself,
+    // on 8x8 (all of them, bare), on 12x12 (the first seed), beside the hand-made strategy there.
     SeedSummary small_on_own, small_on_8;
     double small_on_12 = 0, manual_12 = 0, small_learning_seconds = 0;
     ExperimentFigures model_runs;  // the default method's runs, assessed every 500 games

@@ -56,7 +56,8 @@ std::string marks_text(const MarkGames& games) {
 void render_krk_random(const DemoSummary& f, Lines& line) {
     const std::string learned = fmt::format("{}", paper::Learned);
     line("", "rookie", "paper");
-    line.heading("KRK, white moves against the random king (10 seeds: mean [95% CI]):");
+    line.heading(fmt::format("KRK, white moves against the random king ({} seeds: mean [95% CI]):",
+                             DemoKrkSeeds));
     line("  hand-made strategy", four(f.manual), fmt::format("{}", paper::HandMade));
     line("  hand-made strategy, worst case against perfect defence",
          fmt::format("{:.0f}", f.manual_worst_optimal), "-");
@@ -81,15 +82,16 @@ void render_krk_random(const DemoSummary& f, Lines& line) {
 // Against a defender that resists, and the policies learned on 6x6.
 void render_krk_elsewhere(const DemoSummary& f, Lines& line) {
     line.heading("KRK, against a defender that resists (exact, the worst for each policy):");
-    line("  Q(lambda) (1/n), bare: starts it can be made to loop, mean of 10",
+    line(fmt::format("  Q(lambda) (1/n), bare: starts it can be made to loop, mean of {}",
+                     DemoKrkSeeds),
          fmt::format("{:.0f}", f.bare_looping), "-");
     line("  the same under the shield: looping starts / mean / worst case",
          fmt::format("{:.0f} / {:.2f} / {:.0f}", f.shielded_looping, f.shielded_optimal,
                      f.shielded_worst),
          "-");
     line.heading(
-        fmt::format("KRK learned on 6x6 (model-based, 5,000 games, {:.1f} s for the 10 runs):",
-                    f.small_learning_seconds));
+        fmt::format("KRK learned on 6x6 (model-based, 5,000 games, {:.1f} s for the {} runs):",
+                    f.small_learning_seconds, DemoKrkSeeds));
     line("  on 6x6, against the random king", with_ci(f.small_on_own), "-");
     line("  on 8x8, no further learning (bare)", with_ci(f.small_on_8), "-");
     line("  on 12x12, no further learning (seed 101) / hand-made there",
@@ -118,7 +120,7 @@ void render_dqn(const DemoSummary& f, Lines& line) {
     line("  learning time per run, s (exact evaluations left out)",
          fmt::format("{:.1f}", mean_of(seconds)), "-");
     line("  games to 12.07 / 10 / 9 / 8 moves: DQN (median of the runs)", marks_text(reached), "-");
-    line("  ... model-based rQ-learning (10 seeds, checked every 500)",
+    line(fmt::format("  ... model-based rQ-learning ({} seeds, checked every 500)", DemoKrkSeeds),
          marks_text(f.model_runs.reached), "-");
 }
 

@@ -186,10 +186,11 @@ TEST_CASE("the deep-RL baseline's figures are read from a run's JSON line", "[de
 TEST_CASE("the demo's report compares its KRK runs, the best r-space policy and a 6x6 run",
           "[demo_sweep]") {
     const auto policies = demo_report_policies();
-    REQUIRE(policies.size() == 3 * 10 + 2);
+    REQUIRE(policies.size() == 3 * 20 + 2);
     REQUIRE(policies.front() == "demo-constant-s101");
-    REQUIRE(policies[29] == "demo-model-s110");
-    REQUIRE(policies[30] == "best-random");
+    REQUIRE(policies[19] == "demo-constant-s120");
+    REQUIRE(policies[59] == "demo-model-s120");
+    REQUIRE(policies[60] == "best-random");
     REQUIRE(policies.back() == "demo-6x6-s101");
 }
 
