@@ -17,33 +17,29 @@ import argparse
 import json
 import sys
 
-# Stage 1 crosses the replay ratio, the n-step returns and the network; the target network is
+# The grid crosses the replay ratio, the n-step returns and the network; the target network is
 # copied every 500 environment steps' worth of gradient steps (4,000 transitions) whatever the
 # ratio; epsilon falls over the first 2,500 games of every run, so that a run's checkpoints are
 # the figures of shorter runs. Settings of a 256 x 3 network at ratio 1 would take about
-# 3,000 CPU seconds a run of 100,000 games, over the budget (docs/python.md), and were not run.
+# 3,000 CPU seconds a run of 100,000 games, over the budget (docs/python.md), and are left out.
 _BASE = {"epsilon_until": 2500}
 _NETS = ({"hidden": 128, "layers": 2}, {"hidden": 256, "layers": 3})
 
 
-def _stage1(ratios):
+def _crossed(ratios):
     out = []
     for ratio in ratios:
         for n in (1, 3):
             for net in _NETS:
+                if ratio == 1.0 and net["layers"] == 3:
+                    continue  # over the budget
                 target = max(1, round(500 * ratio * 8))
                 out.append(dict(_BASE, replay_ratio=ratio, n_step=n, target_every=target, **net))
     return out
 
 
-# Stage 2: changes to stage 1's best setting (--base), the step size and the exploration.
-_STAGE2 = [{"lr": 2.5e-4}, {"lr": 1e-4}, {"epsilon_until": 1000}]
-
 GRIDS = {
-    "relational": _stage1((0.125, 1.0)),
-    "relational-2": _STAGE2,
-    "board": [dict(_BASE, replay_ratio=r, n_step=n, target_every=max(1, round(4000 * r)),
-                   hidden=256, layers=2) for r in (0.125, 0.25) for n in (1, 3)],
+    "relational": _crossed((0.125, 1.0)),
 }
 
 
@@ -80,8 +76,6 @@ def main(argv=None):
     p.add_argument("--grid", choices=sorted(GRIDS))
     p.add_argument("--seeds", default="2001-2003", help="development seeds, LO-HI")
     p.add_argument("--at", default="5000,10000,20000", help="game counts to evaluate at")
-    p.add_argument("--base", default="{}",
-                   help="JSON settings the grid's changes apply to (stage 2: stage 1's best)")
     p.add_argument("--only", type=int, default=None, help="run the grid's setting of this index")
     p.add_argument("--summary", action="store_true", help="summarize JSON lines from stdin")
     args = p.parse_args(argv)
@@ -91,11 +85,9 @@ def main(argv=None):
     if args.grid is None:
         p.error("--grid is needed (or --summary)")
     from rookie import dqn
-    view = "board" if args.grid.startswith("board") else "relational"
+    view = "relational"  # the board view takes the relational view's choice (docs/python.md)
     settings = GRIDS[args.grid] if args.only is None else [GRIDS[args.grid][args.only]]
-    base = json.loads(args.base)
-    for change in settings:
-        overrides = dict(base, **change)
+    for overrides in settings:
         for seed in _seeds(args.seeds):
             if seed < 2000:
                 p.error("--seeds: development seeds are 2000 and up")

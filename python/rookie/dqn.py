@@ -12,7 +12,7 @@ gradient steps per transition (the replay ratio). The rewards are the environmen
 game, the fifty-move rule included, is not bootstrapped.
 
 Without --tuned the settings are the first, untuned baseline's (method ``dqn``, board view
-only); --tuned takes the settings chosen on development seeds 2001-2005 for the view (TUNED
+only); --tuned takes the settings chosen on development seeds 2001-2003 (TUNED
 below, docs/python.md says how), method ``dqn-tuned/VIEW``; a flag given beside it overrides
 one setting, and the run is then method ``dqn-custom/VIEW``.
 
@@ -40,10 +40,13 @@ DEFAULTS = {"hidden": 128, "layers": 2, "envs": 8, "batch": 64, "lr": 5e-4, "gam
             "buffer": 50_000, "target_every": 500, "epsilon_games": 0.5, "epsilon_until": 0,
             "replay_ratio": 0.125, "n_step": 1}
 
-# Chosen on development seeds 2001-2005 (docs/python.md, "The DQN, tuned").
+# Chosen on the relational view on development seeds 2001-2003 by bench/dqn_tune.py's rule (the
+# lowest mean exact figure at 5,000, 10,000 and 20,000 games) among 6 settings: 3-step returns
+# and epsilon falling over the first 2,500 games, the rest as the first settings. The board view
+# takes the same settings: it was not tuned on its own (docs/python.md, "The DQN, tuned").
 TUNED = {
-    "relational": dict(DEFAULTS),
-    "board": dict(DEFAULTS),
+    "relational": dict(DEFAULTS, n_step=3, epsilon_until=2500),
+    "board": dict(DEFAULTS, n_step=3, epsilon_until=2500),
 }
 
 SETTINGS = tuple(DEFAULTS)
