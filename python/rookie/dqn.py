@@ -97,14 +97,13 @@ def _parser():
 def _resolve(args):
     """Fills the settings in from --tuned or the defaults, and names the method."""
     base = TUNED[args.view] if args.tuned else DEFAULTS
-    given = [k for k in SETTINGS if getattr(args, k) is not None]
     for k in SETTINGS:
         if getattr(args, k) is None:
             setattr(args, k, base[k])
-    if args.tuned and not given:
+    same = all(getattr(args, k) == base[k] for k in SETTINGS)  # a flag may repeat a setting
+    if args.tuned and same:
         args.method = f"dqn-tuned/{args.view}"
-    elif not args.tuned and args.view == "board" and all(
-            getattr(args, k) == DEFAULTS[k] for k in SETTINGS):
+    elif not args.tuned and same and args.view == "board":
         args.method = "dqn"
     else:
         args.method = f"dqn-custom/{args.view}"

@@ -75,6 +75,8 @@ class Dqn(unittest.TestCase):
         tuned = dqn.TUNED["relational"]["replay_ratio"]
         self.assertEqual(method(["--tuned", "--view", "relational"]),
                          ("dqn-tuned/relational", tuned))
+        self.assertEqual(method(["--tuned", "--view", "relational", "--n-step", "3"])[0],
+                         "dqn-tuned/relational")
         self.assertEqual(method(["--tuned", "--view", "board", "--replay-ratio", "2"]),
                          ("dqn-custom/board", 2.0))
         self.assertEqual(method(["--view", "relational"])[0], "dqn-custom/relational")
