@@ -38,7 +38,7 @@ from . import krk
 # The first baseline's settings (method "dqn"): one gradient step per 8 transitions.
 DEFAULTS = {"hidden": 128, "layers": 2, "envs": 8, "batch": 64, "lr": 5e-4, "gamma": 0.95,
             "buffer": 50_000, "target_every": 500, "epsilon_games": 0.5, "epsilon_until": 0,
-            "replay_ratio": 0.125, "n_step": 1}
+            "replay_ratio": 0.125, "n_step": 1, "features": "bits"}
 
 # Chosen on the relational view on development seeds 2001-2003 by bench/dqn_tune.py's rule (the
 # lowest mean exact figure at 5,000, 10,000 and 20,000 games) among 6 settings: 3-step returns
@@ -85,6 +85,9 @@ def _parser():
     p.add_argument("--replay-ratio", type=float,
                    help="gradient steps per transition played (default 0.125)")
     p.add_argument("--n-step", type=int, help="steps of the returns learned from (default 1)")
+    p.add_argument("--features", choices=("bits", "onehot"),
+                   help="the relational view's network inputs: the 26 relation bits (default), "
+                   "or one unit per r-state (a table: no generalisation across r-states)")
     p.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's default)")
     p.add_argument("--db", default=None, help="database to store the run in")
     p.add_argument("--name", default=None,
@@ -135,6 +138,8 @@ def _check(args):
         raise SystemExit("rookie.dqn: --gamma and --epsilon-games must be in (0, 1], --lr > 0")
     if args.epsilon_until < 0:
         raise SystemExit("rookie.dqn: --epsilon-until must be non-negative")
+    if args.features == "onehot" and args.view != "relational":
+        raise SystemExit("rookie.dqn: --features onehot needs --view relational")
     if not args.replay_ratio > 0:
         raise SystemExit("rookie.dqn: --replay-ratio must be positive")
     if args.marks is None and args.checkpoints > args.games:
@@ -154,14 +159,35 @@ def greedy_actions(net, observations, masks, torch, chunk=8192):
     return out
 
 
-def evaluate(net, view, defender, torch):
+class Inputs:
+    """The network's inputs from a batch of observations: the flattened board planes or
+    relation bits, or with features "onehot" one unit per r-state of the 8x8 board (every
+    r-state white can meet is one of the starts'), which makes the network a table."""
+
+    def __init__(self, features, width):
+        self.keys = np.unique(krk.positions()["rstate"]) if features == "onehot" else None
+        self.width = width if self.keys is None else len(self.keys)
+
+    def __call__(self, obs):
+        flat = obs.reshape(len(obs), -1)
+        if self.keys is None:
+            return flat
+        key = (flat.astype(np.int64) << np.arange(flat.shape[1], dtype=np.int64)).sum(axis=1)
+        out = np.zeros((len(flat), self.width), np.uint8)
+        out[np.arange(len(flat)), np.searchsorted(self.keys, key)] = 1
+        return out
+
+
+def evaluate(net, view, defender, torch, inputs=None):
     """The greedy policy's exact figures over every start (rookie eval --json's fields)."""
     start = krk.positions()
     if view == "board":
         greedy = greedy_actions(net, start["observation"], start["action_mask"], torch)
         return krk.evaluate_positions(greedy, defender)
     keys, first = np.unique(start["rstate"], return_index=True)
-    greedy = greedy_actions(net, start["relations"][first], start["raction_mask"][first], torch)
+    rows = start["relations"][first]
+    greedy = greedy_actions(net, inputs(rows) if inputs else rows, start["raction_mask"][first],
+                            torch)
     return krk.evaluate_rspace(dict(zip(keys.tolist(), greedy.tolist())), defender)
 
 
@@ -307,10 +333,10 @@ def run(args, log=lambda text: None):
                         defender=args.defender, autoreset_mode="same_step")
     obs, info = vec.reset(seed=args.seed)
     mask = vec.action_masks()
-    width = int(np.prod(obs.shape[1:]))
+    inputs = Inputs(args.features, int(np.prod(obs.shape[1:])))
     actions_count = mask.shape[1]
-    learner = Learner(args, torch, width, actions_count)
-    replay = Replay(args.buffer, width, actions_count)
+    learner = Learner(args, torch, inputs.width, actions_count)
+    replay = Replay(args.buffer, inputs.width, actions_count)
     nstep = NStep(args.envs, args.n_step, args.gamma)
     games = transitions = 0
     owed = 0.0
@@ -323,7 +349,7 @@ def run(args, log=lambda text: None):
 
     while games < args.games:
         epsilon = max(0.05, 1.0 - games / (args.epsilon_until or args.epsilon_games * args.games))
-        q = learner.q(obs)
+        q = learner.q(inputs(obs))
         q[~mask] = -np.inf
         actions = q.argmax(axis=1)
         for i in np.flatnonzero(rng.random(args.envs) < epsilon):
@@ -334,9 +360,7 @@ def run(args, log=lambda text: None):
         if done.any():
             real_next[done] = info["final_obs"][done]
         next_mask = info["action_mask"].astype(bool)
-        flat = obs.reshape(args.envs, width)
-        emitted = nstep.push(flat, actions, reward, real_next.reshape(args.envs, width),
-                             next_mask, done)
+        emitted = nstep.push(inputs(obs), actions, reward, inputs(real_next), next_mask, done)
         if emitted:
             replay.add(*(np.array(column) for column in zip(*emitted)))
         transitions += args.envs
@@ -354,7 +378,7 @@ def run(args, log=lambda text: None):
         while next_checkpoint < len(checkpoints) and games >= checkpoints[next_checkpoint]:
             learning += time.process_time() - started
             t = time.process_time()
-            e = evaluate(learner.net, args.view, args.defender, torch)
+            e = evaluate(learner.net, args.view, args.defender, torch, inputs)
             evaluating += time.process_time() - t
             # The checkpoint's game count: a game or two that ended in the same step as the
             # mark-th have been learned from as well.
@@ -372,7 +396,7 @@ def run(args, log=lambda text: None):
 
     last = curve[-1]
     settings = {k: getattr(args, k) for k in SETTINGS}
-    layers = "-".join([str(width)] + [str(args.hidden)] * args.layers + [str(actions_count)])
+    layers = "-".join([str(inputs.width)] + [str(args.hidden)] * args.layers + [str(actions_count)])
     settings.update({"network": f"{layers} MLP, ReLU", "observation": args.view,
                      "torch": torch.__version__, "torch_threads": torch.get_num_threads(),
                      "updates": learner.updates, "transitions": transitions})

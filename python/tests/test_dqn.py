@@ -17,6 +17,8 @@ import sqlite3
 import tempfile
 import unittest
 
+import numpy as np
+
 try:
     import torch
 except ImportError:  # make deps installs python3-torch; without it this test is skipped
@@ -81,6 +83,18 @@ class Dqn(unittest.TestCase):
                          ("dqn-custom/board", 2.0))
         self.assertEqual(method(["--view", "relational"])[0], "dqn-custom/relational")
 
+    def test_onehot_inputs_are_one_unit_per_rstate(self):
+        from rookie import krk
+        start = krk.positions()
+        inputs = dqn.Inputs("onehot", 26)
+        keys = np.unique(start["rstate"])
+        self.assertEqual(inputs.width, len(keys))
+        rows = inputs(start["relations"][::5000])
+        self.assertTrue((rows.sum(axis=1) == 1).all())
+        self.assertEqual(keys[rows.argmax(axis=1)].tolist(), start["rstate"][::5000].tolist())
+        bits = dqn.Inputs("bits", 26)
+        self.assertEqual(bits(start["relations"][:3]).tolist(), start["relations"][:3].tolist())
+
     def test_bad_flags(self):
         with self.assertRaises(SystemExit), contextlib.redirect_stderr(io.StringIO()):
             dqn.main(["--games", "0"])
@@ -88,7 +102,7 @@ class Dqn(unittest.TestCase):
             dqn.main(["--defender", "nobody"])
         for bad in (["--at", "5000,x"], ["--at", "0"], ["--at", "100,200", "--games", "100"],
                     ["--replay-ratio", "0"], ["--n-step", "0"], ["--epsilon-until", "-1"],
-                    ["--layers", "0"]):
+                    ["--layers", "0"], ["--features", "onehot"]):
             with self.subTest(flags=bad), self.assertRaises(SystemExit) as e, \
                     contextlib.redirect_stderr(io.StringIO()):
                 dqn.main(bad + ["--no-store"])
