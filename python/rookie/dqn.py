@@ -386,6 +386,8 @@ def run(args, log=lambda text: None):
                      "exact_mean_white_moves": e["mean_white_moves"],
                      "draw_probability": e["draw_probability"], "mates": e["mates"],
                      "forced_draw_starts": e["forced_draw_starts"], "seconds": learning}
+            if "fallback_starts" in e:  # the relational view's: the hand-made choice played
+                point["fallback_starts"] = e["fallback_starts"]
             curve.append(point)
             log(f"games {point['games']}: mates from {e['mates']} starts, exact mean "
                 f"{point['exact_mean_white_moves']}, draw probability "
