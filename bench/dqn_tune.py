@@ -44,8 +44,13 @@ GRIDS = {
 
 
 def _seeds(text):
+    """LO-HI (or one seed) as a list; None when it is not that."""
     lo, _, hi = text.partition("-")
-    return list(range(int(lo), int(hi or lo) + 1))
+    try:
+        seeds = list(range(int(lo), int(hi or lo) + 1))
+    except ValueError:
+        return None
+    return seeds or None
 
 
 def _summary(lines):
@@ -74,7 +79,8 @@ def _summary(lines):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--grid", choices=sorted(GRIDS))
-    p.add_argument("--seeds", default="2001-2003", help="development seeds, LO-HI")
+    p.add_argument("--seeds", default="2001-2003",
+                   help="development seeds, LO-HI (1-99 or 1001 and up)")
     p.add_argument("--at", default="5000,10000,20000", help="game counts to evaluate at")
     p.add_argument("--only", type=int, default=None, help="run the grid's setting of this index")
     p.add_argument("--summary", action="store_true", help="summarize JSON lines from stdin")
@@ -86,11 +92,17 @@ def main(argv=None):
         p.error("--grid is needed (or --summary)")
     from rookie import dqn
     view = "relational"  # the board view takes the relational view's choice (docs/python.md)
-    settings = GRIDS[args.grid] if args.only is None else [GRIDS[args.grid][args.only]]
+    grid = GRIDS[args.grid]
+    if args.only is not None and not 0 <= args.only < len(grid):
+        p.error(f"--only {args.only}: the grid has settings 0-{len(grid) - 1}")
+    seeds = _seeds(args.seeds)
+    if seeds is None:
+        p.error(f"--seeds {args.seeds!r}: expected LO-HI")
+    if any(100 <= s <= 1000 for s in seeds):
+        p.error("--seeds: 100-1000 are evaluation seeds, never tuned on (docs/learner.md)")
+    settings = grid if args.only is None else [grid[args.only]]
     for overrides in settings:
-        for seed in _seeds(args.seeds):
-            if seed < 2000:
-                p.error("--seeds: development seeds are 2000 and up")
+        for seed in seeds:
             flags = ["--view", view, "--seed", str(seed), "--at", args.at, "--threads", "1",
                      "--no-store"]
             for k, v in overrides.items():
