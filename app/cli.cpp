@@ -503,6 +503,26 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     optimize->add_flag("--json", o.json, "One JSON object on stdout");
     optimize->add_flag("--quiet", o.quiet, "No progress on stderr");
     optimize->callback([&o] { o.optimize = true; });
+    auto* diagnose = cmd->add_subcommand(
+        "diagnose",
+        "Where a policy over the r-space loses against the optimum, r-state by r-state, and how "
+        "much of it is aliasing");
+    add_size(diagnose);
+    diagnose->add_option("--policy", o.policy,
+                         "A stored KRK policy, or manual (default: the best r-space policy found "
+                         "afresh from the hand-made start)");
+    diagnose->add_option("--top", o.top, "The costliest r-states listed")
+        ->check(CLI::Range(0, 100000))
+        ->capture_default_str();
+    diagnose->add_option("--pictures", o.pictures, "The most aliased r-states drawn, 0..20")
+        ->check(CLI::Range(0, 20))
+        ->capture_default_str();
+    diagnose->add_option("--out", o.out,
+                         "Write the pictures there as SVG (aliased-K-rstate-S.svg)");
+    add_db(diagnose, o.db);
+    diagnose->add_flag("--json", o.json, "One JSON object on stdout, every r-state in it");
+    diagnose->add_flag("--quiet", o.quiet, "No word of a tablebase built in memory");
+    diagnose->callback([&o] { o.diagnose = true; });
     return {cmd, [&o] { return run_rspace(o); }};
 }
 

@@ -127,6 +127,7 @@ int run_report(const ReportOptions& options);
 
 struct RSpaceOptions {
     bool optimize = false;  // rspace optimize: policy iteration for the best r-space policy
+    bool diagnose = false;  // rspace diagnose: where a policy loses, r-state by r-state
     int size = 8;           // the n x n board, 3..16
     std::string defender = "random";
     std::string name;  // default best-<defender>
@@ -138,7 +139,12 @@ struct RSpaceOptions {
     bool json = false;
     bool quiet = false;
     bool force = false;  // replace a stored policy of that name
+    std::string policy;  // diagnose: a stored policy or manual (default: the best found afresh)
+    int pictures = 3;    // diagnose: the most aliased r-states drawn
+    int top = 15;        // diagnose: the costliest r-states listed
+    std::string out;     // diagnose: the pictures' directory (none: no pictures written)
 };
 int run_rspace(const RSpaceOptions& options);
+int run_rspace_diagnose(const RSpaceOptions& options);
 
 }  // namespace rookie

@@ -26,6 +26,7 @@
 #include "experiments/probe.hpp"
 #include "experiments/report.hpp"
 #include "experiments/report_sections.hpp"
+#include "experiments/rspace.hpp"
 #include "experiments/strategies.hpp"
 #include "plot/svg.hpp"
 #include "ractions/ractions.hpp"
@@ -36,6 +37,8 @@
 namespace rookie {
 
 using krk::raction_name;
+
+constexpr int DiagnosisPictures = 3;  // the most aliased r-states drawn in the report
 
 namespace {
 
@@ -596,45 +599,87 @@ const StrategyRow* loss_subject(const KrkFigures& fig) {
     return best ? best : manual;
 }
 
-// Where the subject loses against the optimum, per r-state.
-void optimum_losses(const KrkFigures& fig, ReportOutput& out) {
-    const StrategyRow& pick = *loss_subject(fig);
+// The diagnosis's costliest r-states as a table, and every one in rstate_losses.csv.
+void diagnosis_table(const KrkFigures& fig, const RSpaceDiagnosisReport& r, ReportOutput& out) {
+    const krk::RSpaceDiagnosis& d = r.diagnosis;
+    out.md +=
+        "| r-state (the relations that hold) | visits | moves lost | vocabulary | aliasing | "
+        "choice | its r-action | best single | starts it misses | example (white to move) "
+        "|\n|---|---:|---:|---:|---:|---:|---|---|---:|---|\n";
+    std::string csv =
+        "rstate,relations,positions,visit_share,cost,vocabulary,aliasing,choice,raction,"
+        "best_single,unserved,unserved_example_fen,served_example_fen\n";
+    for (std::size_t i = 0; i < d.rstates.size(); ++i) {
+        const auto& l = d.rstates[i];
+        const auto& [unserved, served] = r.examples[i];
+        const std::string names = krk::describe_rstate(l.rstate);
+        const std::string example =
+            unserved.empty() ? to_fen(fig.ctx.graph().white_position(0)) : unserved;
+        csv += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{},{},{},{}\n", l.rstate,
+                           csv_text(names), l.positions, l.visit_share, l.cost, l.vocabulary,
+                           l.aliasing, l.choice, csv_text(raction_name(l.raction)),
+                           csv_text(raction_name(l.best_single)), l.unserved, csv_text(unserved),
+                           csv_text(served));
+        if (i < 12)
+            out.md += fmt::format(
+                "| {} | {:.2f}% | {:.4f} | {:.4f} | {:.4f} | {:.4f} | `{}` | `{}` | {} of {} | {} "
+                "|\n",
+                names, 100 * l.visit_share, l.cost, l.vocabulary, l.aliasing, l.choice,
+                raction_name(l.raction), raction_name(l.best_single), l.unserved, l.positions,
+                unserved.empty() ? "-" : fmt::format("`{}`", unserved));
+    }
+    out.md += "\n[All r-states (CSV)](rstate_losses.csv)\n\n";
+    out.file("rstate_losses.csv", csv);
+}
+
+// The diagnosis of the r-space under the subject (`rookie rspace diagnose`): where it loses
+// against the optimum, per r-state, split into vocabulary, aliasing and choice, with the most
+// aliased r-states drawn.
+void diagnosis(const KrkFigures& fig, ReportOutput& out) {
+    const StrategyRow* subject = loss_subject(fig);
+    if (!subject) return;  // no manual row: --strategy left it out
+    const StrategyRow& pick = *subject;
     const krk::KrkTables& tables = fig.ctx.tables();
     std::function<int(std::uint32_t)> choose = [&](std::uint32_t s) {
         return krk::rspace_choice(tables, {}, s);
     };
-    if (pick.q) choose = [&](std::uint32_t s) { return krk::learned_choice(*pick.q, tables, s); };
-    const auto losses = krk::losses_to_optimum(tables, choose, fig.ctx.expectimax().values());
-    double total = 0;
-    for (const auto& l : losses) total += l.cost;
+    if (const learn::QTable* q = pick.q ? &pick.q.value() : nullptr)
+        choose = [q, &tables](std::uint32_t s) { return krk::learned_choice(*q, tables, s); };
+    const RSpaceDiagnosisReport r =
+        diagnose_on(tables, choose, fig.ctx.expectimax().values(), DiagnosisPictures);
+    const krk::RSpaceDiagnosis& d = r.diagnosis;
     out.md += fmt::format(
-        "Where *{}* ({:.4f} white moves) loses against the optimum ({:.4f}): per r-state, "
-        "the share of its visits and the expected white moves per start lost there "
-        "(visits x excess moves over the optimal values; they add up to {:.4f}).\n\n",
-        pick.name, pick.random.mean_white_moves, fig.optimum(), total);
+        "Where *{}* ({:.4f} white moves) loses against the optimum ({:.4f}), r-state by r-state "
+        "(`rookie rspace diagnose`): for each start, the policy's visits times its excess "
+        "moves over the optimal values. The costs add up to {:.4f} ({:.1e} off the gap) and "
+        "split three ways: **vocabulary** {:.4f}, the r-actions' moves (of which coverage "
+        "{:.4f}: no offered r-action has an optimal move, and instantiation {:.4f}: an "
+        "r-action's moves are played at random), "
+        "**aliasing** {:.4f} (the one r-action that serves an r-state best against the best in "
+        "each of its positions: what no policy over this r-space avoids) and **choice** {:.4f} "
+        "(the policy's r-action against that one). {} of the {} r-states are aliased: their "
+        "best single r-action is not among the best in {} starts.\n\n",
+        pick.name, pick.random.mean_white_moves, fig.optimum(), d.cost,
+        d.cost - (pick.random.mean_white_moves - fig.optimum()), d.vocabulary, d.coverage,
+        d.instantiation, d.aliasing, d.choice, d.rstates_aliased, d.rstates.size(),
+        d.unserved_starts);
+    diagnosis_table(fig, r, out);
+    if (r.pairs.empty()) return;
     out.md +=
-        "| r-state (the relations that hold) | visits | moves lost | its r-action | example "
-        "(white to move) |\n|---|---:|---:|---|---|\n";
-    std::string csv = "rstate,relations,visit_share,cost,raction,example_fen\n";
-    for (std::size_t i = 0; i < losses.size(); ++i) {
-        const auto& l = losses[i];
-        const std::string fen = to_fen(fig.ctx.graph().white_position(l.example));
-        const std::string names = krk::describe_rstate(l.rstate);
-        csv += fmt::format("{},{},{:.6f},{:.6f},{},{}\n", l.rstate, csv_text(names), l.visit_share,
-                           l.cost, csv_text(raction_name(l.raction)), csv_text(fen));
-        if (i < 12)
-            out.md += fmt::format("| {} | {:.2f}% | {:.4f} | `{}` | `{}` |\n", names,
-                                  100 * l.visit_share, l.cost, raction_name(l.raction), fen);
-    }
-    out.md += "\n[All r-states (CSV)](rstate_losses.csv)\n\n";
-    out.file("rstate_losses.csv", csv);
+        "The most aliased r-states, two starts each: one the r-state's best single r-action "
+        "(blue arrows) serves, one that needs another (green), with the expected white moves "
+        "after each and the optimum.\n\n";
+    for (std::size_t i = 0; i < r.pairs.size(); ++i)
+        out.svg(fmt::format("aliased_{}.svg", i + 1), r.pairs[i].svg,
+                fmt::format("r-state {}, two starts that need different r-actions",
+                            d.rstates[r.pairs[i].index].rstate));
 }
 
 void rspace_section(const ReportInput& in, const KrkFigures& fig, ReportOutput& out) {
     out.md += "## The KRK r-space\n\n";
     loss_split(in, fig, out);
     survey_table(out);
-    optimum_losses(fig, out);
+    diagnosis(fig, out);
 }
 
 }  // namespace

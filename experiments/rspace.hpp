@@ -1,11 +1,12 @@
 #pragma once
 // The r-space service: the KRK r-space surveyed over every white-to-move position of a board
-// (how many r-states, which r-actions apply, where one is not well defined), and the best
-// r-space policy found by policy iteration from several starts, stored as a policy, on the 8x8
+// (how many r-states, which r-actions apply, where one is not well defined), the best
+// r-space policy found by policy iteration from several starts, stored as a policy, and the
+// diagnosis of where a policy over the r-space loses against the optimum, on the 8x8
 // board (its bitboard tables) or any n x n one (3 <= n <= 16; the same algorithm over the n x n
-// tables). `rookie rspace` and
-// `rookie rspace optimize` parse, call one of these and render the result; the JSON forms are
-// here for every caller.
+// tables). `rookie rspace`,
+// `rookie rspace optimize` and `rookie rspace diagnose` parse, call one of these and render the
+// result; the JSON forms are here for every caller.
 
 #include <cstdint>
 #include <filesystem>
@@ -17,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "domains/krk/diagnose.hpp"
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/refusal.hpp"  // Refusal
@@ -119,5 +121,71 @@ struct RSpaceProgress {
 /// {"name", "size", "defender", "ending", "iterations": [...], "starts": [...],
 /// "starts_reaching_best", "best_mean_white_moves", "forced_draw_starts", "r_states", "seconds"}.
 [[nodiscard]] nlohmann::ordered_json optimization_json(const RSpaceOptimization& r);
+
+// ---- the diagnosis ----
+
+/// What `rookie rspace diagnose` asks: the board, the policy diagnosed, how many pictures.
+struct RSpaceDiagnoseOptions {
+    std::filesystem::path database;
+    int size = 8;        // the n x n board (8: the 8x8 board's tables)
+    std::string policy;  // a stored KRK policy, "manual" (the hand-made strategy), or empty:
+                         // the best r-space policy found afresh from the hand-made start
+    int pictures = 3;    // the most aliased r-states drawn, two starts each
+    bool quiet = false;  // no word on stderr of a tablebase built in memory
+};
+
+inline constexpr int MaxDiagnosisPictures = 20;
+
+/// Two starts of one aliased r-state that need different r-actions, and their picture.
+struct AliasedPair {
+    std::size_t index = 0;  // the r-state's place in RSpaceDiagnosisReport::diagnosis.rstates
+    std::string served_fen, unserved_fen;
+    // Q* of the r-state's single best r-action and of the one the unserved start needs, at
+    // each start, and the optimal values there.
+    double served_single = 0, served_needed = 0, served_optimum = 0;
+    double unserved_single = 0, unserved_needed = 0, unserved_optimum = 0;
+    std::string svg;  // both boards, the two r-actions' moves drawn as arrows
+};
+
+/// A finished diagnosis: what was diagnosed, its exact figures, every r-state's share.
+struct RSpaceDiagnosisReport {
+    int size = 8;
+    std::string subject;    // "the hand-made strategy", "policy 'NAME'", ...
+    double exact_mean = 0;  // the subject's exact mean against the random king
+    std::size_t forced_draw_starts = 0;
+    double optimum = 0;              // the optimum's (expectimax)
+    krk::RSpaceDiagnosis diagnosis;  // its q is empty: the tables are gone
+    /// Per r-state, in diagnosis order: an unserved start's FEN and a served one's ("" when
+    /// the r-state has none).
+    std::vector<std::pair<std::string, std::string>> examples;
+    std::vector<AliasedPair> pairs;  // the most aliased r-states, most aliased first
+    double seconds = 0;
+
+    /// The exact gap, mean minus optimum, and how far the diagnosis's costs are from it.
+    [[nodiscard]] double gap() const { return exact_mean - optimum; }
+    [[nodiscard]] double residual() const { return diagnosis.cost - gap(); }
+};
+
+/// Diagnoses the policy `choose` over the tables (one board's) against the optimal values,
+/// with pictures of the `pictures` most aliased r-states; the subject's exact figures are the
+/// caller's to fill. For the report and for diagnose_rspace_policy.
+template <class Tables>
+[[nodiscard]] RSpaceDiagnosisReport diagnose_on(const Tables& tables,
+                                                const std::function<int(std::uint32_t)>& choose,
+                                                const std::vector<double>& optimum, int pictures);
+
+/// Runs the diagnosis the options ask for. Refused (Usage) for a size or picture count out of
+/// range, (Data) for a policy that is not stored or not over the r-space; throws
+/// store::StoreError when the database is refused.
+[[nodiscard]] std::optional<Refusal> diagnose_rspace_policy(const RSpaceDiagnoseOptions& o,
+                                                            RSpaceDiagnosisReport& out);
+
+/// {"size", "subject", "exact_mean", "forced_draw_starts", "optimum", "gap", "cost",
+/// "residual", "vocabulary", "coverage", "instantiation", "aliasing", "choice",
+/// "rstates_aliased", "unserved_starts", "rstates": [{"rstate", "relations", "positions",
+/// "visit_share", "raction", "best_single", "cost", "vocabulary", "coverage", "instantiation",
+/// "aliasing", "choice", "unserved", "unserved_share", "needed_by",
+/// "unserved_example", "served_example"}], "pairs": [...], "seconds"}.
+[[nodiscard]] nlohmann::ordered_json diagnosis_json(const RSpaceDiagnosisReport& r);
 
 }  // namespace rookie

@@ -13,7 +13,7 @@ namespace rookie::plot {
 static_assert(std::is_aggregate_v<Series> && std::is_aggregate_v<Band> &&
               std::is_aggregate_v<Reference> && std::is_aggregate_v<LineChart> &&
               std::is_aggregate_v<BarGroup> && std::is_aggregate_v<BarChart> &&
-              std::is_aggregate_v<GridPicture>);
+              std::is_aggregate_v<GridPicture> && std::is_aggregate_v<BoardPicture>);
 
 namespace {
 
@@ -353,6 +353,80 @@ std::string render(const GridPicture& p) {
             ly += 16;
         }
     }
+    return out + "</svg>\n";
+}
+
+namespace {
+
+// One board with its top-left corner at (x, y): squares, coordinates, arrows, pieces, caption.
+std::string board_svg(const BoardPicture::Board& b, double x, double y, double square) {
+    std::string out;
+    const int n = b.size;
+    out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
+                       number(x + square * n / 2), number(y - 8), escape(b.title));
+    // The square's top-left corner: rank 0 at the bottom.
+    auto sx = [&](int file) { return x + square * file; };
+    auto sy = [&](int rank) { return y + square * (n - 1 - rank); };
+    for (int r = 0; r < n; ++r)
+        for (int f = 0; f < n; ++f)
+            out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
+                               number(sx(f)), number(sy(r)), number(square), number(square),
+                               (f + r) % 2 ? "#f0d9b5" : "#b58863");
+    out += fmt::format(
+        "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#333333\"/>\n",
+        number(x), number(y), number(square * n), number(square * n));
+    for (int i = 0; i < n; ++i) {  // files under the board, ranks to its left
+        out += fmt::format(
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"10\">{}</text>\n",
+            number(sx(i) + square / 2), number(y + square * n + 11), char('a' + i));
+        out +=
+            fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\" font-size=\"10\">{}</text>\n",
+                        number(x - 3), number(sy(i) + square / 2 + 4), i + 1);
+    }
+    for (const auto& p : b.pieces)
+        out += fmt::format(
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"{}\">{}</text>\n",
+            number(sx(p.file) + square / 2), number(sy(p.rank) + square * 0.8),
+            number(square * 0.8), escape(p.glyph));
+    for (const auto& a : b.arrows) {  // over the pieces
+        const double shift = square * a.offset;
+        const double x0 = sx(a.from_file) + square / 2 + shift,
+                     y0 = sy(a.from_rank) + square / 2 + shift;
+        const double x1 = sx(a.to_file) + square / 2 + shift,
+                     y1 = sy(a.to_rank) + square / 2 + shift;
+        out += fmt::format(
+            "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"{}\" "
+            "opacity=\"0.6\"/>\n<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\" "
+            "opacity=\"0.85\"/>\n",
+            number(x0), number(y0), number(x1), number(y1), a.color, number(square * 0.05),
+            number(x1), number(y1), number(square * 0.13), a.color);
+    }
+    double ly = y + square * n + 28;
+    for (const auto& line : b.caption) {
+        out +=
+            fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", number(x), number(ly), escape(line));
+        ly += 15;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string render(const BoardPicture& p) {
+    int n = 1;
+    std::size_t lines = 0;
+    for (const auto& b : p.boards) {
+        n = std::max(n, b.size);
+        lines = std::max(lines, b.caption.size());
+    }
+    const double square = n > 12 ? 18 : 36, side = square * n;
+    const double gap = std::max(60.0, 300 - side);  // room for the captions' text
+    const double ox = 30, oy = 60;
+    const double w = ox + double(p.boards.size()) * (side + gap),
+                 h = oy + side + 30 + 15 * double(lines) + 10;
+    std::string out = header(std::max(w, 360.0), h, p.title);
+    for (std::size_t i = 0; i < p.boards.size(); ++i)
+        out += board_svg(p.boards[i], ox + double(i) * (side + gap), oy, square);
     return out + "</svg>\n";
 }
 

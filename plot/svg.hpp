@@ -1,6 +1,7 @@
 #pragma once
 // Small SVG charts for the reports: line charts (series, min-max bands, horizontal reference
-// lines), grouped bar charts and grid pictures (walls, marked cells, paths). Each render()
+// lines), grouped bar charts, grid pictures (walls, marked cells, paths) and chess boards
+// (pieces, arrows). Each render()
 // returns a standalone SVG document that any browser or code host shows; no external renderer.
 //
 // Layout: a fixed 720 x 400 canvas (grids scale with their size), the plot area inside
@@ -102,9 +103,36 @@ struct GridPicture {
     std::vector<Path> paths{};
 };
 
+/// Chess boards side by side, seen from white (file a on the left, rank 1 at the bottom), with
+/// their pieces as Unicode glyphs, moves as lines to a disc on the target square and caption
+/// lines under each; the canvas
+/// grows with the boards (squares of 36 units, 18 on boards over 12 x 12).
+struct BoardPicture {
+    std::string title{};  // above the boards
+    struct Piece {
+        int file = 0, rank = 0;
+        std::string glyph{};  // e.g. "\u2654", the white king
+    };
+    struct Arrow {  // a thin line from one square to another, a disc on the target
+        int from_file = 0, from_rank = 0, to_file = 0, to_rank = 0;
+        std::string color = "#d62728";
+        double offset = 0;  // shifts it by this share of a square, right and down, so that
+                            // two sets of moves over the same squares stay apart
+    };
+    struct Board {
+        std::string title{};  // above the board
+        int size = 8;         // n x n squares
+        std::vector<Piece> pieces{};
+        std::vector<Arrow> arrows{};
+        std::vector<std::string> caption{};  // lines under the board
+    };
+    std::vector<Board> boards{};
+};
+
 [[nodiscard]] std::string render(const LineChart& chart);
 [[nodiscard]] std::string render(const BarChart& chart);
 [[nodiscard]] std::string render(const GridPicture& picture);
+[[nodiscard]] std::string render(const BoardPicture& picture);
 
 /// Text for XML: & < > " ' escaped.
 [[nodiscard]] std::string escape(std::string_view text);

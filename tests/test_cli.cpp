@@ -14,6 +14,7 @@
 #include "board/sized_notation.hpp"
 #include "tests/run_command.hpp"
 #include "tests/temp_dir.hpp"
+#include "tests/xml_check.hpp"
 
 using rookie::testing::rookie_binary;
 using rookie::testing::run_command;
@@ -642,6 +643,58 @@ TEST_CASE("rspace and rspace optimize take --size N", "[cli]") {
         REQUIRE(r.exit_code == 2);
         REQUIRE(std::count(r.err.begin(), r.err.end(), '\n') == 1);
         REQUIRE_THAT(r.err, Catch::Contains("--size"));
+    }
+}
+
+TEST_CASE("rspace diagnose splits the gap exactly and draws the most aliased r-states", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "d.db").string() + "'";
+    const std::string pics = (dir / "pics").string();
+    // 8x8, the hand-made strategy: its exact 11.4822 against the optimum's 5.7080.
+    auto r = run_command(rookie_binary() + " rspace diagnose --policy manual --json --out '" +
+                         pics + "'" + db);
+    REQUIRE(r.exit_code == 0);
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("subject") == "the hand-made strategy");
+    CHECK(j.at("exact_mean").get<double>() == Approx(11.4822).margin(1e-4));
+    CHECK(j.at("optimum").get<double>() == Approx(5.7080).margin(1e-4));
+    CHECK(std::abs(j.at("residual").get<double>()) < 1e-6);
+    const double parts = j.at("vocabulary").get<double>() + j.at("aliasing").get<double>() +
+                         j.at("choice").get<double>();
+    CHECK(parts == Approx(j.at("gap").get<double>()).margin(1e-6));
+    CHECK(j.at("rstates").size() == 1042);  // every r-state of the 8x8 board
+    REQUIRE(j.at("pairs").size() == 3);
+    int files = 0;
+    for (const auto& f : std::filesystem::directory_iterator(pics)) {
+        std::ifstream in(f.path());
+        const std::string svg((std::istreambuf_iterator<char>(in)), {});
+        INFO(f.path().string());
+        CHECK(rookie::testing::xml_problem(svg).empty());
+        CHECK_THAT(svg, Catch::Contains("\u2656"));  // the rook on the board
+        ++files;
+    }
+    CHECK(files == 3);
+    // n x n, the default subject: the best r-space policy found afresh.
+    r = run_command(rookie_binary() + " rspace diagnose --size 5 --top 3 --quiet" + db);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("on the 5x5 board under the best r-space policy found"));
+    CHECK_THAT(r.out, Catch::Contains("aliasing (one r-action per r-state)"));
+    // Bad input: one line each, nothing written.
+    const std::string file = (dir / "a-file").string();
+    std::ofstream(file) << "not a directory\n";
+    const std::vector<std::tuple<std::string, int, std::string>> bad = {
+        {" rspace diagnose --policy nope" + db, 3, "no database"},
+        {" rspace diagnose --pictures 21" + db, 2, "--pictures"},
+        {" rspace diagnose --size 17" + db, 2, "--size"},
+        {" rspace diagnose --policy manual --out '" + file + "'" + db, 3,
+         "cannot create the directory"}};
+    for (const auto& [args, exit, says] : bad) {
+        r = run_command(rookie_binary() + args);
+        INFO(args);
+        CHECK(r.exit_code == exit);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        CHECK_THAT(r.err, Catch::Contains(says));
+        CHECK(r.out.empty());
     }
 }
 

@@ -7,6 +7,7 @@
 #include "board/index.hpp"
 #include "board/notation.hpp"
 #include "board/sized_notation.hpp"
+#include "domains/krk/diagnose.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
@@ -330,6 +331,79 @@ TEST_CASE("the per-r-state costs of a learned policy add up to its gap to the re
     for (const auto& [s, a] : r1) {
         REQUIRE(a != krk::RActionCount - 1);
         REQUIRE((offered.at(s) >> a & 1));
+    }
+}
+
+// The diagnosis of the r-space, on 6x6 (fast under the sanitizers too): its costs add up to
+// the exact gap, and every part is what domains/krk/diagnose.hpp says it is.
+TEST_CASE("the r-space diagnosis adds up to the gap and splits it into parts that hold",
+          "[learner]") {
+    const KrkWorld<sized::Position> world;
+    const auto& tables = world.tables;
+    const std::vector<double> optimum = sized_expectimax_values(world.graph);
+    QTable q;
+    LearnerSettings set;
+    set.schedule = AlphaSchedule::Visits;
+    Rng rng(5);
+    krk::SizedKrkTableDomain domain(Defender::Random, tables);
+    train(domain, q, set, rng, 0, 300);
+    const std::function<int(std::uint32_t)> manual = [&](std::uint32_t w) {
+        return krk::rspace_choice(tables, {}, w);
+    };
+    const std::function<int(std::uint32_t)> learned = [&](std::uint32_t w) {
+        return krk::learned_choice(q, tables, w);
+    };
+    double optimum_mean = 0;
+    for (double v : optimum) optimum_mean += v;
+    optimum_mean /= double(optimum.size());
+    for (const bool is_manual : {true, false}) {
+        INFO((is_manual ? "the hand-made strategy" : "a policy learned in 300 games"));
+        const auto d = krk::diagnose_rspace(tables, is_manual ? manual : learned, optimum);
+        const auto policy =
+            is_manual ? krk::rspace_move_policy(tables, {}) : krk::learned_policy(q, tables);
+        const auto eval = evaluate_exact(world.graph, policy, Defender::Random);
+        REQUIRE(eval.forced_draw_starts == 0);
+        // The performance-difference identity: the costs are the exact gap.
+        CHECK(d.policy_mean == Approx(eval.mean_white_moves).margin(1e-8));
+        CHECK(d.optimum_mean == Approx(optimum_mean).margin(1e-12));
+        CHECK(d.cost == Approx(eval.mean_white_moves - optimum_mean).margin(1e-8));
+        CHECK(d.cost > 0.5);
+        CHECK(d.vocabulary + d.aliasing + d.choice == Approx(d.cost).margin(1e-9));
+        CHECK(d.coverage + d.instantiation == Approx(d.vocabulary).margin(1e-9));
+        long aliased = 0, unserved = 0;
+        double share = 0;
+        for (const auto& r : d.rstates) {
+            share += r.visit_share;
+            CHECK(r.coverage >= -1e-12);
+            CHECK(r.instantiation >= -1e-12);
+            CHECK(r.aliasing >= -1e-12);
+            if (is_manual) CHECK(r.choice >= -1e-9);  // one r-action per r-state
+            CHECK((r.unserved > 0) == (r.aliasing > 1e-9));
+            aliased += r.unserved > 0;
+            unserved += r.unserved;
+            long needed = 0;  // every start needs at least one r-action
+            for (long n : r.needed_by) needed += n;
+            CHECK(needed >= r.positions);
+            CHECK(r.unserved <= r.positions - r.needed_by[std::size_t(r.best_single)]);
+            if (!r.unserved) continue;
+            // The two examples are of the r-state and want different r-actions: the unserved
+            // one loses by playing a_S, the served one by playing the other (where a_S serves
+            // some start).
+            REQUIRE(r.unserved_example != krk::RStateDiagnosis::NoStart);
+            REQUIRE(r.served_example != krk::RStateDiagnosis::NoStart);
+            CHECK(tables.rstate(r.unserved_example) == r.rstate);
+            CHECK(tables.rstate(r.served_example) == r.rstate);
+            CHECK(d.q(r.unserved_example, r.needed) <
+                  d.q(r.unserved_example, r.best_single) - 1e-9);
+            CHECK(d.q(r.served_example, r.best_single) <= d.q(r.served_example, r.needed) + 1e-9);
+        }
+        CHECK(share == Approx(1.0).margin(1e-9));
+        CHECK(aliased == d.rstates_aliased);
+        CHECK(unserved == d.unserved_starts);
+        CHECK(aliased > 10);
+        // Costliest first.
+        for (std::size_t i = 1; i < d.rstates.size(); ++i)
+            CHECK(d.rstates[i - 1].cost >= d.rstates[i].cost);
     }
 }
 

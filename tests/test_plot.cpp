@@ -128,3 +128,31 @@ TEST_CASE("a grid picture draws walls, marks and paths", "[plot]") {
     REQUIRE(svg.find(">R</text>") != std::string::npos);
     REQUIRE(svg.find(">path 1</text>") != std::string::npos);
 }
+
+TEST_CASE("a board picture draws every square, piece, move and caption line", "[plot]") {
+    BoardPicture p{.title = "two <boards>"};
+    p.boards.push_back({.title = "8x8",
+                        .size = 8,
+                        .pieces = {{.file = 4, .rank = 0, .glyph = "\u2654"},
+                                   {.file = 0, .rank = 0, .glyph = "\u2656"}},
+                        .arrows = {{.from_file = 0, .from_rank = 0, .to_file = 0, .to_rank = 7},
+                                   {.from_file = 4,
+                                    .from_rank = 0,
+                                    .to_file = 5,
+                                    .to_rank = 1,
+                                    .color = "#2ca02c",
+                                    .offset = 0.12}},
+                        .caption = {"line one", "line & two"}});
+    p.boards.push_back({.title = "5x5", .size = 5});
+    const std::string svg = render(p);
+    REQUIRE(xml_problem(svg).empty());
+    // 64 + 25 squares, each board's frame and the background.
+    REQUIRE(count(svg, "<rect") == 64 + 25 + 2 + 1);
+    REQUIRE(count(svg, "<circle") == 2);  // a disc on each move's target
+    REQUIRE(count(svg, "\u2654") == 1);
+    REQUIRE(svg.find(">two &lt;boards&gt;</text>") != std::string::npos);
+    REQUIRE(svg.find(">line &amp; two</text>") != std::string::npos);
+    // Files under the board and ranks beside it: h and 8 on the big board, e and 5 on the other.
+    REQUIRE(svg.find(">h</text>") != std::string::npos);
+    REQUIRE(svg.find(">8</text>") != std::string::npos);
+}

@@ -12,83 +12,12 @@ namespace rookie::krk {
 
 namespace {
 
-constexpr int AnyMove = RActionCount - 1;
-constexpr double LoopCost = 1000;  // expected moves used for a start that may never end
-constexpr std::uint32_t NoId = PositionGraph::NoId;  // a reply that takes the rook
-static_assert(NoId == sized::SizedGraph::NoId);
-
-// The r-action the policy plays in position w.
-template <class Tables>
-int choice(const Tables& t, const RSpacePolicy& policy, std::uint32_t w) {
-    learn::ActionMask offered = t.applicable(w);
-    const learn::ActionMask any = learn::ActionMask{1} << AnyMove;
-    if (offered & ~any) offered &= ~any;
-    const auto it = policy.find(t.rstate(w));
-    if (it != policy.end() && (offered >> it->second & 1)) return it->second;
-    return std::countr_zero(offered);  // the hand-made order's first offered r-action
-}
-
-// Expected white moves still to come after white's move, from each black position.
-template <class Tables>
-std::vector<double> black_values(const Tables& t, const std::vector<double>& e, Defender defender) {
-    const auto& g = t.graph();
-    std::vector<double> eb(g.black_count(), 0.0);
-    for (std::uint32_t b = 0; b < g.black_count(); ++b) {
-        if (g.black_mated(b) || g.black_stalemated(b)) continue;
-        double sum = 0, worst = 0;
-        for (std::uint32_t w2 : t.replies(b)) {
-            const double v = w2 == NoId ? LoopCost : e[w2];
-            sum += v;
-            worst = std::max(worst, v);
-        }
-        eb[b] = defender == Defender::Random ? sum / double(t.replies(b).size()) : worst;
-    }
-    return eb;
-}
-
-// 1 + the expected moves after r-action a's moves (at random) from start w.
-template <class Tables>
-double q_value(const Tables& t, const std::vector<double>& eb, std::uint32_t w, int a) {
-    const auto& g = t.graph();
-    const auto targets = t.white_targets(w);
-    double sum = 0;
-    int n = 0;
-    for (std::uint64_t bits = t.moves(w, a); bits; bits &= bits - 1, ++n) {
-        const std::uint32_t b = targets[std::size_t(std::countr_zero(bits))];
-        sum += g.black_stalemated(b) ? LoopCost : eb[b];
-    }
-    return 1 + sum / n;
-}
-
-// Expected visits of each start from a uniformly random start: d = mu + P^T d.
-template <class Tables>
-std::vector<double> occupancy(const Tables& t, const std::function<int(std::uint32_t)>& choose,
-                              Defender defender) {
-    const auto& g = t.graph();
-    const std::uint32_t nw = g.white_count();
-    std::vector<double> d(nw, 1.0 / nw), next(nw);
-    for (int sweep = 0; sweep < 300; ++sweep) {
-        std::fill(next.begin(), next.end(), 1.0 / nw);
-        for (std::uint32_t w = 0; w < nw; ++w) {
-            const auto targets = t.white_targets(w);
-            const std::uint64_t bits = t.moves(w, choose(w));
-            const double share = d[w] / std::popcount(bits);
-            for (std::uint64_t m = bits; m; m &= m - 1) {
-                const std::uint32_t b = targets[std::size_t(std::countr_zero(m))];
-                const auto replies =
-                    defender == Defender::Random ? t.replies(b) : t.best_replies(b);
-                if (g.black_mated(b) || g.black_stalemated(b) || replies.empty()) continue;
-                for (std::uint32_t w2 : replies)
-                    if (w2 != NoId) next[w2] += share / double(replies.size());
-            }
-        }
-        double change = 0;
-        for (std::uint32_t w = 0; w < nw; ++w) change = std::max(change, std::abs(next[w] - d[w]));
-        d.swap(next);
-        if (change < 1e-12) break;
-    }
-    return d;
-}
+using chain::AnyMove;
+using chain::black_values;
+using chain::choice;
+using chain::LoopCost;
+using chain::occupancy;
+using chain::q_value;
 
 // The exact expected moves of a policy, loops capped at LoopCost.
 template <class Tables>
@@ -317,37 +246,6 @@ int rspace_choice(const Tables& tables, const RSpacePolicy& policy, std::uint32_
     return choice(tables, policy, w);
 }
 
-template <class Tables>
-std::vector<RStateLoss> losses_to_optimum(const Tables& t,
-                                          const std::function<int(std::uint32_t)>& choose,
-                                          const std::vector<double>& optimum) {
-    const std::uint32_t nw = t.graph().white_count();
-    const std::vector<double> eb = black_values(t, optimum, Defender::Random);
-    const std::vector<double> d = occupancy(t, choose, Defender::Random);
-    double total = 0;
-    for (double x : d) total += x;
-    std::unordered_map<RState, RStateLoss> by_state;
-    std::unordered_map<RState, double> worst;
-    for (std::uint32_t w = 0; w < nw; ++w) {
-        const int a = choose(w);
-        const double excess = d[w] * (q_value(t, eb, w, a) - optimum[w]);
-        RStateLoss& loss = by_state[t.rstate(w)];
-        loss.rstate = t.rstate(w);
-        loss.visit_share += d[w] / total;
-        loss.cost += excess;
-        const auto [it, fresh] = worst.try_emplace(loss.rstate, excess);
-        if (fresh || excess > it->second) {
-            it->second = excess;
-            loss.example = w;
-            loss.raction = a;
-        }
-    }
-    std::vector<RStateLoss> out;
-    for (const auto& [s, loss] : by_state) out.push_back(loss);
-    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.cost > b.cost; });
-    return out;
-}
-
 // The explicit instantiations: both boards' tables.
 template RSpacePolicy random_rspace_policy(const KrkTables&, std::uint64_t);
 template OptimizeResult optimize_rspace(const KrkTables&, Defender, const RSpacePolicy&, int,
@@ -355,17 +253,11 @@ template OptimizeResult optimize_rspace(const KrkTables&, Defender, const RSpace
 template std::vector<RStateDifference> compare_to_reference(
     const KrkTables&, const std::function<int(std::uint32_t)>&, const RSpacePolicy&, Defender);
 template int rspace_choice(const KrkTables&, const RSpacePolicy&, std::uint32_t);
-template std::vector<RStateLoss> losses_to_optimum(const KrkTables&,
-                                                   const std::function<int(std::uint32_t)>&,
-                                                   const std::vector<double>&);
 template RSpacePolicy random_rspace_policy(const SizedKrkTables&, std::uint64_t);
 template OptimizeResult optimize_rspace(const SizedKrkTables&, Defender, const RSpacePolicy&, int,
                                         const std::function<void(const OptimizeStep&)>&);
 template std::vector<RStateDifference> compare_to_reference(
     const SizedKrkTables&, const std::function<int(std::uint32_t)>&, const RSpacePolicy&, Defender);
 template int rspace_choice(const SizedKrkTables&, const RSpacePolicy&, std::uint32_t);
-template std::vector<RStateLoss> losses_to_optimum(const SizedKrkTables&,
-                                                   const std::function<int(std::uint32_t)>&,
-                                                   const std::vector<double>&);
 
 }  // namespace rookie::krk

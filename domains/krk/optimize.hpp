@@ -30,11 +30,10 @@
 #include <vector>
 
 #include "domains/krk/domain.hpp"
+#include "domains/krk/rspace_chain.hpp"  // RSpacePolicy
 #include "domains/krk/tables.hpp"
 
 namespace rookie::krk {
-
-using RSpacePolicy = std::unordered_map<RState, int>;  // r-state -> r-action; absent: manual
 
 /// The move policy of an r-space policy, read from the tables (which must outlive it).
 [[nodiscard]] MovePolicy rspace_move_policy(const KrkTables& tables, const RSpacePolicy& policy);
@@ -76,24 +75,6 @@ template <class Tables>
 [[nodiscard]] std::vector<RStateDifference> compare_to_reference(
     const Tables& tables, const std::function<int(std::uint32_t w)>& choice,
     const RSpacePolicy& reference, Defender defender);
-
-/// Where a policy loses against the optimum, per r-state: the share of the policy's visits
-/// that fall in it and the expected white moves per start lost there, judged by the optimal
-/// values `optimum` (per start, e.g. Expectimax::values()): the visit-weighted sum of
-/// Q*(w, the policy's r-action) - V*(w). The losses add up to the policy's mean minus the
-/// optimum's (the performance-difference identity; a lost rook is scored as in the optimiser).
-struct RStateLoss {
-    RState rstate = 0;
-    double visit_share = 0;
-    double cost = 0;            // expected white moves per start
-    std::uint32_t example = 0;  // graph id of the position that loses most
-    int raction = 0;            // the policy's r-action there
-};
-
-template <class Tables>
-[[nodiscard]] std::vector<RStateLoss> losses_to_optimum(
-    const Tables& tables, const std::function<int(std::uint32_t w)>& choice,
-    const std::vector<double>& optimum);
 
 /// The r-action an r-space policy plays at start w (the hand-made choice where it names none).
 template <class Tables>
