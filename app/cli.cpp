@@ -523,6 +523,29 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     diagnose->add_flag("--json", o.json, "One JSON object on stdout, every r-state in it");
     diagnose->add_flag("--quiet", o.quiet, "No word of a tablebase built in memory");
     diagnose->callback([&o] { o.diagnose = true; });
+    auto* ablate = cmd->add_subcommand(
+        "ablate",
+        "Each relation and r-action left out in turn: the best r-space policy found and the "
+        "default learner, exactly, and the smallest set of relations found");
+    ablate->add_option("--seeds", o.ablate_seeds, "The learner's seeds, A-B or A,B,C")
+        ->capture_default_str();
+    ablate->add_option("--games", o.ablate_games, "Game counts evaluated, ascending")
+        ->capture_default_str();
+    ablate->add_option("--only", o.ablate_only, "Leave out only relations or only r-actions")
+        ->check(CLI::IsMember({"relations", "ractions"}));
+    ablate->add_flag("--no-smallest", o.no_smallest, "Skip the search for the smallest set");
+    ablate
+        ->add_option("--tolerance", o.tolerance,
+                     "The smallest set stays within this many moves of the full set's best found")
+        ->check(CLI::Range(0.0, 100.0))
+        ->capture_default_str();
+    ablate->add_option("--threads", o.threads, "Variants side by side (0: one per core)")
+        ->check(CLI::Range(0u, 64u))
+        ->capture_default_str();
+    add_db(ablate, o.db);
+    ablate->add_flag("--json", o.json, "One JSON object on stdout");
+    ablate->add_flag("--quiet", o.quiet, "No progress on stderr");
+    ablate->callback([&o] { o.ablate = true; });
     return {cmd, [&o] { return run_rspace(o); }};
 }
 

@@ -128,6 +128,7 @@ int run_report(const ReportOptions& options);
 struct RSpaceOptions {
     bool optimize = false;  // rspace optimize: policy iteration for the best r-space policy
     bool diagnose = false;  // rspace diagnose: where a policy loses, r-state by r-state
+    bool ablate = false;    // rspace ablate: each relation and r-action left out in turn
     int size = 8;           // the n x n board, 3..16
     std::string defender = "random";
     std::string name;  // default best-<defender>
@@ -143,8 +144,15 @@ struct RSpaceOptions {
     int pictures = 3;    // diagnose: the most aliased r-states drawn
     int top = 15;        // diagnose: the costliest r-states listed
     std::string out;     // diagnose: the pictures' directory (none: no pictures written)
+    std::string ablate_seeds = "101-110";     // ablate: the learner's seeds
+    std::string ablate_games = "5000,20000";  // ablate: the checkpoints evaluated
+    std::string ablate_only;                  // ablate: relations, ractions, or both
+    bool no_smallest = false;                 // ablate: skip the smallest-set search
+    double tolerance = 0.1;                   // ablate: of the full set's best found
+    unsigned threads = 0;                     // ablate: variants side by side (0: cores)
 };
 int run_rspace(const RSpaceOptions& options);
 int run_rspace_diagnose(const RSpaceOptions& options);
+int run_rspace_ablate(const RSpaceOptions& options);
 
 }  // namespace rookie

@@ -16,7 +16,9 @@ constexpr int AnyMove = RActionCount - 1;
 }  // namespace
 
 template <class P>
-BasicKrkTables<P>::BasicKrkTables(const Graph& graph, const Tablebase& tb) : graph_(graph) {
+BasicKrkTables<P>::BasicKrkTables(const Graph& graph, const Tablebase& tb, RSpaceView view)
+    : graph_(graph), view_(view) {
+    view_.ractions |= learn::ActionMask{1} << AnyMove;
     const std::uint32_t nw = graph.white_count(), nb = graph.black_count();
     rstate_.resize(nw);
     applicable_.resize(nw);
@@ -61,14 +63,14 @@ void BasicKrkTables<P>::add_start(std::uint32_t w, Part& part) {
     const P p = graph_.white_position(w);
     const BasicAnalysis<P> a = analyse(p);
     const RState st = krk::rstate(p, a);
-    rstate_[w] = st;
+    rstate_[w] = st & view_.relations;
     const auto legal = legal_moves(p);
     // Each offered r-action's moves as bits over the legal moves.
     std::array<std::uint64_t, RActionCount> over_legal{};
     const auto& table = raction_table();
     for (int k = 0; k < RActionCount; ++k) {
         const auto& r = table[std::size_t(k)];
-        if (!krk::applicable(r, st)) continue;
+        if (!(view_.ractions >> k & 1) || !krk::applicable(r, st)) continue;
         const auto own = r.moves_of(p, a);
         for (std::size_t j = 0; j < legal.size(); ++j)
             if (own.contains(legal[j])) over_legal[std::size_t(k)] |= std::uint64_t{1} << j;

@@ -31,6 +31,17 @@
 
 namespace rookie::krk {
 
+/// What the r-space keeps: which relations the r-state holds, which r-actions are offered. The
+/// whole r-space by default; the ablation (`rookie rspace ablate`) leaves parts out. A relation
+/// left out is not in the r-state (the r-actions' preconditions still read it: they are not
+/// redefined); an r-action left out is never offered. any_move cannot be left out: it is the
+/// fallback where nothing else is offered.
+struct RSpaceView {
+    RState relations = (RState{1} << RelationCount) - 1;
+    learn::ActionMask ractions = (learn::ActionMask{1} << RActionCount) - 1;
+    bool operator==(const RSpaceView&) const = default;
+};
+
 template <class P>
 class BasicKrkTables {
   public:
@@ -42,9 +53,10 @@ class BasicKrkTables {
     /// Analyses every start of the graph once, on every core (some 10 us a start), and reads
     /// the optimal defender's replies from the tablebase (`rookie bench train` times 8x8, 6x6
     /// and 10x10).
-    BasicKrkTables(const Graph& graph, const Tablebase& tb);
+    BasicKrkTables(const Graph& graph, const Tablebase& tb, RSpaceView view = {});
 
     [[nodiscard]] const Graph& graph() const { return graph_; }
+    [[nodiscard]] const RSpaceView& view() const { return view_; }
     [[nodiscard]] RState rstate(std::uint32_t w) const { return rstate_[w]; }
     [[nodiscard]] learn::ActionMask applicable(std::uint32_t w) const { return applicable_[w]; }
     /// Bit k: white_moves(w)[k] is one of action a's moves (0 for any_move where something
@@ -85,6 +97,7 @@ class BasicKrkTables {
     void add_black(const Tablebase& tb, std::uint32_t b);
 
     const Graph& graph_;
+    RSpaceView view_;
     std::vector<RState> rstate_;
     std::vector<learn::ActionMask> applicable_;
     // Start w's moves and targets: [move_begin_[w], move_begin_[w + 1]); its r-actions with

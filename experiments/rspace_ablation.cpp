@@ -1,0 +1,203 @@
+#include "experiments/rspace_ablation.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "domains/krk/domain.hpp"
+#include "domains/krk/learned.hpp"
+#include "domains/krk/optimize.hpp"
+#include "experiments/tablebase_source.hpp"
+#include "learner/train.hpp"
+#include "relations/relations.hpp"
+
+namespace rookie {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The default learner's settings (model-based, 1/n), as `rookie train` and the demo use them.
+learn::LearnerSettings default_learner() {
+    return {.schedule = learn::AlphaSchedule::Visits,
+            .epsilon = learn::ModelEpsilon,
+            .method = learn::Method::Model};
+}
+
+// The exact mean of a policy against the random king; +inf when it draws from a start.
+double exact_mean(const PositionGraph& graph, const MovePolicy& policy) {
+    const ExactEvaluation e = evaluate_exact(graph, policy, Defender::Random);
+    return e.forced_draw_starts ? Infinite : e.mean_white_moves;
+}
+
+// One variant's figures: its tables, the best r-space policy found, the learner on every seed.
+void measure(const Tablebase& tb, const PositionGraph& graph, const AblationOptions& o,
+             AblationRow& row) {
+    const auto begun = std::chrono::steady_clock::now();
+    const krk::KrkTables tables(graph, tb, row.view);
+    std::set<krk::RState> states;
+    for (std::uint32_t w = 0; w < graph.white_count(); ++w) states.insert(tables.rstate(w));
+    row.rstates = long(states.size());
+    const krk::OptimizeResult best = krk::optimize_rspace(tables, Defender::Random);
+    const ExactEvaluation be =
+        evaluate_exact(graph, krk::rspace_move_policy(tables, best.best), Defender::Random);
+    row.best_found = be.mean_white_moves;
+    row.best_found_draws = be.forced_draw_starts;
+    row.iterations = int(best.steps.size());
+    row.learned.assign(o.games.size(), {});
+    for (const std::uint64_t seed : o.seeds) {
+        krk::KrkTableDomain domain(Defender::Random, tables);
+        const learn::LearnerSettings set = default_learner();
+        learn::QTable q(set.q0, learn::ActionOrder(set.order));
+        learn::Rng rng(seed);
+        std::optional<learn::RModel> model;
+        long done = 0;
+        for (std::size_t c = 0; c < o.games.size(); ++c) {
+            (void)learn::train(domain, q, set, rng, done, o.games[c], {}, &model);
+            done = o.games[c];
+            row.learned[c].push_back(exact_mean(graph, krk::learned_policy(q, tables)));
+        }
+    }
+    for (const auto& per_seed : row.learned) row.summaries.push_back(summarize_seeds(per_seed));
+    row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+}
+
+// Runs every row on `threads` threads, calling progress as each ends.
+void measure_all(const Tablebase& tb, const PositionGraph& graph, const AblationOptions& o,
+                 std::vector<AblationRow>& rows, const AblationProgress& progress) {
+    std::atomic<std::size_t> next{0};
+    std::mutex report;
+    auto work = [&] {
+        for (std::size_t i; (i = next++) < rows.size();) {
+            measure(tb, graph, o, rows[i]);
+            const std::lock_guard lock(report);
+            if (progress) progress(rows[i]);
+        }
+    };
+    const unsigned n =
+        std::max(1u, std::min<unsigned>(o.threads ? o.threads : std::thread::hardware_concurrency(),
+                                        unsigned(rows.size())));
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < n; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+}
+
+AblationRow part_row(std::string kind, std::string removed, krk::RSpaceView view) {
+    AblationRow r;
+    r.kind = std::move(kind);
+    r.removed = std::move(removed);
+    r.view = view;
+    return r;
+}
+
+// The best found of a view alone (the search's one figure).
+double best_found_of(const Tablebase& tb, const PositionGraph& graph, krk::RSpaceView view) {
+    const krk::KrkTables tables(graph, tb, view);
+    const krk::OptimizeResult best = krk::optimize_rspace(tables, Defender::Random);
+    return exact_mean(graph, krk::rspace_move_policy(tables, best.best));
+}
+
+// Greedy backward elimination over the relations, least costly alone first.
+void search_smallest(const Tablebase& tb, const PositionGraph& graph, const AblationOptions& o,
+                     const AblationProgress& progress, AblationReport& out) {
+    const double limit = out.full().best_found + o.tolerance;
+    std::vector<const AblationRow*> order;
+    for (const auto& r : out.rows)
+        if (r.kind == "relation") order.push_back(&r);
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto* a, const auto* b) { return a->best_found < b->best_found; });
+    krk::RSpaceView view;
+    for (const AblationRow* r : order) {
+        krk::RSpaceView without = view;
+        without.relations &= r->view.relations;
+        if (r->best_found <= limit && best_found_of(tb, graph, without) <= limit) {
+            view = without;
+            out.dropped.push_back(r->removed);
+        }
+    }
+    for (int k = 0; k < krk::RelationCount; ++k)
+        if (view.relations >> k & 1)
+            out.kept.emplace_back(krk::relation_table()[std::size_t(k)].name);
+    std::string removed;
+    for (const auto& name : out.dropped) removed += (removed.empty() ? "" : " ") + name;
+    std::vector<AblationRow> set{part_row("smallest set", removed, view)};
+    measure_all(tb, graph, o, set, progress);
+    out.rows.push_back(std::move(set.front()));
+}
+
+}  // namespace
+
+std::optional<Refusal> ablate_rspace(const AblationOptions& o, const AblationProgress& progress,
+                                     AblationReport& out) {
+    if (o.seeds.empty()) return Refusal::usage("no seeds to learn on");
+    if (o.games.empty()) return Refusal::usage("no game counts to evaluate at");
+    if (!std::is_sorted(o.games.begin(), o.games.end()) || o.games.front() < 1)
+        return Refusal::usage("the game counts must be positive and ascending");
+    if (!(o.tolerance >= 0)) return Refusal::usage("the tolerance must be at least 0");
+    const auto start = std::chrono::steady_clock::now();
+    const Tablebase tb = load_tablebase(o.database, o.quiet);
+    const PositionGraph graph(tb);
+    out = {.games = o.games, .seeds = o.seeds, .tolerance = o.tolerance};
+    out.rows.push_back(part_row("full", "", {}));
+    if (o.relations || o.smallest)
+        for (int k = 0; k < krk::RelationCount; ++k) {
+            krk::RSpaceView v;
+            v.relations &= ~(krk::RState{1} << k);
+            out.rows.push_back(
+                part_row("relation", std::string(krk::relation_table()[std::size_t(k)].name), v));
+        }
+    if (o.ractions)
+        for (int k = 0; k + 1 < krk::RActionCount; ++k) {  // any_move stays: the fallback
+            krk::RSpaceView v;
+            v.ractions &= ~(learn::ActionMask{1} << k);
+            out.rows.push_back(part_row("r-action", std::string(krk::raction_name(k)), v));
+        }
+    measure_all(tb, graph, o, out.rows, progress);
+    if (o.smallest) search_smallest(tb, graph, o, progress, out);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::nullopt;
+}
+
+Json ablation_json(const AblationReport& r) {
+    const auto finite = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+    Json rows = Json::array();
+    for (const auto& row : r.rows) {
+        Json learned = Json::array();
+        for (std::size_t c = 0; c < row.summaries.size(); ++c) {
+            const auto& s = row.summaries[c];
+            Json seeds = Json::array();
+            for (double x : row.learned[c]) seeds.push_back(finite(x));
+            learned.push_back({{"games", r.games[c]},
+                               {"mean", finite(s.mean)},
+                               {"lo", finite(s.lo)},
+                               {"hi", finite(s.hi)},
+                               {"worst", finite(s.worst)},
+                               {"seeds", std::move(seeds)}});
+        }
+        rows.push_back({{"kind", row.kind},
+                        {"removed", row.removed},
+                        {"rstates", row.rstates},
+                        {"best_found", finite(row.best_found)},
+                        {"best_found_draws", row.best_found_draws},
+                        {"iterations", row.iterations},
+                        {"learned", std::move(learned)},
+                        {"seconds", row.seconds}});
+    }
+    Json j;
+    j["games"] = r.games;
+    j["seeds"] = r.seeds;
+    j["tolerance"] = r.tolerance;
+    j["rows"] = std::move(rows);
+    j["smallest"] = {{"kept", r.kept}, {"dropped", r.dropped}};
+    j["seconds"] = r.seconds;
+    return j;
+}
+
+}  // namespace rookie
