@@ -466,23 +466,22 @@ Command add_explain(CLI::App& app, ExplainOptions& o) {
             }};
 }
 
-Command add_rspace(CLI::App& app, RSpaceOptions& o) {
-    auto* cmd = app.add_subcommand(
-        "rspace", "Size of the r-space over all positions and where well-definedness fails");
-    cmd->add_flag("--json", o.json, "One JSON object on stdout");
-    const auto add_size = [&o](CLI::App* on) {
-        on->add_option("--size", o.size, "The n x n board, 3..16 (8: the 8x8 board's tables)")
-            ->check(CLI::Range(3, 16))
-            ->capture_default_str();
-    };
-    add_size(cmd);
-    auto* optimize = cmd->add_subcommand(
+// --size on rspace and its subcommands.
+void add_rspace_size(CLI::App* on, RSpaceOptions& o) {
+    on->add_option("--size", o.size, "The n x n board, 3..16 (8: the 8x8 board's tables)")
+        ->check(CLI::Range(3, 16))
+        ->capture_default_str();
+}
+
+// `rookie rspace optimize`.
+void add_rspace_optimize(CLI::App* parent, RSpaceOptions& o) {
+    auto* optimize = parent->add_subcommand(
         "optimize",
         "The best r-space policy by policy iteration over the exact model, stored as a policy");
     optimize->add_option("--defender", o.defender, "Optimise against random or optimal")
         ->check(CLI::IsMember(defender_names()))
         ->capture_default_str();
-    add_size(optimize);
+    add_rspace_size(optimize, o);
     optimize->add_option("--name", o.name, "Policy name (default best-<defender>)");
     optimize->add_flag("--force", o.force, "Replace a stored policy of that name");
     optimize
@@ -503,11 +502,15 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     optimize->add_flag("--json", o.json, "One JSON object on stdout");
     optimize->add_flag("--quiet", o.quiet, "No progress on stderr");
     optimize->callback([&o] { o.optimize = true; });
-    auto* diagnose = cmd->add_subcommand(
+}
+
+// `rookie rspace diagnose`.
+void add_rspace_diagnose(CLI::App* parent, RSpaceOptions& o) {
+    auto* diagnose = parent->add_subcommand(
         "diagnose",
         "Where a policy over the r-space loses against the optimum, r-state by r-state, and how "
         "much of it is aliasing");
-    add_size(diagnose);
+    add_rspace_size(diagnose, o);
     diagnose->add_option("--policy", o.policy,
                          "A stored KRK policy, or manual (default: the best r-space policy found "
                          "afresh from the hand-made start)");
@@ -523,7 +526,11 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     diagnose->add_flag("--json", o.json, "One JSON object on stdout, every r-state in it");
     diagnose->add_flag("--quiet", o.quiet, "No word of a tablebase built in memory");
     diagnose->callback([&o] { o.diagnose = true; });
-    auto* ablate = cmd->add_subcommand(
+}
+
+// `rookie rspace ablate`.
+void add_rspace_ablate(CLI::App* parent, RSpaceOptions& o) {
+    auto* ablate = parent->add_subcommand(
         "ablate",
         "Each relation and r-action left out in turn: the best r-space policy found and the "
         "default learner, exactly, and the smallest set of relations found");
@@ -546,6 +553,16 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     ablate->add_flag("--json", o.json, "One JSON object on stdout");
     ablate->add_flag("--quiet", o.quiet, "No progress on stderr");
     ablate->callback([&o] { o.ablate = true; });
+}
+
+Command add_rspace(CLI::App& app, RSpaceOptions& o) {
+    auto* cmd = app.add_subcommand(
+        "rspace", "Size of the r-space over all positions and where well-definedness fails");
+    cmd->add_flag("--json", o.json, "One JSON object on stdout");
+    add_rspace_size(cmd, o);
+    add_rspace_optimize(cmd, o);
+    add_rspace_diagnose(cmd, o);
+    add_rspace_ablate(cmd, o);
     return {cmd, [&o] { return run_rspace(o); }};
 }
 
