@@ -540,7 +540,16 @@ void add_rspace_ablate(CLI::App* parent, RSpaceOptions& o) {
         ->capture_default_str();
     ablate->add_option("--only", o.ablate_only, "Leave out only relations or only r-actions")
         ->check(CLI::IsMember({"relations", "ractions"}));
+    ablate
+        ->add_option("--parts", o.ablate_parts,
+                     "Leave out only these relations and r-actions, in turn (comma-separated)")
+        ->delimiter(',');
     ablate->add_flag("--no-smallest", o.no_smallest, "Skip the search for the smallest set");
+    ablate
+        ->add_option("--max-iterations", o.max_iterations,
+                     "Policy-iteration rounds at most, per variant")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
     ablate
         ->add_option("--tolerance", o.tolerance,
                      "The smallest set stays within this many moves of the full set's best found")

@@ -147,6 +147,7 @@ struct RSpaceOptions {
     std::string ablate_seeds = "101-110";     // ablate: the learner's seeds
     std::string ablate_games = "5000,20000";  // ablate: the checkpoints evaluated
     std::string ablate_only;                  // ablate: relations, ractions, or both
+    std::vector<std::string> ablate_parts;    // ablate: or only these, by name
     bool no_smallest = false;                 // ablate: skip the smallest-set search
     double tolerance = 0.1;                   // ablate: of the full set's best found
     unsigned threads = 0;                     // ablate: variants side by side (0: cores)

@@ -80,6 +80,8 @@ int run_rspace_ablate(const RSpaceOptions& o) {
                             .games = std::vector<long>(games->begin(), games->end()),
                             .relations = o.ablate_only != "ractions",
                             .ractions = o.ablate_only != "relations",
+                            .parts = o.ablate_parts,
+                            .max_iterations = o.max_iterations,
                             .smallest = !o.no_smallest,
                             .tolerance = o.tolerance,
                             .threads = o.threads,

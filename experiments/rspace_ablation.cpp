@@ -44,7 +44,8 @@ void measure(const Tablebase& tb, const PositionGraph& graph, const AblationOpti
     std::set<krk::RState> states;
     for (std::uint32_t w = 0; w < graph.white_count(); ++w) states.insert(tables.rstate(w));
     row.rstates = long(states.size());
-    const krk::OptimizeResult best = krk::optimize_rspace(tables, Defender::Random);
+    const krk::OptimizeResult best =
+        krk::optimize_rspace(tables, Defender::Random, {}, o.max_iterations);
     const ExactEvaluation be =
         evaluate_exact(graph, krk::rspace_move_policy(tables, best.best), Defender::Random);
     row.best_found = be.mean_white_moves;
@@ -98,9 +99,11 @@ AblationRow part_row(std::string kind, std::string removed, krk::RSpaceView view
 }
 
 // The best found of a view alone (the search's one figure).
-double best_found_of(const Tablebase& tb, const PositionGraph& graph, krk::RSpaceView view) {
+double best_found_of(const Tablebase& tb, const PositionGraph& graph, krk::RSpaceView view,
+                     int max_iterations) {
     const krk::KrkTables tables(graph, tb, view);
-    const krk::OptimizeResult best = krk::optimize_rspace(tables, Defender::Random);
+    const krk::OptimizeResult best =
+        krk::optimize_rspace(tables, Defender::Random, {}, max_iterations);
     return exact_mean(graph, krk::rspace_move_policy(tables, best.best));
 }
 
@@ -117,7 +120,8 @@ void search_smallest(const Tablebase& tb, const PositionGraph& graph, const Abla
     for (const AblationRow* r : order) {
         krk::RSpaceView without = view;
         without.relations &= r->view.relations;
-        if (r->best_found <= limit && best_found_of(tb, graph, without) <= limit) {
+        if (r->best_found <= limit &&
+            best_found_of(tb, graph, without, o.max_iterations) <= limit) {
             view = without;
             out.dropped.push_back(r->removed);
         }
@@ -132,6 +136,43 @@ void search_smallest(const Tablebase& tb, const PositionGraph& graph, const Abla
     out.rows.push_back(std::move(set.front()));
 }
 
+std::optional<int> relation_bit(std::string_view name) {
+    for (int k = 0; k < krk::RelationCount; ++k)
+        if (krk::relation_table()[std::size_t(k)].name == name) return k;
+    return std::nullopt;
+}
+
+std::optional<int> raction_index(std::string_view name) {
+    for (int k = 0; k + 1 < krk::RActionCount; ++k)  // any_move stays: the fallback
+        if (krk::raction_name(k) == name) return k;
+    return std::nullopt;
+}
+
+// The rows of the parts left out in turn: every relation and r-action the options ask for, or
+// those `parts` names, in their tables' order.
+std::vector<AblationRow> part_rows(const AblationOptions& o) {
+    const auto wanted = [&](std::string_view name, bool by_default) {
+        return o.parts.empty() ? by_default
+                               : std::find(o.parts.begin(), o.parts.end(), name) != o.parts.end();
+    };
+    std::vector<AblationRow> rows;
+    for (int k = 0; k < krk::RelationCount; ++k) {
+        const std::string name(krk::relation_table()[std::size_t(k)].name);
+        if (!wanted(name, o.relations || o.smallest)) continue;
+        krk::RSpaceView v;
+        v.relations &= ~(krk::RState{1} << k);
+        rows.push_back(part_row("relation", name, v));
+    }
+    for (int k = 0; k + 1 < krk::RActionCount; ++k) {
+        const std::string name(krk::raction_name(k));
+        if (!wanted(name, o.ractions)) continue;
+        krk::RSpaceView v;
+        v.ractions &= ~(learn::ActionMask{1} << k);
+        rows.push_back(part_row("r-action", name, v));
+    }
+    return rows;
+}
+
 }  // namespace
 
 std::optional<Refusal> ablate_rspace(const AblationOptions& o, const AblationProgress& progress,
@@ -141,24 +182,18 @@ std::optional<Refusal> ablate_rspace(const AblationOptions& o, const AblationPro
     if (!std::is_sorted(o.games.begin(), o.games.end()) || o.games.front() < 1)
         return Refusal::usage("the game counts must be positive and ascending");
     if (!(o.tolerance >= 0)) return Refusal::usage("the tolerance must be at least 0");
+    for (const auto& name : o.parts)
+        if (!relation_bit(name) && !raction_index(name))
+            return Refusal::usage(fmt::format(
+                "'{}' is no relation or r-action that can be left out (see 'rookie explain "
+                "--list')",
+                name));
     const auto start = std::chrono::steady_clock::now();
     const Tablebase tb = load_tablebase(o.database, o.quiet);
     const PositionGraph graph(tb);
     out = {.games = o.games, .seeds = o.seeds, .tolerance = o.tolerance};
     out.rows.push_back(part_row("full", "", {}));
-    if (o.relations || o.smallest)
-        for (int k = 0; k < krk::RelationCount; ++k) {
-            krk::RSpaceView v;
-            v.relations &= ~(krk::RState{1} << k);
-            out.rows.push_back(
-                part_row("relation", std::string(krk::relation_table()[std::size_t(k)].name), v));
-        }
-    if (o.ractions)
-        for (int k = 0; k + 1 < krk::RActionCount; ++k) {  // any_move stays: the fallback
-            krk::RSpaceView v;
-            v.ractions &= ~(learn::ActionMask{1} << k);
-            out.rows.push_back(part_row("r-action", std::string(krk::raction_name(k)), v));
-        }
+    for (auto& row : part_rows(o)) out.rows.push_back(std::move(row));
     measure_all(tb, graph, o, out.rows, progress);
     if (o.smallest) search_smallest(tb, graph, o, progress, out);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

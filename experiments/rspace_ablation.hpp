@@ -10,11 +10,12 @@
 //               95% bootstrap interval.
 //
 // Then the smallest set of relations found that stays within `tolerance` of the full set's best
-// found, by greedy backward elimination: the relations in the order of what leaving each out
-// alone costs (least first), each dropped for good when the best found without it (and
-// without those dropped before) stays within the tolerance. A greedy search: the smallest set
-// found, not a proven minimum. The set is chosen by exact evaluation, so it is design; its
-// learned figures are measured afterwards on the same seeds, nothing tuned on them.
+// found, by greedy backward elimination: the relations left out in turn (all of them unless
+// `parts` names some) in the order of what leaving each out alone costs (least first), each dropped
+// for good when the best found without it (and without those dropped before) stays within the
+// tolerance. A greedy search: the smallest set found, not a proven minimum. The set is chosen by
+// exact evaluation, so it is design; its learned figures are measured afterwards on the same seeds,
+// nothing tuned on them.
 //
 // On the 8x8 board. Every variant builds its own tables (about a second); the variants run on
 // `threads` threads.
@@ -39,6 +40,8 @@ struct AblationOptions {
     std::vector<std::uint64_t> seeds;        // the learner's seeds (the command's default: 101-110)
     std::vector<long> games;                 // the checkpoints evaluated, ascending
     bool relations = true, ractions = true;  // which parts are left out in turn
+    std::vector<std::string> parts;          // or only these relations and r-actions, by name
+    int max_iterations = 40;                 // of each policy iteration
     bool smallest = true;                    // search for the smallest set of relations
     double tolerance = 0.1;                  // of the full set's best found, in white moves
     unsigned threads = 0;                    // 0: one per core
@@ -76,7 +79,8 @@ struct AblationReport {
 /// Called as variants finish (from the worker threads, one call at a time).
 using AblationProgress = std::function<void(const AblationRow&)>;
 
-/// Runs the ablation. Refused (Usage) for no seeds, no checkpoints or a tolerance below 0;
+/// Runs the ablation. Refused (Usage) for no seeds, no checkpoints, a tolerance below 0 or a
+/// part that names no relation or r-action (any_move cannot be left out);
 /// throws store::StoreError when the database is refused.
 [[nodiscard]] std::optional<Refusal> ablate_rspace(const AblationOptions& o,
                                                    const AblationProgress& progress,

@@ -698,6 +698,47 @@ TEST_CASE("rspace diagnose splits the gap exactly and draws the most aliased r-s
     }
 }
 
+TEST_CASE("rspace ablate leaves parts out in turn and searches the smallest set", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "a.db").string() + "'";
+    auto r = run_command(rookie_binary() +
+                         " rspace ablate --parts kings_close,take_opposition --seeds 1-2 "
+                         "--games 100,300 --max-iterations 2 --threads 2 --json" +
+                         db);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& rows = j.at("rows");
+    REQUIRE(rows.size() == 4);  // the full set, the two parts, the smallest set found
+    CHECK(rows[0].at("kind") == "full");
+    CHECK(rows[0].at("rstates") == 1042);
+    CHECK(rows[1].at("removed") == "kings_close");
+    CHECK(rows[1].at("rstates").get<int>() < 1042);  // r-states merged
+    CHECK(rows[2].at("removed") == "take_opposition");
+    CHECK(rows[2].at("rstates") == 1042);  // the r-states unchanged
+    CHECK(rows[3].at("kind") == "smallest set");
+    for (const auto& row : rows) {
+        REQUIRE(row.at("learned").size() == 2);
+        CHECK(row.at("learned")[1].at("games") == 300);
+        CHECK(row.at("learned")[1].at("seeds").size() == 2);
+        CHECK(row.at("best_found").get<double>() > 5.708);  // never better than the optimum
+    }
+    const auto& smallest = j.at("smallest");
+    CHECK(smallest.at("kept").size() + smallest.at("dropped").size() == 26);
+    // Bad input: one line each.
+    for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+             {" rspace ablate --parts nope", "'nope' is no relation or r-action"},
+             {" rspace ablate --parts any_move", "'any_move'"},
+             {" rspace ablate --games 300,100", "ascending"},
+             {" rspace ablate --seeds x", "--seeds 'x'"},
+             {" rspace ablate --only moves", "--only"}}) {
+        r = run_command(rookie_binary() + args + db);
+        INFO(args);
+        CHECK(r.exit_code == 2);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        CHECK_THAT(r.err, Catch::Contains(says));
+    }
+}
+
 TEST_CASE("sweep prints one job per run, runs them, and leaves databases alone", "[cli]") {
     rookie::testing::TempDir dir;
     const std::string runs = (dir / "runs").string();

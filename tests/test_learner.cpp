@@ -407,6 +407,41 @@ TEST_CASE("the r-space diagnosis adds up to the gap and splits it into parts tha
     }
 }
 
+// The ablation's view of the tables (6x6): a relation left out is out of every r-state and
+// nothing else changes; an r-action left out is never offered, any_move taking its place where
+// nothing else is.
+TEST_CASE(
+    "a view of the tables leaves a relation out of the r-state and an r-action out of "
+    "the offers",
+    "[learner]") {
+    const KrkWorld<sized::Position> world;
+    const auto& full = world.tables;
+    int relation = 0, raction = 0;
+    while (krk::relation_table()[std::size_t(relation)].name != "kings_close") ++relation;
+    while (krk::raction_name(raction) != "take_opposition") ++raction;
+    const krk::RSpaceView view{
+        .relations = ~(krk::RState{1} << relation) & ((krk::RState{1} << krk::RelationCount) - 1),
+        .ractions = ~(ActionMask{1} << raction)};
+    const krk::SizedKrkTables part(world.graph, world.tb, view);
+    const ActionMask any = ActionMask{1} << (krk::RActionCount - 1);
+    long merged = 0;
+    for (std::uint32_t w = 0; w < world.graph.white_count(); ++w) {
+        REQUIRE(part.rstate(w) == (full.rstate(w) & view.relations));
+        merged += part.rstate(w) != full.rstate(w);
+        const ActionMask rest = full.applicable(w) & ~(ActionMask{1} << raction);
+        if (rest & ~any) {
+            REQUIRE(part.applicable(w) == rest);
+        } else {  // only take_opposition was offered: any_move now, with every legal move
+            REQUIRE(part.applicable(w) == any);
+            REQUIRE(part.moves(w, krk::RActionCount - 1) != 0);
+        }
+        for (int a = 0; a + 1 < krk::RActionCount; ++a)
+            if (part.applicable(w) >> a & 1) REQUIRE(part.moves(w, a) != 0);
+    }
+    CHECK(merged > 0);
+    CHECK(part.view() == krk::RSpaceView{view.relations, view.ractions | any});
+}
+
 TEST_CASE("the model-based learner's values are the recorded model's, by hand", "[learner]") {
     Chain d;
     LearnerSettings set;
