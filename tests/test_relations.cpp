@@ -15,6 +15,7 @@
 #include "board/sized_notation.hpp"
 #include "ractions/ractions.hpp"
 #include "relations/geometry.hpp"
+#include "relations/pool.hpp"
 #include "relations/relations.hpp"
 #include "tests/boards.hpp"
 #include "tests/naive_movegen.hpp"
@@ -302,4 +303,98 @@ TEST_CASE("the board's edges, corners and room follow n", "[relations][sized]") 
     // room of 11 + 11, where 8x8's formula with 7 would give 14.
     CHECK(room(*corner) == 22);
     CHECK(unconfined_room(*corner) == 23);
+}
+
+// ---- the candidate pool (relations/pool.hpp) ----
+
+TEST_CASE("the candidate pool has 64 predicates with distinct names and meanings", "[relations]") {
+    const auto& pool = predicate_pool();
+    REQUIRE(pool.size() == 64);
+    std::set<std::string> names, meanings;
+    for (const auto& c : pool) {
+        names.insert(c.name());
+        meanings.insert(c.meaning());
+    }
+    CHECK(names.size() == pool.size());
+    CHECK(meanings.size() == pool.size());
+    CHECK(names.count("d_wr_bk_le_1"));
+    CHECK(!names.count("d_wk_bk_le_1"));  // the kings are never adjacent
+    CHECK(names.count("box_le_9"));
+}
+
+// Invariant under the 8 symmetries, as the relations are; on n x n the positions cycle through
+// every size 3..16.
+TEMPLATE_TEST_CASE("the pool's predicates are invariant under the 8 symmetries", "[relations]",
+                   Position, sized::Position) {
+    long checked = 0;
+    for (const TestType& p : testing::Board<TestType>::random(41, 3'000)) {
+        ++checked;
+        for (const auto& c : predicate_pool())
+            for (Symmetry sym : AllSymmetries)
+                if (holds(c, transform(sym, p)) != holds(c, p))
+                    FAIL(c.name() << " is not invariant in " << to_fen(p));
+    }
+    REQUIRE(checked == 3'000);
+}
+
+// Each predicate against its definition written out another way, on every white-to-move 5x5
+// position: distances from the squares' coordinates, the box by counting the squares the black
+// king reaches without crossing the rook's file or rank.
+TEST_CASE("the pool's predicates hold where their definitions say, on every 5x5 position",
+          "[relations]") {
+    const int n = 5;
+    long positions = 0;
+    for (int k = 0; k < n * n * n * n * n * n; ++k) {
+        sized::Position p;
+        p.size = n;
+        p.white_king = sized::make_square(k % n, k / n % n);
+        p.white_rook = sized::make_square(k / (n * n) % n, k / (n * n * n) % n);
+        p.black_king = sized::make_square(k / (n * n * n * n) % n, k / (n * n * n * n * n) % n);
+        if (p.white_king == p.white_rook || p.white_king == p.black_king ||
+            p.white_rook == p.black_king || sized::distance(p.white_king, p.black_king) < 2 ||
+            sized::black_in_check(p))
+            continue;  // not a legal position with white to move
+        ++positions;
+        const int wkx = file_of(p.white_king), wky = rank_of(p.white_king);
+        const int wrx = file_of(p.white_rook), wry = rank_of(p.white_rook);
+        const int bkx = file_of(p.black_king), bky = rank_of(p.black_king);
+        // The box: squares off the rook's lines on the black king's side of both.
+        int box = 0;
+        for (int x = 0; x < n; ++x)
+            for (int y = 0; y < n; ++y)
+                box += (x - wrx) * (bkx - wrx) > 0 && (y - wry) * (bky - wry) > 0;
+        if (bkx == wrx || bky == wry) box = n * n;
+        for (std::size_t i = 0; i < predicate_pool().size(); ++i) {
+            const auto& c = predicate_pool()[i];
+            const bool got = holds(c, p);
+            if (c.kind == PoolKind::BoxArea) REQUIRE(got == (box <= c.t));
+            if (c.name() == "opposition")
+                REQUIRE(got == ((wkx == bkx && std::abs(wky - bky) == 2) ||
+                                (wky == bky && std::abs(wkx - bkx) == 2)));
+            if (c.name() == "d_wk_bk_le_2")
+                REQUIRE(got == (std::abs(wkx - bkx) <= 2 && std::abs(wky - bky) <= 2));
+            if (c.name() == "corner_bk_le_0")
+                REQUIRE(got == ((bkx == 0 || bkx == n - 1) && (bky == 0 || bky == n - 1)));
+            if (c.name() == "wk_in_box")
+                REQUIRE(got == (box < n * n && (wkx - wrx) * (bkx - wrx) > 0 &&
+                                (wky - wry) * (bky - wry) > 0));
+        }
+    }
+    REQUIRE(positions == 7'040);
+}
+
+TEST_CASE("each of the pool's predicates both holds and fails on 8x8", "[relations]") {
+    std::vector<long> held(predicate_pool().size(), 0);
+    long positions = 0;
+    for (const Position& p : testing::Board<Position>::random(43, 20'000)) {
+        if (p.side_to_move != Color::White) continue;
+        ++positions;
+        for (std::size_t i = 0; i < held.size(); ++i) held[i] += holds(predicate_pool()[i], p);
+    }
+    REQUIRE(positions > 5'000);
+    for (std::size_t i = 0; i < held.size(); ++i) {  // else it would tell a learner nothing
+        INFO(predicate_pool()[i].name());
+        CHECK(held[i] > 0);
+        CHECK(held[i] < positions);
+    }
 }
