@@ -522,6 +522,13 @@ void add_rspace_diagnose(CLI::App* parent, RSpaceOptions& o) {
         ->capture_default_str();
     diagnose->add_option("--out", o.out,
                          "Write the pictures there as SVG (aliased-K-rstate-S.svg)");
+    diagnose
+        ->add_option("--estimate", o.estimate,
+                     "Also estimate the aliasing from the default learner's first N games "
+                     "(seed --seed), beside the exact figures")
+        ->check(CLI::Range(0L, 10'000'000L))
+        ->capture_default_str();
+    diagnose->add_option("--seed", o.seed, "The estimate's learner's seed")->capture_default_str();
     add_db(diagnose, o.db);
     diagnose->add_flag("--json", o.json, "One JSON object on stdout, every r-state in it");
     diagnose->add_flag("--quiet", o.quiet, "No word of a tablebase built in memory");

@@ -144,6 +144,7 @@ struct RSpaceOptions {
     int pictures = 3;    // diagnose: the most aliased r-states drawn
     int top = 15;        // diagnose: the costliest r-states listed
     std::string out;     // diagnose: the pictures' directory (none: no pictures written)
+    long estimate = 0;   // diagnose: games to estimate the aliasing from (0: none)
     std::string ablate_seeds = "101-110";     // ablate: the learner's seeds
     std::string ablate_games = "5000,20000";  // ablate: the checkpoints evaluated
     std::string ablate_only;                  // ablate: relations, ractions, or both

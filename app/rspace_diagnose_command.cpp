@@ -44,16 +44,27 @@ void print_text(const RSpaceDiagnosisReport& r, int top) {
             "  the policy draws from {} starts: its mean is over the others, and the costs do "
             "not add up to the gap\n",
             r.forced_draw_starts);
+    if (const auto& e = r.estimate)
+        fmt::print(
+            "  estimated from {} played games (seed {}, {} moves): aliasing {:.4f} per game; "
+            "rank correlation with the exact {:.2f}, {} of the exact 10 most aliased in the "
+            "estimate's 10\n",
+            e->games, e->seed, e->estimate.moves, e->estimate.aliasing, e->rank_correlation,
+            e->top10_overlap);
     fmt::print("\nthe costliest r-states (moves per start; the relations that hold):\n");
-    fmt::print("  {:>8} {:>7} {:>7} {:>7} {:>7} {:>7}  {:<16} {:<16} {:>9}  relations\n", "r-state",
-               "visits", "cost", "vocab", "alias", "choice", "plays", "best single", "unserved");
+    fmt::print("  {:>8} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7}  {:<16} {:<16} {:>9}  relations\n",
+               "r-state", "visits", "cost", "vocab", "alias", "est.", "choice", "plays",
+               "best single", "unserved");
     for (std::size_t i = 0; i < d.rstates.size() && int(i) < top; ++i) {
         const auto& s = d.rstates[i];
+        const krk::EstimatedAliasing* e = r.estimate ? r.estimate->of(s.rstate) : nullptr;
         fmt::print(
-            "  {:>8} {:>6.2f}% {:>7.4f} {:>7.4f} {:>7.4f} {:>7.4f}  {:<16} {:<16} {:>9}  {}\n",
-            s.rstate, 100 * s.visit_share, s.cost, s.vocabulary, s.aliasing, s.choice,
-            krk::raction_name(s.raction), krk::raction_name(s.best_single),
-            fmt::format("{}/{}", s.unserved, s.positions), krk::describe_rstate(s.rstate));
+            "  {:>8} {:>6.2f}% {:>7.4f} {:>7.4f} {:>7.4f} {:>7} {:>7.4f}  {:<16} {:<16} {:>9}  "
+            "{}\n",
+            s.rstate, 100 * s.visit_share, s.cost, s.vocabulary, s.aliasing,
+            e ? fmt::format("{:.4f}", e->aliasing) : "-", s.choice, krk::raction_name(s.raction),
+            krk::raction_name(s.best_single), fmt::format("{}/{}", s.unserved, s.positions),
+            krk::describe_rstate(s.rstate));
     }
     if (!r.pairs.empty()) fmt::print("\nthe most aliased r-states, two starts each:\n");
     for (const auto& p : r.pairs) {
@@ -95,7 +106,9 @@ int run_rspace_diagnose(const RSpaceOptions& o) {
                                         .size = o.size,
                                         .policy = o.policy,
                                         .pictures = o.pictures,
-                                        .quiet = o.quiet || o.json};
+                                        .quiet = o.quiet || o.json,
+                                        .estimate_games = o.estimate,
+                                        .estimate_seed = o.seed};
     if (!o.out.empty())
         if (const std::string why = make_directory(o.out); !why.empty())
             return fail("rspace diagnose", ExitCode::Data, why);

@@ -85,6 +85,40 @@ double interquartile_mean(std::vector<double> values) {
     return sum / weight;
 }
 
+namespace {
+
+// The ranks of a sample, 1 for the least, ties given their mean rank.
+std::vector<double> ranks_of(const std::vector<double>& x) {
+    std::vector<std::size_t> order(x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+    std::vector<double> rank(x.size());
+    for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i;
+        while (j + 1 < order.size() && x[order[j + 1]] == x[order[i]]) ++j;
+        for (std::size_t k = i; k <= j; ++k) rank[order[k]] = double(i + j) / 2 + 1;
+        i = j + 1;
+    }
+    return rank;
+}
+
+}  // namespace
+
+double rank_correlation(const std::vector<double>& x, const std::vector<double>& y) {
+    if (x.size() != y.size() || x.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+    const std::vector<double> rx = ranks_of(x), ry = ranks_of(y);
+    const double mx = mean_of(rx), my = mean_of(ry);
+    double sxy = 0, sxx = 0, syy = 0;
+    for (std::size_t i = 0; i < rx.size(); ++i) {
+        sxy += (rx[i] - mx) * (ry[i] - my);
+        sxx += (rx[i] - mx) * (rx[i] - mx);
+        syy += (ry[i] - my) * (ry[i] - my);
+    }
+    if (sxx == 0 || syy == 0) return std::numeric_limits<double>::quiet_NaN();
+    return sxy / std::sqrt(sxx * syy);
+}
+
 Estimate iqm_interval(const std::vector<double>& runs) {
     Estimate out;
     out.n = runs.size();

@@ -26,6 +26,11 @@ struct SeedSummary {
 };
 [[nodiscard]] SeedSummary summarize_seeds(const std::vector<double>& values);
 
+/// Spearman's rank correlation of two samples of one size: Pearson's correlation of their
+/// ranks, ties given their mean rank. NaN when either sample has a single distinct value or
+/// fewer than two points.
+[[nodiscard]] double rank_correlation(const std::vector<double>& x, const std::vector<double>& y);
+
 /// The interquartile mean: the mean of the middle half of the sorted sample, the values at the
 /// quartiles weighted by their share (so it is defined for any n; Agarwal et al. 2021). An
 /// infinite value in the middle half makes it infinite. 0 for an empty sample.

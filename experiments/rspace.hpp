@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "domains/krk/aliasing_estimate.hpp"
 #include "domains/krk/diagnose.hpp"
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
@@ -132,6 +133,10 @@ struct RSpaceDiagnoseOptions {
                          // the best r-space policy found afresh from the hand-made start
     int pictures = 3;    // the most aliased r-states drawn, two starts each
     bool quiet = false;  // no word on stderr of a tablebase built in memory
+    /// The estimate from played games: the default learner's own first `estimate_games`
+    /// games from seed `estimate_seed` (0 games: no estimate).
+    long estimate_games = 0;
+    std::uint64_t estimate_seed = 1;
 };
 
 inline constexpr int MaxDiagnosisPictures = 20;
@@ -147,6 +152,23 @@ struct AliasedPair {
     std::string svg;  // both boards, the two r-actions' moves drawn as arrows
 };
 
+/// The aliasing estimated from played games (domains/krk/aliasing_estimate.hpp) beside the
+/// exact one.
+struct AliasingComparison {
+    long games = 0;
+    std::uint64_t seed = 0;
+    krk::AliasingEstimate estimate;
+    /// Spearman's correlation of the estimated and the exact aliasing over every r-state (0
+    /// estimated where the games never played), and how many of the exact 10 most aliased are
+    /// among the estimate's 10.
+    double rank_correlation = 0;
+    int top10_overlap = 0;
+    double learning_seconds = 0;  // the games and the estimate, CPU
+
+    /// The estimate of an r-state (nullptr where the games never played in it).
+    [[nodiscard]] const krk::EstimatedAliasing* of(krk::RState s) const;
+};
+
 /// A finished diagnosis: what was diagnosed, its exact figures, every r-state's share.
 struct RSpaceDiagnosisReport {
     int size = 8;
@@ -159,6 +181,7 @@ struct RSpaceDiagnosisReport {
     /// the r-state has none).
     std::vector<std::pair<std::string, std::string>> examples;
     std::vector<AliasedPair> pairs;  // the most aliased r-states, most aliased first
+    std::optional<AliasingComparison> estimate;
     double seconds = 0;
 
     /// The exact gap, mean minus optimum, and how far the diagnosis's costs are from it.
@@ -174,9 +197,9 @@ template <class Tables>
                                                 const std::function<int(std::uint32_t)>& choose,
                                                 const std::vector<double>& optimum, int pictures);
 
-/// Runs the diagnosis the options ask for. Refused (Usage) for a size or picture count out of
-/// range, (Data) for a policy that is not stored or not over the r-space; throws
-/// store::StoreError when the database is refused.
+/// Runs the diagnosis the options ask for. Refused (Usage) for a size, picture count or
+/// estimate's games out of range, (Data) for a policy that is not stored or not over the r-space;
+/// throws store::StoreError when the database is refused.
 [[nodiscard]] std::optional<Refusal> diagnose_rspace_policy(const RSpaceDiagnoseOptions& o,
                                                             RSpaceDiagnosisReport& out);
 
@@ -185,7 +208,9 @@ template <class Tables>
 /// "rstates_aliased", "unserved_starts", "rstates": [{"rstate", "relations", "positions",
 /// "visit_share", "raction", "best_single", "cost", "vocabulary", "coverage", "instantiation",
 /// "aliasing", "choice", "unserved", "unserved_share", "needed_by",
-/// "unserved_example", "served_example"}], "pairs": [...], "seconds"}.
+/// "unserved_example", "served_example", "estimated_aliasing", "estimated_split"}], "pairs":
+/// [...], "estimate": {"games", "seed", "moves", "aliasing", "rank_correlation",
+/// "top10_overlap", "seconds"} or null, "seconds"}.
 [[nodiscard]] nlohmann::ordered_json diagnosis_json(const RSpaceDiagnosisReport& r);
 
 }  // namespace rookie

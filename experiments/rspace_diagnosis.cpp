@@ -10,13 +10,18 @@
 
 #include <fmt/format.h>
 
+#include "base/statistics.hpp"
+#include "base/stopwatch.hpp"
 #include "board/fen.hpp"
 #include "board/sized_notation.hpp"
+#include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/rspace.hpp"
 #include "experiments/tablebase_source.hpp"
+#include "learner/train.hpp"
 #include "plot/svg.hpp"
+#include "relations/pool.hpp"
 #include "relations/relations.hpp"
 
 namespace rookie {
@@ -104,10 +109,51 @@ AliasedPair pair_of(const Tables& t, const krk::RSpaceDiagnosis& d, std::size_t 
     return out;
 }
 
+constexpr long MaxEstimateGames = 10'000'000;
+
+// The default learner's own games on the tables, recorded, and the aliasing estimated from
+// them, beside the exact figures.
+template <class Tables>
+AliasingComparison estimate_from_games(const Tables& tables, const RSpaceDiagnoseOptions& o,
+                                       const krk::RSpaceDiagnosis& exact) {
+    const double begun = thread_cpu_seconds();
+    AliasingComparison out{.games = o.estimate_games, .seed = o.estimate_seed};
+    krk::PlayedGames games;
+    const krk::BasicKrkTableDomain<typename Tables::Position> inner(Defender::Random, tables);
+    krk::RecordingDomain recording(inner, games);
+    const learn::LearnerSettings set{.schedule = learn::AlphaSchedule::Visits,
+                                     .epsilon = learn::ModelEpsilon,
+                                     .method = learn::Method::Model};
+    learn::QTable q(set.q0, learn::ActionOrder(set.order));
+    learn::Rng rng(o.estimate_seed);
+    (void)learn::train(recording, q, set, rng, 0, o.estimate_games);
+    out.estimate = krk::estimate_aliasing(tables, games);
+    std::vector<double> x, y;
+    for (const auto& r : exact.rstates) {
+        x.push_back(r.aliasing);
+        const krk::EstimatedAliasing* e = out.of(r.rstate);
+        y.push_back(e ? e->aliasing : 0);
+    }
+    out.rank_correlation = rookie::rank_correlation(x, y);
+    std::vector<krk::RState> top_exact;
+    std::vector<const krk::RStateDiagnosis*> by_aliasing;
+    for (const auto& r : exact.rstates) by_aliasing.push_back(&r);
+    std::stable_sort(by_aliasing.begin(), by_aliasing.end(),
+                     [](const auto* a, const auto* b) { return a->aliasing > b->aliasing; });
+    for (std::size_t i = 0; i < std::min<std::size_t>(10, by_aliasing.size()); ++i)
+        for (std::size_t j = 0; j < std::min<std::size_t>(10, out.estimate.rstates.size()); ++j)
+            out.top10_overlap += by_aliasing[i]->rstate == out.estimate.rstates[j].rstate;
+    out.learning_seconds = thread_cpu_seconds() - begun;
+    return out;
+}
+
 std::optional<Refusal> check(const RSpaceDiagnoseOptions& o) {
     if (o.size < MinRSpaceSize || o.size > MaxRSpaceSize)
         return Refusal::usage(fmt::format("board size {} is out of range: {}..{}", o.size,
                                           MinRSpaceSize, MaxRSpaceSize));
+    if (o.estimate_games < 0 || o.estimate_games > MaxEstimateGames)
+        return Refusal::usage(fmt::format("--estimate {} is out of range: 0..{}", o.estimate_games,
+                                          MaxEstimateGames));
     if (o.pictures < 0 || o.pictures > MaxDiagnosisPictures)
         return Refusal::usage(
             fmt::format("--pictures {} is out of range: 0..{}", o.pictures, MaxDiagnosisPictures));
@@ -146,6 +192,7 @@ void diagnose_subject(const Graph& graph, const Tables& tables, const std::vecto
     const std::string subject = out.subject;
     out = diagnose_on(tables, choose, optimum, o.pictures);
     out.subject = subject;
+    if (o.estimate_games > 0) out.estimate = estimate_from_games(tables, o, out.diagnosis);
     out.size = o.size;
     out.exact_mean = eval.mean_white_moves;
     out.forced_draw_starts = eval.forced_draw_starts;
@@ -245,11 +292,22 @@ Json rstates_json(const RSpaceDiagnosisReport& r) {
                           {"needed_by", std::move(needed)},
                           {"unserved_example", r.examples[i].first},
                           {"served_example", r.examples[i].second}});
+        const krk::EstimatedAliasing* e = r.estimate ? r.estimate->of(s.rstate) : nullptr;
+        states.back()["estimated_aliasing"] = e ? Json(e->aliasing) : Json(nullptr);
+        states.back()["estimated_split"] =
+            e && e->split >= 0 ? Json(krk::predicate_pool()[std::size_t(e->split)].name())
+                               : Json(nullptr);
     }
     return states;
 }
 
 }  // namespace
+
+const krk::EstimatedAliasing* AliasingComparison::of(krk::RState s) const {
+    for (const auto& e : estimate.rstates)
+        if (e.rstate == s) return &e;
+    return nullptr;
+}
 
 Json diagnosis_json(const RSpaceDiagnosisReport& r) {
     const auto& d = r.diagnosis;
@@ -290,6 +348,17 @@ Json diagnosis_json(const RSpaceDiagnosisReport& r) {
     j["unserved_starts"] = d.unserved_starts;
     j["rstates"] = std::move(states);
     j["pairs"] = std::move(pairs);
+    j["estimate"] = nullptr;
+    if (const auto& e = r.estimate)
+        j["estimate"] = {
+            {"games", e->games},
+            {"seed", e->seed},
+            {"moves", e->estimate.moves},
+            {"aliasing", e->estimate.aliasing},
+            {"rank_correlation",
+             std::isfinite(e->rank_correlation) ? Json(e->rank_correlation) : Json(nullptr)},
+            {"top10_overlap", e->top10_overlap},
+            {"seconds", e->learning_seconds}};
     j["seconds"] = r.seconds;
     return j;
 }

@@ -679,6 +679,15 @@ TEST_CASE("rspace diagnose splits the gap exactly and draws the most aliased r-s
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.out, Catch::Contains("on the 5x5 board under the best r-space policy found"));
     CHECK_THAT(r.out, Catch::Contains("aliasing (one r-action per r-state)"));
+    // The estimate from the default learner's first games, beside the exact figures.
+    r = run_command(rookie_binary() +
+                    " rspace diagnose --size 5 --policy manual --estimate 300 --json" + db);
+    REQUIRE(r.exit_code == 0);
+    j = nlohmann::json::parse(r.out);
+    REQUIRE(j.at("estimate").is_object());
+    CHECK(j.at("estimate").at("games") == 300);
+    CHECK(j.at("estimate").at("moves").get<long>() > 300);
+    CHECK(j.at("rstates")[0].contains("estimated_aliasing"));
     // Bad input: one line each, nothing written.
     const std::string file = (dir / "a-file").string();
     std::ofstream(file) << "not a directory\n";
@@ -686,6 +695,7 @@ TEST_CASE("rspace diagnose splits the gap exactly and draws the most aliased r-s
         {" rspace diagnose --policy nope" + db, 3, "no database"},
         {" rspace diagnose --pictures 21" + db, 2, "--pictures"},
         {" rspace diagnose --size 17" + db, 2, "--size"},
+        {" rspace diagnose --estimate -1" + db, 2, "--estimate"},
         {" rspace diagnose --policy manual --out '" + file + "'" + db, 3,
          "cannot create the directory"}};
     for (const auto& [args, exit, says] : bad) {

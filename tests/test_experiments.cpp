@@ -311,3 +311,13 @@ TEST_CASE("lists of numbers are ranges, lists or both, within their bounds", "[e
     REQUIRE_FALSE(parse_number_list("0-60000,0-60000", 0, 1'000'000));
     REQUIRE_FALSE(parse_number_list("99999999999999999999", 0, ~std::uint64_t{0}));
 }
+
+TEST_CASE("the rank correlation is Spearman's, ties at their mean rank", "[experiments]") {
+    CHECK(rank_correlation({1, 2, 3, 4}, {10, 20, 30, 400}) == Approx(1.0));
+    CHECK(rank_correlation({1, 2, 3, 4}, {4, 3, 2, 1}) == Approx(-1.0));
+    // Ranks (1.5, 1.5, 3) against (1, 2, 3): 1.5 / sqrt(1.5 * 2).
+    CHECK(rank_correlation({1, 1, 2}, {1, 2, 3}) == Approx(1.5 / std::sqrt(3.0)));
+    CHECK(std::isnan(rank_correlation({1, 1, 1}, {1, 2, 3})));  // one distinct value
+    CHECK(std::isnan(rank_correlation({1}, {2})));
+    CHECK(std::isnan(rank_correlation({1, 2}, {1, 2, 3})));  // sizes differ
+}

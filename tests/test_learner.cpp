@@ -7,12 +7,14 @@
 #include "board/index.hpp"
 #include "board/notation.hpp"
 #include "board/sized_notation.hpp"
+#include "domains/krk/aliasing_estimate.hpp"
 #include "domains/krk/diagnose.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
 #include "learner/flat.hpp"
 #include "learner/train.hpp"
+#include "relations/pool.hpp"
 #include "tablebase/play.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tests/sanitized.hpp"
@@ -440,6 +442,58 @@ TEST_CASE(
     }
     CHECK(merged > 0);
     CHECK(part.view() == krk::RSpaceView{view.relations, view.ractions | any});
+}
+
+// The estimate from played games (6x6): the recorder sees every move the learner plays, and
+// the estimate is made of those moves alone, the same for the same seed.
+TEST_CASE("the aliasing estimate reads the recorded games and nothing else", "[learner]") {
+    const KrkWorld<sized::Position> world;
+    const auto& tables = world.tables;
+    auto play = [&](std::uint64_t seed, long games) {
+        krk::PlayedGames played;
+        const krk::SizedKrkTableDomain inner(Defender::Random, tables);
+        krk::RecordingDomain recording(inner, played);
+        LearnerSettings set;
+        set.method = Method::Model;
+        set.schedule = AlphaSchedule::Visits;
+        set.epsilon = ModelEpsilon;
+        QTable q;
+        Rng rng(seed);
+        const auto result = train(recording, q, set, rng, 0, games);
+        CHECK(result.episodes_done == games);
+        return played;
+    };
+    const krk::PlayedGames g = play(7, 400);
+    REQUIRE(g.games == 400);
+    long ends = 0;
+    for (const auto& m : g.moves) {
+        ends += m.end != krk::PlayedMove::End::None;
+        CHECK((tables.applicable(m.w) >> m.raction & 1));  // only offered r-actions are played
+    }
+    CHECK(ends == 400);  // every game ends once, in mate or a draw
+    const auto e = krk::estimate_aliasing(tables, g);
+    CHECK(e.games == 400);
+    CHECK(e.moves == long(g.moves.size()));
+    long moves = 0;
+    double sum = 0;
+    for (const auto& r : e.rstates) {
+        moves += r.moves;
+        sum += r.aliasing;
+        CHECK(r.aliasing >= 0);
+        CHECK((r.split >= 0) == (r.aliasing > 0));
+        if (r.split >= 0) {
+            CHECK(r.split < int(krk::predicate_pool().size()));
+            CHECK(r.needed != r.best_single);
+        }
+    }
+    CHECK(moves == e.moves);
+    CHECK(sum == Approx(e.aliasing));
+    for (std::size_t i = 1; i < e.rstates.size(); ++i)
+        CHECK(e.rstates[i - 1].aliasing >= e.rstates[i].aliasing);
+    // Deterministic: the same seed, the same games, the same estimate.
+    const auto again = krk::estimate_aliasing(tables, play(7, 400));
+    REQUIRE(again.rstates.size() == e.rstates.size());
+    CHECK(again.aliasing == e.aliasing);
 }
 
 TEST_CASE("the model-based learner's values are the recorded model's, by hand", "[learner]") {

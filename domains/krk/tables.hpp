@@ -45,6 +45,7 @@ struct RSpaceView {
 template <class P>
 class BasicKrkTables {
   public:
+    using Position = P;
     using Move = typename BoardTypes<P>::Move;
     using Graph = typename BoardTypes<P>::Graph;
     using Tablebase = typename BoardTypes<P>::Tablebase;
