@@ -571,6 +571,36 @@ void add_rspace_ablate(CLI::App* parent, RSpaceOptions& o) {
     ablate->callback([&o] { o.ablate = true; });
 }
 
+// `rookie rspace refine`.
+void add_rspace_refine(CLI::App* parent, RSpaceOptions& o) {
+    auto* refine = parent->add_subcommand(
+        "refine",
+        "The learner that splits r-states by pool predicates as it plays, beside the hand-made "
+        "r-space, exact over seeds");
+    refine->add_option("--seeds", o.ablate_seeds, "The learner's seeds, A-B or A,B,C")
+        ->capture_default_str();
+    refine->add_option("--games", o.ablate_games, "Game counts evaluated, ascending")
+        ->capture_default_str();
+    refine->add_option("--block", o.block, "Games between two rounds of splits")
+        ->check(CLI::Range(1L, 10'000'000L))
+        ->capture_default_str();
+    refine
+        ->add_option("--threshold", o.split_threshold,
+                     "Estimated white moves per game a split must save")
+        ->check(CLI::Range(0.0, 100.0))
+        ->capture_default_str();
+    refine->add_option("--max-splits", o.max_splits, "Splits a round at most")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
+    refine->add_option("--threads", o.threads, "Runs side by side (0: one per core)")
+        ->check(CLI::Range(0u, 64u))
+        ->capture_default_str();
+    add_db(refine, o.db);
+    refine->add_flag("--json", o.json, "One JSON object on stdout");
+    refine->add_flag("--quiet", o.quiet, "No word of a tablebase built in memory");
+    refine->callback([&o] { o.refine = true; });
+}
+
 Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     auto* cmd = app.add_subcommand(
         "rspace", "Size of the r-space over all positions and where well-definedness fails");
@@ -579,6 +609,7 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     add_rspace_optimize(cmd, o);
     add_rspace_diagnose(cmd, o);
     add_rspace_ablate(cmd, o);
+    add_rspace_refine(cmd, o);
     return {cmd, [&o] { return run_rspace(o); }};
 }
 

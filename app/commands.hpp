@@ -129,6 +129,7 @@ struct RSpaceOptions {
     bool optimize = false;  // rspace optimize: policy iteration for the best r-space policy
     bool diagnose = false;  // rspace diagnose: where a policy loses, r-state by r-state
     bool ablate = false;    // rspace ablate: each relation and r-action left out in turn
+    bool refine = false;    // rspace refine: the learner that splits r-states as it plays
     int size = 8;           // the n x n board, 3..16
     std::string defender = "random";
     std::string name;  // default best-<defender>
@@ -148,6 +149,9 @@ struct RSpaceOptions {
     std::string ablate_seeds = "101-110";     // ablate: the learner's seeds
     std::string ablate_games = "5000,20000";  // ablate: the checkpoints evaluated
     std::string ablate_only;                  // ablate: relations, ractions, or both
+    long block = 1000;                        // refine: games between rounds of splits
+    double split_threshold = 0.002;           // refine: moves per game a split must save
+    int max_splits = 20;                      // refine: splits a round at most
     std::vector<std::string> ablate_parts;    // ablate: or only these, by name
     bool no_smallest = false;                 // ablate: skip the smallest-set search
     double tolerance = 0.1;                   // ablate: of the full set's best found
@@ -156,5 +160,6 @@ struct RSpaceOptions {
 int run_rspace(const RSpaceOptions& options);
 int run_rspace_diagnose(const RSpaceOptions& options);
 int run_rspace_ablate(const RSpaceOptions& options);
+int run_rspace_refine(const RSpaceOptions& options);
 
 }  // namespace rookie

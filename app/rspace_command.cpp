@@ -101,6 +101,7 @@ int run_rspace(const RSpaceOptions& o) {
     if (o.optimize) return optimize(o);
     if (o.diagnose) return run_rspace_diagnose(o);
     if (o.ablate) return run_rspace_ablate(o);
+    if (o.refine) return run_rspace_refine(o);
     RSpaceReport r;
     if (const auto refusal = survey_rspace_report(o.size, r)) return refuse("rspace", *refusal);
     if (o.json)

@@ -749,6 +749,43 @@ TEST_CASE("rspace ablate leaves parts out in turn and searches the smallest set"
     }
 }
 
+TEST_CASE("rspace refine splits r-states as it plays, beside the hand-made r-space", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    auto r = run_command(rookie_binary() +
+                         " rspace refine --seeds 1-2 --games 1000,2000 --block 500 --threshold 0 "
+                         "--max-splits 5 --json" +
+                         db);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    REQUIRE(j.at("refined").size() == 2);
+    REQUIRE(j.at("handmade").size() == 2);
+    const auto& refined = j.at("refined")[1];
+    const auto& handmade = j.at("handmade")[1];
+    CHECK(refined.at("games") == 2000);
+    REQUIRE(refined.at("seeds").size() == 2);
+    int splits = 0;
+    for (std::size_t s = 0; s < 2; ++s) {
+        // Three rounds of at most 5 splits before 2,000 games (at 500, 1,000 and 1,500).
+        splits += refined.at("splits")[s].get<int>();
+        CHECK(refined.at("splits")[s].get<int>() <= 15);
+        CHECK(handmade.at("splits")[s] == 0);
+        CHECK(refined.at("states")[s].get<int>() > 500);
+    }
+    CHECK(splits > 0);
+    // The round at 500 games splits nothing on these seeds (too few moves a side), so at 1,000
+    // both are the same run to the last digit: the refinement changes nothing but the states.
+    CHECK(j.at("refined")[0].at("seeds") == j.at("handmade")[0].at("seeds"));
+    for (const auto& bad :
+         {std::string(" rspace refine --block 0"), std::string(" rspace refine --games 600,300"),
+          std::string(" rspace refine --max-splits 0")}) {
+        r = run_command(rookie_binary() + bad + db);
+        INFO(bad);
+        CHECK(r.exit_code == 2);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+}
+
 TEST_CASE("sweep prints one job per run, runs them, and leaves databases alone", "[cli]") {
     rookie::testing::TempDir dir;
     const std::string runs = (dir / "runs").string();

@@ -12,6 +12,7 @@
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
+#include "domains/krk/refine.hpp"
 #include "learner/flat.hpp"
 #include "learner/train.hpp"
 #include "relations/pool.hpp"
@@ -494,6 +495,27 @@ TEST_CASE("the aliasing estimate reads the recorded games and nothing else", "[l
     const auto again = krk::estimate_aliasing(tables, play(7, 400));
     REQUIRE(again.rstates.size() == e.rstates.size());
     CHECK(again.aliasing == e.aliasing);
+}
+
+TEST_CASE("a refinement's keys follow its splits down each r-state's tree", "[learner]") {
+    krk::Refinement r;
+    const krk::RState s = 0x123, other = 0x456;
+    const auto root = r.key(s, 0);
+    CHECK(krk::Refinement::rstate_of(root) == s);
+    CHECK(krk::Refinement::depth_of(root) == 0);
+    CHECK(r.key(s, ~std::uint64_t{0}) == root);  // nothing split: every start at the root
+    r.split(root, 3);                            // by pool predicate 3
+    const auto fails = r.key(s, 0), holds = r.key(s, std::uint64_t{1} << 3);
+    CHECK(fails != holds);
+    CHECK(fails != root);
+    CHECK(krk::Refinement::depth_of(fails) == 1);
+    CHECK(krk::Refinement::rstate_of(holds) == s);
+    CHECK(r.key(s, std::uint64_t{1} << 4) == fails);  // other predicates do not matter
+    r.split(holds, 7);
+    CHECK(krk::Refinement::depth_of(r.key(s, (std::uint64_t{1} << 3) | (1u << 7))) == 2);
+    CHECK(r.key(s, (std::uint64_t{1} << 3) | (1u << 7)) != r.key(s, std::uint64_t{1} << 3));
+    CHECK(r.key(other, std::uint64_t{1} << 3) == r.key(other, 0));  // another r-state: unsplit
+    CHECK(r.splits() == 2);
 }
 
 TEST_CASE("the model-based learner's values are the recorded model's, by hand", "[learner]") {

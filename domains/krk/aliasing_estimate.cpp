@@ -14,27 +14,26 @@ namespace {
 // What the moves with one r-action in one r-state led to.
 struct Outcomes {
     long n = 0, draws = 0;  // mates are the rest of n not in next or draws
-    std::unordered_map<RState, long> next;
+    std::unordered_map<learn::RStateKey, long> next;
 };
 
 // A value of the model; an r-state never left by a recorded move (a game cut short there)
 // counts as a draw.
-double value_of(const std::unordered_map<RState, double>& v, RState s) {
+double value_of(const std::unordered_map<learn::RStateKey, double>& v, learn::RStateKey s) {
     const auto it = v.find(s);
     return it != v.end() ? it->second : DrawMoves;
 }
 
 // Step 1: the r-space's values in white moves, by value iteration over the recorded model.
-template <class Tables>
-std::unordered_map<RState, double> model_values(const Tables& t, const PlayedGames& g) {
-    std::unordered_map<RState, std::array<Outcomes, RActionCount>> model;
+std::unordered_map<learn::RStateKey, double> model_values(const PlayedGames& g, const Keys& key) {
+    std::unordered_map<learn::RStateKey, std::array<Outcomes, RActionCount>> model;
     for (const PlayedMove& m : g.moves) {
-        Outcomes& o = model[t.rstate(m.w)][m.raction];
+        Outcomes& o = model[key(m.w)][m.raction];
         ++o.n;
         if (m.end == PlayedMove::End::Draw) ++o.draws;
-        if (m.end == PlayedMove::End::None) ++o.next[t.rstate(m.next)];
+        if (m.end == PlayedMove::End::None) ++o.next[key(m.next)];
     }
-    std::unordered_map<RState, double> v;
+    std::unordered_map<learn::RStateKey, double> v;
     for (const auto& [s, _] : model) v[s] = 0;
     for (int sweep = 0; sweep < 1000; ++sweep) {
         double change = 0;
@@ -88,7 +87,7 @@ struct Tally {
 };
 
 // Step 3 for one r-state: its moves' targets and pool masks.
-EstimatedAliasing split_gain(RState s, const std::vector<std::size_t>& moves,
+EstimatedAliasing split_gain(learn::RStateKey s, const std::vector<std::size_t>& moves,
                              const std::vector<double>& y, const std::vector<std::uint64_t>& masks,
                              const PlayedGames& g) {
     EstimatedAliasing out{.rstate = s, .moves = long(moves.size())};
@@ -125,24 +124,20 @@ EstimatedAliasing split_gain(RState s, const std::vector<std::size_t>& moves,
 
 }  // namespace
 
-template <class Tables>
-AliasingEstimate estimate_aliasing(const Tables& t, const PlayedGames& g) {
+AliasingEstimate estimate_splits(const PlayedGames& g, const Keys& key, const PoolMasks& pool) {
     AliasingEstimate out{.games = g.games, .moves = long(g.moves.size())};
-    const auto v = model_values(t, g);
+    const auto v = model_values(g, key);
     // Step 2: the targets, and the pool's predicates of each move's start as bits.
     std::vector<double> y(g.moves.size());
     std::vector<std::uint64_t> masks(g.moves.size());
-    static_assert(sizeof(std::uint64_t) * 8 >= 64, "the pool fits a 64-bit mask");
-    std::unordered_map<RState, std::vector<std::size_t>> by_state;
+    std::unordered_map<learn::RStateKey, std::vector<std::size_t>> by_state;
     for (std::size_t i = 0; i < g.moves.size(); ++i) {
         const PlayedMove& m = g.moves[i];
         y[i] = m.end == PlayedMove::End::Mate   ? 1
                : m.end == PlayedMove::End::Draw ? DrawMoves
-                                                : 1 + value_of(v, t.rstate(m.next));
-        const auto p = t.graph().white_position(m.w);
-        for (std::size_t c = 0; c < predicate_pool().size(); ++c)
-            if (holds(predicate_pool()[c], p)) masks[i] |= std::uint64_t{1} << c;
-        by_state[t.rstate(m.w)].push_back(i);
+                                                : 1 + value_of(v, key(m.next));
+        masks[i] = pool(m.w);
+        by_state[key(m.w)].push_back(i);
     }
     for (const auto& [s, moves] : by_state) {
         out.rstates.push_back(split_gain(s, moves, y, masks, g));
@@ -154,6 +149,25 @@ AliasingEstimate estimate_aliasing(const Tables& t, const PlayedGames& g) {
     return out;
 }
 
+template <class Tables>
+std::uint64_t pool_mask(const Tables& t, std::uint32_t w) {
+    static_assert(sizeof(std::uint64_t) * 8 >= 64, "the pool fits a 64-bit mask");
+    const auto p = t.graph().white_position(w);
+    std::uint64_t mask = 0;
+    for (std::size_t c = 0; c < predicate_pool().size(); ++c)
+        if (holds(predicate_pool()[c], p)) mask |= std::uint64_t{1} << c;
+    return mask;
+}
+
+template <class Tables>
+AliasingEstimate estimate_aliasing(const Tables& t, const PlayedGames& g) {
+    return estimate_splits(
+        g, [&](std::uint32_t w) { return learn::RStateKey(t.rstate(w)); },
+        [&](std::uint32_t w) { return pool_mask(t, w); });
+}
+
+template std::uint64_t pool_mask(const KrkTables&, std::uint32_t);
+template std::uint64_t pool_mask(const SizedKrkTables&, std::uint32_t);
 template AliasingEstimate estimate_aliasing(const KrkTables&, const PlayedGames&);
 template AliasingEstimate estimate_aliasing(const SizedKrkTables&, const PlayedGames&);
 

@@ -21,6 +21,7 @@
 // the diagnosis reports both side by side so that a learner's use of it can be judged.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -74,12 +75,12 @@ class RecordingDomain {
 
 /// One r-state's estimate.
 struct EstimatedAliasing {
-    RState rstate = 0;
-    long moves = 0;       // moves played in it
-    int best_single = 0;  // a_S by the estimate
-    double aliasing = 0;  // moves per game that its best split would save
-    int split = -1;       // that split's candidate (an index into the pool), -1: none
-    int needed = -1;      // the r-action the split's other side wants
+    learn::RStateKey rstate = 0;  // the r-state (or, refined, the state) its moves were in
+    long moves = 0;               // moves played in it
+    int best_single = 0;          // a_S by the estimate
+    double aliasing = 0;          // moves per game that its best split would save
+    int split = -1;               // that split's candidate (an index into the pool), -1: none
+    int needed = -1;              // the r-action the split's other side wants
 };
 
 struct AliasingEstimate {
@@ -98,5 +99,16 @@ inline constexpr double DrawMoves = 50;  // white moves a draw counts as (the fi
 /// Estimates the aliasing of the tables' r-space from the games' moves.
 template <class Tables>
 [[nodiscard]] AliasingEstimate estimate_aliasing(const Tables& tables, const PlayedGames& games);
+
+/// The same over any state of the starts (`key`, e.g. a refined r-state), the pool's
+/// predicates of a start given as bits (`pool`, bit c for predicate_pool()[c]).
+using Keys = std::function<learn::RStateKey(std::uint32_t w)>;
+using PoolMasks = std::function<std::uint64_t(std::uint32_t w)>;
+[[nodiscard]] AliasingEstimate estimate_splits(const PlayedGames& games, const Keys& key,
+                                               const PoolMasks& pool);
+
+/// The pool's predicates of start w, as bits.
+template <class Tables>
+[[nodiscard]] std::uint64_t pool_mask(const Tables& tables, std::uint32_t w);
 
 }  // namespace rookie::krk

@@ -1,0 +1,84 @@
+// `rookie rspace refine`: the learner that splits r-states by pool predicates as it plays,
+// beside the same learner over the hand-made r-space, exact over seeds
+// (experiments/rspace_refine.hpp), as text or JSON.
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+#include "app/exit_code.hpp"
+#include "app/json.hpp"
+#include "app/refuse.hpp"
+#include "base/number_list.hpp"
+#include "base/statistics.hpp"
+#include "experiments/rspace_refine.hpp"
+#include "store/rookie_db.hpp"
+
+namespace rookie {
+
+namespace {
+
+std::string cell(const SeedSummary& s) {
+    return std::isfinite(s.mean) ? fmt::format("{:.3f} [{:.3f}, {:.3f}]", s.mean, s.lo, s.hi)
+                                 : "draws";
+}
+
+void print_text(const RefineReport& r) {
+    const auto& o = r.options;
+    fmt::print(
+        "the r-space refined from played games (a round of splits every {} games, at least "
+        "{} moves per game, at most {} a round), seeds {}..{} ({}): exact mean white moves "
+        "against the random king [95% bootstrap interval]\n\n",
+        o.block, o.threshold, o.max_splits, o.seeds.front(), o.seeds.back(), o.seeds.size());
+    fmt::print("  {:>8}  {:>24}  {:>24}  {:>9}  {:>9}\n", "games", "refined", "hand-made r-space",
+               "splits", "states");
+    for (std::size_t c = 0; c < o.games.size(); ++c) {
+        std::vector<double> splits, states;
+        for (const auto& run : r.refined) {
+            splits.push_back(double(run.splits[c]));
+            states.push_back(double(run.states[c]));
+        }
+        fmt::print("  {:>8}  {:>24}  {:>24}  {:>9.0f}  {:>9.0f}\n", o.games[c],
+                   cell(r.refined_summary[c]), cell(r.handmade_summary[c]), median(splits),
+                   median(states));
+    }
+    std::vector<double> cpu, base;
+    for (const auto& run : r.refined) cpu.push_back(run.cpu_seconds);
+    for (const auto& run : r.handmade) base.push_back(run.cpu_seconds);
+    fmt::print(
+        "\n(splits and states: medians over the seeds; learning CPU a run, median: refined "
+        "{:.2f} s, hand-made {:.2f} s; {:.0f} s in all)\n",
+        median(cpu), median(base), r.seconds);
+}
+
+}  // namespace
+
+int run_rspace_refine(const RSpaceOptions& o) {
+    const auto seeds = parse_number_list(o.ablate_seeds, 0, ~std::uint64_t{0} >> 1);
+    if (!seeds || seeds->empty())
+        return fail("rspace refine", ExitCode::Usage,
+                    fmt::format("--seeds '{}': expected A-B or A,B,C", o.ablate_seeds));
+    const auto games = parse_number_list(o.ablate_games, 1, 10'000'000);
+    if (!games || games->empty())
+        return fail("rspace refine", ExitCode::Usage,
+                    fmt::format("--games '{}': expected counts from 1 to 10,000,000, ascending",
+                                o.ablate_games));
+    const RefineOptions request{.database = store::database_path(o.db),
+                                .seeds = *seeds,
+                                .games = std::vector<long>(games->begin(), games->end()),
+                                .block = o.block,
+                                .threshold = o.split_threshold,
+                                .max_splits = o.max_splits,
+                                .threads = o.threads,
+                                .quiet = o.quiet || o.json};
+    RefineReport r;
+    if (const auto refusal = refine_rspace(request, r)) return refuse("rspace refine", *refusal);
+    if (o.json)
+        print_json(refine_json(r));
+    else
+        print_text(r);
+    return code(ExitCode::Success);
+}
+
+}  // namespace rookie
