@@ -592,6 +592,8 @@ void add_rspace_refine(CLI::App* parent, RSpaceOptions& o) {
     refine->add_option("--max-splits", o.max_splits, "Splits a round at most")
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();
+    refine->add_flag("--best-found", o.best_found,
+                     "Also the best policy found over each refined r-space (policy iteration)");
     refine->add_option("--threads", o.threads, "Runs side by side (0: one per core)")
         ->check(CLI::Range(0u, 64u))
         ->capture_default_str();

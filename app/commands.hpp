@@ -152,10 +152,11 @@ struct RSpaceOptions {
     long block = 1000;                        // refine: games between rounds of splits
     double split_threshold = 0.002;           // refine: moves per game a split must save
     int max_splits = 20;                      // refine: splits a round at most
-    std::vector<std::string> ablate_parts;    // ablate: or only these, by name
-    bool no_smallest = false;                 // ablate: skip the smallest-set search
-    double tolerance = 0.1;                   // ablate: of the full set's best found
-    unsigned threads = 0;                     // ablate: variants side by side (0: cores)
+    bool best_found = false;  // refine: the best policy found over each refined r-space
+    std::vector<std::string> ablate_parts;  // ablate: or only these, by name
+    bool no_smallest = false;               // ablate: skip the smallest-set search
+    double tolerance = 0.1;                 // ablate: of the full set's best found
+    unsigned threads = 0;                   // ablate: variants side by side (0: cores)
 };
 int run_rspace(const RSpaceOptions& options);
 int run_rspace_diagnose(const RSpaceOptions& options);

@@ -2,6 +2,7 @@
 // beside the same learner over the hand-made r-space, exact over seeds
 // (experiments/rspace_refine.hpp), as text or JSON.
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -43,6 +44,15 @@ void print_text(const RefineReport& r) {
                    cell(r.refined_summary[c]), cell(r.handmade_summary[c]), median(splits),
                    median(states));
     }
+    if (o.best_found) {
+        std::vector<double> best;
+        for (const auto& run : r.refined) best.push_back(run.best_found);
+        const SeedSummary s = summarize_seeds(best);
+        fmt::print(
+            "\n  best policy found over the final refined r-spaces (policy iteration, design): "
+            "{}, the best seed {:.4f} (the hand-made r-space: 7.8965)\n",
+            cell(s), *std::min_element(best.begin(), best.end()));
+    }
     std::vector<double> cpu, base;
     for (const auto& run : r.refined) cpu.push_back(run.cpu_seconds);
     for (const auto& run : r.handmade) base.push_back(run.cpu_seconds);
@@ -71,6 +81,7 @@ int run_rspace_refine(const RSpaceOptions& o) {
                                 .threshold = o.split_threshold,
                                 .max_splits = o.max_splits,
                                 .threads = o.threads,
+                                .best_found = o.best_found,
                                 .quiet = o.quiet || o.json};
     RefineReport r;
     if (const auto refusal = refine_rspace(request, r)) return refuse("rspace refine", *refusal);

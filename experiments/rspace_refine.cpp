@@ -13,6 +13,7 @@
 #include "base/stopwatch.hpp"
 #include "domains/krk/aliasing_estimate.hpp"
 #include "domains/krk/domain.hpp"
+#include "domains/krk/optimize.hpp"
 #include "domains/krk/refine.hpp"
 #include "experiments/tablebase_source.hpp"
 #include "learner/train.hpp"
@@ -106,6 +107,31 @@ double exact_mean(const Board& b, const RefinedDomain& d, const learn::QTable& q
     return e.forced_draw_starts ? Infinite : e.mean_white_moves;
 }
 
+// Policy iteration over the refined r-space (the tables relabelled with its states), from the
+// hand-made start and from the learned greedy policy: the better one's exact mean.
+double best_found(const Board& b, const RefinedDomain& d, const learn::QTable& q) {
+    std::unordered_map<learn::RStateKey, krk::RState> ids;
+    std::unordered_map<krk::RState, learn::ActionMask> offered;
+    const krk::KrkTables t = b.tables.relabelled([&](std::uint32_t w, krk::RState) {
+        const auto [it, fresh] = ids.try_emplace(d.key(w), krk::RState(ids.size()));
+        return it->second;
+    });
+    const learn::ActionMask any = learn::ActionMask{1} << AnyMove;
+    for (std::uint32_t w = 0; w < b.graph.white_count(); ++w)
+        offered[t.rstate(w)] |= t.applicable(w) & ~any;
+    krk::RSpacePolicy learned;
+    for (const auto& [key, id] : ids)
+        if (offered[id]) learned[id] = q.greedy(key, offered[id]);
+    double best = Infinite;
+    for (const krk::RSpacePolicy& start : {krk::RSpacePolicy{}, learned}) {
+        const krk::OptimizeResult r = krk::optimize_rspace(t, Defender::Random, start);
+        const ExactEvaluation e =
+            evaluate_exact(b.graph, krk::rspace_move_policy(t, r.best), Defender::Random);
+        if (!e.forced_draw_starts) best = std::min(best, e.mean_white_moves);
+    }
+    return best;
+}
+
 RefineRun run(const Board& b, const RefineOptions& o, std::uint64_t seed, bool refined) {
     RefineRun out{.seed = seed, .refined = refined};
     krk::Refinement r;
@@ -142,6 +168,7 @@ RefineRun run(const Board& b, const RefineOptions& o, std::uint64_t seed, bool r
         cpu += thread_cpu_seconds() - begun;
     }
     out.cpu_seconds = cpu;
+    if (o.best_found && refined) out.best_found = best_found(b, domain, q);
     return out;
 }
 
@@ -223,6 +250,11 @@ Json refine_json(const RefineReport& r) {
     j["max_splits"] = r.options.max_splits;
     j["refined"] = side(r.refined, r.refined_summary);
     j["handmade"] = side(r.handmade, r.handmade_summary);
+    j["best_found"] = nullptr;
+    if (r.options.best_found) {
+        j["best_found"] = Json::array();
+        for (const auto& run : r.refined) j["best_found"].push_back(finite(run.best_found));
+    }
     j["seconds"] = r.seconds;
     return j;
 }

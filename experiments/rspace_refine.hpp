@@ -13,11 +13,16 @@
 // and plays on. Its greedy policy is evaluated exactly at every checkpoint, the tablebase
 // judging only afterwards; the same learner without splits on the same seeds is the baseline.
 //
+// With `best_found`, the best policy found over each final refined r-space by policy iteration
+// (optimize.hpp, over the tables relabelled with the refined states): what the representation
+// learned allows, judged exactly (design, not learning), beside the hand-made r-space's 7.8965.
+//
 // On the 8x8 board. The refined policy is not stored: this is the experiment, not yet a
 // training mode (`train --rspace refine` is still to come).
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -36,6 +41,7 @@ struct RefineOptions {
     double threshold = 0.002;          // estimated white moves per game a split must save
     int max_splits = 20;               // splits a round at most
     unsigned threads = 0;              // runs side by side (0: one per core)
+    bool best_found = false;           // also the best policy found over each refined r-space
     bool quiet = false;                // no word of a tablebase built in memory
 };
 
@@ -47,6 +53,9 @@ struct RefineRun {
     std::vector<long> states;   // states played in, per checkpoint
     std::vector<long> splits;   // per checkpoint
     double cpu_seconds = 0;     // learning, estimates and rebuilt models (not evaluation)
+    /// With best_found: policy iteration over the final refined r-space, from the hand-made
+    /// start and from the learned greedy policy, the better one's exact mean (NaN: not run).
+    double best_found = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct RefineReport {
@@ -63,7 +72,7 @@ struct RefineReport {
 
 /// {"games", "seeds", "block", "threshold", "max_splits", "refined": [per checkpoint {"mean",
 /// "lo", "hi", "seeds": [...], "splits": [...], "states": [...]}], "handmade": [...],
-/// "seconds"}; a run that draws is null.
+/// "best_found": [per seed] or null, "seconds"}; a run that draws is null.
 [[nodiscard]] nlohmann::ordered_json refine_json(const RefineReport& r);
 
 }  // namespace rookie

@@ -443,6 +443,14 @@ TEST_CASE(
     }
     CHECK(merged > 0);
     CHECK(part.view() == krk::RSpaceView{view.relations, view.ractions | any});
+    // Relabelled tables: other r-states, the same offers and moves.
+    const auto relabelled =
+        full.relabelled([&](std::uint32_t, krk::RState s) { return s & view.relations; });
+    for (std::uint32_t w = 0; w < world.graph.white_count(); ++w) {
+        REQUIRE(relabelled.rstate(w) == (full.rstate(w) & view.relations));
+        REQUIRE(relabelled.applicable(w) == full.applicable(w));
+        REQUIRE(relabelled.white_moves(w).size() == full.white_moves(w).size());
+    }
 }
 
 // The estimate from played games (6x6): the recorder sees every move the learner plays, and

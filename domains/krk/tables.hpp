@@ -58,6 +58,16 @@ class BasicKrkTables {
 
     [[nodiscard]] const Graph& graph() const { return graph_; }
     [[nodiscard]] const RSpaceView& view() const { return view_; }
+    /// A copy whose starts carry other r-states, label(w, its r-state) each (a refined
+    /// r-space's states numbered to fit an RState): offers, moves and replies unchanged, so
+    /// that the optimiser and the diagnosis run over the relabelled r-space as they are.
+    template <class Label>
+    [[nodiscard]] BasicKrkTables relabelled(const Label& label) const {
+        BasicKrkTables out(*this);
+        for (std::uint32_t w = 0; w < out.rstate_.size(); ++w)
+            out.rstate_[w] = label(w, rstate_[w]);
+        return out;
+    }
     [[nodiscard]] RState rstate(std::uint32_t w) const { return rstate_[w]; }
     [[nodiscard]] learn::ActionMask applicable(std::uint32_t w) const { return applicable_[w]; }
     /// Bit k: white_moves(w)[k] is one of action a's moves (0 for any_move where something
