@@ -522,13 +522,16 @@ void add_rspace_diagnose(CLI::App* parent, RSpaceOptions& o) {
         ->capture_default_str();
     diagnose->add_option("--out", o.out,
                          "Write the pictures there as SVG (aliased-K-rstate-S.svg)");
-    diagnose
-        ->add_option("--estimate", o.estimate,
-                     "Also estimate the aliasing from the default learner's first N games "
-                     "(seed --seed), beside the exact figures")
-        ->check(CLI::Range(0L, 10'000'000L))
+    auto* estimate =
+        diagnose
+            ->add_option("--estimate", o.estimate,
+                         "Also estimate the aliasing from the default learner's first N games "
+                         "(seed --seed), beside the exact figures")
+            ->check(CLI::Range(0L, 10'000'000L))
+            ->capture_default_str();
+    diagnose->add_option("--seed", o.seed, "The estimate's learner's seed")
+        ->needs(estimate)
         ->capture_default_str();
-    diagnose->add_option("--seed", o.seed, "The estimate's learner's seed")->capture_default_str();
     add_db(diagnose, o.db);
     diagnose->add_flag("--json", o.json, "One JSON object on stdout, every r-state in it");
     diagnose->add_flag("--quiet", o.quiet, "No word of a tablebase built in memory");
@@ -545,12 +548,14 @@ void add_rspace_ablate(CLI::App* parent, RSpaceOptions& o) {
         ->capture_default_str();
     ablate->add_option("--games", o.ablate_games, "Game counts evaluated, ascending")
         ->capture_default_str();
-    ablate->add_option("--only", o.ablate_only, "Leave out only relations or only r-actions")
-        ->check(CLI::IsMember({"relations", "ractions"}));
+    auto* only =
+        ablate->add_option("--only", o.ablate_only, "Leave out only relations or only r-actions")
+            ->check(CLI::IsMember({"relations", "ractions"}));
     ablate
         ->add_option("--parts", o.ablate_parts,
                      "Leave out only these relations and r-actions, in turn (comma-separated)")
-        ->delimiter(',');
+        ->delimiter(',')
+        ->excludes(only);
     ablate->add_flag("--no-smallest", o.no_smallest, "Skip the search for the smallest set");
     ablate
         ->add_option("--max-iterations", o.max_iterations,

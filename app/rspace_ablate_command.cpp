@@ -31,9 +31,11 @@ void print_row(const AblationReport& r, const AblationRow& row) {
     std::string learned;
     for (const auto& s : row.summaries) learned += fmt::format("  {:>24}", cell(s));
     const double delta = row.best_found - r.full().best_found;
-    fmt::print("  {:<13} {:<18} {:>5} {:>8} {:>+7.3f}{}\n", row.kind,
+    const std::string draws =
+        row.best_found_draws ? fmt::format(" (draws from {} starts)", row.best_found_draws) : "";
+    fmt::print("  {:<13} {:<18} {:>5} {:>8} {:>+7.3f}{}{}\n", row.kind,
                row.removed.empty() ? "-" : row.removed, row.rstates, figure(row.best_found),
-               std::isfinite(delta) ? delta : 0.0, learned);
+               std::isfinite(delta) ? delta : 0.0, learned, draws);
 }
 
 void print_text(const AblationReport& r) {
@@ -66,6 +68,10 @@ void print_text(const AblationReport& r) {
 }  // namespace
 
 int run_rspace_ablate(const RSpaceOptions& o) {
+    if (o.size != 8)
+        return fail(
+            "rspace ablate", ExitCode::Usage,
+            fmt::format("the ablation is on the 8x8 board only, not {}x{}", o.size, o.size));
     const auto seeds = parse_number_list(o.ablate_seeds, 0, ~std::uint64_t{0} >> 1);
     if (!seeds || seeds->empty())
         return fail("rspace ablate", ExitCode::Usage,
@@ -82,7 +88,7 @@ int run_rspace_ablate(const RSpaceOptions& o) {
                             .ractions = o.ablate_only != "relations",
                             .parts = o.ablate_parts,
                             .max_iterations = o.max_iterations,
-                            .smallest = !o.no_smallest,
+                            .smallest = !o.no_smallest && o.ablate_only != "ractions",
                             .tolerance = o.tolerance,
                             .threads = o.threads,
                             .quiet = o.quiet || o.json};

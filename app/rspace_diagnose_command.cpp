@@ -2,6 +2,7 @@
 // by r-state, and how much of it the r-space imposes (experiments/rspace.hpp's diagnosis),
 // rendered as text or JSON, the most aliased r-states drawn as SVG boards in --out.
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -47,9 +48,11 @@ void print_text(const RSpaceDiagnosisReport& r, int top) {
     if (const auto& e = r.estimate)
         fmt::print(
             "  estimated from {} played games (seed {}, {} moves): aliasing {:.4f} per game; "
-            "rank correlation with the exact {:.2f}, {} of the exact 10 most aliased in the "
+            "rank correlation with the exact {}, {} of the exact 10 most aliased in the "
             "estimate's 10\n",
-            e->games, e->seed, e->estimate.moves, e->estimate.aliasing, e->rank_correlation,
+            e->games, e->seed, e->estimate.moves, e->estimate.aliasing,
+            std::isfinite(e->rank_correlation) ? fmt::format("{:.2f}", e->rank_correlation)
+                                               : std::string("undefined"),
             e->top10_overlap);
     fmt::print("\nthe costliest r-states (moves per start; the relations that hold):\n");
     fmt::print("  {:>8} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7}  {:<16} {:<16} {:>9}  relations\n",
@@ -109,15 +112,18 @@ int run_rspace_diagnose(const RSpaceOptions& o) {
                                         .quiet = o.quiet || o.json,
                                         .estimate_games = o.estimate,
                                         .estimate_seed = o.seed};
-    if (!o.out.empty())
-        if (const std::string why = make_directory(o.out); !why.empty())
-            return fail("rspace diagnose", ExitCode::Data, why);
+    std::error_code ec;  // an --out that cannot be a directory, refused before the work
+    if (!o.out.empty() && fs::exists(o.out, ec) && !fs::is_directory(o.out, ec))
+        return fail("rspace diagnose", ExitCode::Data,
+                    fmt::format("cannot create the directory '{}'", o.out));
     RSpaceDiagnosisReport r;
     if (const auto refusal = diagnose_rspace_policy(request, r))
         return refuse("rspace diagnose", *refusal);
-    if (!o.out.empty())
-        if (const std::string why = write_pictures(r, o.out); !why.empty())
-            return fail("rspace diagnose", ExitCode::Data, why);
+    if (!o.out.empty()) {
+        std::string why = make_directory(o.out);
+        if (why.empty()) why = write_pictures(r, o.out);
+        if (!why.empty()) return fail("rspace diagnose", ExitCode::Data, why);
+    }
     if (o.json) {
         print_json(diagnosis_json(r));
     } else {

@@ -65,6 +65,10 @@ void print_text(const RefineReport& r) {
 }  // namespace
 
 int run_rspace_refine(const RSpaceOptions& o) {
+    if (o.size != 8)
+        return fail(
+            "rspace refine", ExitCode::Usage,
+            fmt::format("the refinement is on the 8x8 board only, not {}x{}", o.size, o.size));
     const auto seeds = parse_number_list(o.ablate_seeds, 0, ~std::uint64_t{0} >> 1);
     if (!seeds || seeds->empty())
         return fail("rspace refine", ExitCode::Usage,

@@ -656,7 +656,7 @@ void diagnosis(const KrkFigures& fig, ReportOutput& out) {
         "{:.4f}: no offered r-action has an optimal move, and instantiation {:.4f}: an "
         "r-action's moves are played at random), "
         "**aliasing** {:.4f} (the one r-action that serves an r-state best against the best in "
-        "each of its positions: what no policy over this r-space avoids) and **choice** {:.4f} "
+        "each of its positions, at this policy's visits) and **choice** {:.4f} "
         "(the policy's r-action against that one). {} of the {} r-states are aliased: their "
         "best single r-action is not among the best in {} starts.\n\n",
         pick.name, pick.random.mean_white_moves, fig.optimum(), d.cost,
@@ -666,9 +666,10 @@ void diagnosis(const KrkFigures& fig, ReportOutput& out) {
     diagnosis_table(fig, r, out);
     if (r.pairs.empty()) return;
     out.md +=
-        "The most aliased r-states, two starts each: one the r-state's best single r-action "
-        "(blue arrows) serves, one that needs another (green), with the expected white moves "
-        "after each and the optimum.\n\n";
+        "The most aliased r-states, two starts each: one that needs another r-action (green "
+        "arrows) than the r-state's best single one (blue), and one that r-action does not "
+        "serve (where there is one, a start the best single one serves), with the expected "
+        "white moves after each and the optimum.\n\n";
     for (std::size_t i = 0; i < r.pairs.size(); ++i)
         out.svg(fmt::format("aliased_{}.svg", i + 1), r.pairs[i].svg,
                 fmt::format("r-state {}, two starts that need different r-actions",

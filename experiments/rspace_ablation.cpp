@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -114,8 +115,11 @@ void search_smallest(const Tablebase& tb, const PositionGraph& graph, const Abla
     std::vector<const AblationRow*> order;
     for (const auto& r : out.rows)
         if (r.kind == "relation") order.push_back(&r);
+    const auto key = [](const AblationRow* r) {  // a variant that draws ranks last
+        return r->best_found_draws ? Infinite : r->best_found;
+    };
     std::stable_sort(order.begin(), order.end(),
-                     [](const auto* a, const auto* b) { return a->best_found < b->best_found; });
+                     [&](const auto* a, const auto* b) { return key(a) < key(b); });
     krk::RSpaceView view;
     for (const AblationRow* r : order) {
         krk::RSpaceView without = view;
@@ -179,8 +183,9 @@ std::optional<Refusal> ablate_rspace(const AblationOptions& o, const AblationPro
                                      AblationReport& out) {
     if (o.seeds.empty()) return Refusal::usage("no seeds to learn on");
     if (o.games.empty()) return Refusal::usage("no game counts to evaluate at");
-    if (!std::is_sorted(o.games.begin(), o.games.end()) || o.games.front() < 1)
-        return Refusal::usage("the game counts must be positive and ascending");
+    if (o.games.front() < 1 ||
+        std::adjacent_find(o.games.begin(), o.games.end(), std::greater_equal<>()) != o.games.end())
+        return Refusal::usage("the game counts must be positive and strictly ascending");
     if (!(o.tolerance >= 0)) return Refusal::usage("the tolerance must be at least 0");
     for (const auto& name : o.parts)
         if (!relation_bit(name) && !raction_index(name))

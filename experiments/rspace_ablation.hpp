@@ -42,10 +42,11 @@ struct AblationOptions {
     bool relations = true, ractions = true;  // which parts are left out in turn
     std::vector<std::string> parts;          // or only these relations and r-actions, by name
     int max_iterations = 40;                 // of each policy iteration
-    bool smallest = true;                    // search for the smallest set of relations
-    double tolerance = 0.1;                  // of the full set's best found, in white moves
-    unsigned threads = 0;                    // 0: one per core
-    bool quiet = false;                      // no word of a tablebase built in memory
+    bool smallest = true;    // search for the smallest set of relations (the command: not with
+                             // --parts or --only ractions)
+    double tolerance = 0.1;  // of the full set's best found, in white moves
+    unsigned threads = 0;    // 0: one per core
+    bool quiet = false;      // no word of a tablebase built in memory
 };
 
 /// One variant of the r-space and its exact figures.

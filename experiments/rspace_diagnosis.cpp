@@ -100,7 +100,10 @@ AliasedPair pair_of(const Tables& t, const krk::RSpaceDiagnosis& d, std::size_t 
         .title = fmt::format("r-state {}: one r-action for both costs {:.4f} moves per start",
                              r.rstate, r.aliasing),
         .boards = {
-            board_of(t, served, a, b, fmt::format("{} serves this one", krk::raction_name(a)),
+            board_of(t, served, a, b,
+                     r.served_by_single
+                         ? fmt::format("{} serves this one", krk::raction_name(a))
+                         : fmt::format("{} does not serve this one", krk::raction_name(b)),
                      caption(served, out.served_single, out.served_needed, out.served_optimum)),
             board_of(t, unserved, a, b, fmt::format("this one needs {}", krk::raction_name(b)),
                      caption(unserved, out.unserved_single, out.unserved_needed,

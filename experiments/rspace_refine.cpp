@@ -5,6 +5,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <set>
 #include <thread>
 
@@ -174,8 +175,9 @@ RefineRun run(const Board& b, const RefineOptions& o, std::uint64_t seed, bool r
 
 std::optional<Refusal> check(const RefineOptions& o) {
     if (o.seeds.empty()) return Refusal::usage("no seeds to learn on");
-    if (o.games.empty() || !std::is_sorted(o.games.begin(), o.games.end()) || o.games.front() < 1)
-        return Refusal::usage("the game counts must be positive and ascending");
+    if (o.games.empty() || o.games.front() < 1 ||
+        std::adjacent_find(o.games.begin(), o.games.end(), std::greater_equal<>()) != o.games.end())
+        return Refusal::usage("the game counts must be positive and strictly ascending");
     if (o.block < 1) return Refusal::usage("--block must be at least 1");
     if (!(o.threshold >= 0)) return Refusal::usage("--threshold must be at least 0");
     if (o.max_splits < 1) return Refusal::usage("--max-splits must be at least 1");

@@ -71,7 +71,8 @@ struct RefineReport {
 [[nodiscard]] std::optional<Refusal> refine_rspace(const RefineOptions& o, RefineReport& out);
 
 /// {"games", "seeds", "block", "threshold", "max_splits", "refined": [per checkpoint {"mean",
-/// "lo", "hi", "seeds": [...], "splits": [...], "states": [...]}], "handmade": [...],
+/// "lo", "hi", "seeds": [...], "splits": [...], "states": [...], "cpu_seconds": [each run's
+/// whole learning CPU, the same at every checkpoint]}], "handmade": [...],
 /// "best_found": [per seed] or null, "seconds"}; a run that draws is null.
 [[nodiscard]] nlohmann::ordered_json refine_json(const RefineReport& r);
 

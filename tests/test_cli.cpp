@@ -689,10 +689,16 @@ TEST_CASE("rspace diagnose splits the gap exactly and draws the most aliased r-s
     CHECK(j.at("estimate").at("moves").get<long>() > 300);
     CHECK(j.at("rstates")[0].contains("estimated_aliasing"));
     // Bad input: one line each, nothing written.
+    const std::string stored = " --db '" + (dir / "p.db").string() + "'";
+    REQUIRE(run_command(rookie_binary() +
+                        " rspace optimize --size 5 --max-iterations 1 --name p5 --quiet" + stored)
+                .exit_code == 0);
     const std::string file = (dir / "a-file").string();
     std::ofstream(file) << "not a directory\n";
     const std::vector<std::tuple<std::string, int, std::string>> bad = {
         {" rspace diagnose --policy nope" + db, 3, "no database"},
+        {" rspace diagnose --policy nope" + stored, 3, "no policy 'nope'"},
+        {" rspace diagnose --seed 3" + db, 2, "--seed requires --estimate"},
         {" rspace diagnose --pictures 21" + db, 2, "--pictures"},
         {" rspace diagnose --size 17" + db, 2, "--size"},
         {" rspace diagnose --estimate -1" + db, 2, "--estimate"},
@@ -740,7 +746,10 @@ TEST_CASE("rspace ablate leaves parts out in turn and searches the smallest set"
              {" rspace ablate --parts any_move", "'any_move'"},
              {" rspace ablate --games 300,100", "ascending"},
              {" rspace ablate --seeds x", "--seeds 'x'"},
-             {" rspace ablate --only moves", "--only"}}) {
+             {" rspace ablate --only moves", "--only"},
+             {" rspace ablate --games 100,100", "strictly ascending"},
+             {" rspace ablate --parts kings_close --only ractions", "excludes"},
+             {" rspace --size 6 ablate", "8x8 board only"}}) {
         r = run_command(rookie_binary() + args + db);
         INFO(args);
         CHECK(r.exit_code == 2);
@@ -778,6 +787,7 @@ TEST_CASE("rspace refine splits r-states as it plays, beside the hand-made r-spa
     CHECK(j.at("refined")[0].at("seeds") == j.at("handmade")[0].at("seeds"));
     for (const auto& bad :
          {std::string(" rspace refine --block 0"), std::string(" rspace refine --games 600,300"),
+          std::string(" rspace refine --games 1000,1000"), std::string(" rspace --size 6 refine"),
           std::string(" rspace refine --max-splits 0")}) {
         r = run_command(rookie_binary() + bad + db);
         INFO(bad);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <limits>
 #include <unordered_map>
 
 #include "board/index.hpp"
@@ -390,15 +391,20 @@ TEST_CASE("the r-space diagnosis adds up to the gap and splits it into parts tha
             CHECK(r.unserved <= r.positions - r.needed_by[std::size_t(r.best_single)]);
             if (!r.unserved) continue;
             // The two examples are of the r-state and want different r-actions: the unserved
-            // one loses by playing a_S, the served one by playing the other (where a_S serves
-            // some start).
+            // one loses by playing a_S, the served one by playing the other.
             REQUIRE(r.unserved_example != krk::RStateDiagnosis::NoStart);
             REQUIRE(r.served_example != krk::RStateDiagnosis::NoStart);
             CHECK(tables.rstate(r.unserved_example) == r.rstate);
             CHECK(tables.rstate(r.served_example) == r.rstate);
             CHECK(d.q(r.unserved_example, r.needed) <
                   d.q(r.unserved_example, r.best_single) - 1e-9);
-            CHECK(d.q(r.served_example, r.best_single) <= d.q(r.served_example, r.needed) + 1e-9);
+            // At the served one, `needed` is not among the best offered, and a_S is among them
+            // exactly where the diagnosis says so.
+            double best = std::numeric_limits<double>::infinity();
+            for (ActionMask m = tables.applicable(r.served_example); m; m &= m - 1)
+                best = std::min(best, d.q(r.served_example, std::countr_zero(m)));
+            CHECK(d.q(r.served_example, r.needed) > best + 1e-9);
+            CHECK((d.q(r.served_example, r.best_single) <= best + 1e-9) == r.served_by_single);
         }
         CHECK(share == Approx(1.0).margin(1e-9));
         CHECK(aliased == d.rstates_aliased);

@@ -338,8 +338,8 @@ TEMPLATE_TEST_CASE("the pool's predicates are invariant under the 8 symmetries",
 }
 
 // Each predicate against its definition written out another way, on every white-to-move 5x5
-// position: distances from the squares' coordinates, the box by counting the squares the black
-// king reaches without crossing the rook's file or rank.
+// position: distances from the squares' coordinates, the box by counting the squares on the
+// black king's side of both of the rook's lines.
 TEST_CASE("the pool's predicates hold where their definitions say, on every 5x5 position",
           "[relations]") {
     const int n = 5;
@@ -367,17 +367,61 @@ TEST_CASE("the pool's predicates hold where their definitions say, on every 5x5 
         for (std::size_t i = 0; i < predicate_pool().size(); ++i) {
             const auto& c = predicate_pool()[i];
             const bool got = holds(c, p);
-            if (c.kind == PoolKind::BoxArea) REQUIRE(got == (box <= c.t));
-            if (c.name() == "opposition")
-                REQUIRE(got == ((wkx == bkx && std::abs(wky - bky) == 2) ||
-                                (wky == bky && std::abs(wkx - bkx) == 2)));
-            if (c.name() == "d_wk_bk_le_2")
-                REQUIRE(got == (std::abs(wkx - bkx) <= 2 && std::abs(wky - bky) <= 2));
-            if (c.name() == "corner_bk_le_0")
-                REQUIRE(got == ((bkx == 0 || bkx == n - 1) && (bky == 0 || bky == n - 1)));
-            if (c.name() == "wk_in_box")
-                REQUIRE(got == (box < n * n && (wkx - wrx) * (bkx - wrx) > 0 &&
-                                (wky - wry) * (bky - wry) > 0));
+            // Each kind written out from the coordinates.
+            const auto xy = [&](Piece x) {
+                return x == Piece::WhiteKing   ? std::pair{wkx, wky}
+                       : x == Piece::WhiteRook ? std::pair{wrx, wry}
+                                               : std::pair{bkx, bky};
+            };
+            const auto [ax, ay] = xy(c.a);
+            const auto [bx, by] = xy(c.b);
+            const int dx = std::abs(ax - bx), dy = std::abs(ay - by);
+            const int width = bkx < wrx ? wrx : n - 1 - wrx, height = bky < wry ? wry : n - 1 - wry;
+            bool expected = false;
+            switch (c.kind) {
+                case PoolKind::Distance:
+                    expected = dx <= c.t && dy <= c.t;
+                    break;
+                case PoolKind::Manhattan:
+                    expected = dx + dy <= c.t;
+                    break;
+                case PoolKind::SameLine:
+                    expected = ax == bx || ay == by;
+                    break;
+                case PoolKind::SameDiagonal:
+                    expected = dx == dy;
+                    break;
+                case PoolKind::EdgeWithin:
+                    expected = ax <= c.t || ay <= c.t || n - 1 - ax <= c.t || n - 1 - ay <= c.t;
+                    break;
+                case PoolKind::CornerWithin:
+                    expected = (ax <= c.t || n - 1 - ax <= c.t) && (ay <= c.t || n - 1 - ay <= c.t);
+                    break;
+                case PoolKind::BoxArea:
+                    expected = box <= c.t;
+                    break;
+                case PoolKind::BoxSide:
+                    expected = box < n * n && (width <= c.t || height <= c.t);
+                    break;
+                case PoolKind::Opposition:
+                    expected = (wkx == bkx && std::abs(wky - bky) == 2) ||
+                               (wky == bky && std::abs(wkx - bkx) == 2);
+                    break;
+                case PoolKind::DiagonalOpposition:
+                    expected = std::abs(wkx - bkx) == 2 && std::abs(wky - bky) == 2;
+                    break;
+                case PoolKind::WkInBox:
+                    expected = box < n * n && (wkx - wrx) * (bkx - wrx) > 0 &&
+                               (wky - wry) * (bky - wry) > 0;
+                    break;
+                case PoolKind::WkNearerRook:
+                    expected = std::max(std::abs(wkx - wrx), std::abs(wky - wry)) <
+                               std::max(std::abs(bkx - wrx), std::abs(bky - wry));
+                    break;
+            }
+            if (got != expected) FAIL(c.name() << " differs in " << to_fen(p));
+            // The box counted square by square agrees with width x height.
+            if (c.kind == PoolKind::BoxArea && box < n * n) REQUIRE(box == width * height);
         }
     }
     REQUIRE(positions == 7'040);

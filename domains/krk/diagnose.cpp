@@ -80,9 +80,9 @@ std::unordered_map<RState, std::vector<std::uint32_t>> starts_by_rstate(
 }
 
 // The examples of one r-state: the start that loses most under a_S, the r-action it needs,
-// and the most visited start that r-action does not serve and a_S does (where a_S serves no
-// start, as a compromise between them: the most visited that r-action does not serve). One
-// exists: were the other r-action among the best everywhere, it would beat a_S.
+// and the most visited start that r-action does not serve and a_S does (where there is none:
+// the most visited that r-action does not serve). One exists: were the other r-action among
+// the best everywhere, it would beat a_S.
 template <class Tables>
 void pick_examples(const Tables& t, const std::vector<double>& eb, const std::vector<double>& d,
                    const std::vector<std::uint32_t>& starts, learn::ActionMask candidates,
@@ -102,11 +102,12 @@ void pick_examples(const Tables& t, const std::vector<double>& eb, const std::ve
     for (int pass = 0; pass < 2 && r.served_example == RStateDiagnosis::NoStart; ++pass)
         for (std::uint32_t w : starts) {
             const StartValues v = start_values(t, eb, w, candidates);
-            // Served by a_S and not by the other one; else (a_S serves none) not by the other.
+            // Served by a_S and not by the other one; else not by the other one.
             const bool fits = !v.serves(r.needed) && (pass == 1 || v.serves(a));
             if (fits && d[w] > most) {
                 most = d[w];
                 r.served_example = w;
+                r.served_by_single = v.serves(a);
             }
         }
 }

@@ -21,8 +21,8 @@
 //               are worse than its best).
 //   aliasing    Q*(w, a_S) - Q*(w, b(w)), a_S the one r-action that loses least over S's
 //               positions (the d-weighted sum of Q*(w, a_S)): what one r-action for all of S
-//               costs against the best choice in each position. No policy over this r-space
-//               avoids it, given the optimal continuation; splitting S can.
+//               costs against the best choice in each position, at pi's visits and with the
+//               optimal continuation; splitting S can remove it.
 //   choice      Q*(w, pi(w)) - Q*(w, a_S): the policy's choice against a_S. Summed over S it
 //               is >= 0 for an r-space policy (one r-action per r-state); a learned policy may
 //               choose by what each position offers.
@@ -61,10 +61,12 @@ struct RStateDiagnosis {
     double unserved_share = 0;  // their share of the policy's visits to S
     /// Two starts of S that need different r-actions: `unserved`, the start that loses most by
     /// playing a_S, whose best r-action is `needed`, and `served`, the most visited start that
-    /// `needed` does not serve and a_S does (where a_S, a compromise, serves no start: the
-    /// most visited that `needed` does not serve). NoStart where S is not aliased.
+    /// `needed` does not serve and a_S does (where there is none: the most visited start that
+    /// `needed` does not serve, which a_S does not serve either). NoStart where S is not aliased.
     std::uint32_t served_example = NoStart, unserved_example = NoStart;
     int needed = 0;
+    bool served_by_single = false;  // whether a_S serves `served` (else a_S serves no start
+                                    // that `needed` misses: `served` needs a third r-action)
     static constexpr std::uint32_t NoStart = 0xffffffffU;
 };
 
