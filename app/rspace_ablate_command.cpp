@@ -9,8 +9,8 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
+#include "app/list_flags.hpp"
 #include "app/refuse.hpp"
-#include "base/number_list.hpp"
 #include "experiments/rspace_ablation.hpp"
 #include "store/rookie_db.hpp"
 
@@ -72,18 +72,11 @@ int run_rspace_ablate(const RSpaceOptions& o) {
         return fail(
             "rspace ablate", ExitCode::Usage,
             fmt::format("the ablation is on the 8x8 board only, not {}x{}", o.size, o.size));
-    const auto seeds = parse_number_list(o.ablate_seeds, 0, ~std::uint64_t{0} >> 1);
-    if (!seeds || seeds->empty())
-        return fail("rspace ablate", ExitCode::Usage,
-                    fmt::format("--seeds '{}': expected A-B or A,B,C", o.ablate_seeds));
-    const auto games = parse_number_list(o.ablate_games, 1, 10'000'000);
-    if (!games || games->empty())
-        return fail("rspace ablate", ExitCode::Usage,
-                    fmt::format("--games '{}': expected counts from 1 to 10,000,000, ascending",
-                                o.ablate_games));
+    const auto lists = parse_seeds_and_games("rspace ablate", o.ablate_seeds, o.ablate_games);
+    if (!lists) return code(ExitCode::Usage);
     AblationOptions request{.database = store::database_path(o.db),
-                            .seeds = *seeds,
-                            .games = std::vector<long>(games->begin(), games->end()),
+                            .seeds = lists->seeds,
+                            .games = lists->games,
                             .relations = o.ablate_only != "ractions",
                             .ractions = o.ablate_only != "relations",
                             .parts = o.ablate_parts,

@@ -10,8 +10,8 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
+#include "app/list_flags.hpp"
 #include "app/refuse.hpp"
-#include "base/number_list.hpp"
 #include "base/statistics.hpp"
 #include "experiments/rspace_refine.hpp"
 #include "store/rookie_db.hpp"
@@ -69,18 +69,11 @@ int run_rspace_refine(const RSpaceOptions& o) {
         return fail(
             "rspace refine", ExitCode::Usage,
             fmt::format("the refinement is on the 8x8 board only, not {}x{}", o.size, o.size));
-    const auto seeds = parse_number_list(o.ablate_seeds, 0, ~std::uint64_t{0} >> 1);
-    if (!seeds || seeds->empty())
-        return fail("rspace refine", ExitCode::Usage,
-                    fmt::format("--seeds '{}': expected A-B or A,B,C", o.ablate_seeds));
-    const auto games = parse_number_list(o.ablate_games, 1, 10'000'000);
-    if (!games || games->empty())
-        return fail("rspace refine", ExitCode::Usage,
-                    fmt::format("--games '{}': expected counts from 1 to 10,000,000, ascending",
-                                o.ablate_games));
+    const auto lists = parse_seeds_and_games("rspace refine", o.ablate_seeds, o.ablate_games);
+    if (!lists) return code(ExitCode::Usage);
     const RefineOptions request{.database = store::database_path(o.db),
-                                .seeds = *seeds,
-                                .games = std::vector<long>(games->begin(), games->end()),
+                                .seeds = lists->seeds,
+                                .games = lists->games,
                                 .block = o.block,
                                 .threshold = o.split_threshold,
                                 .max_splits = o.max_splits,

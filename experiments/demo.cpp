@@ -126,13 +126,6 @@ DemoExperiment krk_experiment(std::string name, const learn::LearnerSettings& se
     return x;
 }
 
-// The default method's settings: model-based learning with the 1/n step size.
-learn::LearnerSettings model_settings() {
-    return {.schedule = learn::AlphaSchedule::Visits,
-            .epsilon = learn::ModelEpsilon,
-            .method = learn::Method::Model};
-}
-
 // The stored policy of run `seed` of experiment NAME (KRK: NAME-s<seed>), as a Q-table.
 learn::QTable stored_run(Session& s, std::string_view name, std::uint64_t seed,
                          DomainId domain = DomainId::Krk) {
@@ -182,7 +175,8 @@ void learned_figures(Session& s) {
                                    EvaluationSeeds, learn::to_string(schedule), FirstEvaluationSeed,
                                    FirstEvaluationSeed + EvaluationSeeds - 1));
     }
-    s.out.model_runs = run_experiment(s, krk_experiment("demo-model", model_settings(), 500));
+    s.out.model_runs =
+        run_experiment(s, krk_experiment("demo-model", learn::model_settings(), 500));
     s.out.model = summarize_seeds(s.out.model_runs.final_greedy);
     s.request.note(fmt::format(
         "KRK: {} runs of 5,000 games, model-based (the default), seeds {}-{}", EvaluationSeeds,
@@ -234,7 +228,7 @@ void board_sizes(Session& s) {
     const Environment six = *spec_of(DomainId::Krk).parse_environment({.size = "6"});
     const auto started = std::chrono::steady_clock::now();
     const ExperimentFigures learned =
-        run_experiment(s, krk_experiment("demo-6x6", model_settings(), 5000, six));
+        run_experiment(s, krk_experiment("demo-6x6", learn::model_settings(), 5000, six));
     f.small_learning_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     f.small_on_own = summarize_seeds(learned.final_greedy);

@@ -24,13 +24,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// The default learner's settings (model-based, 1/n), as `rookie train` and the demo use them.
-learn::LearnerSettings default_learner() {
-    return {.schedule = learn::AlphaSchedule::Visits,
-            .epsilon = learn::ModelEpsilon,
-            .method = learn::Method::Model};
-}
-
 // The exact mean of a policy against the random king; +inf when it draws from a start.
 double exact_mean(const PositionGraph& graph, const MovePolicy& policy) {
     const ExactEvaluation e = evaluate_exact(graph, policy, Defender::Random);
@@ -55,7 +48,7 @@ void measure(const Tablebase& tb, const PositionGraph& graph, const AblationOpti
     row.learned.assign(o.games.size(), {});
     for (const std::uint64_t seed : o.seeds) {
         krk::KrkTableDomain domain(Defender::Random, tables);
-        const learn::LearnerSettings set = default_learner();
+        const learn::LearnerSettings set = learn::model_settings();
         learn::QTable q(set.q0, learn::ActionOrder(set.order));
         learn::Rng rng(seed);
         std::optional<learn::RModel> model;

@@ -124,9 +124,7 @@ AliasingComparison estimate_from_games(const Tables& tables, const RSpaceDiagnos
     krk::PlayedGames games;
     const krk::BasicKrkTableDomain<typename Tables::Position> inner(Defender::Random, tables);
     krk::RecordingDomain recording(inner, games);
-    const learn::LearnerSettings set{.schedule = learn::AlphaSchedule::Visits,
-                                     .epsilon = learn::ModelEpsilon,
-                                     .method = learn::Method::Model};
+    const learn::LearnerSettings set = learn::model_settings();
     learn::QTable q(set.q0, learn::ActionOrder(set.order));
     learn::Rng rng(o.estimate_seed);
     (void)learn::train(recording, q, set, rng, 0, o.estimate_games);

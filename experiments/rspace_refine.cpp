@@ -140,9 +140,7 @@ RefineRun run(const Board& b, const RefineOptions& o, std::uint64_t seed, bool r
     const krk::KrkTableDomain inner(Defender::Random, b.tables);
     const RefinedDomain domain(inner, b, r);
     krk::RecordingDomain recording(domain, games);
-    const learn::LearnerSettings set{.schedule = learn::AlphaSchedule::Visits,
-                                     .epsilon = learn::ModelEpsilon,
-                                     .method = learn::Method::Model};
+    const learn::LearnerSettings set = learn::model_settings();
     learn::QTable q(set.q0, learn::ActionOrder(set.order));
     learn::Rng rng(seed);
     std::optional<learn::RModel> model;

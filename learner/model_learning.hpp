@@ -37,6 +37,12 @@ namespace rookie::learn {
 /// docs/learner.md).
 inline constexpr double ModelEpsilon = 0.5;
 
+/// The default learner's settings, as `rookie train`, the demo and the r-space experiments use
+/// them: model-based, ModelEpsilon, the 1/n step-size schedule, the hand-made order.
+[[nodiscard]] inline LearnerSettings model_settings() {
+    return {.schedule = AlphaSchedule::Visits, .epsilon = ModelEpsilon, .method = Method::Model};
+}
+
 class RModel {
   public:
     RModel(int actions, ActionOrder order) : actions_(actions), order_(order) {}

@@ -550,7 +550,7 @@ TEST_CASE("the model-based learner's values are the recorded model's, by hand", 
 }
 
 // The model-based learner as the grid tests run it.
-LearnerSettings model_settings() {
+LearnerSettings grid_model_settings() {
     LearnerSettings set;
     set.method = Method::Model;
     set.gamma = 0.9;
@@ -565,7 +565,7 @@ TEMPLATE_TEST_CASE("the learned policy read from the tables plays the same moves
     // A few hundred games leave many r-states unvisited, so both fallbacks are exercised: the
     // hand-made order, and a shuffled one.
     for (const bool shuffled : {false, true}) {
-        LearnerSettings set = model_settings();
+        LearnerSettings set = grid_model_settings();
         if (shuffled) set.order = {5, 3, 11, 0, 7};
         QTable q(0, ActionOrder(set.order));
         Rng rng(9);
@@ -595,7 +595,7 @@ TEMPLATE_TEST_CASE("the learned policy read from the tables plays the same moves
 // go, `b` nothing yet; each test trains `b` another way and compares.
 struct ModelRuns {
     MiniGrid g;
-    const LearnerSettings set = model_settings();
+    const LearnerSettings set = grid_model_settings();
     QTable a, b;
     Rng ra{7}, rb{7};
     ModelRuns() { train(g, a, set, ra, 0, 300); }
