@@ -8,6 +8,7 @@
 #include "base/stopwatch.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/shield.hpp"
+#include "experiments/rspace_refine.hpp"
 #include "learner/train.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tablebase/sized_graph.hpp"
@@ -45,6 +46,23 @@ std::vector<BenchFigure> sized_train_figures(int repeat, long games) {
             {"KRK training games per second on 6x6, tables, one core", median(rate), "/s", ""});
     }
     return out;
+}
+
+// The learner that refines the r-space as it plays (`rookie rspace refine`, its default
+// settings): the pool's predicates of every start, tabulated once, and a run of 5,000 games.
+std::vector<BenchFigure> refined_figures(const krk::KrkTables& tables, int repeat) {
+    const auto start = Clock::now();
+    const std::vector<std::uint64_t> pool = pool_masks(tables);
+    const double tabulate = seconds_since(start);
+    RefineOptions o;
+    o.games = {5000};
+    std::vector<double> cpu;
+    for (int r = 0; r < repeat; ++r)
+        cpu.push_back(time_refined_learning(tables, pool, o, std::uint64_t(r + 1)).cpu_seconds);
+    return {
+        {"tabulate the candidate pool's 64 predicates of all positions", tabulate * 1e3, "ms", ""},
+        {"a refined run of 5,000 games (rspace refine's defaults), CPU, one core", median(cpu), "s",
+         "<= 10 s"}};
 }
 
 }  // namespace
@@ -102,6 +120,7 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
         {"exact evaluation under the progress shield, optimal defender", median(shielded), "ms",
          ""},
         {"KRK training games per second, relations computed each step", median(slow), "/s", ""}};
+    for (BenchFigure& f : refined_figures(tables, repeat)) out.push_back(std::move(f));
     for (BenchFigure& f : sized_train_figures(repeat, Games)) out.push_back(std::move(f));
     return out;
 }

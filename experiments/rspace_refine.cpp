@@ -133,7 +133,10 @@ double best_found(const Board& b, const RefinedDomain& d, const learn::QTable& q
     return best;
 }
 
-RefineRun run(const Board& b, const RefineOptions& o, std::uint64_t seed, bool refined) {
+// One run; `evaluate`: the exact mean, states and splits at each checkpoint (else only the
+// learning, for the benchmark).
+RefineRun run(const Board& b, const RefineOptions& o, std::uint64_t seed, bool refined,
+              bool evaluate = true) {
     RefineRun out{.seed = seed, .refined = refined};
     krk::Refinement r;
     krk::PlayedGames games;
@@ -153,7 +156,7 @@ RefineRun run(const Board& b, const RefineOptions& o, std::uint64_t seed, bool r
         (void)learn::train(recording, q, set, rng, done, mark, {}, &model);
         done = mark;
         cpu += thread_cpu_seconds() - begun;
-        if (std::binary_search(o.games.begin(), o.games.end(), mark)) {
+        if (evaluate && std::binary_search(o.games.begin(), o.games.end(), mark)) {
             out.exact.push_back(exact_mean(b, domain, q));
             std::set<learn::RStateKey> states;
             for (const auto& m : games.moves) states.insert(domain.key(m.w));
@@ -167,6 +170,7 @@ RefineRun run(const Board& b, const RefineOptions& o, std::uint64_t seed, bool r
         cpu += thread_cpu_seconds() - begun;
     }
     out.cpu_seconds = cpu;
+    if (!evaluate) out.splits.push_back(long(r.splits()));
     if (o.best_found && refined) out.best_found = best_found(b, domain, q);
     return out;
 }
@@ -184,14 +188,27 @@ std::optional<Refusal> check(const RefineOptions& o) {
 
 }  // namespace
 
+std::vector<std::uint64_t> pool_masks(const krk::KrkTables& tables) {
+    std::vector<std::uint64_t> out(tables.graph().white_count());
+    for (std::uint32_t w = 0; w < out.size(); ++w) out[w] = krk::pool_mask(tables, w);
+    return out;
+}
+
+RefinedLearning time_refined_learning(const krk::KrkTables& tables,
+                                      const std::vector<std::uint64_t>& pool,
+                                      const RefineOptions& o, std::uint64_t seed) {
+    const Board b{tables.graph(), tables, pool};
+    const RefineRun r = run(b, o, seed, true, false);
+    return {.cpu_seconds = r.cpu_seconds, .splits = r.splits.back()};
+}
+
 std::optional<Refusal> refine_rspace(const RefineOptions& o, RefineReport& out) {
     if (auto refused = check(o)) return refused;
     const auto start = std::chrono::steady_clock::now();
     const Tablebase tb = load_tablebase(o.database, o.quiet);
     const PositionGraph graph(tb);
     const krk::KrkTables tables(graph, tb);
-    Board b{graph, tables, std::vector<std::uint64_t>(graph.white_count())};
-    for (std::uint32_t w = 0; w < graph.white_count(); ++w) b.pool[w] = krk::pool_mask(tables, w);
+    const Board b{graph, tables, pool_masks(tables)};
     out.options = o;
     out.refined.resize(o.seeds.size());
     out.handmade.resize(o.seeds.size());

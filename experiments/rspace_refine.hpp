@@ -29,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/statistics.hpp"
+#include "domains/krk/tables.hpp"
 #include "experiments/refusal.hpp"
 
 namespace rookie {
@@ -64,6 +65,19 @@ struct RefineReport {
     std::vector<SeedSummary> refined_summary, handmade_summary;  // per checkpoint
     double seconds = 0;
 };
+
+/// Each start's pool predicates as bits (krk::pool_mask over every start of the tables).
+[[nodiscard]] std::vector<std::uint64_t> pool_masks(const krk::KrkTables& tables);
+
+/// For `rookie bench train`: one refined run of o.games.back() games from `seed` on the 8x8
+/// tables, without its evaluations, and what it cost.
+struct RefinedLearning {
+    double cpu_seconds = 0;  // learning, estimates and rebuilt models, this thread's
+    long splits = 0;
+};
+[[nodiscard]] RefinedLearning time_refined_learning(const krk::KrkTables& tables,
+                                                    const std::vector<std::uint64_t>& pool,
+                                                    const RefineOptions& o, std::uint64_t seed);
 
 /// Runs the experiment. Refused (Usage) for no seeds, no checkpoints (or not ascending), a
 /// block below 1, a negative threshold or max_splits below 1; throws store::StoreError when the
