@@ -20,7 +20,7 @@ namespace rookie {
 
 namespace {
 
-std::string cell(const SeedSummary& s) {
+std::string refined_cell(const SeedSummary& s) {
     return std::isfinite(s.mean) ? fmt::format("{:.3f} [{:.3f}, {:.3f}]", s.mean, s.lo, s.hi)
                                  : "draws";
 }
@@ -41,8 +41,8 @@ void print_text(const RefineReport& r) {
             states.push_back(double(run.states[c]));
         }
         fmt::print("  {:>8}  {:>24}  {:>24}  {:>9.0f}  {:>9.0f}\n", o.games[c],
-                   cell(r.refined_summary[c]), cell(r.handmade_summary[c]), median(splits),
-                   median(states));
+                   refined_cell(r.refined_summary[c]), refined_cell(r.handmade_summary[c]),
+                   median(splits), median(states));
     }
     if (o.best_found) {
         std::vector<double> best;
@@ -51,7 +51,7 @@ void print_text(const RefineReport& r) {
         fmt::print(
             "\n  best policy found over the final refined r-spaces (policy iteration, design): "
             "{}, the best seed {:.4f} (the hand-made r-space: 7.8965)\n",
-            cell(s), *std::min_element(best.begin(), best.end()));
+            refined_cell(s), *std::min_element(best.begin(), best.end()));
     }
     std::vector<double> cpu, base;
     for (const auto& run : r.refined) cpu.push_back(run.cpu_seconds);

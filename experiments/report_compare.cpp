@@ -22,7 +22,10 @@
 
 namespace rookie {
 
+// Its own namespace inside the anonymous one: a unity build (ROOKIE_UNITY) compiles this file
+// with report_baselines.cpp, whose Methods and Row are others.
 namespace {
+namespace compared {
 
 constexpr double Inf = std::numeric_limits<double>::infinity();
 
@@ -244,10 +247,11 @@ void render_profiles(const std::vector<Row>& rows, ReportOutput& out) {
     out.md += out.csv("compare.csv", csv) + "\n\n";
 }
 
+}  // namespace compared
 }  // namespace
 
 void compare_report(ReportInput& in, ReportOutput& out) {
-    const std::vector<Row> rows = read_rows(in);
+    const std::vector<compared::Row> rows = compared::read_rows(in);
     if (rows.empty()) return;
     progress(in, "learners compared");
     out.md += "## Learners compared, with rliable's statistics\n\n";
@@ -267,9 +271,9 @@ void compare_report(ReportInput& in, ReportOutput& out) {
         "runs at the budget]; \"draws\" where the IQM is a "
         "drawing run's. The seeds are evaluation seeds (101 and up): none of them was used to "
         "choose a setting.\n\n";
-    render_tables(rows, out);
-    render_charts(rows, out);
-    render_profiles(rows, out);
+    compared::render_tables(rows, out);
+    compared::render_charts(rows, out);
+    compared::render_profiles(rows, out);
 }
 
 }  // namespace rookie

@@ -27,7 +27,7 @@ using Json = nlohmann::ordered_json;
 constexpr int AnyMove = krk::RActionCount - 1;
 
 // The board, tabulated once for every run: the tables and each start's pool predicates.
-struct Board {
+struct RefinedBoard {
     const PositionGraph& graph;
     const krk::KrkTables& tables;
     std::vector<std::uint64_t> pool;  // per start
@@ -37,7 +37,7 @@ struct Board {
 class RefinedDomain {
   public:
     using State = krk::KrkTableState;
-    RefinedDomain(const krk::KrkTableDomain& inner, const Board& b, const krk::Refinement& r)
+    RefinedDomain(const krk::KrkTableDomain& inner, const RefinedBoard& b, const krk::Refinement& r)
         : inner_(inner), b_(b), r_(r) {}
     [[nodiscard]] int action_count() const { return inner_.action_count(); }
     [[nodiscard]] State start(learn::Rng& rng) const { return inner_.start(rng); }
@@ -54,7 +54,7 @@ class RefinedDomain {
 
   private:
     const krk::KrkTableDomain& inner_;
-    const Board& b_;
+    const RefinedBoard& b_;
     const krk::Refinement& r_;
 };
 
@@ -76,7 +76,7 @@ learn::RModel rebuilt_model(const krk::PlayedGames& games, const RefinedDomain& 
 }
 
 // One round of splits; returns how many it made.
-int split_round(const krk::PlayedGames& games, const RefinedDomain& d, const Board& b,
+int split_round(const krk::PlayedGames& games, const RefinedDomain& d, const RefinedBoard& b,
                 const RefineOptions& o, krk::Refinement& r) {
     const krk::AliasingEstimate e = krk::estimate_splits(
         games, [&](std::uint32_t w) { return d.key(w); },
@@ -93,7 +93,7 @@ int split_round(const krk::PlayedGames& games, const RefinedDomain& d, const Boa
 
 // The greedy policy over the refined states: its r-action among those offered (any_move only
 // where nothing else is), ties and untried pairs to the hand-made order.
-double exact_mean(const Board& b, const RefinedDomain& d, const learn::QTable& q) {
+double exact_mean(const RefinedBoard& b, const RefinedDomain& d, const learn::QTable& q) {
     const MovePolicy policy = [&](const Position& p, MoveDistribution& out) {
         const std::uint32_t w = b.graph.id(p);
         learn::ActionMask offered = b.tables.applicable(w);
@@ -110,7 +110,7 @@ double exact_mean(const Board& b, const RefinedDomain& d, const learn::QTable& q
 
 // Policy iteration over the refined r-space (the tables relabelled with its states), from the
 // hand-made start and from the learned greedy policy: the better one's exact mean.
-double best_found(const Board& b, const RefinedDomain& d, const learn::QTable& q) {
+double best_found(const RefinedBoard& b, const RefinedDomain& d, const learn::QTable& q) {
     std::unordered_map<learn::RStateKey, krk::RState> ids;
     std::unordered_map<krk::RState, learn::ActionMask> offered;
     const krk::KrkTables t = b.tables.relabelled([&](std::uint32_t w, krk::RState) {
@@ -135,7 +135,7 @@ double best_found(const Board& b, const RefinedDomain& d, const learn::QTable& q
 
 // One run; `evaluate`: the exact mean, states and splits at each checkpoint (else only the
 // learning, for the benchmark).
-RefineRun run(const Board& b, const RefineOptions& o, std::uint64_t seed, bool refined,
+RefineRun run(const RefinedBoard& b, const RefineOptions& o, std::uint64_t seed, bool refined,
               bool evaluate = true) {
     RefineRun out{.seed = seed, .refined = refined};
     krk::Refinement r;
@@ -197,7 +197,7 @@ std::vector<std::uint64_t> pool_masks(const krk::KrkTables& tables) {
 RefinedLearning time_refined_learning(const krk::KrkTables& tables,
                                       const std::vector<std::uint64_t>& pool,
                                       const RefineOptions& o, std::uint64_t seed) {
-    const Board b{tables.graph(), tables, pool};
+    const RefinedBoard b{tables.graph(), tables, pool};
     const RefineRun r = run(b, o, seed, true, false);
     return {.cpu_seconds = r.cpu_seconds, .splits = r.splits.back()};
 }
@@ -208,7 +208,7 @@ std::optional<Refusal> refine_rspace(const RefineOptions& o, RefineReport& out) 
     const Tablebase tb = load_tablebase(o.database, o.quiet);
     const PositionGraph graph(tb);
     const krk::KrkTables tables(graph, tb);
-    const Board b{graph, tables, pool_masks(tables)};
+    const RefinedBoard b{graph, tables, pool_masks(tables)};
     out.options = o;
     out.refined.resize(o.seeds.size());
     out.handmade.resize(o.seeds.size());
