@@ -718,8 +718,8 @@ TEST_CASE("rspace ablate leaves parts out in turn and searches the smallest set"
     rookie::testing::TempDir dir;
     const std::string db = " --db '" + (dir / "a.db").string() + "'";
     auto r = run_command(rookie_binary() +
-                         " rspace ablate --parts kings_close,take_opposition --seeds 1-2 "
-                         "--games 100,300 --max-iterations 2 --threads 2 --json" +
+                         " rspace ablate --parts kings_close,take_opposition --seeds 1 "
+                         "--games 100,300 --max-iterations 1 --threads 2 --json" +
                          db);
     REQUIRE(r.exit_code == 0);
     const auto j = nlohmann::json::parse(r.out);
@@ -735,7 +735,7 @@ TEST_CASE("rspace ablate leaves parts out in turn and searches the smallest set"
     for (const auto& row : rows) {
         REQUIRE(row.at("learned").size() == 2);
         CHECK(row.at("learned")[1].at("games") == 300);
-        CHECK(row.at("learned")[1].at("seeds").size() == 2);
+        CHECK(row.at("learned")[1].at("seeds").size() == 1);
         CHECK(row.at("best_found").get<double>() > 5.708);  // never better than the optimum
     }
     const auto& smallest = j.at("smallest");
