@@ -136,7 +136,6 @@ AliasingComparison estimate_from_games(const Tables& tables, const RSpaceDiagnos
         y.push_back(e ? e->aliasing : 0);
     }
     out.rank_correlation = rookie::rank_correlation(x, y);
-    std::vector<krk::RState> top_exact;
     std::vector<const krk::RStateDiagnosis*> by_aliasing;
     for (const auto& r : exact.rstates) by_aliasing.push_back(&r);
     std::stable_sort(by_aliasing.begin(), by_aliasing.end(),
