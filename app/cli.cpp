@@ -608,6 +608,38 @@ void add_rspace_refine(CLI::App* parent, RSpaceOptions& o) {
     refine->callback([&o] { o.refine = true; });
 }
 
+// `rookie rspace scratch`.
+void add_rspace_scratch(CLI::App* parent, RSpaceOptions& o) {
+    auto* scratch = parent->add_subcommand(
+        "scratch",
+        "The representation learned from the candidate pool alone (no hand-made relation, "
+        "r-action or order), exact over seeds");
+    add_rspace_size(scratch, o);
+    scratch->add_option("--play-on", o.play_on, "Other boards the final policies play on, 3..16")
+        ->check(CLI::Range(3, 16))
+        ->delimiter(',');
+    scratch->add_option("--seeds", o.ablate_seeds, "The learner's seeds, A-B or A,B,C")
+        ->capture_default_str();
+    scratch->add_option("--games", o.ablate_games, "Game counts evaluated, ascending")
+        ->capture_default_str();
+    scratch->add_option("--block", o.block, "Games between two rounds of splits")
+        ->check(CLI::Range(1L, 10'000'000L))
+        ->capture_default_str();
+    scratch->add_option("--max-splits", o.max_splits, "Splits a round at most")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
+    scratch->add_option("--epsilon", o.epsilon, "The learner's exploration rate")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    scratch->add_option("--threads", o.threads, "Runs side by side (0: one per core)")
+        ->check(CLI::Range(0u, 64u))
+        ->capture_default_str();
+    add_db(scratch, o.db);
+    scratch->add_flag("--json", o.json, "One JSON object on stdout");
+    scratch->add_flag("--quiet", o.quiet, "No word of a tablebase built in memory");
+    scratch->callback([&o] { o.scratch = true; });
+}
+
 Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     auto* cmd = app.add_subcommand(
         "rspace", "Size of the r-space over all positions and where well-definedness fails");
@@ -617,6 +649,7 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     add_rspace_diagnose(cmd, o);
     add_rspace_ablate(cmd, o);
     add_rspace_refine(cmd, o);
+    add_rspace_scratch(cmd, o);
     return {cmd, [&o] { return run_rspace(o); }};
 }
 

@@ -130,6 +130,7 @@ struct RSpaceOptions {
     bool diagnose = false;  // rspace diagnose: where a policy loses, r-state by r-state
     bool ablate = false;    // rspace ablate: each relation and r-action left out in turn
     bool refine = false;    // rspace refine: the learner that splits r-states as it plays
+    bool scratch = false;   // rspace scratch: the representation learned from the pool alone
     int size = 8;           // the n x n board, 3..16
     std::string defender = "random";
     std::string name;  // default best-<defender>
@@ -157,10 +158,13 @@ struct RSpaceOptions {
     bool no_smallest = false;               // ablate: skip the smallest-set search
     double tolerance = 0.1;                 // ablate: of the full set's best found
     unsigned threads = 0;                   // ablate: variants side by side (0: cores)
+    std::vector<int> play_on;               // scratch: boards the final policies play on
+    double epsilon = 0.1;                   // scratch: the learner's exploration
 };
 int run_rspace(const RSpaceOptions& options);
 int run_rspace_diagnose(const RSpaceOptions& options);
 int run_rspace_ablate(const RSpaceOptions& options);
 int run_rspace_refine(const RSpaceOptions& options);
+int run_rspace_scratch(const RSpaceOptions& options);
 
 }  // namespace rookie

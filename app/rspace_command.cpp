@@ -102,6 +102,7 @@ int run_rspace(const RSpaceOptions& o) {
     if (o.diagnose) return run_rspace_diagnose(o);
     if (o.ablate) return run_rspace_ablate(o);
     if (o.refine) return run_rspace_refine(o);
+    if (o.scratch) return run_rspace_scratch(o);
     RSpaceReport r;
     if (const auto refusal = survey_rspace_report(o.size, r)) return refuse("rspace", *refusal);
     if (o.json)

@@ -1,0 +1,87 @@
+// `rookie rspace scratch`: the representation learned from the candidate pool alone, exact
+// over seeds, and played on other boards (experiments/rspace_scratch.hpp), as text or JSON.
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+#include "app/exit_code.hpp"
+#include "app/json.hpp"
+#include "app/list_flags.hpp"
+#include "app/refuse.hpp"
+#include "base/statistics.hpp"
+#include "experiments/rspace_scratch.hpp"
+#include "store/rookie_db.hpp"
+
+namespace rookie {
+
+namespace {
+
+std::string cell(const SeedSummary& s) {
+    return std::isfinite(s.mean) ? fmt::format("{:.3f} [{:.3f}, {:.3f}]", s.mean, s.lo, s.hi)
+                                 : "draws";
+}
+
+double median_of(const std::vector<ScratchRun>& runs, const auto& get) {
+    std::vector<double> v;
+    for (const auto& r : runs) v.push_back(double(get(r)));
+    return median(v);
+}
+
+void print_text(const ScratchReport& r) {
+    const auto& o = r.options;
+    fmt::print(
+        "learned from scratch on {}x{} (the candidate pool's predicates over afterstates; no "
+        "hand-made relation, r-action or order), seeds {}..{} ({}): exact mean white moves "
+        "against the random king [95% bootstrap interval]\n\n",
+        o.size, o.size, o.seeds.front(), o.seeds.back(), o.seeds.size());
+    fmt::print("  {:>8}  {:>24}  {:>14}  {:>7}  {:>7}\n", "games", "learned", "draw prob.",
+               "leaves", "splits");
+    for (std::size_t c = 0; c < o.games.size(); ++c)
+        fmt::print("  {:>8}  {:>24}  {:>14.6f}  {:>7.0f}  {:>7.0f}\n", o.games[c],
+                   cell(r.summary[c]),
+                   median_of(r.runs, [&](const auto& x) { return x.exact[c].draw_probability; }),
+                   median_of(r.runs, [&](const auto& x) { return x.leaves[c]; }),
+                   median_of(r.runs, [&](const auto& x) { return x.splits[c]; }));
+    fmt::print("  the hand-made strategy on {}x{}: {:.4f}\n", o.size, o.size, r.handmade);
+    for (std::size_t b = 0; b < o.play_on.size(); ++b)
+        fmt::print(
+            "\n  played on {}x{}: {} (draw prob., median {:.6f}); the hand-made strategy "
+            "there: {:.4f}\n",
+            o.play_on[b], o.play_on[b], cell(r.played_on_summary[b]),
+            median_of(r.runs, [&](const auto& x) { return x.played_on[b].draw_probability; }),
+            r.handmade_on[b]);
+    fmt::print(
+        "\n(draw probability, leaves reached and splits: medians over the seeds; learning CPU "
+        "a run, median {:.2f} s; {:.0f} s in all)\n",
+        median_of(r.runs, [](const auto& x) { return x.cpu_seconds; }), r.seconds);
+}
+
+}  // namespace
+
+int run_rspace_scratch(const RSpaceOptions& o) {
+    const auto lists = parse_seeds_and_games("rspace scratch", o.ablate_seeds, o.ablate_games);
+    if (!lists) return code(ExitCode::Usage);
+    ScratchOptions request{.database = store::database_path(o.db),
+                           .size = o.size,
+                           .play_on = o.play_on,
+                           .seeds = lists->seeds,
+                           .games = lists->games,
+                           .threads = o.threads,
+                           .quiet = o.quiet || o.json};
+    request.settings.epsilon = o.epsilon;
+    request.settings.block = o.block;
+    request.settings.max_splits = o.max_splits;
+    ScratchReport r;
+    if (const auto refusal = learn_from_scratch(request, r))
+        return refuse("rspace scratch", *refusal);
+    if (o.json)
+        print_json(scratch_json(r));
+    else
+        print_text(r);
+    return code(ExitCode::Success);
+}
+
+}  // namespace rookie

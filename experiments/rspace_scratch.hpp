@@ -1,0 +1,73 @@
+#pragma once
+// The representation learned from scratch (`rookie rspace scratch`, issue 27's points 4 and 5):
+// domains/krk/scratch.hpp's learner, with no hand-made relation, r-action or order, on the
+// seeds asked for, its greedy policy evaluated exactly against the random king at each
+// checkpoint (the tablebase judging only afterwards), and the final policies also played on
+// other boards (`play_on`): a representation learned on one board, played on another.
+//
+// A policy that may hang the rook has a draw probability above 0; its mean counts the moves of
+// the games that end in a draw too, so both are reported side by side.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "base/statistics.hpp"
+#include "domains/krk/scratch.hpp"
+#include "experiments/refusal.hpp"
+
+namespace rookie {
+
+struct ScratchOptions {
+    std::filesystem::path database;
+    int size = 8;                      // the board learned on
+    std::vector<int> play_on;          // other boards the final policies are played on
+    std::vector<std::uint64_t> seeds;  // the command's default: the evaluation seeds 101-110
+    std::vector<long> games;           // checkpoints evaluated, ascending
+    krk::ScratchSettings settings;
+    unsigned threads = 0;  // runs side by side (0: one per core)
+    bool quiet = false;
+};
+
+/// An exact evaluation of one policy on one board.
+struct ScratchFigure {
+    double mean = 0;              // expected white moves (+inf: a start never ends)
+    double draw_probability = 0;  // the mean over the starts
+    long forced_draw_starts = 0;
+};
+
+struct ScratchRun {
+    std::uint64_t seed = 0;
+    std::vector<ScratchFigure> exact;  // per checkpoint, on the board learned on
+    std::vector<long> leaves, splits;  // per checkpoint
+    std::vector<ScratchFigure> played_on;  // per board of play_on, the final policy
+    double cpu_seconds = 0;                // learning only
+};
+
+struct ScratchReport {
+    ScratchOptions options;
+    std::vector<ScratchRun> runs;
+    std::vector<SeedSummary> summary;            // per checkpoint: the means
+    std::vector<SeedSummary> played_on_summary;  // per board of play_on
+    std::vector<double> handmade_on;  // the hand-made strategy's exact mean on each board of
+                                      // play_on (a reference, not learned)
+    double handmade = 0;              // and on the board learned on
+    double seconds = 0;
+};
+
+/// Runs the experiment. Refused (Usage) for a board outside 3..16, no seeds, checkpoints not
+/// positive and ascending, or settings out of range; throws store::StoreError when the database
+/// is refused.
+[[nodiscard]] std::optional<Refusal> learn_from_scratch(const ScratchOptions& o,
+                                                        ScratchReport& out);
+
+/// {"size", "play_on", "games", "seeds", "settings", "checkpoints": [per checkpoint {"games",
+/// "mean", "lo", "hi", "seeds", "draw_probability", "leaves", "splits"}], "played_on": [per
+/// board {"size", "mean", "lo", "hi", "seeds", "draw_probability", "handmade"}], "handmade",
+/// "cpu_seconds", "seconds"}; a figure that is infinite is null.
+[[nodiscard]] nlohmann::ordered_json scratch_json(const ScratchReport& r);
+
+}  // namespace rookie
