@@ -622,10 +622,10 @@ void add_rspace_scratch(CLI::App* parent, RSpaceOptions& o) {
         ->capture_default_str();
     scratch->add_option("--games", o.ablate_games, "Game counts evaluated, ascending")
         ->capture_default_str();
-    scratch->add_option("--block", o.block, "Games between two rounds of splits")
+    scratch->add_option("--block", o.scratch_block, "Games between two rounds of splits")
         ->check(CLI::Range(1L, 10'000'000L))
         ->capture_default_str();
-    scratch->add_option("--max-splits", o.max_splits, "Splits a round at most")
+    scratch->add_option("--max-splits", o.scratch_max_splits, "Splits a round at most")
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();
     scratch->add_option("--epsilon", o.epsilon, "The learner's exploration rate")

@@ -160,6 +160,8 @@ struct RSpaceOptions {
     unsigned threads = 0;                   // ablate: variants side by side (0: cores)
     std::vector<int> play_on;               // scratch: boards the final policies play on
     double epsilon = 0.1;                   // scratch: the learner's exploration
+    long scratch_block = 500;               // scratch: games between rounds of splits
+    int scratch_max_splits = 50;            // scratch: splits a round at most
 };
 int run_rspace(const RSpaceOptions& options);
 int run_rspace_diagnose(const RSpaceOptions& options);

@@ -55,8 +55,9 @@ void print_text(const ScratchReport& r) {
             r.handmade_on[b]);
     fmt::print(
         "\n(draw probability, leaves reached and splits: medians over the seeds; learning CPU "
-        "a run, median {:.2f} s; {:.0f} s in all)\n",
-        median_of(r.runs, [](const auto& x) { return x.cpu_seconds; }), r.seconds);
+        "a run, median: {:.2f} s to {} games; {:.0f} s in all)\n",
+        median_of(r.runs, [](const auto& x) { return x.cpu_seconds.back(); }), o.games.back(),
+        r.seconds);
 }
 
 }  // namespace
@@ -72,8 +73,8 @@ int run_rspace_scratch(const RSpaceOptions& o) {
                            .threads = o.threads,
                            .quiet = o.quiet || o.json};
     request.settings.epsilon = o.epsilon;
-    request.settings.block = o.block;
-    request.settings.max_splits = o.max_splits;
+    request.settings.block = o.scratch_block;
+    request.settings.max_splits = o.scratch_max_splits;
     ScratchReport r;
     if (const auto refusal = learn_from_scratch(request, r))
         return refuse("rspace scratch", *refusal);

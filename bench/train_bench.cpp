@@ -7,6 +7,7 @@
 #include "base/statistics.hpp"
 #include "base/stopwatch.hpp"
 #include "domains/krk/domain.hpp"
+#include "domains/krk/scratch.hpp"
 #include "domains/krk/shield.hpp"
 #include "experiments/rspace_refine.hpp"
 #include "learner/train.hpp"
@@ -65,6 +66,26 @@ std::vector<BenchFigure> refined_figures(const krk::KrkTables& tables, int repea
          "<= 10 s"}};
 }
 
+// The representation learned from scratch (`rookie rspace scratch`, its default settings): the
+// pool's predicates of every afterstate, tabulated once, and a run of 5,000 games.
+std::vector<BenchFigure> scratch_figures(const PositionGraph& graph, int repeat) {
+    const auto start = Clock::now();
+    const std::vector<std::uint64_t> pool = krk::black_pool_masks(graph);
+    const double tabulate = seconds_since(start);
+    std::vector<double> cpu;
+    for (int r = 0; r < repeat; ++r) {
+        krk::ScratchLearner<Position> learner(graph, pool, {}, std::uint64_t(r + 1));
+        const double begun = thread_cpu_seconds();
+        learner.play_until(5000);
+        cpu.push_back(thread_cpu_seconds() - begun);
+    }
+    return {
+        {"tabulate the pool's predicates of all black-to-move positions", tabulate * 1e3, "ms", ""},
+        {"a run of 5,000 games learned from scratch (rspace scratch's defaults), CPU, one "
+         "core",
+         median(cpu), "s", ""}};
+}
+
 }  // namespace
 
 std::vector<BenchFigure> run_train_bench(int repeat) {
@@ -121,6 +142,7 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
          ""},
         {"KRK training games per second, relations computed each step", median(slow), "/s", ""}};
     for (BenchFigure& f : refined_figures(tables, repeat)) out.push_back(std::move(f));
+    for (BenchFigure& f : scratch_figures(graph, repeat)) out.push_back(std::move(f));
     for (BenchFigure& f : sized_train_figures(repeat, Games)) out.push_back(std::move(f));
     return out;
 }

@@ -11,7 +11,6 @@
 #include <fmt/format.h>
 
 #include "base/stopwatch.hpp"
-#include "board/movegen.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/tablebase_source.hpp"
 #include "tablebase/evaluate.hpp"
@@ -30,31 +29,11 @@ ScratchFigure figure_of(const ExactEvaluation& e) {
             .forced_draw_starts = long(e.forced_draw_starts)};
 }
 
-ScratchFigure exact_on(const PositionGraph& g, std::span<const std::uint64_t> pool,
+template <class Graph>
+ScratchFigure exact_on(const Graph& g, std::span<const std::uint64_t> pool,
                        const krk::ScratchPolicy& learned) {
-    const MovePolicy policy = [&](const Position& p, MoveDistribution& out) {
-        thread_local std::vector<int> chosen;
-        const std::uint32_t w = g.id(p);
-        learned.greedy(g, pool, g.white_targets(w), chosen);
-        const auto moves = g.white_moves(w);
-        for (const int k : chosen) out.add(moves[std::size_t(k)]);
-    };
-    return figure_of(evaluate_exact(g, policy, Defender::Random, PolicySymmetry::Symmetric));
-}
-
-ScratchFigure exact_on(const sized::SizedGraph& g, std::span<const std::uint64_t> pool,
-                       const krk::ScratchPolicy& learned) {
-    const SizedMovePolicy policy = [&](const sized::Position& p, SizedMoveDistribution& out) {
-        thread_local std::vector<int> chosen;
-        thread_local std::vector<std::uint32_t> targets;
-        const std::uint32_t w = g.id(p);
-        const auto legal = sized::legal_moves(p);
-        targets.clear();
-        for (const auto m : legal) targets.push_back(g.target(w, m));
-        learned.greedy(g, pool, targets, chosen);
-        for (const int k : chosen) out.add(legal[std::size_t(k)]);
-    };
-    return figure_of(evaluate_exact(g, policy, Defender::Random, PolicySymmetry::Symmetric));
+    return figure_of(evaluate_exact(g, krk::scratch_move_policy(g, pool, learned), Defender::Random,
+                                    PolicySymmetry::Symmetric));
 }
 
 // One run on board g: the exact figures at each checkpoint; the final policy into `learned`.
@@ -63,10 +42,12 @@ ScratchRun run(const Graph& g, std::span<const std::uint64_t> pool, const Scratc
                std::uint64_t seed, krk::ScratchPolicy& learned) {
     ScratchRun out{.seed = seed};
     krk::ScratchLearner<P> learner(g, pool, o.settings, seed);
+    double cpu = 0;
     for (const long mark : o.games) {
         const double begun = thread_cpu_seconds();
         learner.play_until(mark);
-        out.cpu_seconds += thread_cpu_seconds() - begun;
+        cpu += thread_cpu_seconds() - begun;
+        out.cpu_seconds.push_back(cpu);
         out.exact.push_back(exact_on(g, pool, learner.policy()));
         out.leaves.push_back(learner.leaves_reached());
         out.splits.push_back(long(learner.tree().splits()));
@@ -106,9 +87,9 @@ void play_on(int size, const ScratchOptions& o, const std::vector<krk::ScratchPo
         const Tablebase tb = load_tablebase(o.database, o.quiet);
         const PositionGraph g(tb);
         play(g);
-        handmade = evaluate_exact(g, krk::manual_policy(), Defender::Random,
-                                  PolicySymmetry::Symmetric)
-                       .mean_white_moves;
+        handmade =
+            evaluate_exact(g, krk::manual_policy(), Defender::Random, PolicySymmetry::Symmetric)
+                .mean_white_moves;
     } else {
         const sized::SizedTablebase tb = load_sized_tablebase(o.database, size, o.quiet);
         const sized::SizedGraph g(tb);
@@ -145,9 +126,9 @@ std::optional<Refusal> learn_from_scratch(const ScratchOptions& o, ScratchReport
         const Tablebase tb = load_tablebase(o.database, o.quiet);
         const PositionGraph g(tb);
         run_all<Position>(g, o, out, learned);
-        out.handmade = evaluate_exact(g, krk::manual_policy(), Defender::Random,
-                                      PolicySymmetry::Symmetric)
-                           .mean_white_moves;
+        out.handmade =
+            evaluate_exact(g, krk::manual_policy(), Defender::Random, PolicySymmetry::Symmetric)
+                .mean_white_moves;
     } else {
         const sized::SizedTablebase tb = load_sized_tablebase(o.database, o.size, o.quiet);
         const sized::SizedGraph g(tb);
@@ -182,8 +163,9 @@ Json scratch_json(const ScratchReport& r) {
     Json checkpoints = Json::array();
     for (std::size_t c = 0; c < o.games.size(); ++c) {
         Json seeds = Json::array(), draws = Json::array(), leaves = Json::array(),
-             splits = Json::array();
+             splits = Json::array(), cpu = Json::array();
         for (const auto& run : r.runs) {
+            cpu.push_back(run.cpu_seconds[c]);
             seeds.push_back(finite(run.exact[c].mean));
             draws.push_back(run.exact[c].draw_probability);
             leaves.push_back(run.leaves[c]);
@@ -197,7 +179,8 @@ Json scratch_json(const ScratchReport& r) {
                                {"seeds", std::move(seeds)},
                                {"draw_probability", std::move(draws)},
                                {"leaves", std::move(leaves)},
-                               {"splits", std::move(splits)}});
+                               {"splits", std::move(splits)},
+                               {"cpu_seconds", std::move(cpu)}});
     }
     Json played = Json::array();
     for (std::size_t b = 0; b < o.play_on.size(); ++b) {
@@ -215,8 +198,6 @@ Json scratch_json(const ScratchReport& r) {
                           {"draw_probability", std::move(draws)},
                           {"handmade", r.handmade_on[b]}});
     }
-    Json cpu = Json::array();
-    for (const auto& run : r.runs) cpu.push_back(run.cpu_seconds);
     const auto& s = o.settings;
     Json j;
     j["size"] = o.size;
@@ -231,7 +212,6 @@ Json scratch_json(const ScratchReport& r) {
     j["checkpoints"] = std::move(checkpoints);
     j["played_on"] = std::move(played);
     j["handmade"] = r.handmade;
-    j["cpu_seconds"] = std::move(cpu);
     j["seconds"] = r.seconds;
     return j;
 }

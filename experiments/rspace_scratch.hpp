@@ -41,10 +41,10 @@ struct ScratchFigure {
 
 struct ScratchRun {
     std::uint64_t seed = 0;
-    std::vector<ScratchFigure> exact;  // per checkpoint, on the board learned on
-    std::vector<long> leaves, splits;  // per checkpoint
+    std::vector<ScratchFigure> exact;      // per checkpoint, on the board learned on
+    std::vector<long> leaves, splits;      // per checkpoint
     std::vector<ScratchFigure> played_on;  // per board of play_on, the final policy
-    double cpu_seconds = 0;                // learning only
+    std::vector<double> cpu_seconds;       // learning only, up to each checkpoint
 };
 
 struct ScratchReport {
@@ -65,9 +65,9 @@ struct ScratchReport {
                                                         ScratchReport& out);
 
 /// {"size", "play_on", "games", "seeds", "settings", "checkpoints": [per checkpoint {"games",
-/// "mean", "lo", "hi", "seeds", "draw_probability", "leaves", "splits"}], "played_on": [per
-/// board {"size", "mean", "lo", "hi", "seeds", "draw_probability", "handmade"}], "handmade",
-/// "cpu_seconds", "seconds"}; a figure that is infinite is null.
+/// "mean", "lo", "hi", "seeds", "draw_probability", "leaves", "splits", "cpu_seconds": [each run's
+/// learning CPU up to there]}], "played_on": [per board {"size", "mean", "lo", "hi", "seeds",
+/// "draw_probability", "handmade"}], "handmade", "seconds"}; a figure that is infinite is null.
 [[nodiscard]] nlohmann::ordered_json scratch_json(const ScratchReport& r);
 
 }  // namespace rookie

@@ -796,6 +796,45 @@ TEST_CASE("rspace refine splits r-states as it plays, beside the hand-made r-spa
     }
 }
 
+TEST_CASE("rspace scratch learns from the pool alone and plays on another board", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    auto r = run_command(rookie_binary() +
+                         " rspace scratch --size 5 --play-on 6 --seeds 1-2 --games 400,800 "
+                         "--block 200 --max-splits 10 --json" +
+                         db);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("size") == 5);
+    REQUIRE(j.at("checkpoints").size() == 2);
+    const auto& last = j.at("checkpoints")[1];
+    CHECK(last.at("games") == 800);
+    REQUIRE(last.at("seeds").size() == 2);
+    for (std::size_t s = 0; s < 2; ++s) {
+        // Rounds at 200, 400 and 600 games, at most 10 splits each.
+        CHECK(last.at("splits")[s].get<int>() > 0);
+        CHECK(last.at("splits")[s].get<int>() <= 30);
+        CHECK(last.at("draw_probability")[s].get<double>() >= 0);
+        CHECK(last.at("draw_probability")[s].get<double>() <= 1);
+        CHECK(last.at("cpu_seconds")[s].get<double>() >=
+              j.at("checkpoints")[0].at("cpu_seconds")[s].get<double>());
+    }
+    REQUIRE(j.at("played_on").size() == 1);
+    CHECK(j.at("played_on")[0].at("size") == 6);
+    CHECK(j.at("played_on")[0].at("seeds").size() == 2);
+    CHECK(j.at("played_on")[0].at("handmade").get<double>() == Approx(7.6617).margin(1e-4));
+    for (const auto& bad :
+         {std::string(" rspace scratch --block 0"), std::string(" rspace scratch --games 600,300"),
+          std::string(" rspace scratch --size 17"), std::string(" rspace scratch --play-on 2"),
+          std::string(" rspace scratch --epsilon 1.5"),
+          std::string(" rspace scratch --seeds 3-1")}) {
+        r = run_command(rookie_binary() + bad + db);
+        INFO(bad);
+        CHECK(r.exit_code == 2);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+}
+
 TEST_CASE("sweep prints one job per run, runs them, and leaves databases alone", "[cli]") {
     rookie::testing::TempDir dir;
     const std::string runs = (dir / "runs").string();

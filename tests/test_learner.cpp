@@ -14,6 +14,7 @@
 #include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/refine.hpp"
+#include "domains/krk/scratch.hpp"
 #include "learner/flat.hpp"
 #include "learner/train.hpp"
 #include "relations/pool.hpp"
@@ -701,4 +702,79 @@ TEST_CASE("the n x n r-space tables and optimiser at n = 8 are the 8x8 ones", "[
     }
     CHECK(sized8.best == eight.best);
     CHECK(sized8.best_mean == Approx(eight.best_mean).margin(1e-9));
+}
+
+TEST_CASE("a pool tree's keys follow its splits, and say their path", "[learner]") {
+    krk::PoolTree t;
+    CHECK(t.leaf(0) == 1);
+    CHECK(t.leaf(~std::uint64_t{0}) == 1);
+    CHECK(t.describe(1) == "any");
+    t.split(1, 3);
+    CHECK(t.leaf(0) == 2);
+    CHECK(t.leaf(std::uint64_t{1} << 3) == 3);
+    CHECK(t.leaf(std::uint64_t{1} << 4) == 2);  // other predicates do not matter
+    t.split(3, 7);
+    CHECK(t.leaf((std::uint64_t{1} << 3) | (std::uint64_t{1} << 7)) == 7);
+    CHECK(krk::PoolTree::depth(7) == 2);
+    const auto& pool = krk::predicate_pool();
+    CHECK(t.describe(6) == pool[3].name() + " & !" + pool[7].name());
+    CHECK(t.describe(2) == "!" + pool[3].name());
+    CHECK(t.splits() == 2);
+}
+
+TEST_CASE("the scratch learner learns from its games, and its greedy policy is symmetric",
+          "[learner]") {
+    const sized::SizedTablebase tb = sized::build_sized_tablebase(5);
+    const sized::SizedGraph graph(tb);
+    const std::vector<std::uint64_t> pool = krk::black_pool_masks(graph);
+    REQUIRE(pool.size() == graph.black_count());
+    krk::ScratchSettings set;
+    set.block = 200;
+    set.max_splits = 10;
+    krk::ScratchLearner<sized::Position> learner(graph, pool, set, 5);
+    learner.play_until(300);
+    learner.play_until(1000);
+    CHECK(learner.games() == 1000);
+    CHECK(learner.tree().splits() > 0);
+    CHECK(learner.tree().splits() <= 40);  // rounds at 200, 400, 600 and 800, 10 splits each
+    CHECK(learner.transitions() > 1000);
+    // Checkpoints change nothing: the same seed in one go gives the same tree and values.
+    krk::ScratchLearner<sized::Position> once(graph, pool, set, 5);
+    once.play_until(1000);
+    const krk::ScratchPolicy a = learner.policy(), b = once.policy();
+    CHECK(a.tree.nodes() == b.tree.nodes());
+    CHECK(a.value == b.value);
+    for (const auto& [leaf, v] : a.value) {
+        CHECK(v >= 0);
+        CHECK(v <= krk::ScratchDrawMoves);
+    }
+    // Greedy: the moves into one leaf, the least valued; mate where there is one.
+    std::vector<int> chosen;
+    long mates = 0;
+    for (std::uint32_t w = 0; w < graph.white_count(); w += 97) {
+        const sized::Position p = graph.white_position(w);
+        std::vector<std::uint32_t> targets;
+        for (const auto m : sized::legal_moves(p)) targets.push_back(graph.target(w, m));
+        a.greedy(graph, pool, targets, chosen);
+        REQUIRE(!chosen.empty());
+        const bool can_mate = std::any_of(targets.begin(), targets.end(),
+                                          [&](std::uint32_t t) { return graph.black_mated(t); });
+        mates += can_mate;
+        for (const int k : chosen) {
+            const std::uint32_t t = targets[std::size_t(k)];
+            if (can_mate) CHECK(graph.black_mated(t));
+            if (!graph.black_mated(t) && !graph.black_stalemated(t))
+                CHECK(a.tree.leaf(pool[t]) == a.tree.leaf(pool[targets[std::size_t(chosen[0])]]));
+        }
+    }
+    CHECK(mates > 0);
+    // The policy reads symmetric predicates only: evaluated at one start of each class, it
+    // gives what it gives asked at every start.
+    const SizedMovePolicy policy = krk::scratch_move_policy(graph, pool, a);
+    const ExactEvaluation all = evaluate_exact(graph, policy, Defender::Random);
+    const ExactEvaluation classes =
+        evaluate_exact(graph, policy, Defender::Random, PolicySymmetry::Symmetric);
+    CHECK(all.forced_draw_starts == classes.forced_draw_starts);
+    if (!all.forced_draw_starts) CHECK(all.mean_white_moves == Approx(classes.mean_white_moves));
+    CHECK(all.draw_probability_mean == Approx(classes.draw_probability_mean).margin(1e-9));
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 
 #include "board/movegen.hpp"
@@ -81,22 +82,30 @@ std::span<const std::uint32_t> ScratchLearner<P>::targets_of(std::uint32_t w) co
 }
 
 template <class P>
-const std::vector<std::uint32_t>& ScratchLearner<P>::offers(std::uint32_t w) const {
-    auto [it, fresh] = offers_.try_emplace(w);
+std::uint32_t ScratchLearner<P>::slot(std::uint32_t w) const {
+    const auto [it, fresh] = slot_of_.try_emplace(w, std::uint32_t(slot_start_.size()));
     if (fresh) {
-        for (const std::uint32_t b : targets_of(w)) {
-            const std::uint32_t l = leaf_of(b);
-            if (std::find(it->second.begin(), it->second.end(), l) == it->second.end())
-                it->second.push_back(l);
-        }
+        slot_start_.push_back(w);
+        slot_offers_.emplace_back();
+        fill_offers(it->second);
     }
     return it->second;
 }
 
 template <class P>
-double ScratchLearner<P>::best_offer(std::uint32_t w, const std::vector<double>& v) const {
+void ScratchLearner<P>::fill_offers(std::uint32_t s) const {
+    std::vector<std::uint32_t>& out = slot_offers_[s];
+    out.clear();
+    for (const std::uint32_t b : targets_of(slot_start_[s])) {
+        const std::uint32_t l = leaf_of(b);
+        if (std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+    }
+}
+
+template <class P>
+double ScratchLearner<P>::best_offer(std::uint32_t s, const std::vector<double>& v) const {
     double best = ScratchDrawMoves;
-    for (const std::uint32_t l : offers(w)) best = std::min(best, v[l]);
+    for (const std::uint32_t l : slot_offers_[s]) best = std::min(best, v[l]);
     return best;
 }
 
@@ -105,10 +114,16 @@ void ScratchLearner<P>::record(std::uint32_t b, std::uint32_t next) {
     record_.push_back({b, next});
     Leaf& l = leaves_[leaf_of(b)];
     ++l.n;
-    if (next == NoId)
+    if (next == NoId) {
         ++l.captures;
+        return;
+    }
+    const std::uint32_t k = slot(next);
+    const auto [it, fresh] = l.at.try_emplace(k, std::uint32_t(l.next.size()));
+    if (fresh)
+        l.next.emplace_back(k, 1);
     else
-        ++l.next[next];
+        ++l.next[it->second].second;
 }
 
 template <class P>
@@ -116,10 +131,11 @@ void ScratchLearner<P>::play_game() {
     std::uint32_t w = graph_.id(BoardTypes<P>::random_start(rng_, graph_.size()));
     std::vector<std::uint32_t> moves;
     for (int played = 0; played < 50; ++played) {
-        const auto& offered = offers(w);
+        const auto& offered = slot_offers_[slot(w)];
         std::uint32_t chosen = offered.front();
         if (std::uniform_real_distribution<double>(0, 1)(rng_) < set_.epsilon) {
-            chosen = offered[std::uniform_int_distribution<std::size_t>(0, offered.size() - 1)(rng_)];
+            chosen =
+                offered[std::uniform_int_distribution<std::size_t>(0, offered.size() - 1)(rng_)];
         } else {
             for (const std::uint32_t l : offered)
                 if (v_[l] < v_[chosen]) chosen = l;
@@ -182,10 +198,19 @@ typename ScratchLearner<P>::Candidate ScratchLearner<P>::best_split(
     const std::vector<double>& y) const {
     Candidate best{0, leaf, -1};
     if (PoolTree::depth(leaves_[leaf].key) >= PoolTree::MaxDepth) return best;
-    const std::size_t pool_size = predicate_pool().size();
-    for (std::size_t c = 0; c < pool_size; ++c) {
-        std::array<Side, 2> side;
-        for (const std::size_t i : records) side[pool_[record_[i].b] >> c & 1].add(y[i]);
+    // The side where each predicate holds, summed over its set bits; the other is the rest.
+    constexpr std::size_t PoolSize = 64;
+    std::array<Side, PoolSize> holds{};
+    Side all;
+    for (const std::size_t i : records) {
+        all.add(y[i]);
+        for (std::uint64_t m = pool_[record_[i].b]; m; m &= m - 1)
+            holds[std::size_t(std::countr_zero(m))].add(y[i]);
+    }
+    for (std::size_t c = 0; c < predicate_pool().size(); ++c) {
+        const std::array<Side, 2> side{
+            Side{all.n - holds[c].n, all.sum - holds[c].sum, all.squares - holds[c].squares},
+            holds[c]};
         if (side[0].n < set_.min_samples || side[1].n < set_.min_samples) continue;
         const double d = side[0].mean() - side[1].mean();
         if (std::abs(d) <=
@@ -205,7 +230,7 @@ void ScratchLearner<P>::grow() {
     std::vector<double> y(record_.size());
     for (std::size_t i = 0; i < record_.size(); ++i) {
         const Record& r = record_[i];
-        y[i] = r.next == NoId ? ScratchDrawMoves : 1 + best_offer(r.next, v_);
+        y[i] = r.next == NoId ? ScratchDrawMoves : 1 + best_offer(slot(r.next), v_);
         by_leaf[leaf_of(r.b)].push_back(i);
     }
     // The largest gain first; a leaf split, its halves are candidates in the same round.
@@ -248,10 +273,11 @@ void ScratchLearner<P>::grow() {
 template <class P>
 void ScratchLearner<P>::rebuild() {
     std::fill(b_leaf_.begin(), b_leaf_.end(), Unknown);
-    offers_.clear();
+    for (std::uint32_t k = 0; k < slot_start_.size(); ++k) fill_offers(k);
     for (Leaf& l : leaves_) {
         l.n = l.captures = 0;
         l.next.clear();
+        l.at.clear();
     }
     std::vector<Record> all;
     all.swap(record_);
@@ -276,6 +302,31 @@ ScratchPolicy ScratchLearner<P>::policy() const {
     for (std::size_t i = 0; i < leaves_.size(); ++i)
         if (leaves_[i].key) out.value[leaves_[i].key] = v[i];
     return out;
+}
+
+MovePolicy scratch_move_policy(const PositionGraph& g, std::span<const std::uint64_t> pool,
+                               const ScratchPolicy& learned) {
+    return [&g, pool, &learned](const Position& p, MoveDistribution& out) {
+        thread_local std::vector<int> chosen;
+        const std::uint32_t w = g.id(p);
+        learned.greedy(g, pool, g.white_targets(w), chosen);
+        const auto moves = g.white_moves(w);
+        for (const int k : chosen) out.add(moves[std::size_t(k)]);
+    };
+}
+
+SizedMovePolicy scratch_move_policy(const sized::SizedGraph& g, std::span<const std::uint64_t> pool,
+                                    const ScratchPolicy& learned) {
+    return [&g, pool, &learned](const sized::Position& p, SizedMoveDistribution& out) {
+        thread_local std::vector<int> chosen;
+        thread_local std::vector<std::uint32_t> targets;
+        const std::uint32_t w = g.id(p);
+        const auto legal = sized::legal_moves(p);
+        targets.clear();
+        for (const auto m : legal) targets.push_back(g.target(w, m));
+        learned.greedy(g, pool, targets, chosen);
+        for (const int k : chosen) out.add(legal[std::size_t(k)]);
+    };
 }
 
 template <class Graph>

@@ -32,9 +32,11 @@
 #include <span>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "tablebase/board_types.hpp"
+#include "tablebase/policy.hpp"
 
 namespace rookie::krk {
 
@@ -81,8 +83,8 @@ struct ScratchPolicy {
 
 struct ScratchSettings {
     double epsilon = 0.1;
-    long block = 1000;     // games between two rounds of splits
-    int max_splits = 20;   // splits a round at most
+    long block = 500;      // games between two rounds of splits
+    int max_splits = 50;   // splits a round at most
     int min_samples = 30;  // recorded afterstates on each side of a split at least
     double significance = 3;
     int sweep_every = 10;  // games between two sweeps of value iteration while playing
@@ -116,7 +118,8 @@ class ScratchLearner {
     struct Leaf {
         PoolTree::Key key = 0;  // 0: the rules' two, or an inner node
         long n = 0, captures = 0;
-        std::unordered_map<std::uint32_t, std::uint32_t> next;  // start -> times reached
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> next;  // (start's slot, times)
+        std::unordered_map<std::uint32_t, std::uint32_t> at;        // slot -> its place in next
     };
     struct Record {
         std::uint32_t b, next;  // next: the start black's reply led to, NoId: the rook taken
@@ -129,9 +132,11 @@ class ScratchLearner {
     Candidate best_split(std::uint32_t leaf, const std::vector<std::size_t>& records,
                          const std::vector<double>& y) const;
     std::uint32_t leaf_of(std::uint32_t b) const;  // cached until the tree grows
-    const std::vector<std::uint32_t>& offers(std::uint32_t w) const;
+    // A start reached is a slot: its offered leaves, kept until the tree grows.
+    std::uint32_t slot(std::uint32_t w) const;
+    void fill_offers(std::uint32_t slot) const;
     std::span<const std::uint32_t> targets_of(std::uint32_t w) const;
-    double best_offer(std::uint32_t w, const std::vector<double>& v) const;
+    double best_offer(std::uint32_t slot, const std::vector<double>& v) const;
     void play_game();
     void record(std::uint32_t b, std::uint32_t next);
     double sweep(std::vector<double>& v) const;  // one of value iteration; the largest change
@@ -151,7 +156,9 @@ class ScratchLearner {
     long games_ = 0, grown_ = 0;
     // Caches, cleared when the tree grows.
     mutable std::vector<std::uint32_t> b_leaf_;
-    mutable std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> offers_;
+    mutable std::unordered_map<std::uint32_t, std::uint32_t> slot_of_;
+    mutable std::vector<std::uint32_t> slot_start_;
+    mutable std::vector<std::vector<std::uint32_t>> slot_offers_;
     mutable std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> targets_;
 };
 
@@ -182,6 +189,15 @@ void ScratchPolicy::greedy(const Graph& graph, std::span<const std::uint64_t> po
         }
     }
 }
+
+/// The greedy policy as a move policy on a board, for the exact evaluator and for play. It
+/// keeps references to its arguments, which must outlive it.
+[[nodiscard]] MovePolicy scratch_move_policy(const PositionGraph& graph,
+                                             std::span<const std::uint64_t> black_pool,
+                                             const ScratchPolicy& policy);
+[[nodiscard]] SizedMovePolicy scratch_move_policy(const sized::SizedGraph& graph,
+                                                  std::span<const std::uint64_t> black_pool,
+                                                  const ScratchPolicy& policy);
 
 /// The pool's predicates of every black position of a graph, as bits.
 template <class Graph>
