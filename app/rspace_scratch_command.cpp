@@ -46,6 +46,10 @@ void print_text(const ScratchReport& r) {
                    median_of(r.runs, [&](const auto& x) { return x.leaves[c]; }),
                    median_of(r.runs, [&](const auto& x) { return x.splits[c]; }));
     fmt::print("  the hand-made strategy on {}x{}: {:.4f}\n", o.size, o.size, r.handmade);
+    fmt::print(
+        "  the final policies, bare, against the optimal defender: it holds {:.0f} starts "
+        "(median over the seeds) to a draw\n",
+        median_of(r.runs, [](const auto& x) { return x.against_optimal.forced_draw_starts; }));
     for (std::size_t b = 0; b < o.play_on.size(); ++b)
         fmt::print(
             "\n  played on {}x{}: {} (draw prob., median {:.6f}); the hand-made strategy "

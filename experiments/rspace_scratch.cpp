@@ -31,9 +31,12 @@ ScratchFigure figure_of(const ExactEvaluation& e) {
 
 template <class Graph>
 ScratchFigure exact_on(const Graph& g, std::span<const std::uint64_t> pool,
-                       const krk::ScratchPolicy& learned) {
-    return figure_of(evaluate_exact(g, krk::scratch_move_policy(g, pool, learned), Defender::Random,
-                                    PolicySymmetry::Symmetric));
+                       const krk::ScratchPolicy& learned, Defender defender = Defender::Random) {
+    const ExactEvaluation e = evaluate_exact(g, krk::scratch_move_policy(g, pool, learned),
+                                             defender, PolicySymmetry::Symmetric);
+    ScratchFigure f = figure_of(e);
+    if (defender == Defender::Optimal) f.mean = e.mean_white_moves;  // over the others
+    return f;
 }
 
 // One run on board g: the exact figures at each checkpoint; the final policy into `learned`.
@@ -53,6 +56,7 @@ ScratchRun run(const Graph& g, std::span<const std::uint64_t> pool, const Scratc
         out.splits.push_back(long(learner.tree().splits()));
     }
     learned = learner.policy();
+    out.against_optimal = exact_on(g, pool, learned, Defender::Optimal);
     return out;
 }
 
@@ -182,6 +186,11 @@ Json scratch_json(const ScratchReport& r) {
                                {"splits", std::move(splits)},
                                {"cpu_seconds", std::move(cpu)}});
     }
+    Json held = Json::array(), held_mean = Json::array();
+    for (const auto& run : r.runs) {
+        held.push_back(run.against_optimal.forced_draw_starts);
+        held_mean.push_back(finite(run.against_optimal.mean));
+    }
     Json played = Json::array();
     for (std::size_t b = 0; b < o.play_on.size(); ++b) {
         Json seeds = Json::array(), draws = Json::array();
@@ -210,6 +219,8 @@ Json scratch_json(const ScratchReport& r) {
                      {"min_samples", s.min_samples},
                      {"significance", s.significance}};
     j["checkpoints"] = std::move(checkpoints);
+    j["against_optimal"] = {{"forced_draw_starts", std::move(held)},
+                            {"mean", std::move(held_mean)}};
     j["played_on"] = std::move(played);
     j["handmade"] = r.handmade;
     j["seconds"] = r.seconds;

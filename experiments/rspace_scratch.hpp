@@ -44,6 +44,8 @@ struct ScratchRun {
     std::vector<ScratchFigure> exact;      // per checkpoint, on the board learned on
     std::vector<long> leaves, splits;      // per checkpoint
     std::vector<ScratchFigure> played_on;  // per board of play_on, the final policy
+    ScratchFigure against_optimal;         // the final policy, bare, against the optimal
+                                           // defender on the board learned on
     std::vector<double> cpu_seconds;       // learning only, up to each checkpoint
 };
 
@@ -66,7 +68,8 @@ struct ScratchReport {
 
 /// {"size", "play_on", "games", "seeds", "settings", "checkpoints": [per checkpoint {"games",
 /// "mean", "lo", "hi", "seeds", "draw_probability", "leaves", "splits", "cpu_seconds": [each run's
-/// learning CPU up to there]}], "played_on": [per board {"size", "mean", "lo", "hi", "seeds",
+/// learning CPU up to there]}], "against_optimal": {"forced_draw_starts": [per seed], "mean":
+/// [per seed, over the other starts]}, "played_on": [per board {"size", "mean", "lo", "hi", "seeds",
 /// "draw_probability", "handmade"}], "handmade", "seconds"}; a figure that is infinite is null.
 [[nodiscard]] nlohmann::ordered_json scratch_json(const ScratchReport& r);
 
