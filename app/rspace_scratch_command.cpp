@@ -13,6 +13,7 @@
 #include "app/refuse.hpp"
 #include "base/statistics.hpp"
 #include "experiments/rspace_scratch.hpp"
+#include "relations/pool.hpp"
 #include "store/rookie_db.hpp"
 
 namespace rookie {
@@ -28,6 +29,22 @@ double median_of(const std::vector<ScratchRun>& runs, const auto& get) {
     std::vector<double> v;
     for (const auto& r : runs) v.push_back(double(get(r)));
     return median(v);
+}
+
+// The top of a tree: its nodes' predicates to `depth` levels, indented, "no" before "yes".
+void print_tree(const krk::PoolTree& t, krk::PoolTree::Key node, int depth, int indent) {
+    const auto it = t.nodes().find(node);
+    if (it == t.nodes().end() || depth == 0) return;
+    fmt::print("  {:{}}{}?\n", "", indent, krk::predicate_pool()[std::size_t(it->second)].name());
+    for (const int side : {0, 1}) {
+        const krk::PoolTree::Key child = 2 * node + krk::PoolTree::Key(side);
+        const bool inner = t.nodes().count(child) > 0;
+        fmt::print("  {:{}}{}:{}\n", "", indent + 2, side ? "yes" : "no",
+                   !inner      ? " a leaf"
+                   : depth > 1 ? ""
+                               : " split further");
+        print_tree(t, child, depth - 1, indent + 4);
+    }
 }
 
 void print_text(const ScratchReport& r) {
@@ -57,6 +74,9 @@ void print_text(const ScratchReport& r) {
             o.play_on[b], o.play_on[b], cell(r.played_on_summary[b]),
             median_of(r.runs, [&](const auto& x) { return x.played_on[b].draw_probability; }),
             r.handmade_on[b]);
+    fmt::print("\n  the first seed's tree, its first three levels (of {} splits):\n",
+               r.first.tree.splits());
+    print_tree(r.first.tree, 1, 3, 2);
     fmt::print(
         "\n(draw probability, leaves reached and splits: medians over the seeds; learning CPU "
         "a run, median: {:.2f} s to {} games; {:.0f} s in all)\n",

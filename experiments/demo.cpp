@@ -12,6 +12,7 @@
 #include "domains/krk/shield.hpp"
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
+#include "experiments/rspace_scratch.hpp"
 #include "experiments/strategies.hpp"
 #include "learner/model_learning.hpp"
 #include "store/rookie_db.hpp"
@@ -221,6 +222,23 @@ void best_rspace_figure(Session& s) {
     s.request.note("KRK: the best r-space policy by policy iteration");
 }
 
+// The representation learned from scratch, the pool alone over afterstates (docs/learner.md,
+// "Learned from scratch"): the evaluation seeds, 5,000 games each, on 8x8.
+void scratch_figures(Session& s) {
+    ScratchOptions o{.database = s.request.db, .games = {5000}, .quiet = true};
+    for (int i = 0; i < EvaluationSeeds; ++i)
+        o.seeds.push_back(FirstEvaluationSeed + std::uint64_t(i));
+    ScratchReport r;
+    if (const auto refused = learn_from_scratch(o, r)) throw std::runtime_error(refused->message);
+    s.out.scratch = r.summary.front();
+    for (const ScratchRun& run : r.runs) {
+        s.out.scratch_draw = std::max(s.out.scratch_draw, run.exact.front().draw_probability);
+        s.out.scratch_seconds += run.cpu_seconds.front() / EvaluationSeeds;
+    }
+    s.request.note(
+        fmt::format("KRK: learned from scratch ({} runs of 5,000 games)", EvaluationSeeds));
+}
+
 // Learn on 6x6, play on 8x8 and 12x12 with no further learning (docs/learner.md, "Board
 // sizes").
 void board_sizes(Session& s) {
@@ -292,6 +310,7 @@ std::optional<Refusal> run_demo_experiments(const DemoRequest& request, DemoSumm
         learned_figures(s);
         shield_figures(s);
         best_rspace_figure(s);
+        scratch_figures(s);
         board_sizes(s);
         small_figures(s);
     } catch (const Interrupted&) {

@@ -76,7 +76,11 @@ struct DemoSummary {
     SeedSummary small_on_own, small_on_8;
     double small_on_12 = 0, manual_12 = 0, small_learning_seconds = 0;
     ExperimentFigures model_runs;  // the default method's runs, assessed every 500 games
-    DqnFigures dqn;                // the deep-RL baseline
+    // Learned from scratch (rspace scratch's defaults, 5,000 games, the evaluation seeds): the
+    // means, the largest draw probability of a seed, the mean CPU seconds of a run.
+    SeedSummary scratch;
+    double scratch_draw = 0, scratch_seconds = 0;
+    DqnFigures dqn;  // the deep-RL baseline
 };
 
 /// Runs the demo's experiments into `out`, each run stored in request.db as it ends. Refused

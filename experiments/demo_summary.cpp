@@ -70,6 +70,9 @@ void render_krk_random(const DemoSummary& f, Lines& line) {
          learned);
     line("  the same under the shield (as rookie plays it)", with_ci(f.shielded_random), "-");
     line("  best r-space policy found (policy iteration)", four(f.best_rspace), "-");
+    line("  learned from scratch (pool, afterstates), 5,000 games", with_ci(f.scratch), "-");
+    line("  ... its largest draw probability of a seed / CPU a run",
+         fmt::format("{:.5f} / {:.2f} s", f.scratch_draw, f.scratch_seconds), "-");
     line("  tablebase (DTM-optimal moves)", four(f.tablebase), "-");
     line("  the optimum (expectimax)", four(f.optimum), "-");
     const LossSplit split{f.optimum, f.best_rspace, f.model.mean};

@@ -13,6 +13,7 @@
 #include "base/stopwatch.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/tablebase_source.hpp"
+#include "relations/pool.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/graph.hpp"
 #include "tablebase/sized_graph.hpp"
@@ -141,6 +142,7 @@ std::optional<Refusal> learn_from_scratch(const ScratchOptions& o, ScratchReport
                                       PolicySymmetry::Symmetric)
                            .mean_white_moves;
     }
+    out.first = learned.front();
     for (std::size_t c = 0; c < o.games.size(); ++c) {
         std::vector<double> means;
         for (const auto& r : out.runs) means.push_back(r.exact[c].mean);
@@ -223,6 +225,11 @@ Json scratch_json(const ScratchReport& r) {
                             {"mean", std::move(held_mean)}};
     j["played_on"] = std::move(played);
     j["handmade"] = r.handmade;
+    Json tree = Json::array();
+    for (const auto& [node, c] : r.first.tree.nodes())
+        tree.push_back(
+            {{"node", node}, {"predicate", krk::predicate_pool()[std::size_t(c)].name()}});
+    j["tree"] = std::move(tree);
     j["seconds"] = r.seconds;
     return j;
 }

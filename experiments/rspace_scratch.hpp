@@ -57,6 +57,7 @@ struct ScratchReport {
     std::vector<double> handmade_on;  // the hand-made strategy's exact mean on each board of
                                       // play_on (a reference, not learned)
     double handmade = 0;              // and on the board learned on
+    krk::ScratchPolicy first;         // the first seed's final policy, to show what it learned
     double seconds = 0;
 };
 
@@ -69,8 +70,9 @@ struct ScratchReport {
 /// {"size", "play_on", "games", "seeds", "settings", "checkpoints": [per checkpoint {"games",
 /// "mean", "lo", "hi", "seeds", "draw_probability", "leaves", "splits", "cpu_seconds": [each run's
 /// learning CPU up to there]}], "against_optimal": {"forced_draw_starts": [per seed], "mean":
-/// [per seed, over the other starts]}, "played_on": [per board {"size", "mean", "lo", "hi", "seeds",
-/// "draw_probability", "handmade"}], "handmade", "seconds"}; a figure that is infinite is null.
+/// [per seed, over the other starts]}, "played_on": [per board {"size", "mean", "lo", "hi",
+/// "seeds", "draw_probability", "handmade"}], "handmade", "tree": the first seed's [{"node",
+/// "predicate"}] in node order, "seconds"}; a figure that is infinite is null.
 [[nodiscard]] nlohmann::ordered_json scratch_json(const ScratchReport& r);
 
 }  // namespace rookie

@@ -200,6 +200,8 @@ TEST_CASE("the demo's summary prints every section beside the paper's figures", 
     s.krk[learn::AlphaSchedule::Constant] = {.mean = 12.5};
     s.krk[learn::AlphaSchedule::Visits] = {.mean = 10.75};
     s.best_rspace = 7.75;
+    s.scratch = {.mean = 6.25};
+    s.scratch_draw = 0.0005;
     s.dqn.skipped = "not asked for";
     s.transfer = {Assessment{.mean = 13.5, .success = 0.75}};
     const std::string text = render_demo_summary(s);
@@ -207,8 +209,9 @@ TEST_CASE("the demo's summary prints every section beside the paper's figures", 
          {"\nrookie demo: the paper's experiments, exact figures (KRK: all 175,168 starts)\n\n",
           "    hand-made strategy ", " 14.646\n", "12.500 [0.000, 0.000]    12.07\n",
           "  learning loss: Q(lambda) (1/n) - best r-space found", " 3.0000        -\n",
-          "    not run: not asked for", "  Grid, 35 runs on 5 x 5:", " 0.7500        -\n",
-          "reports/demo/report.md. The policies are in 'somewhere.db'",
+          "  learned from scratch (pool, afterstates), 5,000 games", "6.250 [0.000, 0.000]",
+          "0.00050 / 0.00 s", "    not run: not asked for", "  Grid, 35 runs on 5 x 5:",
+          " 0.7500        -\n", "reports/demo/report.md. The policies are in 'somewhere.db'",
           "--policy best-random, rookie eval --domain taxi"})
         REQUIRE_THAT(text, Catch::Contains(part));
     // Every line of the table is aligned: what (58), rookie (24) and the paper's (8).
