@@ -631,6 +631,10 @@ void add_rspace_scratch(CLI::App* parent, RSpaceOptions& o) {
     scratch->add_option("--epsilon", o.epsilon, "The learner's exploration rate")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
+    scratch->add_option("--name", o.name,
+                        "Store the first seed's final policy under this name (eval, play and "
+                        "uci play it as --strategy scratch)");
+    scratch->add_flag("--force", o.force, "Replace a stored scratch policy of that name");
     scratch->add_option("--threads", o.threads, "Runs side by side (0: one per core)")
         ->check(CLI::Range(0u, 64u))
         ->capture_default_str();

@@ -20,19 +20,19 @@ namespace rookie {
 
 namespace {
 
-std::string cell(const SeedSummary& s) {
+std::string scratch_cell(const SeedSummary& s) {
     return std::isfinite(s.mean) ? fmt::format("{:.3f} [{:.3f}, {:.3f}]", s.mean, s.lo, s.hi)
                                  : "draws";
 }
 
-double median_of(const std::vector<ScratchRun>& runs, const auto& get) {
+double scratch_median(const std::vector<ScratchRun>& runs, const auto& get) {
     std::vector<double> v;
     for (const auto& r : runs) v.push_back(double(get(r)));
     return median(v);
 }
 
 // The top of a tree: its nodes' predicates to `depth` levels, indented, "no" before "yes".
-void print_tree(const krk::PoolTree& t, krk::PoolTree::Key node, int depth, int indent) {
+void print_scratch_tree(const krk::PoolTree& t, krk::PoolTree::Key node, int depth, int indent) {
     const auto it = t.nodes().find(node);
     if (it == t.nodes().end() || depth == 0) return;
     fmt::print("  {:{}}{}?\n", "", indent, krk::predicate_pool()[std::size_t(it->second)].name());
@@ -43,11 +43,11 @@ void print_tree(const krk::PoolTree& t, krk::PoolTree::Key node, int depth, int 
                    !inner      ? " a leaf"
                    : depth > 1 ? ""
                                : " split further");
-        print_tree(t, child, depth - 1, indent + 4);
+        print_scratch_tree(t, child, depth - 1, indent + 4);
     }
 }
 
-void print_text(const ScratchReport& r) {
+void print_scratch(const ScratchReport& r) {
     const auto& o = r.options;
     fmt::print(
         "learned from scratch on {}x{} (the candidate pool's predicates over afterstates; no "
@@ -57,30 +57,31 @@ void print_text(const ScratchReport& r) {
     fmt::print("  {:>8}  {:>24}  {:>14}  {:>7}  {:>7}\n", "games", "learned", "draw prob.",
                "leaves", "splits");
     for (std::size_t c = 0; c < o.games.size(); ++c)
-        fmt::print("  {:>8}  {:>24}  {:>14.6f}  {:>7.0f}  {:>7.0f}\n", o.games[c],
-                   cell(r.summary[c]),
-                   median_of(r.runs, [&](const auto& x) { return x.exact[c].draw_probability; }),
-                   median_of(r.runs, [&](const auto& x) { return x.leaves[c]; }),
-                   median_of(r.runs, [&](const auto& x) { return x.splits[c]; }));
+        fmt::print(
+            "  {:>8}  {:>24}  {:>14.6f}  {:>7.0f}  {:>7.0f}\n", o.games[c],
+            scratch_cell(r.summary[c]),
+            scratch_median(r.runs, [&](const auto& x) { return x.exact[c].draw_probability; }),
+            scratch_median(r.runs, [&](const auto& x) { return x.leaves[c]; }),
+            scratch_median(r.runs, [&](const auto& x) { return x.splits[c]; }));
     fmt::print("  the hand-made strategy on {}x{}: {:.4f}\n", o.size, o.size, r.handmade);
     fmt::print(
         "  the final policies, bare, against the optimal defender: it holds {:.0f} starts "
         "(median over the seeds) to a draw\n",
-        median_of(r.runs, [](const auto& x) { return x.against_optimal.forced_draw_starts; }));
+        scratch_median(r.runs, [](const auto& x) { return x.against_optimal.forced_draw_starts; }));
     for (std::size_t b = 0; b < o.play_on.size(); ++b)
         fmt::print(
             "\n  played on {}x{}: {} (draw prob., median {:.6f}); the hand-made strategy "
             "there: {:.4f}\n",
-            o.play_on[b], o.play_on[b], cell(r.played_on_summary[b]),
-            median_of(r.runs, [&](const auto& x) { return x.played_on[b].draw_probability; }),
+            o.play_on[b], o.play_on[b], scratch_cell(r.played_on_summary[b]),
+            scratch_median(r.runs, [&](const auto& x) { return x.played_on[b].draw_probability; }),
             r.handmade_on[b]);
     fmt::print("\n  the first seed's tree, its first three levels (of {} splits):\n",
                r.first.tree.splits());
-    print_tree(r.first.tree, 1, 3, 2);
+    print_scratch_tree(r.first.tree, 1, 3, 2);
     fmt::print(
         "\n(draw probability, leaves reached and splits: medians over the seeds; learning CPU "
         "a run, median: {:.2f} s to {} games; {:.0f} s in all)\n",
-        median_of(r.runs, [](const auto& x) { return x.cpu_seconds.back(); }), o.games.back(),
+        scratch_median(r.runs, [](const auto& x) { return x.cpu_seconds.back(); }), o.games.back(),
         r.seconds);
 }
 
@@ -95,7 +96,9 @@ int run_rspace_scratch(const RSpaceOptions& o) {
                            .seeds = lists->seeds,
                            .games = lists->games,
                            .threads = o.threads,
-                           .quiet = o.quiet || o.json};
+                           .quiet = o.quiet || o.json,
+                           .name = o.name,
+                           .force = o.force};
     request.settings.epsilon = o.epsilon;
     request.settings.block = o.scratch_block;
     request.settings.max_splits = o.scratch_max_splits;
@@ -105,7 +108,12 @@ int run_rspace_scratch(const RSpaceOptions& o) {
     if (o.json)
         print_json(scratch_json(r));
     else
-        print_text(r);
+        print_scratch(r);
+    if (!o.name.empty() && !o.json)
+        fmt::print(
+            "stored the first seed's final policy as '{}' (rookie eval --strategy scratch "
+            "--policy {})\n",
+            o.name, o.name);
     return code(ExitCode::Success);
 }
 

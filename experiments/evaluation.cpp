@@ -106,11 +106,12 @@ Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& d
     const auto shield = sized_shield(o.shield);
     if (!shield) return Refusal::usage(shield.error());
     // The policy before the tablebase: a missing one is reported before a table is built.
-    if (learned) try {
-            (void)load_krk_policy(db, o.policy);
-        } catch (const std::runtime_error& e) {
-            return Refusal::data(e.what());
-        }
+    try {
+        if (learned) (void)load_krk_policy(db, o.policy);
+        if (o.strategy == "scratch") (void)load_scratch(db, o.policy);
+    } catch (const std::runtime_error& e) {
+        return Refusal::data(e.what());
+    }
     const sized::SizedTablebase tb = load_sized_tablebase(db, n, quiet);
     SizedStrategyContext ctx(tb);
     ctx.set_policy_source(db, o.policy);
@@ -165,6 +166,11 @@ Evaluation krk_eval(const EvaluationOptions& o, const std::filesystem::path& db,
         shield = parse_shield(*o.shield);
         if (!shield) return Refusal::usage(fmt::format("unknown shield '{}'", *o.shield));
     }
+    if (o.strategy == "scratch") try {  // the policy before the tablebase, as sized_eval
+            (void)load_scratch(db, o.policy);
+        } catch (const std::runtime_error& e) {
+            return Refusal::data(e.what());
+        }
     const Tablebase tb = load_tablebase(db, quiet);
     StrategyContext ctx(tb);
     ctx.set_policy_source(db, o.policy);

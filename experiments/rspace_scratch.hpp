@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -30,6 +31,8 @@ struct ScratchOptions {
     krk::ScratchSettings settings;
     unsigned threads = 0;  // runs side by side (0: one per core)
     bool quiet = false;
+    std::string name;    // non-empty: the first seed's final policy stored under this name
+    bool force = false;  // replace a stored policy of that name
 };
 
 /// An exact evaluation of one policy on one board.
@@ -62,8 +65,9 @@ struct ScratchReport {
 };
 
 /// Runs the experiment. Refused (Usage) for a board outside 3..16, no seeds, checkpoints not
-/// positive and ascending, or settings out of range; throws store::StoreError when the database
-/// is refused.
+/// positive and ascending, or settings out of range; refused (Data) for a name already stored
+/// without `force`, before anything is learned; throws store::StoreError when the database is
+/// refused.
 [[nodiscard]] std::optional<Refusal> learn_from_scratch(const ScratchOptions& o,
                                                         ScratchReport& out);
 
@@ -74,5 +78,23 @@ struct ScratchReport {
 /// "seeds", "draw_probability", "handmade"}], "handmade", "tree": the first seed's [{"node",
 /// "predicate"}] in node order, "seconds"}; a figure that is infinite is null.
 [[nodiscard]] nlohmann::ordered_json scratch_json(const ScratchReport& r);
+
+/// A representation as the JSON text the store keeps: {"nodes": [[node, predicate index],
+/// ...], "values": [[leaf, value], ...]}, in key order.
+[[nodiscard]] std::string representation_text(const krk::ScratchPolicy& p);
+/// Its inverse; nullopt for text that is not one (not JSON, a key below 1, a predicate out of
+/// the pool, a value that is not a number in [0, 50]).
+[[nodiscard]] std::optional<krk::ScratchPolicy> parse_representation(const std::string& text);
+
+/// A stored representation learned from scratch, by name (empty: the newest), with the board it
+/// learned on. Throws std::runtime_error with a one-line reason when there is none, it was
+/// learned over another pool, or its representation is damaged; store::StoreError when the file
+/// is refused.
+struct StoredScratch {
+    std::string name;
+    int size = 8;
+    krk::ScratchPolicy policy;
+};
+[[nodiscard]] StoredScratch load_scratch(const std::filesystem::path& db, const std::string& name);
 
 }  // namespace rookie

@@ -24,6 +24,13 @@ const krk::BasicKrkTables<P>& BasicStrategyContext<P>::tables() {
 }
 
 template <class P>
+std::span<const std::uint64_t> BasicStrategyContext<P>::black_pool() {
+    if (!black_pool_)
+        black_pool_ = std::make_unique<std::vector<std::uint64_t>>(krk::black_pool_masks(graph()));
+    return *black_pool_;
+}
+
+template <class P>
 const krk::Certificate& BasicStrategyContext<P>::certificate() {
     if (!certificate_) certificate_ = std::make_unique<krk::Certificate>(tables());
     return *certificate_;
@@ -79,6 +86,12 @@ const learn::QTable& LearnedPolicySource::learned() {
     return *learned_;
 }
 
+const StoredScratch& LearnedPolicySource::scratch() {
+    if (!scratch_)
+        scratch_ = std::make_unique<StoredScratch>(load_scratch(policy_db_, policy_name_));
+    return *scratch_;
+}
+
 namespace {
 
 constexpr EnumName<ShieldMode> ShieldNames[] = {
@@ -108,6 +121,10 @@ const std::vector<StrategyInfo>& strategies() {
          "a stored rQ policy (--policy NAME, default the newest): greedy r-action, under the "
          "shield (--shield)",
          true},
+        {"scratch",
+         "a stored representation learned from scratch (rspace scratch --name; --policy NAME, "
+         "default the newest): the moves into its least-valued leaf, bare",
+         false, true},
         {"tablebase", "a DTM-optimal move, uniformly among ties", false, true},
         {"expectimax", "the move that minimises expected moves against the random king"},
     };
@@ -131,6 +148,11 @@ std::optional<MovePolicy> make_strategy(std::string_view name, StrategyContext& 
     }
     if (name == "tablebase") return tablebase_policy(ctx.tablebase());
     if (name == "expectimax") return ctx.expectimax().policy();
+    if (name == "scratch") {
+        // The policy first: a missing one is reported before the pool is tabulated.
+        const krk::ScratchPolicy& learned = ctx.scratch().policy;
+        return krk::scratch_move_policy(ctx.graph(), ctx.black_pool(), learned);
+    }
     return std::nullopt;
 }
 
@@ -190,6 +212,10 @@ std::optional<SizedMovePolicy> make_strategy(std::string_view name, SizedStrateg
     if (name == "manual") return krk::sized_manual_policy();
     if (name == "tablebase") return sized_tablebase_policy(ctx.tablebase());
     if (name == "expectimax") return sized_expectimax_policy(ctx.graph(), ctx.expectimax());
+    if (name == "scratch") {
+        const krk::ScratchPolicy& learned = ctx.scratch().policy;
+        return krk::scratch_move_policy(ctx.graph(), ctx.black_pool(), learned);
+    }
     if (name == "learned") {
         // The policy first: a missing one is reported before the shield's proof is computed.
         const learn::QTable& q = ctx.learned();

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "base/result.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/shield.hpp"
+#include "experiments/rspace_scratch.hpp"
 #include "rl/qtable.hpp"
 #include "tablebase/evaluate.hpp"
 
@@ -40,10 +42,14 @@ class LearnedPolicySource {
     /// The learned Q-table, loaded on first use; throws std::runtime_error if unavailable.
     [[nodiscard]] const learn::QTable& learned();
     [[nodiscard]] const std::string& learned_name() const { return learned_name_; }
-    /// Forgets the loaded Q-table: the next use reads it from the database again.
+    /// The representation learned from scratch that the `scratch` strategy plays (the same
+    /// source), loaded on first use; throws std::runtime_error if unavailable.
+    [[nodiscard]] const StoredScratch& scratch();
+    /// Forgets the loaded Q-table and representation: the next use reads them again.
     void forget_learned() {
         learned_.reset();
         learned_name_.clear();
+        scratch_.reset();
     }
     /// The shield the `learned` strategy plays under (default progress).
     void set_shield(ShieldMode mode) { shield_mode_ = mode; }
@@ -53,6 +59,7 @@ class LearnedPolicySource {
     std::filesystem::path policy_db_ = "rookie.db";
     std::string policy_name_, learned_name_;
     std::unique_ptr<learn::QTable> learned_;
+    std::unique_ptr<StoredScratch> scratch_;
     ShieldMode shield_mode_ = ShieldMode::Progress;
 };
 
@@ -70,6 +77,9 @@ class BasicStrategyContext : public LearnedPolicySource {
     /// The r-states, r-actions and replies of every position, tabulated (about a second on
     /// 8x8; shield.hpp gives the n x n costs).
     [[nodiscard]] const krk::BasicKrkTables<P>& tables();
+    /// The candidate pool's predicates of every black position (for the `scratch` strategy),
+    /// computed on first use (a tenth of a second on 8x8).
+    [[nodiscard]] std::span<const std::uint64_t> black_pool();
     /// The hand-made strategy's proof from the tables, computed on first use (a tenth of a
     /// second on 8x8).
     [[nodiscard]] const krk::Certificate& certificate();
@@ -92,6 +102,7 @@ class BasicStrategyContext : public LearnedPolicySource {
     const Tablebase& tb_;
     std::unique_ptr<Graph> graph_;
     std::unique_ptr<krk::BasicKrkTables<P>> tables_;
+    std::unique_ptr<std::vector<std::uint64_t>> black_pool_;
     std::unique_ptr<krk::Certificate> certificate_;
     std::unique_ptr<krk::BasicShield<P>> shield_;
     std::unique_ptr<krk::BasicShieldedGame<P>> game_;

@@ -51,8 +51,8 @@ constexpr std::string_view StartPos = "rnbqkbnr/pppppppp/8/8/8/8/PPPPPPPP/RNBQKB
 
 // The strategies the Strategy option offers (experiments/strategies.hpp makes each), the
 // default first.
-constexpr std::array<std::string_view, 4> UciStrategies = {"tablebase", "manual", "learned",
-                                                           "random"};
+constexpr std::array<std::string_view, 5> UciStrategies = {"tablebase", "manual", "learned",
+                                                           "scratch", "random"};
 
 // The principal variation: `move`, then best play by both sides, in the original colours.
 std::string principal_variation(const Tablebase& tb, const OrientedPosition& o, Move move) {
@@ -200,9 +200,10 @@ void UciEngine::set_option(std::string_view args) {
         if (std::find(UciStrategies.begin(), UciStrategies.end(), v) != UciStrategies.end())
             strategy_ = v;
         else
-            send(fmt::format(
-                "info string Strategy must be tablebase, manual, learned or random, not '{}'",
-                value));
+            send(
+                fmt::format("info string Strategy must be tablebase, manual, learned, scratch or "
+                            "random, not '{}'",
+                            value));
     } else if (name == "policy") {
         policy_ = value;
     } else if (name == "shield") {
@@ -378,7 +379,17 @@ Move UciEngine::strategy_move(const Tablebase& tb, const Position& p) {
     MoveDistribution dist;
     (*policy)(p, dist);
     const Move move = dist.sample(rng_);
-    if (strategy_ != "random") {
+    if (strategy_ == "scratch" && !fallback) {
+        // The learned view of the choice: the leaf its move leads to, and that leaf's value.
+        const krk::ScratchPolicy& learned = context.scratch().policy;
+        const std::uint32_t b = context.graph().id(make_move(p, move));
+        const krk::PoolTree::Key leaf = learned.tree.leaf(context.black_pool()[b]);
+        const auto value = learned.value.find(leaf);
+        send(context.graph().black_mated(b)
+                 ? std::string("info string leaf mate")
+                 : fmt::format("info string leaf {} value {:.3f}", learned.tree.describe(leaf),
+                               value == learned.value.end() ? 0.0 : value->second));
+    } else if (strategy_ != "random") {
         // The relational view of the choice: the r-state and the r-action it played.
         const krk::Analysis a = krk::analyse(p);
         const krk::RState s = krk::rstate(p, a);

@@ -178,6 +178,8 @@ std::optional<std::string> Engine::plan(const MoveRequest& r, int size, Plan& ou
     if (!find_strategy(out.strategy))
         return fmt::format("unknown strategy '{}' (expected one of {})", out.strategy,
                            strategy_list());
+    if (out.strategy == "scratch")
+        return "strategy 'scratch' is not served yet (rookie eval, play and uci play it)";
     if (size != 8 && out.strategy == "expectimax")
         return "strategy 'expectimax' is served on 8x8 only (its n x n values take minutes)";
     if (out.strategy != "learned") return std::nullopt;

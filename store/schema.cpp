@@ -196,6 +196,22 @@ ALTER TABLE policy DROP COLUMN taxi_variant;
 ALTER TABLE policy DROP COLUMN board_size;
 )",
                     environment_from("defender", "grid_size", "taxi_variant", "board_size")),
+        // 9 -> 10: representations learned from scratch, each with its greedy policy's values.
+        R"(CREATE TABLE scratch_policy (
+  id                INTEGER PRIMARY KEY,
+  name              TEXT NOT NULL UNIQUE,
+  size              INTEGER NOT NULL,
+  pool_hash         TEXT NOT NULL,
+  seed              INTEGER NOT NULL,
+  games             INTEGER NOT NULL,
+  settings          TEXT NOT NULL,
+  representation    TEXT NOT NULL,
+  mean_white_moves  REAL,
+  draw_probability  REAL NOT NULL,
+  learning_seconds  REAL NOT NULL,
+  created_at        TEXT NOT NULL
+);
+)",
     };
     return all;
 }

@@ -823,6 +823,36 @@ TEST_CASE("rspace scratch learns from the pool alone and plays on another board"
     CHECK(j.at("played_on")[0].at("size") == 6);
     CHECK(j.at("played_on")[0].at("seeds").size() == 2);
     CHECK(j.at("played_on")[0].at("handmade").get<double>() == Approx(7.6617).margin(1e-4));
+    // Stored under a name, the first seed's final policy plays in eval and uci as it was
+    // evaluated; the name is not taken twice without --force.
+    const std::string learn = rookie_binary() +
+                              " rspace scratch --size 5 --seeds 4 --games 600 --block 200 "
+                              "--max-splits 10 --name tiny --json" +
+                              db;
+    r = run_command(learn);
+    REQUIRE(r.exit_code == 0);
+    const double learned =
+        nlohmann::json::parse(r.out).at("checkpoints")[0].at("seeds")[0].get<double>();
+    r = run_command(rookie_binary() + " eval --size 5 --strategy scratch --policy tiny --json" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    CHECK(nlohmann::json::parse(r.out).at("mean_white_moves").get<double>() ==
+          Approx(learned).epsilon(1e-12));
+    r = run_command(learn);
+    CHECK(r.exit_code == 3);
+    CHECK_THAT(r.err, Catch::Contains("scratch policy 'tiny' exists; use --force"));
+    CHECK(run_command(learn + " --force").exit_code == 0);
+    r = run_command(rookie_binary() + " eval --size 5 --strategy scratch --policy other" + db);
+    CHECK(r.exit_code == 3);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_THAT(r.err, Catch::Contains("no policy learned from scratch named 'other'"));
+    r = run_command(rookie_binary() + " uci",
+                    "setoption name Strategy value scratch\nsetoption name Database value " +
+                        (dir / "r.db").string() +
+                        "\nposition fen 8/8/8/4k3/8/8/8/R3K3 w - - 0 1\ngo\nquit\n");
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("info string leaf "));
+    CHECK_THAT(r.out, Catch::Contains("bestmove "));
     for (const auto& bad :
          {std::string(" rspace scratch --block 0"), std::string(" rspace scratch --games 600,300"),
           std::string(" rspace scratch --size 17"), std::string(" rspace scratch --play-on 2"),

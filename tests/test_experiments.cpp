@@ -11,6 +11,7 @@
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/registry.hpp"
+#include "experiments/rspace_scratch.hpp"
 #include "ractions/ractions.hpp"
 #include "store/database.hpp"
 #include "store/schema.hpp"
@@ -320,4 +321,25 @@ TEST_CASE("the rank correlation is Spearman's, ties at their mean rank", "[exper
     CHECK(std::isnan(rank_correlation({1, 1, 1}, {1, 2, 3})));  // one distinct value
     CHECK(std::isnan(rank_correlation({1}, {2})));
     CHECK(std::isnan(rank_correlation({1, 2}, {1, 2, 3})));  // sizes differ
+}
+
+TEST_CASE("a representation learned from scratch round-trips as text, and damaged text is refused",
+          "[learner]") {
+    krk::ScratchPolicy p;
+    p.tree.split(1, 5);
+    p.tree.split(3, 63);
+    p.value = {{2, 4.5}, {6, 0.0}, {7, 50.0}};
+    const std::string text = representation_text(p);
+    const auto back = parse_representation(text);
+    REQUIRE(back);
+    CHECK(back->tree.nodes() == p.tree.nodes());
+    CHECK(back->value == p.value);
+    for (const char* bad :
+         {"", "[]", "{\"nodes\":[]}", "{\"nodes\":[[1,64]],\"values\":[]}",
+          "{\"nodes\":[[0,1]],\"values\":[]}", "{\"nodes\":[[1,-1]],\"values\":[]}",
+          "{\"nodes\":[],\"values\":[[2,51]]}", "{\"nodes\":[],\"values\":[[2,\"x\"]]}",
+          "{\"nodes\":[[1,2.5]],\"values\":[]}", "{\"nodes\":[[1099511627776,2]],\"values\":[]}"}) {
+        INFO(bad);
+        CHECK_FALSE(parse_representation(bad));
+    }
 }

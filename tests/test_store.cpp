@@ -9,6 +9,7 @@
 #include "store/policy_table.hpp"
 #include "store/rookie_db.hpp"
 #include "store/schema.hpp"
+#include "store/scratch_table.hpp"
 #include "store/sized_tablebase_table.hpp"
 #include "store/tablebase_table.hpp"
 #include "tablebase/retrograde.hpp"
@@ -460,4 +461,42 @@ TEST_CASE("baseline runs round-trip and a run of the same name is replaced", "[s
     CHECK(back[0].curve[0].mates == 12);
     CHECK(back[0].curve[2].forced_draws == 1000);
     CHECK(db.query_int("SELECT count(*) FROM baseline_curve") == 3);
+}
+
+TEST_CASE("scratch policies round-trip, the newest first, one of the same name replaced",
+          "[store]") {
+    TempDir dir;
+    auto db = open_for_writing(dir / "s.db");
+    REQUIRE(list_scratch_policies(db).empty());
+    REQUIRE_FALSE(load_scratch_policy(db, ""));
+    ScratchPolicyRow row{.name = "a",
+                         .size = 6,
+                         .pool_hash = "0123456789abcdef",
+                         .seed = 7,
+                         .games = 500,
+                         .settings = R"({"epsilon":0.1})",
+                         .representation = R"({"nodes":[[1,3]],"values":[[2,4.5],[3,7.25]]})",
+                         .mean_white_moves = std::nan(""),
+                         .draw_probability = 0.25,
+                         .learning_seconds = 1.5};
+    save_scratch_policy(db, row);
+    row.name = "b";
+    row.mean_white_moves = 6.5;
+    save_scratch_policy(db, row);
+    row.games = 900;
+    save_scratch_policy(db, row);  // replaces b
+    const auto all = list_scratch_policies(db);
+    REQUIRE(all.size() == 2);
+    CHECK(all[0].name == "b");  // the newest first
+    CHECK(all[0].games == 900);
+    CHECK(all[0].representation.empty());  // listed without it
+    const auto a = load_scratch_policy(db, "a");
+    REQUIRE(a);
+    CHECK(a->size == 6);
+    CHECK(a->seed == 7);
+    CHECK(std::isnan(a->mean_white_moves));  // looping: NULL, read as NaN
+    CHECK(a->draw_probability == 0.25);
+    CHECK(a->representation == R"({"nodes":[[1,3]],"values":[[2,4.5],[3,7.25]]})");
+    CHECK(load_scratch_policy(db, "")->name == "b");
+    CHECK_FALSE(load_scratch_policy(db, "c"));
 }

@@ -7,6 +7,7 @@
 
 #include "board/movegen.hpp"
 #include "relations/pool.hpp"
+#include "rl/fingerprint.hpp"
 #include "tablebase/graph.hpp"
 #include "tablebase/sized_graph.hpp"
 
@@ -14,11 +15,11 @@ namespace rookie::krk {
 
 namespace {
 
-constexpr std::uint32_t NoId = 0xFFFFFFFF;
-constexpr std::uint32_t Unknown = 0xFFFFFFFE;
+constexpr std::uint32_t NoStart = 0xFFFFFFFF;
+constexpr std::uint32_t UnknownLeaf = 0xFFFFFFFE;
 
 // A side of a candidate split: its afterstates' count, and the sum and squares of their targets.
-struct Side {
+struct SplitSide {
     double n = 0, sum = 0, squares = 0;
     void add(double y) {
         ++n;
@@ -56,13 +57,13 @@ ScratchLearner<P>::ScratchLearner(const Graph& graph, std::span<const std::uint6
     leaves_.push_back({.key = 1});  // the root
     v_ = {0, ScratchDrawMoves, 0};
     index_[1] = 2;
-    b_leaf_.assign(graph.black_count(), Unknown);
+    b_leaf_.assign(graph.black_count(), UnknownLeaf);
 }
 
 template <class P>
 std::uint32_t ScratchLearner<P>::leaf_of(std::uint32_t b) const {
     std::uint32_t& cached = b_leaf_[b];
-    if (cached != Unknown) return cached;
+    if (cached != UnknownLeaf) return cached;
     if (graph_.black_mated(b)) return cached = MateLeaf;
     if (graph_.black_stalemated(b)) return cached = StalemateLeaf;
     return cached = index_.at(tree_.leaf(pool_[b]));
@@ -114,7 +115,7 @@ void ScratchLearner<P>::record(std::uint32_t b, std::uint32_t next) {
     record_.push_back({b, next});
     Leaf& l = leaves_[leaf_of(b)];
     ++l.n;
-    if (next == NoId) {
+    if (next == NoStart) {
         ++l.captures;
         return;
     }
@@ -150,7 +151,7 @@ void ScratchLearner<P>::play_game() {
         const auto k = std::size_t(
             std::uniform_int_distribution<int>(0, graph_.black_move_count(b) - 1)(rng_));
         if (k >= replies.size()) {  // the rook taken
-            record(b, NoId);
+            record(b, NoStart);
             return;
         }
         record(b, replies[k]);
@@ -200,16 +201,16 @@ typename ScratchLearner<P>::Candidate ScratchLearner<P>::best_split(
     if (PoolTree::depth(leaves_[leaf].key) >= PoolTree::MaxDepth) return best;
     // The side where each predicate holds, summed over its set bits; the other is the rest.
     constexpr std::size_t PoolSize = 64;
-    std::array<Side, PoolSize> holds{};
-    Side all;
+    std::array<SplitSide, PoolSize> holds{};
+    SplitSide all;
     for (const std::size_t i : records) {
         all.add(y[i]);
         for (std::uint64_t m = pool_[record_[i].b]; m; m &= m - 1)
             holds[std::size_t(std::countr_zero(m))].add(y[i]);
     }
     for (std::size_t c = 0; c < predicate_pool().size(); ++c) {
-        const std::array<Side, 2> side{
-            Side{all.n - holds[c].n, all.sum - holds[c].sum, all.squares - holds[c].squares},
+        const std::array<SplitSide, 2> side{
+            SplitSide{all.n - holds[c].n, all.sum - holds[c].sum, all.squares - holds[c].squares},
             holds[c]};
         if (side[0].n < set_.min_samples || side[1].n < set_.min_samples) continue;
         const double d = side[0].mean() - side[1].mean();
@@ -230,7 +231,7 @@ void ScratchLearner<P>::grow() {
     std::vector<double> y(record_.size());
     for (std::size_t i = 0; i < record_.size(); ++i) {
         const Record& r = record_[i];
-        y[i] = r.next == NoId ? ScratchDrawMoves : 1 + best_offer(slot(r.next), v_);
+        y[i] = r.next == NoStart ? ScratchDrawMoves : 1 + best_offer(slot(r.next), v_);
         by_leaf[leaf_of(r.b)].push_back(i);
     }
     // The largest gain first; a leaf split, its halves are candidates in the same round.
@@ -272,7 +273,7 @@ void ScratchLearner<P>::grow() {
 
 template <class P>
 void ScratchLearner<P>::rebuild() {
-    std::fill(b_leaf_.begin(), b_leaf_.end(), Unknown);
+    std::fill(b_leaf_.begin(), b_leaf_.end(), UnknownLeaf);
     for (std::uint32_t k = 0; k < slot_start_.size(); ++k) fill_offers(k);
     for (Leaf& l : leaves_) {
         l.n = l.captures = 0;
@@ -327,6 +328,15 @@ SizedMovePolicy scratch_move_policy(const sized::SizedGraph& g, std::span<const 
         learned.greedy(g, pool, targets, chosen);
         for (const int k : chosen) out.add(legal[std::size_t(k)]);
     };
+}
+
+std::string pool_fingerprint() {
+    std::vector<std::string> texts;
+    for (const PoolPredicate& c : predicate_pool()) {
+        texts.push_back(c.name());
+        texts.push_back(c.meaning());
+    }
+    return learn::fingerprint(std::vector<std::string_view>(texts.begin(), texts.end()));
 }
 
 template <class Graph>

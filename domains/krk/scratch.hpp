@@ -199,6 +199,10 @@ void ScratchPolicy::greedy(const Graph& graph, std::span<const std::uint64_t> po
                                                   std::span<const std::uint64_t> black_pool,
                                                   const ScratchPolicy& policy);
 
+/// The candidate pool's fingerprint (each predicate's name and meaning, in order): a stored
+/// representation whose fingerprint differs was learned over another pool.
+[[nodiscard]] std::string pool_fingerprint();
+
 /// The pool's predicates of every black position of a graph, as bits.
 template <class Graph>
 [[nodiscard]] std::vector<std::uint64_t> black_pool_masks(const Graph& graph);
