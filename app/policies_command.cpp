@@ -1,13 +1,17 @@
 // `rookie policies`: the stored policies of a database, as a table or JSON
-// (experiments/training_json.hpp).
+// (experiments/training_json.hpp), and as text the representations learned from scratch.
+
+#include <cmath>
 
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
+#include "domains/krk/scratch.hpp"
 #include "experiments/training_json.hpp"
 #include "store/rookie_db.hpp"
+#include "store/scratch_table.hpp"
 
 namespace rookie {
 
@@ -26,20 +30,37 @@ void render_text(const std::vector<store::PolicyRow>& rows) {
     }
 }
 
+// The representations learned from scratch (rspace scratch --name), played as --strategy scratch.
+void render_scratch(const std::vector<store::ScratchPolicyRow>& rows) {
+    fmt::print("\nlearned from scratch (--strategy scratch --policy NAME):\n");
+    fmt::print("{:<28} {:>6} {:>9} {:>6} {:>10} {:>10} {}\n", "name", "board", "games", "seed",
+               "mean", "draw prob.", "created");
+    for (const auto& r : rows)
+        fmt::print(
+            "{:<28} {:>6} {:>9} {:>6} {:>10} {:>10.6f} {}{}\n", r.name,
+            fmt::format("{}x{}", r.size, r.size), r.games, r.seed,
+            std::isfinite(r.mean_white_moves) ? fmt::format("{:.4f}", r.mean_white_moves) : "loops",
+            r.draw_probability, r.created_at,
+            r.pool_hash == krk::pool_fingerprint() ? "" : "  (other pool: refused)");
+}
+
 }  // namespace
 
 int run_policies(const PoliciesOptions& o) {
     const auto path = store::database_path(o.db);
     auto db = store::open_for_reading(path);
     const auto rows = db ? store::list_policies(*db) : std::vector<store::PolicyRow>{};
+    const auto scratch =
+        db ? store::list_scratch_policies(*db) : std::vector<store::ScratchPolicyRow>{};
     if (o.json) {
         Json list = Json::array();
         for (const auto& r : rows) list.push_back(policy_row_json(r));
         print_json(list);
-    } else if (rows.empty()) {
+    } else if (rows.empty() && scratch.empty()) {
         fmt::print("no policies in '{}'\n", path.string());
     } else {
-        render_text(rows);
+        if (!rows.empty()) render_text(rows);
+        if (!scratch.empty()) render_scratch(scratch);
     }
     return code(ExitCode::Success);
 }

@@ -842,6 +842,9 @@ TEST_CASE("rspace scratch learns from the pool alone and plays on another board"
     CHECK(r.exit_code == 3);
     CHECK_THAT(r.err, Catch::Contains("scratch policy 'tiny' exists; use --force"));
     CHECK(run_command(learn + " --force").exit_code == 0);
+    r = run_command(rookie_binary() + " policies" + db);
+    CHECK_THAT(r.out, Catch::Contains("learned from scratch (--strategy scratch --policy NAME):"));
+    CHECK_THAT(r.out, Catch::Contains("tiny "));
     r = run_command(rookie_binary() + " eval --size 5 --strategy scratch --policy other" + db);
     CHECK(r.exit_code == 3);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
