@@ -225,7 +225,12 @@ void best_rspace_figure(Session& s) {
 // The representation learned from scratch, the pool alone over afterstates (docs/learner.md,
 // "Learned from scratch"): the evaluation seeds, 5,000 games each, on 8x8.
 void scratch_figures(Session& s) {
-    ScratchOptions o{.database = s.request.db, .games = {5000}, .quiet = true};
+    // The first seed's policy is stored for the report, eval, play and uci.
+    ScratchOptions o{.database = s.request.db,
+                     .games = {5000},
+                     .quiet = true,
+                     .name = "demo-scratch",
+                     .force = true};
     for (int i = 0; i < EvaluationSeeds; ++i)
         o.seeds.push_back(FirstEvaluationSeed + std::uint64_t(i));
     ScratchReport r;

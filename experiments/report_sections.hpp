@@ -42,6 +42,9 @@ void ladder_report(ReportInput& in, ReportOutput& out);
 /// probability of improvement, performance profiles. Absent without rookie's ladder runs and
 /// one baseline's.
 void compare_report(ReportInput& in, ReportOutput& out);
+/// KRK: every stored representation learned from scratch (rspace scratch --name), played on 8x8
+/// exactly against the random king and, bare, against the optimal defender. Absent without one.
+void scratch_report(ReportInput& in, ReportOutput& out);
 /// The grid world: the largest relational experiment's curves and its policy on 25 x 20.
 void grid_report(ReportInput& in, ReportOutput& out);
 /// The taxi: rQ-learning against the flat baseline on the classic taxi, and the transfer of

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "store/baseline_table.hpp"
 #include "store/rookie_db.hpp"
 #include "tests/run_command.hpp"
@@ -92,7 +94,10 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
              // Names from the database go into CSV cells and file names.
              std::string("train --episodes 300 --curve-every ") + (fewer ? "300" : "100") +
                  " --name 'q\"x, y' --experiment '../e\"x'",
-             "train --size 5 --episodes 300 --checkpoint-every 300 --name small"}) {
+             "train --size 5 --episodes 300 --checkpoint-every 300 --name small",
+             // A representation learned from scratch on 5x5, which the report plays on 8x8.
+             "rspace scratch --size 5 --seeds 3 --games 400 --block 100 --max-splits 5 --name "
+             "sc --json"}) {
         const auto r = run_command(rookie_binary() + " " + train + " --quiet" + db);
         INFO(train << ": " << r.err);
         REQUIRE(r.exit_code == 0);
@@ -137,6 +142,15 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
     REQUIRE(std::stod(at100[6]) <= std::stod(at100[5]));  // lo <= mean <= hi
     REQUIRE(std::stod(at100[5]) <= std::stod(at100[7]));
     REQUIRE_THAT(md, Catch::Contains("## The tablebase"));
+    // The representation learned from scratch, played on 8x8 as eval plays it.
+    REQUIRE_THAT(md, Catch::Contains("## Learned from scratch"));
+    const auto scratch =
+        run_command(rookie_binary() + " eval --strategy scratch --policy sc --json --quiet" + db);
+    REQUIRE(scratch.exit_code == 0);
+    REQUIRE_THAT(md, Catch::Contains("| sc | 5x5 | 400 | 3 | "));
+    REQUIRE_THAT(md, Catch::Contains(fmt::format(" | {:.3f} | {:.5f} | ",
+                                                 json_number(scratch.out, "mean_white_moves"),
+                                                 json_number(scratch.out, "draw_probability"))));
     REQUIRE_THAT(md, Catch::Contains("differ from the reference in 0 of 34 bins"));
 
     // The deep-RL baseline beside the rQ-learning runs on 8x8 against the random king.
