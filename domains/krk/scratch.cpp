@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "board/movegen.hpp"
+#include "board/rules.hpp"
 #include "relations/pool.hpp"
 #include "rl/fingerprint.hpp"
 #include "tablebase/graph.hpp"
@@ -131,7 +132,8 @@ template <class P>
 void ScratchLearner<P>::play_game() {
     std::uint32_t w = graph_.id(BoardTypes<P>::random_start(rng_, graph_.size()));
     std::vector<std::uint32_t> moves;
-    for (int played = 0; played < 50; ++played) {
+    // The fifty-move rule: no mate by white's 50th move is a draw.
+    for (int played = 0; played < FiftyMoveLimit; ++played) {
         const auto& offered = slot_offers_[slot(w)];
         std::uint32_t chosen = offered.front();
         if (std::uniform_real_distribution<double>(0, 1)(rng_) < set_.epsilon) {
