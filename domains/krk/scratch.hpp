@@ -14,8 +14,9 @@
 // black's reply led to (the rook taken, or the next start), recorded; a leaf's value is the
 // mean over its recorded afterstates of DrawMoves after the rook is taken and otherwise
 // 1 + the least value among the leaves the next start offers, capped at DrawMoves (a loop
-// counts as a draw), by value iteration. It plays epsilon-greedily on those values (a leaf
-// never reached counts 0: optimism explores it). Every `block` games it grows the tree: for
+// counts as a draw), by value iteration. It plays epsilon-greedily on those values (the root
+// starts at 0, which optimism explores; a split's halves start at their parent's value, and keep
+// it while no afterstate of theirs is recorded). Every `block` games it grows the tree: for
 // each leaf, the pool predicate that best splits its recorded afterstates' targets (the largest
 // reduction of their squared error, each side at least `min_samples` afterstates and the two
 // sides' means `significance` standard errors apart, Welch), the `max_splits` largest
@@ -72,7 +73,7 @@ class PoolTree {
 /// the board's symmetries.
 struct ScratchPolicy {
     PoolTree tree;
-    std::unordered_map<PoolTree::Key, double> value;  // per leaf; a leaf never reached: 0
+    std::unordered_map<PoolTree::Key, double> value;  // per leaf (one not in it: 0)
 
     /// `mated`, `stalemated`, `pool`: of each target (black position) in turn. Read-only, so
     /// the exact evaluator may ask from several threads.
