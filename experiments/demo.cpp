@@ -224,7 +224,7 @@ void best_rspace_figure(Session& s) {
 
 // The representation learned from scratch, the pool alone over afterstates (docs/learner.md,
 // "Learned from scratch"): the evaluation seeds, 5,000 games each, on 8x8.
-void scratch_figures(Session& s) {
+void scratch_demo_figures(Session& s) {
     // The first seed's policy is stored for the report, eval, play and uci.
     ScratchOptions o{.database = s.request.db,
                      .games = {5000},
@@ -315,7 +315,7 @@ std::optional<Refusal> run_demo_experiments(const DemoRequest& request, DemoSumm
         learned_figures(s);
         shield_figures(s);
         best_rspace_figure(s);
-        scratch_figures(s);
+        scratch_demo_figures(s);
         board_sizes(s);
         small_figures(s);
     } catch (const Interrupted&) {
