@@ -95,7 +95,7 @@ TEST_CASE("uci: handshake, options and isready", "[uci]") {
     for (const auto& l : e.seen) {
         strategy |= l ==
                     "option name Strategy type combo default tablebase var tablebase var manual "
-                    "var learned var random";
+                    "var learned var scratch var random";
         policy |= l.rfind("option name Policy type string", 0) == 0;
         shield |= l ==
                   "option name Shield type combo default progress var progress var budget "
