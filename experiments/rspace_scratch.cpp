@@ -57,11 +57,11 @@ ScratchRun scratch_run(const Graph& g, std::span<const std::uint64_t> pool, cons
         learner.play_until(mark);
         cpu += thread_cpu_seconds() - begun;
         out.cpu_seconds.push_back(cpu);
-        out.exact.push_back(scratch_exact(g, pool, learner.policy()));
+        learned = learner.policy();  // the last checkpoint's is the final one
+        out.exact.push_back(scratch_exact(g, pool, learned));
         out.leaves.push_back(learner.leaves_reached());
         out.splits.push_back(long(learner.tree().splits()));
     }
-    learned = learner.policy();
     out.against_optimal = scratch_exact(g, pool, learned, Defender::Optimal);
     return out;
 }
@@ -126,17 +126,19 @@ std::optional<Refusal> check_scratch(const ScratchOptions& o) {
     return std::nullopt;
 }
 
-}  // namespace
+// The learner's settings, as the JSON output and the stored row give them.
+Json scratch_settings_json(const krk::ScratchSettings& s) {
+    return {{"epsilon", s.epsilon},
+            {"block", s.block},
+            {"max_splits", s.max_splits},
+            {"min_samples", s.min_samples},
+            {"significance", s.significance}};
+}
 
 // The first seed's final policy, stored under o.name.
 void store_first(store::Database& db, const ScratchOptions& o, const ScratchReport& r) {
     const ScratchRun& run = r.runs.front();
-    const krk::ScratchSettings& s = o.settings;
-    const Json settings = {{"epsilon", s.epsilon},
-                           {"block", s.block},
-                           {"max_splits", s.max_splits},
-                           {"min_samples", s.min_samples},
-                           {"significance", s.significance}};
+    const Json settings = scratch_settings_json(o.settings);
     store::save_scratch_policy(db, {.name = o.name,
                                     .size = o.size,
                                     .pool_hash = krk::pool_fingerprint(),
@@ -148,6 +150,8 @@ void store_first(store::Database& db, const ScratchOptions& o, const ScratchRepo
                                     .draw_probability = run.exact.back().draw_probability,
                                     .learning_seconds = run.cpu_seconds.back()});
 }
+
+}  // namespace
 
 std::optional<Refusal> learn_from_scratch(const ScratchOptions& o, ScratchReport& out) {
     if (auto refused = check_scratch(o)) return refused;
@@ -317,17 +321,12 @@ Json scratch_json(const ScratchReport& r) {
         held.push_back(run.against_optimal.forced_draw_starts);
         held_mean.push_back(finite_scratch(run.against_optimal.mean));
     }
-    const auto& s = o.settings;
     Json j;
     j["size"] = o.size;
     j["play_on"] = o.play_on;
     j["games"] = o.games;
     j["seeds"] = o.seeds;
-    j["settings"] = {{"epsilon", s.epsilon},
-                     {"block", s.block},
-                     {"max_splits", s.max_splits},
-                     {"min_samples", s.min_samples},
-                     {"significance", s.significance}};
+    j["settings"] = scratch_settings_json(o.settings);
     j["checkpoints"] = scratch_checkpoints_json(r);
     j["against_optimal"] = {{"forced_draw_starts", std::move(held)},
                             {"mean", std::move(held_mean)}};
