@@ -3,7 +3,7 @@ find_package(Threads REQUIRED)
 
 add_library(rookie_app STATIC
   cli.cpp json.cpp list_flags.cpp perft_command.cpp bench_command.cpp demo_command.cpp
-  tablebase_command.cpp eval_command.cpp explain_command.cpp rspace_ablate_command.cpp rspace_command.cpp rspace_diagnose_command.cpp rspace_refine_command.cpp rspace_scratch_command.cpp train_command.cpp policies_command.cpp
+  tablebase_command.cpp eval_command.cpp explain_command.cpp rspace_ablate_command.cpp rspace_command.cpp rspace_diagnose_command.cpp rspace_refine_command.cpp rspace_scratch_command.cpp selfplay_command.cpp train_self_play_command.cpp train_command.cpp policies_command.cpp
   report_command.cpp sweep_command.cpp interrupt.cpp refuse.cpp fen_input.cpp uci_command.cpp play_command.cpp
   serve_command.cpp)
 add_library(rookie::app ALIAS rookie_app)

@@ -154,9 +154,10 @@ void add_eval_krk_options(CLI::App* cmd, EvalOptions& o, bool& exact_flag) {
         ->check(CLI::IsMember(strategy_names()))
         ->capture_default_str();
     cmd->add_option("--defender", o.defender,
-                    "Black: random (uniform over legal moves) or optimal (exact: maximises this "
-                    "strategy's expected moves; played: the tablebase's longest resistance)")
-        ->check(CLI::IsMember(defender_names()))
+                    "Black: random (uniform over legal moves), optimal (exact: maximises this "
+                    "strategy's expected moves; played: the tablebase's longest resistance) or "
+                    "policy:NAME (a stored learned defender, exact only: the starts it holds "
+                    "beside the optimal defender's)")
         ->capture_default_str();
     CLI::Option* exact =
         cmd->add_flag("--exact", exact_flag, "Exact over all starts (the default)");
@@ -276,11 +277,14 @@ Command add_train(CLI::App& app, TrainOptions& o, std::string& baseline) {
                     "and actions, the baseline")
         ->check(CLI::IsMember({"none", "flat"}))
         ->capture_default_str();
+    cmd->add_flag("--self-play", o.self_play,
+                  "krk: a defender learns in the same games (rQ-learning over black's own "
+                  "relations); stores white as --name and the defender as NAME-black");
     add_train_settings(cmd, o);
     return {cmd, [&o, &baseline, cmd] {
                 o.environment.flat = baseline == "flat";
                 o.given = given_options(cmd, true);
-                return run_train(o);
+                return o.self_play ? run_train_self_play(o) : run_train(o);
             }};
 }
 
@@ -657,6 +661,52 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     return {cmd, [&o] { return run_rspace(o); }};
 }
 
+Command add_selfplay(CLI::App& app, SelfPlayCliOptions& o) {
+    auto* cmd = app.add_subcommand(
+        "selfplay",
+        "Self-play: white's rQ-learner and a defender that learns, in the same games, exact "
+        "over seeds against the random, the optimal and the learned defender");
+    cmd->add_option("--size", o.size, "The n x n board, 3..16")
+        ->check(CLI::Range(3, 16))
+        ->capture_default_str();
+    cmd->add_option("--seeds", o.seeds, "The runs' seeds, A-B or A,B,C")->capture_default_str();
+    cmd->add_option("--games", o.games, "Game counts evaluated, ascending")
+        ->capture_default_str();
+    cmd->add_option("--schedule", o.schedule,
+                    "simultaneous: both sides learn in every game; defender: white learns "
+                    "--white-games games against the random king, then the defender learns "
+                    "against it frozen; alternating: blocks of --block games, each side in turn")
+        ->check(CLI::IsMember({"simultaneous", "defender", "alternating"}))
+        ->capture_default_str();
+    cmd->add_option("--white-games", o.white_games, "--schedule defender: white's games first")
+        ->capture_default_str();
+    cmd->add_option("--block", o.block, "--schedule alternating: games a side a block")
+        ->capture_default_str();
+    cmd->add_option("--method", o.method, "White's learner: model, qlambda or q")
+        ->check(CLI::IsMember(learn::method_names()))
+        ->capture_default_str();
+    cmd->add_option("--view", o.view,
+                    "The defender's view: relations (its 10 relations, r-actions as what holds "
+                    "after its move) or positions (a value per position: tabular)")
+        ->check(CLI::IsMember({"relations", "positions"}))
+        ->capture_default_str();
+    cmd->add_option("--black-alpha", o.black_alpha, "The defender's step size")
+        ->capture_default_str();
+    cmd->add_option("--black-epsilon", o.black_epsilon, "The defender's exploration rate")
+        ->capture_default_str();
+    cmd->add_option("--threads", o.threads, "Runs side by side (0: one per core)")
+        ->capture_default_str();
+    cmd->add_option("--name", o.name,
+                    "Store the first seed's pair: white as NAME (eval --strategy learned "
+                    "--policy NAME), the defender as NAME-black (eval --defender "
+                    "policy:NAME-black)");
+    cmd->add_flag("--force", o.force, "Replace stored policies of those names");
+    add_db(cmd, o.db);
+    cmd->add_flag("--json", o.json, "One JSON object on stdout");
+    cmd->add_flag("--quiet", o.quiet, "No word of a tablebase built in memory");
+    return {cmd, [&o] { return run_selfplay(o); }};
+}
+
 // Every option struct the subcommands fill.
 struct Options {
     PerftOptions perft;
@@ -673,6 +723,7 @@ struct Options {
     PlayOptions play;
     ExplainOptions explain;
     RSpaceOptions rspace;
+    SelfPlayCliOptions selfplay;
     DemoOptions demo;
     ServeOptions serve;
 };
@@ -702,6 +753,7 @@ std::vector<Command> add_commands(CLI::App& app, Options& o) {
     all.push_back(add_play(app, o.play));
     all.push_back(add_explain(app, o.explain));
     all.push_back(add_rspace(app, o.rspace));
+    all.push_back(add_selfplay(app, o.selfplay));
     all.push_back(add_serve(app, o.serve));
     return all;
 }

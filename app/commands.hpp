@@ -86,6 +86,7 @@ int run_explain(const ExplainOptions& options);
 
 /// train's options: what to learn (experiments/training.hpp), and how to show it.
 struct TrainOptions : TrainingOptions {
+    bool self_play = false;  // --self-play: a defender learns in the same games (selfplay_command)
     std::optional<std::string> db;
     bool json = false;
     bool no_progress = false;
@@ -124,6 +125,25 @@ struct ReportOptions : ReportRequest {
     bool quiet = false;
 };
 int run_report(const ReportOptions& options);
+
+/// selfplay's options (experiments/self_play.hpp), and `train --self-play`'s.
+struct SelfPlayCliOptions {
+    int size = 8;
+    std::string seeds = "101-110", games = "5000,20000,100000";
+    std::string schedule = "simultaneous";
+    long white_games = 5000, block = 1000;
+    std::string method = "model";
+    std::string view = "relations";
+    double black_alpha = 0.1, black_epsilon = 0.1;
+    unsigned threads = 0;
+    std::string name;
+    bool force = false;
+    std::optional<std::string> db;
+    bool json = false, quiet = false;
+};
+int run_selfplay(const SelfPlayCliOptions& options);
+/// `train --self-play`: one run of experiments/self_play.hpp, both sides stored.
+int run_train_self_play(const TrainOptions& options);
 
 struct RSpaceOptions {
     bool optimize = false;  // rspace optimize: policy iteration for the best r-space policy

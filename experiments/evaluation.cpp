@@ -13,6 +13,7 @@
 #include "domains/krk/learned.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/policies.hpp"
+#include "experiments/self_play.hpp"
 #include "experiments/tablebase_source.hpp"
 
 namespace rookie {
@@ -138,6 +139,66 @@ Evaluation sized_eval(const EvaluationOptions& o, const std::filesystem::path& d
     return r;
 }
 
+// ---- KRK against a stored defender ----
+
+constexpr std::string_view FixedPrefix = "policy:";
+
+// A strategy exactly against a stored defender on graph g, beside the optimal defender.
+template <class Graph, class Context>
+KrkExactResult against_fixed(const EvaluationOptions& o, const Graph& g, Context& ctx,
+                             const StoredDefender& d, bool learned) {
+    const auto start = Clock::now();
+    const auto policy = make_strategy(o.strategy, ctx);
+    KrkExactResult r{.strategy = o.strategy,
+                     .defender = Defender::Policy,
+                     .e = evaluate_exact(g, *policy, defender_choice(g, d)),
+                     .policy = learned ? ctx.learned_name() : "",
+                     .size = g.size()};
+    r.fixed = FixedDefenderReport{
+        d.name, d.opponent, evaluate_exact(g, *policy, Defender::Optimal).forced_draw_starts};
+    r.seconds = seconds_since(start);
+    return r;
+}
+
+// `--defender policy:NAME`: exact only, the learned strategy bare or under the progress shield.
+Evaluation fixed_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet,
+                      int n, bool learned) {
+    if (o.positions > 0)
+        return Refusal::usage("--defender policy:NAME is evaluated exactly (no --positions)");
+    std::optional<ShieldMode> shield;
+    if (o.shield) {
+        if (!learned) return Refusal::usage("--shield applies to --strategy learned");
+        shield = parse_shield(*o.shield);
+        if (!shield) return Refusal::usage(fmt::format("unknown shield '{}'", *o.shield));
+        if (*shield == ShieldMode::Budget)
+            return Refusal::usage("--shield budget does not go with --defender policy:NAME");
+    }
+    const std::string name = o.defender.substr(FixedPrefix.size());
+    if (name.empty()) return Refusal::usage("--defender policy: needs a name (policy:NAME)");
+    try {
+        const StoredDefender d = load_defender(db, name);
+        if (d.size != n)
+            return Refusal::data(fmt::format("defender '{}' learned on {}x{}, not {}x{}", name,
+                                             d.size, d.size, n, n));
+        if (learned) (void)load_krk_policy(db, o.policy);
+        if (o.strategy == "scratch") (void)load_scratch(db, o.policy);
+        if (n == 8) {
+            const Tablebase tb = load_tablebase(db, quiet);
+            StrategyContext ctx(tb);
+            ctx.set_policy_source(db, o.policy);
+            if (shield) ctx.set_shield(*shield);
+            return against_fixed(o, ctx.graph(), ctx, d, learned);
+        }
+        const sized::SizedTablebase tb = load_sized_tablebase(db, n, quiet);
+        SizedStrategyContext ctx(tb);
+        ctx.set_policy_source(db, o.policy);
+        if (shield) ctx.set_shield(*shield);
+        return against_fixed(o, ctx.graph(), ctx, d, learned);
+    } catch (const std::runtime_error& e) {
+        return Refusal::data(e.what());
+    }
+}
+
 // The board size asked for (8 unless --size says otherwise), or why it is refused.
 Result<int> board_size(const EvaluationOptions& o) {
     if (!o.environment.size) return 8;
@@ -149,12 +210,15 @@ Result<int> board_size(const EvaluationOptions& o) {
 }
 
 Evaluation krk_eval(const EvaluationOptions& o, const std::filesystem::path& db, bool quiet) {
-    const auto defender = parse_defender(o.defender);
-    if (!defender) return Refusal::usage(fmt::format("unknown defender '{}'", o.defender));
     const StrategyInfo* info = find_strategy(o.strategy);
     if (!info) return Refusal::usage(fmt::format("unknown strategy '{}'", o.strategy));
     const auto size = board_size(o);
     if (!size) return Refusal::usage(size.error());
+    if (o.defender.starts_with(FixedPrefix)) return fixed_eval(o, db, quiet, *size, info->learned);
+    const auto defender = parse_defender(o.defender);
+    if (!defender)
+        return Refusal::usage(
+            fmt::format("unknown defender '{}' (random, optimal or policy:NAME)", o.defender));
     if (*size != 8) try {
             return sized_eval(o, db, quiet, *size, *defender, info->learned);
         } catch (const std::runtime_error& e) {

@@ -40,7 +40,7 @@ struct EvaluationOptions {
     std::string policy;  // for strategy learned: a policy name, empty = the newest KRK policy
     std::optional<std::string> shield;  // for strategy learned: progress (default), budget, none
     std::string pgn;                    // the paper's protocol: write the games to this PGN file
-    std::string defender = "random";
+    std::string defender = "random";  // random, optimal or policy:NAME (a stored defender)
     int positions = 0;  // > 0: the paper's protocol; 0: exact over all starts
     int repeat = 3;
     std::uint64_t seed = 1;
@@ -65,6 +65,14 @@ struct ShieldReport {
     std::optional<double> overrides_per_game;
 };
 
+/// A stored defender played against (`--defender policy:NAME`), beside the optimal defender,
+/// which holds every start any defender holds.
+struct FixedDefenderReport {
+    std::string name;
+    std::string opponent;          // the white it learned against, as stored
+    std::size_t optimal_holds = 0;  // starts the optimal defender holds against this strategy
+};
+
 /// A KRK strategy exactly over all starts of the 8x8 board or of an n x n one.
 struct KrkExactResult {
     std::string strategy;
@@ -75,6 +83,7 @@ struct KrkExactResult {
     std::optional<LossReport> losses;
     std::string policy;  // a learned strategy's stored policy
     int size = 8;        // the board's
+    std::optional<FixedDefenderReport> fixed;  // with defender Policy: which one
 };
 
 /// A KRK strategy by the paper's protocol on the 8x8 board or an n x n one: `positions` random

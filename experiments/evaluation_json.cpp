@@ -48,9 +48,17 @@ Json to_json(const LossReport& l) {
 }
 
 // On an n x n board there is no loss split; the overrides figure comes with the budget shield.
+Json fixed_json(const FixedDefenderReport& f, const ExactEvaluation& e) {
+    return {{"name", f.name},
+            {"opponent", f.opponent},
+            {"holds", e.forced_draw_starts},
+            {"optimal_holds", f.optimal_holds}};
+}
+
 Json sized_json(const KrkExactResult& r) {
     Json j = evaluation_json(r.strategy, r.e, r.seconds);
     j["size"] = r.size;
+    if (r.fixed) j["fixed_defender"] = fixed_json(*r.fixed, r.e);
     if (!r.policy.empty()) {
         j["policy"] = r.policy;
         j["shield"] = r.shield ? to_string(r.shield->mode) : "none";
@@ -107,6 +115,7 @@ Json evaluation_json(const KrkExactResult& r) {
             r.shield->overrides_per_game ? Json(*r.shield->overrides_per_game) : Json(nullptr);
     }
     if (r.losses) j.update(to_json(*r.losses));
+    if (r.fixed) j["fixed_defender"] = fixed_json(*r.fixed, r.e);
     return j;
 }
 

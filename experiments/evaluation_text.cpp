@@ -83,9 +83,20 @@ std::string evaluation_text(const KrkExactResult& r) {
     const ExactEvaluation& e = r.e;
     std::string out = board_prefix(r.size);
     auto to = std::back_inserter(out);
-    fmt::format_to(to, "strategy {} against the {} defender, exact over all {} starts\n", played(r),
-                   to_string(r.defender), e.starts);
+    if (r.fixed)
+        fmt::format_to(to,
+                       "strategy {} against the learned defender {} (it learned against {}), "
+                       "exact over all {} starts\n",
+                       played(r), r.fixed->name, r.fixed->opponent, e.starts);
+    else
+        fmt::format_to(to, "strategy {} against the {} defender, exact over all {} starts\n",
+                       played(r), to_string(r.defender), e.starts);
     append_figures(out, e);
+    if (r.fixed)
+        fmt::format_to(to,
+                       "  it holds           {} starts (no sure mate); the optimal defender "
+                       "holds {}\n",
+                       e.forced_draw_starts, r.fixed->optimal_holds);
     if (r.shield)
         fmt::format_to(to,
                        "  shield             {}: no game lasts more than {} moves (the hand-made "

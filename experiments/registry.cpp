@@ -34,7 +34,9 @@ Result<Environment> parse_krk(const EnvironmentOptions& o) {
     Environment env;
     env.domain = DomainId::Krk;
     if (o.defender) {
-        const auto d = parse_defender(*o.defender);
+        // "policy" only as stored: a white that learned against a learned defender (self-play).
+        const auto d = *o.defender == to_string(Defender::Policy) ? Defender::Policy
+                                                                   : parse_defender(*o.defender);
         if (!d) return Error{fmt::format("unknown defender '{}' (random or optimal)", *o.defender)};
         env.defender = *d;
     }

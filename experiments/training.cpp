@@ -14,6 +14,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+}  // namespace
+
 learn::LearnerSettings settings_from(const TrainingOptions& o, const DomainSpec& spec, bool flat,
                                      std::uint64_t seed) {
     learn::LearnerSettings s;
@@ -33,6 +35,8 @@ learn::LearnerSettings settings_from(const TrainingOptions& o, const DomainSpec&
     return s;
 }
 
+namespace {
+
 // A stored run to continue: refused when it learned elsewhere or over another r-space, or
 // when what it stored cannot be resumed.
 std::optional<Refusal> resume_run(const TrainingOptions& o, const DomainSpec& spec,
@@ -40,6 +44,10 @@ std::optional<Refusal> resume_run(const TrainingOptions& o, const DomainSpec& sp
                                   TrainingRun& run) {
     const auto env = environment_of(stored.info);
     if (!env) return Refusal::data(env.error());
+    if (env->domain == DomainId::Krk && env->defender == Defender::Policy)
+        return Refusal{fmt::format(
+            "policy '{}' learned by self-play, which does not resume yet (train another --name)",
+            run.who.name)};
     if (env->domain != asked.domain)
         return Refusal{fmt::format("policy '{}' is a {} policy, not {}", run.who.name,
                                    stored.info.domain, spec.name)};

@@ -149,6 +149,11 @@ class Training {
     std::atomic<bool> stop_all_{false};
 };
 
+/// The learner's settings `o` asks for in the domain (its defaults where `o` names none; the
+/// flat baseline's method one-step unless one is named; a shuffled prior fixed by `seed`).
+[[nodiscard]] learn::LearnerSettings settings_from(const TrainingOptions& o, const DomainSpec& spec,
+                                                   bool flat, std::uint64_t seed);
+
 /// Whether the domain and environment `o` asks for exist, before any file is opened; the
 /// refusal when not (prepare_training checks the same, and the stored runs).
 [[nodiscard]] std::optional<Refusal> check_training(const TrainingOptions& o);

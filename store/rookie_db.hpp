@@ -16,7 +16,7 @@
 namespace rookie::store {
 
 inline constexpr std::int32_t ApplicationId = 0x726F6F6B;  // "rook"
-inline constexpr int SchemaVersion = 10;
+inline constexpr int SchemaVersion = 11;
 
 /// The database path: `flag` if given, else $ROOKIE_DB, else "rookie.db".
 [[nodiscard]] std::filesystem::path database_path(const std::optional<std::string>& flag);

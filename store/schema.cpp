@@ -212,6 +212,24 @@ ALTER TABLE policy DROP COLUMN board_size;
   created_at        TEXT NOT NULL
 );
 )",
+        // 10 -> 11: learned defenders (self-play), each with its values.
+        R"(CREATE TABLE defender_policy (
+  id                INTEGER PRIMARY KEY,
+  name              TEXT NOT NULL UNIQUE,
+  size              INTEGER NOT NULL,
+  view              TEXT NOT NULL,
+  view_hash         TEXT NOT NULL,
+  seed              INTEGER NOT NULL,
+  games             INTEGER NOT NULL,
+  opponent          TEXT NOT NULL,
+  settings          TEXT NOT NULL,
+  policy_values     TEXT NOT NULL,
+  holds             INTEGER NOT NULL,
+  optimal_holds     INTEGER NOT NULL,
+  learning_seconds  REAL NOT NULL,
+  created_at        TEXT NOT NULL
+);
+)",
     };
     return all;
 }

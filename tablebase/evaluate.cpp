@@ -1,6 +1,7 @@
 #include "tablebase/evaluate.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <exception>
 #include <span>
@@ -229,10 +230,13 @@ constexpr double ComponentTolerance = Tolerance / 100;
 template <class Graph>
 class ComponentSolver {
   public:
-    ComponentSolver(const Graph& g, const Support& s, Defender defender)
+    ComponentSolver(const Graph& g, const Support& s, Defender defender,
+                    const DefenderChoice* fixed = nullptr)
         : g_(g),
           s_(s),
           optimal_(defender == Defender::Optimal),
+          fixed_(fixed),
+          mate_only_(optimal_ || fixed_),
           e_(g.white_count(), 0.0),
           p_(g.white_count(), 0.0),
           good_(g.white_count(), 0),
@@ -263,6 +267,24 @@ class ComponentSolver {
     [[nodiscard]] std::span<const std::uint32_t> steps(std::uint32_t b) const {
         if (optimal_ && drawing(b)) return {};
         return g_.black_targets(b);
+    }
+
+    // A fixed defender's choice in b: bit j for its j-th king step, DefenderChoice::Capture
+    // for taking the rook; it plays them uniformly. Drawing: it may take the rook, or is
+    // stalemated.
+    [[nodiscard]] std::uint16_t chosen(std::uint32_t b) const { return fixed_->chosen[b]; }
+    [[nodiscard]] bool fixed_drawing(std::uint32_t b) const {
+        return g_.black_stalemated(b) || (chosen(b) & DefenderChoice::Capture);
+    }
+    // Calls f(w) for every king step the fixed defender may play in b; returns how many moves
+    // it chooses among (the capture included).
+    template <class F>
+    int for_chosen(std::uint32_t b, F f) const {
+        const auto next = g_.black_targets(b);
+        const std::uint16_t c = chosen(b);
+        for (std::size_t j = 0; j < next.size(); ++j)
+            if (c >> j & 1) f(next[j]);
+        return std::popcount(c);
     }
 
     // One DFS frame: start w, at its k-th policy target and that target's j-th king step.
@@ -332,6 +354,12 @@ class ComponentSolver {
 
     [[nodiscard]] double black_moves(std::uint32_t b) const {
         if (g_.black_mated(b) || (optimal_ && drawing(b))) return 0;
+        if (fixed_) {
+            if (g_.black_stalemated(b)) return 0;
+            double v = 0;
+            const int n = for_chosen(b, [&](std::uint32_t w) { v += e_[w]; });
+            return n > 0 ? v / n : 0;
+        }
         const auto next = g_.black_targets(b);
         double v = 0;
         if (optimal_) {
@@ -345,6 +373,12 @@ class ComponentSolver {
     [[nodiscard]] double black_mate(std::uint32_t b) const {
         if (g_.black_mated(b)) return 1;
         if (optimal_ && drawing(b)) return 0;
+        if (fixed_) {
+            if (g_.black_stalemated(b)) return 0;
+            double v = 0;
+            const int n = for_chosen(b, [&](std::uint32_t w) { v += p_[w]; });
+            return n > 0 ? v / n : 0;
+        }
         const auto next = g_.black_targets(b);
         if (optimal_) {
             double v = 1;
@@ -372,7 +406,7 @@ class ComponentSolver {
             change = std::abs(ev - e_[w]);
             e_[w] = ev;
         }
-        if (!(optimal_ && good_[w])) {
+        if (!(mate_only_ && good_[w])) {
             change = std::max(change, std::abs(pv - p_[w]));
             p_[w] = pv;
         }
@@ -390,8 +424,21 @@ class ComponentSolver {
     [[nodiscard]] BlackValue black_value(std::uint32_t b) const {
         if (g_.black_mated(b)) return {0, 1, true};
         if (optimal_ && drawing(b)) return {0, 0, false};
-        const auto next = g_.black_targets(b);
         BlackValue v;
+        if (fixed_) {
+            if (g_.black_stalemated(b)) return {0, 0, false};
+            const int n = for_chosen(b, [&](std::uint32_t w) {
+                v.e += e_[w];
+                v.p += p_[w];
+            });
+            v.ends = !(chosen(b) & DefenderChoice::Capture) && n > 0 && std::isfinite(v.e);
+            if (n > 0) {
+                v.e /= n;
+                v.p /= n;
+            }
+            return v;
+        }
+        const auto next = g_.black_targets(b);
         if (optimal_) {
             v.p = 1;
             v.ends = !next.empty();
@@ -439,7 +486,8 @@ class ComponentSolver {
         std::sort(blacks_.begin(), blacks_.end());
         for (std::uint32_t w : members_) good_[w] = InX;
         for (std::uint32_t b : blacks_)
-            black_state_[b] = Listed | ((!optimal_ || !drawing(b)) ? InX : 0);
+            black_state_[b] =
+                Listed | ((fixed_ ? !fixed_drawing(b) : !optimal_ || !drawing(b)) ? InX : 0);
         auto may_end_now = [&](std::uint32_t b) {
             return g_.black_mated(b) || g_.black_stalemated(b) || g_.black_can_take_rook(b);
         };
@@ -449,7 +497,7 @@ class ComponentSolver {
             for (std::uint32_t b : blacks_) {
                 black_state_[b] &= std::uint8_t(~InY);
                 if (!(black_state_[b] & InX)) continue;
-                if (optimal_ ? g_.black_mated(b) : may_end_now(b)) {
+                if (mate_only_ ? g_.black_mated(b) : may_end_now(b)) {
                     bool safe = true;
                     for (std::uint32_t w : g_.black_targets(b)) safe &= in_x(w);
                     if (safe) black_state_[b] |= InY;
@@ -471,13 +519,17 @@ class ComponentSolver {
                 }
                 for (std::uint32_t b : blacks_) {
                     if ((black_state_[b] & InY) || !(black_state_[b] & InX)) continue;
-                    const auto next = g_.black_targets(b);
                     bool all_safe = true, all_progress = true, some_progress = false;
-                    for (std::uint32_t w : next) {
+                    const auto step = [&](std::uint32_t w) {
                         all_safe &= in_x(w);
                         all_progress &= in_y(w);
                         some_progress |= in_y(w);
-                    }
+                    };
+                    const auto next = g_.black_targets(b);
+                    if (fixed_)
+                        for_chosen(b, step);
+                    else
+                        for (std::uint32_t w : next) step(w);
                     if (optimal_ ? !next.empty() && all_progress : all_safe && some_progress) {
                         black_state_[b] |= InY;
                         changed = true;
@@ -514,7 +566,7 @@ class ComponentSolver {
             }
             good_[w] = ends;
             e_[w] = ends ? ev : Infinite;
-            p_[w] = optimal_ && ends ? 1 : pv;
+            p_[w] = mate_only_ && ends ? 1 : pv;
             sweeps_ = std::max(sweeps_, 1);
             return;
         }
@@ -524,7 +576,7 @@ class ComponentSolver {
         find_ends();
         for (std::uint32_t w : members_) {
             if (!good_[w]) e_[w] = Infinite;
-            if (optimal_ && good_[w]) p_[w] = 1;
+            if (mate_only_ && good_[w]) p_[w] = 1;
         }
         if (slot_.empty()) slot_.assign(g_.black_count(), 0);
         for (std::uint32_t i = 0; i < blacks_.size(); ++i) slot_[blacks_[i]] = i;
@@ -555,6 +607,8 @@ class ComponentSolver {
     const Graph& g_;
     const Support& s_;
     const bool optimal_;
+    const DefenderChoice* fixed_;  // a fixed defender's choices, or none
+    const bool mate_only_;         // only mate ends a start well (optimal or fixed defender)
     std::vector<double> e_, p_;              // per start
     std::vector<std::uint8_t> good_;         // per start: it ends (InX, InY while solving)
     std::vector<std::uint32_t> index_;       // per start: DFS index / low link, then Done
@@ -571,15 +625,23 @@ class ComponentSolver {
 };
 
 std::string_view defender_name(Defender d) {
-    return d == Defender::Random ? "random" : "optimal";
+    switch (d) {
+        case Defender::Random: return "random";
+        case Defender::Optimal: return "optimal";
+        case Defender::Policy: return "policy";
+    }
+    return "?";
 }
 
 template <class Graph, class Distribution, class Policy>
 ExactEvaluation evaluate(const Graph& g, const Policy& policy, Defender defender,
-                         PolicySymmetry symmetry, unsigned threads = 1) {
+                         PolicySymmetry symmetry, unsigned threads = 1,
+                         const DefenderChoice* fixed = nullptr) {
     const std::uint32_t nw = g.white_count();
+    if (fixed && fixed->chosen.size() != g.black_count())
+        throw std::invalid_argument("the defender's choices are not for this board");
     const Support s = tabulate<Graph, Distribution>(g, policy, threads, symmetry);
-    ComponentSolver<Graph> solver(g, s, defender);
+    ComponentSolver<Graph> solver(g, s, defender, fixed);
     solver.run();
 
     ExactEvaluation out;
@@ -627,6 +689,20 @@ ExactEvaluation evaluate_exact(const sized::SizedGraph& g, const SizedMovePolicy
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     return evaluate<sized::SizedGraph, SizedMoveDistribution>(g, policy, defender, symmetry,
                                                               threads);
+}
+
+ExactEvaluation evaluate_exact(const PositionGraph& g, const MovePolicy& policy,
+                               const DefenderChoice& defender, PolicySymmetry symmetry) {
+    return evaluate<PositionGraph, MoveDistribution>(g, policy, Defender::Policy, symmetry, 1,
+                                                     &defender);
+}
+
+ExactEvaluation evaluate_exact(const sized::SizedGraph& g, const SizedMovePolicy& policy,
+                               const DefenderChoice& defender, PolicySymmetry symmetry,
+                               unsigned threads) {
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    return evaluate<sized::SizedGraph, SizedMoveDistribution>(g, policy, Defender::Policy,
+                                                              symmetry, threads, &defender);
 }
 
 SizedMovePolicy sized_random_policy() {

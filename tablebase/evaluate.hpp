@@ -12,8 +12,13 @@
 //            (the paper's opponent);
 //   optimal  black draws when it can (takes the rook, or is stalemated), and otherwise picks
 //            the reply that maximises white's expected number of moves under this very policy.
+//   policy   a fixed defender (DefenderChoice: a learned one, say): in each black position it
+//            plays uniformly among the moves it chooses. White and black both fixed, the game
+//            is a Markov chain again; as against the optimal defender, a start it "holds" is
+//            one whose game does not surely end in mate (a draw or a loop with positive
+//            probability), so the optimal defender holds every start any fixed one holds.
 // Starts from which the game may never end (random defender: a cycle the chain can stay in;
-// optimal defender: black can avoid mate, by a draw or by looping) are found exactly, by a
+// optimal and fixed defenders: mate is not sure, by a draw or by looping) are found exactly, by a
 // graph fixpoint before any arithmetic, and reported as forced-draw starts: their expected
 // length is infinite and they are left out of the means.
 
@@ -28,7 +33,17 @@
 
 namespace rookie {
 
-enum class Defender { Random, Optimal };
+/// Random and Optimal are the defenders of training and evaluation; Policy marks an
+/// evaluation against a fixed defender (DefenderChoice), which is no training defender.
+enum class Defender { Random, Optimal, Policy };
+
+/// A fixed defender over a graph's black positions: for each (by id), the moves it plays,
+/// uniformly: bit j for the j-th king step of black_targets(b), Capture for taking the rook.
+/// Every black position that is neither mated nor stalemated needs at least one.
+struct DefenderChoice {
+    static constexpr std::uint16_t Capture = 1u << 15;
+    std::vector<std::uint16_t> chosen;  // by black position id
+};
 
 [[nodiscard]] std::string_view to_string(Defender d);
 
@@ -67,6 +82,16 @@ enum class PolicySymmetry { None, Symmetric };
 /// policies are).
 [[nodiscard]] ExactEvaluation evaluate_exact(const sized::SizedGraph& graph,
                                              const SizedMovePolicy& policy, Defender defender,
+                                             PolicySymmetry symmetry = PolicySymmetry::None,
+                                             unsigned threads = 0);
+/// The same against a fixed defender (its `chosen` must cover graph.black_count() positions,
+/// else std::invalid_argument); the result's defender is Defender::Policy.
+[[nodiscard]] ExactEvaluation evaluate_exact(const PositionGraph& graph, const MovePolicy& policy,
+                                             const DefenderChoice& defender,
+                                             PolicySymmetry symmetry = PolicySymmetry::None);
+[[nodiscard]] ExactEvaluation evaluate_exact(const sized::SizedGraph& graph,
+                                             const SizedMovePolicy& policy,
+                                             const DefenderChoice& defender,
                                              PolicySymmetry symmetry = PolicySymmetry::None,
                                              unsigned threads = 0);
 [[nodiscard]] SizedMovePolicy sized_random_policy();

@@ -13,6 +13,8 @@
 //              defender's reply: `random` (uniform over legal moves, taking the rook included,
 //              as in the paper) or `optimal` (the tablebase's longest resistance, ties at
 //              random).
+//              The table domain can instead let a learned defender reply (defender.hpp), which
+//              learns from the same games: self-play, both sides learning.
 //   Start      a uniformly random legal white-to-move position.
 //   Rewards    +1 for mate (success); -1 for a draw: stalemate, the rook taken, or the
 //              fifty-move rule (no mate by white's 50th move: FiftyMoveLimit,
@@ -30,6 +32,7 @@
 #include <cstdint>
 
 #include "board/rules.hpp"
+#include "domains/krk/defender.hpp"
 #include "domains/krk/tables.hpp"
 #include "ractions/ractions.hpp"
 #include "rl/domain.hpp"
@@ -84,6 +87,9 @@ class BasicKrkTableDomain {
     /// The step after white's k-th legal move (legal_moves(position)[k]): the board view's
     /// step, where the move is chosen, not an r-action.
     [[nodiscard]] learn::Step<State> play_move(const State& s, int k, learn::Rng& rng) const;
+    /// Lets `black` (which must outlive the domain; nullptr: the defender again) reply to
+    /// every move, and learn, instead of the defender.
+    void set_learned_defender(LearnedDefender* black) { black_ = black; }
 
   private:
     // The step once white's move has led to black position b: the game's end, or the reply.
@@ -92,6 +98,7 @@ class BasicKrkTableDomain {
 
     Defender defender_;
     const BasicKrkTables<P>& t_;
+    LearnedDefender* black_ = nullptr;
 };
 
 using KrkState = BasicKrkState<Position>;

@@ -1,0 +1,428 @@
+#include "experiments/self_play.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "base/stopwatch.hpp"
+#include "experiments/policies.hpp"
+#include "store/defender_table.hpp"
+#include "store/rookie_db.hpp"
+#include "domains/krk/domain.hpp"
+#include "domains/krk/learned.hpp"
+#include "domains/krk/policies.hpp"
+#include "experiments/tablebase_source.hpp"
+#include "learner/train.hpp"
+#include "learner/worst_case.hpp"
+#include "tablebase/evaluate.hpp"
+#include "tablebase/graph.hpp"
+#include "tablebase/sized_graph.hpp"
+
+namespace rookie {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+learn::LearnerSettings white_settings(learn::Method method) {
+    if (method == learn::Method::Model) return learn::model_settings();
+    learn::LearnerSettings s;
+    s.method = method;
+    if (method == learn::Method::OneStep) s.lambda = 0;
+    return s;
+}
+
+// The two sides of one run, and the games they play.
+template <class P>
+struct Sides {
+    const krk::BasicKrkTables<P>& tables;
+    krk::BasicKrkTableDomain<P> domain;
+    krk::LearnedDefender black;
+    learn::LearnerSettings set;
+    learn::QTable q;
+    std::optional<learn::RModel> model;
+    learn::WorstCaseModel worst;  // every step of every game, for the proven policy
+    learn::WorstCaseRecording<krk::BasicKrkTableDomain<P>> recording;
+    learn::Rng rng;
+    long white_done = 0;  // games white has learned from
+
+    Sides(const krk::BasicKrkTables<P>& t, const krk::DefenderTables& dt, const SelfPlayOptions& o,
+          std::uint64_t seed)
+        : tables(t),
+          domain(Defender::Random, t),
+          black(dt, o.black),
+          set(o.white ? *o.white : white_settings(o.method)),
+          q(set.q0, learn::ActionOrder(set.order)),
+          recording(domain, worst),
+          rng(seed) {}
+
+    // White learns `games` more games against the learned defender (learning or frozen).
+    void white_learns(long games, bool black_learns) {
+        domain.set_learned_defender(&black);
+        black.set_learning(black_learns);
+        (void)learn::train(recording, q, set, rng, white_done, white_done + games, {}, &model);
+        white_done += games;
+    }
+    // White learns against the random king.
+    void white_learns_alone(long games) {
+        domain.set_learned_defender(nullptr);
+        (void)learn::train(recording, q, set, rng, white_done, white_done + games, {}, &model);
+        white_done += games;
+    }
+    // The defender learns `games` games against white's frozen greedy policy.
+    void black_learns(long games) {
+        domain.set_learned_defender(&black);
+        black.set_learning(true);
+        for (long g = 0; g < games; ++g) {
+            krk::KrkTableState s = recording.start(rng);
+            for (;;) {
+                const auto step = recording.step(s, krk::learned_choice(q, tables, s.w), rng);
+                if (step.done) break;
+                s = step.next;
+            }
+        }
+    }
+};
+
+// The figures of a checkpoint.
+template <class P, class Policy>
+SelfPlayPoint assess(const Sides<P>& s, const Policy* reference) {
+    const auto& g = s.tables.graph();
+    const auto white = krk::learned_policy(s.q, s.tables);
+    const DefenderChoice black = s.black.greedy(g);
+    SelfPlayPoint p;
+    const ExactEvaluation r = evaluate_exact(g, white, Defender::Random);
+    p.white_random = r.forced_draw_starts ? Infinite : r.mean_white_moves;
+    p.white_random_draw = r.draw_probability_mean;
+    p.white_random_forced = long(r.forced_draw_starts);
+    p.optimal_holds = long(evaluate_exact(g, white, Defender::Optimal).forced_draw_starts);
+    const ExactEvaluation b = evaluate_exact(g, white, black);
+    p.black_holds = long(b.forced_draw_starts);
+    p.white_against_black = b.mean_white_moves;
+    if (reference)
+        p.black_holds_reference = long(evaluate_exact(g, *reference, black).forced_draw_starts);
+    learn::QTable proven = s.q;
+    p.proven_rstates = long(s.worst.restrict_to_safe(proven, krk::RActionCount));
+    const auto safe = krk::learned_policy(proven, s.tables);
+    const ExactEvaluation pr = evaluate_exact(g, safe, Defender::Random);
+    p.proven_random = pr.forced_draw_starts ? Infinite : pr.mean_white_moves;
+    p.proven_random_draw = pr.draw_probability_mean;
+    const ExactEvaluation po = evaluate_exact(g, safe, Defender::Optimal);
+    p.proven_optimal_holds = long(po.forced_draw_starts);
+    p.proven_optimal = po.mean_white_moves;
+    p.proven_black_holds = long(evaluate_exact(g, safe, black).forced_draw_starts);
+    return p;
+}
+
+// One run; the first one (`report` given) also leaves its pair and its speed there.
+template <class P>
+SelfPlayRun run_one(const krk::BasicKrkTables<P>& tables, const krk::DefenderTables& dt,
+                    const SelfPlayOptions& o, std::uint64_t seed, SelfPlayReport* report) {
+    SelfPlayRun out{.seed = seed};
+    Sides<P> s(tables, dt, o, seed);
+    double cpu = 0;
+    std::optional<decltype(krk::learned_policy(s.q, tables))> reference;
+    if (o.schedule == SelfPlaySchedule::Defender) {
+        const double begun = thread_cpu_seconds();
+        s.white_learns_alone(o.white_games);
+        cpu += thread_cpu_seconds() - begun;
+        reference = krk::learned_policy(s.q, tables);
+    }
+    long done = 0;
+    for (const long mark : o.games) {
+        const double begun = thread_cpu_seconds();
+        switch (o.schedule) {
+            case SelfPlaySchedule::Simultaneous: s.white_learns(mark - done, true); break;
+            case SelfPlaySchedule::Defender: s.black_learns(mark - done); break;
+            case SelfPlaySchedule::Alternating:
+                for (long g = done; g < mark; g += 2 * o.block) {
+                    const long n = std::min(o.block, (mark - g + 1) / 2);
+                    s.white_learns(n, false);
+                    s.black_learns(std::min(n, mark - g - n));
+                }
+                break;
+        }
+        const double spent = thread_cpu_seconds() - begun;
+        cpu += spent;
+        if (report && spent > 0) report->games_per_second = double(mark - done) / spent;
+        done = mark;
+        SelfPlayPoint p = assess(s, reference ? &*reference : nullptr);
+        p.games = mark;
+        p.cpu_seconds = cpu;
+        out.points.push_back(p);
+    }
+    out.white_games = s.white_done;
+    if (report) {
+        report->first_white = s.q;
+        report->first_black = s.black.values();
+    }
+    return out;
+}
+
+template <class P, class Graph>
+void run_all(const Graph& g, const typename BoardTypes<P>::Tablebase& tb, const SelfPlayOptions& o,
+             SelfPlayReport& out) {
+    const krk::BasicKrkTables<P> tables(g, tb);
+    const krk::DefenderTables dt = krk::defender_tables(g);
+    out.runs.resize(o.seeds.size());
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t i; (i = next++) < o.seeds.size();)
+            out.runs[i] = run_one<P>(tables, dt, o, o.seeds[i], i == 0 ? &out : nullptr);
+    };
+    const unsigned n = std::max(1u, o.threads ? o.threads : std::thread::hardware_concurrency());
+    std::vector<std::thread> threads;
+    for (unsigned t = 1; t < std::min<std::size_t>(n, o.seeds.size()); ++t) threads.emplace_back(work);
+    work();
+    for (auto& t : threads) t.join();
+}
+
+std::optional<Refusal> check(const SelfPlayOptions& o) {
+    if (o.size < 3 || o.size > 16) return Refusal::usage("a board size must be 3..16");
+    if (o.seeds.empty()) return Refusal::usage("no seeds to learn on");
+    if (o.games.empty() || o.games.front() < 1 ||
+        std::adjacent_find(o.games.begin(), o.games.end(), std::greater_equal<>()) != o.games.end())
+        return Refusal::usage("the game counts must be positive and strictly ascending");
+    if (o.white_games < 1) return Refusal::usage("--white-games must be at least 1");
+    if (o.block < 1) return Refusal::usage("--block must be at least 1");
+    const auto unit = [](double x) { return x >= 0 && x <= 1; };
+    if (!unit(o.black.alpha) || o.black.alpha == 0)
+        return Refusal::usage("--black-alpha must be in (0, 1]");
+    if (!unit(o.black.epsilon)) return Refusal::usage("--black-epsilon must be in [0, 1]");
+    return std::nullopt;
+}
+
+Json settings_json(const SelfPlayOptions& o) {
+    return {{"view", krk::to_string(o.black.view)},
+            {"alpha", o.black.alpha},
+            {"epsilon", o.black.epsilon},
+            {"discount", krk::BlackDiscount},
+            {"schedule", to_string(o.schedule)}};
+}
+
+std::string defender_name(const std::string& name) {
+    return name + "-black";
+}
+
+// Refused when a name the run would store is taken (without --force).
+std::optional<Refusal> check_names(store::Database& db, const SelfPlayOptions& o) {
+    if (o.force) return std::nullopt;
+    if (store::load_policy(db, o.name, "krk"))
+        return Refusal::data(fmt::format(
+            "policy '{}' exists; choose another --name (rookie selfplay --force replaces it)",
+            o.name));
+    if (store::load_defender_policy(db, defender_name(o.name)))
+        return Refusal::data(fmt::format(
+            "defender '{}' exists; choose another --name (rookie selfplay --force replaces it)",
+            defender_name(o.name)));
+    return std::nullopt;
+}
+
+// The first seed's pair: white as a policy (its environment's defender "policy": it learned
+// against a learned defender), black as a defender.
+void store_pair(store::Database& db, const SelfPlayOptions& o, const SelfPlayReport& r) {
+    const SelfPlayRun& run = r.runs.front();
+    const SelfPlayPoint& last = run.points.back();
+    Environment env;
+    env.defender = o.schedule == SelfPlaySchedule::Defender ? Defender::Random : Defender::Policy;
+    env.board_size = o.size;
+    const PolicyIdentity who{o.name, "", run.seed, run.white_games};
+    store::PolicyRow row = policy_row(who, env, krk::rspace_names(), krk::rspace_hash(),
+                                      o.white ? *o.white : white_settings(o.method));
+    row.learning_seconds = last.cpu_seconds;
+    store::save_policy(db, row, to_rows(r.first_white), {});
+    store::save_defender_policy(
+        db, {.name = defender_name(o.name),
+             .size = o.size,
+             .view = std::string(krk::to_string(o.black.view)),
+             .view_hash = krk::black_view_hash(),
+             .seed = static_cast<long long>(run.seed),
+             .games = o.games.back(),
+             .opponent = o.schedule == SelfPlaySchedule::Defender
+                             ? fmt::format("{} frozen after {} games", o.name, o.white_games)
+                             : fmt::format("{} ({} self-play)", o.name, to_string(o.schedule)),
+             .settings = settings_json(o).dump(),
+             .values = defender_values_text(r.first_black),
+             .holds = last.black_holds,
+             .optimal_holds = last.optimal_holds,
+             .learning_seconds = last.cpu_seconds});
+}
+
+Json number(double x) {
+    return std::isfinite(x) ? Json(x) : Json(nullptr);
+}
+
+Json summary_json(const SeedSummary& s) {
+    return {{"mean", number(s.mean)}, {"lo", number(s.lo)}, {"hi", number(s.hi)}, {"n", s.n}};
+}
+
+}  // namespace
+
+std::string_view to_string(SelfPlaySchedule s) {
+    switch (s) {
+        case SelfPlaySchedule::Simultaneous: return "simultaneous";
+        case SelfPlaySchedule::Defender: return "defender";
+        case SelfPlaySchedule::Alternating: return "alternating";
+    }
+    return "?";
+}
+
+std::optional<SelfPlaySchedule> parse_schedule_name(std::string_view name) {
+    for (const auto s : {SelfPlaySchedule::Simultaneous, SelfPlaySchedule::Defender,
+                         SelfPlaySchedule::Alternating})
+        if (to_string(s) == name) return s;
+    return std::nullopt;
+}
+
+std::optional<Refusal> self_play(const SelfPlayOptions& o, SelfPlayReport& out) {
+    if (auto refused = check(o)) return refused;
+    std::optional<store::Database> db;
+    if (!o.name.empty()) {  // refused files and taken names fail before the long part
+        db = store::open_for_writing(o.database);
+        if (auto taken = check_names(*db, o)) return taken;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    out.options = o;
+    if (o.size == 8) {
+        const Tablebase tb = load_tablebase(o.database, o.quiet);
+        const PositionGraph g(tb);
+        run_all<Position>(g, tb, o, out);
+        out.handmade = evaluate_exact(g, krk::manual_policy(), Defender::Random,
+                                      PolicySymmetry::Symmetric)
+                           .mean_white_moves;
+    } else {
+        const sized::SizedTablebase tb = load_sized_tablebase(o.database, o.size, o.quiet);
+        const sized::SizedGraph g(tb);
+        run_all<sized::Position>(g, tb, o, out);
+        out.handmade = evaluate_exact(g, krk::sized_manual_policy(), Defender::Random,
+                                      PolicySymmetry::Symmetric)
+                           .mean_white_moves;
+    }
+    for (std::size_t c = 0; c < o.games.size(); ++c) {
+        std::vector<double> white, holds, share, proven;
+        for (const auto& r : out.runs) {
+            const SelfPlayPoint& p = r.points[c];
+            white.push_back(p.white_random);
+            proven.push_back(p.proven_random);
+            holds.push_back(double(p.optimal_holds));
+            share.push_back(p.optimal_holds ? double(p.black_holds) / double(p.optimal_holds) : 1.0);
+        }
+        out.white_random.push_back(summarize_seeds(white));
+        out.optimal_holds.push_back(summarize_seeds(holds));
+        out.black_share.push_back(summarize_seeds(share));
+        out.proven_random.push_back(summarize_seeds(proven));
+    }
+    if (db) store_pair(*db, o, out);
+    out.seconds = seconds_since(start);
+    return std::nullopt;
+}
+
+std::string defender_values_text(const std::vector<std::pair<std::uint32_t, double>>& values) {
+    Json out = Json::array();
+    for (const auto& [k, v] : values) out.push_back({k, v});
+    return out.dump();
+}
+
+std::optional<std::vector<std::pair<std::uint32_t, double>>> parse_defender_values(
+    const std::string& text) {
+    const Json j = Json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_array()) return std::nullopt;
+    std::vector<std::pair<std::uint32_t, double>> out;
+    for (const Json& e : j) {
+        if (!e.is_array() || e.size() != 2 || !e[0].is_number_unsigned() || !e[1].is_number())
+            return std::nullopt;
+        const auto k = e[0].get<std::uint64_t>();
+        const double v = e[1].get<double>();
+        if (k > 0xFFFFFFFFu || !(v >= 0 && v <= krk::DrawValue)) return std::nullopt;
+        out.emplace_back(std::uint32_t(k), v);
+    }
+    return out;
+}
+
+StoredDefender load_defender(const std::filesystem::path& path, const std::string& name) {
+    auto db = store::open_for_reading(path);
+    const auto row = db ? store::load_defender_policy(*db, name) : std::nullopt;
+    if (!row) throw std::runtime_error(fmt::format("no defender '{}' in '{}'", name, path.string()));
+    if (row->view_hash != krk::black_view_hash())
+        throw std::runtime_error(fmt::format(
+            "defender '{}' learned over another view of black's relations", name));
+    auto values = parse_defender_values(row->values);
+    if (!values || (row->view != "relations" && row->view != "positions"))
+        throw std::runtime_error(fmt::format("defender '{}' is damaged", name));
+    return {.name = row->name,
+            .size = row->size,
+            .view = row->view == "positions" ? krk::DefenderView::Positions
+                                             : krk::DefenderView::Relations,
+            .values = std::move(*values),
+            .holds = row->holds,
+            .optimal_holds = row->optimal_holds,
+            .opponent = row->opponent};
+}
+
+template <class Graph>
+DefenderChoice defender_choice(const Graph& g, const StoredDefender& d) {
+    if (g.size() != d.size)
+        throw std::runtime_error(fmt::format("defender '{}' learned on {}x{}, not {}x{}", d.name,
+                                             d.size, d.size, g.size(), g.size()));
+    const krk::DefenderTables tables = krk::defender_tables(g);
+    krk::LearnedDefender black(tables, {.view = d.view});
+    try {
+        black.set_values(d.values);
+    } catch (const std::invalid_argument&) {
+        throw std::runtime_error(fmt::format("defender '{}' is damaged", d.name));
+    }
+    return black.greedy(g);
+}
+
+template DefenderChoice defender_choice(const PositionGraph&, const StoredDefender&);
+template DefenderChoice defender_choice(const sized::SizedGraph&, const StoredDefender&);
+
+Json self_play_json(const SelfPlayReport& r) {
+    const SelfPlayOptions& o = r.options;
+    Json checkpoints = Json::array();
+    for (std::size_t c = 0; c < o.games.size(); ++c) {
+        Json per = Json::object();
+        for (const char* k : {"white_random_draw", "white_random_forced", "optimal_holds",
+                              "black_holds", "white_against_black", "black_holds_reference",
+                              "cpu_seconds"})
+            per[k] = Json::array();
+        for (const auto& run : r.runs) {
+            const SelfPlayPoint& p = run.points[c];
+            per["white_random_draw"].push_back(p.white_random_draw);
+            per["white_random_forced"].push_back(p.white_random_forced);
+            per["optimal_holds"].push_back(p.optimal_holds);
+            per["black_holds"].push_back(p.black_holds);
+            per["white_against_black"].push_back(number(p.white_against_black));
+            per["black_holds_reference"].push_back(p.black_holds_reference);
+            per["cpu_seconds"].push_back(p.cpu_seconds);
+        }
+        Json point = {{"games", o.games[c]},
+                      {"white_random", summary_json(r.white_random[c])},
+                      {"optimal_holds_summary", summary_json(r.optimal_holds[c])},
+                      {"black_share", summary_json(r.black_share[c])}};
+        point.update(per);
+        checkpoints.push_back(std::move(point));
+    }
+    Json seeds = Json::array();
+    for (const auto& run : r.runs) seeds.push_back(run.seed);
+    return {{"size", o.size},
+            {"schedule", to_string(o.schedule)},
+            {"method", learn::to_string(o.method)},
+            {"white_games", o.white_games},
+            {"block", o.block},
+            {"defender",
+             {{"view", krk::to_string(o.black.view)},
+              {"alpha", o.black.alpha},
+              {"epsilon", o.black.epsilon}}},
+            {"seeds", std::move(seeds)},
+            {"checkpoints", std::move(checkpoints)},
+            {"handmade", r.handmade},
+            {"games_per_second", r.games_per_second},
+            {"seconds", r.seconds}};
+}
+
+}  // namespace rookie

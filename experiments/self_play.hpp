@@ -1,0 +1,129 @@
+#pragma once
+// Self-play (`rookie selfplay`, `rookie train --self-play`; issue 28): white's rQ-learner over
+// the hand-made r-space and a defender that learns (domains/krk/defender.hpp) in the same
+// games, on the seeds asked for. At each checkpoint both are evaluated exactly, the tablebase
+// and the evaluator judging only afterwards:
+//   white, bare:  against the random king (mean, draw probability), against the optimal
+//                 defender (the starts it holds) and against the learned defender (the same);
+//   black:        the starts it holds against white's policy at that point, beside what the
+//                 optimal defender holds against the same policy (its upper bound).
+//
+// Schedules (which side learns when):
+//   simultaneous  both learn in every game;
+//   defender      white first learns `white_games` games against the random king, then is
+//                 frozen (its greedy policy plays) while the defender learns: a defender
+//                 learned against a bare policy;
+//   alternating   blocks of `block` games: white learns against the frozen greedy defender,
+//                 then the defender learns against frozen greedy white.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "base/statistics.hpp"
+#include "domains/krk/defender.hpp"
+#include "experiments/refusal.hpp"
+#include "learner/rq_learning.hpp"
+
+namespace rookie {
+
+enum class SelfPlaySchedule { Simultaneous, Defender, Alternating };
+[[nodiscard]] std::string_view to_string(SelfPlaySchedule s);
+[[nodiscard]] std::optional<SelfPlaySchedule> parse_schedule_name(std::string_view name);
+
+struct SelfPlayOptions {
+    std::filesystem::path database;
+    int size = 8;
+    std::vector<std::uint64_t> seeds;  // the command's default: the evaluation seeds 101-110
+    std::vector<long> games;           // checkpoints, ascending (games of this schedule's phase)
+    SelfPlaySchedule schedule = SelfPlaySchedule::Simultaneous;
+    long white_games = 5000;  // `defender`: white's games against the random king first
+    long block = 1000;        // `alternating`: games per side per block
+    learn::Method method = learn::Method::Model;  // white's learner, with its default settings
+    std::optional<learn::LearnerSettings> white;  // or these (train --self-play's)
+    krk::DefenderSettings black;
+    unsigned threads = 0;  // runs side by side (0: one per core)
+    bool quiet = false;
+    std::string name;    // non-empty: the first seed's pair stored as NAME and NAME-black
+    bool force = false;  // replace stored policies of those names
+};
+
+/// One checkpoint of one run: exact figures over every start.
+struct SelfPlayPoint {
+    long games = 0;
+    double white_random = 0;             // white's mean against the random king (+inf: loops)
+    double white_random_draw = 0;        // its draw probability, mean over the starts
+    long white_random_forced = 0;        // starts the random king holds
+    long optimal_holds = 0;              // starts the optimal defender holds against white
+    long black_holds = 0;                // starts the learned defender holds against white
+    double white_against_black = 0;      // white's mean against it, over the other starts
+    long black_holds_reference = 0;      // ... against the reference (`defender`: frozen white)
+    double cpu_seconds = 0;              // learning, both sides, up to here
+    // White's proven policy (learner/worst_case.hpp): safe first, then fast, over every step
+    // the games showed.
+    long proven_rstates = 0;          // r-states where the games prove a safe r-action
+    double proven_random = 0;         // its mean against the random king (+inf: loops)
+    double proven_random_draw = 0;
+    long proven_optimal_holds = 0;    // starts the optimal defender holds against it
+    double proven_optimal = 0;        // its mean against the optimal defender, other starts
+    long proven_black_holds = 0;      // starts the learned defender holds against it
+};
+
+struct SelfPlayRun {
+    std::uint64_t seed = 0;
+    long white_games = 0;  // the games white learned from, in all
+    std::vector<SelfPlayPoint> points;
+};
+
+struct SelfPlayReport {
+    SelfPlayOptions options;
+    std::vector<SelfPlayRun> runs;
+    // Per checkpoint, over the seeds: white's mean against the random king, the optimal
+    // defender's holds, the learned defender's share of them.
+    std::vector<SeedSummary> white_random, optimal_holds, black_share;
+    std::vector<SeedSummary> proven_random;  // the proven policy against the random king
+    double handmade = 0;  // the hand-made strategy's exact mean against the random king
+    double games_per_second = 0;  // the first run's, learning both sides
+    double seconds = 0;
+    learn::QTable first_white;  // the first seed's, at the last checkpoint
+    std::vector<std::pair<std::uint32_t, double>> first_black;
+};
+
+/// Runs the experiment. Refused (Usage) for a board outside 3..16, no seeds, checkpoints not
+/// positive and ascending, or settings out of range; refused (Data) for a name already stored
+/// without `force`, before anything is learned.
+[[nodiscard]] std::optional<Refusal> self_play(const SelfPlayOptions& o, SelfPlayReport& out);
+
+/// A stored defender with its greedy choice over a board's graph: the named one, refused in one
+/// line (std::runtime_error) when there is none, it learned on another board or over another
+/// view, or its values are damaged; store::StoreError when the file is refused.
+struct StoredDefender {
+    std::string name;
+    int size = 8;
+    krk::DefenderView view = krk::DefenderView::Relations;
+    std::vector<std::pair<std::uint32_t, double>> values;
+    long long holds = 0, optimal_holds = 0;  // as stored: against the white it learned with
+    std::string opponent;
+};
+[[nodiscard]] StoredDefender load_defender(const std::filesystem::path& db,
+                                           const std::string& name);
+/// Its greedy choices over graph (8x8 or n x n; the graph's board must be the defender's).
+template <class Graph>
+[[nodiscard]] DefenderChoice defender_choice(const Graph& graph, const StoredDefender& d);
+/// The values as the store keeps them ([[key, value], ...]) and back (nullopt: damaged).
+[[nodiscard]] std::string defender_values_text(
+    const std::vector<std::pair<std::uint32_t, double>>& values);
+[[nodiscard]] std::optional<std::vector<std::pair<std::uint32_t, double>>> parse_defender_values(
+    const std::string& text);
+
+/// {"size", "schedule", "method", "defender": {"view", "alpha", "epsilon"}, "seeds",
+/// "checkpoints": [per checkpoint {"games", "white_random": {"mean", "lo", "hi", "seeds"},
+/// "optimal_holds": [per seed], "black_holds": [per seed], "black_share": {...}, ...}],
+/// "handmade", "games_per_second", "seconds"}; an infinite figure is null.
+[[nodiscard]] nlohmann::ordered_json self_play_json(const SelfPlayReport& r);
+
+}  // namespace rookie
