@@ -676,7 +676,7 @@ Command add_selfplay(CLI::App& app, SelfPlayCliOptions& o) {
                     "simultaneous: both sides learn in every game; defender: white learns "
                     "--white-games games against the random king, then the defender learns "
                     "against it frozen; alternating: blocks of --block games, each side in turn")
-        ->check(CLI::IsMember({"simultaneous", "defender", "alternating"}))
+        ->check(CLI::IsMember({"simultaneous", "defender", "alternating", "repair"}))
         ->capture_default_str();
     cmd->add_option("--white-games", o.white_games, "--schedule defender: white's games first")
         ->capture_default_str();
@@ -690,6 +690,11 @@ Command add_selfplay(CLI::App& app, SelfPlayCliOptions& o) {
                     "after its move) or positions (a value per position: tabular)")
         ->check(CLI::IsMember({"relations", "positions"}))
         ->capture_default_str();
+    cmd->add_option("--draw-cost", o.draw_cost,
+                    "> 0: white's rewards are costs, -1 a move and -COST more for a draw "
+                    "(0: the paper's +1 for mate, -1 for a draw)")
+        ->capture_default_str();
+    cmd->add_option("--gamma", o.gamma, "White's discount (default: the learner's)");
     cmd->add_option("--black-alpha", o.black_alpha, "The defender's step size")
         ->capture_default_str();
     cmd->add_option("--black-epsilon", o.black_epsilon, "The defender's exploration rate")

@@ -135,6 +135,8 @@ struct SelfPlayCliOptions {
     std::string method = "model";
     std::string view = "relations";
     double black_alpha = 0.1, black_epsilon = 0.1;
+    double draw_cost = 0;
+    std::optional<double> gamma;
     unsigned threads = 0;
     std::string name;
     bool force = false;

@@ -56,16 +56,6 @@ void print_selfplay(const SelfPlayReport& r) {
                    range(r.runs, c, [](const SelfPlayPoint& p) { return p.black_holds; }),
                    interval(r.black_share[c], 4));
     fmt::print(
-        "\n  white's proven policy (safe r-actions first, over every step the games showed):\n"
-        "  {:>8}  {:>26}  {:>15}  {:>15}  {:>15}\n",
-        "games", "vs random king", "optimal holds", "learned holds", "proven r-states");
-    for (std::size_t c = 0; c < o.games.size(); ++c)
-        fmt::print("  {:>8}  {:>26}  {:>15}  {:>15}  {:>15}\n", o.games[c],
-                   interval(r.proven_random[c], 3),
-                   range(r.runs, c, [](const SelfPlayPoint& p) { return p.proven_optimal_holds; }),
-                   range(r.runs, c, [](const SelfPlayPoint& p) { return p.proven_black_holds; }),
-                   range(r.runs, c, [](const SelfPlayPoint& p) { return p.proven_rstates; }));
-    fmt::print(
         "\n  (white: mean white moves [95% bootstrap interval over the seeds], bare; holds: the "
         "starts a defender keeps from a sure mate, lowest-highest over the seeds)\n");
     fmt::print("  the hand-made strategy against the random king: {:.4f}\n", r.handmade);
@@ -87,6 +77,7 @@ int run_selfplay(const SelfPlayCliOptions& o) {
                             .white_games = o.white_games,
                             .block = o.block,
                             .method = *learn::parse_method(o.method),
+                            .draw_cost = o.draw_cost,
                             .black = {.view = o.view == "positions" ? krk::DefenderView::Positions
                                                                     : krk::DefenderView::Relations,
                                       .alpha = o.black_alpha,
@@ -95,6 +86,10 @@ int run_selfplay(const SelfPlayCliOptions& o) {
                             .quiet = o.quiet || o.json,
                             .name = o.name,
                             .force = o.force};
+    if (o.gamma) {
+        request.white = white_settings(request.method);
+        request.white->gamma = *o.gamma;
+    }
     SelfPlayReport r;
     if (const auto refusal = self_play(request, r)) return refuse("selfplay", *refusal);
     if (o.json)

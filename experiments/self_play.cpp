@@ -4,7 +4,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <set>
 #include <thread>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -14,10 +17,10 @@
 #include "store/rookie_db.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
+#include "domains/krk/planning_defender.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/tablebase_source.hpp"
 #include "learner/train.hpp"
-#include "learner/worst_case.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/graph.hpp"
 #include "tablebase/sized_graph.hpp"
@@ -28,6 +31,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+}  // namespace
+
 learn::LearnerSettings white_settings(learn::Method method) {
     if (method == learn::Method::Model) return learn::model_settings();
     learn::LearnerSettings s;
@@ -35,6 +40,31 @@ learn::LearnerSettings white_settings(learn::Method method) {
     if (method == learn::Method::OneStep) s.lambda = 0;
     return s;
 }
+
+namespace {
+
+// White's rewards as moves: -1 a move, -draw_cost more for a draw (the paper's +1 mate, -1
+// draw replaced), so that a loop, which the fifty-move rule ends in a draw, costs what it
+// costs against a defender that holds.
+template <learn::Domain D>
+class MoveCosts {
+  public:
+    using State = typename D::State;
+    MoveCosts(D& inner, double draw_cost) : d_(inner), draw_(draw_cost) {}
+    [[nodiscard]] int action_count() const { return d_.action_count(); }
+    [[nodiscard]] State start(learn::Rng& rng) const { return d_.start(rng); }
+    [[nodiscard]] learn::RStateKey rstate(const State& s) const { return d_.rstate(s); }
+    [[nodiscard]] learn::ActionMask applicable(const State& s) const { return d_.applicable(s); }
+    [[nodiscard]] learn::Step<State> step(const State& s, int a, learn::Rng& rng) const {
+        learn::Step<State> out = d_.step(s, a, rng);
+        out.reward = -1 - (out.done && !out.success ? draw_ : 0.0);
+        return out;
+    }
+
+  private:
+    D& d_;
+    double draw_;
+};
 
 // The two sides of one run, and the games they play.
 template <class P>
@@ -45,8 +75,9 @@ struct Sides {
     learn::LearnerSettings set;
     learn::QTable q;
     std::optional<learn::RModel> model;
-    learn::WorstCaseModel worst;  // every step of every game, for the proven policy
-    learn::WorstCaseRecording<krk::BasicKrkTableDomain<P>> recording;
+    krk::PlanningDefender<P> planner;  // `repair`: the defender that plans on its model
+    MoveCosts<krk::BasicKrkTableDomain<P>> costs;
+    bool cost_rewards;
     learn::Rng rng;
     long white_done = 0;  // games white has learned from
 
@@ -57,30 +88,103 @@ struct Sides {
           black(dt, o.black),
           set(o.white ? *o.white : white_settings(o.method)),
           q(set.q0, learn::ActionOrder(set.order)),
-          recording(domain, worst),
+          planner(t, o.black.epsilon),
+          costs(domain, o.draw_cost),
+          cost_rewards(o.draw_cost > 0),
           rng(seed) {}
+
+    void learn_white(long games) {
+        if (cost_rewards)
+            (void)learn::train(costs, q, set, rng, white_done, white_done + games, {}, &model);
+        else
+            (void)learn::train(domain, q, set, rng, white_done, white_done + games, {}, &model);
+        white_done += games;
+    }
 
     // White learns `games` more games against the learned defender (learning or frozen).
     void white_learns(long games, bool black_learns) {
         domain.set_learned_defender(&black);
         black.set_learning(black_learns);
-        (void)learn::train(recording, q, set, rng, white_done, white_done + games, {}, &model);
-        white_done += games;
+        learn_white(games);
     }
     // White learns against the random king.
     void white_learns_alone(long games) {
         domain.set_learned_defender(nullptr);
-        (void)learn::train(recording, q, set, rng, white_done, white_done + games, {}, &model);
-        white_done += games;
+        learn_white(games);
     }
+    // The hand-made strategy's r-action in start w: the first offered (any_move only alone).
+    int handmade_choice(std::uint32_t w) const {
+        learn::ActionMask offered = tables.applicable(w);
+        const learn::ActionMask any = learn::ActionMask{1} << (krk::RActionCount - 1);
+        if (offered & ~any) offered &= ~any;
+        return std::countr_zero(offered);
+    }
+
+    // `repair` games: the planning defender plays white's frozen greedy policy (planning once
+    // first, on what it has seen so far), and for every cycle (a start seen twice in a game)
+    // or lost rook, one r-state whose learned choice (not the hand-made strategy's) took part
+    // goes back to the hand-made order. Returns how many r-states went back.
+    long repair(long games) {
+        planner.plan();
+        domain.set_learned_defender(&planner);
+
+        std::set<learn::RStateKey> back;
+        std::vector<std::pair<std::uint32_t, int>> path;  // (start, r-action) this game
+        std::unordered_map<std::uint32_t, std::size_t> seen;
+        // A cycle (or a lost rook) from step `from` on: one of its learned choices goes back,
+        // the r-state's most often played in it (the first in key order on a tie), unless one
+        // already did this round.
+        const auto mark = [&](std::size_t from) {
+            std::map<learn::RStateKey, int> count;
+            for (std::size_t k = from; k < path.size(); ++k)
+                if (path[k].second != handmade_choice(path[k].first))
+                    ++count[tables.rstate(path[k].first)];
+            if (count.empty() ||
+                std::any_of(count.begin(), count.end(),
+                            [&](const auto& c) { return back.count(c.first) > 0; }))
+                return;
+            back.insert(std::max_element(count.begin(), count.end(), [](const auto& a,
+                                                                        const auto& b) {
+                            return a.second < b.second;
+                        })->first);
+        };
+        for (long g = 0; g < games; ++g) {
+            krk::KrkTableState s = domain.start(rng);
+            path.clear();
+            seen.clear();
+            for (;;) {
+                const auto [it, fresh] = seen.try_emplace(s.w, path.size());
+                if (!fresh) {  // a cycle: from the first visit to here
+                    mark(it->second);
+                    it->second = path.size();
+                }
+                const int a = krk::learned_choice(q, tables, s.w);
+                path.emplace_back(s.w, a);
+                const auto step = domain.step(s, a, rng);
+                if (step.done) {
+                    if (!step.success && !step.truncated) mark(path.size() - 1);
+                    break;
+                }
+                s = step.next;
+            }
+        }
+        for (const learn::RStateKey r : back)
+            if (reverted.insert(r).second)
+                for (int a = 0; a < krk::RActionCount; ++a) q.at(r, a).q = 0;
+        // White plays otherwise there now: what the defender saw there is out of date.
+        planner.forget([&](std::uint32_t w) { return back.count(tables.rstate(w)) > 0; });
+        return long(back.size());
+    }
+    std::set<learn::RStateKey> reverted;  // r-states sent back to the hand-made order
+
     // The defender learns `games` games against white's frozen greedy policy.
     void black_learns(long games) {
         domain.set_learned_defender(&black);
         black.set_learning(true);
         for (long g = 0; g < games; ++g) {
-            krk::KrkTableState s = recording.start(rng);
+            krk::KrkTableState s = domain.start(rng);
             for (;;) {
-                const auto step = recording.step(s, krk::learned_choice(q, tables, s.w), rng);
+                const auto step = domain.step(s, krk::learned_choice(q, tables, s.w), rng);
                 if (step.done) break;
                 s = step.next;
             }
@@ -103,18 +207,10 @@ SelfPlayPoint assess(const Sides<P>& s, const Policy* reference) {
     const ExactEvaluation b = evaluate_exact(g, white, black);
     p.black_holds = long(b.forced_draw_starts);
     p.white_against_black = b.mean_white_moves;
+    if (s.planner.starts_seen() > 0)
+        p.planner_holds = long(evaluate_exact(g, white, s.planner.greedy()).forced_draw_starts);
     if (reference)
         p.black_holds_reference = long(evaluate_exact(g, *reference, black).forced_draw_starts);
-    learn::QTable proven = s.q;
-    p.proven_rstates = long(s.worst.restrict_to_safe(proven, krk::RActionCount));
-    const auto safe = krk::learned_policy(proven, s.tables);
-    const ExactEvaluation pr = evaluate_exact(g, safe, Defender::Random);
-    p.proven_random = pr.forced_draw_starts ? Infinite : pr.mean_white_moves;
-    p.proven_random_draw = pr.draw_probability_mean;
-    const ExactEvaluation po = evaluate_exact(g, safe, Defender::Optimal);
-    p.proven_optimal_holds = long(po.forced_draw_starts);
-    p.proven_optimal = po.mean_white_moves;
-    p.proven_black_holds = long(evaluate_exact(g, safe, black).forced_draw_starts);
     return p;
 }
 
@@ -138,6 +234,11 @@ SelfPlayRun run_one(const krk::BasicKrkTables<P>& tables, const krk::DefenderTab
         switch (o.schedule) {
             case SelfPlaySchedule::Simultaneous: s.white_learns(mark - done, true); break;
             case SelfPlaySchedule::Defender: s.black_learns(mark - done); break;
+            case SelfPlaySchedule::Repair:
+                if (done < o.white_games) s.white_learns(std::min(mark, o.white_games) - done, true);
+                for (long g = std::max(done, o.white_games); g < mark; g += o.block)
+                    (void)s.repair(std::min(o.block, mark - g));
+                break;
             case SelfPlaySchedule::Alternating:
                 for (long g = done; g < mark; g += 2 * o.block) {
                     const long n = std::min(o.block, (mark - g + 1) / 2);
@@ -153,6 +254,7 @@ SelfPlayRun run_one(const krk::BasicKrkTables<P>& tables, const krk::DefenderTab
         SelfPlayPoint p = assess(s, reference ? &*reference : nullptr);
         p.games = mark;
         p.cpu_seconds = cpu;
+        p.reverted = long(s.reverted.size());
         out.points.push_back(p);
     }
     out.white_games = s.white_done;
@@ -267,13 +369,14 @@ std::string_view to_string(SelfPlaySchedule s) {
         case SelfPlaySchedule::Simultaneous: return "simultaneous";
         case SelfPlaySchedule::Defender: return "defender";
         case SelfPlaySchedule::Alternating: return "alternating";
+        case SelfPlaySchedule::Repair: return "repair";
     }
     return "?";
 }
 
 std::optional<SelfPlaySchedule> parse_schedule_name(std::string_view name) {
     for (const auto s : {SelfPlaySchedule::Simultaneous, SelfPlaySchedule::Defender,
-                         SelfPlaySchedule::Alternating})
+                         SelfPlaySchedule::Alternating, SelfPlaySchedule::Repair})
         if (to_string(s) == name) return s;
     return std::nullopt;
 }
@@ -303,18 +406,16 @@ std::optional<Refusal> self_play(const SelfPlayOptions& o, SelfPlayReport& out) 
                            .mean_white_moves;
     }
     for (std::size_t c = 0; c < o.games.size(); ++c) {
-        std::vector<double> white, holds, share, proven;
+        std::vector<double> white, holds, share;
         for (const auto& r : out.runs) {
             const SelfPlayPoint& p = r.points[c];
             white.push_back(p.white_random);
-            proven.push_back(p.proven_random);
             holds.push_back(double(p.optimal_holds));
             share.push_back(p.optimal_holds ? double(p.black_holds) / double(p.optimal_holds) : 1.0);
         }
         out.white_random.push_back(summarize_seeds(white));
         out.optimal_holds.push_back(summarize_seeds(holds));
         out.black_share.push_back(summarize_seeds(share));
-        out.proven_random.push_back(summarize_seeds(proven));
     }
     if (db) store_pair(*db, o, out);
     out.seconds = seconds_since(start);
@@ -388,7 +489,7 @@ Json self_play_json(const SelfPlayReport& r) {
         Json per = Json::object();
         for (const char* k : {"white_random_draw", "white_random_forced", "optimal_holds",
                               "black_holds", "white_against_black", "black_holds_reference",
-                              "cpu_seconds"})
+                              "cpu_seconds", "reverted", "planner_holds"})
             per[k] = Json::array();
         for (const auto& run : r.runs) {
             const SelfPlayPoint& p = run.points[c];
@@ -399,6 +500,8 @@ Json self_play_json(const SelfPlayReport& r) {
             per["white_against_black"].push_back(number(p.white_against_black));
             per["black_holds_reference"].push_back(p.black_holds_reference);
             per["cpu_seconds"].push_back(p.cpu_seconds);
+            per["reverted"].push_back(p.reverted);
+            per["planner_holds"].push_back(p.planner_holds);
         }
         Json point = {{"games", o.games[c]},
                       {"white_random", summary_json(r.white_random[c])},

@@ -14,7 +14,15 @@
 //                 frozen (its greedy policy plays) while the defender learns: a defender
 //                 learned against a bare policy;
 //   alternating   blocks of `block` games: white learns against the frozen greedy defender,
-//                 then the defender learns against frozen greedy white.
+//                 then the defender learns against frozen greedy white;
+//   repair        white and the defender learn together for `white_games` games; then, in
+//                 rounds of `block` games, white is frozen and the planning defender
+//                 (domains/krk/planning_defender.hpp) plays it, planning on what it saw before
+//                 each round; for every cycle a game shows (a start seen twice) or rook lost,
+//                 one r-state whose learned choice (not the hand-made strategy's) took part, the
+//                 one played most often in it, goes back to the hand-made order (a disclosed
+//                 prior: the hand-made strategy mates against every defender). Checkpoints
+//                 count every game.
 
 #include <cstdint>
 #include <filesystem>
@@ -31,7 +39,7 @@
 
 namespace rookie {
 
-enum class SelfPlaySchedule { Simultaneous, Defender, Alternating };
+enum class SelfPlaySchedule { Simultaneous, Defender, Alternating, Repair };
 [[nodiscard]] std::string_view to_string(SelfPlaySchedule s);
 [[nodiscard]] std::optional<SelfPlaySchedule> parse_schedule_name(std::string_view name);
 
@@ -45,6 +53,9 @@ struct SelfPlayOptions {
     long block = 1000;        // `alternating`: games per side per block
     learn::Method method = learn::Method::Model;  // white's learner, with its default settings
     std::optional<learn::LearnerSettings> white;  // or these (train --self-play's)
+    // > 0: white's rewards are move costs, -1 a move and -draw_cost more for a draw, instead
+    // of the paper's +1 for mate and -1 for a draw.
+    double draw_cost = 0;
     krk::DefenderSettings black;
     unsigned threads = 0;  // runs side by side (0: one per core)
     bool quiet = false;
@@ -63,14 +74,8 @@ struct SelfPlayPoint {
     double white_against_black = 0;      // white's mean against it, over the other starts
     long black_holds_reference = 0;      // ... against the reference (`defender`: frozen white)
     double cpu_seconds = 0;              // learning, both sides, up to here
-    // White's proven policy (learner/worst_case.hpp): safe first, then fast, over every step
-    // the games showed.
-    long proven_rstates = 0;          // r-states where the games prove a safe r-action
-    double proven_random = 0;         // its mean against the random king (+inf: loops)
-    double proven_random_draw = 0;
-    long proven_optimal_holds = 0;    // starts the optimal defender holds against it
-    double proven_optimal = 0;        // its mean against the optimal defender, other starts
-    long proven_black_holds = 0;      // starts the learned defender holds against it
+    long reverted = 0;                   // `repair`: r-states sent back to the hand-made order
+    long planner_holds = 0;              // `repair`: starts the planning defender holds
 };
 
 struct SelfPlayRun {
@@ -85,13 +90,15 @@ struct SelfPlayReport {
     // Per checkpoint, over the seeds: white's mean against the random king, the optimal
     // defender's holds, the learned defender's share of them.
     std::vector<SeedSummary> white_random, optimal_holds, black_share;
-    std::vector<SeedSummary> proven_random;  // the proven policy against the random king
     double handmade = 0;  // the hand-made strategy's exact mean against the random king
     double games_per_second = 0;  // the first run's, learning both sides
     double seconds = 0;
     learn::QTable first_white;  // the first seed's, at the last checkpoint
     std::vector<std::pair<std::uint32_t, double>> first_black;
 };
+
+/// White's default settings for a method (train's: model_settings() for model).
+[[nodiscard]] learn::LearnerSettings white_settings(learn::Method method);
 
 /// Runs the experiment. Refused (Usage) for a board outside 3..16, no seeds, checkpoints not
 /// positive and ascending, or settings out of range; refused (Data) for a name already stored

@@ -89,12 +89,12 @@ void LearnedDefender::learn_towards(double target) {
     last_ = None;
 }
 
-void LearnedDefender::white_ended(bool mated) {
+void LearnedDefender::white_ended(std::uint32_t, std::uint32_t, bool mated) {
     learn_towards(mated ? 1.0 : DrawValue);
 }
 
-std::uint32_t LearnedDefender::reply(std::uint32_t b, std::span<const std::uint32_t> replies,
-                                     learn::Rng& rng) {
+std::uint32_t LearnedDefender::reply(std::uint32_t, std::uint32_t b,
+                                     std::span<const std::uint32_t> replies, learn::Rng& rng) {
     double best = -1;
     best_.clear();
     for (std::uint32_t w : replies) {

@@ -69,9 +69,25 @@ struct DefenderTables {
 template <class Graph>
 [[nodiscard]] DefenderTables defender_tables(const Graph& graph);
 
-class LearnedDefender {
+/// Black's side of the games of the table domain (domain.hpp), when a player other than the
+/// built-in defenders replies: it sees every white move (from start w to black position b)
+/// and chooses the reply.
+class BlackPlayer {
   public:
     static constexpr std::uint32_t NoId = 0xFFFFFFFF;  // the capture of the rook
+    virtual ~BlackPlayer() = default;
+    virtual void begin_game() {}
+    /// Black's reply in b, which white's move from w led to, among `replies` (legal-move
+    /// order, NoId the capture).
+    [[nodiscard]] virtual std::uint32_t reply(std::uint32_t w, std::uint32_t b,
+                                              std::span<const std::uint32_t> replies,
+                                              learn::Rng& rng) = 0;
+    /// White's move from w to b ended the game: mate, or stalemate.
+    virtual void white_ended(std::uint32_t w, std::uint32_t b, bool mated) = 0;
+};
+
+class LearnedDefender final : public BlackPlayer {
+  public:
 
     /// A defender that knows nothing yet (every value 0). The tables must outlive it.
     LearnedDefender(const DefenderTables& tables, DefenderSettings settings);
@@ -81,12 +97,11 @@ class LearnedDefender {
     void set_learning(bool on) { learning_ = on; }
 
     // ---- One game, as the table domain (domain.hpp) plays it ----
-    void begin_game() { last_ = None; }
-    /// Black's reply in black position b among `replies` (legal-move order, NoId the capture).
-    [[nodiscard]] std::uint32_t reply(std::uint32_t b, std::span<const std::uint32_t> replies,
-                                      learn::Rng& rng);
-    /// White's move ended the game: mate, or stalemate.
-    void white_ended(bool mated);
+    void begin_game() override { last_ = None; }
+    [[nodiscard]] std::uint32_t reply(std::uint32_t w, std::uint32_t b,
+                                      std::span<const std::uint32_t> replies,
+                                      learn::Rng& rng) override;
+    void white_ended(std::uint32_t w, std::uint32_t b, bool mated) override;
 
     // ---- The values ----
     [[nodiscard]] double value(std::uint32_t b, std::uint32_t w) const {

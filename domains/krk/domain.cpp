@@ -132,12 +132,12 @@ learn::Step<KrkTableState> BasicKrkTableDomain<P>::after_white(const State& s, s
         out.done = true;
         out.success = g.black_mated(b);
         out.reward = out.success ? MateReward : DrawReward;
-        if (black_) black_->white_ended(out.success);
+        if (black_) black_->white_ended(s.w, b, out.success);
         return out;
     }
     const auto replies = defender_ == Defender::Random ? t_.replies(b) : t_.best_replies(b);
     const std::uint32_t w =
-        black_ ? black_->reply(b, t_.replies(b), rng) : replies[pick_index(replies.size(), rng)];
+        black_ ? black_->reply(s.w, b, t_.replies(b), rng) : replies[pick_index(replies.size(), rng)];
     if (w == NoId || s.moves + 1 >= FiftyMoveLimit) {
         out.done = true;
         out.reward = DrawReward;

@@ -89,7 +89,7 @@ class BasicKrkTableDomain {
     [[nodiscard]] learn::Step<State> play_move(const State& s, int k, learn::Rng& rng) const;
     /// Lets `black` (which must outlive the domain; nullptr: the defender again) reply to
     /// every move, and learn, instead of the defender.
-    void set_learned_defender(LearnedDefender* black) { black_ = black; }
+    void set_learned_defender(BlackPlayer* black) { black_ = black; }
 
   private:
     // The step once white's move has led to black position b: the game's end, or the reply.
@@ -98,7 +98,7 @@ class BasicKrkTableDomain {
 
     Defender defender_;
     const BasicKrkTables<P>& t_;
-    LearnedDefender* black_ = nullptr;
+    BlackPlayer* black_ = nullptr;
 };
 
 using KrkState = BasicKrkState<Position>;
