@@ -670,8 +670,7 @@ Command add_selfplay(CLI::App& app, SelfPlayCliOptions& o) {
         ->check(CLI::Range(3, 16))
         ->capture_default_str();
     cmd->add_option("--seeds", o.seeds, "The runs' seeds, A-B or A,B,C")->capture_default_str();
-    cmd->add_option("--games", o.games, "Game counts evaluated, ascending")
-        ->capture_default_str();
+    cmd->add_option("--games", o.games, "Game counts evaluated, ascending")->capture_default_str();
     cmd->add_option("--schedule", o.schedule,
                     "simultaneous: both sides learn in every game; defender: white learns "
                     "--white-games games against the random king, then the defender learns "

@@ -59,9 +59,10 @@ void print_selfplay(const SelfPlayReport& r) {
         "\n  (white: mean white moves [95% bootstrap interval over the seeds], bare; holds: the "
         "starts a defender keeps from a sure mate, lowest-highest over the seeds)\n");
     fmt::print("  the hand-made strategy against the random king: {:.4f}\n", r.handmade);
-    fmt::print("  learning both sides: {:.0f} games a second (the first run, one core); {:.0f} s "
-               "in all\n",
-               r.games_per_second, r.seconds);
+    fmt::print(
+        "  learning both sides: {:.0f} games a second (the first run, one core); {:.0f} s "
+        "in all\n",
+        r.games_per_second, r.seconds);
 }
 
 }  // namespace

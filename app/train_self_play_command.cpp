@@ -33,15 +33,18 @@ void render(const SelfPlayReport& r) {
     const SelfPlayPoint& p = run.points.back();
     const auto& o = r.options;
     fmt::print("{}: {} games of self-play on {}x{} in {:.2f} s of CPU ({:.0f} games/s)\n", o.name,
-               p.games, o.size, o.size, p.cpu_seconds, p.cpu_seconds > 0 ? double(p.games) / p.cpu_seconds : 0.0);
-    fmt::print("  white, bare, exact against the random king: {:.4f} white moves, draw "
-               "probability {:.6f}\n",
-               p.white_random, p.white_random_draw);
+               p.games, o.size, o.size, p.cpu_seconds,
+               p.cpu_seconds > 0 ? double(p.games) / p.cpu_seconds : 0.0);
+    fmt::print(
+        "  white, bare, exact against the random king: {:.4f} white moves, draw "
+        "probability {:.6f}\n",
+        p.white_random, p.white_random_draw);
     fmt::print("  starts held against white: by the optimal defender {}, by {}-black {}\n",
                p.optimal_holds, o.name, p.black_holds);
-    fmt::print("stored white as '{}' (eval --strategy learned --policy {}) and the defender as "
-               "'{}-black' (eval --defender policy:{}-black)\n",
-               o.name, o.name, o.name, o.name);
+    fmt::print(
+        "stored white as '{}' (eval --strategy learned --policy {}) and the defender as "
+        "'{}-black' (eval --defender policy:{}-black)\n",
+        o.name, o.name, o.name, o.name);
 }
 
 }  // namespace
@@ -51,18 +54,18 @@ int run_train_self_play(const TrainOptions& o) {
     const DomainSpec& spec = *find_domain("krk");
     const auto env = spec.parse_environment(o.environment);
     if (!env) return refuse("train", Refusal::usage(env.error()));
-    SelfPlayOptions request{
-        .database = store::database_path(o.db),
-        .size = env->board_size,
-        .seeds = {o.seed},
-        .games = {o.episodes.value_or(spec.train.episodes)},
-        .white = settings_from(o, spec, false, o.seed),
-        .threads = 1,
-        .quiet = o.quiet || o.json,
-        .name = !o.name.empty() ? o.name
-                : env->board_size == 8
-                    ? fmt::format("krk-selfplay-s{}", o.seed)
-                    : fmt::format("krk-selfplay-{}x{}-s{}", env->board_size, env->board_size, o.seed)};
+    SelfPlayOptions request{.database = store::database_path(o.db),
+                            .size = env->board_size,
+                            .seeds = {o.seed},
+                            .games = {o.episodes.value_or(spec.train.episodes)},
+                            .white = settings_from(o, spec, false, o.seed),
+                            .threads = 1,
+                            .quiet = o.quiet || o.json,
+                            .name = !o.name.empty() ? o.name
+                                    : env->board_size == 8
+                                        ? fmt::format("krk-selfplay-s{}", o.seed)
+                                        : fmt::format("krk-selfplay-{}x{}-s{}", env->board_size,
+                                                      env->board_size, o.seed)};
     request.method = request.white->method;
     SelfPlayReport r;
     if (const auto refusal = self_play(request, r)) return refuse("train", *refusal);

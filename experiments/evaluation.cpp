@@ -154,8 +154,8 @@ KrkExactResult against_fixed(const EvaluationOptions& o, const Graph& g, Context
                      .e = evaluate_exact(g, *policy, defender_choice(g, d)),
                      .policy = learned ? ctx.learned_name() : "",
                      .size = g.size()};
-    r.fixed = FixedDefenderReport{
-        d.name, d.opponent, evaluate_exact(g, *policy, Defender::Optimal).forced_draw_starts};
+    r.fixed = FixedDefenderReport{d.name, d.opponent,
+                                  evaluate_exact(g, *policy, Defender::Optimal).forced_draw_starts};
     r.seconds = seconds_since(start);
     return r;
 }

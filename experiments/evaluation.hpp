@@ -40,8 +40,8 @@ struct EvaluationOptions {
     std::string policy;  // for strategy learned: a policy name, empty = the newest KRK policy
     std::optional<std::string> shield;  // for strategy learned: progress (default), budget, none
     std::string pgn;                    // the paper's protocol: write the games to this PGN file
-    std::string defender = "random";  // random, optimal or policy:NAME (a stored defender)
-    int positions = 0;  // > 0: the paper's protocol; 0: exact over all starts
+    std::string defender = "random";    // random, optimal or policy:NAME (a stored defender)
+    int positions = 0;                  // > 0: the paper's protocol; 0: exact over all starts
     int repeat = 3;
     std::uint64_t seed = 1;
 };
@@ -69,7 +69,7 @@ struct ShieldReport {
 /// which holds every start any defender holds.
 struct FixedDefenderReport {
     std::string name;
-    std::string opponent;          // the white it learned against, as stored
+    std::string opponent;           // the white it learned against, as stored
     std::size_t optimal_holds = 0;  // starts the optimal defender holds against this strategy
 };
 
@@ -81,8 +81,8 @@ struct KrkExactResult {
     double seconds = 0;
     std::optional<ShieldReport> shield;
     std::optional<LossReport> losses;
-    std::string policy;  // a learned strategy's stored policy
-    int size = 8;        // the board's
+    std::string policy;                        // a learned strategy's stored policy
+    int size = 8;                              // the board's
     std::optional<FixedDefenderReport> fixed;  // with defender Policy: which one
 };
 

@@ -36,7 +36,7 @@ Result<Environment> parse_krk(const EnvironmentOptions& o) {
     if (o.defender) {
         // "policy" only as stored: a white that learned against a learned defender (self-play).
         const auto d = *o.defender == to_string(Defender::Policy) ? Defender::Policy
-                                                                   : parse_defender(*o.defender);
+                                                                  : parse_defender(*o.defender);
         if (!d) return Error{fmt::format("unknown defender '{}' (random or optimal)", *o.defender)};
         env.defender = *d;
     }

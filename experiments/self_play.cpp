@@ -12,15 +12,15 @@
 #include <fmt/format.h>
 
 #include "base/stopwatch.hpp"
-#include "experiments/policies.hpp"
-#include "store/defender_table.hpp"
-#include "store/rookie_db.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/planning_defender.hpp"
 #include "domains/krk/policies.hpp"
+#include "experiments/policies.hpp"
 #include "experiments/tablebase_source.hpp"
 #include "learner/train.hpp"
+#include "store/defender_table.hpp"
+#include "store/rookie_db.hpp"
 #include "tablebase/evaluate.hpp"
 #include "tablebase/graph.hpp"
 #include "tablebase/sized_graph.hpp"
@@ -139,14 +139,14 @@ struct Sides {
             for (std::size_t k = from; k < path.size(); ++k)
                 if (path[k].second != handmade_choice(path[k].first))
                     ++count[tables.rstate(path[k].first)];
-            if (count.empty() ||
-                std::any_of(count.begin(), count.end(),
-                            [&](const auto& c) { return back.count(c.first) > 0; }))
+            if (count.empty() || std::any_of(count.begin(), count.end(), [&](const auto& c) {
+                    return back.count(c.first) > 0;
+                }))
                 return;
-            back.insert(std::max_element(count.begin(), count.end(), [](const auto& a,
-                                                                        const auto& b) {
-                            return a.second < b.second;
-                        })->first);
+            back.insert(
+                std::max_element(count.begin(), count.end(), [](const auto& a, const auto& b) {
+                    return a.second < b.second;
+                })->first);
         };
         for (long g = 0; g < games; ++g) {
             krk::KrkTableState s = domain.start(rng);
@@ -232,10 +232,15 @@ SelfPlayRun run_one(const krk::BasicKrkTables<P>& tables, const krk::DefenderTab
     for (const long mark : o.games) {
         const double begun = thread_cpu_seconds();
         switch (o.schedule) {
-            case SelfPlaySchedule::Simultaneous: s.white_learns(mark - done, true); break;
-            case SelfPlaySchedule::Defender: s.black_learns(mark - done); break;
+            case SelfPlaySchedule::Simultaneous:
+                s.white_learns(mark - done, true);
+                break;
+            case SelfPlaySchedule::Defender:
+                s.black_learns(mark - done);
+                break;
             case SelfPlaySchedule::Repair:
-                if (done < o.white_games) s.white_learns(std::min(mark, o.white_games) - done, true);
+                if (done < o.white_games)
+                    s.white_learns(std::min(mark, o.white_games) - done, true);
                 for (long g = std::max(done, o.white_games); g < mark; g += o.block)
                     (void)s.repair(std::min(o.block, mark - g));
                 break;
@@ -278,7 +283,8 @@ void run_all(const Graph& g, const typename BoardTypes<P>::Tablebase& tb, const 
     };
     const unsigned n = std::max(1u, o.threads ? o.threads : std::thread::hardware_concurrency());
     std::vector<std::thread> threads;
-    for (unsigned t = 1; t < std::min<std::size_t>(n, o.seeds.size()); ++t) threads.emplace_back(work);
+    for (unsigned t = 1; t < std::min<std::size_t>(n, o.seeds.size()); ++t)
+        threads.emplace_back(work);
     work();
     for (auto& t : threads) t.join();
 }
@@ -366,10 +372,14 @@ Json summary_json(const SeedSummary& s) {
 
 std::string_view to_string(SelfPlaySchedule s) {
     switch (s) {
-        case SelfPlaySchedule::Simultaneous: return "simultaneous";
-        case SelfPlaySchedule::Defender: return "defender";
-        case SelfPlaySchedule::Alternating: return "alternating";
-        case SelfPlaySchedule::Repair: return "repair";
+        case SelfPlaySchedule::Simultaneous:
+            return "simultaneous";
+        case SelfPlaySchedule::Defender:
+            return "defender";
+        case SelfPlaySchedule::Alternating:
+            return "alternating";
+        case SelfPlaySchedule::Repair:
+            return "repair";
     }
     return "?";
 }
@@ -394,9 +404,9 @@ std::optional<Refusal> self_play(const SelfPlayOptions& o, SelfPlayReport& out) 
         const Tablebase tb = load_tablebase(o.database, o.quiet);
         const PositionGraph g(tb);
         run_all<Position>(g, tb, o, out);
-        out.handmade = evaluate_exact(g, krk::manual_policy(), Defender::Random,
-                                      PolicySymmetry::Symmetric)
-                           .mean_white_moves;
+        out.handmade =
+            evaluate_exact(g, krk::manual_policy(), Defender::Random, PolicySymmetry::Symmetric)
+                .mean_white_moves;
     } else {
         const sized::SizedTablebase tb = load_sized_tablebase(o.database, o.size, o.quiet);
         const sized::SizedGraph g(tb);
@@ -411,7 +421,8 @@ std::optional<Refusal> self_play(const SelfPlayOptions& o, SelfPlayReport& out) 
             const SelfPlayPoint& p = r.points[c];
             white.push_back(p.white_random);
             holds.push_back(double(p.optimal_holds));
-            share.push_back(p.optimal_holds ? double(p.black_holds) / double(p.optimal_holds) : 1.0);
+            share.push_back(p.optimal_holds ? double(p.black_holds) / double(p.optimal_holds)
+                                            : 1.0);
         }
         out.white_random.push_back(summarize_seeds(white));
         out.optimal_holds.push_back(summarize_seeds(holds));
@@ -438,7 +449,7 @@ std::optional<std::vector<std::pair<std::uint32_t, double>>> parse_defender_valu
             return std::nullopt;
         const auto k = e[0].get<std::uint64_t>();
         const double v = e[1].get<double>();
-        if (k > 0xFFFFFFFFu || !(v >= 0 && v <= krk::DrawValue)) return std::nullopt;
+        if (k > 0xFFFFFFFFu || !(v >= 0 && v <= krk::DefenderDrawValue)) return std::nullopt;
         out.emplace_back(std::uint32_t(k), v);
     }
     return out;
@@ -447,10 +458,11 @@ std::optional<std::vector<std::pair<std::uint32_t, double>>> parse_defender_valu
 StoredDefender load_defender(const std::filesystem::path& path, const std::string& name) {
     auto db = store::open_for_reading(path);
     const auto row = db ? store::load_defender_policy(*db, name) : std::nullopt;
-    if (!row) throw std::runtime_error(fmt::format("no defender '{}' in '{}'", name, path.string()));
+    if (!row)
+        throw std::runtime_error(fmt::format("no defender '{}' in '{}'", name, path.string()));
     if (row->view_hash != krk::black_view_hash())
-        throw std::runtime_error(fmt::format(
-            "defender '{}' learned over another view of black's relations", name));
+        throw std::runtime_error(
+            fmt::format("defender '{}' learned over another view of black's relations", name));
     auto values = parse_defender_values(row->values);
     if (!values || (row->view != "relations" && row->view != "positions"))
         throw std::runtime_error(fmt::format("defender '{}' is damaged", name));

@@ -66,16 +66,16 @@ struct SelfPlayOptions {
 /// One checkpoint of one run: exact figures over every start.
 struct SelfPlayPoint {
     long games = 0;
-    double white_random = 0;             // white's mean against the random king (+inf: loops)
-    double white_random_draw = 0;        // its draw probability, mean over the starts
-    long white_random_forced = 0;        // starts the random king holds
-    long optimal_holds = 0;              // starts the optimal defender holds against white
-    long black_holds = 0;                // starts the learned defender holds against white
-    double white_against_black = 0;      // white's mean against it, over the other starts
-    long black_holds_reference = 0;      // ... against the reference (`defender`: frozen white)
-    double cpu_seconds = 0;              // learning, both sides, up to here
-    long reverted = 0;                   // `repair`: r-states sent back to the hand-made order
-    long planner_holds = 0;              // `repair`: starts the planning defender holds
+    double white_random = 0;         // white's mean against the random king (+inf: loops)
+    double white_random_draw = 0;    // its draw probability, mean over the starts
+    long white_random_forced = 0;    // starts the random king holds
+    long optimal_holds = 0;          // starts the optimal defender holds against white
+    long black_holds = 0;            // starts the learned defender holds against white
+    double white_against_black = 0;  // white's mean against it, over the other starts
+    long black_holds_reference = 0;  // ... against the reference (`defender`: frozen white)
+    double cpu_seconds = 0;          // learning, both sides, up to here
+    long reverted = 0;               // `repair`: r-states sent back to the hand-made order
+    long planner_holds = 0;          // `repair`: starts the planning defender holds
 };
 
 struct SelfPlayRun {
@@ -90,7 +90,7 @@ struct SelfPlayReport {
     // Per checkpoint, over the seeds: white's mean against the random king, the optimal
     // defender's holds, the learned defender's share of them.
     std::vector<SeedSummary> white_random, optimal_holds, black_share;
-    double handmade = 0;  // the hand-made strategy's exact mean against the random king
+    double handmade = 0;          // the hand-made strategy's exact mean against the random king
     double games_per_second = 0;  // the first run's, learning both sides
     double seconds = 0;
     learn::QTable first_white;  // the first seed's, at the last checkpoint

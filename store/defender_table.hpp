@@ -18,11 +18,11 @@ struct DefenderPolicyRow {
     std::string view;       // "relations" | "positions"
     std::string view_hash;  // black's relations' fingerprint: another means another view
     long long seed = 0;
-    long long games = 0;       // games it learned from
-    std::string opponent;      // the white it learned against, e.g. "self-play with P"
-    std::string settings;      // JSON: alpha, epsilon, discount, schedule
-    std::string values;        // JSON: [[key, value], ...], the values that are not 0
-    long long holds = 0;       // starts it holds against that white, exactly
+    long long games = 0;          // games it learned from
+    std::string opponent;         // the white it learned against, e.g. "self-play with P"
+    std::string settings;         // JSON: alpha, epsilon, discount, schedule
+    std::string values;           // JSON: [[key, value], ...], the values that are not 0
+    long long holds = 0;          // starts it holds against that white, exactly
     long long optimal_holds = 0;  // starts the optimal defender holds against the same
     double learning_seconds = 0;  // CPU, both sides' learning, evaluations left out
     std::string created_at;

@@ -607,11 +607,11 @@ class ComponentSolver {
     const Graph& g_;
     const Support& s_;
     const bool optimal_;
-    const DefenderChoice* fixed_;  // a fixed defender's choices, or none
-    const bool mate_only_;         // only mate ends a start well (optimal or fixed defender)
-    std::vector<double> e_, p_;              // per start
-    std::vector<std::uint8_t> good_;         // per start: it ends (InX, InY while solving)
-    std::vector<std::uint32_t> index_;       // per start: DFS index / low link, then Done
+    const DefenderChoice* fixed_;       // a fixed defender's choices, or none
+    const bool mate_only_;              // only mate ends a start well (optimal or fixed defender)
+    std::vector<double> e_, p_;         // per start
+    std::vector<std::uint8_t> good_;    // per start: it ends (InX, InY while solving)
+    std::vector<std::uint32_t> index_;  // per start: DFS index / low link, then Done
     std::vector<std::uint8_t> black_state_;  // per black position: its bits while solving
     std::vector<Frame> dfs_;                 // the DFS stack
     std::vector<std::uint32_t> open_;        // visited starts not yet in a component
@@ -626,9 +626,12 @@ class ComponentSolver {
 
 std::string_view defender_name(Defender d) {
     switch (d) {
-        case Defender::Random: return "random";
-        case Defender::Optimal: return "optimal";
-        case Defender::Policy: return "policy";
+        case Defender::Random:
+            return "random";
+        case Defender::Optimal:
+            return "optimal";
+        case Defender::Policy:
+            return "policy";
     }
     return "?";
 }
@@ -701,8 +704,8 @@ ExactEvaluation evaluate_exact(const sized::SizedGraph& g, const SizedMovePolicy
                                const DefenderChoice& defender, PolicySymmetry symmetry,
                                unsigned threads) {
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    return evaluate<sized::SizedGraph, SizedMoveDistribution>(g, policy, Defender::Policy,
-                                                              symmetry, threads, &defender);
+    return evaluate<sized::SizedGraph, SizedMoveDistribution>(g, policy, Defender::Policy, symmetry,
+                                                              threads, &defender);
 }
 
 SizedMovePolicy sized_random_policy() {

@@ -13,8 +13,8 @@ namespace rookie::krk {
 namespace {
 
 constexpr std::array<std::string_view, BlackRelationCount> BlackRelationNames = {
-    "edge_bk_le_0", "edge_bk_le_1",   "corner_bk_le_1", "d_wr_bk_le_1", "d_wk_wr_le_1",
-    "wk_nearer_rook", "opposition", "d_wk_bk_le_2",   "line_wr_bk",   "box_le_12"};
+    "edge_bk_le_0",   "edge_bk_le_1", "corner_bk_le_1", "d_wr_bk_le_1", "d_wk_wr_le_1",
+    "wk_nearer_rook", "opposition",   "d_wk_bk_le_2",   "line_wr_bk",   "box_le_12"};
 
 template <class P>
 std::uint16_t view_bits(const P& p) {
@@ -70,8 +70,10 @@ DefenderTables defender_tables(const Graph& g) {
     DefenderTables t;
     t.black.resize(g.black_count());
     t.white.resize(g.white_count());
-    on_every_core(g.black_count(), [&](std::uint32_t b) { t.black[b] = view_bits(g.black_position(b)); });
-    on_every_core(g.white_count(), [&](std::uint32_t w) { t.white[w] = view_bits(g.white_position(w)); });
+    on_every_core(g.black_count(),
+                  [&](std::uint32_t b) { t.black[b] = view_bits(g.black_position(b)); });
+    on_every_core(g.white_count(),
+                  [&](std::uint32_t w) { t.white[w] = view_bits(g.white_position(w)); });
     return t;
 }
 
@@ -85,12 +87,13 @@ LearnedDefender::LearnedDefender(const DefenderTables& tables, DefenderSettings 
 void LearnedDefender::learn_towards(double target) {
     if (!learning_ || last_ == None) return;
     double& q = q_[last_];
-    q = std::clamp(q + settings_.alpha * (std::min(target, DrawValue) - q), 0.0, DrawValue);
+    q = std::clamp(q + settings_.alpha * (std::min(target, DefenderDrawValue) - q), 0.0,
+                   DefenderDrawValue);
     last_ = None;
 }
 
 void LearnedDefender::white_ended(std::uint32_t, std::uint32_t, bool mated) {
-    learn_towards(mated ? 1.0 : DrawValue);
+    learn_towards(mated ? 1.0 : DefenderDrawValue);
 }
 
 std::uint32_t LearnedDefender::reply(std::uint32_t, std::uint32_t b,
@@ -124,9 +127,10 @@ DefenderChoice LearnedDefender::greedy(const Graph& g) const {
     for (std::uint32_t b = 0; b < g.black_count(); ++b) {
         if (g.black_mated(b) || g.black_stalemated(b)) continue;
         const auto next = g.black_targets(b);
-        double best = g.black_can_take_rook(b) ? DrawValue : -1;
+        double best = g.black_can_take_rook(b) ? DefenderDrawValue : -1;
         for (std::uint32_t w : next) best = std::max(best, value(b, w));
-        // Taking the rook is worth DrawValue, the most any value can be: always among the best.
+        // Taking the rook is worth DefenderDrawValue, the most any value can be: always among the
+        // best.
         std::uint16_t c = g.black_can_take_rook(b) ? DefenderChoice::Capture : 0;
         for (std::size_t j = 0; j < next.size(); ++j)
             if (value(b, next[j]) > best - 1e-12) c |= std::uint16_t(1u << j);
@@ -146,7 +150,7 @@ void LearnedDefender::set_values(const std::vector<std::pair<std::uint32_t, doub
     std::fill(q_.begin(), q_.end(), 0.0);
     for (const auto& [k, v] : values) {
         if (k >= q_.size()) throw std::invalid_argument("a defender value's key is out of range");
-        if (!(v >= 0 && v <= DrawValue))
+        if (!(v >= 0 && v <= DefenderDrawValue))
             throw std::invalid_argument("a defender value is outside [0, 100]");
         q_[k] = v;
     }

@@ -14,18 +14,18 @@
 //             rook is one more r-action. Playing one plays one of its moves at random.
 //   Value     Q(r-state, r-action): the white moves still to come, discounted by
 //             BlackDiscount (0.99) a move, a draw (the rook taken, stalemate) counting
-//             DrawValue = 1 / (1 - 0.99) = 100, what an endless game would; black maximises it.
-//             (Undiscounted and capped, values saturate at the cap, where every move ties.)
+//             DefenderDrawValue = 1 / (1 - 0.99) = 100, what an endless game would; black maximises
+//             it. (Undiscounted and capped, values saturate at the cap, where every move ties.)
 //
 // A second view, `positions`, is the tabular defender: the r-action is the white-to-move
 // position itself (by graph id) and the r-state is left out, an afterstate value per
 // position.
 //
 // Learning is one-step Q-learning, bootstrapped through the fifty-move rule (a loop's values
-// climb towards DrawValue, as a draw's), values clamped to [0, DrawValue]:
+// climb towards DefenderDrawValue, as a draw's), values clamped to [0, DefenderDrawValue]:
 //   Q(s, a) += alpha (target - Q(s, a)), target = 1 + 0.99 max_a' Q(s', a') at black's next
-//   turn, 1 when white mates, DrawValue when white stalemates; taking the rook is worth
-//   DrawValue.
+//   turn, 1 when white mates, DefenderDrawValue when white stalemates; taking the rook is worth
+//   DefenderDrawValue.
 // It explores with probability epsilon (a uniformly random legal move); greedy, it plays
 // uniformly among the moves whose r-action has the greatest value: a fixed defender that the
 // exact evaluator solves (tablebase/evaluate.hpp's DefenderChoice).
@@ -45,7 +45,8 @@ namespace rookie::krk {
 
 inline constexpr int BlackRelationCount = 10;
 inline constexpr double BlackDiscount = 0.99;
-inline constexpr double DrawValue = 1 / (1 - BlackDiscount);  // 100: a draw, an endless game
+inline constexpr double DefenderDrawValue =
+    100;  // a draw: what an endless game is worth, 1 / (1 - 0.99)
 
 /// Black's relations, in bit order.
 [[nodiscard]] const std::array<PoolPredicate, BlackRelationCount>& black_relations();
@@ -88,7 +89,6 @@ class BlackPlayer {
 
 class LearnedDefender final : public BlackPlayer {
   public:
-
     /// A defender that knows nothing yet (every value 0). The tables must outlive it.
     LearnedDefender(const DefenderTables& tables, DefenderSettings settings);
 
@@ -105,13 +105,13 @@ class LearnedDefender final : public BlackPlayer {
 
     // ---- The values ----
     [[nodiscard]] double value(std::uint32_t b, std::uint32_t w) const {
-        return w == NoId ? DrawValue : q_[key(b, w)];
+        return w == NoId ? DefenderDrawValue : q_[key(b, w)];
     }
     /// The greedy defender as a fixed one over the graph the tables were computed from.
     template <class Graph>
     [[nodiscard]] DefenderChoice greedy(const Graph& graph) const;
     /// Its values, (key, value) for every value that is not 0, and back (throws
-    /// std::invalid_argument for a key out of range or a value outside [0, DrawValue]).
+    /// std::invalid_argument for a key out of range or a value outside [0, DefenderDrawValue]).
     [[nodiscard]] std::vector<std::pair<std::uint32_t, double>> values() const;
     void set_values(const std::vector<std::pair<std::uint32_t, double>>& values);
     [[nodiscard]] std::size_t table_size() const { return q_.size(); }
@@ -128,7 +128,7 @@ class LearnedDefender final : public BlackPlayer {
     DefenderSettings settings_;
     std::vector<double> q_;
     bool learning_ = true;
-    std::size_t last_ = None;  // the key of black's last move this game, if it is to learn
+    std::size_t last_ = None;          // the key of black's last move this game, if it is to learn
     std::vector<std::uint32_t> best_;  // scratch: the replies of greatest value
 };
 

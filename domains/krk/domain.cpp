@@ -136,8 +136,8 @@ learn::Step<KrkTableState> BasicKrkTableDomain<P>::after_white(const State& s, s
         return out;
     }
     const auto replies = defender_ == Defender::Random ? t_.replies(b) : t_.best_replies(b);
-    const std::uint32_t w =
-        black_ ? black_->reply(s.w, b, t_.replies(b), rng) : replies[pick_index(replies.size(), rng)];
+    const std::uint32_t w = black_ ? black_->reply(s.w, b, t_.replies(b), rng)
+                                   : replies[pick_index(replies.size(), rng)];
     if (w == NoId || s.moves + 1 >= FiftyMoveLimit) {
         out.done = true;
         out.reward = DrawReward;

@@ -24,8 +24,7 @@ void PlanningDefender<P>::observe(std::uint32_t w, std::uint32_t b) {
 
 template <class P>
 std::uint32_t PlanningDefender<P>::reply(std::uint32_t w, std::uint32_t b,
-                                         std::span<const std::uint32_t> replies,
-                                         learn::Rng& rng) {
+                                         std::span<const std::uint32_t> replies, learn::Rng& rng) {
     observe(w, b);
     if (std::uniform_real_distribution<double>(0, 1)(rng) < epsilon_)
         return replies[std::uniform_int_distribution<std::size_t>(0, replies.size() - 1)(rng)];
@@ -112,10 +111,8 @@ DefenderChoice PlanningDefender<P>::greedy() const {
     for (std::uint32_t b = 0; b < g.black_count(); ++b) {
         if (g.black_mated(b) || g.black_stalemated(b)) continue;
         const auto next = g.black_targets(b);
-        if (g.black_can_take_rook(b)) {  // infinite: the best there is
+        if (g.black_can_take_rook(b)) {  // infinite: above every value a start has
             out.chosen[b] = DefenderChoice::Capture;
-            for (std::size_t j = 0; j < next.size(); ++j)
-                if (value_[next[j]] == Infinite) out.chosen[b] |= std::uint16_t(1u << j);
             continue;
         }
         double best = -1;

@@ -55,9 +55,7 @@ class PlanningDefender final : public BlackPlayer {
 
   private:
     void observe(std::uint32_t w, std::uint32_t b);
-    [[nodiscard]] double value(std::uint32_t w) const {
-        return w == NoId ? Infinite : value_[w];
-    }
+    [[nodiscard]] double value(std::uint32_t w) const { return w == NoId ? Infinite : value_[w]; }
 
     const BasicKrkTables<P>& t_;
     double epsilon_;
