@@ -129,9 +129,9 @@ int run_report(const ReportOptions& options);
 /// selfplay's options (experiments/self_play.hpp), and `train --self-play`'s.
 struct SelfPlayCliOptions {
     int size = 8;
-    std::string seeds = "101-110", games = "5000,20000,100000";
-    std::string schedule = "simultaneous";
-    long white_games = 5000, block = 1000;
+    std::string seeds = "101-110", games = "20000,100000";
+    std::string schedule = "repair";
+    long white_games = 20000, block = 5000;
     std::string method = "model";
     std::string view = "relations";
     double black_alpha = 0.1, black_epsilon = 0.1;

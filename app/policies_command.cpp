@@ -1,5 +1,6 @@
 // `rookie policies`: the stored policies of a database, as a table or JSON
-// (experiments/training_json.hpp), and as text the representations learned from scratch.
+// (experiments/training_json.hpp), and as text the representations learned from scratch and the
+// learned defenders.
 
 #include <cmath>
 
@@ -8,8 +9,10 @@
 #include "app/commands.hpp"
 #include "app/exit_code.hpp"
 #include "app/json.hpp"
+#include "domains/krk/defender.hpp"
 #include "domains/krk/scratch.hpp"
 #include "experiments/training_json.hpp"
+#include "store/defender_table.hpp"
 #include "store/rookie_db.hpp"
 #include "store/scratch_table.hpp"
 
@@ -44,6 +47,18 @@ void render_scratch(const std::vector<store::ScratchPolicyRow>& rows) {
             r.pool_hash == krk::pool_fingerprint() ? "" : "  (other pool: refused)");
 }
 
+// The learned defenders (train --self-play, selfplay --name), played as --defender policy:NAME.
+void render_defenders(const std::vector<store::DefenderPolicyRow>& rows) {
+    fmt::print("\nlearned defenders (eval --defender policy:NAME):\n");
+    fmt::print("{:<28} {:>6} {:<10} {:>9} {:>6} {:>8} {:>9} {}\n", "name", "board", "view", "games",
+               "seed", "holds", "optimal", "learned against");
+    for (const auto& r : rows)
+        fmt::print("{:<28} {:>6} {:<10} {:>9} {:>6} {:>8} {:>9} {}{}\n", r.name,
+                   fmt::format("{}x{}", r.size, r.size), r.view, r.games, r.seed, r.holds,
+                   r.optimal_holds, r.opponent,
+                   r.view_hash == krk::black_view_hash() ? "" : "  (other view: refused)");
+}
+
 }  // namespace
 
 int run_policies(const PoliciesOptions& o) {
@@ -52,15 +67,18 @@ int run_policies(const PoliciesOptions& o) {
     const auto rows = db ? store::list_policies(*db) : std::vector<store::PolicyRow>{};
     const auto scratch =
         db ? store::list_scratch_policies(*db) : std::vector<store::ScratchPolicyRow>{};
+    const auto defenders =
+        db ? store::list_defender_policies(*db) : std::vector<store::DefenderPolicyRow>{};
     if (o.json) {
         Json list = Json::array();
         for (const auto& r : rows) list.push_back(policy_row_json(r));
         print_json(list);
-    } else if (rows.empty() && scratch.empty()) {
+    } else if (rows.empty() && scratch.empty() && defenders.empty()) {
         fmt::print("no policies in '{}'\n", path.string());
     } else {
         if (!rows.empty()) render_text(rows);
         if (!scratch.empty()) render_scratch(scratch);
+        if (!defenders.empty()) render_defenders(defenders);
     }
     return code(ExitCode::Success);
 }

@@ -18,6 +18,7 @@
 #include "domains/krk/policies.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/tablebase_source.hpp"
+#include "experiments/training.hpp"
 #include "learner/train.hpp"
 #include "store/defender_table.hpp"
 #include "store/rookie_db.hpp"
@@ -433,6 +434,32 @@ std::optional<Refusal> self_play(const SelfPlayOptions& o, SelfPlayReport& out) 
     return std::nullopt;
 }
 
+std::optional<Refusal> train_self_play_request(const TrainingOptions& o,
+                                               const std::filesystem::path& db,
+                                               SelfPlayOptions& out) {
+    if (o.domain != "krk") return Refusal::usage("--self-play is KRK's (--domain krk)");
+    for (const std::string& flag : o.given)
+        if (flag == "--defender" || flag == "--baseline" || flag == "--variant")
+            return Refusal::usage(fmt::format("{} does not go with --self-play", flag));
+    if (o.runs != 1) return Refusal::usage("--self-play learns one run (rookie selfplay: seeds)");
+    if (o.resume) return Refusal::usage("--self-play does not resume yet");
+    const DomainSpec& spec = *find_domain("krk");
+    const auto env = spec.parse_environment(o.environment);
+    if (!env) return Refusal::usage(env.error());
+    out = {.database = db,
+           .size = env->board_size,
+           .seeds = {o.seed},
+           .games = {o.episodes.value_or(spec.train.episodes)},
+           .white = settings_from(o, spec, false, o.seed),
+           .threads = 1,
+           .name = !o.name.empty()        ? o.name
+                   : env->board_size == 8 ? fmt::format("krk-selfplay-s{}", o.seed)
+                                          : fmt::format("krk-selfplay-{}x{}-s{}", env->board_size,
+                                                        env->board_size, o.seed)};
+    out.method = out.white->method;
+    return std::nullopt;
+}
+
 std::string defender_values_text(const std::vector<std::pair<std::uint32_t, double>>& values) {
     Json out = Json::array();
     for (const auto& [k, v] : values) out.push_back({k, v});
@@ -501,10 +528,11 @@ Json self_play_json(const SelfPlayReport& r) {
         Json per = Json::object();
         for (const char* k : {"white_random_draw", "white_random_forced", "optimal_holds",
                               "black_holds", "white_against_black", "black_holds_reference",
-                              "cpu_seconds", "reverted", "planner_holds"})
+                              "cpu_seconds", "reverted", "planner_holds", "white_random_means"})
             per[k] = Json::array();
         for (const auto& run : r.runs) {
             const SelfPlayPoint& p = run.points[c];
+            per["white_random_means"].push_back(number(p.white_random));
             per["white_random_draw"].push_back(p.white_random_draw);
             per["white_random_forced"].push_back(p.white_random_forced);
             per["optimal_holds"].push_back(p.optimal_holds);

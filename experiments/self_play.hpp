@@ -105,6 +105,21 @@ struct SelfPlayReport {
 /// without `force`, before anything is learned.
 [[nodiscard]] std::optional<Refusal> self_play(const SelfPlayOptions& o, SelfPlayReport& out);
 
+struct TrainingOptions;
+/// `train --self-play`'s request from train's options: one run (--seed) of `simultaneous`
+/// self-play for --episodes games, white with train's settings, stored as --name (default
+/// krk-selfplay[-NxN]-s<seed>) and NAME-black. Refused (Usage) for another domain, --defender,
+/// --baseline, --runs above 1 or --resume.
+[[nodiscard]] std::optional<Refusal> train_self_play_request(const TrainingOptions& o,
+                                                             const std::filesystem::path& db,
+                                                             SelfPlayOptions& out);
+
+/// The experiment as text: per checkpoint, white against the random king and the starts the
+/// optimal and the learned defender hold (with `repair`, the r-states sent back).
+[[nodiscard]] std::string self_play_text(const SelfPlayReport& r);
+/// One run as `train --self-play` shows it, with the names it stored.
+[[nodiscard]] std::string self_play_run_text(const SelfPlayReport& r);
+
 /// A stored defender with its greedy choice over a board's graph: the named one, refused in one
 /// line (std::runtime_error) when there is none, it learned on another board or over another
 /// view, or its values are damaged; store::StoreError when the file is refused.

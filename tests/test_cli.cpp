@@ -868,6 +868,75 @@ TEST_CASE("rspace scratch learns from the pool alone and plays on another board"
     }
 }
 
+TEST_CASE("selfplay and train --self-play store a pair that eval plays as it learned", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "r.db").string() + "'";
+    auto r = run_command(rookie_binary() +
+                         " selfplay --size 5 --seeds 1-2 --white-games 1000 --block 500 "
+                         "--games 1000,3000 --name duo --json" +
+                         db);
+    REQUIRE(r.exit_code == 0);
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("schedule") == "repair");
+    REQUIRE(j.at("checkpoints").size() == 2);
+    const nlohmann::json last = j.at("checkpoints")[1];
+    REQUIRE(last.at("optimal_holds").size() == 2);
+    for (std::size_t s = 0; s < 2; ++s)
+        CHECK(last.at("black_holds")[s].get<long>() <= last.at("optimal_holds")[s].get<long>());
+    // The stored pair: white bare against the random king and against its defender, as the
+    // first seed's last checkpoint measured them.
+    r = run_command(rookie_binary() +
+                    " eval --size 5 --strategy learned --policy duo --shield none --json" + db);
+    REQUIRE(r.exit_code == 0);
+    CHECK(nlohmann::json::parse(r.out).at("mean_white_moves").get<double>() ==
+          Approx(last.at("white_random_means")[0].get<double>()).epsilon(1e-12));
+    r = run_command(rookie_binary() +
+                    " eval --size 5 --strategy learned --policy duo --shield none --defender "
+                    "policy:duo-black --json" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    j = nlohmann::json::parse(r.out);
+    CHECK(j.at("fixed_defender").at("holds") == last.at("black_holds")[0]);
+    CHECK(j.at("fixed_defender").at("optimal_holds") == last.at("optimal_holds")[0]);
+    r = run_command(rookie_binary() +
+                    " eval --size 5 --strategy manual --defender policy:duo-black" + db);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("it holds           0 starts"));
+    // train --self-play: one run, both sides stored.
+    r = run_command(rookie_binary() +
+                    " train --self-play --size 5 --episodes 800 --method qlambda --seed 3 "
+                    "--name tsp" +
+                    db);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("tsp: 800 games of self-play on 5x5"));
+    r = run_command(rookie_binary() + " policies" + db);
+    CHECK_THAT(r.out, Catch::Contains("learned defenders (eval --defender policy:NAME):"));
+    CHECK_THAT(r.out, Catch::Contains("tsp-black "));
+    CHECK_THAT(r.out, Catch::Contains("duo-black "));
+    // Bad input, one line each: the exit code says whose fault.
+    for (const auto& [args, code, message] : std::vector<std::tuple<std::string, int, std::string>>{
+             {" train --self-play --size 5 --episodes 800 --name tsp", 3, "'tsp' exists"},
+             {" train --self-play --runs 2", 2, "one run"},
+             {" train --self-play --defender optimal", 2, "--defender does not go with"},
+             {" train --self-play --domain grid", 2, "KRK's"},
+             {" train --self-play --resume --name tsp", 2, "does not resume"},
+             {" train --resume --name tsp --size 5", 2, "learned by self-play"},
+             {" selfplay --games 300,100", 2, "strictly ascending"},
+             {" selfplay --black-alpha 0", 2, "--black-alpha"},
+             {" selfplay --schedule league", 2, "--schedule"},
+             {" eval --size 5 --defender policy:nobody", 3, "no defender 'nobody'"},
+             {" eval --size 6 --defender policy:duo-black", 3, "learned on 5x5, not 6x6"},
+             {" eval --size 5 --defender policy:", 2, "needs a name"},
+             {" eval --size 5 --defender policy:duo-black --positions 10", 2, "exactly"},
+             {" eval --defender nobody", 2, "random, optimal or policy:NAME"}}) {
+        r = run_command(rookie_binary() + args + db);
+        INFO(args);
+        CHECK(r.exit_code == code);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        CHECK_THAT(r.err, Catch::Contains(message));
+    }
+}
+
 TEST_CASE("sweep prints one job per run, runs them, and leaves databases alone", "[cli]") {
     rookie::testing::TempDir dir;
     const std::string runs = (dir / "runs").string();
