@@ -1,6 +1,7 @@
 #include "bench/train_bench.hpp"
 
 #include <chrono>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -10,6 +11,7 @@
 #include "domains/krk/scratch.hpp"
 #include "domains/krk/shield.hpp"
 #include "experiments/rspace_refine.hpp"
+#include "experiments/self_play.hpp"
 #include "learner/train.hpp"
 #include "tablebase/retrograde.hpp"
 #include "tablebase/sized_graph.hpp"
@@ -86,6 +88,50 @@ std::vector<BenchFigure> scratch_figures(const PositionGraph& graph, int repeat)
          median(cpu), "s", ""}};
 }
 
+// Self-play (`rookie selfplay`, `train --self-play`): games a second with both sides learning
+// (white's Q(lambda) and the model-based learner beside the defender over black's relations),
+// and selfplay's default run (the repair schedule, 100,000 games), learning CPU.
+std::vector<BenchFigure> self_play_figures(const krk::KrkTables& tables, int repeat) {
+    const krk::DefenderTables view = krk::defender_tables(tables.graph());
+    std::vector<BenchFigure> out;
+    for (const learn::Method method : {learn::Method::QLambda, learn::Method::Model}) {
+        const long games = method == learn::Method::Model ? 10'000 : 50'000;
+        std::vector<double> rate;
+        for (int r = 0; r < repeat; ++r) {
+            krk::KrkTableDomain domain(Defender::Random, tables);
+            krk::LearnedDefender black(view, {});
+            domain.set_learned_defender(&black);
+            const learn::LearnerSettings set = white_settings(method);
+            learn::QTable q(set.q0, learn::ActionOrder(set.order));
+            std::optional<learn::RModel> model;
+            learn::Rng rng(static_cast<std::uint64_t>(r + 1));
+            const double begun = thread_cpu_seconds();
+            static_cast<void>(learn::train(domain, q, set, rng, 0, games, {}, &model));
+            rate.push_back(double(games) / (thread_cpu_seconds() - begun));
+        }
+        out.push_back({fmt::format("self-play games per second, both sides learning (white {}, "
+                                   "the defender over its relations), CPU, one core",
+                                   learn::to_string(method)),
+                       median(rate), "/s", method == learn::Method::QLambda ? ">= 50000 /s" : ""});
+    }
+    SelfPlayOptions o;
+    o.database = std::filesystem::temp_directory_path() / "rookie-bench-none.db";
+    o.seeds = {1};
+    o.games = {100'000};
+    o.schedule = SelfPlaySchedule::Repair;
+    o.white_games = 20'000;
+    o.block = 5'000;
+    o.threads = 1;
+    o.quiet = true;
+    SelfPlayReport report;
+    if (!self_play(o, report))
+        out.push_back(
+            {"selfplay's default run (100,000 games: 20,000 of self-play, then repair), "
+             "learning CPU, one core",
+             report.runs.front().points.back().cpu_seconds, "s", ""});
+    return out;
+}
+
 }  // namespace
 
 std::vector<BenchFigure> run_train_bench(int repeat) {
@@ -143,6 +189,7 @@ std::vector<BenchFigure> run_train_bench(int repeat) {
         {"KRK training games per second, relations computed each step", median(slow), "/s", ""}};
     for (BenchFigure& f : refined_figures(tables, repeat)) out.push_back(std::move(f));
     for (BenchFigure& f : scratch_figures(graph, repeat)) out.push_back(std::move(f));
+    for (BenchFigure& f : self_play_figures(tables, repeat)) out.push_back(std::move(f));
     for (BenchFigure& f : sized_train_figures(repeat, Games)) out.push_back(std::move(f));
     return out;
 }

@@ -13,6 +13,7 @@
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
 #include "experiments/rspace_scratch.hpp"
+#include "experiments/self_play.hpp"
 #include "experiments/strategies.hpp"
 #include "learner/model_learning.hpp"
 #include "store/rookie_db.hpp"
@@ -244,6 +245,33 @@ void scratch_demo_figures(Session& s) {
         fmt::format("KRK: learned from scratch ({} runs of 5,000 games)", EvaluationSeeds));
 }
 
+// Self-play with the repair schedule (docs/learner.md, "Self-play"): selfplay's defaults on
+// the evaluation seeds, 100,000 games each; the first seed's pair stored as demo-selfplay and
+// demo-selfplay-black.
+void self_play_demo_figures(Session& s) {
+    SelfPlayOptions o{.database = s.request.db,
+                      .games = {100'000},
+                      .schedule = SelfPlaySchedule::Repair,
+                      .white_games = 20'000,
+                      .block = 5'000,
+                      .quiet = true,
+                      .name = "demo-selfplay",
+                      .force = true};
+    for (int i = 0; i < EvaluationSeeds; ++i)
+        o.seeds.push_back(FirstEvaluationSeed + std::uint64_t(i));
+    SelfPlayReport r;
+    if (const auto refused = self_play(o, r)) throw std::runtime_error(refused->message);
+    s.out.selfplay = r.white_random.front();
+    std::vector<double> against_optimal;
+    for (const SelfPlayRun& run : r.runs) {
+        s.out.selfplay_holds = std::max(s.out.selfplay_holds, run.points.front().optimal_holds);
+        against_optimal.push_back(run.points.front().white_optimal);
+    }
+    s.out.selfplay_optimal = mean_of(against_optimal);
+    s.request.note(
+        fmt::format("KRK: self-play, repaired ({} runs of 100,000 games)", EvaluationSeeds));
+}
+
 // Learn on 6x6, play on 8x8 and 12x12 with no further learning (docs/learner.md, "Board
 // sizes").
 void board_sizes(Session& s) {
@@ -316,6 +344,7 @@ std::optional<Refusal> run_demo_experiments(const DemoRequest& request, DemoSumm
         shield_figures(s);
         best_rspace_figure(s);
         scratch_demo_figures(s);
+        self_play_demo_figures(s);
         board_sizes(s);
         small_figures(s);
     } catch (const Interrupted&) {

@@ -80,6 +80,12 @@ struct DemoSummary {
     // means, the largest draw probability of a seed, the mean CPU seconds of a run.
     SeedSummary scratch;
     double scratch_draw = 0, scratch_seconds = 0;
+    // Self-play, the repair schedule (selfplay's defaults, 100,000 games, the evaluation seeds),
+    // bare: against the random king, the most starts the optimal defender holds on a seed, and
+    // against the optimal defender (mean of the seeds' means over the starts it does not hold).
+    SeedSummary selfplay;
+    long selfplay_holds = 0;
+    double selfplay_optimal = 0;
     DqnFigures dqn;  // the deep-RL baseline
 };
 

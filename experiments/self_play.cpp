@@ -204,7 +204,9 @@ SelfPlayPoint assess(const Sides<P>& s, const Policy* reference) {
     p.white_random = r.forced_draw_starts ? Infinite : r.mean_white_moves;
     p.white_random_draw = r.draw_probability_mean;
     p.white_random_forced = long(r.forced_draw_starts);
-    p.optimal_holds = long(evaluate_exact(g, white, Defender::Optimal).forced_draw_starts);
+    const ExactEvaluation o = evaluate_exact(g, white, Defender::Optimal);
+    p.optimal_holds = long(o.forced_draw_starts);
+    p.white_optimal = o.mean_white_moves;
     const ExactEvaluation b = evaluate_exact(g, white, black);
     p.black_holds = long(b.forced_draw_starts);
     p.white_against_black = b.mean_white_moves;
@@ -526,14 +528,16 @@ Json self_play_json(const SelfPlayReport& r) {
     Json checkpoints = Json::array();
     for (std::size_t c = 0; c < o.games.size(); ++c) {
         Json per = Json::object();
-        for (const char* k : {"white_random_draw", "white_random_forced", "optimal_holds",
-                              "black_holds", "white_against_black", "black_holds_reference",
-                              "cpu_seconds", "reverted", "planner_holds", "white_random_means"})
+        for (const char* k :
+             {"white_random_draw", "white_random_forced", "optimal_holds", "black_holds",
+              "white_against_black", "black_holds_reference", "cpu_seconds", "reverted",
+              "planner_holds", "white_random_means", "white_optimal"})
             per[k] = Json::array();
         for (const auto& run : r.runs) {
             const SelfPlayPoint& p = run.points[c];
             per["white_random_means"].push_back(number(p.white_random));
             per["white_random_draw"].push_back(p.white_random_draw);
+            per["white_optimal"].push_back(number(p.white_optimal));
             per["white_random_forced"].push_back(p.white_random_forced);
             per["optimal_holds"].push_back(p.optimal_holds);
             per["black_holds"].push_back(p.black_holds);

@@ -70,6 +70,7 @@ struct SelfPlayPoint {
     double white_random_draw = 0;    // its draw probability, mean over the starts
     long white_random_forced = 0;    // starts the random king holds
     long optimal_holds = 0;          // starts the optimal defender holds against white
+    double white_optimal = 0;        // white's mean against it, over the other starts
     long black_holds = 0;            // starts the learned defender holds against white
     double white_against_black = 0;  // white's mean against it, over the other starts
     long black_holds_reference = 0;  // ... against the reference (`defender`: frozen white)

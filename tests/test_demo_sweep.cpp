@@ -202,6 +202,8 @@ TEST_CASE("the demo's summary prints every section beside the paper's figures", 
     s.best_rspace = 7.75;
     s.scratch = {.mean = 6.25};
     s.scratch_draw = 0.0005;
+    s.selfplay = {.mean = 10.5};
+    s.selfplay_optimal = 27.25;
     s.dqn.skipped = "not asked for";
     s.transfer = {Assessment{.mean = 13.5, .success = 0.75}};
     const std::string text = render_demo_summary(s);
@@ -210,8 +212,10 @@ TEST_CASE("the demo's summary prints every section beside the paper's figures", 
           "    hand-made strategy ", " 14.646\n", "12.500 [0.000, 0.000]    12.07\n",
           "  learning loss: Q(lambda) (1/n) - best r-space found", " 3.0000        -\n",
           "  learned from scratch (pool, afterstates), 5,000 games", "6.250 [0.000, 0.000]",
-          "0.00050 / 0.00 s", "    not run: not asked for", "  Grid, 35 runs on 5 x 5:",
-          " 0.7500        -\n", "reports/demo/report.md. The policies are in 'somewhere.db'",
+          "0.00050 / 0.00 s", "  self-play, repaired, 100,000 games, bare: most looping starts",
+          "10.500 [0.000, 0.000] / 27.25", "    not run: not asked for",
+          "  Grid, 35 runs on 5 x 5:", " 0.7500        -\n",
+          "reports/demo/report.md. The policies are in 'somewhere.db'",
           "--policy best-random, rookie eval --domain taxi"})
         REQUIRE_THAT(text, Catch::Contains(part));
     // Every line of the table is aligned: what (58), rookie (24) and the paper's (8).
