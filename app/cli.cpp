@@ -434,6 +434,10 @@ Command add_play(CLI::App& app, PlayOptions& o) {
         ->capture_default_str();
     cmd->add_option("--policy", o.policy,
                     "With --strategy learned: the policy (default the newest)");
+    cmd->add_option("--defender", o.defender,
+                    "With --as white, rookie's defence: tablebase (perfect) or policy:NAME (a "
+                    "stored learned defender)")
+        ->capture_default_str();
     add_shield(cmd, o.shield);
     cmd->add_option("--size", o.size,
                     "The n x n board, 3..16 (default: the --fen's board, else 8); a FEN given "
@@ -666,40 +670,34 @@ Command add_selfplay(CLI::App& app, SelfPlayCliOptions& o) {
         "selfplay",
         "Self-play: white's rQ-learner and a defender that learns, in the same games, exact "
         "over seeds against the random, the optimal and the learned defender");
-    cmd->add_option("--size", o.size, "The n x n board, 3..16")
-        ->check(CLI::Range(3, 16))
-        ->capture_default_str();
-    cmd->add_option("--seeds", o.seeds, "The runs' seeds, A-B or A,B,C")->capture_default_str();
-    cmd->add_option("--games", o.games, "Game counts evaluated, ascending")->capture_default_str();
-    cmd->add_option("--schedule", o.schedule,
-                    "simultaneous: both sides learn in every game; defender: white learns "
-                    "--white-games games against the random king, then the defender learns "
-                    "against it frozen; alternating: blocks of --block games, each side in turn")
-        ->check(CLI::IsMember({"simultaneous", "defender", "alternating", "repair"}))
-        ->capture_default_str();
-    cmd->add_option("--white-games", o.white_games, "--schedule defender: white's games first")
-        ->capture_default_str();
-    cmd->add_option("--block", o.block, "--schedule alternating: games a side a block")
-        ->capture_default_str();
-    cmd->add_option("--method", o.method, "White's learner: model, qlambda or q")
-        ->check(CLI::IsMember(learn::method_names()))
-        ->capture_default_str();
-    cmd->add_option("--view", o.view,
-                    "The defender's view: relations (its 10 relations, r-actions as what holds "
-                    "after its move) or positions (a value per position: tabular)")
-        ->check(CLI::IsMember({"relations", "positions"}))
-        ->capture_default_str();
-    cmd->add_option("--draw-cost", o.draw_cost,
-                    "> 0: white's rewards are costs, -1 a move and -COST more for a draw "
-                    "(0: the paper's +1 for mate, -1 for a draw)")
-        ->capture_default_str();
+    const auto option = [cmd](const char* name, auto& value, const std::string& help) {
+        return cmd->add_option(name, value, help)->capture_default_str();
+    };
+    option("--size", o.size, "The n x n board, 3..16")->check(CLI::Range(3, 16));
+    option("--seeds", o.seeds, "The runs' seeds, A-B or A,B,C");
+    option("--games", o.games, "Game counts evaluated, ascending (every game of the schedule)");
+    option("--schedule", o.schedule,
+           "repair: both learn --white-games games, then in rounds of --block games the "
+           "planning defender plays white frozen and each cycle sends a learned r-state back to "
+           "the hand-made order; simultaneous: both learn in every game; defender: white learns "
+           "--white-games games against the random king, then the defender against it frozen; "
+           "alternating: blocks of --block games, each side in turn")
+        ->check(CLI::IsMember({"repair", "simultaneous", "defender", "alternating"}));
+    option("--white-games", o.white_games, "repair, defender: the games before the second phase");
+    option("--block", o.block, "repair, alternating: the games of a round (a side's block)");
+    option("--method", o.method, "White's learner: model, qlambda or q")
+        ->check(CLI::IsMember(learn::method_names()));
+    option("--view", o.view,
+           "The defender's view: relations (its 10 relations, r-actions as what holds after its "
+           "move) or positions (a value per position: tabular)")
+        ->check(CLI::IsMember({"relations", "positions"}));
+    option("--draw-cost", o.draw_cost,
+           "> 0: white's rewards are costs, -1 a move and -COST more for a draw (0: the paper's "
+           "+1 for mate, -1 for a draw)");
     cmd->add_option("--gamma", o.gamma, "White's discount (default: the learner's)");
-    cmd->add_option("--black-alpha", o.black_alpha, "The defender's step size")
-        ->capture_default_str();
-    cmd->add_option("--black-epsilon", o.black_epsilon, "The defender's exploration rate")
-        ->capture_default_str();
-    cmd->add_option("--threads", o.threads, "Runs side by side (0: one per core)")
-        ->capture_default_str();
+    option("--black-alpha", o.black_alpha, "The defender's step size");
+    option("--black-epsilon", o.black_epsilon, "The defender's exploration rate");
+    option("--threads", o.threads, "Runs side by side (0: one per core)");
     cmd->add_option("--name", o.name,
                     "Store the first seed's pair: white as NAME (eval --strategy learned "
                     "--policy NAME), the defender as NAME-black (eval --defender "

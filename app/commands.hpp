@@ -41,6 +41,7 @@ int run_uci();
 
 struct PlayOptions {
     std::string as = "white";
+    std::string defender = "tablebase";  // --as white: tablebase (perfect) or policy:NAME
     std::string strategy = "tablebase";
     std::string policy;
     std::optional<std::string> shield;  // for strategy learned: progress (default), budget, none
@@ -130,18 +131,13 @@ int run_report(const ReportOptions& options);
 struct SelfPlayCliOptions {
     int size = 8;
     std::string seeds = "101-110", games = "20000,100000";
-    std::string schedule = "repair";
+    std::string schedule = "repair", method = "model", view = "relations", name;
     long white_games = 20000, block = 5000;
-    std::string method = "model";
-    std::string view = "relations";
-    double black_alpha = 0.1, black_epsilon = 0.1;
-    double draw_cost = 0;
+    double black_alpha = 0.1, black_epsilon = 0.1, draw_cost = 0;
     std::optional<double> gamma;
     unsigned threads = 0;
-    std::string name;
-    bool force = false;
     std::optional<std::string> db;
-    bool json = false, quiet = false;
+    bool force = false, json = false, quiet = false;
 };
 int run_selfplay(const SelfPlayCliOptions& options);
 /// `train --self-play`: one run of experiments/self_play.hpp, both sides stored.

@@ -70,6 +70,7 @@ template <class P, class Tablebase, class Context>
 int run_console(const PlayOptions& o, const std::string& db, int n, const Tablebase& tb,
                 Context& ctx) {
     const ConsoleOptions c{.human_white = o.as == "white",
+                           .defender = o.defender,
                            .strategy = o.strategy,
                            .policy = o.policy,
                            .database = db,
@@ -77,8 +78,12 @@ int run_console(const PlayOptions& o, const std::string& db, int n, const Tableb
                            .seed = o.seed,
                            .ascii = o.ascii,
                            .size = n};
-    Console<P> console(c, tb, ctx, std::cout);
-    console.run(std::cin);
+    try {
+        Console<P> console(c, tb, ctx, std::cout);
+        console.run(std::cin);
+    } catch (const DefenderRefused& e) {
+        return fail("play", ExitCode::Data, e.what());
+    }
     return code(ExitCode::Success);
 }
 
@@ -90,6 +95,11 @@ int run_play(const PlayOptions& o) {
         return fail("play", ExitCode::Data, "bad FEN: " + why);
     const auto shield = shield_of(o);
     if (!shield) return fail("play", ExitCode::Usage, shield.error());
+    if (o.defender != "tablebase" && (!o.defender.starts_with("policy:") || o.defender.size() == 7))
+        return fail("play", ExitCode::Usage,
+                    fmt::format("unknown defender '{}' (tablebase or policy:NAME)", o.defender));
+    if (o.defender != "tablebase" && o.as != "white")
+        return fail("play", ExitCode::Usage, "--defender applies to --as white");
     const auto path = store::database_path(o.db);
     if (n == 8) {
         const Tablebase tb = load_tablebase(path, true);

@@ -25,6 +25,7 @@ int run_selfplay(const SelfPlayCliOptions& o) {
                             .block = o.block,
                             .method = *learn::parse_method(o.method),
                             .draw_cost = o.draw_cost,
+                            .gamma = o.gamma,
                             .black = {.view = o.view == "positions" ? krk::DefenderView::Positions
                                                                     : krk::DefenderView::Relations,
                                       .alpha = o.black_alpha,
@@ -33,10 +34,6 @@ int run_selfplay(const SelfPlayCliOptions& o) {
                             .quiet = o.quiet || o.json,
                             .name = o.name,
                             .force = o.force};
-    if (o.gamma) {
-        request.white = white_settings(request.method);
-        request.white->gamma = *o.gamma;
-    }
     SelfPlayReport r;
     if (const auto refusal = self_play(request, r)) return refuse("selfplay", *refusal);
     if (o.json)

@@ -44,6 +44,13 @@ learn::LearnerSettings white_settings(learn::Method method) {
 
 namespace {
 
+// White's settings: train's (`white`), else the method's defaults, with `gamma` if given.
+learn::LearnerSettings settings_of(const SelfPlayOptions& o) {
+    learn::LearnerSettings s = o.white ? *o.white : white_settings(o.method);
+    if (o.gamma) s.gamma = *o.gamma;
+    return s;
+}
+
 // White's rewards as moves: -1 a move, -draw_cost more for a draw (the paper's +1 mate, -1
 // draw replaced), so that a loop, which the fifty-move rule ends in a draw, costs what it
 // costs against a defender that holds.
@@ -87,7 +94,7 @@ struct Sides {
         : tables(t),
           domain(Defender::Random, t),
           black(dt, o.black),
-          set(o.white ? *o.white : white_settings(o.method)),
+          set(settings_of(o)),
           q(set.q0, learn::ActionOrder(set.order)),
           planner(t, o.black.epsilon),
           costs(domain, o.draw_cost),
@@ -304,6 +311,8 @@ std::optional<Refusal> check(const SelfPlayOptions& o) {
     if (!unit(o.black.alpha) || o.black.alpha == 0)
         return Refusal::usage("--black-alpha must be in (0, 1]");
     if (!unit(o.black.epsilon)) return Refusal::usage("--black-epsilon must be in [0, 1]");
+    if (o.gamma && !unit(*o.gamma)) return Refusal::usage("--gamma must be in [0, 1]");
+    if (!(o.draw_cost >= 0)) return Refusal::usage("--draw-cost must be at least 0");
     return std::nullopt;
 }
 
@@ -342,8 +351,8 @@ void store_pair(store::Database& db, const SelfPlayOptions& o, const SelfPlayRep
     env.defender = o.schedule == SelfPlaySchedule::Defender ? Defender::Random : Defender::Policy;
     env.board_size = o.size;
     const PolicyIdentity who{o.name, "", run.seed, run.white_games};
-    store::PolicyRow row = policy_row(who, env, krk::rspace_names(), krk::rspace_hash(),
-                                      o.white ? *o.white : white_settings(o.method));
+    store::PolicyRow row =
+        policy_row(who, env, krk::rspace_names(), krk::rspace_hash(), settings_of(o));
     row.learning_seconds = last.cpu_seconds;
     store::save_policy(db, row, to_rows(r.first_white), {});
     store::save_defender_policy(

@@ -56,6 +56,7 @@ struct SelfPlayOptions {
     // > 0: white's rewards are move costs, -1 a move and -draw_cost more for a draw, instead
     // of the paper's +1 for mate and -1 for a draw.
     double draw_cost = 0;
+    std::optional<double> gamma;  // white's discount, where not its settings' (`white`)
     krk::DefenderSettings black;
     unsigned threads = 0;  // runs side by side (0: one per core)
     bool quiet = false;

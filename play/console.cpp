@@ -12,8 +12,10 @@
 #include "board/random_position.hpp"
 #include "board/rules.hpp"
 #include "board/sized_notation.hpp"
+#include "experiments/self_play.hpp"
 #include "experiments/strategies.hpp"
 #include "ractions/ractions.hpp"
+#include "tablebase/evaluate.hpp"
 #include "tablebase/sized_tablebase.hpp"
 
 namespace rookie {
@@ -52,7 +54,18 @@ Result<P> read_fen(const std::string& fen, int size) {
 template <class P>
 Console<P>::Console(const ConsoleOptions& options, const Tablebase& tb, Context& ctx,
                     std::ostream& out)
-    : o_(options), tb_(tb), ctx_(ctx), out_(out), rng_(options.seed) {}
+    : o_(options), tb_(tb), ctx_(ctx), out_(out), rng_(options.seed) {
+    if (o_.defender == "tablebase") return;
+    try {
+        defender_ = std::make_unique<DefenderChoice>(
+            defender_choice(ctx_.graph(), load_defender(o_.database, o_.defender.substr(7))));
+    } catch (const std::runtime_error& e) {
+        throw DefenderRefused(e.what());
+    }
+}
+
+template <class P>
+Console<P>::~Console() = default;
 
 template <class P>
 bool Console<P>::human_to_move() const {
@@ -156,6 +169,19 @@ void Console<P>::play(Move m) {
 
 template <class P>
 typename Console<P>::Move Console<P>::engine_move(const P& p) {
+    if (p.side_to_move == Color::Black && defender_) {  // the learned defender's choice
+        const std::uint16_t chosen = defender_->chosen[ctx_.graph().id(p)];
+        std::vector<Move> options;
+        std::size_t step = 0;  // the king steps in legal-move order, as the graph lists them
+        for (const Move m : legal_moves(p)) {
+            if (m.to() == p.white_rook) {
+                if (chosen & DefenderChoice::Capture) options.push_back(m);
+            } else if (chosen >> step++ & 1) {
+                options.push_back(m);
+            }
+        }
+        return options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(rng_)];
+    }
     if (p.side_to_move == Color::Black) {
         const auto best = tb_.best_moves(p);  // perfect defence
         return best[std::uniform_int_distribution<std::size_t>(0, best.size() - 1)(rng_)];
@@ -188,7 +214,9 @@ void Console<P>::print_pgn() {
     BasicPgnGame<P, Move> g;
     g.event = "rookie play";
     g.white = o_.human_white ? "human" : "rookie " + o_.strategy;
-    g.black = o_.human_white ? "rookie tablebase defence" : "human";
+    g.black = !o_.human_white ? "human"
+              : defender_     ? "rookie learned defender " + o_.defender.substr(7)
+                              : "rookie tablebase defence";
     const std::string over = game_over();
     g.result = over == "white mates" ? "1-0" : over.rfind("draw", 0) == 0 ? "1/2-1/2" : "*";
     g.start = start_;

@@ -10,7 +10,9 @@
 // carries a Variant tag before its FEN).
 
 #include <iosfwd>
+#include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -22,8 +24,13 @@ namespace rookie {
 class StrategyContext;
 class SizedStrategyContext;
 
+struct DefenderChoice;
+
 struct ConsoleOptions {
     bool human_white = true;  // --as white: attack against perfect defence; black: defend
+    // --as white: `tablebase` (the perfect defence) or policy:NAME, a stored learned defender
+    // (experiments/self_play.hpp), whose greedy choice replies.
+    std::string defender = "tablebase";
     std::string strategy = "tablebase";  // the engine's strategy when it attacks
     std::string policy;
     std::string database;
@@ -39,6 +46,11 @@ template <class P>
 using ConsoleContext =
     std::conditional_t<std::is_same_v<P, Position>, StrategyContext, SizedStrategyContext>;
 
+/// A --defender the console cannot play: not stored, damaged, or of another board.
+struct DefenderRefused : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 template <class P>
 class Console {
   public:
@@ -46,7 +58,11 @@ class Console {
     using Context = ConsoleContext<P>;
     using Move = typename BoardTypes<P>::Move;
 
+    /// Throws DefenderRefused when the defender is not stored, or is not of this board.
     Console(const ConsoleOptions& options, const Tablebase& tb, Context& ctx, std::ostream& out);
+    ~Console();
+    Console(const Console&) = delete;
+    Console& operator=(const Console&) = delete;
     /// Reads commands and moves until `quit` or the end of input.
     void run(std::istream& in);
 
@@ -73,6 +89,7 @@ class Console {
     Context& ctx_;
     std::ostream& out_;
     std::mt19937_64 rng_;
+    std::unique_ptr<DefenderChoice> defender_;  // --defender policy:NAME's greedy choice
     P start_;
     std::vector<P> history_;  // positions after each move, the start first
     std::vector<Move> moves_;

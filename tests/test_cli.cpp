@@ -902,6 +902,15 @@ TEST_CASE("selfplay and train --self-play store a pair that eval plays as it lea
                     " eval --size 5 --strategy manual --defender policy:duo-black" + db);
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.out, Catch::Contains("it holds           0 starts"));
+    // play --as white against it: its replies are its greedy choices, the PGN names it.
+    r = run_command(rookie_binary() +
+                        " play --size 5 --defender policy:duo-black --fen '5/5/2k2/5/R3K w - - 0 "
+                        "1' --ascii" +
+                        db,
+                    "Ra4\npgn\nquit\n");
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("[Black \"rookie learned defender duo-black\"]"));
+    CHECK_THAT(r.out, Catch::Contains("1. Ra4 K"));
     // train --self-play: one run, both sides stored.
     r = run_command(rookie_binary() +
                     " train --self-play --size 5 --episodes 800 --method qlambda --seed 3 "
@@ -928,7 +937,10 @@ TEST_CASE("selfplay and train --self-play store a pair that eval plays as it lea
              {" eval --size 6 --defender policy:duo-black", 3, "learned on 5x5, not 6x6"},
              {" eval --size 5 --defender policy:", 2, "needs a name"},
              {" eval --size 5 --defender policy:duo-black --positions 10", 2, "exactly"},
-             {" eval --defender nobody", 2, "random, optimal or policy:NAME"}}) {
+             {" eval --defender nobody", 2, "random, optimal or policy:NAME"},
+             {" play --size 5 --defender policy:nobody", 3, "no defender 'nobody'"},
+             {" play --size 5 --defender policy:duo-black --as black", 2, "--as white"},
+             {" play --defender perfect", 2, "tablebase or policy:NAME"}}) {
         r = run_command(rookie_binary() + args + db);
         INFO(args);
         CHECK(r.exit_code == code);

@@ -114,7 +114,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "a fixed defender that may take the rook holds the starts that can lose it; choices "
+    "a fixed defender that may take the rook holds the starts that can lose it, and choices "
     "of another board are refused",
     "[selfplay][evaluate]") {
     // On 5x5 (the random policy is one large component): it can hang the rook almost anywhere,
@@ -139,7 +139,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "black's view is ten pool predicates; the learned defender's values stay in [0, 100] "
+    "black's view is ten pool predicates, the learned defender's values stay in [0, 100] "
     "and its greedy choice is the replies of greatest value",
     "[selfplay][defender]") {
     auto& f = fixture();

@@ -54,7 +54,7 @@ TEST_CASE("evaluate refuses bad requests before it computes anything", "[service
     auto refused = [&](const EvaluationOptions& o) { return refusal_of(evaluate(o, db, true)); };
     EvaluationOptions o;
     o.defender = "lazy";
-    REQUIRE(refused(o).message == "unknown defender 'lazy'");
+    REQUIRE(refused(o).message == "unknown defender 'lazy' (random, optimal or policy:NAME)");
     REQUIRE(refused(o).kind == Refusal::Kind::Usage);
     o = {};
     o.domain = "chess";
