@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "base/stopwatch.hpp"
+#include "board/movegen.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/planning_defender.hpp"
@@ -529,6 +530,26 @@ DefenderChoice defender_choice(const Graph& g, const StoredDefender& d) {
     return black.greedy(g);
 }
 
+template <class Graph, class P>
+std::vector<typename BoardTypes<P>::Move> defender_moves(const Graph& g, const DefenderChoice& d,
+                                                         const P& p) {
+    const std::uint16_t chosen = d.chosen[g.id(p)];
+    std::vector<typename BoardTypes<P>::Move> out;
+    std::size_t step = 0;
+    for (const auto m : legal_moves(p)) {
+        if (m.to() == p.white_rook) {
+            if (chosen & DefenderChoice::Capture) out.push_back(m);
+        } else if (chosen >> step++ & 1) {
+            out.push_back(m);
+        }
+    }
+    return out;
+}
+
+template std::vector<Move> defender_moves(const PositionGraph&, const DefenderChoice&,
+                                          const Position&);
+template std::vector<sized::Move> defender_moves(const sized::SizedGraph&, const DefenderChoice&,
+                                                 const sized::Position&);
 template DefenderChoice defender_choice(const PositionGraph&, const StoredDefender&);
 template DefenderChoice defender_choice(const sized::SizedGraph&, const StoredDefender&);
 

@@ -138,6 +138,12 @@ struct StoredDefender {
 /// Its greedy choices over graph (8x8 or n x n; the graph's board must be the defender's).
 template <class Graph>
 [[nodiscard]] DefenderChoice defender_choice(const Graph& graph, const StoredDefender& d);
+/// The moves a fixed defender plays in black-to-move position p of graph's board (its king steps
+/// in legal-move order, as the graph lists them, and the capture), to draw one uniformly.
+template <class Graph, class P>
+[[nodiscard]] std::vector<typename BoardTypes<P>::Move> defender_moves(const Graph& graph,
+                                                                       const DefenderChoice& d,
+                                                                       const P& p);
 /// The values as the store keeps them ([[key, value], ...]) and back (nullopt: damaged).
 [[nodiscard]] std::string defender_values_text(
     const std::vector<std::pair<std::uint32_t, double>>& values);

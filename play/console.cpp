@@ -170,16 +170,7 @@ void Console<P>::play(Move m) {
 template <class P>
 typename Console<P>::Move Console<P>::engine_move(const P& p) {
     if (p.side_to_move == Color::Black && defender_) {  // the learned defender's choice
-        const std::uint16_t chosen = defender_->chosen[ctx_.graph().id(p)];
-        std::vector<Move> options;
-        std::size_t step = 0;  // the king steps in legal-move order, as the graph lists them
-        for (const Move m : legal_moves(p)) {
-            if (m.to() == p.white_rook) {
-                if (chosen & DefenderChoice::Capture) options.push_back(m);
-            } else if (chosen >> step++ & 1) {
-                options.push_back(m);
-            }
-        }
+        const auto options = defender_moves(ctx_.graph(), *defender_, p);
         return options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(rng_)];
     }
     if (p.side_to_move == Color::Black) {

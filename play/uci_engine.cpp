@@ -11,6 +11,7 @@
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
 #include "domains/krk/learned.hpp"
+#include "experiments/self_play.hpp"
 #include "experiments/strategies.hpp"
 #include "experiments/tablebase_source.hpp"
 #include "play/version.hpp"
@@ -171,6 +172,7 @@ void UciEngine::identify() {
     for (const std::string& m : shield_names()) shields += " var " + m;
     send(shields);
     send("option name Database type string default <empty>");
+    send("option name Defender type string default tablebase");
     send("option name Hash type spin default 16 min 1 max 1024");
     send("option name Threads type spin default 1 min 1 max 64");
     send("option name Move Overhead type spin default 10 min 0 max 5000");
@@ -213,10 +215,14 @@ void UciEngine::set_option(std::string_view args) {
         else
             send(fmt::format("info string Shield must be progress, budget or none, not '{}'",
                              value));
+    } else if (name == "defender") {
+        defender_ = value.empty() ? "tablebase" : value;
+        defender_choice_.reset();
     } else if (name == "database") {
         database_ = value;
         tablebase_.reset();
         context_.reset();
+        defender_choice_.reset();
     } else if (name == "hash" || name == "threads" || name == "move overhead") {
         // Accepted for GUIs; a tablebase probe needs neither memory, threads nor time.
     } else {
@@ -339,13 +345,35 @@ std::string UciEngine::choose_move() {
         return best;
     }
     const Tablebase& tb = tablebase();
-    // The defender plays the longest resistance (the first of the best replies).
-    const Move move = p.side_to_move == Color::Black || strategy_ == UciStrategies[0]
-                          ? tb.best_moves(p)[0]
-                          : strategy_move(tb, p);
+    // The defender plays the longest resistance (the first of the best replies), or the
+    // Defender option's learned defender.
+    const Move move = p.side_to_move == Color::Black  ? defender_move(tb, p)
+                      : strategy_ == UciStrategies[0] ? tb.best_moves(p)[0]
+                                                      : strategy_move(tb, p);
     send(fmt::format("info depth 1 score {} pv {}", score_of(tb, p, move),
                      principal_variation(tb, o, move)));
     return to_uci(o.to_original(move));
+}
+
+Move UciEngine::defender_move(const Tablebase& tb, const Position& p) {
+    if (defender_ == "tablebase") return tb.best_moves(p)[0];
+    if (!defender_choice_) try {
+            if (!defender_.starts_with("policy:") || defender_.size() == 7)
+                throw std::runtime_error(
+                    fmt::format("Defender must be tablebase or policy:NAME, not '{}'", defender_));
+            const auto db = database_.empty() ? store::database_path(std::nullopt)
+                                              : std::filesystem::path(database_);
+            defender_choice_ = std::make_unique<DefenderChoice>(defender_choice(
+                strategy_context(tb).graph(), load_defender(db, defender_.substr(7))));
+        } catch (const std::exception& e) {
+            send(fmt::format("info string {}; playing the tablebase defence", e.what()));
+            defender_ = "tablebase";
+            return tb.best_moves(p)[0];
+        }
+    const auto options = defender_moves(strategy_context(tb).graph(), *defender_choice_, p);
+    send(fmt::format("info string defender {}: {} of {} moves", defender_.substr(7), options.size(),
+                     legal_moves(p).size()));
+    return options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(rng_)];
 }
 
 StrategyContext& UciEngine::strategy_context(const Tablebase& tb) {

@@ -23,6 +23,7 @@ namespace rookie {
 
 class Tablebase;
 class StrategyContext;
+struct DefenderChoice;
 
 class UciEngine {
   public:
@@ -45,6 +46,7 @@ class UciEngine {
     void go(std::string_view args);
     void think(bool hold);
     std::string choose_move();  // the bestmove text; sends the info lines
+    Move defender_move(const Tablebase& tb, const Position& p);  // black's, by the Defender
     Move strategy_move(const Tablebase& tb, const Position& p);  // white, by strategy_
     StrategyContext& strategy_context(const Tablebase& tb);      // made afresh when options change
     void finish_search();
@@ -58,6 +60,8 @@ class UciEngine {
     std::string policy_;
     std::string shield_ = "progress";  // how Strategy=learned is kept from looping
     std::string database_;
+    std::string defender_ = "tablebase";  // black: the longest resistance, or policy:NAME
+    std::unique_ptr<DefenderChoice> defender_choice_;  // policy:NAME's greedy choice
     bool debug_ = false;
 
     // The position: nullopt with a reason when it cannot be played.

@@ -91,7 +91,7 @@ TEST_CASE("uci: handshake, options and isready", "[uci]") {
     Engine e = rookie_uci();
     e.ask("uci", "uciok");
     bool strategy = false, policy = false, shield = false, database = false, hash = false,
-         threads = false, overhead = false;
+         threads = false, overhead = false, defender = false;
     for (const auto& l : e.seen) {
         strategy |= l ==
                     "option name Strategy type combo default tablebase var tablebase var manual "
@@ -101,11 +101,12 @@ TEST_CASE("uci: handshake, options and isready", "[uci]") {
                   "option name Shield type combo default progress var progress var budget "
                   "var none";
         database |= l.rfind("option name Database type string", 0) == 0;
+        defender |= l == "option name Defender type string default tablebase";
         hash |= l.rfind("option name Hash type spin", 0) == 0;
         threads |= l.rfind("option name Threads type spin", 0) == 0;
         overhead |= l.rfind("option name Move Overhead type spin", 0) == 0;
     }
-    REQUIRE((strategy && policy && shield && database && hash && threads && overhead));
+    REQUIRE((strategy && policy && shield && database && hash && threads && overhead && defender));
     REQUIRE(e.seen.front().rfind("id name rookie", 0) == 0);
     e.ask("isready", "readyok");
     e.send("quit");
@@ -339,6 +340,29 @@ std::string raction_of(const std::string& info) {
     REQUIRE(at != std::string::npos);
     const auto begin = at + 9;
     return info.substr(begin, info.find(' ', begin) - begin);
+}
+
+TEST_CASE("uci: a learned defender plays black when the Defender option names it", "[uci]") {
+    rookie::testing::TempDir dir;
+    const std::string db = (dir / "d.db").string();
+    REQUIRE(run_program({ROOKIE_BINARY_PATH, "train", "--self-play", "--episodes", "500",
+                         "--method", "qlambda", "--quiet", "--name", "sp", "--db", db})
+                .exit_code == 0);
+    Engine e = rookie_uci();
+    e.send("setoption name Database value " + db);
+    e.send("setoption name Defender value policy:sp-black");
+    e.search("fen 8/8/8/4k3/8/8/8/R3K3 b - - 0 1");
+    CHECK_THAT(e.until("info string defender", 120s),
+               Catch::StartsWith("info string defender sp-black: "));
+    const std::string move = e.until("bestmove");
+    CHECK(move != "bestmove 0000");
+    // A defender that is not stored is said so, and the tablebase defends.
+    e.send("setoption name Defender value policy:nobody");
+    e.search("fen 8/8/8/4k3/8/8/8/R3K3 b - - 0 1");
+    CHECK_THAT(e.until("info string"), Catch::Contains("no defender 'nobody'"));
+    CHECK(e.until("bestmove") != "bestmove 0000");
+    e.send("quit");
+    REQUIRE(e.wait() == 0);
 }
 
 TEST_CASE("uci: a new game reads the policy afresh, and a game in play keeps its own", "[uci]") {
