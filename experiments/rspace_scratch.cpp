@@ -90,25 +90,10 @@ void scratch_runs(const Graph& g, const ScratchOptions& o, ScratchReport& out,
 void play_scratch_on(int size, const ScratchOptions& o,
                      const std::vector<krk::ScratchPolicy>& learned,
                      std::vector<ScratchFigure>& figures, double& handmade) {
-    const auto play = [&](const auto& g) {
+    handmade = on_board(o.database, size, o.quiet, [&](auto, const auto& g, const auto&) {
         const std::vector<std::uint64_t> pool = krk::black_pool_masks(g);
         for (const auto& l : learned) figures.push_back(scratch_exact(g, pool, l));
-    };
-    if (size == 8) {
-        const Tablebase tb = load_tablebase(o.database, o.quiet);
-        const PositionGraph g(tb);
-        play(g);
-        handmade =
-            evaluate_exact(g, krk::manual_policy(), Defender::Random, PolicySymmetry::Symmetric)
-                .mean_white_moves;
-    } else {
-        const sized::SizedTablebase tb = load_sized_tablebase(o.database, size, o.quiet);
-        const sized::SizedGraph g(tb);
-        play(g);
-        handmade = evaluate_exact(g, krk::sized_manual_policy(), Defender::Random,
-                                  PolicySymmetry::Symmetric)
-                       .mean_white_moves;
-    }
+    });
 }
 
 std::optional<Refusal> check_scratch(const ScratchOptions& o) {
@@ -165,21 +150,9 @@ std::optional<Refusal> learn_from_scratch(const ScratchOptions& o, ScratchReport
     const auto start = std::chrono::steady_clock::now();
     out.options = o;
     std::vector<krk::ScratchPolicy> learned;
-    if (o.size == 8) {
-        const Tablebase tb = load_tablebase(o.database, o.quiet);
-        const PositionGraph g(tb);
-        scratch_runs<Position>(g, o, out, learned);
-        out.handmade =
-            evaluate_exact(g, krk::manual_policy(), Defender::Random, PolicySymmetry::Symmetric)
-                .mean_white_moves;
-    } else {
-        const sized::SizedTablebase tb = load_sized_tablebase(o.database, o.size, o.quiet);
-        const sized::SizedGraph g(tb);
-        scratch_runs<sized::Position>(g, o, out, learned);
-        out.handmade = evaluate_exact(g, krk::sized_manual_policy(), Defender::Random,
-                                      PolicySymmetry::Symmetric)
-                           .mean_white_moves;
-    }
+    out.handmade = on_board(o.database, o.size, o.quiet, [&](auto p, const auto& g, const auto&) {
+        scratch_runs<decltype(p)>(g, o, out, learned);
+    });
     out.first = learned.front();
     for (std::size_t c = 0; c < o.games.size(); ++c) {
         std::vector<double> means;

@@ -202,8 +202,8 @@ struct Sides {
 };
 
 // The figures of a checkpoint.
-template <class P, class Policy>
-SelfPlayPoint assess(const Sides<P>& s, const Policy* reference) {
+template <class P>
+SelfPlayPoint assess(const Sides<P>& s) {
     const auto& g = s.tables.graph();
     const auto white = krk::learned_policy(s.q, s.tables);
     const DefenderChoice black = s.black.greedy(g);
@@ -220,8 +220,6 @@ SelfPlayPoint assess(const Sides<P>& s, const Policy* reference) {
     p.white_against_black = b.mean_white_moves;
     if (s.planner.starts_seen() > 0)
         p.planner_holds = long(evaluate_exact(g, white, s.planner.greedy()).forced_draw_starts);
-    if (reference)
-        p.black_holds_reference = long(evaluate_exact(g, *reference, black).forced_draw_starts);
     return p;
 }
 
@@ -232,12 +230,10 @@ SelfPlayRun run_one(const krk::BasicKrkTables<P>& tables, const krk::DefenderTab
     SelfPlayRun out{.seed = seed};
     Sides<P> s(tables, dt, o, seed);
     double cpu = 0;
-    std::optional<decltype(krk::learned_policy(s.q, tables))> reference;
     if (o.schedule == SelfPlaySchedule::Defender) {
         const double begun = thread_cpu_seconds();
         s.white_learns_alone(o.white_games);
         cpu += thread_cpu_seconds() - begun;
-        reference = krk::learned_policy(s.q, tables);
     }
     long done = 0;
     for (const long mark : o.games) {
@@ -253,13 +249,12 @@ SelfPlayRun run_one(const krk::BasicKrkTables<P>& tables, const krk::DefenderTab
                 if (done < o.white_games)
                     s.white_learns(std::min(mark, o.white_games) - done, true);
                 for (long g = std::max(done, o.white_games); g < mark; g += o.block)
-                    (void)s.repair(std::min(o.block, mark - g));
+                    (void)s.repair(o.block);  // whole rounds (check)
                 break;
             case SelfPlaySchedule::Alternating:
-                for (long g = done; g < mark; g += 2 * o.block) {
-                    const long n = std::min(o.block, (mark - g + 1) / 2);
-                    s.white_learns(n, false);
-                    s.black_learns(std::min(n, mark - g - n));
+                for (long g = done; g < mark; g += 2 * o.block) {  // whole rounds (check)
+                    s.white_learns(o.block, false);
+                    s.black_learns(o.block);
                 }
                 break;
         }
@@ -267,7 +262,7 @@ SelfPlayRun run_one(const krk::BasicKrkTables<P>& tables, const krk::DefenderTab
         cpu += spent;
         if (report && spent > 0) report->games_per_second = double(mark - done) / spent;
         done = mark;
-        SelfPlayPoint p = assess(s, reference ? &*reference : nullptr);
+        SelfPlayPoint p = assess(s);
         p.games = mark;
         p.cpu_seconds = cpu;
         p.reverted = long(s.reverted.size());
@@ -308,6 +303,16 @@ std::optional<Refusal> check(const SelfPlayOptions& o) {
         return Refusal::usage("the game counts must be positive and strictly ascending");
     if (o.white_games < 1) return Refusal::usage("--white-games must be at least 1");
     if (o.block < 1) return Refusal::usage("--block must be at least 1");
+    // A round split by a checkpoint would learn otherwise: checkpoints fall between rounds.
+    const long round = o.schedule == SelfPlaySchedule::Alternating ? 2 * o.block : o.block;
+    const long from = o.schedule == SelfPlaySchedule::Repair ? o.white_games : 0;
+    if (o.schedule == SelfPlaySchedule::Repair || o.schedule == SelfPlaySchedule::Alternating)
+        for (const long g : o.games)
+            if (g > from && (g - from) % round != 0)
+                return Refusal::usage(fmt::format(
+                    "--games: with --schedule {}, a count past {} must end a round of {} games "
+                    "({} does not)",
+                    to_string(o.schedule), from, round, g));
     const auto unit = [](double x) { return x >= 0 && x <= 1; };
     if (!unit(o.black.alpha) || o.black.alpha == 0)
         return Refusal::usage("--black-alpha must be in (0, 1]");
@@ -413,21 +418,9 @@ std::optional<Refusal> self_play(const SelfPlayOptions& o, SelfPlayReport& out) 
     }
     const auto start = std::chrono::steady_clock::now();
     out.options = o;
-    if (o.size == 8) {
-        const Tablebase tb = load_tablebase(o.database, o.quiet);
-        const PositionGraph g(tb);
-        run_all<Position>(g, tb, o, out);
-        out.handmade =
-            evaluate_exact(g, krk::manual_policy(), Defender::Random, PolicySymmetry::Symmetric)
-                .mean_white_moves;
-    } else {
-        const sized::SizedTablebase tb = load_sized_tablebase(o.database, o.size, o.quiet);
-        const sized::SizedGraph g(tb);
-        run_all<sized::Position>(g, tb, o, out);
-        out.handmade = evaluate_exact(g, krk::sized_manual_policy(), Defender::Random,
-                                      PolicySymmetry::Symmetric)
-                           .mean_white_moves;
-    }
+    out.handmade = on_board(
+        o.database, o.size, o.quiet,
+        [&](auto p, const auto& g, const auto& tb) { run_all<decltype(p)>(g, tb, o, out); });
     for (std::size_t c = 0; c < o.games.size(); ++c) {
         std::vector<double> white, holds, share;
         for (const auto& r : out.runs) {
@@ -558,10 +551,9 @@ Json self_play_json(const SelfPlayReport& r) {
     Json checkpoints = Json::array();
     for (std::size_t c = 0; c < o.games.size(); ++c) {
         Json per = Json::object();
-        for (const char* k :
-             {"white_random_draw", "white_random_forced", "optimal_holds", "black_holds",
-              "white_against_black", "black_holds_reference", "cpu_seconds", "reverted",
-              "planner_holds", "white_random_means", "white_optimal"})
+        for (const char* k : {"white_random_draw", "white_random_forced", "optimal_holds",
+                              "black_holds", "white_against_black", "cpu_seconds", "reverted",
+                              "planner_holds", "white_random_means", "white_optimal"})
             per[k] = Json::array();
         for (const auto& run : r.runs) {
             const SelfPlayPoint& p = run.points[c];
@@ -572,7 +564,6 @@ Json self_play_json(const SelfPlayReport& r) {
             per["optimal_holds"].push_back(p.optimal_holds);
             per["black_holds"].push_back(p.black_holds);
             per["white_against_black"].push_back(number(p.white_against_black));
-            per["black_holds_reference"].push_back(p.black_holds_reference);
             per["cpu_seconds"].push_back(p.cpu_seconds);
             per["reverted"].push_back(p.reverted);
             per["planner_holds"].push_back(p.planner_holds);

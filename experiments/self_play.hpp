@@ -74,10 +74,10 @@ struct SelfPlayPoint {
     double white_optimal = 0;        // white's mean against it, over the other starts
     long black_holds = 0;            // starts the learned defender holds against white
     double white_against_black = 0;  // white's mean against it, over the other starts
-    long black_holds_reference = 0;  // ... against the reference (`defender`: frozen white)
-    double cpu_seconds = 0;          // learning, both sides, up to here
-    long reverted = 0;               // `repair`: r-states sent back to the hand-made order
-    long planner_holds = 0;          // `repair`: starts the planning defender holds
+
+    double cpu_seconds = 0;  // learning, both sides, up to here
+    long reverted = 0;       // `repair`: r-states sent back to the hand-made order
+    long planner_holds = 0;  // `repair`: starts the planning defender holds
 };
 
 struct SelfPlayRun {
@@ -150,10 +150,13 @@ template <class Graph, class P>
 [[nodiscard]] std::optional<std::vector<std::pair<std::uint32_t, double>>> parse_defender_values(
     const std::string& text);
 
-/// {"size", "schedule", "method", "defender": {"view", "alpha", "epsilon"}, "seeds",
-/// "checkpoints": [per checkpoint {"games", "white_random": {"mean", "lo", "hi", "seeds"},
-/// "optimal_holds": [per seed], "black_holds": [per seed], "black_share": {...}, ...}],
-/// "handmade", "games_per_second", "seconds"}; an infinite figure is null.
+/// {"size", "schedule", "method", "white_games", "block", "defender": {"view", "alpha",
+/// "epsilon"}, "seeds", "checkpoints": [per checkpoint {"games", "white_random",
+/// "optimal_holds_summary", "black_share" (each {"mean", "lo", "hi", "n"} over the seeds), and
+/// per seed, in the seeds' order: "white_random_means", "white_random_draw",
+/// "white_random_forced", "optimal_holds", "white_optimal", "black_holds",
+/// "white_against_black", "planner_holds", "reverted", "cpu_seconds"}], "handmade",
+/// "games_per_second", "seconds"}; an infinite figure is null.
 [[nodiscard]] nlohmann::ordered_json self_play_json(const SelfPlayReport& r);
 
 }  // namespace rookie

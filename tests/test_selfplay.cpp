@@ -303,4 +303,12 @@ TEST_CASE("stored defender values parse back, and damaged ones are refused",
     o.games = {10};
     o.black.epsilon = 2;
     CHECK(self_play(o, r)->message == "--black-epsilon must be in [0, 1]");
+    o.black.epsilon = 0.1;
+    o.schedule = SelfPlaySchedule::Repair;
+    o.white_games = 100;
+    o.block = 50;
+    o.games = {100, 175};
+    CHECK(self_play(o, r)->message ==
+          "--games: with --schedule repair, a count past 100 must end a round of 50 games (175 "
+          "does not)");
 }
