@@ -132,7 +132,7 @@ struct SelfPlayCliOptions {
     int size = 8;
     std::string seeds = "101-110", games = "20000,100000";
     std::string schedule = "repair", method = "model", view = "relations", name;
-    long white_games = 20000, block = 5000;
+    long white_games = 10000, block = 5000;
     double black_alpha = 0.1, black_epsilon = 0.1, draw_cost = 0;
     std::optional<double> gamma;
     unsigned threads = 0;

@@ -119,14 +119,14 @@ std::vector<BenchFigure> self_play_figures(const krk::KrkTables& tables, int rep
     o.seeds = {1};
     o.games = {100'000};
     o.schedule = SelfPlaySchedule::Repair;
-    o.white_games = 20'000;
+    o.white_games = 10'000;
     o.block = 5'000;
     o.threads = 1;
     o.quiet = true;
     SelfPlayReport report;
     if (!self_play(o, report))
         out.push_back(
-            {"selfplay's default run (100,000 games: 20,000 of self-play, then repair), "
+            {"selfplay's default run (100,000 games: 10,000 of self-play, then repair), "
              "learning CPU, one core",
              report.runs.front().points.back().cpu_seconds, "s", ""});
     return out;

@@ -252,7 +252,7 @@ void self_play_demo_figures(Session& s) {
     SelfPlayOptions o{.database = s.request.db,
                       .games = {100'000},
                       .schedule = SelfPlaySchedule::Repair,
-                      .white_games = 20'000,
+                      .white_games = 10'000,
                       .block = 5'000,
                       .quiet = true,
                       .name = "demo-selfplay",

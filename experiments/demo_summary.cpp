@@ -94,8 +94,9 @@ void render_krk_elsewhere(const DemoSummary& f, Lines& line) {
          "-");
     line("  self-play, repaired, 100,000 games, bare: most looping starts of a seed",
          fmt::format("{}", f.selfplay_holds), "-");
-    line("  ... against the random king / the optimal defender (mean)",
-         fmt::format("{} / {:.2f}", with_ci(f.selfplay), f.selfplay_optimal), "-");
+    line("  ... against the random king", with_ci(f.selfplay), "-");
+    line("  ... against the optimal defender (mean of the seeds' means)",
+         fmt::format("{:.2f}", f.selfplay_optimal), "-");
     line.heading(
         fmt::format("KRK learned on 6x6 (model-based, 5,000 games, {:.1f} s for the {} runs):",
                     f.small_learning_seconds, DemoKrkSeeds));

@@ -213,8 +213,8 @@ TEST_CASE("the demo's summary prints every section beside the paper's figures", 
           "  learning loss: Q(lambda) (1/n) - best r-space found", " 3.0000        -\n",
           "  learned from scratch (pool, afterstates), 5,000 games", "6.250 [0.000, 0.000]",
           "0.00050 / 0.00 s", "  self-play, repaired, 100,000 games, bare: most looping starts",
-          "10.500 [0.000, 0.000] / 27.25", "    not run: not asked for",
-          "  Grid, 35 runs on 5 x 5:", " 0.7500        -\n",
+          "10.500 [0.000, 0.000]", "(mean of the seeds' means)", "27.25        -\n",
+          "    not run: not asked for", "  Grid, 35 runs on 5 x 5:", " 0.7500        -\n",
           "reports/demo/report.md. The policies are in 'somewhere.db'",
           "--policy best-random, rookie eval --domain taxi"})
         REQUIRE_THAT(text, Catch::Contains(part));
