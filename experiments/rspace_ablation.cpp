@@ -1,16 +1,15 @@
 #include "experiments/rspace_ablation.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <mutex>
 #include <set>
-#include <thread>
 
 #include <fmt/format.h>
 
+#include "base/parallel.hpp"
 #include "domains/krk/domain.hpp"
 #include "domains/krk/learned.hpp"
 #include "domains/krk/optimize.hpp"
@@ -66,22 +65,12 @@ void measure(const Tablebase& tb, const PositionGraph& graph, const AblationOpti
 // Runs every row on `threads` threads, calling progress as each ends.
 void measure_all(const Tablebase& tb, const PositionGraph& graph, const AblationOptions& o,
                  std::vector<AblationRow>& rows, const AblationProgress& progress) {
-    std::atomic<std::size_t> next{0};
     std::mutex report;
-    auto work = [&] {
-        for (std::size_t i; (i = next++) < rows.size();) {
-            measure(tb, graph, o, rows[i]);
-            const std::lock_guard lock(report);
-            if (progress) progress(rows[i]);
-        }
-    };
-    const unsigned n =
-        std::max(1u, std::min<unsigned>(o.threads ? o.threads : std::thread::hardware_concurrency(),
-                                        unsigned(rows.size())));
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < n; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    parallel_for(rows.size(), o.threads, [&](std::size_t i) {
+        measure(tb, graph, o, rows[i]);
+        const std::lock_guard lock(report);
+        if (progress) progress(rows[i]);
+    });
 }
 
 AblationRow part_row(std::string kind, std::string removed, krk::RSpaceView view) {

@@ -1,17 +1,16 @@
 #include "experiments/rspace_scratch.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/format.h>
 
+#include "base/parallel.hpp"
 #include "base/stopwatch.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/tablebase_source.hpp"
@@ -73,17 +72,9 @@ void scratch_runs(const Graph& g, const ScratchOptions& o, ScratchReport& out,
     const std::vector<std::uint64_t> pool = krk::black_pool_masks(g);
     out.runs.resize(o.seeds.size());
     learned.resize(o.seeds.size());
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t i; (i = next++) < o.seeds.size();)
-            out.runs[i] = scratch_run<P>(g, pool, o, o.seeds[i], learned[i]);
-    };
-    const unsigned n = std::max(1u, o.threads ? o.threads : std::thread::hardware_concurrency());
-    std::vector<std::thread> threads;
-    for (unsigned t = 1; t < std::min<std::size_t>(n, o.seeds.size()); ++t)
-        threads.emplace_back(work);
-    work();
-    for (auto& t : threads) t.join();
+    parallel_for(o.seeds.size(), o.threads, [&](std::size_t i) {
+        out.runs[i] = scratch_run<P>(g, pool, o, o.seeds[i], learned[i]);
+    });
 }
 
 // The learned policies and the hand-made strategy on board `size`.

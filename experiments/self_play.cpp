@@ -1,16 +1,15 @@
 #include "experiments/self_play.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <set>
-#include <thread>
 #include <unordered_map>
 
 #include <fmt/format.h>
 
+#include "base/parallel.hpp"
 #include "base/stopwatch.hpp"
 #include "board/movegen.hpp"
 #include "domains/krk/domain.hpp"
@@ -282,17 +281,9 @@ void run_all(const Graph& g, const typename BoardTypes<P>::Tablebase& tb, const 
     const krk::BasicKrkTables<P> tables(g, tb);
     const krk::DefenderTables dt = krk::defender_tables(g);
     out.runs.resize(o.seeds.size());
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t i; (i = next++) < o.seeds.size();)
-            out.runs[i] = run_one<P>(tables, dt, o, o.seeds[i], i == 0 ? &out : nullptr);
-    };
-    const unsigned n = std::max(1u, o.threads ? o.threads : std::thread::hardware_concurrency());
-    std::vector<std::thread> threads;
-    for (unsigned t = 1; t < std::min<std::size_t>(n, o.seeds.size()); ++t)
-        threads.emplace_back(work);
-    work();
-    for (auto& t : threads) t.join();
+    parallel_for(o.seeds.size(), o.threads, [&](std::size_t i) {
+        out.runs[i] = run_one<P>(tables, dt, o, o.seeds[i], i == 0 ? &out : nullptr);
+    });
 }
 
 std::optional<Refusal> check(const SelfPlayOptions& o) {

@@ -1,5 +1,7 @@
 #include "domains/krk/optimize.hpp"
 
+#include "domains/krk/policy_iteration.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -72,141 +74,27 @@ RSpacePolicy random_rspace_policy(const Tables& t, std::uint64_t seed) {
     return out;
 }
 
-namespace {
-
-// Each r-state's best-scoring r-action under `base` (whose values are e) and what switching to
-// it gains in visit-weighted white moves, largest gain first.
-struct Switch {
-    double gain;
-    RState s;
-    int to;
-};
-
-template <class Tables>
-std::vector<Switch> switches_of(const Tables& t, const RSpacePolicy& base,
-                                const std::vector<double>& e, Defender defender) {
-    const std::uint32_t nw = t.graph().white_count();
-    const std::vector<double> eb = black_values(t, e, defender);
-    const std::vector<double> d = occupancy(
-        t, [&](std::uint32_t w) { return choice(t, base, w); }, defender);
-    // Score every offered r-action in every r-state; positions where it has no move count
-    // their fallback.
-    std::unordered_map<RState, std::array<double, RActionCount>> score;
-    std::unordered_map<RState, learn::ActionMask> candidates;
-    for (std::uint32_t w = 0; w < nw; ++w) {
-        const RState s = t.rstate(w);
-        auto [entry, fresh] = score.try_emplace(s);
-        if (fresh) entry->second.fill(0);
-        candidates[s] |= t.applicable(w) & ~(learn::ActionMask{1} << AnyMove);
-    }
-    for (std::uint32_t w = 0; w < nw; ++w) {
-        const RState s = t.rstate(w);
-        const int fallback = choice(t, {}, w);
-        const double fallback_q = q_value(t, eb, w, fallback);
-        auto& sc = score[s];
-        for (learn::ActionMask m = candidates[s]; m; m &= m - 1) {
-            const int a = std::countr_zero(m);
-            sc[std::size_t(a)] +=
-                d[w] * ((t.applicable(w) >> a & 1) ? q_value(t, eb, w, a) : fallback_q);
-        }
-    }
-    std::vector<Switch> out;
-    for (const auto& [s, sc] : score) {
-        const learn::ActionMask cands = candidates[s];
-        if (!cands) continue;
-        const auto current = base.find(s);
-        int now = current != base.end() ? current->second : std::countr_zero(cands);
-        if (!(cands >> now & 1)) now = std::countr_zero(cands);
-        int best = now;
-        for (learn::ActionMask m = cands; m; m &= m - 1) {
-            const int a = std::countr_zero(m);
-            if (sc[std::size_t(a)] < sc[std::size_t(best)] - 1e-12) best = a;
-        }
-        if (best != now) out.push_back({sc[std::size_t(now)] - sc[std::size_t(best)], s, best});
-    }
-    std::sort(out.begin(), out.end(), [](const Switch& a, const Switch& b) {
-        return a.gain != b.gain ? a.gain > b.gain : a.s < b.s;
-    });
-    return out;
-}
-
-}  // namespace
-
 template <class Tables>
 OptimizeResult optimize_rspace(const Tables& t, Defender defender, const RSpacePolicy& start,
                                int max_iterations,
                                const std::function<void(const OptimizeStep&)>& progress) {
-    OptimizeResult out;
-    out.best_mean = Infinite;
-    RSpacePolicy policy = start;
-    std::vector<double> best_values;
-    std::set<std::map<RState, int>> seen;
-    auto key = [](const RSpacePolicy& p) { return std::map<RState, int>(p.begin(), p.end()); };
-    // How many r-states one step may switch: every one at first, halved whenever a step fails
-    // to improve on the best policy found or would return to a policy seen before. Every step
-    // improves the best policy found.
-    std::size_t budget = std::numeric_limits<std::size_t>::max();
-
-    for (int it = 1;; ++it) {
+    // The objective is the mean with loops costing LoopCost each: finite, so that a start that
+    // loops (a random policy's) improves measurably; the true mean once nothing loops.
+    const auto judge = [&](const RSpacePolicy& policy) {
         ExactEvaluation eval;
         std::vector<double> e = values_of(t, policy, defender, &eval);
-        OptimizeStep step{it, eval.mean_white_moves, eval.forced_draw_starts, 0};
-        seen.insert(key(policy));
-        // The mean with loops costing LoopCost each: finite, so that a start that loops (a
-        // random policy's) improves measurably; the true mean once nothing loops.
         double objective = 0;
         for (double v : e) objective += v;
         objective /= double(e.size());
-        bool stop = false;
-        if (it == 1 || objective < out.best_mean - 1e-12) {
-            out.best_mean = objective;
-            out.best = policy;
-            best_values = std::move(e);
-        } else if (budget == 1) {
-            stop = true;  // not even the single most promising switch improves
-        } else {
-            budget = std::max<std::size_t>(1, std::min(budget, out.last_switched) / 2);
-            ++out.dampings;
-        }
-        RSpacePolicy next;
-        if (!stop) {
-            const std::vector<Switch> switches = switches_of(t, out.best, best_values, defender);
-            while (true) {
-                next = out.best;
-                std::size_t n = 0;
-                for (const Switch& sw : switches) {
-                    if (n == budget) break;
-                    next[sw.s] = sw.to;
-                    ++n;
-                }
-                step.changed = int(n);
-                if (n == 0 || !seen.count(key(next))) break;
-                if (budget == 1) {  // every switch it would make leads back: a cycle
-                    out.ending = OptimizeResult::Ending::Cycle;
-                    stop = true;
-                    break;
-                }
-                budget = std::max<std::size_t>(1, std::min(budget, n) / 2);
-                ++out.dampings;
-            }
-            if (!stop && step.changed == 0) {
-                out.ending = OptimizeResult::Ending::Converged;
-                stop = true;
-            }
-        } else {
-            out.ending = OptimizeResult::Ending::Converged;
-        }
-        out.last_switched = std::size_t(step.changed);
-        out.steps.push_back(step);
-        if (progress) progress(step);
-        if (stop) break;
-        if (it >= max_iterations) {
-            out.ending = OptimizeResult::Ending::IterationLimit;
-            break;
-        }
-        policy = std::move(next);
-    }
-    return out;
+        const OptimizeStep step{0, eval.mean_white_moves, eval.forced_draw_starts, 0};
+        return std::pair{iteration::Judgement{0, objective, step}, std::move(e)};
+    };
+    const auto propose = [&](const RSpacePolicy& best, const std::vector<double>& e) {
+        iteration::Scores scores;
+        iteration::add_scores(t, best, e, defender, 1.0, scores);
+        return iteration::switches_from(scores, best);
+    };
+    return iteration::damped_iteration(start, max_iterations, judge, propose, progress);
 }
 
 template <class Tables>
