@@ -652,6 +652,43 @@ void add_rspace_scratch(CLI::App* parent, RSpaceOptions& o) {
     scratch->callback([&o] { o.scratch = true; });
 }
 
+// `rookie rspace front`.
+void add_rspace_front(CLI::App* parent, RSpaceOptions& o) {
+    auto* front = parent->add_subcommand(
+        "front",
+        "The front of r-space policies no defender holds, against both defenders, "
+        "with learned policies and stochastic ones beside it");
+    RSpaceFrontOptions& f = o.front_options;
+    add_rspace_size(front, o);
+    const auto list = [&](const char* name, auto& values, const char* what) {
+        return front->add_option(name, values, what)->delimiter(',')->capture_default_str();
+    };
+    list("--weights", f.weights, "The optimal defender's weights in the objective, in turn")
+        ->check(CLI::Range(0.0, 1.0));
+    front->add_option("--from", f.from, "Also start from this stored policy (repeatable)");
+    front->add_option("--random-starts", f.random_starts, "Also start from N random policies")
+        ->check(CLI::Range(0, 100));
+    front->add_option("--seed", f.seed, "The first random start's seed")->capture_default_str();
+    front->add_option("--max-iterations", f.max_iterations, "Iterations per start and weight")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    front->add_option("--patience", f.patience, "Single switches tried after one fails")
+        ->check(CLI::Range(0, 1000))
+        ->capture_default_str();
+    front->add_option("--learned", f.learned, "A stored policy placed beside it (repeatable)");
+    list("--temperatures", f.temperatures, "Their Boltzmann distributions' temperatures")
+        ->check(CLI::PositiveNumber);
+    list("--mixtures", f.mixtures, "Their mixtures' shares of the robust optimum")
+        ->check(CLI::Range(0.0, 1.0));
+    front->add_option("--plot", o.plot, "Write the plot (SVG) to this file");
+    front->add_option("--threads", o.threads, "Starts side by side (0: one per core)")
+        ->check(CLI::Range(0u, 64u));
+    add_db(front, o.db);
+    front->add_flag("--json", o.json, "One JSON object on stdout");
+    front->add_flag("--quiet", o.quiet, "No progress on stderr");
+    front->callback([&o] { o.front = true; });
+}
+
 Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     auto* cmd = app.add_subcommand(
         "rspace", "Size of the r-space over all positions and where well-definedness fails");
@@ -662,6 +699,7 @@ Command add_rspace(CLI::App& app, RSpaceOptions& o) {
     add_rspace_ablate(cmd, o);
     add_rspace_refine(cmd, o);
     add_rspace_scratch(cmd, o);
+    add_rspace_front(cmd, o);
     return {cmd, [&o] { return run_rspace(o); }};
 }
 

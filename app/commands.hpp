@@ -11,6 +11,7 @@
 #include "experiments/evaluation.hpp"
 #include "experiments/registry.hpp"
 #include "experiments/report.hpp"
+#include "experiments/rspace_front.hpp"
 #include "experiments/sweep.hpp"
 #include "experiments/training.hpp"
 
@@ -180,11 +181,15 @@ struct RSpaceOptions {
     double epsilon = 0.1;                   // scratch: the learner's exploration
     long scratch_block = 500;               // scratch: games between rounds of splits
     int scratch_max_splits = 50;            // scratch: splits a round at most
+    bool front = false;  // rspace front: the front of r-space policies no defender holds
+    RSpaceFrontOptions front_options;  // its own settings (database, size, threads: the above)
+    std::string plot;                  // front: the SVG plot's file (none: no plot)
 };
 int run_rspace(const RSpaceOptions& options);
 int run_rspace_diagnose(const RSpaceOptions& options);
 int run_rspace_ablate(const RSpaceOptions& options);
 int run_rspace_refine(const RSpaceOptions& options);
 int run_rspace_scratch(const RSpaceOptions& options);
+int run_rspace_front(const RSpaceOptions& options);
 
 }  // namespace rookie

@@ -1,6 +1,10 @@
-// `rookie rspace`: the KRK r-space surveyed over every white-to-move position, and `rookie
-// rspace optimize`: the best r-space policy by policy iteration, stored as a policy. The
-// command makes one call of the r-space service (experiments/rspace.hpp) and renders it.
+// `rookie rspace`: the KRK r-space surveyed over every white-to-move position, `rookie
+// rspace optimize`: the best r-space policy by policy iteration, stored as a policy, and
+// `rookie rspace front`: the front of r-space policies no defender holds. Each makes one call
+// of its service (experiments/rspace.hpp, rspace_front.hpp) and renders it.
+
+#include <filesystem>
+#include <fstream>
 
 #include <fmt/format.h>
 
@@ -16,33 +20,6 @@ namespace rookie {
 
 namespace {
 
-void print_text(const RSpaceReport& r) {
-    const auto& sv = r.survey;
-    const bool paper = sv.size == 8;  // the paper's figures are the 8x8 board's
-    fmt::print(
-        "r-space of the {} relations and {} r-actions over {} white-to-move positions of the "
-        "{}x{} board\n\n",
-        krk::RelationCount, krk::RActionCount, sv.positions, sv.size, sv.size);
-    fmt::print("  {:<42} {:>8} {:>8}\n", "", "rookie", paper ? "paper" : "");
-    fmt::print("  {:<42} {:>8} {:>8}\n", "r-states", sv.rstates.size(), paper ? "1318" : "");
-    fmt::print("  {:<42} {:>8.2f} {:>8}\n", "applicable r-actions per r-state", sv.mean_applicable,
-               paper ? "2.67" : "");
-    fmt::print("  {:<42} {:>8} {:>8}\n", "r-state/r-action pairs", sv.pairs, "-");
-    fmt::print("  {:<42} {:>8} {:>8}\n", "pairs violating well-definedness", sv.violations.size(),
-               "-");
-    fmt::print("\nhand-made strategy, positions where each r-action fires:\n");
-    for (int k = 0; k < krk::RActionCount; ++k)
-        if (const long n = sv.manual_use[static_cast<std::size_t>(k)])
-            fmt::print("  {:<18} {:>7}\n", raction_name(k), n);
-    fmt::print(
-        "\nwell-definedness: r-actions applicable in an r-state where some position has no "
-        "move\n");
-    for (const auto& g : r.by_raction)
-        fmt::print("  {:<18} {:>4} r-states, {:>6} positions, e.g. {}\n", raction_name(g.raction),
-                   g.rstates, g.positions, g.example);
-    if (r.by_raction.empty()) fmt::print("  none\n");
-}
-
 // Each start and each iteration on stderr as the optimisation goes.
 RSpaceProgress progress_on_stderr() {
     return {[](const std::string& start) { fmt::print(stderr, "start: {}\n", start); },
@@ -54,23 +31,6 @@ RSpaceProgress progress_on_stderr() {
                 fmt::print(stderr, "iteration {:>2}: {:.4f} white moves{}, {} r-states switched\n",
                            s.iteration, s.mean_white_moves, draws, s.changed);
             }};
-}
-
-void print_text(const RSpaceOptimization& r) {
-    fmt::print(
-        "best r-space policy on the {}x{} board against the {} defender: {:.4f} white moves "
-        "(exact), {} forced-draw starts\n",
-        r.size, r.size, to_string(r.defender), r.best.mean_white_moves, r.best.forced_draw_starts);
-    for (const auto& st : r.starts)
-        fmt::print("  from {}: {:.4f} after {} iterations ({} dampings), ended by {}{}\n", st.start,
-                   st.result.best_mean, st.result.steps.size(), st.result.dampings,
-                   ending_name(st.result.ending), r.reached_best(st) ? "  <- the best found" : "");
-    fmt::print(
-        "  the best found, by {} of {} starts ({:.1f} s in all); stored as policy '{}' in "
-        "'{}'\n",
-        r.starts_reaching_best(), r.starts.size(), r.seconds, r.name, r.database);
-    fmt::print("  play it with: rookie eval{} --strategy learned --policy {}\n",
-               r.size == 8 ? "" : fmt::format(" --size {}", r.size), r.name);
 }
 
 int optimize(const RSpaceOptions& o) {
@@ -91,13 +51,47 @@ int optimize(const RSpaceOptions& o) {
     if (o.json)
         print_json(optimization_json(r));
     else
-        print_text(r);
+        fmt::print("{}", optimization_text(r));
     return code(ExitCode::Success);
 }
 
 }  // namespace
 
+int run_rspace_front(const RSpaceOptions& o) {
+    namespace fs = std::filesystem;
+    const fs::path plot(o.plot);  // a plot that cannot be written, refused before the work
+    if (!o.plot.empty() && !fs::is_directory(plot.has_parent_path() ? plot.parent_path() : "."))
+        return refuse("rspace front",
+                      Refusal::usage(fmt::format("cannot write '{}': no such directory", o.plot)));
+    RSpaceFrontOptions request = o.front_options;
+    request.database = store::database_path(o.db);
+    request.size = o.size;
+    request.threads = o.threads;
+    request.quiet = o.quiet || o.json;
+    const FrontProgress progress = [](const std::string& start, const krk::FrontRun& run) {
+        fmt::print(stderr, "{}, weight {}: {:.3f} / {:.3f} after {} iterations\n", start,
+                   run.weight, run.best.random_mean, run.best.optimal_mean,
+                   run.result.steps.size());
+    };
+    RSpaceFrontReport r;
+    if (const auto refusal = rspace_front(request, request.quiet ? FrontProgress{} : progress, r))
+        return refuse("rspace front", *refusal);
+    if (!o.plot.empty()) {
+        std::ofstream out(plot, std::ios::binary);
+        out << front_svg(r);
+        if (!out)
+            return refuse("rspace front", Refusal::data(fmt::format("cannot write '{}'", o.plot)));
+    }
+    if (o.json)
+        print_json(front_json(r));
+    else
+        fmt::print("{}{}", front_text(r),
+                   o.plot.empty() ? "" : fmt::format("the plot: '{}'\n", o.plot));
+    return code(ExitCode::Success);
+}
+
 int run_rspace(const RSpaceOptions& o) {
+    if (o.front) return run_rspace_front(o);
     if (o.optimize) return optimize(o);
     if (o.diagnose) return run_rspace_diagnose(o);
     if (o.ablate) return run_rspace_ablate(o);
@@ -108,7 +102,7 @@ int run_rspace(const RSpaceOptions& o) {
     if (o.json)
         print_json(rspace_json(r));
     else
-        print_text(r);
+        fmt::print("{}", rspace_text(r));
     return code(ExitCode::Success);
 }
 

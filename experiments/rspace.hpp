@@ -59,6 +59,8 @@ inline constexpr int MinRSpaceSize = 3, MaxRSpaceSize = 16;
 /// "violation_pairs", "violating_positions", "violations": [{"rstate", "relations", "raction",
 /// "positions", "of", "example"}]}.
 [[nodiscard]] nlohmann::ordered_json rspace_json(const RSpaceReport& r);
+/// The survey as `rookie rspace` prints it.
+[[nodiscard]] std::string rspace_text(const RSpaceReport& r);
 
 // ---- the optimisation ----
 
@@ -122,6 +124,8 @@ struct RSpaceProgress {
 /// {"name", "size", "defender", "ending", "iterations": [...], "starts": [...],
 /// "starts_reaching_best", "best_mean_white_moves", "forced_draw_starts", "r_states", "seconds"}.
 [[nodiscard]] nlohmann::ordered_json optimization_json(const RSpaceOptimization& r);
+/// The result as `rookie rspace optimize` prints it.
+[[nodiscard]] std::string optimization_text(const RSpaceOptimization& r);
 
 // ---- the diagnosis ----
 

@@ -78,6 +78,8 @@ struct ScratchReport {
 /// "seeds", "draw_probability", "handmade"}], "handmade", "tree": the first seed's [{"node",
 /// "predicate"}] in node order, "seconds"}; a figure that is infinite is null.
 [[nodiscard]] nlohmann::ordered_json scratch_json(const ScratchReport& r);
+/// The report as `rookie rspace scratch` prints it.
+[[nodiscard]] std::string scratch_text(const ScratchReport& r);
 
 /// A representation as the JSON text the store keeps: {"nodes": [[node, predicate index],
 /// ...], "values": [[leaf, value], ...]}, in key order.

@@ -76,7 +76,7 @@ rookie_test(test_ladder ladder test_ladder.cpp LIBS rookie::experiments rookie::
 rookie_test(test_services services test_services.cpp LIBS rookie::experiments rookie::store)
 rookie_test(test_probe_service probe_service test_probe_service.cpp
   LIBS rookie::experiments rookie::store)
-rookie_test(test_selfplay selfplay test_selfplay.cpp LIBS rookie::experiments rookie::store)
+rookie_test(test_selfplay selfplay test_selfplay.cpp test_front.cpp LIBS rookie::experiments rookie::store)
 rookie_test(test_demo_sweep demo_sweep test_demo_sweep.cpp
   LIBS rookie::experiments rookie::store)
 rookie_test(test_serve serve RUNS_ROOKIE DRIVER test_serve.cpp LIBS rookie::serve rookie::httplib)

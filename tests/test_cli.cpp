@@ -1314,3 +1314,38 @@ TEST_CASE("probe --json stays valid JSON and UTF-8 for bytes that are not UTF-8"
     }
     REQUIRE(n == 4);
 }
+
+TEST_CASE("rspace front runs every weight from every start, and refuses bad settings", "[cli]") {
+    rookie::testing::TempDir dir;
+    const std::string db = " --db '" + (dir / "f.db").string() + "'";
+    const std::string plot = (dir / "front.svg").string();
+    auto r = run_command(rookie_binary() +
+                         " rspace front --size 4 --weights 1,0 --random-starts 1 "
+                         "--max-iterations 4 --json --plot '" +
+                         plot + "'" + db);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("size") == 4);
+    REQUIRE(j.at("starts").size() == 2);  // the hand-made one and one random
+    CHECK(j.at("starts")[1].at("start") == "random seed 1");
+    for (const auto& s : j.at("starts")) CHECK(s.at("runs").size() == 2);
+    REQUIRE(!j.at("front").empty());
+    for (const auto& p : j.at("front")) CHECK(p.at("held") == 0);
+    CHECK(j.at("robust").at("held") == 0);
+    CHECK(rookie::testing::read_file(plot).find("<svg") != std::string::npos);
+    const std::vector<std::pair<std::string, std::string>> bad{
+        {" --weights 1.5", "--weights"},
+        {" --temperatures 0", "--temperatures"},
+        {" --mixtures -0.1", "--mixtures"},
+        {" --plot '" + (dir / "no" / "f.svg").string() + "'", "no such directory"},
+        {" --learned nosuch", "no database"},
+        {" --from nosuch", "no database"}};
+    for (const auto& [flags, message] : bad) {
+        r = run_command(rookie_binary() + " rspace front --size 4 --max-iterations 1 --quiet" +
+                        flags + db);
+        INFO(flags);
+        CHECK(r.exit_code != 0);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        CHECK_THAT(r.err, Catch::Contains(message));
+    }
+}
