@@ -5,7 +5,7 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(ROOKIE_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/rookie)
-pybind11_add_module(rookie_python NO_EXTRAS module.cpp batch.cpp krk_batch.cpp)  # no LTO: it doubled the link time
+pybind11_add_module(rookie_python NO_EXTRAS module.cpp batch.cpp krk_batch.cpp krk_game.cpp)  # no LTO: it doubled the link time
 set_target_properties(rookie_python PROPERTIES OUTPUT_NAME _rookie
                                                LIBRARY_OUTPUT_DIRECTORY ${ROOKIE_PYTHON_DIR})
 target_include_directories(rookie_python PRIVATE ${PROJECT_SOURCE_DIR})
@@ -13,7 +13,7 @@ target_link_libraries(rookie_python PRIVATE rookie::experiments rookie::krk rook
                                             rookie::taxi rookie::store fmt::fmt rookie::warnings)
 
 # The package's Python files, copied next to the extension whenever they change.
-set(ROOKIE_PYTHON_SOURCES __init__.py spaces.py envs.py vector.py sb3.py krk.py dqn.py bench.py)
+set(ROOKIE_PYTHON_SOURCES __init__.py spaces.py envs.py aec.py vector.py sb3.py krk.py dqn.py bench.py)
 set(copied)
 foreach(name ${ROOKIE_PYTHON_SOURCES})
   set(src ${CMAKE_CURRENT_SOURCE_DIR}/rookie/${name})
@@ -32,7 +32,7 @@ install(DIRECTORY ${ROOKIE_PYTHON_DIR} DESTINATION ${ROOKIE_PYTHON_INSTALL_DIR} 
         PATTERN __pycache__ EXCLUDE)
 
 if(BUILD_TESTING)
-  foreach(t envs tablebase evaluate dqn)
+  foreach(t envs aec tablebase evaluate dqn)
     add_test(NAME python.${t}
              COMMAND ${Python_EXECUTABLE} -m unittest -v test_${t}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -42,6 +42,24 @@ const sized::SizedTablebase& sized_tablebase(int size) {
     return *slot;
 }
 
+// A start given as a FEN (krk_context.hpp), for KRK-v0's batches and the two-agent game.
+sized::Position parse_start(const std::string& fen, int size) {
+    const auto p = sized::parse_fen(fen);
+    if (!p) throw std::invalid_argument(fmt::format("fen '{}': {}", fen, p.error()));
+    if (board_size(*p) != size)
+        throw std::invalid_argument(
+            fmt::format("fen '{}': the board is {}x{}; this environment plays on {}x{} (size={})",
+                        fen, board_size(*p), board_size(*p), size, size, size));
+    if (p->side_to_move != Color::White)
+        throw std::invalid_argument(
+            fmt::format("fen '{}': a start has white to move (the learner plays white)", fen));
+    if (!p->has_rook())
+        throw std::invalid_argument(fmt::format("fen '{}': a start has the white rook", fen));
+    if (!sized::has_legal_move(*p))
+        throw std::invalid_argument(fmt::format("fen '{}': white has no legal move", fen));
+    return *p;
+}
+
 namespace {
 
 // ---- Positions: a state's position, its legal moves, and playing one ----------------------
@@ -149,26 +167,6 @@ struct BoardView {
     }
     std::uint64_t key(const D& d, const State& s) const { return d.rstate(s); }
 };
-
-// ---- Starts given as a FEN ------------------------------------------------------------------
-
-// A start on the n x n board: a legal FEN of that size, white to move, the rook on the board.
-sized::Position parse_start(const std::string& fen, int size) {
-    const auto p = sized::parse_fen(fen);
-    if (!p) throw std::invalid_argument(fmt::format("fen '{}': {}", fen, p.error()));
-    if (board_size(*p) != size)
-        throw std::invalid_argument(
-            fmt::format("fen '{}': the board is {}x{}; this environment plays on {}x{} (size={})",
-                        fen, board_size(*p), board_size(*p), size, size, size));
-    if (p->side_to_move != Color::White)
-        throw std::invalid_argument(
-            fmt::format("fen '{}': a start has white to move (the learner plays white)", fen));
-    if (!p->has_rook())
-        throw std::invalid_argument(fmt::format("fen '{}': a start has the white rook", fen));
-    if (!sized::has_legal_move(*p))
-        throw std::invalid_argument(fmt::format("fen '{}': white has no legal move", fen));
-    return *p;
-}
 
 // ---- The batches ----------------------------------------------------------------------------
 

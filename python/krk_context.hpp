@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <string>
 
 #include "board/move.hpp"
 #include "board/position.hpp"
@@ -45,6 +46,10 @@ struct KrkContext {
 /// The n x n board's tablebase (sized::MinSize <= n <= sized::MaxSize), built in memory on the
 /// first call for that n and kept (thread-safe).
 [[nodiscard]] const sized::SizedTablebase& sized_tablebase(int size);
+
+/// A start on the n x n board given as a FEN: legal, of that size, white to move, the rook on
+/// the board, white with a legal move. Throws std::invalid_argument naming what is wrong.
+[[nodiscard]] sized::Position parse_start(const std::string& fen, int size);
 
 /// A square's cell in the board view: n * rank + file.
 template <class P, class Sq>

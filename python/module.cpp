@@ -18,6 +18,7 @@
 #include "board/movegen.hpp"
 #include "board/notation.hpp"
 #include "board/sized_notation.hpp"
+#include "domains/krk/defender.hpp"
 #include "domains/krk/optimize.hpp"
 #include "domains/krk/policies.hpp"
 #include "experiments/evaluation_json.hpp"
@@ -25,6 +26,7 @@
 #include "experiments/tablebase_source.hpp"
 #include "python/batch.hpp"
 #include "python/krk_context.hpp"
+#include "python/krk_game.hpp"
 #include "ractions/ractions.hpp"
 #include "relations/relations.hpp"
 #include "store/baseline_table.hpp"
@@ -258,6 +260,55 @@ void bind_batch(py::module_& m) {
             }
         },
         py::arg("num_envs"), py::arg("variant"), py::arg("relational"));
+}
+
+// ---- The two-agent game (rookie.aec) ----------------------------------------------------------
+
+int agent_of(int agent) {
+    if (agent != python::WhiteAgent && agent != python::BlackAgent)
+        throw py::value_error(fmt::format("agent {}: expected 0 (white) or 1 (black)", agent));
+    return agent;
+}
+
+// An agent's observation: int8 relation bits (MultiBinary) or uint8 planes (Box).
+py::array game_observation(const python::KrkGame& g, int agent) {
+    const auto shape = g.obs_shape(agent_of(agent));
+    std::vector<std::uint8_t> data(std::size_t(g.obs_size(agent)));
+    g.observe(agent, data.data());
+    return bytes_array(data, shape, !g.board());
+}
+
+py::array game_mask(const python::KrkGame& g, int agent) {
+    std::vector<std::uint8_t> data(std::size_t(g.action_count(agent_of(agent))));
+    g.mask(agent, data.data());
+    return bytes_array(data, {long(data.size())}, true);
+}
+
+void bind_krk_game(py::module_& m) {
+    using python::KrkGame;
+    py::class_<KrkGame>(m, "KrkGame", "KRK with two agents moving in turn (python/krk_game.hpp).")
+        .def(py::init([](int size, const std::string& observation) {
+                 if (observation != "relational" && observation != "board")
+                     throw py::value_error(fmt::format(
+                         "observation='{}': expected 'relational' or 'board'", observation));
+                 return KrkGame(size, observation == "board");
+             }),
+             py::arg("size"), py::arg("observation"))
+        .def_property_readonly("size", &KrkGame::size)
+        .def("action_count", [](const KrkGame& g, int a) { return g.action_count(agent_of(a)); })
+        .def("obs_shape", [](const KrkGame& g, int a) { return g.obs_shape(agent_of(a)); })
+        .def("seed", &KrkGame::seed, py::arg("seed"))
+        .def("reset", &KrkGame::reset)
+        .def("reset_to", &KrkGame::reset_to, py::arg("fen"))  // std::invalid_argument: ValueError
+        .def_property_readonly("to_move", &KrkGame::to_move)
+        .def_property_readonly("ending",
+                               [](const KrkGame& g) { return std::string(to_string(g.ending())); })
+        .def_property_readonly("white_moves", &KrkGame::white_moves)
+        .def("observe", &game_observation, py::arg("agent"))
+        .def("mask", &game_mask, py::arg("agent"))
+        .def("key", [](const KrkGame& g, int a) { return g.key(agent_of(a)); })
+        .def("step", &KrkGame::step, py::arg("action"))
+        .def("render", &KrkGame::render);
 }
 
 // ---- The tablebase, in the Lichess API's shape -----------------------------------------------
@@ -558,6 +609,13 @@ py::list relation_names() {
     return out;
 }
 
+// Black's relations in the two-agent game's relational view (domains/krk/defender.hpp).
+py::list black_relation_names() {
+    py::list out;
+    for (const auto& r : krk::black_relations()) out.append(r.name());
+    return out;
+}
+
 py::list raction_names() {
     py::list out;
     for (const auto& r : krk::raction_table()) out.append(std::string(r.name));
@@ -673,6 +731,7 @@ PYBIND11_MODULE(_rookie, m) {
     using namespace rookie::py_module;
     m.doc() = "rookie's C++ core: environments, the KRK tablebase, exact evaluation";
     bind_batch(m);
+    bind_krk_game(m);
     py::class_<PyTablebase>(m, "Tablebase")
         .def(py::init<int, std::optional<std::string>>(), py::arg("size") = 8,
              py::arg("db") = py::none())
@@ -684,6 +743,7 @@ PYBIND11_MODULE(_rookie, m) {
     m.def("domains", &domains);
     m.def("relation_names", &relation_names);
     m.def("raction_names", &raction_names);
+    m.def("black_relation_names", &black_relation_names);
     m.def("preconditions", &preconditions, py::arg("rstate"));
     m.def("move_action", &move_action, py::arg("fen"), py::arg("move"));
     m.def("action_move", &action_move, py::arg("fen"), py::arg("action"));

@@ -1,5 +1,6 @@
 """rookie from Python: Gymnasium environments (KRK-v0, Grid-v0, Taxi-v0; registered with
-gymnasium as rookie/KRK-v0, ... when it is importable), a Stable-Baselines3 VecEnv adapter
+gymnasium as rookie/KRK-v0, ... when it is importable), two-agent KRK in PettingZoo's AEC API
+(rookie.aec.env()), a Stable-Baselines3 VecEnv adapter
 (rookie.sb3, when SB3 is importable), the KRK tablebase in the shape of the Lichess tablebase
 API, and exact evaluation over every start.
 
@@ -8,6 +9,7 @@ docs/python.md.
 """
 
 from . import _rookie
+from . import aec
 from . import krk
 from .envs import make, make_vec, RookieEnv, register as _register
 from .vector import VecEnv
@@ -39,4 +41,4 @@ class Tablebase:
 _register()
 
 __all__ = ["make", "make_vec", "RookieEnv", "VecEnv", "Tablebase", "evaluate_positions",
-           "evaluate_rspace", "krk"]
+           "evaluate_rspace", "krk", "aec"]

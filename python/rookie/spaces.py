@@ -115,6 +115,38 @@ class MultiDiscrete(Space):
         return f"MultiDiscrete({self.nvec.tolist()})"
 
 
+class Dict(Space):
+    """A dict of spaces, as PettingZoo's masked environments observe: {"observation": ...,
+    "action_mask": ...}. ``contains`` asks for the same keys, each value in its space."""
+
+    def __init__(self, spaces, seed=None):
+        self.spaces = dict(spaces)
+        self.shape = None
+        self.dtype = None
+        self.seed(seed)
+
+    def seed(self, seed=None):
+        for i, space in enumerate(self.spaces.values()):
+            space.seed(None if seed is None else seed + i)
+        return [seed]
+
+    def sample(self, mask=None):
+        return {key: space.sample() for key, space in self.spaces.items()}
+
+    def contains(self, x):
+        return (isinstance(x, dict) and x.keys() == self.spaces.keys()
+                and all(space.contains(x[key]) for key, space in self.spaces.items()))
+
+    def __getitem__(self, key):
+        return self.spaces[key]
+
+    def keys(self):
+        return self.spaces.keys()
+
+    def __repr__(self):
+        return "Dict(" + ", ".join(f"{k!r}: {v!r}" for k, v in self.spaces.items()) + ")"
+
+
 def batch(space, n):
     """The space of n stacked samples of `space`, as gymnasium.vector.utils.batch_space makes
     it: Discrete(k) -> MultiDiscrete([k] * n), MultiBinary and Box -> a Box with n rows."""
@@ -139,3 +171,7 @@ def multi_binary(n):
 
 def box(low, high, shape, dtype):
     return _gym_spaces.Box(low, high, shape, dtype) if HAVE_GYMNASIUM else Box(low, high, shape, dtype)
+
+
+def dict_space(spaces):
+    return _gym_spaces.Dict(spaces) if HAVE_GYMNASIUM else Dict(spaces)
