@@ -667,7 +667,8 @@ void add_rspace_front(CLI::App* parent, RSpaceOptions& o) {
         ->check(CLI::Range(0.0, 1.0));
     front->add_option("--from", f.from, "Also start from this stored policy (repeatable)");
     front->add_option("--random-starts", f.random_starts, "Also start from N random policies")
-        ->check(CLI::Range(0, 100));
+        ->check(CLI::Range(0, 100))
+        ->capture_default_str();
     front->add_option("--seed", f.seed, "The first random start's seed")->capture_default_str();
     front->add_option("--max-iterations", f.max_iterations, "Iterations per start and weight")
         ->check(CLI::Range(1, 1000))
@@ -682,7 +683,8 @@ void add_rspace_front(CLI::App* parent, RSpaceOptions& o) {
         ->check(CLI::Range(0.0, 1.0));
     front->add_option("--plot", o.plot, "Write the plot (SVG) to this file");
     front->add_option("--threads", o.threads, "Starts side by side (0: one per core)")
-        ->check(CLI::Range(0u, 64u));
+        ->check(CLI::Range(0u, 64u))
+        ->capture_default_str();
     add_db(front, o.db);
     front->add_flag("--json", o.json, "One JSON object on stdout");
     front->add_flag("--quiet", o.quiet, "No progress on stderr");

@@ -3,7 +3,7 @@
 # the report share. Between the domains, learner, tablebase and store below and app/ above.
 add_library(rookie_experiments STATIC analysis.cpp registry.cpp krk_task.cpp small_task.cpp training.cpp training_json.cpp
   evaluation_json.cpp
-  evaluation.cpp evaluation_text.cpp explain.cpp probe.cpp probe_json.cpp probe_text.cpp rspace.cpp rspace_ablation.cpp rspace_diagnosis.cpp rspace_front.cpp rspace_text.cpp rspace_refine.cpp rspace_scratch.cpp rspace_scratch_text.cpp self_play.cpp self_play_text.cpp report_scratch.cpp
+  evaluation.cpp evaluation_text.cpp explain.cpp probe.cpp probe_json.cpp probe_text.cpp rspace.cpp rspace_ablation.cpp rspace_diagnosis.cpp rspace_front.cpp rspace_text.cpp rspace_refine.cpp rspace_scratch.cpp rspace_scratch_text.cpp self_play.cpp self_play_text.cpp report_scratch.cpp report_self_play.cpp
   policies.cpp strategies.cpp tablebase_source.cpp domain_docs.cpp report.cpp report_writer.cpp report_krk.cpp report_sizes.cpp report_baselines.cpp
   report_ladder.cpp report_compare.cpp report_grid.cpp report_taxi.cpp sweep.cpp ladder.cpp demo.cpp demo_summary.cpp dqn_baseline.cpp)
 add_library(rookie::experiments ALIAS rookie_experiments)

@@ -114,8 +114,8 @@ DomainSpec krk_spec() {
             },
         .rspace_hash = [](const Environment&) { return krk::rspace_hash(); },
         .tables = krk_tables,
-        .report_sections = {krk_report, sizes_report, scratch_report, baselines_report,
-                            ladder_report, compare_report},
+        .report_sections = {krk_report, sizes_report, scratch_report, self_play_report,
+                            baselines_report, ladder_report, compare_report},
     };
 }
 

@@ -45,6 +45,10 @@ void compare_report(ReportInput& in, ReportOutput& out);
 /// KRK: every stored representation learned from scratch (rspace scratch --name), played on 8x8
 /// exactly against the random king and, bare, against the optimal defender. Absent without one.
 void scratch_report(ReportInput& in, ReportOutput& out);
+/// KRK: every stored learned defender (selfplay --name, train --self-play) with the white it
+/// learned with, on 8x8, exactly: white bare against both defenders, and what the learned
+/// defender holds beside the optimal one. Absent without one.
+void self_play_report(ReportInput& in, ReportOutput& out);
 /// The grid world: the largest relational experiment's curves and its policy on 25 x 20.
 void grid_report(ReportInput& in, ReportOutput& out);
 /// The taxi: rQ-learning against the flat baseline on the classic taxi, and the transfer of

@@ -97,7 +97,10 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
              "train --size 5 --episodes 300 --checkpoint-every 300 --name small",
              // A representation learned from scratch on 5x5, which the report plays on 8x8.
              "rspace scratch --size 5 --seeds 3 --games 400 --block 100 --max-splits 5 --name "
-             "sc --json"}) {
+             "sc --json",
+             // A self-play pair, white as sp and the defender as sp-black.
+             "selfplay --seeds 3 --games 600 --white-games 300 --block 300 --threads 1 --name sp "
+             "--json"}) {
         const auto r = run_command(rookie_binary() + " " + train + " --quiet" + db);
         INFO(train << ": " << r.err);
         REQUIRE(r.exit_code == 0);
@@ -152,6 +155,27 @@ TEST_CASE("report: every file exists, every SVG is well-formed, the numbers are 
                                                  json_number(scratch.out, "mean_white_moves"),
                                                  json_number(scratch.out, "draw_probability"))));
     REQUIRE_THAT(md, Catch::Contains("differ from the reference in 0 of 34 bins"));
+
+    // The self-play pair: white bare as eval plays it, and what its defender holds as eval
+    // --defender policy:sp-black says.
+    REQUIRE_THAT(md, Catch::Contains("## Self-play"));
+    const auto white = run_command(rookie_binary() +
+                                   " eval --strategy learned --policy sp --shield none --json "
+                                   "--quiet --defender policy:sp-black" +
+                                   db);
+    INFO(white.err);
+    REQUIRE(white.exit_code == 0);
+    const long held = long(json_number(white.out, "holds"));  // fixed_defender's, the one key
+    const auto bare = run_command(
+        rookie_binary() + " eval --strategy learned --policy sp --shield none --json --quiet" + db);
+    REQUIRE(bare.exit_code == 0);
+    REQUIRE_THAT(md,
+                 Catch::Contains(fmt::format("| sp-black | relations | 600 | 3 | sp | {:.3f} | ",
+                                             json_number(bare.out, "mean_white_moves"))));
+    std::string held_text = std::to_string(held);  // grouped by thousands, as the report writes
+    for (int at = int(held_text.size()) - 3; at > 0; at -= 3)
+        held_text.insert(std::size_t(at), ",");
+    REQUIRE_THAT(md, Catch::Contains(" | " + held_text + " |\n"));
 
     // The deep-RL baseline beside the rQ-learning runs on 8x8 against the random king.
     REQUIRE_THAT(md, Catch::Contains("## Deep-RL baseline"));
