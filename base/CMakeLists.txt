@@ -1,6 +1,6 @@
 # The ground floor every layer may use: the result type of parsers, lists of numbers as flags
 # give them, statistics (one median, one interval), the names of enumerations, the UTC
-# time, and child processes.
+# time, child processes, and independent jobs side by side (parallel.hpp, header only).
 add_library(rookie_base STATIC child_process.cpp number_list.cpp statistics.cpp utc_time.cpp)
 add_library(rookie::base ALIAS rookie_base)
 target_include_directories(rookie_base PUBLIC ${PROJECT_SOURCE_DIR})

@@ -35,10 +35,12 @@ struct RSpaceFrontOptions {
     int max_iterations = 20;           // per start and weight
     int patience = 3;                  // single switches tried after the first fails
     std::vector<std::string> learned;  // stored policies placed beside the front
-    std::vector<double> temperatures{0.003, 0.01, 0.03};  // their Boltzmann distributions
-    std::vector<double> mixtures{0.05, 0.2, 0.5};         // their mixtures with the robust optimum
-    unsigned threads = 0;                                 // 0: one per core
-    bool quiet = false;  // no word on stderr of a tablebase built in memory
+    // Their stochastic versions: Boltzmann distributions at these temperatures, mixtures with
+    // the robust optimum at these shares (none by default: on 8x8 an exact evaluation of one
+    // against the optimal defender can take many minutes, docs/learner.md).
+    std::vector<double> temperatures, mixtures;
+    unsigned threads = 0;  // 0: one per core
+    bool quiet = false;    // no word on stderr of a tablebase built in memory
 };
 
 /// A policy the iteration evaluated: which start and weight, which iteration, its point.
