@@ -24,23 +24,6 @@ Json finite_or_null(double x) {
     return std::isfinite(x) ? Json(x) : Json(nullptr);
 }
 
-// The starts of the policy iteration: the hand-made strategy, each stored policy named, each
-// random one.
-template <class Tables>
-std::vector<std::pair<std::string, krk::RSpacePolicy>> starts_of(const RSpaceOptimizeOptions& o,
-                                                                 const Tables& tables) {
-    std::vector<std::pair<std::string, krk::RSpacePolicy>> starts{{"hand-made", {}}};
-    for (const auto& name : o.from)
-        starts.emplace_back("policy " + name, rspace_policy_of(load_policy(
-                                                  o.database, name, spec_of(DomainId::Krk))));
-    for (int k = 0; k < o.random_starts; ++k) {
-        const std::uint64_t seed = o.seed + std::uint64_t(k);
-        starts.emplace_back(fmt::format("random seed {}", seed),
-                            krk::random_rspace_policy(tables, seed));
-    }
-    return starts;
-}
-
 // The policy iteration from each start; the best start's result kept in out.result.
 template <class Tables>
 void iterate_from_each(const std::vector<std::pair<std::string, krk::RSpacePolicy>>& starts,
@@ -63,7 +46,8 @@ void iterate_from_each(const std::vector<std::pair<std::string, krk::RSpacePolic
 template <class Graph, class Tables>
 void optimize_on(const Graph& graph, const Tables& tables, const RSpaceOptimizeOptions& o,
                  const RSpaceProgress& progress, store::Database& db, RSpaceOptimization& out) {
-    const auto starts = starts_of(o, tables);  // stored policies read before the clock starts
+    // Stored policies read before the clock starts.
+    const auto starts = rspace_starts(o.database, o.from, o.random_starts, o.seed, tables);
     const auto start = std::chrono::steady_clock::now();
     iterate_from_each(starts, o.max_iterations, tables, progress, out);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -76,6 +60,32 @@ void optimize_on(const Graph& graph, const Tables& tables, const RSpaceOptimizeO
     out.best =
         evaluate_exact(graph, krk::rspace_move_policy(tables, out.result.best), out.defender);
 }
+
+}  // namespace
+
+template <class Tables>
+std::vector<std::pair<std::string, krk::RSpacePolicy>> rspace_starts(
+    const std::filesystem::path& database, const std::vector<std::string>& from, int random_starts,
+    std::uint64_t seed, const Tables& tables) {
+    std::vector<std::pair<std::string, krk::RSpacePolicy>> starts{{"hand-made", {}}};
+    for (const auto& name : from)
+        starts.emplace_back("policy " + name,
+                            rspace_policy_of(load_policy(database, name, spec_of(DomainId::Krk))));
+    for (int k = 0; k < random_starts; ++k) {
+        const std::uint64_t s = seed + std::uint64_t(k);
+        starts.emplace_back(fmt::format("random seed {}", s), krk::random_rspace_policy(tables, s));
+    }
+    return starts;
+}
+
+template std::vector<std::pair<std::string, krk::RSpacePolicy>> rspace_starts(
+    const std::filesystem::path&, const std::vector<std::string>&, int, std::uint64_t,
+    const krk::KrkTables&);
+template std::vector<std::pair<std::string, krk::RSpacePolicy>> rspace_starts(
+    const std::filesystem::path&, const std::vector<std::string>&, int, std::uint64_t,
+    const krk::SizedKrkTables&);
+
+namespace {
 
 std::optional<Refusal> check_size(int size) {
     if (size >= MinRSpaceSize && size <= MaxRSpaceSize) return std::nullopt;

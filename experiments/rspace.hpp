@@ -78,6 +78,15 @@ struct RSpaceOptimizeOptions {
     bool force = false;      // replace a stored policy of that name
 };
 
+/// The starts of a policy iteration: the hand-made strategy (an empty policy), each stored KRK
+/// policy of `from` (its r-space choices) and `random_starts` random r-space policies (seeds
+/// seed, seed + 1, ...), labelled "hand-made", "policy NAME" and "random seed S". Throws
+/// std::runtime_error with a one-line reason for a policy that is not stored.
+template <class Tables>
+[[nodiscard]] std::vector<std::pair<std::string, krk::RSpacePolicy>> rspace_starts(
+    const std::filesystem::path& database, const std::vector<std::string>& from, int random_starts,
+    std::uint64_t seed, const Tables& tables);
+
 /// One start of the policy iteration and where it ended.
 struct RSpaceStart {
     std::string start;  // "hand-made", "random seed S" or "policy NAME"

@@ -46,22 +46,6 @@ FrontPoint point_of(const Graph& g, const MovePolicy& policy) {
     return {r.mean_white_moves, o.mean_white_moves, o.forced_draw_starts};
 }
 
-// The starts: the hand-made strategy, each stored policy named, each random one.
-template <class Tables>
-std::vector<std::pair<std::string, krk::RSpacePolicy>> starts_of(const RSpaceFrontOptions& o,
-                                                                 const Tables& tables) {
-    std::vector<std::pair<std::string, krk::RSpacePolicy>> starts{{"hand-made", {}}};
-    for (const auto& name : o.from)
-        starts.emplace_back("policy " + name, rspace_policy_of(load_policy(
-                                                  o.database, name, spec_of(DomainId::Krk))));
-    for (int k = 0; k < o.random_starts; ++k) {
-        const std::uint64_t seed = o.seed + std::uint64_t(k);
-        starts.emplace_back(fmt::format("random seed {}", seed),
-                            krk::random_rspace_policy(tables, seed));
-    }
-    return starts;
-}
-
 // Every weight in turn from one start, each from the policy the last one kept.
 template <class Tables>
 RSpaceFrontStart run_start(const Tables& tables, const std::string& label,
@@ -110,7 +94,7 @@ template <class P, class Graph, class Tablebase>
 void run_on(const Graph& g, const Tablebase& tb, const RSpaceFrontOptions& o,
             const FrontProgress& progress, RSpaceFrontReport& out) {
     const krk::BasicKrkTables<P> tables(g, tb);
-    const auto starts = starts_of(o, tables);
+    const auto starts = rspace_starts(o.database, o.from, o.random_starts, o.seed, tables);
     out.starts.resize(starts.size());
     std::mutex report;
     parallel_for(starts.size(), o.threads, [&](std::size_t i) {
