@@ -1,5 +1,6 @@
 #include "experiments/rspace_front.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -137,6 +138,25 @@ std::string point_text(const FrontPoint& p) {
                   : fmt::format("{:>8.3f}  {:>8.3f}", p.random_mean, p.optimal_mean);
 }
 
+// The points no defender holds as a series of markers (and a line), those above `cap` left out
+// and counted in its label (a series with every point above it is only its legend entry).
+void add_series(plot::LineChart& chart, std::string label, const std::vector<FrontPoint>& points,
+                std::string color, bool line, double cap) {
+    plot::Series s{.color = std::move(color), .markers = true, .line = line};
+    int above = 0;
+    for (const auto& p : points) {
+        if (p.held) continue;
+        if (p.optimal_mean > cap) {
+            ++above;
+            continue;
+        }
+        s.x.push_back(p.random_mean);
+        s.y.push_back(p.optimal_mean);
+    }
+    s.label = above ? fmt::format("{} ({} above {:.0f})", label, above, cap) : std::move(label);
+    if (!s.x.empty() || above) chart.series.push_back(std::move(s));
+}
+
 }  // namespace
 
 std::optional<Refusal> rspace_front(const RSpaceFrontOptions& o, const FrontProgress& progress,
@@ -192,17 +212,6 @@ std::string front_svg(const RSpaceFrontReport& r) {
         .title = fmt::format("r-space policies no defender holds, {}x{}", r.size, r.size),
         .x_label = "expected white moves against the random king",
         .y_label = "against the optimal defender"};
-    const auto series = [&](std::string label, const std::vector<FrontPoint>& points,
-                            std::string color, bool line) {
-        plot::Series s{
-            .label = std::move(label), .color = std::move(color), .markers = true, .line = line};
-        for (const auto& p : points)
-            if (!p.held) {
-                s.x.push_back(p.random_mean);
-                s.y.push_back(p.optimal_mean);
-            }
-        if (!s.x.empty()) chart.series.push_back(std::move(s));
-    };
     std::vector<FrontPoint> visited, front, learned, boltzmann, mixture;
     for (const auto& v : r.visited) visited.push_back(v.point);
     for (std::size_t i : r.front) front.push_back(r.visited[i].point);
@@ -211,12 +220,31 @@ std::string front_svg(const RSpaceFrontReport& r) {
         for (const auto& b : l.boltzmann) boltzmann.push_back(b.point);
         for (const auto& m : l.mixture) mixture.push_back(m.point);
     }
-    series("every policy evaluated", visited, "#bbbbbb", false);
-    series("the front", front, plot::colour(0), true);
-    series("the robust optimum", {r.robust}, plot::colour(3), false);
-    series("learned, bare (held ones not drawn)", learned, plot::colour(1), false);
-    series("learned, Boltzmann", boltzmann, plot::colour(2), false);
-    series("learned, mixed with the robust optimum", mixture, plot::colour(4), false);
+    // Above three times the largest mean against the optimal defender of the front, the
+    // robust optimum and the bare learned policies, points are left out (a stochastic policy's
+    // can be in the thousands); their series says how many.
+    double top = r.robust.held ? 0 : r.robust.optimal_mean;
+    for (const auto* points : {&front, &learned})
+        for (const auto& p : *points)
+            if (!p.held) top = std::max(top, p.optimal_mean);
+    const double cap = top > 0 ? 3 * top : Infinite;
+    add_series(chart, "every policy evaluated", visited, "#bbbbbb", false, cap);
+    add_series(chart, "the front", front, plot::colour(0), true, cap);
+    add_series(chart, "learned, bare (held ones left out)", learned, plot::colour(1), false, cap);
+    add_series(chart, "learned, Boltzmann", boltzmann, plot::colour(2), false, cap);
+    add_series(chart, "learned, mixed (robust optimum)", mixture, plot::colour(4), false, cap);
+    add_series(chart, "the robust optimum", {r.robust}, plot::colour(3), false, cap);
+    // Axes from a little below the lowest point drawn, so that none sits on an axis.
+    double low_x = Infinite, low_y = Infinite;
+    for (const auto& s : chart.series)
+        for (std::size_t i = 0; i < s.x.size(); ++i) {
+            low_x = std::min(low_x, s.x[i]);
+            low_y = std::min(low_y, s.y[i]);
+        }
+    if (std::isfinite(low_x)) {
+        chart.x_min = std::floor(low_x * 4 - 1) / 4;
+        chart.y_min = std::floor(low_y - 1);
+    }
     return plot::render(chart);
 }
 
