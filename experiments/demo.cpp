@@ -12,7 +12,6 @@
 #include "domains/krk/shield.hpp"
 #include "experiments/analysis.hpp"
 #include "experiments/policies.hpp"
-#include "experiments/rspace_front.hpp"
 #include "experiments/rspace_scratch.hpp"
 #include "experiments/self_play.hpp"
 #include "experiments/strategies.hpp"
@@ -273,28 +272,6 @@ void self_play_demo_figures(Session& s) {
         fmt::format("KRK: self-play, repaired ({} runs of 100,000 games)", EvaluationSeeds));
 }
 
-// The front of r-space policies no defender holds, from the hand-made start and the stored
-// self-play policy's r-space choices (docs/learner.md, "The front"), a short run of it.
-void front_demo_figures(Session& s) {
-    const RSpaceFrontOptions o{.database = s.request.db,
-                               .weights = {1, 0.2, 0},
-                               .from = {"demo-selfplay"},
-                               .max_iterations = 8,
-                               .quiet = true};
-    RSpaceFrontReport r;
-    if (const auto refused = rspace_front(o, {}, r)) throw std::runtime_error(refused->message);
-    DemoSummary& f = s.out;
-    f.front_policies = r.front.size();
-    if (r.front.empty()) return;
-    const krk::FrontPoint &fast = r.visited[r.front.front()].point,
-                          &robust = r.visited[r.front.back()].point;
-    f.front_fast_random = fast.random_mean;
-    f.front_fast_optimal = fast.optimal_mean;
-    f.front_robust_random = robust.random_mean;
-    f.front_robust_optimal = robust.optimal_mean;
-    s.request.note("KRK: the front of r-space policies no defender holds (2 starts, 3 weights)");
-}
-
 // Learn on 6x6, play on 8x8 and 12x12 with no further learning (docs/learner.md, "Board
 // sizes").
 void board_sizes(Session& s) {
@@ -368,7 +345,6 @@ std::optional<Refusal> run_demo_experiments(const DemoRequest& request, DemoSumm
         best_rspace_figure(s);
         scratch_demo_figures(s);
         self_play_demo_figures(s);
-        front_demo_figures(s);
         board_sizes(s);
         small_figures(s);
     } catch (const Interrupted&) {

@@ -86,12 +86,6 @@ struct DemoSummary {
     SeedSummary selfplay;
     long selfplay_holds = 0;
     double selfplay_optimal = 0;
-    // The front of r-space policies no defender holds (rspace front, from the hand-made start
-    // and demo-selfplay's r-space choices, weights 1, 0.2 and 0, 8 iterations each): how many
-    // policies are on it, and its two ends (against the random king, the optimal defender).
-    std::size_t front_policies = 0;
-    double front_fast_random = 0, front_fast_optimal = 0, front_robust_random = 0,
-           front_robust_optimal = 0;
     DqnFigures dqn;  // the deep-RL baseline
 };
 

@@ -97,10 +97,6 @@ void render_krk_elsewhere(const DemoSummary& f, Lines& line) {
     line("  ... against the random king", with_ci(f.selfplay), "-");
     line("  ... against the optimal defender (mean of the seeds' means)",
          fmt::format("{:.2f}", f.selfplay_optimal), "-");
-    line(fmt::format("  front of r-space policies none holds ({}): fastest", f.front_policies),
-         fmt::format("{:.3f} / {:.2f}", f.front_fast_random, f.front_fast_optimal), "-");
-    line("  ... most robust (random king / optimal defender)",
-         fmt::format("{:.3f} / {:.2f}", f.front_robust_random, f.front_robust_optimal), "-");
     line.heading(
         fmt::format("KRK learned on 6x6 (model-based, 5,000 games, {:.1f} s for the {} runs):",
                     f.small_learning_seconds, DemoKrkSeeds));

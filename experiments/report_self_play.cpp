@@ -9,6 +9,7 @@
 
 #include "domains/krk/learned.hpp"
 #include "experiments/policies.hpp"
+#include "experiments/registry.hpp"
 #include "experiments/report.hpp"
 #include "experiments/report_sections.hpp"
 #include "experiments/self_play.hpp"
@@ -32,16 +33,24 @@ std::vector<std::pair<std::filesystem::path, store::DefenderPolicyRow>> stored_d
     return out;
 }
 
-// The white policy stored with defender NAME-black: NAME, when this report has it.
-const store::StoredPolicy* white_of(const ReportInput& in, const std::string& defender) {
+// The white policy stored with defender NAME-black: NAME, from this report's policies or else
+// from the defender's own database (a report of chosen policies still plays it); nullopt when
+// there is none.
+std::optional<store::StoredPolicy> white_of(const ReportInput& in,
+                                            const std::filesystem::path& path,
+                                            const std::string& defender) {
     const std::string suffix = "-black";
     if (defender.size() <= suffix.size() ||
         defender.compare(defender.size() - suffix.size(), suffix.size(), suffix) != 0)
-        return nullptr;
+        return std::nullopt;
     const std::string name = defender.substr(0, defender.size() - suffix.size());
     for (const auto& p : in.policies)
-        if (p.info.name == name) return &p;
-    return nullptr;
+        if (p.info.name == name) return p;
+    try {
+        return load_policy(path, name, spec_of(DomainId::Krk));
+    } catch (const std::runtime_error&) {
+        return std::nullopt;
+    }
 }
 
 std::string defender_row(const std::filesystem::path& path, const store::DefenderPolicyRow& row,
@@ -78,12 +87,12 @@ void self_play_report(ReportInput& in, ReportOutput& out) {
         "defender | white, optimal defender | held by the learned defender |\n"
         "|---|---|---:|---:|---|---:|---:|---:|---:|\n";
     for (const auto& [path, row] : rows) {
-        const store::StoredPolicy* white = white_of(in, row.name);
+        const std::optional<store::StoredPolicy> white = white_of(in, path, row.name);
         if (row.size != 8 || !white) {
-            md += fmt::format("| {} | {} | {} | {} | {} | - | - | - | - |\n", row.name, row.view,
-                              grouped(long(row.games)), row.seed,
-                              row.size != 8 ? fmt::format("learned on {}x{}", row.size, row.size)
-                                            : "not in this report");
+            md += fmt::format(
+                "| {} | {} | {} | {} | {} | - | - | - | - |\n", row.name, row.view,
+                grouped(long(row.games)), row.seed,
+                row.size != 8 ? fmt::format("learned on {}x{}", row.size, row.size) : "not stored");
             continue;
         }
         try {

@@ -204,35 +204,17 @@ TEST_CASE("the demo's summary prints every section beside the paper's figures", 
     s.scratch_draw = 0.0005;
     s.selfplay = {.mean = 10.5};
     s.selfplay_optimal = 27.25;
-    s.front_policies = 7;
-    s.front_fast_random = 9.5;
-    s.front_fast_optimal = 24.25;
-    s.front_robust_random = 10.75;
-    s.front_robust_optimal = 17.5;
     s.dqn.skipped = "not asked for";
     s.transfer = {Assessment{.mean = 13.5, .success = 0.75}};
     const std::string text = render_demo_summary(s);
     for (const char* part :
          {"\nrookie demo: the paper's experiments, exact figures (KRK: all 175,168 starts)\n\n",
-          "    hand-made strategy ",
-          " 14.646\n",
-          "12.500 [0.000, 0.000]    12.07\n",
-          "  learning loss: Q(lambda) (1/n) - best r-space found",
-          " 3.0000        -\n",
-          "  learned from scratch (pool, afterstates), 5,000 games",
-          "6.250 [0.000, 0.000]",
-          "0.00050 / 0.00 s",
-          "  self-play, repaired, 100,000 games, bare: most looping starts",
-          "10.500 [0.000, 0.000]",
-          "(mean of the seeds' means)",
-          "27.25        -\n",
-          "  front of r-space policies none holds (7): fastest",
-          "9.500 / 24.25        -\n",
-          "  ... most robust (random king / optimal defender)",
-          "10.750 / 17.50        -\n",
-          "    not run: not asked for",
-          "  Grid, 35 runs on 5 x 5:",
-          " 0.7500        -\n",
+          "    hand-made strategy ", " 14.646\n", "12.500 [0.000, 0.000]    12.07\n",
+          "  learning loss: Q(lambda) (1/n) - best r-space found", " 3.0000        -\n",
+          "  learned from scratch (pool, afterstates), 5,000 games", "6.250 [0.000, 0.000]",
+          "0.00050 / 0.00 s", "  self-play, repaired, 100,000 games, bare: most looping starts",
+          "10.500 [0.000, 0.000]", "(mean of the seeds' means)", "27.25        -\n",
+          "    not run: not asked for", "  Grid, 35 runs on 5 x 5:", " 0.7500        -\n",
           "reports/demo/report.md. The policies are in 'somewhere.db'",
           "--policy best-random, rookie eval --domain taxi"})
         REQUIRE_THAT(text, Catch::Contains(part));
