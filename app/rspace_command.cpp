@@ -69,8 +69,11 @@ int run_rspace_front(const RSpaceOptions& o) {
     request.threads = o.threads;
     request.quiet = o.quiet || o.json;
     const FrontProgress progress = [](const std::string& start, const krk::FrontRun& run) {
-        fmt::print(stderr, "{}, weight {}: {:.3f} / {:.3f} after {} iterations\n", start,
-                   run.weight, run.best.random_mean, run.best.optimal_mean,
+        const krk::FrontPoint& p = run.best;
+        fmt::print(stderr, "{}, weight {}: {:.3f} against the random king, {} ({} iterations)\n",
+                   start, run.weight, p.random_mean,
+                   p.held ? fmt::format("held on {} starts", p.held)
+                          : fmt::format("{:.3f} against the optimal defender", p.optimal_mean),
                    run.result.steps.size());
     };
     RSpaceFrontReport r;
