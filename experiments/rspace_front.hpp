@@ -97,7 +97,8 @@ using FrontProgress = std::function<void(const std::string& start, const krk::Fr
 [[nodiscard]] std::string front_svg(const RSpaceFrontReport& r);
 /// {"size", "weights", "handmade_random", "robust", "starts": [{"start", "runs": [{"weight",
 /// "iterations", "ending", "random_mean", "optimal_mean", "held"}]}], "front": [{"start",
-/// "weight", "iteration", "random_mean", "optimal_mean"}], "visited", "learned": [{"name",
+/// "weight", "iteration", "random_mean", "optimal_mean", "held"}], "visited" (the same),
+/// "learned": [{"name",
 /// "random_mean", "optimal_mean", "held", "boltzmann": [{"temperature", ...}], "mixture":
 /// [{"epsilon", ...}]}], "seconds"}. A held policy's optimal_mean is null.
 [[nodiscard]] nlohmann::ordered_json front_json(const RSpaceFrontReport& r);

@@ -70,8 +70,8 @@ using RActionWeights = std::array<double, RActionCount>;
 /// policy.
 using StochasticChoice = std::function<void(std::uint32_t w, RActionWeights& out)>;
 
-/// The move policy: each r-action with its weight, its moves uniformly (the tables and the
-/// choice must outlive it).
+/// The move policy: each r-action with its weight, its moves uniformly (the tables, and what the
+/// choice refers to, must outlive it).
 [[nodiscard]] MovePolicy stochastic_move_policy(const KrkTables& tables, StochasticChoice choice);
 [[nodiscard]] SizedMovePolicy stochastic_move_policy(const SizedKrkTables& tables,
                                                      StochasticChoice choice);
@@ -79,8 +79,9 @@ using StochasticChoice = std::function<void(std::uint32_t w, RActionWeights& out
 /// The Boltzmann distribution over a learned Q-table at `temperature` (in Q's units, > 0):
 /// weight exp((Q(s, a) - max Q) / temperature) over the r-actions the learned strategy chooses
 /// among at w (those offered; any_move only when nothing else is). Where the table has not seen
-/// the r-state, the learned strategy's own choice. As the temperature goes to 0 it is the
-/// learned strategy, with ties shared.
+/// the r-state, the learned strategy's own choice. As the temperature goes to 0 its mean against
+/// the random king goes to the learned strategy's (ties shared); every offered r-action keeps a
+/// weight above 0 until exp underflows, so the starts a defender holds do not.
 template <class Tables>
 [[nodiscard]] StochasticChoice boltzmann_choice(const Tables& tables, const learn::QTable& q,
                                                 double temperature, QRows rows = QRows::RStates);
